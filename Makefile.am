@@ -1,0 +1,140 @@
+# Makefile.am for nullray: one non-recursive Makefile for the whole tree.
+#
+#   make              builds src/libnullray.a and ./nullray
+#   make check        builds and runs the cmocka tests (TAP), the sanitized copies of the
+#                     error and fuzz tests, and the shell tests
+#   make distcheck    builds and tests the tarball in a VPATH build with a read-only srcdir
+
+ACLOCAL_AMFLAGS = -I m4 --install
+
+# -ffp-contract=off: gcc contracts a*b+c into FMA under -std=gnu*, clang always; either changes
+# results in the last bits between builds and hosts (build-facts §6).
+AM_CPPFLAGS = -I$(top_srcdir)/src $(OPENEXR_CFLAGS) $(PNG_CFLAGS) $(CMOCKA_CFLAGS)
+AM_CFLAGS = -std=c17 -O2 -Wall -Wextra -ffp-contract=off $(PTHREAD_CFLAGS)
+AM_CXXFLAGS = -O2 -Wall -Wextra -ffp-contract=off $(PTHREAD_CFLAGS)
+AM_LDFLAGS = $(PTHREAD_CFLAGS)
+# Silences "ar: `u' modifier ignored since `D' is default".
+ARFLAGS = cr
+
+# ---------------------------------------------------------------- the library
+NR_CORE_SOURCES = \
+	src/arena.c \
+	src/diag.c \
+	src/lex.c \
+	src/parse.c \
+	src/parse_expr.c \
+	src/expr.c \
+	src/scene.c \
+	src/dump.c
+
+NR_CORE_HDRS = \
+	src/arena.h \
+	src/diag.h \
+	src/lex.h \
+	src/parse.h \
+	src/parse_int.h \
+	src/expr.h \
+	src/scene.h \
+	src/vecmath.h
+
+noinst_LIBRARIES = src/libnullray.a
+src_libnullray_a_SOURCES = $(NR_CORE_SOURCES) $(NR_CORE_HDRS)
+
+# Libraries the program links; libm is in $(LIBS), which automake appends to every link.
+NR_LIBS = src/libnullray.a $(OPENEXRCORE_LIBS) $(PNG_LIBS) $(PTHREAD_LIBS)
+
+# ---------------------------------------------------------------- the program
+bin_PROGRAMS = nullray
+nullray_SOURCES = src/main.c
+nullray_LDADD = $(NR_LIBS)
+
+dist_man_MANS = man/nullray.1
+
+# ---------------------------------------------------------------- tests
+# cmocka tests: one program per tests/NAME.c, linked with the library (default LDADD).
+check_PROGRAMS = \
+	tests/test_lex \
+	tests/test_expr \
+	tests/test_parse \
+	tests/test_errors \
+	tests/test_fuzz
+LDADD = src/libnullray.a $(CMOCKA_LIBS) $(OPENEXRCORE_LIBS) $(PNG_LIBS) $(PTHREAD_LIBS)
+
+tests_test_lex_SOURCES = tests/test_lex.c
+tests_test_expr_SOURCES = tests/test_expr.c
+tests_test_parse_SOURCES = tests/test_parse.c
+tests_test_errors_SOURCES = tests/test_errors.c
+tests_test_fuzz_SOURCES = tests/test_fuzz.c
+
+# The same error and fuzz tests, compiled together with the core sources under ASan+UBSan.
+# They are built and run whenever configure found that $(CC) can link sanitized programs.
+NR_SAN_LDADD = $(CMOCKA_LIBS) $(OPENEXRCORE_LIBS) $(PNG_LIBS) $(PTHREAD_LIBS)
+
+tests_test_errors_san_SOURCES = $(NR_CORE_SOURCES) tests/test_errors.c
+tests_test_errors_san_CFLAGS = $(AM_CFLAGS) -g $(SAN_FLAGS)
+tests_test_errors_san_LDFLAGS = $(AM_LDFLAGS) $(SAN_FLAGS)
+tests_test_errors_san_LDADD = $(NR_SAN_LDADD)
+
+tests_test_fuzz_san_SOURCES = $(NR_CORE_SOURCES) tests/test_fuzz.c
+tests_test_fuzz_san_CFLAGS = $(AM_CFLAGS) -g $(SAN_FLAGS)
+tests_test_fuzz_san_LDFLAGS = $(AM_LDFLAGS) $(SAN_FLAGS)
+tests_test_fuzz_san_LDADD = $(NR_SAN_LDADD)
+
+if HAVE_SANITIZERS
+check_PROGRAMS += tests/test_errors_san tests/test_fuzz_san
+endif
+
+# Shell tests: exit status 0 = PASS, 77 = SKIP, 99 = ERROR, anything else = FAIL.
+NR_SH_TESTS = \
+	tests/cli.sh \
+	tests/scenes.sh \
+	tests/dump.sh \
+	tests/grammar.sh
+
+TESTS = $(check_PROGRAMS) $(NR_SH_TESTS)
+
+# What every test sees. Paths are absolute, so a test may cd (into a temporary folder, say)
+# and still find its inputs ($top_srcdir/scenes/...) and the binary ($NULLRAY). Outputs go in
+# the current (build) folder or under tests/out/, never in $top_srcdir: distcheck makes the
+# source tree read-only. The sanitizers exit with $(NR_SAN_EXIT); user settings in
+# ASAN_OPTIONS/UBSAN_OPTIONS come last and win.
+NR_SAN_EXIT = 99
+AM_TESTS_ENVIRONMENT = \
+	top_srcdir='$(abs_top_srcdir)'; \
+	top_builddir='$(abs_top_builddir)'; \
+	NULLRAY='$(abs_top_builddir)/nullray$(EXEEXT)'; \
+	CMOCKA_MESSAGE_OUTPUT=TAP; \
+	ASAN_OPTIONS="detect_leaks=1:exitcode=$(NR_SAN_EXIT)$${ASAN_OPTIONS:+:$$ASAN_OPTIONS}"; \
+	UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=$(NR_SAN_EXIT)$${UBSAN_OPTIONS:+:$$UBSAN_OPTIONS}"; \
+	export top_srcdir top_builddir NULLRAY CMOCKA_MESSAGE_OUTPUT ASAN_OPTIONS UBSAN_OPTIONS;
+
+# C tests speak TAP (CMOCKA_MESSAGE_OUTPUT=TAP), so every test case is counted. cmocka exits
+# with the number of failed cases, which --ignore-exit keeps from counting twice; a crash still
+# shows as "too few tests run" through the TAP plan. A sanitizer report at exit (a leak, say)
+# would hide behind --ignore-exit, so the wrapper below turns exit status $(NR_SAN_EXIT) into a
+# TAP "Bail out!", which counts as an ERROR.
+LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
+AM_LOG_DRIVER_FLAGS = --ignore-exit
+LOG_COMPILER = $(SHELL) -c '"$$@"; st=$$?; \
+	if test $$st -eq $(NR_SAN_EXIT); then \
+	  echo "Bail out! $$1 exited with status $$st (a sanitizer report? see the log)"; \
+	fi; exit $$st' nr-run-test
+
+TEST_EXTENSIONS = .sh
+SH_LOG_COMPILER = $(TEST_SHELL)
+SH_LOG_DRIVER = $(SHELL) $(top_srcdir)/build-aux/test-driver
+
+clean-local:
+	-rm -rf tests/out
+
+# ---------------------------------------------------------------- distribution
+EXTRA_DIST = \
+	$(srcdir)/scenes/*.nsc \
+	$(srcdir)/scenes/*.inc \
+	grammar/nsc.ebnf \
+	$(srcdir)/tests/*.sh \
+	tests/bad_input.txt \
+	tests/golden \
+	bootstrap \
+	.ci/run \
+	README.md

@@ -1,0 +1,282 @@
+/* dump.c: scene_dump (scene.h), the stable text form of a Scene that golden tests compare.
+ * Numbers print with %.6g after rounding away noise below 1e-12 (so cos 90 degrees is 0 on
+ * every machine). Reads the scene only. */
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+
+#include "scene.h"
+
+static double clean(double v)
+{
+    return fabs(v) < 1e-12 ? 0.0 : v;
+}
+
+static void num(FILE *out, double v)
+{
+    fprintf(out, "%.6g", clean(v));
+}
+
+static void vec(FILE *out, Vec3 v)
+{
+    fputc('<', out);
+    num(out, v.x);
+    fputs(", ", out);
+    num(out, v.y);
+    fputs(", ", out);
+    num(out, v.z);
+    fputc('>', out);
+}
+
+static void rgb(FILE *out, Rgb c)
+{
+    vec(out, v3(c.r, c.g, c.b));
+}
+
+static void colour(FILE *out, Colour c)
+{
+    fputc('<', out);
+    double v[5] = {c.r, c.g, c.b, c.filter, c.transmit};
+    for (int i = 0; i < 5; i++) {
+        if (i)
+            fputs(", ", out);
+        num(out, v[i]);
+    }
+    fputc('>', out);
+}
+
+static const char *yes(bool b)
+{
+    return b ? "yes" : "no";
+}
+
+static void indent(FILE *out, int depth)
+{
+    for (int i = 0; i < depth; i++)
+        fputs("  ", out);
+}
+
+static void xform(FILE *out, int depth, const char *label, const Xform *x)
+{
+    indent(out, depth);
+    fprintf(out, "%s", label);
+    const Affine id = affine_identity();
+    bool is_id = true;
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 4; j++)
+            if (clean(x->fwd.m[i][j] - id.m[i][j]) != 0.0)
+                is_id = false;
+    if (is_id) {
+        fputs(" identity\n", out);
+        return;
+    }
+    for (int i = 0; i < 3; i++) {
+        fputs(" [", out);
+        for (int j = 0; j < 4; j++) {
+            if (j)
+                fputc(' ', out);
+            num(out, x->fwd.m[i][j]);
+        }
+        fputc(']', out);
+    }
+    fputc('\n', out);
+}
+
+static void density(FILE *out, int depth, int index, const Density *d)
+{
+    static const char *const names[] = {"constant", "spherical", "boxed",   "cylindrical",
+                                        "planar",   "gradient",  "function"};
+    indent(out, depth);
+    fprintf(out, "density %d %s", index, names[d->pattern]);
+    if (d->pattern == DENSITY_CONSTANT) {
+        fputc(' ', out);
+        rgb(out, d->constant);
+    } else if (d->pattern == DENSITY_GRADIENT) {
+        fputc(' ', out);
+        vec(out, d->gradient);
+    }
+    fputc('\n', out);
+    if (d->n_map) {
+        indent(out, depth + 1);
+        fputs("map", out);
+        for (int i = 0; i < d->n_map; i++) {
+            fputs(" [", out);
+            num(out, d->map[i].value);
+            fputc(' ', out);
+            rgb(out, d->map[i].colour);
+            fputc(']', out);
+        }
+        fputc('\n', out);
+    }
+    xform(out, depth + 1, "transform", &d->xform);
+    if (d->pattern == DENSITY_FUNCTION) {
+        indent(out, depth + 1);
+        fprintf(out, "program %d ops, %d slots, stack %d\n", d->function->n_ops,
+                d->function->n_slots, d->function->max_stack);
+        char pad[64];
+        snprintf(pad, sizeof pad, "%*s", 2 * (depth + 2), "");
+        program_dump(d->function, out, pad);
+    }
+}
+
+static void media(FILE *out, int depth, const char *label, int index, const Media *m)
+{
+    indent(out, depth);
+    fprintf(out, "%s %d\n", label, index);
+    indent(out, depth + 1);
+    fputs("absorption ", out);
+    rgb(out, m->absorption);
+    fputs(" emission ", out);
+    rgb(out, m->emission);
+    fputs(" scattering ", out);
+    rgb(out, m->scattering);
+    fputc('\n', out);
+    indent(out, depth + 1);
+    fprintf(out, "phase %d eccentricity ", (int)m->phase);
+    num(out, m->eccentricity);
+    fputs(" extinction ", out);
+    num(out, m->extinction);
+    fputc('\n', out);
+    const MediaSampling *s = &m->sampling;
+    indent(out, depth + 1);
+    fprintf(out,
+            "sampling method %d intervals %d samples %d,%d aa_level %d aa_threshold %.6g "
+            "confidence %.6g variance %.6g ratio %.6g jitter %.6g given 0x%x\n",
+            s->method, s->intervals, s->samples_min, s->samples_max, s->aa_level, s->aa_threshold,
+            s->confidence, s->variance, s->ratio, s->jitter, s->given);
+    for (int i = 0; i < m->n_density; i++)
+        density(out, depth + 1, i + 1, &m->density[i]);
+}
+
+static void object(FILE *out, int depth, const char *prefix, int index, const Object *o)
+{
+    static const char *const kinds[] = {"sphere", "box", "plane", "cylinder", "union"};
+    char path[256];
+    snprintf(path, sizeof path, "%s%s%d", prefix, *prefix ? "." : "", index);
+    indent(out, depth);
+    fprintf(out, "object %s %s\n", path, kinds[o->kind]);
+    indent(out, depth + 1);
+    switch (o->kind) {
+    case OBJECT_SPHERE:
+        fputs("centre ", out);
+        vec(out, o->shape.sphere.center);
+        fputs(" radius ", out);
+        num(out, o->shape.sphere.radius);
+        break;
+    case OBJECT_BOX:
+        fputs("corners ", out);
+        vec(out, o->shape.box.lo);
+        fputc(' ', out);
+        vec(out, o->shape.box.hi);
+        break;
+    case OBJECT_PLANE:
+        fputs("normal ", out);
+        vec(out, o->shape.plane.normal);
+        fputs(" offset ", out);
+        num(out, o->shape.plane.offset);
+        break;
+    case OBJECT_CYLINDER:
+        fputs("base ", out);
+        vec(out, o->shape.cylinder.base);
+        fputs(" cap ", out);
+        vec(out, o->shape.cylinder.cap);
+        fputs(" radius ", out);
+        num(out, o->shape.cylinder.radius);
+        fprintf(out, " open %s", yes(o->shape.cylinder.open));
+        break;
+    case OBJECT_UNION:
+        fprintf(out, "members %d", o->n_children);
+        break;
+    }
+    fputc('\n', out);
+    xform(out, depth + 1, "transform", &o->xform);
+    indent(out, depth + 1);
+    fprintf(out, "hollow %s no_shadow %s\n", yes(o->hollow), yes(o->no_shadow));
+    if (o->has_texture) {
+        const Texture *t = &o->texture;
+        indent(out, depth + 1);
+        if (t->pigment.kind == PIGMENT_SOLID) {
+            fputs("pigment solid ", out);
+            colour(out, t->pigment.colour[0]);
+        } else {
+            fputs("pigment checker ", out);
+            colour(out, t->pigment.colour[0]);
+            fputc(' ', out);
+            colour(out, t->pigment.colour[1]);
+        }
+        fputc('\n', out);
+        xform(out, depth + 2, "transform", &t->pigment.xform);
+        indent(out, depth + 1);
+        fputs("finish ambient ", out);
+        rgb(out, t->finish.ambient);
+        fputs(" diffuse ", out);
+        num(out, t->finish.diffuse);
+        fputs(" emission ", out);
+        rgb(out, t->finish.emission);
+        fputc('\n', out);
+    }
+    if (o->has_interior) {
+        indent(out, depth + 1);
+        fputs("interior ior ", out);
+        num(out, o->interior.ior);
+        fputc('\n', out);
+        for (int i = 0; i < o->interior.n_media; i++)
+            media(out, depth + 2, "media", i + 1, &o->interior.media[i]);
+    }
+    for (int i = 0; i < o->n_children; i++)
+        object(out, depth + 1, path, i + 1, &o->children[i]);
+}
+
+static void light(FILE *out, int index, const Light *l)
+{
+    static const char *const kinds[] = {"point", "spotlight", "cylinder"};
+    fprintf(out, "light %d %s%s\n  position ", index, kinds[l->kind],
+            l->parallel ? " parallel" : "");
+    vec(out, l->position);
+    fputs(" colour ", out);
+    rgb(out, l->colour);
+    fputc('\n', out);
+    if (l->kind != LIGHT_POINT || l->parallel) {
+        fputs("  point_at ", out);
+        vec(out, l->point_at);
+        fputs(" radius ", out);
+        num(out, l->radius);
+        fputs(" falloff ", out);
+        num(out, l->falloff);
+        fputs(" tightness ", out);
+        num(out, l->tightness);
+        fputc('\n', out);
+    }
+    fputs("  fade_distance ", out);
+    num(out, l->fade_distance);
+    fputs(" fade_power ", out);
+    num(out, l->fade_power);
+    fprintf(out, "\n  media_interaction %s media_attenuation %s shadowless %s\n",
+            yes(l->media_interaction), yes(l->media_attenuation), yes(l->shadowless));
+}
+
+void scene_dump(const Scene *s, FILE *out)
+{
+    fputs("nullray scene 1\nversion ", out);
+    num(out, s->version);
+    fputs("\nassumed_gamma ", out);
+    num(out, s->assumed_gamma);
+    fprintf(out, "\nmax_trace_level %d\ncamera perspective\n  location ", s->max_trace_level);
+    vec(out, s->camera.location);
+    fputs("\n  direction ", out);
+    vec(out, s->camera.direction);
+    fputs("\n  right ", out);
+    vec(out, s->camera.right);
+    fputs("\n  up ", out);
+    vec(out, s->camera.up);
+    fputs("\nbackground ", out);
+    colour(out, s->background);
+    fputc('\n', out);
+    for (int i = 0; i < s->n_lights; i++)
+        light(out, i + 1, &s->lights[i]);
+    for (int i = 0; i < s->n_atmosphere; i++)
+        media(out, 0, "atmosphere", i + 1, &s->atmosphere[i]);
+    for (int i = 0; i < s->n_objects; i++)
+        object(out, 0, "", i + 1, &s->objects[i]);
+}

@@ -1,0 +1,252 @@
+/* lex.h: the .nsc lexer. Turns one source text into tokens: numbers, strings, identifiers,
+ * keywords, punctuation and directives (`#declare`, ...).
+ *
+ * The lexer knows nothing of grammar, scopes or files other than the one it reads; it never
+ * reports errors itself (an error is a TK_ERROR token carrying the message), so the parser
+ * decides how to unwind. */
+#ifndef NR_LEX_H
+#define NR_LEX_H
+
+#include <stddef.h>
+
+/* Every keyword nullray's language has, sorted by spelling (lex_keyword looks them up by binary
+ * search; a unit test checks the order). X(enum suffix, spelling). */
+#define NR_KEYWORDS(ROW)                                                                           \
+    ROW(AA_LEVEL, "aa_level")                                                                      \
+    ROW(AA_THRESHOLD, "aa_threshold")                                                              \
+    ROW(ABS, "abs")                                                                                \
+    ROW(ABSORPTION, "absorption")                                                                  \
+    ROW(ACOS, "acos")                                                                              \
+    ROW(ACOSH, "acosh")                                                                            \
+    ROW(AMBIENT, "ambient")                                                                        \
+    ROW(ANGLE, "angle")                                                                            \
+    ROW(ASIN, "asin")                                                                              \
+    ROW(ASINH, "asinh")                                                                            \
+    ROW(ASSUMED_GAMMA, "assumed_gamma")                                                            \
+    ROW(ATAN, "atan")                                                                              \
+    ROW(ATAN2, "atan2")                                                                            \
+    ROW(ATANH, "atanh")                                                                            \
+    ROW(BACKGROUND, "background")                                                                  \
+    ROW(BLUE, "blue")                                                                              \
+    ROW(BOX, "box")                                                                                \
+    ROW(BOXED, "boxed")                                                                            \
+    ROW(BREAK, "break")                                                                            \
+    ROW(CAMERA, "camera")                                                                          \
+    ROW(CASE, "case")                                                                              \
+    ROW(CEIL, "ceil")                                                                              \
+    ROW(CHECKER, "checker")                                                                        \
+    ROW(COLOR, "color")                                                                            \
+    ROW(COLOR_MAP, "color_map")                                                                    \
+    ROW(COLOUR, "colour")                                                                          \
+    ROW(COLOUR_MAP, "colour_map")                                                                  \
+    ROW(CONFIDENCE, "confidence")                                                                  \
+    ROW(COS, "cos")                                                                                \
+    ROW(COSH, "cosh")                                                                              \
+    ROW(CYLINDER, "cylinder")                                                                      \
+    ROW(CYLINDRICAL, "cylindrical")                                                                \
+    ROW(DEBUG, "debug")                                                                            \
+    ROW(DECLARE, "declare")                                                                        \
+    ROW(DEFAULT, "default")                                                                        \
+    ROW(DEGREES, "degrees")                                                                        \
+    ROW(DENSITY, "density")                                                                        \
+    ROW(DENSITY_MAP, "density_map")                                                                \
+    ROW(DIFFUSE, "diffuse")                                                                        \
+    ROW(DIRECTION, "direction")                                                                    \
+    ROW(DIV, "div")                                                                                \
+    ROW(ECCENTRICITY, "eccentricity")                                                              \
+    ROW(ELSE, "else")                                                                              \
+    ROW(ELSEIF, "elseif")                                                                          \
+    ROW(EMISSION, "emission")                                                                      \
+    ROW(END, "end")                                                                                \
+    ROW(ERROR, "error")                                                                            \
+    ROW(EXP, "exp")                                                                                \
+    ROW(EXTINCTION, "extinction")                                                                  \
+    ROW(FADE_DISTANCE, "fade_distance")                                                            \
+    ROW(FADE_POWER, "fade_power")                                                                  \
+    ROW(FALLOFF, "falloff")                                                                        \
+    ROW(FALSE, "false")                                                                            \
+    ROW(FILTER, "filter")                                                                          \
+    ROW(FINISH, "finish")                                                                          \
+    ROW(FLOOR, "floor")                                                                            \
+    ROW(FOR, "for")                                                                                \
+    ROW(FUNCTION, "function")                                                                      \
+    ROW(GLOBAL_SETTINGS, "global_settings")                                                        \
+    ROW(GRADIENT, "gradient")                                                                      \
+    ROW(GREEN, "green")                                                                            \
+    ROW(HOLLOW, "hollow")                                                                          \
+    ROW(IF, "if")                                                                                  \
+    ROW(IFDEF, "ifdef")                                                                            \
+    ROW(IFNDEF, "ifndef")                                                                          \
+    ROW(IMAGE_HEIGHT, "image_height")                                                              \
+    ROW(IMAGE_WIDTH, "image_width")                                                                \
+    ROW(INCLUDE, "include")                                                                        \
+    ROW(INT, "int")                                                                                \
+    ROW(INTERIOR, "interior")                                                                      \
+    ROW(INTERVALS, "intervals")                                                                    \
+    ROW(IOR, "ior")                                                                                \
+    ROW(JITTER, "jitter")                                                                          \
+    ROW(LIGHT_SOURCE, "light_source")                                                              \
+    ROW(LN, "ln")                                                                                  \
+    ROW(LOCAL, "local")                                                                            \
+    ROW(LOCATION, "location")                                                                      \
+    ROW(LOG, "log")                                                                                \
+    ROW(LOOK_AT, "look_at")                                                                        \
+    ROW(MACRO, "macro")                                                                            \
+    ROW(MATRIX, "matrix")                                                                          \
+    ROW(MAX, "max")                                                                                \
+    ROW(MAX_TRACE_LEVEL, "max_trace_level")                                                        \
+    ROW(MEDIA, "media")                                                                            \
+    ROW(MEDIA_ATTENUATION, "media_attenuation")                                                    \
+    ROW(MEDIA_INTERACTION, "media_interaction")                                                    \
+    ROW(METHOD, "method")                                                                          \
+    ROW(MIN, "min")                                                                                \
+    ROW(MOD, "mod")                                                                                \
+    ROW(NO, "no")                                                                                  \
+    ROW(NO_SHADOW, "no_shadow")                                                                    \
+    ROW(OBJECT, "object")                                                                          \
+    ROW(OFF, "off")                                                                                \
+    ROW(ON, "on")                                                                                  \
+    ROW(OPEN, "open")                                                                              \
+    ROW(PARALLEL, "parallel")                                                                      \
+    ROW(PERSPECTIVE, "perspective")                                                                \
+    ROW(PI, "pi")                                                                                  \
+    ROW(PIGMENT, "pigment")                                                                        \
+    ROW(PLANAR, "planar")                                                                          \
+    ROW(PLANE, "plane")                                                                            \
+    ROW(POINT_AT, "point_at")                                                                      \
+    ROW(POW, "pow")                                                                                \
+    ROW(RADIANS, "radians")                                                                        \
+    ROW(RADIUS, "radius")                                                                          \
+    ROW(RANGE, "range")                                                                            \
+    ROW(RATIO, "ratio")                                                                            \
+    ROW(RED, "red")                                                                                \
+    ROW(RGB, "rgb")                                                                                \
+    ROW(RGBF, "rgbf")                                                                              \
+    ROW(RGBFT, "rgbft")                                                                            \
+    ROW(RGBT, "rgbt")                                                                              \
+    ROW(RIGHT, "right")                                                                            \
+    ROW(ROTATE, "rotate")                                                                          \
+    ROW(SAMPLES, "samples")                                                                        \
+    ROW(SCALE, "scale")                                                                            \
+    ROW(SCATTERING, "scattering")                                                                  \
+    ROW(SELECT, "select")                                                                          \
+    ROW(SHADOWLESS, "shadowless")                                                                  \
+    ROW(SIN, "sin")                                                                                \
+    ROW(SINH, "sinh")                                                                              \
+    ROW(SKY, "sky")                                                                                \
+    ROW(SPHERE, "sphere")                                                                          \
+    ROW(SPHERICAL, "spherical")                                                                    \
+    ROW(SPOTLIGHT, "spotlight")                                                                    \
+    ROW(SQRT, "sqrt")                                                                              \
+    ROW(SWITCH, "switch")                                                                          \
+    ROW(T, "t")                                                                                    \
+    ROW(TAN, "tan")                                                                                \
+    ROW(TANH, "tanh")                                                                              \
+    ROW(TEXTURE, "texture")                                                                        \
+    ROW(TIGHTNESS, "tightness")                                                                    \
+    ROW(TRANSLATE, "translate")                                                                    \
+    ROW(TRANSMIT, "transmit")                                                                      \
+    ROW(TRUE, "true")                                                                              \
+    ROW(U, "u")                                                                                    \
+    ROW(UNDEF, "undef")                                                                            \
+    ROW(UNION, "union")                                                                            \
+    ROW(UP, "up")                                                                                  \
+    ROW(V, "v")                                                                                    \
+    ROW(VARIANCE, "variance")                                                                      \
+    ROW(VCROSS, "vcross")                                                                          \
+    ROW(VDOT, "vdot")                                                                              \
+    ROW(VERSION, "version")                                                                        \
+    ROW(VLENGTH, "vlength")                                                                        \
+    ROW(VNORMALIZE, "vnormalize")                                                                  \
+    ROW(WARNING, "warning")                                                                        \
+    ROW(WHILE, "while")                                                                            \
+    ROW(X, "x")                                                                                    \
+    ROW(Y, "y")                                                                                    \
+    ROW(YES, "yes")                                                                                \
+    ROW(Z, "z")
+
+typedef enum Keyword {
+    KW_NONE = 0,
+#define NR_KW_ENUM(name, spelling) KW_##name,
+    NR_KEYWORDS(NR_KW_ENUM)
+#undef NR_KW_ENUM
+        KW_COUNT
+} Keyword;
+
+typedef enum TokKind {
+    TK_EOF,
+    TK_ERROR,       /* text holds the message; start/len the offending span */
+    TK_NUMBER,      /* num */
+    TK_STRING,      /* text = decoded contents */
+    TK_IDENT,       /* a user identifier */
+    TK_KEYWORD,     /* kw */
+    TK_UNSUPPORTED, /* a POV-Ray keyword nullray does not implement */
+    TK_DIRECTIVE,   /* '#' word: kw is the directive (KW_NONE for an unknown word) */
+    TK_LBRACE,
+    TK_RBRACE,
+    TK_LPAREN,
+    TK_RPAREN,
+    TK_LBRACKET,
+    TK_RBRACKET,
+    TK_LT,
+    TK_GT,
+    TK_LE,
+    TK_GE,
+    TK_EQ,
+    TK_NE,
+    TK_COMMA,
+    TK_SEMI,
+    TK_DOT,
+    TK_COLON,
+    TK_QUESTION,
+    TK_PLUS,
+    TK_MINUS,
+    TK_STAR,
+    TK_SLASH,
+    TK_CARET,
+    TK_AMP,
+    TK_BAR,
+    TK_BANG,
+    TK_KIND_COUNT
+} TokKind;
+
+/* One source text. `includer` links to the file (and position) that included it, for
+ * messages; the text is NUL-terminated and owned by whoever made the Source. */
+typedef struct Source {
+    const char *name; /* as shown in messages */
+    const char *dir;  /* folder searched first by its #include lines */
+    const char *text;
+    size_t len;
+    const struct Source *includer;
+    int include_line;
+} Source;
+
+typedef struct Token {
+    TokKind kind;
+    Keyword kw;
+    const Source *src;
+    size_t start, len; /* byte span in src->text */
+    int line, col;     /* 1-based, col counts bytes */
+    double num;
+    const char *text; /* TK_STRING contents or TK_ERROR message; lives in the lexer's buffer */
+} Token;
+
+typedef struct Lexer {
+    const Source *src;
+    size_t pos, line_start;
+    int line;
+    char buf[1024]; /* decoded string or error message of the last token */
+} Lexer;
+
+void lex_init(Lexer *lx, const Source *src);
+Token lex_next(Lexer *lx);
+
+/* Keyword for an identifier spelling, KW_NONE if it is none of ours. */
+Keyword lex_keyword(const char *s, size_t n);
+const char *lex_keyword_name(Keyword kw);
+/* Nonzero when s is a POV-Ray 3.7 reserved word that nullray's language lacks. */
+int lex_is_pov_only_word(const char *s, size_t n);
+/* "'{'", "number", "end of file", ... for messages. */
+const char *lex_kind_name(TokKind kind);
+
+#endif

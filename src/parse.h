@@ -1,0 +1,29 @@
+/* parse.h: scene text to Scene (scene.h). The only way into the front end.
+ *
+ * The parser reads the file and whatever it includes, evaluates all directives and constant
+ * expressions, compiles density functions, validates, and returns plain data. On any error it
+ * prints `file:line:col: message` with the source line and a caret to opt->diag, frees
+ * everything it made and returns NULL. It never renders and never touches image memory. */
+#ifndef NR_PARSE_H
+#define NR_PARSE_H
+
+#include <stdio.h>
+
+#include "scene.h"
+
+typedef struct ParseOptions {
+    FILE *diag;                  /* where messages go (NULL: nowhere) */
+    int quiet_warnings;          /* errors only */
+    const char *const *lib_dirs; /* -L DIR / +LDIR, searched after the including file's folder */
+    int n_lib_dirs;
+    const char *pov_include_dir;   /* NULL: POV-Ray's installed include folder, if present */
+    int image_width, image_height; /* for image_width / image_height; 0 = 320 x 240 */
+} ParseOptions;
+
+/* path "-" reads standard input. */
+Scene *parse_file(const char *path, const ParseOptions *opt);
+/* Parses text in memory; `name` is what messages call it; includes resolve from the current
+ * folder. */
+Scene *parse_string(const char *name, const char *text, const ParseOptions *opt);
+
+#endif

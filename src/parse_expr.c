@@ -1,0 +1,1168 @@
+/* parse_expr.c: expressions of the .nsc language, in one grammar for both of their uses:
+ * constant expressions, evaluated while parsing (vectors, colours, floats), and the bodies of
+ * `function { }`, compiled into a Program (expr.h) for the renderer.
+ *
+ * Every expression is parsed into a small tree in the parser's temporary arena; eval_node
+ * folds it to a Val and compile_node emits stack code. Subtrees that do not depend on the
+ * function's arguments are folded to constants before they reach the program, so the renderer
+ * never re-evaluates what the parser already knew. Never touches the scene beyond its arena. */
+#include "config.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "parse_int.h"
+
+typedef enum NodeKind {
+    N_CONST,      /* val */
+    N_VAR,        /* function argument or temporary: slot */
+    N_UNARY,      /* op: TK_MINUS or TK_BANG; kids[0] */
+    N_BINARY,     /* op: TokKind; kids[0..1] */
+    N_COND,       /* kids: condition, then, else */
+    N_CALL,       /* op: BuiltinId; kids: arguments (min/max: two or more) */
+    N_SELECT,     /* kids: 3 or 4 */
+    N_VFUNC,      /* op: KW_VLENGTH...; kids: vector arguments */
+    N_VECTOR,     /* kids: 2..5 components */
+    N_MEMBER,     /* op: component index 0..4; kids[0] */
+    N_COLOUR,     /* op: KW_RGB.. / KW_COLOR (bare) / KW_NONE (start black); kids[0] operand
+                   * or NULL; then N_COLOUR_MOD kids */
+    N_COLOUR_MOD, /* op: component index; kids[0] */
+    N_USERCALL    /* func; kids: arguments */
+} NodeKind;
+
+struct Node {
+    NodeKind kind;
+    Token tok;   /* the operator or the primary, for messages */
+    Token start; /* first token of the whole subexpression */
+    int op;
+    int n;
+    Node **kids;
+    Val val;
+    FuncDef *func;
+    bool has_var; /* depends on the function's arguments */
+};
+
+static Node *parse_expr_level(Parser *p);
+static Node *parse_sum(Parser *p);
+static Node *parse_unary(Parser *p);
+
+static Val val_float(double v)
+{
+    Val r = {0};
+    r.dim = 1;
+    r.v[0] = v;
+    return r;
+}
+
+static Val val_vec3(Vec3 a)
+{
+    Val r = {0};
+    r.dim = 3;
+    r.v[0] = a.x;
+    r.v[1] = a.y;
+    r.v[2] = a.z;
+    return r;
+}
+
+static const char *val_type(const Val *v)
+{
+    static const char *const names[] = {
+        "?", "float", "2-component vector", "vector", "4-component vector", "5-component vector"};
+    if (v->colour)
+        return "colour";
+    return names[v->dim >= 1 && v->dim <= 5 ? v->dim : 0];
+}
+
+static Node *new_node(Parser *p, NodeKind kind, const Token *tok, int n)
+{
+    Node *node = tmp_alloc(p, sizeof *node);
+    node->kind = kind;
+    node->tok = *tok;
+    node->start = *tok;
+    node->n = n;
+    if (n > 0)
+        node->kids = tmp_alloc(p, (size_t)n * sizeof *node->kids);
+    return node;
+}
+
+static void set_kid(Node *n, int i, Node *kid)
+{
+    n->kids[i] = kid;
+    if (kid && kid->has_var)
+        n->has_var = true;
+}
+
+static Node *const_node(Parser *p, const Token *tok, Val v)
+{
+    Node *n = new_node(p, N_CONST, tok, 0);
+    n->val = v;
+    return n;
+}
+
+/* A list of nodes built while parsing a variable number of arguments. */
+typedef struct NodeList {
+    Node *item[64];
+    int n;
+} NodeList;
+
+/* args -> '(' [expr {',' expr}] ')' */
+static void parse_args(Parser *p, NodeList *list, const char *fname)
+{
+    Token open = expect(p, TK_LPAREN, fname);
+    bool saved = p->no_gt;
+    p->no_gt = false;
+    list->n = 0;
+    if (!accept(p, TK_RPAREN)) {
+        do {
+            if (list->n == 64)
+                perr(p, &open, "too many arguments to '%s'", fname);
+            list->item[list->n++] = parse_expr_level(p);
+        } while (accept(p, TK_COMMA));
+        Token *t = next(p);
+        if (t->kind != TK_RPAREN)
+            perr(p, t, "')' expected (to close '(' of '%s' at line %d), found %s", fname, open.line,
+                 describe(p, t));
+    }
+    p->no_gt = saved;
+}
+
+static Node *list_node(Parser *p, NodeKind kind, const Token *tok, const NodeList *list)
+{
+    Node *n = new_node(p, kind, tok, list->n);
+    for (int i = 0; i < list->n; i++)
+        set_kid(n, i, list->item[i]);
+    return n;
+}
+
+static int builtin_for_keyword(Keyword kw)
+{
+    switch (kw) {
+    case KW_ABS:
+        return BUILTIN_ABS;
+    case KW_ACOS:
+        return BUILTIN_ACOS;
+    case KW_ACOSH:
+        return BUILTIN_ACOSH;
+    case KW_ASIN:
+        return BUILTIN_ASIN;
+    case KW_ASINH:
+        return BUILTIN_ASINH;
+    case KW_ATAN:
+        return BUILTIN_ATAN;
+    case KW_ATAN2:
+        return BUILTIN_ATAN2;
+    case KW_ATANH:
+        return BUILTIN_ATANH;
+    case KW_CEIL:
+        return BUILTIN_CEIL;
+    case KW_COS:
+        return BUILTIN_COS;
+    case KW_COSH:
+        return BUILTIN_COSH;
+    case KW_DEGREES:
+        return BUILTIN_DEGREES;
+    case KW_DIV:
+        return BUILTIN_DIV;
+    case KW_EXP:
+        return BUILTIN_EXP;
+    case KW_FLOOR:
+        return BUILTIN_FLOOR;
+    case KW_INT:
+        return BUILTIN_INT;
+    case KW_LN:
+        return BUILTIN_LN;
+    case KW_LOG:
+        return BUILTIN_LOG;
+    case KW_MAX:
+        return BUILTIN_MAX;
+    case KW_MIN:
+        return BUILTIN_MIN;
+    case KW_MOD:
+        return BUILTIN_MOD;
+    case KW_POW:
+        return BUILTIN_POW;
+    case KW_RADIANS:
+        return BUILTIN_RADIANS;
+    case KW_SIN:
+        return BUILTIN_SIN;
+    case KW_SINH:
+        return BUILTIN_SINH;
+    case KW_SQRT:
+        return BUILTIN_SQRT;
+    case KW_TAN:
+        return BUILTIN_TAN;
+    case KW_TANH:
+        return BUILTIN_TANH;
+    default:
+        return -1;
+    }
+}
+
+static int colour_component(Keyword kw)
+{
+    switch (kw) {
+    case KW_RED:
+        return 0;
+    case KW_GREEN:
+        return 1;
+    case KW_BLUE:
+        return 2;
+    case KW_FILTER:
+        return 3;
+    case KW_TRANSMIT:
+        return 4;
+    default:
+        return -1;
+    }
+}
+
+static int axis_of(Keyword kw)
+{
+    return kw == KW_X ? 0 : kw == KW_Y ? 1 : 2;
+}
+
+static bool is_colour_keyword(Keyword kw)
+{
+    return kw == KW_RGB || kw == KW_RGBF || kw == KW_RGBT || kw == KW_RGBFT || kw == KW_COLOR ||
+           kw == KW_COLOUR || colour_component(kw) >= 0;
+}
+
+bool starts_expression(Parser *p, const Token *t)
+{
+    switch (t->kind) {
+    case TK_NUMBER:
+    case TK_LPAREN:
+    case TK_LT:
+    case TK_MINUS:
+    case TK_PLUS:
+    case TK_BANG:
+        return true;
+    case TK_IDENT: {
+        Symbol *s = lookup(p, t);
+        return s && (s->kind == SYM_VALUE || s->kind == SYM_FUNCTION);
+    }
+    case TK_KEYWORD:
+        switch (t->kw) {
+        case KW_X:
+        case KW_Y:
+        case KW_Z:
+        case KW_PI:
+        case KW_TRUE:
+        case KW_FALSE:
+        case KW_ON:
+        case KW_OFF:
+        case KW_YES:
+        case KW_NO:
+        case KW_VERSION:
+        case KW_IMAGE_WIDTH:
+        case KW_IMAGE_HEIGHT:
+        case KW_SELECT:
+        case KW_VLENGTH:
+        case KW_VNORMALIZE:
+        case KW_VDOT:
+        case KW_VCROSS:
+            return true;
+        default:
+            return builtin_for_keyword(t->kw) >= 0 || is_colour_keyword(t->kw);
+        }
+    default:
+        return false;
+    }
+}
+
+/* In a function body x, y, z and the declared parameter names are variables. */
+static int param_slot(Parser *p, const char *name)
+{
+    if (!p->fn)
+        return -1;
+    for (int i = 0; i < p->fn->n_params; i++)
+        if (strcmp(p->fn->params[i], name) == 0)
+            return i;
+    return -1;
+}
+
+static Node *var_node(Parser *p, const Token *t, int slot)
+{
+    Node *n = new_node(p, N_VAR, t, 0);
+    n->op = slot;
+    n->has_var = true;
+    return n;
+}
+
+/* colour -> ['color'|'colour'] ( ('rgb'|'rgbf'|'rgbt'|'rgbft') sum | sum | ) {component sum}
+ * component -> 'red' | 'green' | 'blue' | 'filter' | 'transmit' */
+static Node *parse_colour_node(Parser *p, Token *first)
+{
+    Token start = *first;
+    Keyword kind = KW_NONE;
+    Node *operand = NULL;
+    Token *t = first;
+    if (t->kw == KW_COLOR || t->kw == KW_COLOUR) {
+        t = next(p);
+        if (t->kind == TK_KEYWORD &&
+            (t->kw == KW_RGB || t->kw == KW_RGBF || t->kw == KW_RGBT || t->kw == KW_RGBFT)) {
+            kind = t->kw;
+            operand = parse_sum(p);
+        } else if (t->kind == TK_KEYWORD && colour_component(t->kw) >= 0) {
+            unget(p);
+        } else {
+            unget(p);
+            kind = KW_COLOR;
+            operand = parse_sum(p);
+        }
+    } else if (t->kw == KW_RGB || t->kw == KW_RGBF || t->kw == KW_RGBT || t->kw == KW_RGBFT) {
+        kind = t->kw;
+        operand = parse_sum(p);
+    } else {
+        unget(p); /* starts with a component keyword */
+    }
+    NodeList mods = {.n = 0};
+    for (;;) {
+        Token *m = next(p);
+        int c = m->kind == TK_KEYWORD ? colour_component(m->kw) : -1;
+        if (c < 0) {
+            unget(p);
+            break;
+        }
+        Node *mod = new_node(p, N_COLOUR_MOD, m, 1);
+        mod->op = c;
+        set_kid(mod, 0, parse_sum(p));
+        if (mods.n == 64)
+            perr(p, m, "too many colour components");
+        mods.item[mods.n++] = mod;
+    }
+    Node *n = new_node(p, N_COLOUR, &start, 1 + mods.n);
+    n->op = kind;
+    set_kid(n, 0, operand);
+    for (int i = 0; i < mods.n; i++)
+        set_kid(n, 1 + i, mods.item[i]);
+    return n;
+}
+
+/* primary -> NUMBER | '(' expr ')' | '<' expr {',' expr} '>' | IDENT [args] | builtin args
+ *          | 'x' | 'y' | 'z' | 't' | 'u' | 'v' | 'pi' | boolean | 'version' | 'image_width'
+ *          | 'image_height' | colour */
+static Node *parse_primary(Parser *p)
+{
+    Token *t = next(p);
+    Token tok = *t;
+    switch (t->kind) {
+    case TK_NUMBER:
+        return const_node(p, &tok, val_float(t->num));
+    case TK_LPAREN: {
+        bool saved = p->no_gt;
+        p->no_gt = false;
+        Node *inner = parse_expr_level(p);
+        p->no_gt = saved;
+        Token *c = next(p);
+        if (c->kind != TK_RPAREN)
+            perr(p, c, "')' expected (to close '(' at line %d), found %s", tok.line,
+                 describe(p, c));
+        inner->start = tok;
+        return inner;
+    }
+    case TK_LT: {
+        bool saved = p->no_gt;
+        p->no_gt = true;
+        NodeList comps = {.n = 0};
+        do {
+            if (comps.n == 5)
+                perr(p, &tok, "a vector has at most 5 components");
+            comps.item[comps.n++] = parse_expr_level(p);
+        } while (accept(p, TK_COMMA));
+        p->no_gt = saved;
+        Token *c = next(p);
+        if (c->kind != TK_GT)
+            perr(p, c, "'>' expected (to close '<' at line %d), found %s", tok.line,
+                 describe(p, c));
+        if (comps.n < 2)
+            perr(p, &tok, "a vector needs at least 2 components");
+        return list_node(p, N_VECTOR, &tok, &comps);
+    }
+    case TK_IDENT: {
+        const char *name = token_text(p, &tok);
+        int slot = param_slot(p, name);
+        if (slot >= 0)
+            return var_node(p, &tok, slot);
+        Symbol *s = lookup(p, &tok);
+        if (!s)
+            perr(p, &tok, "unknown identifier '%s'", name);
+        if (s->kind == SYM_VALUE)
+            return const_node(p, &tok, s->u.val);
+        if (s->kind == SYM_FUNCTION) {
+            NodeList args;
+            parse_args(p, &args, name);
+            if (args.n != s->u.func->n_params)
+                perr(p, &tok, "function '%s' takes %d argument%s, %d given", name,
+                     s->u.func->n_params, s->u.func->n_params == 1 ? "" : "s", args.n);
+            Node *n = list_node(p, N_USERCALL, &tok, &args);
+            n->func = s->u.func;
+            return n;
+        }
+        if (s->kind == SYM_MACRO)
+            perr(p, &tok, "'%s' is a macro; macros are not supported by nullray", name);
+        static const char *const kinds[] = {
+            [SYM_STRING] = "a string",      [SYM_OBJECT] = "an object",
+            [SYM_LIGHT] = "a light_source", [SYM_CAMERA] = "a camera",
+            [SYM_PIGMENT] = "a pigment",    [SYM_FINISH] = "a finish",
+            [SYM_TEXTURE] = "a texture",    [SYM_INTERIOR] = "an interior",
+            [SYM_MEDIA] = "a media",        [SYM_DENSITY] = "a density",
+        };
+        perr(p, &tok, "'%s' is %s; a number, vector or colour is expected here", name,
+             kinds[s->kind] ? kinds[s->kind] : "not a value");
+    }
+    case TK_KEYWORD: {
+        if (t->kw == KW_X || t->kw == KW_Y || t->kw == KW_Z) {
+            int axis = axis_of(t->kw);
+            if (p->fn) {
+                int slot = param_slot(p, axis == 0 ? "x" : axis == 1 ? "y" : "z");
+                if (slot < 0)
+                    perr(p, &tok, "'%s' is not a parameter of this function",
+                         lex_keyword_name(t->kw));
+                return var_node(p, &tok, slot);
+            }
+            Val v = val_vec3(v3(axis == 0, axis == 1, axis == 2));
+            return const_node(p, &tok, v);
+        }
+        if (t->kw == KW_T || t->kw == KW_U || t->kw == KW_V) {
+            /* POV-Ray's other built-in vectors: u = <1,0>, v = <0,1>, t = <0,0,0,1> */
+            if (p->fn)
+                perr(p, &tok, "'%s' is not supported in a function", lex_keyword_name(t->kw));
+            Val v = {0};
+            v.dim = t->kw == KW_T ? 4 : 2;
+            v.v[t->kw == KW_T ? 3 : t->kw == KW_U ? 0 : 1] = 1.0;
+            return const_node(p, &tok, v);
+        }
+        switch (t->kw) {
+        case KW_PI:
+            return const_node(p, &tok, val_float(M_PI));
+        case KW_TRUE:
+        case KW_ON:
+        case KW_YES:
+            return const_node(p, &tok, val_float(1));
+        case KW_FALSE:
+        case KW_OFF:
+        case KW_NO:
+            return const_node(p, &tok, val_float(0));
+        case KW_VERSION:
+            return const_node(p, &tok, val_float(p->version));
+        case KW_IMAGE_WIDTH:
+            return const_node(p, &tok,
+                              val_float(p->opt->image_width > 0 ? p->opt->image_width : 320));
+        case KW_IMAGE_HEIGHT:
+            return const_node(p, &tok,
+                              val_float(p->opt->image_height > 0 ? p->opt->image_height : 240));
+        case KW_SELECT: {
+            NodeList args;
+            parse_args(p, &args, "select");
+            if (args.n != 3 && args.n != 4)
+                perr(p, &tok, "'select' takes 3 or 4 arguments, %d given", args.n);
+            return list_node(p, N_SELECT, &tok, &args);
+        }
+        case KW_VLENGTH:
+        case KW_VNORMALIZE:
+        case KW_VDOT:
+        case KW_VCROSS: {
+            NodeList args;
+            const char *name = lex_keyword_name(t->kw);
+            int want = (t->kw == KW_VDOT || t->kw == KW_VCROSS) ? 2 : 1;
+            parse_args(p, &args, name);
+            if (args.n != want)
+                perr(p, &tok, "'%s' takes %d argument%s, %d given", name, want,
+                     want == 1 ? "" : "s", args.n);
+            Node *n = list_node(p, N_VFUNC, &tok, &args);
+            n->op = tok.kw;
+            return n;
+        }
+        default:
+            break;
+        }
+        int bi = builtin_for_keyword(t->kw);
+        if (bi >= 0) {
+            NodeList args;
+            const char *name = builtin_name((BuiltinId)bi);
+            parse_args(p, &args, name);
+            int want = builtin_arity((BuiltinId)bi);
+            bool variadic = bi == BUILTIN_MIN || bi == BUILTIN_MAX;
+            if (variadic ? args.n < 2 : args.n != want)
+                perr(p, &tok, "'%s' takes %s%d argument%s, %d given", name,
+                     variadic ? "at least " : "", want, want == 1 ? "" : "s", args.n);
+            Node *n = list_node(p, N_CALL, &tok, &args);
+            n->op = bi;
+            return n;
+        }
+        if (is_colour_keyword(t->kw)) {
+            if (p->fn)
+                perr(p, &tok, "colours are not allowed in a function");
+            return parse_colour_node(p, t);
+        }
+        perr(p, &tok, "expression expected, found %s", describe(p, &tok));
+    }
+    case TK_UNSUPPORTED:
+        perr(p, &tok, "'%s' is not supported by nullray", token_text(p, &tok));
+    default:
+        perr(p, &tok, "expression expected, found %s", describe(p, &tok));
+    }
+}
+
+/* postfix -> primary {'.' member}
+ * member -> 'x' | 'y' | 'z' | 't' | 'red' | 'green' | 'blue' | 'filter' | 'transmit' */
+static Node *parse_postfix(Parser *p)
+{
+    Node *n = parse_primary(p);
+    while (accept(p, TK_DOT)) {
+        Token *m = next(p);
+        Token mt = *m;
+        int index = -1;
+        if (m->kind == TK_KEYWORD) {
+            if (m->kw == KW_X || m->kw == KW_Y || m->kw == KW_Z)
+                index = axis_of(m->kw);
+            else
+                index = colour_component(m->kw);
+            if (m->kw == KW_T)
+                index = 3;
+        }
+        if (index < 0)
+            perr(p, &mt, "component name expected after '.', found %s", describe(p, &mt));
+        Node *mem = new_node(p, N_MEMBER, &mt, 1);
+        mem->op = index;
+        mem->start = n->start;
+        set_kid(mem, 0, n);
+        n = mem;
+    }
+    if (peek(p)->kind == TK_CARET)
+        perr(p, &p->tok, "'^' is not an operator in POV-Ray's language: write pow(a, b)");
+    return n;
+}
+
+static Node *binary(Parser *p, const Token *op, Node *a, Node *b)
+{
+    Node *n = new_node(p, N_BINARY, op, 2);
+    n->op = op->kind;
+    n->start = a->start;
+    set_kid(n, 0, a);
+    set_kid(n, 1, b);
+    return n;
+}
+
+/* unary -> ('-' | '+' | '!') unary | postfix */
+static Node *parse_unary(Parser *p)
+{
+    Token *t = next(p);
+    if (t->kind == TK_MINUS || t->kind == TK_BANG || t->kind == TK_PLUS) {
+        Token op = *t;
+        enter_level(p);
+        Node *kid = parse_unary(p);
+        leave_level(p);
+        if (op.kind == TK_PLUS)
+            return kid;
+        Node *n = new_node(p, N_UNARY, &op, 1);
+        n->op = op.kind;
+        set_kid(n, 0, kid);
+        return n;
+    }
+    unget(p);
+    return parse_postfix(p);
+}
+
+/* product -> unary {('*' | '/') unary} */
+static Node *parse_product(Parser *p)
+{
+    Node *a = parse_unary(p);
+    for (;;) {
+        Token *t = next(p);
+        if (t->kind != TK_STAR && t->kind != TK_SLASH) {
+            unget(p);
+            return a;
+        }
+        Token op = *t;
+        a = binary(p, &op, a, parse_unary(p));
+    }
+}
+
+/* sum -> product {('+' | '-') product} */
+static Node *parse_sum(Parser *p)
+{
+    enter_level(p);
+    Node *a = parse_product(p);
+    for (;;) {
+        Token *t = next(p);
+        if (t->kind != TK_PLUS && t->kind != TK_MINUS) {
+            unget(p);
+            leave_level(p);
+            return a;
+        }
+        Token op = *t;
+        a = binary(p, &op, a, parse_product(p));
+    }
+}
+
+/* rel -> sum {('<' | '<=' | '=' | '!=' | '>=' | '>') sum}   ('>' closes a vector inside '<>') */
+static Node *parse_rel(Parser *p)
+{
+    Node *a = parse_sum(p);
+    for (;;) {
+        Token *t = next(p);
+        bool is_rel = t->kind == TK_LT || t->kind == TK_LE || t->kind == TK_EQ ||
+                      t->kind == TK_NE || t->kind == TK_GE || (t->kind == TK_GT && !p->no_gt);
+        if (!is_rel) {
+            unget(p);
+            return a;
+        }
+        Token op = *t;
+        a = binary(p, &op, a, parse_sum(p));
+    }
+}
+
+/* and -> rel {'&' rel}   (functions: '&' binds tighter than '|') */
+static Node *parse_and(Parser *p)
+{
+    Node *a = parse_rel(p);
+    while (accept(p, TK_AMP)) {
+        Token op = p->tok;
+        a = binary(p, &op, a, parse_rel(p));
+    }
+    return a;
+}
+
+/* or -> and {'|' and}            in a function
+ * or -> rel {('&' | '|') rel}    elsewhere: POV-Ray gives '&' and '|' one level there */
+static Node *parse_or(Parser *p)
+{
+    if (!p->fn) {
+        Node *a = parse_rel(p);
+        for (;;) {
+            Token *t = next(p);
+            if (t->kind != TK_AMP && t->kind != TK_BAR) {
+                unget(p);
+                return a;
+            }
+            Token op = *t;
+            a = binary(p, &op, a, parse_rel(p));
+        }
+    }
+    Node *a = parse_and(p);
+    while (accept(p, TK_BAR)) {
+        Token op = p->tok;
+        a = binary(p, &op, a, parse_and(p));
+    }
+    return a;
+}
+
+/* expr -> or ['?' expr ':' expr] */
+static Node *parse_expr_level(Parser *p)
+{
+    enter_level(p);
+    Node *c = parse_or(p);
+    if (accept(p, TK_QUESTION)) {
+        Token q = p->tok;
+        Node *a = parse_expr_level(p);
+        expect(p, TK_COLON, "'?' expression");
+        Node *b = parse_expr_level(p);
+        Node *n = new_node(p, N_COND, &q, 3);
+        n->start = c->start;
+        set_kid(n, 0, c);
+        set_kid(n, 1, a);
+        set_kid(n, 2, b);
+        c = n;
+    }
+    leave_level(p);
+    return c;
+}
+
+Node *parse_expr_node(Parser *p)
+{
+    return parse_expr_level(p);
+}
+
+/* ---- constant evaluation ---- */
+
+static void enter_tree(Parser *p, const Node *n)
+{
+    if (++p->expr_depth > MAX_EXPR_DEPTH)
+        perr(p, &n->tok, "expression too long or too deeply nested (more than %d levels)",
+             MAX_EXPR_DEPTH);
+}
+
+static void leave_tree(Parser *p)
+{
+    p->expr_depth--;
+}
+
+static void check_finite(Parser *p, const Node *n, const Val *v)
+{
+    for (int i = 0; i < v->dim; i++)
+        if (!isfinite(v->v[i]))
+            perr(p, &n->tok, "the result is not a finite number");
+}
+
+static double need_float(Parser *p, Node *n)
+{
+    Val v = eval_node(p, n);
+    if (v.dim != 1)
+        perr(p, &n->start, "float expected, found a %s", val_type(&v));
+    return v.v[0];
+}
+
+static Vec3 need_vector(Parser *p, Node *n)
+{
+    Val v = eval_node(p, n);
+    if (v.dim == 1)
+        return v3(v.v[0], v.v[0], v.v[0]);
+    return v3(v.v[0], v.v[1], v.dim > 2 ? v.v[2] : 0.0);
+}
+
+/* Brings a and b to the same size: a float spreads over every component, a shorter vector
+ * gets zeros (POV-Ray's promotion). */
+static void promote(Val *a, Val *b)
+{
+    if (a->dim == b->dim)
+        return;
+    Val *small = a->dim < b->dim ? a : b;
+    int dim = a->dim > b->dim ? a->dim : b->dim;
+    if (small->dim == 1)
+        for (int i = 1; i < dim; i++)
+            small->v[i] = small->v[0];
+    small->dim = dim;
+}
+
+bool is_true(double v)
+{
+    return fabs(v) > POV_EPSILON;
+}
+
+static Val eval_binary(Parser *p, Node *n)
+{
+    TokKind op = (TokKind)n->op;
+    if (op != TK_PLUS && op != TK_MINUS && op != TK_STAR && op != TK_SLASH) {
+        /* POV-Ray compares constants with a tolerance: 1 = 1 + 1e-11 holds */
+        double a = need_float(p, n->kids[0]), b = need_float(p, n->kids[1]), r = 0;
+        switch (op) {
+        case TK_LT:
+            r = a < b;
+            break;
+        case TK_LE:
+            r = a <= b + POV_EPSILON;
+            break;
+        case TK_GT:
+            r = a > b;
+            break;
+        case TK_GE:
+            r = a >= b - POV_EPSILON;
+            break;
+        case TK_EQ:
+            r = fabs(a - b) <= POV_EPSILON;
+            break;
+        case TK_NE:
+            r = fabs(a - b) > POV_EPSILON;
+            break;
+        case TK_AMP:
+            r = is_true(a) && is_true(b);
+            break;
+        case TK_BAR:
+            r = is_true(a) || is_true(b);
+            break;
+        default:
+            break;
+        }
+        return val_float(r);
+    }
+    Val a = eval_node(p, n->kids[0]), b = eval_node(p, n->kids[1]);
+    promote(&a, &b);
+    Val r = a;
+    r.colour = a.colour || b.colour;
+    for (int i = 0; i < a.dim; i++) {
+        switch (op) {
+        case TK_PLUS:
+            r.v[i] = a.v[i] + b.v[i];
+            break;
+        case TK_MINUS:
+            r.v[i] = a.v[i] - b.v[i];
+            break;
+        case TK_STAR:
+            r.v[i] = a.v[i] * b.v[i];
+            break;
+        default:
+            if (b.v[i] == 0.0)
+                perr(p, &n->tok, "division by zero");
+            r.v[i] = a.v[i] / b.v[i];
+            break;
+        }
+    }
+    return r;
+}
+
+/* The colour a bare value means where a colour is expected (POV-Ray's rule): a float fills
+ * all five components, filter and transmit too; a vector fills r g b filter transmit in
+ * order, missing components being 0. */
+static Val to_colour(Val v)
+{
+    if (v.colour)
+        return v;
+    Val c = {0};
+    c.dim = 5;
+    c.colour = true;
+    for (int i = 0; i < 5; i++)
+        c.v[i] = v.dim == 1 ? v.v[0] : i < v.dim ? v.v[i] : 0.0;
+    return c;
+}
+
+/* rgb, rgbf, rgbt, rgbft as POV-Ray reads them: a float fills the named components; a vector
+ * fills them in order (missing ones 0). Extra components are kept for rgb and rgbf, dropped
+ * for rgbt, with POV-Ray's "suspicious expression" warning. */
+static Val eval_colour(Parser *p, Node *n)
+{
+    Val c = {0};
+    c.dim = 5;
+    c.colour = true;
+    Node *operand = n->kids[0];
+    if (operand) {
+        Val v = eval_node(p, operand);
+        Keyword kind = (Keyword)n->op;
+        if (kind == KW_COLOR) {
+            c = to_colour(v);
+        } else if (v.dim == 1) {
+            c.v[0] = c.v[1] = c.v[2] = v.v[0];
+            if (kind == KW_RGBF || kind == KW_RGBFT)
+                c.v[3] = v.v[0];
+            if (kind == KW_RGBT || kind == KW_RGBFT)
+                c.v[4] = v.v[0];
+        } else {
+            int named = kind == KW_RGB ? 3 : kind == KW_RGBFT ? 5 : 4;
+            if (v.dim > named)
+                pwarn(p, &operand->start,
+                      "suspicious expression after '%s': %d components "
+                      "given, %d expected",
+                      lex_keyword_name(kind), v.dim, named);
+            for (int i = 0; i < v.dim && i < 5; i++)
+                c.v[i] = v.v[i];
+            if (kind == KW_RGBT) {
+                c.v[4] = v.dim > 3 ? v.v[3] : 0.0;
+                c.v[3] = 0.0;
+            }
+        }
+    }
+    for (int i = 1; i < n->n; i++)
+        c.v[n->kids[i]->op] = need_float(p, n->kids[i]->kids[0]);
+    return c;
+}
+
+Val eval_node(Parser *p, Node *n)
+{
+    Val r = {0};
+    enter_tree(p, n);
+    switch (n->kind) {
+    case N_CONST:
+        r = n->val;
+        break;
+    case N_VAR:
+        perr(p, &n->tok, "a function argument cannot be used outside its function");
+    case N_UNARY: {
+        r = eval_node(p, n->kids[0]);
+        if (n->op == TK_BANG) {
+            if (r.dim != 1)
+                perr(p, &n->kids[0]->start, "float expected, found a %s", val_type(&r));
+            r.v[0] = !is_true(r.v[0]);
+        } else {
+            for (int i = 0; i < r.dim; i++)
+                r.v[i] = -r.v[i];
+        }
+    } break;
+    case N_BINARY:
+        r = eval_binary(p, n);
+        break;
+    case N_COND:
+        r = eval_node(p, is_true(need_float(p, n->kids[0])) ? n->kids[1] : n->kids[2]);
+        break;
+    case N_SELECT: {
+        double s = need_float(p, n->kids[0]);
+        int pick = s < 0 ? 1 : (n->n == 3 || s == 0) ? 2 : 3;
+        for (int i = 1; i < n->n; i++)
+            (void)need_float(p, n->kids[i]); /* all arguments are floats, as in POV-Ray */
+        r = eval_node(p, n->kids[pick]);
+    } break;
+    case N_CALL: {
+        double args[64] = {0};
+        for (int i = 0; i < n->n; i++)
+            args[i] = need_float(p, n->kids[i]);
+        double v = args[0];
+        if (n->op == BUILTIN_MIN || n->op == BUILTIN_MAX) {
+            for (int i = 1; i < n->n; i++)
+                v = (n->op == BUILTIN_MIN) ? fmin(v, args[i]) : fmax(v, args[i]);
+        } else {
+            if ((n->op == BUILTIN_MOD || n->op == BUILTIN_DIV) && args[1] == 0.0)
+                perr(p, &n->tok, "division by zero in '%s'", builtin_name((BuiltinId)n->op));
+            v = builtin_apply((BuiltinId)n->op, args);
+            if (!isfinite(v))
+                perr(p, &n->tok, "'%s' is undefined for %s %.6g%s", builtin_name((BuiltinId)n->op),
+                     n->n > 1 ? "arguments" : "argument", args[0], n->n > 1 ? ", ..." : "");
+        }
+        r = val_float(v);
+    } break;
+    case N_VFUNC: {
+        Vec3 a = need_vector(p, n->kids[0]);
+        if (n->op == KW_VLENGTH) {
+            r = val_float(v3_length(a));
+        } else if (n->op == KW_VNORMALIZE) {
+            if (v3_length(a) == 0.0)
+                perr(p, &n->tok, "cannot normalize a zero-length vector");
+            r = val_vec3(v3_normalize(a));
+        } else {
+            Vec3 b = need_vector(p, n->kids[1]);
+            r = n->op == KW_VDOT ? val_float(v3_dot(a, b)) : val_vec3(v3_cross(a, b));
+        }
+    } break;
+    case N_VECTOR:
+        r.dim = n->n;
+        for (int i = 0; i < n->n; i++)
+            r.v[i] = need_float(p, n->kids[i]);
+        break;
+    case N_MEMBER: {
+        Val v = eval_node(p, n->kids[0]);
+        if (v.dim == 1 || n->op >= v.dim)
+            perr(p, &n->tok, "a %s has no component '%s'", val_type(&v), token_text(p, &n->tok));
+        r = val_float(v.v[n->op]);
+    } break;
+    case N_COLOUR:
+        r = eval_colour(p, n);
+        break;
+    case N_COLOUR_MOD:
+        r = eval_node(p, n->kids[0]);
+        break;
+    case N_USERCALL: {
+        double args[64] = {0};
+        for (int i = 0; i < n->n; i++)
+            args[i] = need_float(p, n->kids[i]);
+        r = val_float(program_eval(n->func->prog, args));
+    } break;
+    }
+    check_finite(p, n, &r);
+    leave_tree(p);
+    return r;
+}
+
+Val parse_value(Parser *p)
+{
+    return eval_node(p, parse_expr_level(p));
+}
+
+double parse_float(Parser *p)
+{
+    return need_float(p, parse_expr_level(p));
+}
+
+int parse_int(Parser *p, const char *what)
+{
+    Node *n = parse_expr_level(p);
+    double v = need_float(p, n);
+    if (v != floor(v) || fabs(v) > 1e9)
+        perr(p, &n->start, "%s must be a whole number, found %.6g", what, v);
+    return (int)v;
+}
+
+bool parse_bool_opt(Parser *p)
+{
+    if (!starts_expression(p, peek(p)))
+        return true;
+    return is_true(parse_float(p));
+}
+
+Vec3 parse_vector(Parser *p)
+{
+    return need_vector(p, parse_expr_level(p));
+}
+
+Colour parse_colour(Parser *p)
+{
+    Val v = to_colour(parse_value(p));
+    return (Colour){v.v[0], v.v[1], v.v[2], v.v[3], v.v[4]};
+}
+
+Rgb parse_rgb(Parser *p)
+{
+    Colour c = parse_colour(p);
+    return (Rgb){c.r, c.g, c.b};
+}
+
+/* ---- compilation of function bodies ---- */
+
+static void emit(Parser *p, const Node *at, bool ok)
+{
+    if (!ok)
+        perr(p, &at->tok,
+             "function too large (more than %d operations, %d stack entries or "
+             "%d temporaries)",
+             PROGRAM_MAX_OPS, PROGRAM_MAX_STACK, PROGRAM_MAX_SLOTS);
+}
+
+static OpCode binary_opcode(int tok)
+{
+    switch ((TokKind)tok) {
+    case TK_PLUS:
+        return OP_ADD;
+    case TK_MINUS:
+        return OP_SUB;
+    case TK_STAR:
+        return OP_MUL;
+    case TK_SLASH:
+        return OP_DIV;
+    case TK_LT:
+        return OP_LT;
+    case TK_LE:
+        return OP_LE;
+    case TK_GT:
+        return OP_GT;
+    case TK_GE:
+        return OP_GE;
+    case TK_EQ:
+        return OP_EQ;
+    case TK_NE:
+        return OP_NE;
+    case TK_AMP:
+        return OP_AND;
+    default:
+        return OP_OR;
+    }
+}
+
+/* slot_map: where the parameters of the function whose body this is live (NULL: the slots
+ * are the parameters themselves). Calls to declared functions are inlined: their arguments
+ * go to fresh slots and their body is compiled against those. */
+static void compile_node(Parser *p, ProgramBuilder *b, Node *n, const int *slot_map)
+{
+    enter_tree(p, n);
+    if (!n->has_var) {
+        Val v = eval_node(p, n);
+        if (v.dim != 1)
+            perr(p, &n->start, "float expected in a function, found a %s", val_type(&v));
+        emit(p, n, pb_const(b, v.v[0]));
+        leave_tree(p);
+        return;
+    }
+    switch (n->kind) {
+    case N_VAR:
+        emit(p, n, pb_emit(b, OP_LOAD, slot_map ? slot_map[n->op] : n->op));
+        break;
+    case N_UNARY:
+        compile_node(p, b, n->kids[0], slot_map);
+        emit(p, n, pb_emit(b, n->op == TK_BANG ? OP_NOT : OP_NEG, 0));
+        break;
+    case N_BINARY:
+        compile_node(p, b, n->kids[0], slot_map);
+        compile_node(p, b, n->kids[1], slot_map);
+        emit(p, n, pb_emit(b, binary_opcode(n->op), 0));
+        break;
+    case N_COND:
+    case N_SELECT:
+        for (int i = 0; i < n->n; i++)
+            compile_node(p, b, n->kids[i], slot_map);
+        emit(p, n,
+             pb_emit(b,
+                     n->kind == N_COND ? OP_COND
+                     : n->n == 3       ? OP_SELECT3
+                                       : OP_SELECT4,
+                     0));
+        break;
+    case N_CALL:
+        compile_node(p, b, n->kids[0], slot_map);
+        if (n->n == 1)
+            emit(p, n, pb_emit(b, OP_CALL, n->op));
+        for (int i = 1; i < n->n; i++) { /* min/max of many: chained */
+            compile_node(p, b, n->kids[i], slot_map);
+            emit(p, n, pb_emit(b, OP_CALL, n->op));
+        }
+        break;
+    case N_USERCALL: {
+        int slots[64];
+        for (int i = 0; i < n->n; i++) {
+            compile_node(p, b, n->kids[i], slot_map);
+            slots[i] = pb_new_slot(b);
+            emit(p, n, slots[i] >= 0);
+            emit(p, n, pb_emit(b, OP_STORE, slots[i]));
+        }
+        compile_node(p, b, n->func->body, slots);
+    } break;
+    default:
+        perr(p, &n->start,
+             "vectors and colours are not allowed in a function (use a "
+             "component such as .x)");
+    }
+    leave_tree(p);
+}
+
+static const Program *compile_body(Parser *p, Node *body, int n_params)
+{
+    ProgramBuilder b;
+    pb_init(&b, &p->tmp, n_params);
+    compile_node(p, &b, body, NULL);
+    const Program *prog = pb_finish(&b, &p->scene->arena);
+    if (!prog)
+        perr(p, &body->start, "out of memory compiling this function");
+    return prog;
+}
+
+static const char *const xyz_params[3] = {"x", "y", "z"};
+
+/* body -> '{' expr '}' */
+static Node *parse_body(Parser *p, FnContext *ctx)
+{
+    Token open = expect(p, TK_LBRACE, "function");
+    FnContext *saved = p->fn;
+    bool saved_gt = p->no_gt;
+    p->fn = ctx;
+    p->no_gt = false;
+    Node *body = parse_expr_level(p);
+    p->fn = saved;
+    p->no_gt = saved_gt;
+    Token *t = next(p);
+    if (t->kind != TK_RBRACE) {
+        if (t->kind == TK_EOF)
+            perr(p, &open,
+                 "'{' of this function is never closed ('}' expected before the end "
+                 "of the file)");
+        perr(p, t, "'}' expected (to close '{' at line %d), found %s", open.line, describe(p, t));
+    }
+    return body;
+}
+
+/* function_def -> 'function' ['(' param {',' param} ')'] body */
+FuncDef *parse_function_def(Parser *p)
+{
+    FuncDef *f = tmp_alloc(p, sizeof *f);
+    FnContext ctx = {3, (const char **)xyz_params};
+    if (accept(p, TK_LPAREN)) {
+        const char *names[64];
+        int n = 0;
+        do {
+            Token *t = next(p);
+            bool ok = t->kind == TK_IDENT ||
+                      (t->kind == TK_KEYWORD && (t->kw == KW_X || t->kw == KW_Y || t->kw == KW_Z));
+            if (!ok)
+                perr(p, t, "parameter name expected, found %s", describe(p, t));
+            if (n == 64)
+                perr(p, t, "too many parameters");
+            const char *name = token_text(p, t);
+            for (int i = 0; i < n; i++)
+                if (strcmp(names[i], name) == 0)
+                    perr(p, t, "parameter '%s' given twice", name);
+            names[n++] = name;
+        } while (accept(p, TK_COMMA));
+        expect(p, TK_RPAREN, "parameter list");
+        ctx.n_params = n;
+        ctx.params = tmp_alloc(p, (size_t)n * sizeof *ctx.params);
+        memcpy(ctx.params, names, (size_t)n * sizeof *names);
+    }
+    f->n_params = ctx.n_params;
+    f->params = ctx.params;
+    f->body = parse_body(p, &ctx);
+    f->prog = compile_body(p, f->body, f->n_params);
+    return f;
+}
+
+const Program *parse_function_pattern(Parser *p)
+{
+    FnContext ctx = {3, (const char **)xyz_params};
+    Node *body = parse_body(p, &ctx);
+    return compile_body(p, body, 3);
+}

@@ -1,0 +1,177 @@
+/* parse_int.h: what parse.c (token stream, directives, statements) and parse_expr.c
+ * (expressions, constant evaluation, function compilation) share. Not for other modules:
+ * everything here dies with the parse. */
+#ifndef NR_PARSE_INT_H
+#define NR_PARSE_INT_H
+
+#include <setjmp.h>
+#include <stdbool.h>
+#include <stdnoreturn.h>
+
+#include "diag.h"
+#include "expr.h"
+#include "lex.h"
+#include "parse.h"
+#include "scene.h"
+
+enum {
+    MAX_INCLUDE_DEPTH = 32, /* files open at once, the scene included: POV-Ray's limit */
+    MAX_COND_DEPTH = 256,
+    MAX_NESTING = 200,     /* recursion guard for every recursive rule */
+    MAX_EXPR_DEPTH = 2000, /* depth of one expression tree (a + b + c ... is deep too) */
+    SCOPE_BUCKETS = 64
+};
+
+/* A constant value: dim 1 is a float, 2..5 a vector; `colour` marks a value built by a colour
+ * keyword (rgb...), always 5 components r g b filter transmit. */
+typedef struct Val {
+    int dim;
+    bool colour;
+    double v[5];
+} Val;
+
+/* POV-Ray's tolerance for comparing constants and for what counts as true. */
+#define POV_EPSILON 1e-10
+
+typedef struct Node Node;
+
+typedef struct FuncDef {
+    int n_params;
+    const char **params;
+    Node *body;
+    const Program *prog; /* the same body compiled, for calls from constant expressions */
+} FuncDef;
+
+/* A camera as written: POV-Ray applies its modifiers in a fixed order at the end. */
+typedef struct CameraSpec {
+    Vec3 location, direction, up, right, sky, look_at;
+    double angle;
+    bool has_look_at, has_angle;
+    Affine xform, xform_inv;
+} CameraSpec;
+
+typedef enum SymKind {
+    SYM_VALUE,
+    SYM_STRING,
+    SYM_OBJECT,
+    SYM_LIGHT,
+    SYM_CAMERA,
+    SYM_PIGMENT,
+    SYM_FINISH,
+    SYM_TEXTURE,
+    SYM_INTERIOR,
+    SYM_MEDIA,
+    SYM_DENSITY,
+    SYM_FUNCTION,
+    SYM_MACRO
+} SymKind;
+
+typedef struct Symbol {
+    struct Symbol *next;
+    const char *name;
+    SymKind kind;
+    union {
+        Val val;
+        const char *str;
+        Object *object;
+        Light *light;
+        CameraSpec *camera;
+        Pigment *pigment;
+        Finish *finish;
+        Texture *texture;
+        Interior *interior;
+        Media *media;
+        Density *density;
+        FuncDef *func;
+    } u;
+} Symbol;
+
+typedef struct Scope {
+    Symbol *bucket[SCOPE_BUCKETS];
+} Scope;
+
+typedef struct SourceFile {
+    Lexer lx;
+    Source *src;
+    char *real_path; /* for include-cycle detection; NULL for stdin/strings */
+    int cond_base;   /* conditionals open when this file started */
+} SourceFile;
+
+typedef struct CondFrame {
+    Token at; /* the #if/#ifdef/#ifndef/#else, for "never closed" messages */
+    int file; /* index into files */
+} CondFrame;
+
+/* The function being compiled, if any: its parameter names become variables. */
+typedef struct FnContext {
+    int n_params;
+    const char **params;
+} FnContext;
+
+typedef struct Parser {
+    Diag diag;
+    const ParseOptions *opt;
+    Scene *scene; /* everything kept goes into scene->arena */
+    Arena tmp;    /* tokens' strings, AST, symbols: freed at the end */
+    jmp_buf fail;
+
+    SourceFile files[MAX_INCLUDE_DEPTH];
+    int n_files;
+    Token tok;     /* the current token (after directives) */
+    Token back[4]; /* tokens given back, returned by next() before new ones (last first) */
+    int n_back;
+
+    CondFrame cond[MAX_COND_DEPTH];
+    int n_cond;
+
+    Scope *scopes[MAX_INCLUDE_DEPTH + 1]; /* [0] global; one per open include file */
+    int n_scopes;
+
+    int level;      /* nesting of recursive rules */
+    int expr_depth; /* recursion of constant evaluation and function compilation */
+    FnContext *fn;
+    bool no_gt; /* inside '<...>': '>' closes the vector instead of comparing */
+    double version;
+    Texture default_texture;
+} Parser;
+
+/* parse.c: the token stream and messages */
+noreturn void perr(Parser *p, const Token *at, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+void pwarn(Parser *p, const Token *at, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+Token *next(Parser *p);
+void unget(Parser *p); /* next() returns the current token again */
+void push_token(Parser *p, const Token *t);
+Token *peek(Parser *p);
+bool accept(Parser *p, TokKind kind);
+bool accept_kw(Parser *p, Keyword kw);
+Token expect(Parser *p, TokKind kind, const char *context);
+void enter_level(Parser *p);
+void leave_level(Parser *p);
+/* "'sphere'", "identifier 'foo'", "number 3", "end of file" */
+const char *describe(Parser *p, const Token *t);
+Symbol *lookup(Parser *p, const Token *ident);
+void *keep_alloc(Parser *p, size_t size);
+void *tmp_alloc(Parser *p, size_t size);
+const char *token_text(Parser *p, const Token *t);
+
+/* parse_expr.c: expressions */
+/* Can this token start an expression? (used to decide whether an optional value follows) */
+bool starts_expression(Parser *p, const Token *t);
+Node *parse_expr_node(Parser *p);
+Val eval_node(Parser *p, Node *n);
+Val parse_value(Parser *p);
+double parse_float(Parser *p);
+int parse_int(Parser *p, const char *what);
+bool parse_bool_opt(Parser *p);
+bool is_true(double v); /* POV-Ray's truth: |v| > POV_EPSILON */ /* an optional boolean after a flag
+                                                                    keyword: absent means on */
+Vec3 parse_vector(Parser *p);
+Colour parse_colour(Parser *p);
+Rgb parse_rgb(Parser *p);
+/* function [ '(' params ')' ] '{' expr '}' (the FUNCTION keyword already read) */
+FuncDef *parse_function_def(Parser *p);
+/* function '{' expr '}' as a density pattern: body compiled with parameters x y z */
+const Program *parse_function_pattern(Parser *p);
+
+#endif

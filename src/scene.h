@@ -1,0 +1,198 @@
+/* scene.h: the scene in memory, the contract between the front end and the renderer.
+ *
+ * Plain data only: numbers, small enums, arrays. No tokens, identifiers, file names or parser
+ * state survive into these structs; everything a ray would otherwise recompute (world
+ * transforms and their inverses, compiled density programs) is already here. All memory
+ * belongs to the scene's arena and goes with scene_free.
+ *
+ * Conventions are POV-Ray's: left-handed, y up, colours linear, angles in degrees as given. */
+#ifndef NR_SCENE_H
+#define NR_SCENE_H
+
+#include <stdbool.h>
+#include <stdio.h>
+
+#include "arena.h"
+#include "expr.h"
+#include "vecmath.h"
+
+/* A colour as POV-Ray writes it: rgb plus filter and transmit. */
+typedef struct Colour {
+    double r, g, b, filter, transmit;
+} Colour;
+
+/* fwd maps this thing's own space to world space; inv is world to own space. */
+typedef struct Xform {
+    Affine fwd, inv;
+} Xform;
+
+typedef enum DensityPattern {
+    DENSITY_CONSTANT, /* density { rgb C } */
+    DENSITY_SPHERICAL,
+    DENSITY_BOXED,
+    DENSITY_CYLINDRICAL,
+    DENSITY_PLANAR,
+    DENSITY_GRADIENT,
+    DENSITY_FUNCTION
+} DensityPattern;
+
+typedef struct MapEntry {
+    double value;
+    Rgb colour;
+} MapEntry;
+
+typedef struct Density {
+    DensityPattern pattern;
+    Rgb constant;            /* DENSITY_CONSTANT */
+    Vec3 gradient;           /* DENSITY_GRADIENT */
+    const Program *function; /* DENSITY_FUNCTION, arguments x y z */
+    int n_map;               /* 0: POV-Ray's default grey ramp, density = pattern value */
+    MapEntry *map;           /* values ascending */
+    Xform xform;             /* density space (the pattern's own) to world */
+} Density;
+
+/* POV-Ray's media sampling settings. nullray's estimators are unbiased and ignore them; they
+ * are kept so that a scene exported back to POV-Ray says what the user wrote. */
+enum {
+    SAMPLING_METHOD = 1 << 0,
+    SAMPLING_INTERVALS = 1 << 1,
+    SAMPLING_SAMPLES = 1 << 2,
+    SAMPLING_CONFIDENCE = 1 << 3,
+    SAMPLING_VARIANCE = 1 << 4,
+    SAMPLING_RATIO = 1 << 5,
+    SAMPLING_JITTER = 1 << 6,
+    SAMPLING_AA_LEVEL = 1 << 7,
+    SAMPLING_AA_THRESHOLD = 1 << 8
+};
+
+typedef struct MediaSampling {
+    unsigned given; /* SAMPLING_* bits the scene set */
+    int method, intervals, samples_min, samples_max, aa_level;
+    double confidence, variance, ratio, jitter, aa_threshold;
+} MediaSampling;
+
+typedef enum PhaseType {
+    PHASE_ISOTROPIC = 1,
+    PHASE_MIE_HAZY = 2,
+    PHASE_MIE_MURKY = 3,
+    PHASE_RAYLEIGH = 4,
+    PHASE_HENYEY_GREENSTEIN = 5
+} PhaseType;
+
+typedef struct Media {
+    Rgb absorption; /* 1/length */
+    Rgb emission;   /* radiance per unit length, POV-Ray's meaning */
+    Rgb scattering; /* 1/length */
+    PhaseType phase;
+    double eccentricity; /* Henyey-Greenstein g */
+    double extinction;   /* sigma_t = absorption + extinction * scattering, times density */
+    int n_density;       /* several densities multiply */
+    Density *density;
+    MediaSampling sampling;
+} Media;
+
+typedef struct Interior {
+    double ior;
+    int n_media;
+    Media *media;
+} Interior;
+
+typedef enum PigmentKind { PIGMENT_SOLID, PIGMENT_CHECKER } PigmentKind;
+
+typedef struct Pigment {
+    PigmentKind kind;
+    Colour colour[2]; /* solid uses [0] */
+    Xform xform;      /* pattern space to world */
+} Pigment;
+
+typedef struct Finish {
+    Rgb ambient;
+    double diffuse;
+    Rgb emission;
+} Finish;
+
+typedef struct Texture {
+    Pigment pigment;
+    Finish finish;
+} Texture;
+
+typedef enum ObjectKind {
+    OBJECT_SPHERE,
+    OBJECT_BOX,
+    OBJECT_PLANE,
+    OBJECT_CYLINDER,
+    OBJECT_UNION
+} ObjectKind;
+
+typedef struct Object {
+    ObjectKind kind;
+    union {
+        struct {
+            Vec3 center;
+            double radius;
+        } sphere;
+        struct {
+            Vec3 lo, hi; /* lo <= hi per axis */
+        } box;
+        struct {
+            Vec3 normal;   /* unit */
+            double offset; /* plane: dot(normal, p) = offset */
+        } plane;
+        struct {
+            Vec3 base, cap;
+            double radius;
+            bool open;
+        } cylinder;
+    } shape;     /* in object space */
+    Xform xform; /* object space to world */
+    bool has_texture;
+    Texture texture;
+    bool has_interior;
+    Interior interior;
+    bool hollow, no_shadow;
+    bool hollow_set; /* hollow written on this object itself; CSG members inherit otherwise */
+    int n_children;  /* OBJECT_UNION */
+    struct Object *children;
+} Object;
+
+typedef enum LightKind { LIGHT_POINT, LIGHT_SPOT, LIGHT_CYLINDER } LightKind;
+
+typedef struct Light {
+    LightKind kind;
+    bool parallel;
+    Vec3 position, point_at;
+    Rgb colour;
+    double radius, falloff, tightness; /* spot: degrees; cylinder: world units */
+    double fade_distance, fade_power;  /* fade applies when both are > 0 */
+    bool media_interaction, media_attenuation, shadowless;
+} Light;
+
+/* The perspective camera after POV-Ray's modifiers have been applied: a pixel at image
+ * coordinates (u, v) in [-1/2, 1/2] looks along direction + u*right + v*up. */
+typedef struct Camera {
+    Vec3 location, direction, right, up;
+} Camera;
+
+typedef struct Scene {
+    Arena arena;
+    double version;       /* #version in force at the end of the scene */
+    double assumed_gamma; /* 1.0 unless the scene says otherwise */
+    int max_trace_level;
+    Camera camera;
+    Colour background;
+    int n_lights;
+    Light *lights;
+    int n_objects;
+    Object *objects;
+    int n_atmosphere; /* top-level media, filling space no object's interior claims */
+    Media *atmosphere;
+} Scene;
+
+void scene_free(Scene *scene);
+/* A stable, readable dump (the golden tests compare it): one item per line, numbers with
+ * %.6g, transforms as matrices. */
+void scene_dump(const Scene *scene, FILE *out);
+/* Number of primitive (non-union) objects, counting union members. */
+int scene_count_primitives(const Scene *scene);
+
+#endif

@@ -1,0 +1,86 @@
+#!/bin/sh
+# cli.sh: the command line as a user meets it: --help, --version, --check on a file and on
+# standard input, exit statuses (0 fine, 1 render failure, 2 bad scene or usage), error
+# format on stderr, -L and +L include folders, +W/+H reaching image_width, and no output
+# file touched when the scene is bad.
+set -u
+fail=0
+t() { # description, expected status, command...
+    desc=$1; want=$2; shift 2
+    "$@" > cli.out 2> cli.err
+    got=$?
+    if [ "$got" -ne "$want" ]; then
+        echo "FAIL: $desc: exit $got, expected $want"; cat cli.out cli.err; fail=1
+    else
+        echo "ok: $desc"
+    fi
+}
+has() { # file, fixed string
+    grep -qF -- "$2" "$1" || { echo "FAIL: '$2' not in $1:"; cat "$1"; fail=1; }
+}
+S="$top_srcdir/scenes"
+mkdir -p cli.tmp && cd cli.tmp || exit 1
+
+t "--help" 0 "$NULLRAY" --help
+has cli.out "--check"
+has cli.out "exit status"
+t "--version" 0 "$NULLRAY" --version
+has cli.out "nullray 0.1.0"
+t "--check a shipped scene" 0 "$NULLRAY" --check "$S/cloud.nsc"
+has cli.out "cloud.nsc: 1 object (1 primitive), 1 light"
+t "--check -q prints nothing" 0 "$NULLRAY" --check -q "$S/cloud.nsc"
+[ -s cli.out ] && { echo "FAIL: -q printed something"; fail=1; }
+
+printf 'sphere { 0, 1 }\nbox { -1, 1 }\n' > good.nsc
+t "scene from standard input" 0 sh -c "\"$NULLRAY\" --check - < good.nsc"
+has cli.out "2 objects"
+printf 'sphere { 0, 1 }\nsphere { 0 }\n' > bad.nsc
+t "bad scene from standard input" 2 sh -c "\"$NULLRAY\" --check - < bad.nsc"
+has cli.err "<stdin>:2:12: ',' expected after the sphere's centre, found '}'"
+
+t "bad scene gives status 2" 2 "$NULLRAY" --check bad.nsc
+has cli.err "bad.nsc:2:12: ',' expected after the sphere's centre, found '}'"
+has cli.err "  sphere { 0 }"
+has cli.err "             ^"
+
+echo "precious" > out.png
+t "bad scene with an output file" 2 "$NULLRAY" bad.nsc -o out.png
+[ "$(cat out.png)" = "precious" ] || { echo "FAIL: out.png was touched"; fail=1; }
+t "bad scene with +O" 2 "$NULLRAY" bad.nsc +Oout.png
+[ "$(cat out.png)" = "precious" ] || { echo "FAIL: out.png was touched"; fail=1; }
+ls | grep -v '^\(good.nsc\|bad.nsc\|out.png\|cli.out\|cli.err\)$' && { echo "FAIL: stray files left"; fail=1; }
+
+t "missing scene file" 2 "$NULLRAY" --check no-such-file.nsc
+has cli.err "nullray: cannot open 'no-such-file.nsc'"
+t "no scene given" 2 "$NULLRAY" --check
+has cli.err "no scene file given"
+t "unknown option" 2 "$NULLRAY" --frobnicate good.nsc
+has cli.err "unknown option '--frobnicate'"
+t "bad width" 2 "$NULLRAY" -W 0 good.nsc
+t "two scene files" 2 "$NULLRAY" --check good.nsc bad.nsc
+t "rendering is not there yet" 1 "$NULLRAY" good.nsc -o out.exr
+has cli.err "rendering is not implemented yet"
+
+mkdir -p lib
+printf '#declare LibRadius = 2;\n' > lib/mylib.inc
+printf '#include "mylib.inc"\nsphere { 0, LibRadius }\n' > uses_lib.nsc
+t "include not found without -L" 2 "$NULLRAY" --check uses_lib.nsc
+has cli.err "uses_lib.nsc:1:10: cannot find include file 'mylib.inc'"
+t "include found with -L" 0 "$NULLRAY" --check -L lib uses_lib.nsc
+t "include found with +L" 0 "$NULLRAY" --check +Llib uses_lib.nsc
+
+printf 'camera { right x * image_width / image_height }\n' > aspect.nsc
+t "+W and +H reach image_width" 0 "$NULLRAY" --dump-scene +W640 +H320 aspect.nsc
+has cli.out "right <2, 0, 0>"
+t "-W and -H reach image_width" 0 "$NULLRAY" --dump-scene -W 300 --height 300 aspect.nsc
+has cli.out "right <1, 0, 0>"
+
+t "warnings go to stderr, scene still checks" 0 "$NULLRAY" --check "$S/fog_box.nsc"
+printf 'sphere { 0, 1 scale 0 }\n' > warn.nsc
+t "a warning does not fail the check" 0 "$NULLRAY" --check warn.nsc
+has cli.err "warn.nsc:1:21: warning: scale x by 0 changed to 1"
+t "-q silences warnings" 0 "$NULLRAY" --check -q warn.nsc
+[ -s cli.err ] && { echo "FAIL: -q left a warning"; fail=1; }
+
+cd .. && rm -rf cli.tmp
+exit $fail

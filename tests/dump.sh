@@ -1,0 +1,31 @@
+#!/bin/sh
+# dump.sh: golden tests. `nullray --dump-scene` of every file in tests/golden/*.nsc (and of
+# every shipped scene) must match its .dump file byte for byte: the scene in memory, with
+# POV-Ray's camera rules, defaults, transforms and compiled density programs, is what was
+# checked by hand when the golden file was written. Regenerate after an intended change with
+#   for f in tests/golden/*.nsc scenes/*.nsc; do ... done   (see the loop below) and review.
+set -u
+fail=0
+n=0
+check() { # scene golden
+    n=$((n + 1))
+    if ! out=$(cd "$(dirname "$1")" && "$NULLRAY" --dump-scene -W 320 -H 240 "$(basename "$1")" 2>&1); then
+        echo "FAIL: $1 does not parse:"; echo "$out"; fail=1; return
+    fi
+    if [ ! -f "$2" ]; then
+        echo "FAIL: no golden file $2"; fail=1; return
+    fi
+    if ! printf '%s\n' "$out" | diff -u "$2" - > dump.diff; then
+        echo "FAIL: $1 differs from $2:"; cat dump.diff; fail=1
+    fi
+    rm -f dump.diff
+}
+for f in "$top_srcdir"/scenes/*.nsc; do
+    check "$f" "$top_srcdir/tests/golden/$(basename "$f" .nsc).dump"
+done
+for f in "$top_srcdir"/tests/golden/*.nsc; do
+    check "$f" "${f%.nsc}.dump"
+done
+[ "$n" -ge 6 ] || { echo "FAIL: only $n golden scenes"; fail=1; }
+[ $fail -eq 0 ] && echo "$n scene dumps match their golden files"
+exit $fail

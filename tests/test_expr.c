@@ -1,0 +1,254 @@
+/* test_expr.c: constant expressions (precedence, types, promotion, colours, built-ins) and
+ * compiled density functions (the program computes what the formula says, folds constants,
+ * inlines declared functions). Values are exact, so tolerances are double rounding only. */
+#include "config.h"
+
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "support.h"
+
+/* The float that `expr` evaluates to, read back through background's red channel. */
+static double eval_float(const char *expr)
+{
+    char text[1024];
+    snprintf(text, sizeof text, "background { rgb (%s) }\n", expr);
+    Scene *s = parse_ok(text);
+    double v = s->background.r;
+    scene_free(s);
+    return v;
+}
+
+static Vec3 eval_vector(const char *expr)
+{
+    char text[1024];
+    snprintf(text, sizeof text, "camera { location %s }\n", expr);
+    Scene *s = parse_ok(text);
+    Vec3 v = s->camera.location;
+    scene_free(s);
+    return v;
+}
+
+static Colour eval_colour(const char *expr)
+{
+    char text[1024];
+    snprintf(text, sizeof text, "background { %s }\n", expr);
+    Scene *s = parse_ok(text);
+    Colour c = s->background;
+    scene_free(s);
+    return c;
+}
+
+static void precedence_and_associativity(void **state)
+{
+    (void)state;
+    assert_close(eval_float("1 + 2 * 3"), 7);
+    assert_close(eval_float("(1 + 2) * 3"), 9);
+    assert_close(eval_float("8 / 4 / 2"), 1);
+    assert_close(eval_float("2 - 3 - 4"), -5);
+    assert_close(eval_float("-2 * -3"), 6);
+    /* outside functions POV-Ray gives & and | one level, left to right */
+    assert_close(eval_float("1 | 0 & 0"), 0);
+    assert_close(eval_float("0 & 0 | 1"), 1);
+    /* and compares constants with a tolerance of 1e-10 */
+    assert_close(eval_float("1 = 1 + 1e-11"), 1);
+    assert_close(eval_float("1 = 1 + 1e-9"), 0);
+    assert_close(eval_float("1 <= 1 - 1e-11"), 1);
+    assert_close(eval_float("1 < 1 + 1e-11"), 1);
+    assert_close(eval_float("1e-11 ? 1 : 2"), 2);
+    assert_close(eval_float("1 + 1 = 2"), 1); /* comparisons below arithmetic */
+    assert_close(eval_float("3 > 2 ? 10 : 20"), 10);
+    assert_close(eval_float("0 ? 1 : 0 ? 2 : 3"), 3);
+    assert_close(eval_float("!0 + !5"), 1);
+    assert_close(eval_float("2 != 2 | 3 <= 3"), 1);
+    assert_close(eval_float("1 / 0.5 >= 2"), 1);
+    assert_close(eval_float("on + yes + true - off - no - false"), 3);
+}
+
+static void builtins_match_libm(void **state)
+{
+    (void)state;
+    assert_close(eval_float("abs(-3.5)"), 3.5);
+    assert_close(eval_float("sqrt(2)"), sqrt(2));
+    assert_close(eval_float("pow(2, 0.5)"), sqrt(2));
+    assert_close(eval_float("exp(1)"), M_E);
+    assert_close(eval_float("log(1000)"), 3); /* POV-Ray's log is base 10 */
+    assert_close(eval_float("ln(exp(2))"), 2);
+    assert_close(eval_float("sin(pi / 6)"), 0.5);
+    assert_close(eval_float("cos(pi)"), -1);
+    assert_close(eval_float("tan(pi / 4)"), 1);
+    assert_close(eval_float("atan2(1, 1)"), M_PI / 4);
+    assert_close(eval_float("min(3, 1, 2)"), 1);
+    assert_close(eval_float("max(3, 1, 7, 2)"), 7);
+    assert_close(eval_float("floor(-1.5)"), -2);
+    assert_close(eval_float("ceil(-1.5)"), -1);
+    assert_close(eval_float("int(-1.5)"), -1);
+    assert_close(eval_float("mod(7, 3)"), 1);
+    assert_close(eval_float("mod(-7, 3)"), -1); /* fmod: sign of the dividend */
+    assert_close(eval_float("div(7, 2)"), 3);
+    assert_close(eval_float("radians(180)"), M_PI);
+    assert_close(eval_float("degrees(pi / 2)"), 90);
+    assert_close(eval_float("select(-1, 10, 20)"), 10);
+    assert_close(eval_float("select(0, 10, 20)"), 20);
+    assert_close(eval_float("select(0, 10, 20, 30)"), 20);
+    assert_close(eval_float("select(2, 10, 20, 30)"), 30);
+    assert_close(eval_float("vlength(<3, 4, 0>)"), 5);
+    assert_close(eval_float("vdot(<1, 2, 3>, <4, 5, 6>)"), 32);
+    assert_close(eval_float("version"), 3.7);
+    assert_close(eval_float("image_width / image_height"), 320.0 / 240.0);
+}
+
+static void vectors_promote(void **state)
+{
+    (void)state;
+    assert_vec(eval_vector("2"), 2, 2, 2);
+    assert_vec(eval_vector("x * 2 - z"), 2, 0, -1);
+    assert_vec(eval_vector("<1, 2, 3> * <2, 2, 2> + 1"), 3, 5, 7);
+    assert_vec(eval_vector("<1, 2>"), 1, 2, 0);
+    assert_vec(eval_vector("vcross(x, y)"), 0, 0, 1);
+    assert_vec(eval_vector("vnormalize(<0, 3, 4>)"), 0, 0.6, 0.8);
+    assert_vec(eval_vector("<(1 > 0), 2, 3>"), 1, 2, 3);
+    assert_vec(eval_vector("<1, 2, 3>.y * z"), 0, 0, 2);
+    assert_vec(eval_vector("-<1, -2, 3>"), -1, 2, -3);
+}
+
+static void colours(void **state)
+{
+    (void)state;
+    Colour c = eval_colour("rgb 0.5");
+    assert_close(c.r, 0.5);
+    assert_close(c.b, 0.5);
+    assert_close(c.filter, 0);
+    assert_close(c.transmit, 0);
+    c = eval_colour("rgbf 0.5");
+    assert_close(c.filter, 0.5);
+    assert_close(c.transmit, 0);
+    c = eval_colour("rgbt <1, 0, 0, 0.25>");
+    assert_close(c.r, 1);
+    assert_close(c.filter, 0);
+    assert_close(c.transmit, 0.25);
+    c = eval_colour("rgbft <0.1, 0.2, 0.3, 0.4, 0.5>");
+    assert_close(c.g, 0.2);
+    assert_close(c.filter, 0.4);
+    assert_close(c.transmit, 0.5);
+    c = eval_colour("color red 0.35 green 0.16 blue 0.14");
+    assert_close(c.r, 0.35);
+    assert_close(c.g, 0.16);
+    assert_close(c.b, 0.14);
+    c = eval_colour("colour rgb 1 green 0 transmit 0.5");
+    assert_close(c.r, 1);
+    assert_close(c.g, 0);
+    assert_close(c.transmit, 0.5);
+    c = eval_colour("rgb <1, 0.5, 0> * 0.5 + rgb <0, 0.25, 0.5>");
+    assert_close(c.r, 0.5);
+    assert_close(c.g, 0.5);
+    assert_close(c.b, 0.5);
+    c = eval_colour("<0.2, 0.4, 0.6>");
+    assert_close(c.g, 0.4);
+    assert_close(c.filter, 0);
+    c = eval_colour("rgb <1, 2, 3>.green");
+    assert_close(c.r, 2);
+    assert_close(c.b, 2);
+}
+
+static void declared_values(void **state)
+{
+    (void)state;
+    Scene *s = parse_ok("#declare A = 2;\n#declare V = <1, A, 3>;\n#local B = A * V.y;\n"
+                        "#declare C = rgb V / 4;\n#declare A = A + 1;\n"
+                        "sphere { V, B + A pigment { C } }\n");
+    assert_vec(s->objects[0].shape.sphere.center, 1, 2, 3);
+    assert_close(s->objects[0].shape.sphere.radius, 7);
+    assert_close(s->objects[0].texture.pigment.colour[0].g, 0.5);
+    scene_free(s);
+    assert_close(eval_float("nullray"), 1); /* predefined, for #ifdef (nullray) */
+}
+
+/* The density function's program at a point. */
+static double run_function(const Scene *s, double x, double y, double z)
+{
+    const Density *d = &s->objects[0].interior.media[0].density[0];
+    assert_int_equal(d->pattern, DENSITY_FUNCTION);
+    double args[3] = {x, y, z};
+    return program_eval(d->function, args);
+}
+
+static Scene *function_scene(const char *decls, const char *body)
+{
+    char text[4096];
+    snprintf(text, sizeof text,
+             "%s\nsphere { 0, 1 hollow interior { media { density { function { %s } } } } }\n",
+             decls, body);
+    return parse_ok(text);
+}
+
+static void function_programs_compute_the_formula(void **state)
+{
+    (void)state;
+    Scene *s = function_scene(
+        "#declare K = 0.5;",
+        "x * x + sin(y) - z / 2 + pow(K, 2) + (x > y ? 1 : -1) + 100 * (1 | x < -5 & 0) + "
+        "select(z, 10, 20, 30) + max(x, y, z) + abs(x - 1) + (x < 0 | y < 0)");
+    const double pts[][3] = {{0.1, 0.2, -0.3}, {-1, 2, 0}, {0.7, -0.4, 0.9}, {0, 0, 0}};
+    for (int i = 0; i < 4; i++) {
+        double x = pts[i][0], y = pts[i][1], z = pts[i][2];
+        double want = x * x + sin(y) - z / 2 + 0.25 + (x > y ? 1 : -1) +
+                      (z < 0    ? 10
+                       : z == 0 ? 20
+                                : 30) +
+                      fmax(x, fmax(y, z)) + fabs(x - 1) + (x < 0 || y < 0) +
+                      100; /* inside a function & binds tighter than | */
+        assert_close(run_function(s, x, y, z), want);
+    }
+    scene_free(s);
+}
+
+static void declared_functions_are_inlined(void **state)
+{
+    (void)state;
+    Scene *s = function_scene("#declare F = function(a, b) { a * b + sin(a) }\n"
+                              "#declare G = function { F(x, 2) - y }",
+                              "F(x, y) + G(z, x, y) * 0.5");
+    for (double t = -1; t <= 1; t += 0.25) {
+        double x = t, y = 0.3 - t, z = 2 * t;
+        double F1 = x * y + sin(x), G = (z * 2 + sin(z)) - x;
+        assert_close(run_function(s, x, y, z), F1 + G * 0.5);
+    }
+    scene_free(s);
+    /* a declared function called with constants folds to a constant, also at parse time */
+    assert_close(eval_float("0 + 0"), 0);
+    s = parse_ok("#declare F = function(a) { a * a + 1 }\nbackground { rgb F(3) }\n");
+    assert_close(s->background.r, 10);
+    scene_free(s);
+}
+
+static void constants_are_folded(void **state)
+{
+    (void)state;
+    Scene *s = function_scene("#declare R = 2;", "x + (R * 3 + sqrt(16)) / 2");
+    const Program *prog = s->objects[0].interior.media[0].density[0].function;
+    assert_int_equal(prog->n_ops, 3); /* load x, const 5, add */
+    assert_close(run_function(s, 1, 0, 0), 6);
+    scene_free(s);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(precedence_and_associativity),
+        cmocka_unit_test(builtins_match_libm),
+        cmocka_unit_test(vectors_promote),
+        cmocka_unit_test(colours),
+        cmocka_unit_test(declared_values),
+        cmocka_unit_test(function_programs_compute_the_formula),
+        cmocka_unit_test(declared_functions_are_inlined),
+        cmocka_unit_test(constants_are_folded),
+    };
+    return cmocka_run_group_tests_name("expr", tests, NULL, NULL);
+}

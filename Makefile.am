@@ -61,8 +61,8 @@ check_PROGRAMS = \
 LDADD = src/libnullray.a $(CMOCKA_LIBS) $(OPENEXRCORE_LIBS) $(PNG_LIBS) $(PTHREAD_LIBS)
 
 tests_test_lex_SOURCES = tests/test_lex.c
-tests_test_expr_SOURCES = tests/test_expr.c
-tests_test_parse_SOURCES = tests/test_parse.c
+tests_test_expr_SOURCES = tests/test_expr.c tests/support.h
+tests_test_parse_SOURCES = tests/test_parse.c tests/support.h
 tests_test_errors_SOURCES = tests/test_errors.c
 tests_test_fuzz_SOURCES = tests/test_fuzz.c
 

@@ -226,6 +226,8 @@ static bool is_file(const char *path)
 
 static const char *join_path(Parser *p, const char *dir, const char *name)
 {
+    if (strcmp(dir, ".") == 0)
+        return name; /* messages then say "a.inc", not "./a.inc" */
     size_t a = strlen(dir), b = strlen(name);
     char *s = tmp_alloc(p, a + b + 2);
     memcpy(s, dir, a);

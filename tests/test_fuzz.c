@@ -130,9 +130,22 @@ static const char *const vocabulary[] = {
 
 static char *parse_and_dump(const char *text, int *ok)
 {
+    char *msg = NULL;
+    size_t msg_len = 0;
+    FILE *diag = open_memstream(&msg, &msg_len);
     ParseOptions opt = {0};
+    opt.diag = diag;
+    opt.quiet_warnings = 1;
     opt.pov_include_dir = scene_dir; /* so #include "common.inc" resolves */
     Scene *s = parse_string("fuzz.nsc", text, &opt);
+    fclose(diag);
+    /* a rejected scene always says why, and never by an internal error */
+    if (!s && (msg_len == 0 || strstr(msg, "internal error"))) {
+        print_error("bad or missing message for:\n%s\n--- message:\n%s\n", text, msg);
+        free(msg);
+        fail();
+    }
+    free(msg);
     *ok = s != NULL;
     if (!s)
         return NULL;

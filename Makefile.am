@@ -25,7 +25,13 @@ NR_CORE_SOURCES = \
 	src/parse_expr.c \
 	src/expr.c \
 	src/scene.c \
-	src/dump.c
+	src/dump.c \
+	src/image.c \
+	src/geometry.c \
+	src/medium.c \
+	src/light.c \
+	src/world.c \
+	src/render.c
 
 NR_CORE_HDRS = \
 	src/arena.h \
@@ -35,7 +41,14 @@ NR_CORE_HDRS = \
 	src/parse_int.h \
 	src/expr.h \
 	src/scene.h \
-	src/vecmath.h
+	src/vecmath.h \
+	src/image.h \
+	src/geometry.h \
+	src/medium.h \
+	src/light.h \
+	src/world.h \
+	src/render.h \
+	src/sampler.h
 
 noinst_LIBRARIES = src/libnullray.a
 src_libnullray_a_SOURCES = $(NR_CORE_SOURCES) $(NR_CORE_HDRS)
@@ -57,7 +70,9 @@ check_PROGRAMS = \
 	tests/test_expr \
 	tests/test_parse \
 	tests/test_errors \
-	tests/test_fuzz
+	tests/test_fuzz \
+	tests/test_render \
+	tests/test_image
 LDADD = src/libnullray.a $(CMOCKA_LIBS) $(OPENEXRCORE_LIBS) $(PNG_LIBS) $(PTHREAD_LIBS)
 
 tests_test_lex_SOURCES = tests/test_lex.c
@@ -65,6 +80,8 @@ tests_test_expr_SOURCES = tests/test_expr.c tests/support.h
 tests_test_parse_SOURCES = tests/test_parse.c tests/support.h
 tests_test_errors_SOURCES = tests/test_errors.c
 tests_test_fuzz_SOURCES = tests/test_fuzz.c
+tests_test_render_SOURCES = tests/test_render.c tests/support.h
+tests_test_image_SOURCES = tests/test_image.c
 
 # The same error and fuzz tests, compiled together with the core sources under ASan+UBSan.
 # They are built and run whenever configure found that $(CC) can link sanitized programs.
@@ -80,8 +97,13 @@ tests_test_fuzz_san_CFLAGS = $(AM_CFLAGS) -g $(SAN_FLAGS)
 tests_test_fuzz_san_LDFLAGS = $(AM_LDFLAGS) $(SAN_FLAGS)
 tests_test_fuzz_san_LDADD = $(NR_SAN_LDADD)
 
+tests_test_image_san_SOURCES = src/image.c tests/test_image.c
+tests_test_image_san_CFLAGS = $(AM_CFLAGS) -g $(SAN_FLAGS)
+tests_test_image_san_LDFLAGS = $(AM_LDFLAGS) $(SAN_FLAGS)
+tests_test_image_san_LDADD = $(NR_SAN_LDADD)
+
 if HAVE_SANITIZERS
-check_PROGRAMS += tests/test_errors_san tests/test_fuzz_san
+check_PROGRAMS += tests/test_errors_san tests/test_fuzz_san tests/test_image_san
 endif
 
 # Shell tests: exit status 0 = PASS, 77 = SKIP, 99 = ERROR, anything else = FAIL.

@@ -12,9 +12,15 @@ static void print_include_chain(FILE *out, const Source *src)
     int n = 0;
     for (const Source *s = src; s->includer && n < 64; s = s->includer)
         chain[n++] = s;
-    for (int i = n - 1; i >= 0; i--)
+    /* a deep chain (an include cycle runs 31 files deep) keeps its two ends */
+    for (int i = n - 1; i >= 0; i--) {
+        if (n > 8 && i == n - 5) {
+            fprintf(out, "... (%d more include levels) ...\n", n - 8);
+            i = 3;
+        }
         fprintf(out, "In file included from %s:%d:\n", chain[i]->includer->name,
                 chain[i]->include_line);
+    }
 }
 
 static void print_source_line(FILE *out, const Source *src, size_t offset, int col)

@@ -186,7 +186,7 @@ void pb_init(ProgramBuilder *b, Arena *scratch, int n_params)
 {
     memset(b, 0, sizeof *b);
     b->scratch = scratch;
-    b->n_params = b->n_slots = n_params;
+    b->n_params = b->n_slots = b->max_slots = n_params;
 }
 
 static int grow(Arena *a, void **arr, int *cap, int need, size_t elem)
@@ -257,7 +257,20 @@ int pb_new_slot(ProgramBuilder *b)
 {
     if (b->n_slots >= PROGRAM_MAX_SLOTS)
         return -1;
-    return b->n_slots++;
+    int s = b->n_slots++;
+    if (b->n_slots > b->max_slots)
+        b->max_slots = b->n_slots;
+    return s;
+}
+
+int pb_slot_mark(const ProgramBuilder *b)
+{
+    return b->n_slots;
+}
+
+void pb_slot_release(ProgramBuilder *b, int mark)
+{
+    b->n_slots = mark;
 }
 
 const Program *pb_finish(ProgramBuilder *b, Arena *keep)
@@ -270,7 +283,7 @@ const Program *pb_finish(ProgramBuilder *b, Arena *keep)
     p->n_consts = b->n_consts;
     p->consts = arena_memdup(keep, b->consts, (size_t)b->n_consts * sizeof *b->consts);
     p->n_params = b->n_params;
-    p->n_slots = b->n_slots;
+    p->n_slots = b->max_slots;
     p->max_stack = b->max_depth;
     if ((b->n_ops && !p->ops) || (b->n_consts && !p->consts))
         return NULL;

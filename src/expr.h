@@ -115,7 +115,7 @@ typedef struct ProgramBuilder {
     int n_ops, cap_ops;
     double *consts;
     int n_consts, cap_consts;
-    int n_params, n_slots;
+    int n_params, n_slots, max_slots;
     int depth, max_depth;
 } ProgramBuilder;
 
@@ -124,6 +124,9 @@ int pb_emit(ProgramBuilder *b, OpCode code, int32_t arg);
 int pb_const(ProgramBuilder *b, double v);
 /* A fresh temporary slot, or -1 when there are too many. */
 int pb_new_slot(ProgramBuilder *b);
+/* Temporaries are freed in stack order: mark, allocate, then release back to the mark. */
+int pb_slot_mark(const ProgramBuilder *b);
+void pb_slot_release(ProgramBuilder *b, int mark);
 const Program *pb_finish(ProgramBuilder *b, Arena *keep);
 
 #endif

@@ -23,7 +23,6 @@ static const char *const keyword_names[KW_COUNT] = {[KW_NONE] = "",
  * Knowing them lets a scene outside the subset get "'bozo' is not supported" instead of a
  * misleading "unknown identifier". */
 static const char *const pov_only_words[] = {
-
     "accuracy",
     "adaptive",
     "adc_bailout",
@@ -77,6 +76,7 @@ static const char *const pov_only_words[] = {
     "circular",
     "clipped_by",
     "clock",
+    "clock_delta",
     "clock_on",
     "collect",
     "component",
@@ -126,6 +126,8 @@ static const char *const pov_only_words[] = {
     "falloff_angle",
     "fclose",
     "file_exists",
+    "final_clock",
+    "final_frame",
     "fisheye",
     "flatness",
     "flip",
@@ -136,6 +138,7 @@ static const char *const pov_only_words[] = {
     "fog_type",
     "fopen",
     "form",
+    "frame_number",
     "frequency",
     "fresnel",
     "gamma",
@@ -155,6 +158,9 @@ static const char *const pov_only_words[] = {
     "image_map",
     "image_pattern",
     "importance",
+    "initial_clock",
+    "initial_frame",
+    "input_file_name",
     "inside",
     "inside_vector",
     "interior_texture",
@@ -239,6 +245,8 @@ static const char *const pov_only_words[] = {
     "pigment_map",
     "pigment_pattern",
     "png",
+    "poly",
+    "polynomial",
     "pot",
     "ppm",
     "precision",
@@ -637,8 +645,12 @@ static Token read_string(Lexer *lx, size_t start, int line, int col)
                 c = '\'';
                 break;
             default:
+                if (e >= 0x20 && e < 0x7f)
+                    return error_token(lx, lx->pos - 2, line,
+                                       (int)(lx->pos - 2 - lx->line_start) + 1,
+                                       "unknown escape '\\%c' in string", e);
                 return error_token(lx, lx->pos - 2, line, (int)(lx->pos - 2 - lx->line_start) + 1,
-                                   "unknown escape '\\%c' in string", e);
+                                   "unknown escape (backslash, then byte 0x%02x) in string", e);
             }
         }
         if (n + 1 >= sizeof lx->buf)

@@ -3,31 +3,45 @@
  * rendering. */
 #include "config.h"
 
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "image.h"
 #include "lex.h"
 #include "parse.h"
+#include "render.h"
 #include "scene.h"
 
 enum { EXIT_BAD_INPUT = 2, MAX_LIB_DIRS = 64 };
 
 static void usage(FILE *out)
 {
-    fputs("usage: nullray [options] SCENE\n"
+    fputs("usage: nullray [options] SCENE [-o FILE]\n"
           "       nullray --check SCENE | --dump-scene SCENE\n"
+          "       nullray compare A B\n"
           "\n"
           "SCENE is a .nsc (or POV-Ray .pov/.inc) scene file; '-' reads standard input.\n"
           "\n"
           "options:\n"
-          "  --check            parse and validate the scene, print a summary, render nothing\n"
-          "  --dump-scene       print the scene as nullray understood it\n"
-          "  -o FILE, +OFILE    output image (.exr, .png or .pfm)\n"
+          "  -o FILE, +OFILE    output image: .exr (float, with a variance layer), .png (8-bit\n"
+          "                     sRGB) or .pfm; default: the scene's name with .png\n"
           "  -W N, --width N    image width in pixels (default 320; also +WN)\n"
           "  -H N, --height N   image height in pixels (default 240; also +HN)\n"
+          "  -s N, --spp N      samples per pixel (default 64)\n"
+          "  --time SECONDS     stop after the pass that reaches this time (whichever of\n"
+          "                     --spp and --time comes first)\n"
+          "  --integrator I     mis (default), uni, nee or single\n"
+          "  --max-depth N      scattering vertices per path at most (default 256)\n"
+          "  --seed N           random seed (default 0); same seed, same image\n"
+          "  --threads N        worker threads (default: all cores)\n"
+          "  --exposure E       PNG only: scale by 2^E before the sRGB curve (default 0)\n"
+          "  --stats            print one line of key=value statistics at the end\n"
+          "  --check            parse and validate the scene, print a summary, render nothing\n"
+          "  --dump-scene       print the scene as nullray understood it\n"
           "  -L DIR, +LDIR      also search DIR for #include files (repeatable)\n"
-          "  -q, --quiet        no warnings, no summary\n"
+          "  -q, --quiet        no warnings, no summary, no progress bar\n"
           "  -h, --help         this help\n"
           "  --version          print the version\n"
           "  --list-keywords    print every keyword of the scene language\n"
@@ -47,12 +61,24 @@ static int parse_size(const char *s, int *out)
 }
 
 typedef struct Options {
-    int check, dump, quiet;
+    int check, dump, quiet, stats;
     const char *scene_path, *output;
     const char *lib_dirs[MAX_LIB_DIRS];
     int n_lib_dirs;
     int width, height;
+    RenderOptions render;
+    double exposure;
 } Options;
+
+static int parse_number(const char *s, double lo, double hi, double *out)
+{
+    char *end;
+    double v = strtod(s, &end);
+    if (*s == '\0' || *end != '\0' || !(v >= lo && v <= hi))
+        return 0;
+    *out = v;
+    return 1;
+}
 
 static int bad_usage(const char *fmt, const char *arg)
 {
@@ -91,6 +117,48 @@ static int parse_args(int argc, char **argv, Options *o)
             i++;
         } else if (!strncmp(a, "+O", 2) && a[2]) {
             o->output = a + 2;
+        } else if (!strcmp(a, "-s") || !strcmp(a, "--spp") || !strcmp(a, "--max-depth") ||
+                   !strcmp(a, "--threads") || !strcmp(a, "--seed") || !strcmp(a, "--time") ||
+                   !strcmp(a, "--exposure")) {
+            double v;
+            int is_time = !strcmp(a, "--time"), is_exp = !strcmp(a, "--exposure");
+            double lo = is_exp                                            ? -64
+                        : is_time                                         ? 0
+                        : !strcmp(a, "--seed") || !strcmp(a, "--threads") ? 0
+                                                                          : 1;
+            double hi = is_exp                 ? 64
+                        : is_time              ? 1e7
+                        : !strcmp(a, "--seed") ? 9007199254740991.0
+                                               : 1e6;
+            if (!value || !parse_number(value, lo, hi, &v) ||
+                (!is_time && !is_exp && v != (double)(long long)v))
+                return bad_usage("%s needs a number in range", a);
+            if (!strcmp(a, "-s") || !strcmp(a, "--spp"))
+                o->render.spp = (int)v;
+            else if (!strcmp(a, "--max-depth"))
+                o->render.max_depth = (int)v;
+            else if (!strcmp(a, "--threads"))
+                o->render.threads = (int)v;
+            else if (!strcmp(a, "--seed"))
+                o->render.seed = (uint64_t)v;
+            else if (is_time)
+                o->render.time_s = v;
+            else
+                o->exposure = v;
+            i++;
+        } else if (!strcmp(a, "--integrator")) {
+            static const char *const names[] = {"mis", "uni", "nee", "single"};
+            int found = -1;
+            for (int k = 0; k < 4 && value; k++)
+                if (!strcmp(value, names[k]))
+                    found = k;
+            if (found < 0)
+                return bad_usage("--integrator takes mis, uni, nee or single, not '%s'",
+                                 value ? value : "");
+            o->render.integrator = (Integrator)found;
+            i++;
+        } else if (!strcmp(a, "--stats")) {
+            o->stats = 1;
         } else if (!strcmp(a, "-W") || !strcmp(a, "--width") || !strcmp(a, "-H") ||
                    !strcmp(a, "--height")) {
             int *dst = (a[1] == 'W' || a[2] == 'w') ? &o->width : &o->height;
@@ -134,9 +202,88 @@ static void summary(const char *path, const Scene *s)
            s->n_atmosphere, s->camera.location.x, s->camera.location.y, s->camera.location.z);
 }
 
+/* The output name when none is given: the scene's name with .png, in the current folder. */
+static const char *default_output(const char *scene, char *buf, size_t n)
+{
+    const char *base = strrchr(scene, '/');
+    base = base ? base + 1 : scene;
+    if (!strcmp(scene, "-"))
+        base = "nullray";
+    const char *dot = strrchr(base, '.');
+    size_t len = dot && dot != base ? (size_t)(dot - base) : strlen(base);
+    snprintf(buf, n, "%.*s.png", (int)len, base);
+    return buf;
+}
+
+static void print_stats(const RenderStats *st)
+{
+    printf("time_s=%.3f spp=%d paths=%llu samples_per_s=%.0f density_lookups=%llu "
+           "null_collisions=%llu real_collisions=%llu majorant_violations=%llu "
+           "nan_discarded=%llu zero_pdf=%llu null_loop_capped=%llu\n",
+           st->time_s, st->spp, (unsigned long long)st->paths,
+           st->time_s > 0 ? (double)st->paths / st->time_s : 0.0,
+           (unsigned long long)st->density_lookups, (unsigned long long)st->null_collisions,
+           (unsigned long long)st->real_collisions, (unsigned long long)st->majorant_violations,
+           (unsigned long long)st->nan_discarded, (unsigned long long)st->zero_pdf,
+           (unsigned long long)st->null_loop_capped);
+}
+
+/* The renderer says when anything was clamped, dropped or exceeded a bound. */
+static void warn_counters(const RenderStats *st)
+{
+    if (st->majorant_violations)
+        fprintf(stderr,
+                "nullray: warning: %llu density lookups exceeded their majorant (worst "
+                "sigma_t/majorant %.4g): the image may be biased\n",
+                (unsigned long long)st->majorant_violations, st->worst_violation);
+    if (st->nan_discarded)
+        fprintf(stderr, "nullray: warning: %llu samples were not finite and were dropped\n",
+                (unsigned long long)st->nan_discarded);
+    if (st->null_loop_capped)
+        fprintf(stderr,
+                "nullray: warning: %llu paths hit the limit of collisions per flight and were "
+                "dropped\n",
+                (unsigned long long)st->null_loop_capped);
+}
+
+static int compare_main(int argc, char **argv)
+{
+    if (argc != 4) {
+        fputs("usage: nullray compare A B   (EXR or PFM images of the same size)\n", stderr);
+        return EXIT_BAD_INPUT;
+    }
+    char err[512];
+    Image *a = image_read(argv[2], err, sizeof err);
+    if (!a) {
+        fprintf(stderr, "nullray: %s\n", err);
+        return EXIT_BAD_INPUT;
+    }
+    Image *b = image_read(argv[3], err, sizeof err);
+    if (!b) {
+        fprintf(stderr, "nullray: %s\n", err);
+        image_free(a);
+        return EXIT_BAD_INPUT;
+    }
+    ImageDiff d;
+    int rc = image_compare_named(a, argv[2], b, argv[3], &d, err, sizeof err);
+    if (rc == 0)
+        printf("rmse=%.9g relmse=%.9g mean_a=%.9g mean_b=%.9g maxabs=%.9g\n", d.rmse, d.relmse,
+               d.mean_a, d.mean_b, d.maxabs);
+    else
+        fprintf(stderr, "nullray: %s\n", err);
+    image_free(a);
+    image_free(b);
+    return rc == 0 ? 0 : EXIT_BAD_INPUT;
+}
+
 int main(int argc, char **argv)
 {
+    if (argc > 1 && !strcmp(argv[1], "compare"))
+        return compare_main(argc, argv);
     Options o = {0};
+    o.render.spp = 64;
+    o.render.max_depth = 256;
+    o.render.integrator = INTEGRATOR_MIS;
     int status = parse_args(argc, argv, &o);
     if (status >= 0)
         return status;
@@ -154,12 +301,37 @@ int main(int argc, char **argv)
         scene_dump(scene, stdout);
     if (o.check && !o.quiet && !o.dump)
         summary(o.scene_path, scene);
-    if (!o.check && !o.dump) {
-        fputs("nullray: rendering is not implemented yet (use --check or --dump-scene)\n", stderr);
-        status = 1;
-    } else {
-        status = 0;
+    if (o.check || o.dump) {
+        scene_free(scene);
+        return 0;
     }
+    char name[4096];
+    const char *out = o.output ? o.output : default_output(o.scene_path, name, sizeof name);
+    o.render.width = o.width > 0 ? o.width : 320;
+    o.render.height = o.height > 0 ? o.height : 240;
+    o.render.progress = !o.quiet;
+    Image *img = image_new(o.render.width, o.render.height, 1);
+    if (!img) {
+        fputs("nullray: out of memory for the image\n", stderr);
+        scene_free(scene);
+        return 1;
+    }
+    RenderStats st;
+    status = render(scene, &o.render, img->rgb, img->variance, &st) == 0 ? 0 : 1;
     scene_free(scene);
+    if (status == 0) {
+        char err[512];
+        if (image_write(img, out, o.exposure, err, sizeof err) != 0) {
+            fprintf(stderr, "nullray: %s\n", err);
+            status = 1;
+        }
+    }
+    if (status == 0) {
+        if (!o.quiet)
+            warn_counters(&st);
+        if (o.stats)
+            print_stats(&st);
+    }
+    image_free(img);
     return status;
 }

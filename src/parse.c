@@ -19,27 +19,32 @@
 #include "parse_int.h"
 
 #define POV_INCLUDE_DIR "/usr/share/povray-3.7/include"
-enum { MAX_FILE_BYTES = 64 << 20, MAX_LIST = 1 << 20 };
+enum { MAX_FILE_BYTES = 64 << 20, MAX_LIST = 1 << 20, MAX_SCENE_MIB = 1024 };
 
 /* ---- memory and messages ---- */
+
+static noreturn void out_of_memory(Parser *p)
+{
+    if (p->n_files > 0)
+        perr(p, &p->tok, "the scene needs more than %d MiB of memory (objects copied too often?)",
+             MAX_SCENE_MIB);
+    diag_plain(&p->diag, "out of memory");
+    longjmp(p->fail, 1);
+}
 
 void *keep_alloc(Parser *p, size_t size)
 {
     void *m = arena_alloc(&p->scene->arena, size);
-    if (!m) {
-        diag_plain(&p->diag, "out of memory");
-        longjmp(p->fail, 1);
-    }
+    if (!m)
+        out_of_memory(p);
     return m;
 }
 
 void *tmp_alloc(Parser *p, size_t size)
 {
     void *m = arena_alloc(&p->tmp, size);
-    if (!m) {
-        diag_plain(&p->diag, "out of memory");
-        longjmp(p->fail, 1);
-    }
+    if (!m)
+        out_of_memory(p);
     return m;
 }
 
@@ -224,6 +229,12 @@ static bool is_file(const char *path)
     return stat(path, &st) == 0 && S_ISREG(st.st_mode);
 }
 
+static bool exists(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0;
+}
+
 static const char *join_path(Parser *p, const char *dir, const char *name)
 {
     if (strcmp(dir, ".") == 0)
@@ -240,18 +251,18 @@ static const char *join_path(Parser *p, const char *dir, const char *name)
 static const char *find_include(Parser *p, const char *name)
 {
     if (name[0] == '/')
-        return is_file(name) ? name : NULL;
+        return exists(name) ? name : NULL;
     const char *path = join_path(p, p->files[p->n_files - 1].src->dir, name);
-    if (is_file(path))
+    if (exists(path))
         return path;
     for (int i = 0; i < p->opt->n_lib_dirs; i++) {
         path = join_path(p, p->opt->lib_dirs[i], name);
-        if (is_file(path))
+        if (exists(path))
             return path;
     }
     const char *pov = p->opt->pov_include_dir ? p->opt->pov_include_dir : POV_INCLUDE_DIR;
     path = join_path(p, pov, name);
-    return is_file(path) ? path : NULL;
+    return exists(path) ? path : NULL;
 }
 
 /* include -> '#include' STRING */
@@ -270,22 +281,28 @@ static void directive_include(Parser *p, const Token *at)
     } else {
         perr(p, &nt, "file name (a string) expected after '#include', found %s", describe(p, &nt));
     }
-    if (p->n_files >= MAX_INCLUDE_DEPTH)
-        perr(p, at, "too many nested include files (more than %d)", MAX_INCLUDE_DEPTH - 1);
     const char *path = find_include(p, name);
     if (!path)
         perr(p, &nt, "cannot find include file '%s'", name);
+    if (!is_file(path))
+        perr(p, &nt, "include file '%s' is not a regular file", path);
     char real[PATH_MAX];
     const char *real_copy = NULL;
     if (realpath(path, real)) {
-        for (int i = 0; i < p->n_files; i++)
-            if (p->files[i].real_path && strcmp(p->files[i].real_path, real) == 0)
-                perr(p, &nt, "include cycle: '%s' is already being read (included from %s)", name,
-                     p->files[i].src->includer ? p->files[i].src->includer->name
-                                               : "the command line");
         char *rc = tmp_alloc(p, strlen(real) + 1);
         strcpy(rc, real);
         real_copy = rc;
+    }
+    if (p->n_files >= MAX_INCLUDE_DEPTH) {
+        /* A file may include itself behind a guard (#ifndef), so re-entry is allowed; one that
+         * never stops shows up here, and is named as the cycle it is. */
+        for (int i = 0; real_copy && i < p->n_files; i++)
+            if (p->files[i].real_path && strcmp(p->files[i].real_path, real_copy) == 0)
+                perr(p, &nt,
+                     "include cycle: '%s' includes itself (through %s), more than %d "
+                     "files deep",
+                     name, p->files[p->n_files - 1].src->name, MAX_INCLUDE_DEPTH - 1);
+        perr(p, at, "too many nested include files (more than %d)", MAX_INCLUDE_DEPTH - 1);
     }
     FILE *f = fopen(path, "rb");
     if (!f)
@@ -320,11 +337,17 @@ static void check_conds_closed(Parser *p)
     }
 }
 
-Token *next(Parser *p)
+/* The next token after directives. run_directives false leaves a directive unrun, for
+ * lookahead: it is given back and runs when next() takes it. */
+static Token *next_token(Parser *p, bool run_directives)
 {
     for (;;) {
         if (p->n_back > 0) {
             p->tok = p->back[--p->n_back];
+            if (p->tok.kind == TK_DIRECTIVE && run_directives) {
+                directive(p);
+                continue;
+            }
             return &p->tok;
         }
         SourceFile *f = &p->files[p->n_files - 1];
@@ -340,12 +363,17 @@ Token *next(Parser *p)
             }
         }
         p->tok = t;
-        if (t.kind == TK_DIRECTIVE) {
+        if (t.kind == TK_DIRECTIVE && run_directives) {
             directive(p);
             continue;
         }
         return &p->tok;
     }
+}
+
+Token *next(Parser *p)
+{
+    return next_token(p, true);
 }
 
 void push_token(Parser *p, const Token *t)
@@ -360,28 +388,33 @@ void unget(Parser *p)
     push_token(p, &p->tok);
 }
 
+Token *lookahead(Parser *p)
+{
+    Token *t = next_token(p, false);
+    push_token(p, t);
+    return t;
+}
+
 Token *peek(Parser *p)
 {
-    Token *t = next(p);
-    unget(p);
-    return t;
+    return lookahead(p);
 }
 
 bool accept(Parser *p, TokKind kind)
 {
-    if (next(p)->kind == kind)
-        return true;
-    unget(p);
-    return false;
+    if (lookahead(p)->kind != kind)
+        return false;
+    next(p);
+    return true;
 }
 
 bool accept_kw(Parser *p, Keyword kw)
 {
-    Token *t = next(p);
-    if (t->kind == TK_KEYWORD && t->kw == kw)
-        return true;
-    unget(p);
-    return false;
+    Token *t = lookahead(p);
+    if (t->kind != TK_KEYWORD || t->kw != kw)
+        return false;
+    next(p);
+    return true;
 }
 
 Token expect(Parser *p, TokKind kind, const char *context)
@@ -425,6 +458,7 @@ static Keyword skip_branch(Parser *p, const Token *opener, bool stop_at_else,
 {
     SourceFile *f = &p->files[p->n_files - 1];
     int depth = 0;
+    Token first_else;
     for (;;) {
         Token t = lex_next(&f->lx);
         if (t.kind == TK_ERROR)
@@ -453,6 +487,10 @@ static Keyword skip_branch(Parser *p, const Token *opener, bool stop_at_else,
             if (depth == 0 && else_seen)
                 perr(p, &t, "'%s' after the '#else' at line %d", token_text(p, &t),
                      else_seen->line);
+            if (depth == 0 && !stop_at_else && t.kw == KW_ELSE) {
+                first_else = t; /* a later #else or #elseif in this skip is an error */
+                else_seen = &first_else;
+            }
             if (depth == 0 && stop_at_else) {
                 p->tok = t;
                 return t.kw;
@@ -477,7 +515,10 @@ static void push_cond(Parser *p, const Token *at)
 static bool parse_condition(Parser *p, const char *directive_name)
 {
     Token open = expect(p, TK_LPAREN, directive_name);
+    bool saved = p->in_parens;
+    p->in_parens = true;
     double v = parse_float(p);
+    p->in_parens = saved;
     Token *c = next(p);
     if (c->kind != TK_RPAREN)
         perr(p, c, "')' expected (to close '(' at line %d), found %s", open.line, describe(p, c));
@@ -1164,12 +1205,13 @@ static void parse_interior(Parser *p, Interior *in)
     Token open = open_block(p, "interior");
     enter_level(p);
     Symbol *s = ident_of_kind(p, SYM_INTERIOR);
+    /* a second interior adds to the first, as in POV-Ray; an identifier replaces it */
     List media = {.size = sizeof(Media)};
-    in->ior = 1.0;
-    if (s) {
-        in->ior = s->u.interior->ior;
-        Media *copy = copy_media_array(p, s->u.interior->media, s->u.interior->n_media);
-        for (int i = 0; i < s->u.interior->n_media; i++)
+    const Interior *from = s ? s->u.interior : in;
+    in->ior = from->ior;
+    if (from->n_media) {
+        Media *copy = copy_media_array(p, from->media, from->n_media);
+        for (int i = 0; i < from->n_media; i++)
             *(Media *)list_push(p, &media, &open) = copy[i];
     }
     for (;;) {
@@ -1239,16 +1281,18 @@ static void fill_texture(Object *o, const Texture *tex)
         fill_texture(&o->children[i], &o->texture);
 }
 
-static void inherit_hollow(Object *o)
+/* CSG members that do not say hollow themselves follow the nearest union that does. Done
+ * once on the finished top-level object, so `object { U hollow }` reaches U's members. */
+static void inherit_hollow(Object *o, bool given, bool hollow)
 {
-    for (int i = 0; i < o->n_children; i++) {
-        Object *c = &o->children[i];
-        if (!c->hollow_set && o->hollow_set) {
-            c->hollow = o->hollow;
-            c->hollow_set = true;
-        }
-        inherit_hollow(c);
+    if (o->hollow_set) {
+        given = true;
+        hollow = o->hollow;
+    } else if (given) {
+        o->hollow = hollow;
     }
+    for (int i = 0; i < o->n_children; i++)
+        inherit_hollow(&o->children[i], given, hollow);
 }
 
 static void ensure_texture(Parser *p, Object *o)
@@ -1313,10 +1357,6 @@ static void parse_object_mods(Parser *p, Object *o, const Token *open, const cha
             perr(p, &kt, "a light_source inside an object is not supported by nullray");
         unclosed(p, open, what);
     }
-    if (o->has_texture)
-        for (int i = 0; i < o->n_children; i++)
-            fill_texture(&o->children[i], &o->texture);
-    inherit_hollow(o);
 }
 
 static bool parse_object(Parser *p, Object *o);
@@ -1663,8 +1703,14 @@ static Camera resolve_camera(Parser *p, const CameraSpec *c, const Token *at)
             perr(p, at, "camera look_at is the same point as its location");
         d = v3_normalize(d);
         Vec3 r = v3_cross(c->sky, d);
-        if (v3_length(r) < 1e-12 * v3_length(c->sky) || v3_length(c->sky) == 0)
-            perr(p, at, "camera sky is parallel to the viewing direction (look_at - location)");
+        if (v3_length(r) < 1e-12 * v3_length(c->sky) || v3_length(c->sky) == 0) {
+            /* POV-Ray warns and keeps the given right vector */
+            pwarn(p, at, "camera looks along its sky vector: the right vector is used as given");
+            r = v3_sub(cam.right, v3_scale(d, v3_dot(cam.right, d)));
+            if (v3_length(r) < 1e-12)
+                perr(p, at, "camera right, sky and viewing direction are all parallel");
+            handed = 1; /* r already carries the sign of right */
+        }
         r = v3_normalize(r);
         Vec3 u = v3_normalize(v3_cross(d, r));
         cam.direction = v3_scale(d, dl);
@@ -1748,6 +1794,7 @@ static void parse_declare(Parser *p, const Token *at, bool local)
         case KW_INTERIOR:
             tmp.kind = SYM_INTERIOR;
             tmp.u.interior = keep_alloc(p, sizeof(Interior));
+            tmp.u.interior->ior = 1.0;
             parse_interior(p, tmp.u.interior);
             break;
         case KW_MEDIA:
@@ -1801,6 +1848,14 @@ static void parse_declare(Parser *p, const Token *at, bool local)
     (void)is_string; /* strings, like objects, need no ';' */
     if (!accept(p, TK_SEMI) && needs_semicolon) {
         Token after = *peek(p);
+        bool op = after.kind == TK_LT || after.kind == TK_LE || after.kind == TK_GT ||
+                  after.kind == TK_GE || after.kind == TK_EQ || after.kind == TK_NE ||
+                  after.kind == TK_AMP || after.kind == TK_BAR || after.kind == TK_QUESTION;
+        if (op)
+            perr(p, &after,
+                 "%s outside parentheses: comparisons, '&', '|' and '?' need them in POV-Ray's "
+                 "language, as in (a < b)",
+                 describe(p, &after));
         if (p->version >= 3.5)
             perr(p, &after,
                  "';' expected after '%s %s = ...' (a float, vector or colour "
@@ -1909,7 +1964,9 @@ static void parse_statements(Parser *p, TopLevel *top)
             default: {
                 Object *o = list_push(p, &top->objects, &at);
                 if (parse_object(p, o)) {
+                    /* textures and hollow flow down the finished tree, as in POV-Ray */
                     fill_texture(o, &p->default_texture);
+                    inherit_hollow(o, false, false);
                     warn_hidden_media(p, o, &at);
                     continue;
                 }
@@ -1997,6 +2054,10 @@ static Scene *parse_source(const Source *src, const ParseOptions *opt)
     p->default_texture = default_texture();
     p->scene->assumed_gamma = 1.0;
     p->scene->max_trace_level = 5;
+    /* an input may copy objects exponentially (unions of unions of declared unions): bound
+     * the memory so such a scene gets a message, not the machine's whole memory */
+    p->scene->arena.limit = (size_t)MAX_SCENE_MIB << 20;
+    p->tmp.limit = (size_t)MAX_SCENE_MIB << 20;
     Scene *result = NULL;
     if (setjmp(p->fail) == 0) {
         parse_all(p, src);

@@ -110,8 +110,9 @@ typedef struct NodeList {
 static void parse_args(Parser *p, NodeList *list, const char *fname)
 {
     Token open = expect(p, TK_LPAREN, fname);
-    bool saved = p->no_gt;
+    bool saved = p->no_gt, saved_parens = p->in_parens;
     p->no_gt = false;
+    p->in_parens = true;
     list->n = 0;
     if (!accept(p, TK_RPAREN)) {
         do {
@@ -125,6 +126,7 @@ static void parse_args(Parser *p, NodeList *list, const char *fname)
                  describe(p, t));
     }
     p->no_gt = saved;
+    p->in_parens = saved_parens;
 }
 
 static Node *list_node(Parser *p, NodeKind kind, const Token *tok, const NodeList *list)
@@ -319,12 +321,11 @@ static Node *parse_colour_node(Parser *p, Token *first)
     }
     NodeList mods = {.n = 0};
     for (;;) {
-        Token *m = next(p);
+        Token *m = lookahead(p);
         int c = m->kind == TK_KEYWORD ? colour_component(m->kw) : -1;
-        if (c < 0) {
-            unget(p);
+        if (c < 0)
             break;
-        }
+        m = next(p);
         Node *mod = new_node(p, N_COLOUR_MOD, m, 1);
         mod->op = c;
         set_kid(mod, 0, parse_sum(p));
@@ -351,10 +352,12 @@ static Node *parse_primary(Parser *p)
     case TK_NUMBER:
         return const_node(p, &tok, val_float(t->num));
     case TK_LPAREN: {
-        bool saved = p->no_gt;
+        bool saved = p->no_gt, saved_parens = p->in_parens;
         p->no_gt = false;
+        p->in_parens = true;
         Node *inner = parse_expr_level(p);
         p->no_gt = saved;
+        p->in_parens = saved_parens;
         Token *c = next(p);
         if (c->kind != TK_RPAREN)
             perr(p, c, "')' expected (to close '(' at line %d), found %s", tok.line,
@@ -363,8 +366,9 @@ static Node *parse_primary(Parser *p)
         return inner;
     }
     case TK_LT: {
-        bool saved = p->no_gt;
+        bool saved = p->no_gt, saved_parens = p->in_parens;
         p->no_gt = true;
+        p->in_parens = false; /* a component is a sum unless it has parentheses of its own */
         NodeList comps = {.n = 0};
         do {
             if (comps.n == 5)
@@ -372,6 +376,7 @@ static Node *parse_primary(Parser *p)
             comps.item[comps.n++] = parse_expr_level(p);
         } while (accept(p, TK_COMMA));
         p->no_gt = saved;
+        p->in_parens = saved_parens;
         Token *c = next(p);
         if (c->kind != TK_GT)
             perr(p, c, "'>' expected (to close '<' at line %d), found %s", tok.line,
@@ -531,7 +536,7 @@ static Node *parse_postfix(Parser *p)
         set_kid(mem, 0, n);
         n = mem;
     }
-    if (peek(p)->kind == TK_CARET)
+    if (lookahead(p)->kind == TK_CARET)
         perr(p, &p->tok, "'^' is not an operator in POV-Ray's language: write pow(a, b)");
     return n;
 }
@@ -571,12 +576,10 @@ static Node *parse_product(Parser *p)
 {
     Node *a = parse_unary(p);
     for (;;) {
-        Token *t = next(p);
-        if (t->kind != TK_STAR && t->kind != TK_SLASH) {
-            unget(p);
+        Token *t = lookahead(p);
+        if (t->kind != TK_STAR && t->kind != TK_SLASH)
             return a;
-        }
-        Token op = *t;
+        Token op = *next(p);
         a = binary(p, &op, a, parse_unary(p));
     }
 }
@@ -587,13 +590,12 @@ static Node *parse_sum(Parser *p)
     enter_level(p);
     Node *a = parse_product(p);
     for (;;) {
-        Token *t = next(p);
+        Token *t = lookahead(p);
         if (t->kind != TK_PLUS && t->kind != TK_MINUS) {
-            unget(p);
             leave_level(p);
             return a;
         }
-        Token op = *t;
+        Token op = *next(p);
         a = binary(p, &op, a, parse_product(p));
     }
 }
@@ -603,14 +605,12 @@ static Node *parse_rel(Parser *p)
 {
     Node *a = parse_sum(p);
     for (;;) {
-        Token *t = next(p);
+        Token *t = lookahead(p);
         bool is_rel = t->kind == TK_LT || t->kind == TK_LE || t->kind == TK_EQ ||
                       t->kind == TK_NE || t->kind == TK_GE || (t->kind == TK_GT && !p->no_gt);
-        if (!is_rel) {
-            unget(p);
+        if (!is_rel)
             return a;
-        }
-        Token op = *t;
+        Token op = *next(p);
         a = binary(p, &op, a, parse_sum(p));
     }
 }
@@ -633,12 +633,10 @@ static Node *parse_or(Parser *p)
     if (!p->fn) {
         Node *a = parse_rel(p);
         for (;;) {
-            Token *t = next(p);
-            if (t->kind != TK_AMP && t->kind != TK_BAR) {
-                unget(p);
+            Token *t = lookahead(p);
+            if (t->kind != TK_AMP && t->kind != TK_BAR)
                 return a;
-            }
-            Token op = *t;
+            Token op = *next(p);
             a = binary(p, &op, a, parse_rel(p));
         }
     }
@@ -650,9 +648,13 @@ static Node *parse_or(Parser *p)
     return a;
 }
 
-/* expr -> or ['?' expr ':' expr] */
+/* expr -> or ['?' expr ':' expr]   inside parentheses and function bodies
+ * expr -> sum                      elsewhere, as POV-Ray reads it */
+/* So `light_source { <0,0,-9> <1,1,1> }` is a position and a colour, not a comparison. */
 static Node *parse_expr_level(Parser *p)
 {
+    if (!p->in_parens && !p->fn)
+        return parse_sum(p);
     enter_level(p);
     Node *c = parse_or(p);
     if (accept(p, TK_QUESTION)) {
@@ -1074,7 +1076,7 @@ static void compile_node(Parser *p, ProgramBuilder *b, Node *n, const int *slot_
         }
         break;
     case N_USERCALL: {
-        int slots[64];
+        int slots[64], first_free = pb_slot_mark(b);
         for (int i = 0; i < n->n; i++) {
             compile_node(p, b, n->kids[i], slot_map);
             slots[i] = pb_new_slot(b);
@@ -1082,6 +1084,7 @@ static void compile_node(Parser *p, ProgramBuilder *b, Node *n, const int *slot_
             emit(p, n, pb_emit(b, OP_STORE, slots[i]));
         }
         compile_node(p, b, n->func->body, slots);
+        pb_slot_release(b, first_free); /* the call's temporaries are free again */
     } break;
     default:
         perr(p, &n->start,

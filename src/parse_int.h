@@ -130,7 +130,8 @@ typedef struct Parser {
     int level;      /* nesting of recursive rules */
     int expr_depth; /* recursion of constant evaluation and function compilation */
     FnContext *fn;
-    bool no_gt; /* inside '<...>': '>' closes the vector instead of comparing */
+    bool no_gt;     /* inside '<...>': '>' closes the vector instead of comparing */
+    bool in_parens; /* comparisons, logic and ?: are read only inside parentheses */
     double version;
     Texture default_texture;
 } Parser;
@@ -143,6 +144,9 @@ Token *next(Parser *p);
 void unget(Parser *p); /* next() returns the current token again */
 void push_token(Parser *p, const Token *t);
 Token *peek(Parser *p);
+/* The next token, left to be read again; a directive standing there has not run yet (it runs
+ * when next() takes it), so lookahead never executes what follows a value. */
+Token *lookahead(Parser *p);
 bool accept(Parser *p, TokKind kind);
 bool accept_kw(Parser *p, Keyword kw);
 Token expect(Parser *p, TokKind kind, const char *context);

@@ -58,8 +58,22 @@ t "unknown option" 2 "$NULLRAY" --frobnicate good.nsc
 has cli.err "unknown option '--frobnicate'"
 t "bad width" 2 "$NULLRAY" -W 0 good.nsc
 t "two scene files" 2 "$NULLRAY" --check good.nsc bad.nsc
-t "rendering is not there yet" 1 "$NULLRAY" good.nsc -o out.exr
-has cli.err "rendering is not implemented yet"
+t "render a tiny image with --stats" 0 "$NULLRAY" good.nsc -o tiny.exr -W 8 -H 6 -s 2 --stats
+has cli.out "spp=2 paths=96 "
+has cli.out "majorant_violations=0 nan_discarded=0"
+t "compare an image with itself" 0 "$NULLRAY" compare tiny.exr tiny.exr
+has cli.out "rmse=0 relmse=0"
+t "the default output is the scene's name with .png" 0 "$NULLRAY" good.nsc -W 4 -H 4 -s 1 -q
+[ -s good.png ] || { echo "FAIL: good.png not written"; fail=1; }
+rm -f tiny.exr good.png
+t "unknown integrator" 2 "$NULLRAY" good.nsc --integrator fancy
+has cli.err "--integrator takes mis, uni, nee or single, not 'fancy'"
+t "compare needs two images" 2 "$NULLRAY" compare only-one.exr
+t "compare of a missing file" 2 "$NULLRAY" compare missing-a.exr missing-b.exr
+mkdir -p blocked.png
+t "a failed write is status 1" 1 "$NULLRAY" good.nsc -o blocked.png -W 4 -H 4 -s 1 -q
+[ -d blocked.png ] || { echo "FAIL: blocked.png was replaced"; fail=1; }
+rmdir blocked.png
 
 mkdir -p lib
 printf '#declare LibRadius = 2;\n' > lib/mylib.inc

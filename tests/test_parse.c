@@ -295,6 +295,56 @@ static void standard_colors_inc_loads(void **state)
     scene_free(s);
 }
 
+/* What review against the real POV-Ray showed: members of a declared union take the texture
+ * and hollow given when it is used; a second interior adds media; a light's colour may follow
+ * its position without a comma; a lookahead never runs the next directive early. */
+static void pov_ray_semantics_of_reuse(void **state)
+{
+    (void)state;
+    Scene *s = parse_ok(
+        "#declare U = union { sphere { 0, 1 } sphere { x, 1 } pigment { rgb <1, 0, 0> } }\n"
+        "object { U pigment { rgb <0, 1, 0> } }\n"
+        "#declare H = union { box { -1, 1 } hollow off }\n"
+        "object { H hollow }\n"
+        "#declare O = box { -1, 1 hollow interior { ior 1.5 media { emission 0.1 } } }\n"
+        "object { O interior { media { emission 0.2 } } }\n"
+        "light_source { <0, 0, -10> <1, 0.5, 0.25> }\n"
+        "#version 3.1\n#declare A = 1\n#declare A = 2;\n"
+        "sphere { 0, A }\n");
+    assert_close(s->objects[0].children[0].texture.pigment.colour[0].g, 1);
+    assert_close(s->objects[0].children[1].texture.pigment.colour[0].r, 0);
+    assert_true(s->objects[1].children[0].hollow);
+    assert_int_equal(s->objects[2].interior.n_media, 2);
+    assert_close(s->objects[2].interior.ior, 1.5);
+    assert_close(s->objects[2].interior.media[1].emission.r, 0.2);
+    assert_vec(s->lights[0].position, 0, 0, -10);
+    assert_close(s->lights[0].colour.g, 0.5);
+    assert_close(s->objects[3].shape.sphere.radius, 2);
+    scene_free(s);
+}
+
+static void include_guards_allow_reentry(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/nullray-guard-XXXXXX";
+    assert_non_null(mkdtemp(dir));
+    char path[512];
+    snprintf(path, sizeof path, "%s/ga.inc", dir);
+    write_text(path, "#ifndef (GA_INC)\n#declare GA_INC = 1;\n#include \"gb.inc\"\n#end\n");
+    snprintf(path, sizeof path, "%s/gb.inc", dir);
+    write_text(path, "#include \"ga.inc\"\n#declare GB = 1;\n");
+    snprintf(path, sizeof path, "%s/scene.nsc", dir);
+    write_text(path, "#include \"ga.inc\"\nsphere { 0, GB + GA_INC }\n");
+    ParseOptions opt = {0};
+    Scene *s = parse_file(path, &opt);
+    assert_non_null(s);
+    assert_close(s->objects[0].shape.sphere.radius, 2);
+    scene_free(s);
+    char cmd[600];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    assert_int_equal(system(cmd), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -308,6 +358,8 @@ int main(void)
         cmocka_unit_test(conditionals),
         cmocka_unit_test(includes_search_and_scope),
         cmocka_unit_test(standard_colors_inc_loads),
+        cmocka_unit_test(pov_ray_semantics_of_reuse),
+        cmocka_unit_test(include_guards_allow_reentry),
     };
     return cmocka_run_group_tests_name("parse", tests, NULL, NULL);
 }

@@ -1,0 +1,201 @@
+/* geometry.c: ray intersection and containment for the four primitive shapes (see
+ * geometry.h). Rays are taken into object space with the inverse transform; t stays a world
+ * distance because the object-space direction is not renormalised. Never shades, never
+ * allocates. */
+#include "config.h"
+
+#include "geometry.h"
+
+#include <float.h>
+#include <math.h>
+
+/* Roots of a t^2 + 2 b t + c = 0 in ascending order; false if none. */
+static bool solve_quadratic(double a, double b, double c, double *t0, double *t1)
+{
+    double disc = b * b - a * c;
+    if (disc < 0 || a == 0)
+        return false;
+    double s = sqrt(disc);
+    /* the stable form: no cancellation between -b and s */
+    double q = b > 0 ? -(b + s) : -(b - s);
+    double r0 = q / a, r1 = q != 0 ? c / q : r0;
+    *t0 = fmin(r0, r1);
+    *t1 = fmax(r0, r1);
+    return true;
+}
+
+/* Object-space hit: the smallest t in (t_min, t_max) and the object-space normal. */
+static bool local_hit(const Object *o, Vec3 ro, Vec3 rd, double t_min, double t_max, double *t_out,
+                      Vec3 *n_out)
+{
+    double best = t_max;
+    Vec3 n = {0, 0, 0};
+    switch (o->kind) {
+    case OBJECT_SPHERE: {
+        Vec3 oc = v3_sub(ro, o->shape.sphere.center);
+        double r = o->shape.sphere.radius, t0, t1;
+        if (!solve_quadratic(v3_dot(rd, rd), v3_dot(oc, rd), v3_dot(oc, oc) - r * r, &t0, &t1))
+            return false;
+        double t = t0 > t_min ? t0 : t1;
+        if (!(t > t_min && t < best))
+            return false;
+        best = t;
+        n = v3_sub(v3_add(ro, v3_scale(rd, t)), o->shape.sphere.center);
+    } break;
+    case OBJECT_BOX: {
+        const double lo[3] = {o->shape.box.lo.x, o->shape.box.lo.y, o->shape.box.lo.z};
+        const double hi[3] = {o->shape.box.hi.x, o->shape.box.hi.y, o->shape.box.hi.z};
+        const double org[3] = {ro.x, ro.y, ro.z}, dir[3] = {rd.x, rd.y, rd.z};
+        double t_near = -INFINITY, t_far = INFINITY;
+        int axis_near = 0, axis_far = 0;
+        for (int i = 0; i < 3; i++) {
+            if (dir[i] == 0) {
+                if (org[i] < lo[i] || org[i] > hi[i])
+                    return false;
+                continue;
+            }
+            double ta = (lo[i] - org[i]) / dir[i], tb = (hi[i] - org[i]) / dir[i];
+            if (ta > tb) {
+                double tmp = ta;
+                ta = tb;
+                tb = tmp;
+            }
+            if (ta > t_near)
+                t_near = ta, axis_near = i;
+            if (tb < t_far)
+                t_far = tb, axis_far = i;
+        }
+        if (t_near > t_far)
+            return false;
+        int axis;
+        double t;
+        if (t_near > t_min)
+            t = t_near, axis = axis_near;
+        else
+            t = t_far, axis = axis_far;
+        if (!(t > t_min && t < best))
+            return false;
+        best = t;
+        double c[3] = {0, 0, 0};
+        double pa = (axis == 0 ? ro.x : axis == 1 ? ro.y : ro.z) + t * dir[axis];
+        c[axis] = fabs(pa - hi[axis]) < fabs(pa - lo[axis]) ? 1 : -1;
+        n = v3(c[0], c[1], c[2]);
+    } break;
+    case OBJECT_PLANE: {
+        Vec3 pn = o->shape.plane.normal;
+        double denom = v3_dot(pn, rd);
+        if (denom == 0)
+            return false;
+        double t = (o->shape.plane.offset - v3_dot(pn, ro)) / denom;
+        if (!(t > t_min && t < best))
+            return false;
+        best = t;
+        n = pn;
+    } break;
+    case OBJECT_CYLINDER: {
+        Vec3 base = o->shape.cylinder.base, axis = v3_sub(o->shape.cylinder.cap, base);
+        double len = v3_length(axis), r = o->shape.cylinder.radius;
+        Vec3 a = v3_scale(axis, 1.0 / len);
+        Vec3 oc = v3_sub(ro, base);
+        /* side: components perpendicular to the axis */
+        Vec3 dp = v3_sub(rd, v3_scale(a, v3_dot(rd, a)));
+        Vec3 op = v3_sub(oc, v3_scale(a, v3_dot(oc, a)));
+        double t0, t1;
+        bool found = false;
+        if (solve_quadratic(v3_dot(dp, dp), v3_dot(op, dp), v3_dot(op, op) - r * r, &t0, &t1)) {
+            double ts[2] = {t0, t1};
+            for (int i = 0; i < 2; i++) {
+                double h = v3_dot(oc, a) + ts[i] * v3_dot(rd, a);
+                if (ts[i] > t_min && ts[i] < best && h >= 0 && h <= len) {
+                    best = ts[i];
+                    n = v3_add(op, v3_scale(dp, ts[i]));
+                    found = true;
+                    break;
+                }
+            }
+        }
+        if (!o->shape.cylinder.open) {
+            double da = v3_dot(rd, a);
+            if (da != 0) {
+                for (int cap = 0; cap < 2; cap++) {
+                    double t = ((cap ? len : 0) - v3_dot(oc, a)) / da;
+                    if (!(t > t_min && t < best))
+                        continue;
+                    Vec3 q = v3_add(oc, v3_scale(rd, t));
+                    Vec3 qp = v3_sub(q, v3_scale(a, v3_dot(q, a)));
+                    if (v3_dot(qp, qp) <= r * r) {
+                        best = t;
+                        n = cap ? a : v3_scale(a, -1);
+                        found = true;
+                    }
+                }
+            }
+        }
+        if (!found)
+            return false;
+    } break;
+    case OBJECT_UNION:
+        return false;
+    }
+    *t_out = best;
+    *n_out = n;
+    return true;
+}
+
+bool geometry_intersect(const Prim *prims, int n_prims, const Ray *ray, double t_min, double t_max,
+                        Hit *hit)
+{
+    bool found = false;
+    double best = t_max;
+    for (int i = 0; i < n_prims; i++) {
+        const Object *o = prims[i].object;
+        Vec3 ro = affine_point(&o->xform.inv, ray->o);
+        Vec3 rd = affine_vector(&o->xform.inv, ray->d);
+        double t;
+        Vec3 n;
+        if (local_hit(o, ro, rd, t_min, best, &t, &n)) {
+            best = t;
+            found = true;
+            hit->t = t;
+            hit->prim = i;
+            /* normals transform with the inverse transpose */
+            const Affine *m = &o->xform.inv;
+            Vec3 nw = v3(m->m[0][0] * n.x + m->m[1][0] * n.y + m->m[2][0] * n.z,
+                         m->m[0][1] * n.x + m->m[1][1] * n.y + m->m[2][1] * n.z,
+                         m->m[0][2] * n.x + m->m[1][2] * n.y + m->m[2][2] * n.z);
+            hit->n = v3_normalize(nw);
+        }
+    }
+    if (found)
+        hit->p = v3_add(ray->o, v3_scale(ray->d, hit->t));
+    return found;
+}
+
+bool geometry_inside(const Prim *prim, Vec3 pw)
+{
+    const Object *o = prim->object;
+    Vec3 p = affine_point(&o->xform.inv, pw);
+    switch (o->kind) {
+    case OBJECT_SPHERE: {
+        Vec3 d = v3_sub(p, o->shape.sphere.center);
+        return v3_dot(d, d) < o->shape.sphere.radius * o->shape.sphere.radius;
+    }
+    case OBJECT_BOX:
+        return p.x > o->shape.box.lo.x && p.x < o->shape.box.hi.x && p.y > o->shape.box.lo.y &&
+               p.y < o->shape.box.hi.y && p.z > o->shape.box.lo.z && p.z < o->shape.box.hi.z;
+    case OBJECT_PLANE:
+        return v3_dot(o->shape.plane.normal, p) < o->shape.plane.offset;
+    case OBJECT_CYLINDER: {
+        Vec3 axis = v3_sub(o->shape.cylinder.cap, o->shape.cylinder.base);
+        double len = v3_length(axis);
+        Vec3 a = v3_scale(axis, 1.0 / len), q = v3_sub(p, o->shape.cylinder.base);
+        double h = v3_dot(q, a);
+        Vec3 qp = v3_sub(q, v3_scale(a, h));
+        return h > 0 && h < len &&
+               v3_dot(qp, qp) < o->shape.cylinder.radius * o->shape.cylinder.radius;
+    }
+    case OBJECT_UNION:
+        return false;
+    }
+    return false;
+}

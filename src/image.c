@@ -1,0 +1,950 @@
+/* image.c: see image.h. Image memory, the three writers behind one safe-replace step, the two
+ * readers behind one sniff of the first bytes, and the comparison the tests rely on.
+ *
+ * Must never print, exit, or leave a half-written file under the caller's name: every failure
+ * is a message in the caller's buffer and a temporary file removed. Reading treats every file
+ * as untrusted: sizes from a header are checked against IMAGE_MAX_PIXELS and the file's length
+ * before anything is allocated or copied. */
+#include "config.h"
+
+#include "image.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <unistd.h>
+
+#include <openexr.h>
+#include <png.h>
+
+static void set_err(char *err, size_t err_size, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+
+static void set_err(char *err, size_t err_size, const char *fmt, ...)
+{
+    if (!err || err_size == 0)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(err, err_size, fmt, ap);
+    va_end(ap);
+}
+
+/* ---------------------------------------------------------------- memory */
+
+Image *image_new(int width, int height, int with_variance)
+{
+    if (width < 1 || height < 1 || (int64_t)width * height > IMAGE_MAX_PIXELS)
+        return NULL;
+    size_t n = (size_t)width * (size_t)height * 3;
+    Image *img = calloc(1, sizeof *img);
+    if (!img)
+        return NULL;
+    img->width = width;
+    img->height = height;
+    img->rgb = calloc(n, sizeof *img->rgb);
+    if (with_variance)
+        img->variance = calloc(n, sizeof *img->variance);
+    if (!img->rgb || (with_variance && !img->variance)) {
+        image_free(img);
+        return NULL;
+    }
+    return img;
+}
+
+void image_free(Image *img)
+{
+    if (!img)
+        return;
+    free(img->rgb);
+    free(img->variance);
+    free(img);
+}
+
+static size_t value_count(const Image *img)
+{
+    return (size_t)img->width * (size_t)img->height * 3;
+}
+
+/* ---------------------------------------------------------------- float bytes */
+
+/* PFM stores IEEE floats in either byte order; going through uint32_t with shifts makes the
+ * code the same on any host, with no endianness test to get wrong. */
+static float float_from_bytes(const unsigned char *b, int little_endian)
+{
+    uint32_t u =
+        little_endian
+            ? (uint32_t)b[0] | (uint32_t)b[1] << 8 | (uint32_t)b[2] << 16 | (uint32_t)b[3] << 24
+            : (uint32_t)b[3] | (uint32_t)b[2] << 8 | (uint32_t)b[1] << 16 | (uint32_t)b[0] << 24;
+    float f;
+    memcpy(&f, &u, sizeof f);
+    return f;
+}
+
+static void float_to_little_endian(float f, unsigned char *b)
+{
+    uint32_t u;
+    memcpy(&u, &f, sizeof u);
+    b[0] = (unsigned char)u;
+    b[1] = (unsigned char)(u >> 8);
+    b[2] = (unsigned char)(u >> 16);
+    b[3] = (unsigned char)(u >> 24);
+}
+
+/* ---------------------------------------------------------------- safe replace */
+
+typedef enum FileFormat { FORMAT_UNKNOWN, FORMAT_EXR, FORMAT_PNG, FORMAT_PFM } FileFormat;
+
+static FileFormat format_from_name(const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    const char *dot = strrchr(slash ? slash + 1 : path, '.');
+    if (!dot)
+        return FORMAT_UNKNOWN;
+    if (strcasecmp(dot, ".exr") == 0)
+        return FORMAT_EXR;
+    if (strcasecmp(dot, ".png") == 0)
+        return FORMAT_PNG;
+    if (strcasecmp(dot, ".pfm") == 0)
+        return FORMAT_PFM;
+    return FORMAT_UNKNOWN;
+}
+
+typedef struct TempFile {
+    char *path;
+    FILE *fp;
+} TempFile;
+
+/* A new file beside target, ".NAME.PID-N.tmp": in the same folder so that the final rename()
+ * is atomic (a rename never crosses file systems), hidden so that a listing during a long
+ * write shows no half image, and created with O_EXCL so that two writers never share one.
+ * Mode 0666 lets the umask decide, as it would for any new file. */
+static int temp_create(TempFile *t, const char *target, char *err, size_t err_size)
+{
+    const char *slash = strrchr(target, '/');
+    int dir_len = slash ? (int)(slash - target) + 1 : 0;
+    size_t cap = strlen(target) + 48;
+    t->fp = NULL;
+    t->path = malloc(cap);
+    if (!t->path) {
+        set_err(err, err_size, "cannot write '%s': out of memory", target);
+        return -1;
+    }
+    int saved_errno = 0;
+    for (int attempt = 0; attempt < 100; attempt++) {
+        snprintf(t->path, cap, "%.*s.%s.%ld-%d.tmp", dir_len, target, target + dir_len,
+                 (long)getpid(), attempt);
+        int fd = open(t->path, O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+        if (fd >= 0) {
+            t->fp = fdopen(fd, "wb");
+            if (t->fp)
+                return 0;
+            saved_errno = errno;
+            close(fd);
+            unlink(t->path);
+            break;
+        }
+        saved_errno = errno;
+        if (errno != EEXIST)
+            break;
+    }
+    set_err(err, err_size, "cannot write '%s': %s", target, strerror(saved_errno));
+    free(t->path);
+    t->path = NULL;
+    return -1;
+}
+
+static void temp_discard(TempFile *t)
+{
+    if (t->fp)
+        fclose(t->fp);
+    unlink(t->path);
+    free(t->path);
+    t->fp = NULL;
+    t->path = NULL;
+}
+
+/* Flushed and synced before the rename: after a crash the name must hold either the old file
+ * or the whole new one, never an empty file that the rename got to disk before the data. */
+static int temp_commit(TempFile *t, const char *target, char *err, size_t err_size)
+{
+    int saved_errno = 0;
+    errno = 0; /* ferror() sets no errno: a stale one must not name the wrong cause */
+    if (fflush(t->fp) != 0 || ferror(t->fp) || fsync(fileno(t->fp)) != 0)
+        saved_errno = errno ? errno : EIO;
+    if (fclose(t->fp) != 0 && !saved_errno)
+        saved_errno = errno;
+    t->fp = NULL;
+    if (!saved_errno && rename(t->path, target) != 0) {
+        saved_errno = errno;
+        set_err(err, err_size, "cannot replace '%s': %s", target, strerror(saved_errno));
+        temp_discard(t);
+        return -1;
+    }
+    if (saved_errno) {
+        set_err(err, err_size, "cannot write '%s': %s", target, strerror(saved_errno));
+        temp_discard(t);
+        return -1;
+    }
+    free(t->path);
+    t->path = NULL;
+    return 0;
+}
+
+/* ---------------------------------------------------------------- OpenEXR, shared */
+
+/* The file as the OpenEXR callbacks see it: our descriptor, so that the same safe-replace step
+ * serves every format, and errno of the first failing call, so that a message can say why
+ * ("File too large") and not only that the write failed. */
+typedef struct ExrStream {
+    int fd;
+    int64_t size; /* -1 when unknown */
+    int saved_errno;
+} ExrStream;
+
+static int64_t exr_stream_write(exr_const_context_t ctxt, void *user, const void *buffer,
+                                uint64_t size, uint64_t offset,
+                                exr_stream_error_func_ptr_t error_cb)
+{
+    (void)ctxt;
+    (void)error_cb;
+    ExrStream *s = user;
+    const unsigned char *p = buffer;
+    uint64_t done = 0;
+    while (done < size) {
+        ssize_t n = pwrite(s->fd, p + done, (size_t)(size - done), (off_t)(offset + done));
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n <= 0) {
+            if (!s->saved_errno)
+                s->saved_errno = n < 0 ? errno : EIO;
+            return -1;
+        }
+        done += (uint64_t)n;
+    }
+    return (int64_t)done;
+}
+
+/* A short count at the end of the file is allowed: the library asks for more than it needs
+ * near the end and checks sizes itself. */
+static int64_t exr_stream_read(exr_const_context_t ctxt, void *user, void *buffer, uint64_t size,
+                               uint64_t offset, exr_stream_error_func_ptr_t error_cb)
+{
+    (void)ctxt;
+    (void)error_cb;
+    ExrStream *s = user;
+    unsigned char *p = buffer;
+    uint64_t done = 0;
+    while (done < size) {
+        ssize_t n = pread(s->fd, p + done, (size_t)(size - done), (off_t)(offset + done));
+        if (n < 0 && errno == EINTR)
+            continue;
+        if (n < 0) {
+            if (!s->saved_errno)
+                s->saved_errno = errno;
+            return -1;
+        }
+        if (n == 0)
+            break;
+        done += (uint64_t)n;
+    }
+    return (int64_t)done;
+}
+
+static int64_t exr_stream_size(exr_const_context_t ctxt, void *user)
+{
+    (void)ctxt;
+    return ((ExrStream *)user)->size;
+}
+
+/* The C core prints to stderr unless given a handler, and image.c never prints. The handler
+ * gets no user pointer, and asking the context for one from inside it can deadlock in
+ * versions that hold the context's lock while reporting, so the messages are dropped and the
+ * caller's message is built from the result code and the step that failed. */
+static void exr_quiet(exr_const_context_t ctxt, exr_result_t code, const char *msg)
+{
+    (void)ctxt;
+    (void)code;
+    (void)msg;
+}
+
+static exr_context_initializer_t exr_initializer(ExrStream *stream)
+{
+    exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+    init.error_handler_fn = exr_quiet;
+    init.user_data = stream;
+    init.read_fn = exr_stream_read;
+    init.size_fn = exr_stream_size;
+    init.write_fn = exr_stream_write;
+    return init;
+}
+
+static void exr_message(char *err, size_t err_size, const char *verb, const char *path,
+                        const char *step, exr_result_t rv, const ExrStream *stream)
+{
+    if (stream->saved_errno)
+        set_err(err, err_size, "cannot %s '%s': %s: %s", verb, path, step,
+                strerror(stream->saved_errno));
+    else
+        set_err(err, err_size, "cannot %s '%s': %s: %s", verb, path, step,
+                exr_get_default_error_message(rv));
+}
+
+/* The channels nullray writes and reads, and where each lives in an Image. The C core stores
+ * channels sorted by name (B, G, R, ...) whatever order they were added in, so the pipelines
+ * are always matched by name, never by index. */
+static const struct {
+    const char *name;
+    int is_variance;
+    int component;
+} EXR_CHANNELS[] = {
+    {"R", 0, 0},          {"G", 0, 1},          {"B", 0, 2},
+    {"variance.R", 1, 0}, {"variance.G", 1, 1}, {"variance.B", 1, 2},
+};
+enum { EXR_N_CHANNELS = sizeof EXR_CHANNELS / sizeof EXR_CHANNELS[0] };
+
+static int exr_channel_index(const char *name)
+{
+    for (int i = 0; i < EXR_N_CHANNELS; i++)
+        if (strcmp(EXR_CHANNELS[i].name, name) == 0)
+            return i;
+    return -1;
+}
+
+/* ---------------------------------------------------------------- OpenEXR, write */
+
+static const float *exr_source(const Image *img, const char *name)
+{
+    int i = exr_channel_index(name);
+    if (i < 0)
+        return NULL;
+    const float *layer = EXR_CHANNELS[i].is_variance ? img->variance : img->rgb;
+    return layer ? layer + EXR_CHANNELS[i].component : NULL;
+}
+
+static int write_exr(const Image *img, int fd, const char *path, char *err, size_t err_size)
+{
+    const int w = img->width, h = img->height;
+    const int32_t pixel_stride = 3 * (int32_t)sizeof(float);
+    if (w > INT32_MAX / pixel_stride) {
+        set_err(err, err_size, "cannot write '%s': %d pixels is too wide for one OpenEXR line",
+                path, w);
+        return -1;
+    }
+    ExrStream stream = {fd, -1, 0};
+    exr_context_initializer_t init = exr_initializer(&stream);
+    exr_context_t ctx = NULL;
+    exr_encode_pipeline_t enc = EXR_ENCODE_PIPELINE_INITIALIZER;
+    int have_enc = 0, part = 0;
+    int32_t lines = 0;
+    const char *step = "opening";
+    /* EXR_WRITE_FILE_DIRECTLY: our write_fn writes to the temporary file, so the library's
+     * own temporary-file mode has nothing to do. */
+    exr_result_t rv = exr_start_write(&ctx, path, EXR_WRITE_FILE_DIRECTLY, &init);
+    if (rv != EXR_ERR_SUCCESS)
+        goto done;
+    step = "header";
+    rv = exr_add_part(ctx, "rgb", EXR_STORAGE_SCANLINE, &part);
+    if (rv == EXR_ERR_SUCCESS)
+        rv = exr_initialize_required_attr_simple(ctx, part, w, h, EXR_COMPRESSION_ZIP);
+    for (int i = 0; i < EXR_N_CHANNELS && rv == EXR_ERR_SUCCESS; i++) {
+        if (EXR_CHANNELS[i].is_variance && !img->variance)
+            continue;
+        /* the perceptual flag steers only the lossy B44 codecs; colour is "logarithmic"
+         * (perceptual) by OpenEXR's convention, a variance is plain data */
+        rv = exr_add_channel(ctx, part, EXR_CHANNELS[i].name, EXR_PIXEL_FLOAT,
+                             EXR_CHANNELS[i].is_variance ? EXR_PERCEPTUALLY_LINEAR
+                                                         : EXR_PERCEPTUALLY_LOGARITHMIC,
+                             1, 1);
+    }
+    if (rv == EXR_ERR_SUCCESS)
+        rv = exr_write_header(ctx);
+    if (rv == EXR_ERR_SUCCESS)
+        rv = exr_get_scanlines_per_chunk(ctx, part, &lines);
+    if (rv != EXR_ERR_SUCCESS)
+        goto done;
+    step = "pixels";
+    for (int y = 0; y < h; y += lines) {
+        exr_chunk_info_t ci;
+        rv = exr_write_scanline_chunk_info(ctx, part, y, &ci);
+        if (rv != EXR_ERR_SUCCESS)
+            goto done;
+        if (have_enc) {
+            rv = exr_encoding_update(ctx, part, &ci, &enc);
+        } else {
+            rv = exr_encoding_initialize(ctx, part, &ci, &enc);
+            have_enc = rv == EXR_ERR_SUCCESS;
+        }
+        if (rv != EXR_ERR_SUCCESS)
+            goto done;
+        for (int c = 0; c < enc.channel_count; c++) {
+            exr_coding_channel_info_t *ch = &enc.channels[c];
+            const float *src = exr_source(img, ch->channel_name);
+            if (!src) { /* cannot happen: we added every channel there is */
+                rv = EXR_ERR_INCORRECT_PART;
+                goto done;
+            }
+            ch->user_data_type = EXR_PIXEL_FLOAT;
+            ch->user_bytes_per_element = sizeof(float);
+            ch->user_pixel_stride = pixel_stride;
+            ch->user_line_stride = pixel_stride * w;
+            ch->encode_from_ptr = (const uint8_t *)(src + (size_t)ci.start_y * (size_t)w * 3);
+        }
+        if (y == 0)
+            rv = exr_encoding_choose_default_routines(ctx, part, &enc);
+        if (rv == EXR_ERR_SUCCESS)
+            rv = exr_encoding_run(ctx, part, &enc);
+        if (rv != EXR_ERR_SUCCESS)
+            goto done;
+    }
+    step = "chunk table";
+done:
+    if (have_enc)
+        exr_encoding_destroy(ctx, &enc);
+    if (ctx) {
+        /* exr_finish writes the chunk offset table, so its result matters as much as the
+         * pixels' */
+        exr_result_t finish_rv = exr_finish(&ctx);
+        if (rv == EXR_ERR_SUCCESS)
+            rv = finish_rv;
+    }
+    if (rv != EXR_ERR_SUCCESS) {
+        exr_message(err, err_size, "write", path, step, rv, &stream);
+        return -1;
+    }
+    return 0;
+}
+
+/* ---------------------------------------------------------------- OpenEXR, read */
+
+/* Where channel name goes in img, or NULL to skip it (alpha, depth, anything else). With grey
+ * set, Y fills the red slot (copied to green and blue afterwards) and R, G, B are ignored, so
+ * that a stray R beside Y cannot overwrite it. */
+static float *exr_destination(Image *img, const char *name, int grey)
+{
+    if (grey && strcmp(name, "Y") == 0)
+        return img->rgb;
+    int i = exr_channel_index(name);
+    if (i < 0 || (grey && !EXR_CHANNELS[i].is_variance))
+        return NULL;
+    float *layer = EXR_CHANNELS[i].is_variance ? img->variance : img->rgb;
+    return layer ? layer + EXR_CHANNELS[i].component : NULL;
+}
+
+static const char *exr_compression_name(exr_compression_t c)
+{
+    static const char *const names[] = {"NONE",  "RLE", "ZIPS", "ZIP",  "PIZ",
+                                        "PXR24", "B44", "B44A", "DWAA", "DWAB"};
+    return (unsigned)c < sizeof names / sizeof *names ? names[c] : "unknown";
+}
+
+/* What the header says, once checked: the data window, the rows per chunk, and which of our
+ * channels are there. */
+typedef struct ExrLayout {
+    exr_attr_box2i_t window;
+    int width, height;
+    int32_t lines;
+    exr_compression_t compression;
+    int grey;          /* no full R, G, B: Y alone fills all three */
+    int with_variance; /* variance.R, .G and .B all present */
+} ExrLayout;
+
+/* 0, or -1 with a message (when *rv is still EXR_ERR_SUCCESS) or a failed library call's code
+ * in *rv. */
+static int exr_check_header(exr_context_t ctx, const char *path, ExrLayout *lay, exr_result_t *rv,
+                            char *err, size_t err_size)
+{
+    exr_storage_t storage = EXR_STORAGE_SCANLINE;
+    const exr_attr_chlist_t *channels = NULL;
+    *rv = exr_get_storage(ctx, 0, &storage);
+    if (*rv == EXR_ERR_SUCCESS)
+        *rv = exr_get_compression(ctx, 0, &lay->compression);
+    if (*rv == EXR_ERR_SUCCESS)
+        *rv = exr_get_data_window(ctx, 0, &lay->window);
+    if (*rv == EXR_ERR_SUCCESS)
+        *rv = exr_get_channels(ctx, 0, &channels);
+    if (*rv != EXR_ERR_SUCCESS)
+        return -1;
+    /* before anything scanline-only: those calls fail on tiles with a less helpful message */
+    if (storage != EXR_STORAGE_SCANLINE) {
+        set_err(err, err_size, "cannot read '%s': only scanline OpenEXR images are read, not %s",
+                path, storage == EXR_STORAGE_TILED ? "tiled ones" : "deep data");
+        return -1;
+    }
+    /* The 3.1 C core has no DWA decoder at all (EXR_ERR_FEATURE_NOT_IMPLEMENTED deep in the
+     * first chunk); say so up front, with the way out. */
+    if (lay->compression == EXR_COMPRESSION_DWAA || lay->compression == EXR_COMPRESSION_DWAB) {
+        set_err(err, err_size,
+                "cannot read '%s': it uses %s compression, which the OpenEXR C library (3.1) "
+                "cannot decode; save it again with ZIP or PIZ compression",
+                path, exr_compression_name(lay->compression));
+        return -1;
+    }
+    *rv = exr_get_scanlines_per_chunk(ctx, 0, &lay->lines);
+    if (*rv != EXR_ERR_SUCCESS)
+        return -1;
+    const exr_attr_box2i_t *dw = &lay->window;
+    int64_t w = (int64_t)dw->max.x - dw->min.x + 1, h = (int64_t)dw->max.y - dw->min.y + 1;
+    if (w < 1 || h < 1 || w * h > IMAGE_MAX_PIXELS || w > INT32_MAX / 12 || lay->lines < 1) {
+        set_err(err, err_size, "cannot read '%s': bad or too large data window %lldx%lld", path,
+                (long long)w, (long long)h);
+        return -1;
+    }
+    lay->width = (int)w;
+    lay->height = (int)h;
+
+    int found[EXR_N_CHANNELS] = {0}, found_y = 0;
+    for (int i = 0; i < channels->num_channels; i++) {
+        const exr_attr_chlist_entry_t *e = &channels->entries[i];
+        int k = exr_channel_index(e->name.str);
+        int is_y = strcmp(e->name.str, "Y") == 0;
+        if (k < 0 && !is_y)
+            continue;
+        if (e->pixel_type != EXR_PIXEL_HALF && e->pixel_type != EXR_PIXEL_FLOAT) {
+            set_err(err, err_size,
+                    "cannot read '%s': channel %s holds 32-bit integers, not half or float", path,
+                    e->name.str);
+            return -1;
+        }
+        if (e->x_sampling != 1 || e->y_sampling != 1) {
+            set_err(err, err_size, "cannot read '%s': channel %s is subsampled", path, e->name.str);
+            return -1;
+        }
+        if (is_y)
+            found_y = 1;
+        else
+            found[k] = 1;
+    }
+    lay->grey = !(found[0] && found[1] && found[2]);
+    if (lay->grey && !found_y) {
+        set_err(err, err_size, "cannot read '%s': it has no R, G and B channels (nor Y)", path);
+        return -1;
+    }
+    lay->with_variance = found[3] && found[4] && found[5];
+    return 0;
+}
+
+/* Every chunk of the part into img, which has the layout's size. */
+static exr_result_t exr_decode_rows(exr_context_t ctx, const ExrLayout *lay, Image *img)
+{
+    const exr_attr_box2i_t *dw = &lay->window;
+    const int32_t pixel_stride = 3 * (int32_t)sizeof(float);
+    const size_t w = (size_t)lay->width;
+    exr_decode_pipeline_t dec = EXR_DECODE_PIPELINE_INITIALIZER;
+    int have_dec = 0;
+    exr_result_t rv = EXR_ERR_SUCCESS;
+    for (int64_t y = dw->min.y; y <= dw->max.y && rv == EXR_ERR_SUCCESS; y += lay->lines) {
+        exr_chunk_info_t ci;
+        rv = exr_read_scanline_chunk_info(ctx, 0, (int)y, &ci);
+        if (rv != EXR_ERR_SUCCESS)
+            break;
+        /* the decoder writes ci.height full rows from ci.start_y: both must lie inside the
+         * image, whatever the file claims */
+        if (ci.start_y < dw->min.y || ci.height < 1 || ci.width != lay->width ||
+            (int64_t)ci.start_y + ci.height - 1 > dw->max.y) {
+            rv = EXR_ERR_CORRUPT_CHUNK;
+            break;
+        }
+        if (have_dec) {
+            rv = exr_decoding_update(ctx, 0, &ci, &dec);
+        } else {
+            rv = exr_decoding_initialize(ctx, 0, &ci, &dec);
+            have_dec = rv == EXR_ERR_SUCCESS;
+        }
+        if (rv != EXR_ERR_SUCCESS)
+            break;
+        size_t row = (size_t)(ci.start_y - dw->min.y);
+        for (int c = 0; c < dec.channel_count; c++) {
+            exr_coding_channel_info_t *ch = &dec.channels[c];
+            float *dst = exr_destination(img, ch->channel_name, lay->grey);
+            if (!dst) {
+                ch->decode_to_ptr = NULL; /* skipped: alpha, depth, ... */
+                continue;
+            }
+            /* the library converts half to float when asked for 4-byte floats */
+            ch->user_data_type = EXR_PIXEL_FLOAT;
+            ch->user_bytes_per_element = sizeof(float);
+            ch->user_pixel_stride = pixel_stride;
+            ch->user_line_stride = pixel_stride * (int32_t)w;
+            ch->decode_to_ptr = (uint8_t *)(dst + row * w * 3);
+        }
+        if (y == dw->min.y)
+            rv = exr_decoding_choose_default_routines(ctx, 0, &dec);
+        if (rv == EXR_ERR_SUCCESS)
+            rv = exr_decoding_run(ctx, 0, &dec);
+    }
+    if (have_dec)
+        exr_decoding_destroy(ctx, &dec);
+    if (rv == EXR_ERR_SUCCESS && lay->grey) {
+        size_t n = w * (size_t)lay->height;
+        for (size_t i = 0; i < n; i++)
+            img->rgb[3 * i + 1] = img->rgb[3 * i + 2] = img->rgb[3 * i];
+    }
+    return rv;
+}
+
+static Image *read_exr(int fd, const char *path, char *err, size_t err_size)
+{
+    struct stat st;
+    ExrStream stream = {fd, -1, 0};
+    if (fstat(fd, &st) == 0 && S_ISREG(st.st_mode))
+        stream.size = (int64_t)st.st_size;
+    exr_context_initializer_t init = exr_initializer(&stream);
+    exr_context_t ctx = NULL;
+    ExrLayout lay = {0};
+    Image *img = NULL;
+    const char *step = "header";
+    exr_result_t rv = exr_start_read(&ctx, path, &init);
+    if (rv == EXR_ERR_SUCCESS && exr_check_header(ctx, path, &lay, &rv, err, err_size) == 0) {
+        img = image_new(lay.width, lay.height, lay.with_variance);
+        if (!img)
+            set_err(err, err_size, "cannot read '%s': out of memory for %dx%d pixels", path,
+                    lay.width, lay.height);
+        else {
+            step = "pixels";
+            rv = exr_decode_rows(ctx, &lay, img);
+        }
+    }
+    if (ctx)
+        exr_finish(&ctx);
+    if (rv == EXR_ERR_FEATURE_NOT_IMPLEMENTED)
+        set_err(err, err_size,
+                "cannot read '%s': %s compression is not implemented in the OpenEXR C library",
+                path, exr_compression_name(lay.compression));
+    else if (rv != EXR_ERR_SUCCESS)
+        exr_message(err, err_size, "read", path, step, rv, &stream);
+    if (rv != EXR_ERR_SUCCESS || !img) {
+        image_free(img);
+        return NULL;
+    }
+    return img;
+}
+
+/* ---------------------------------------------------------------- PNG */
+
+/* sRGB's transfer curve (IEC 61966-2-1), in double, rounded to nearest. Anything not above 0
+ * is black, NaN included: the comparison is false for NaN, which must never reach the cast
+ * (undefined behaviour); +Inf clamps to white like any value above 1. */
+static unsigned char srgb_byte(float linear, double scale)
+{
+    double v = (double)linear * scale;
+    if (!(v > 0.0))
+        return 0;
+    if (v >= 1.0)
+        return 255;
+    double e = v <= 0.0031308 ? 12.92 * v : 1.055 * pow(v, 1.0 / 2.4) - 0.055;
+    return (unsigned char)(e * 255.0 + 0.5);
+}
+
+static int write_png(const Image *img, FILE *fp, double exposure, const char *path, char *err,
+                     size_t err_size)
+{
+    if (!isfinite(exposure)) {
+        set_err(err, err_size, "cannot write '%s': exposure %g is not a finite number", path,
+                exposure);
+        return -1;
+    }
+    size_t n = value_count(img);
+    unsigned char *bytes = malloc(n);
+    if (!bytes) {
+        set_err(err, err_size, "cannot write '%s': out of memory", path);
+        return -1;
+    }
+    const double scale = exp2(exposure);
+    for (size_t i = 0; i < n; i++)
+        bytes[i] = srgb_byte(img->rgb[i], scale);
+
+    png_image pi;
+    memset(&pi, 0, sizeof pi);
+    pi.version = PNG_IMAGE_VERSION;
+    pi.width = (png_uint_32)img->width;
+    pi.height = (png_uint_32)img->height;
+    pi.format = PNG_FORMAT_RGB; /* 8-bit, not linear: libpng stores our bytes as sRGB */
+    errno = 0;
+    int ok = png_image_write_to_stdio(&pi, fp, 0, bytes, 0, NULL);
+    int saved_errno = errno;
+    if (!ok)
+        set_err(err, err_size, "cannot write '%s': libpng: %s%s%s", path, pi.message,
+                saved_errno ? ": " : "", saved_errno ? strerror(saved_errno) : "");
+    png_image_free(&pi);
+    free(bytes);
+    return ok ? 0 : -1;
+}
+
+/* ---------------------------------------------------------------- PFM */
+
+/* "PF\nW H\n-1.0\n": a negative scale means little-endian; the raster runs bottom row first. */
+static int write_pfm(const Image *img, FILE *fp, const char *path, char *err, size_t err_size)
+{
+    const int w = img->width, h = img->height;
+    unsigned char *row = malloc((size_t)w * 12);
+    if (!row) {
+        set_err(err, err_size, "cannot write '%s': out of memory", path);
+        return -1;
+    }
+    int ok = fprintf(fp, "PF\n%d %d\n-1.0\n", w, h) > 0;
+    for (int r = 0; r < h && ok; r++) {
+        const float *src = img->rgb + (size_t)(h - 1 - r) * (size_t)w * 3;
+        for (size_t i = 0; i < (size_t)w * 3; i++)
+            float_to_little_endian(src[i], row + 4 * i);
+        ok = fwrite(row, 12, (size_t)w, fp) == (size_t)w;
+    }
+    free(row);
+    if (!ok)
+        set_err(err, err_size, "cannot write '%s': %s", path, strerror(errno ? errno : EIO));
+    return ok ? 0 : -1;
+}
+
+/* One header field: skip whitespace, take what follows up to the next whitespace character,
+ * and consume that one character too: PFM puts exactly one between the scale and the raster,
+ * and the raster may itself start with bytes that look like whitespace. */
+static int pfm_field(FILE *fp, char *buf, size_t cap)
+{
+    int c;
+    do
+        c = getc(fp);
+    while (c != EOF && isspace(c));
+    size_t n = 0;
+    while (c != EOF && !isspace(c)) {
+        if (n + 1 >= cap)
+            return -1;
+        buf[n++] = (char)c;
+        c = getc(fp);
+    }
+    buf[n] = '\0';
+    return n > 0 && c != EOF ? 0 : -1;
+}
+
+static int parse_dimension(const char *s, int *out)
+{
+    char *end;
+    errno = 0;
+    long v = strtol(s, &end, 10);
+    if (errno || *end || v < 1 || v > INT32_MAX)
+        return -1;
+    *out = (int)v;
+    return 0;
+}
+
+static Image *read_pfm(FILE *fp, const char *path, char *err, size_t err_size)
+{
+    char magic[8], fw[32], fh[32], fscale[64];
+    int w = 0, h = 0;
+    if (pfm_field(fp, magic, sizeof magic) || (strcmp(magic, "PF") && strcmp(magic, "Pf")) ||
+        pfm_field(fp, fw, sizeof fw) || pfm_field(fp, fh, sizeof fh) ||
+        pfm_field(fp, fscale, sizeof fscale) || parse_dimension(fw, &w) ||
+        parse_dimension(fh, &h)) {
+        set_err(err, err_size, "cannot read '%s': bad PFM header", path);
+        return NULL;
+    }
+    /* only the sign of the scale matters (the byte order); its size is a unit some programs
+     * record and none agree on, so the values are taken as they are stored */
+    char *end;
+    double scale = strtod(fscale, &end);
+    if (*end || !isfinite(scale) || scale == 0.0) {
+        set_err(err, err_size, "cannot read '%s': bad PFM scale '%s'", path, fscale);
+        return NULL;
+    }
+    const int little_endian = scale < 0.0;
+    const int channels = magic[1] == 'F' ? 3 : 1;
+    if ((int64_t)w * h > IMAGE_MAX_PIXELS) {
+        set_err(err, err_size, "cannot read '%s': %dx%d pixels is too large", path, w, h);
+        return NULL;
+    }
+    /* check the length before allocating: a 20-byte file must not get a gigabyte */
+    struct stat st;
+    long here = ftell(fp);
+    uint64_t need = (uint64_t)w * (uint64_t)h * (uint64_t)channels * 4;
+    if (fstat(fileno(fp), &st) == 0 && S_ISREG(st.st_mode) && here >= 0 &&
+        (uint64_t)st.st_size - (uint64_t)here < need) {
+        set_err(err, err_size,
+                "cannot read '%s': truncated: %dx%d pixels need %llu bytes, the "
+                "file has %llu after the header",
+                path, w, h, (unsigned long long)need,
+                (unsigned long long)((uint64_t)st.st_size - (uint64_t)here));
+        return NULL;
+    }
+    Image *img = image_new(w, h, 0);
+    unsigned char *row = malloc((size_t)w * (size_t)channels * 4);
+    if (!img || !row) {
+        set_err(err, err_size, "cannot read '%s': out of memory for %dx%d pixels", path, w, h);
+        goto fail;
+    }
+    for (int r = 0; r < h; r++) {
+        if (fread(row, (size_t)channels * 4, (size_t)w, fp) != (size_t)w) {
+            set_err(err, err_size, "cannot read '%s': %s", path,
+                    ferror(fp) ? strerror(errno) : "truncated pixel data");
+            goto fail;
+        }
+        float *dst = img->rgb + (size_t)(h - 1 - r) * (size_t)w * 3; /* bottom row first */
+        for (size_t x = 0; x < (size_t)w; x++)
+            for (int k = 0; k < 3; k++)
+                dst[3 * x + k] = float_from_bytes(
+                    row + 4 * (x * (size_t)channels + (channels == 3 ? (size_t)k : 0)),
+                    little_endian);
+    }
+    free(row);
+    return img;
+fail:
+    free(row);
+    image_free(img);
+    return NULL;
+}
+
+/* ---------------------------------------------------------------- entry points */
+
+int image_write(const Image *img, const char *path, double exposure, char *err, size_t err_size)
+{
+    if (!img || !img->rgb || img->width < 1 || img->height < 1 || !path || !*path) {
+        set_err(err, err_size, "image_write: no image or no file name");
+        return -1;
+    }
+    FileFormat format = format_from_name(path);
+    if (format == FORMAT_UNKNOWN) {
+        set_err(err, err_size, "cannot write '%s': unknown image type (use .exr, .png or .pfm)",
+                path);
+        return -1;
+    }
+    TempFile t;
+    if (temp_create(&t, path, err, err_size) != 0)
+        return -1;
+    int rc = -1;
+    switch (format) {
+    case FORMAT_EXR:
+        rc = write_exr(img, fileno(t.fp), path, err, err_size);
+        break;
+    case FORMAT_PNG:
+        rc = write_png(img, t.fp, exposure, path, err, err_size);
+        break;
+    case FORMAT_PFM:
+        rc = write_pfm(img, t.fp, path, err, err_size);
+        break;
+    case FORMAT_UNKNOWN:
+        break;
+    }
+    if (rc != 0) {
+        temp_discard(&t);
+        return -1;
+    }
+    return temp_commit(&t, path, err, err_size);
+}
+
+Image *image_read(const char *path, char *err, size_t err_size)
+{
+    if (!path || !*path) {
+        set_err(err, err_size, "image_read: no file name");
+        return NULL;
+    }
+    int fd = open(path, O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
+        set_err(err, err_size, "cannot open '%s': %s", path, strerror(errno));
+        return NULL;
+    }
+    unsigned char magic[4] = {0};
+    ssize_t n = pread(fd, magic, sizeof magic, 0);
+    if (n < 0) {
+        set_err(err, err_size, "cannot read '%s': %s", path, strerror(errno));
+        close(fd);
+        return NULL;
+    }
+    static const unsigned char exr_magic[4] = {0x76, 0x2f, 0x31, 0x01};
+    static const unsigned char png_magic[4] = {0x89, 'P', 'N', 'G'};
+    if (n == 4 && memcmp(magic, exr_magic, 4) == 0) {
+        Image *img = read_exr(fd, path, err, err_size);
+        close(fd);
+        return img;
+    }
+    if (n >= 2 && magic[0] == 'P' && (magic[1] == 'F' || magic[1] == 'f')) {
+        FILE *fp = fdopen(fd, "rb");
+        if (!fp) {
+            set_err(err, err_size, "cannot read '%s': %s", path, strerror(errno));
+            close(fd);
+            return NULL;
+        }
+        Image *img = read_pfm(fp, path, err, err_size);
+        fclose(fp);
+        return img;
+    }
+    if (n == 4 && memcmp(magic, png_magic, 4) == 0)
+        set_err(err, err_size,
+                "cannot read '%s': PNG is written, not read (8 bits lose the "
+                "linear values); use OpenEXR or PFM",
+                path);
+    else
+        set_err(err, err_size, "cannot read '%s': neither an OpenEXR nor a PFM file", path);
+    close(fd);
+    return NULL;
+}
+
+/* ---------------------------------------------------------------- comparison */
+
+static int find_non_finite(const Image *img, const char *name, char *err, size_t err_size)
+{
+    size_t n = value_count(img);
+    for (size_t i = 0; i < n; i++) {
+        float v = img->rgb[i];
+        if (isfinite(v))
+            continue;
+        size_t pixel = i / 3;
+        set_err(err, err_size, "%s has %s at pixel (%d, %d)", name,
+                isnan(v) ? "NaN"
+                : v > 0  ? "+Inf"
+                         : "-Inf",
+                (int)(pixel % (size_t)img->width), (int)(pixel / (size_t)img->width));
+        return -1;
+    }
+    return 0;
+}
+
+int image_compare_named(const Image *a, const char *a_name, const Image *b, const char *b_name,
+                        ImageDiff *out, char *err, size_t err_size)
+{
+    if (!a || !b || !out || !a->rgb || !b->rgb) {
+        set_err(err, err_size, "image_compare: missing image");
+        return -1;
+    }
+    if (!a_name)
+        a_name = "a";
+    if (!b_name)
+        b_name = "b";
+    if (a->width != b->width || a->height != b->height) {
+        set_err(err, err_size, "%s is %dx%d but %s is %dx%d", a_name, a->width, a->height, b_name,
+                b->width, b->height);
+        return -1;
+    }
+    if (find_non_finite(a, a_name, err, err_size) || find_non_finite(b, b_name, err, err_size))
+        return -1;
+    size_t n = value_count(a);
+    double sum_sq = 0, sum_rel = 0, sum_a = 0, sum_b = 0, maxabs = 0;
+    for (size_t i = 0; i < n; i++) {
+        double x = a->rgb[i], y = b->rgb[i], d = x - y;
+        sum_sq += d * d;
+        /* the 0.01 keeps black reference pixels from dividing by zero while leaving
+         * the error relative wherever the reference is bright */
+        sum_rel += d * d / (y * y + 0.01);
+        sum_a += x;
+        sum_b += y;
+        if (fabs(d) > maxabs)
+            maxabs = fabs(d);
+    }
+    out->rmse = sqrt(sum_sq / (double)n);
+    out->relmse = sum_rel / (double)n;
+    out->mean_a = sum_a / (double)n;
+    out->mean_b = sum_b / (double)n;
+    out->maxabs = maxabs;
+    return 0;
+}
+
+int image_compare(const Image *a, const Image *b, ImageDiff *out, char *err, size_t err_size)
+{
+    return image_compare_named(a, "a", b, "b", out, err, err_size);
+}

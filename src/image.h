@@ -1,0 +1,60 @@
+/* image.h: the rendered picture in memory, and its files.
+ *
+ * An Image is linear RGB floats, row 0 at the top, with an optional per-pixel variance layer
+ * (the squared standard error of each pixel's mean) that tests use for their tolerances.
+ * Writes OpenEXR (float, ZIP), PNG (8-bit sRGB) and PFM; reads OpenEXR and PFM; compares two
+ * images. Knows files and pixels only: never sees a scene or a ray, never prints (every
+ * failure comes back as a message in the caller's buffer), never exits. */
+#ifndef NR_IMAGE_H
+#define NR_IMAGE_H
+
+#include <stddef.h>
+
+typedef struct Image {
+    int width, height;
+    float *rgb;      /* width*height*3, linear, row 0 at the top */
+    float *variance; /* NULL or width*height*3: per-pixel variance of the pixel's mean (its squared
+                        standard error) */
+} Image;
+
+/* The largest image image_new makes (and so the largest file image_read accepts): 2^28 pixels,
+ * 3 GiB of floats, far above any render, so a corrupt header cannot ask for terabytes. */
+#define IMAGE_MAX_PIXELS (1L << 28)
+
+/* Zeroed; NULL on a bad size (below 1, or above IMAGE_MAX_PIXELS) or out of memory. */
+Image *image_new(int width, int height, int with_variance);
+void image_free(Image *img);
+
+/* Writes by the extension of path (case does not matter):
+ *   .exr  OpenEXR, 32-bit float R, G, B, ZIP compression, plus variance.R, variance.G and
+ *         variance.B when img->variance is set;
+ *   .png  8-bit sRGB: value * 2^exposure, then the sRGB transfer curve, clamped to [0, 1] and
+ *         rounded to nearest (NaN gives 0, +Inf 255);
+ *   .pfm  little-endian "PF" colour, linear, bottom row first as the format requires.
+ * exposure is used by PNG only; the float formats keep the values as they are, NaN included.
+ * Always writes a temporary file in the same folder and renames it over path only on success,
+ * so a failure leaves an existing file untouched. Returns 0, or -1 with a message in err. */
+int image_write(const Image *img, const char *path, double exposure, char *err, size_t err_size);
+
+/* Reads OpenEXR (scanline, half or float R, G, B, or Y alone as grey; variance.R/G/B too when
+ * all three are there; any compression the C core decodes, with a clean error for DWA) or PFM
+ * (either endianness, colour "PF" or grey "Pf"). The format comes from the file's first bytes,
+ * not its name. NULL with a message in err. */
+Image *image_read(const char *path, char *err, size_t err_size);
+
+typedef struct ImageDiff {
+    double rmse;   /* sqrt(mean (a-b)^2) over all pixels and the three channels */
+    double relmse; /* mean (a-b)^2 / (b^2 + 0.01): b is the reference */
+    double mean_a, mean_b;
+    double maxabs; /* max |a-b| */
+} ImageDiff;
+
+/* RGB only (variance is not compared). -1 with a message when the sizes differ or either image
+ * holds a NaN or an infinity, which would make every number meaningless: the message names
+ * the first such pixel, "a has NaN at pixel (x, y)". */
+int image_compare(const Image *a, const Image *b, ImageDiff *out, char *err, size_t err_size);
+/* The same, with names for the two images in the messages ("a.exr has NaN at pixel (3, 0)"). */
+int image_compare_named(const Image *a, const char *a_name, const Image *b, const char *b_name,
+                        ImageDiff *out, char *err, size_t err_size);
+
+#endif

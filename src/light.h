@@ -1,0 +1,44 @@
+/* light.h: the lights the renderer samples: POV-Ray point, spot, cylinder and parallel
+ * lights (delta lights), emissive spheres (area lights sampled by solid angle) and the
+ * constant background (an infinite light sampled uniformly over the sphere).
+ *
+ * Units follow shared docs povray-media-facts section 13: a POV-Ray light of colour C gives
+ * irradiance 4 pi C A(d) wherever it reaches, with POV-Ray's fade, spot and cylinder factor
+ * A and no 1/d^2. Never traces rays. */
+#ifndef NR_LIGHT_H
+#define NR_LIGHT_H
+
+#include <stdbool.h>
+
+#include "medium.h"
+#include "scene.h"
+
+typedef enum LightType { LIGHTTYPE_POV, LIGHTTYPE_SPHERE, LIGHTTYPE_BACKGROUND } LightType;
+
+typedef struct RenderLight {
+    LightType type;
+    const Light *pov; /* LIGHTTYPE_POV */
+    Vec3 center;      /* LIGHTTYPE_SPHERE, world space */
+    double radius;
+    Col radiance;       /* sphere and background */
+    int prim;           /* the sphere's primitive, to recognise hits */
+    bool lights_media;  /* POV-Ray: shadowless and media_interaction off lights skip media */
+    bool casts_shadows; /* POV-Ray: shadowless lights are never occluded */
+} RenderLight;
+
+/* A sampled connection from point x towards a light. */
+typedef struct LightSample {
+    Vec3 wi;      /* unit direction from x to the light */
+    double dist;  /* distance to the light (INFINITY for background and parallel lights) */
+    Col radiance; /* incident radiance, or for delta lights the irradiance 4 pi C A */
+    double pdf;   /* solid-angle pdf; 1 for delta lights */
+    bool delta;
+} LightSample;
+
+/* false when the light cannot reach x at all (behind a spotlight, inside the sphere...). */
+bool light_sample(const RenderLight *l, Vec3 x, double u1, double u2, LightSample *s);
+/* Solid-angle pdf with which light_sample from x would pick direction wi (0 for delta lights
+ * and directions that miss). */
+double light_pdf(const RenderLight *l, Vec3 x, Vec3 wi);
+
+#endif

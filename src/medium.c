@@ -1,0 +1,210 @@
+/* medium.c: media at a point (see medium.h). Pattern formulas and the value wrap are
+ * POV-Ray 3.7's (shared docs, povray-media-facts section 5); phase functions are normalised
+ * versions of POV-Ray's (section 3). Pure functions of the scene: no tracing, no state. */
+#include "config.h"
+
+#include "medium.h"
+
+#include <math.h>
+
+static Col col_rgb(Rgb c)
+{
+    return (Col){{c.r, c.g, c.b}};
+}
+
+/* The largest value a density can take, per channel. */
+static Col density_max(const Density *d)
+{
+    if (d->pattern == DENSITY_CONSTANT)
+        return col_rgb(d->constant);
+    if (d->n_map == 0)
+        return (Col){{1.00001, 1.00001, 1.00001}}; /* the wrap keeps values below this */
+    Col m = {{0, 0, 0}};
+    for (int i = 0; i < d->n_map; i++) {
+        m.v[0] = fmax(m.v[0], d->map[i].colour.r);
+        m.v[1] = fmax(m.v[1], d->map[i].colour.g);
+        m.v[2] = fmax(m.v[2], d->map[i].colour.b);
+    }
+    return m;
+}
+
+void medium_prepare(const Media *m, MediumModel *out)
+{
+    out->media = m;
+    out->sigma_a = col_rgb(m->absorption);
+    out->sigma_s = col_rgb(m->scattering);
+    out->emission = col_rgb(m->emission);
+    out->homogeneous = true;
+    Col dmax = {{1, 1, 1}};
+    for (int i = 0; i < m->n_density; i++) {
+        Col c = density_max(&m->density[i]);
+        for (int k = 0; k < 3; k++)
+            dmax.v[k] *= fmax(c.v[k], 0.0);
+        if (m->density[i].pattern != DENSITY_CONSTANT)
+            out->homogeneous = false;
+    }
+    out->density_constant = dmax; /* exact when homogeneous: constants are their own max */
+    out->emits = false;
+    for (int k = 0; k < 3; k++) {
+        out->sigma_t.v[k] = out->sigma_a.v[k] + m->extinction * out->sigma_s.v[k];
+        out->majorant.v[k] = fmax(out->sigma_t.v[k], 0.0) * dmax.v[k];
+        if (out->emission.v[k] != 0 && dmax.v[k] > 0)
+            out->emits = true;
+    }
+}
+
+void medium_emission_floor(MediumModel *m, double floor)
+{
+    /* Emission is scored at tentative collisions (ns-mis-design 1.6): a medium that emits
+     * but hardly extinguishes needs collisions all the same. Any majorant above sigma_t is
+     * valid, so raising it costs null collisions, never correctness. */
+    if (!m->emits)
+        return;
+    for (int k = 0; k < 3; k++)
+        m->majorant.v[k] = fmax(m->majorant.v[k], floor);
+}
+
+/* POV-Ray's wrap of a pattern value into [0, 1.00001). */
+static double wrap(double v, bool fold_above_one)
+{
+    if (fold_above_one && v > 1.0)
+        v = fmod(v, 1.0);
+    v = fmod(v, 1.00001);
+    if (v < 0)
+        v -= floor(v);
+    return v;
+}
+
+static double pattern_value(const Density *d, Vec3 p)
+{
+    switch (d->pattern) {
+    case DENSITY_SPHERICAL: {
+        double r = v3_length(p);
+        return r <= 1 ? 1 - r : 0;
+    }
+    case DENSITY_BOXED: {
+        double m = fmax(fabs(p.x), fmax(fabs(p.y), fabs(p.z)));
+        return m <= 1 ? 1 - m : 0;
+    }
+    case DENSITY_CYLINDRICAL: {
+        double r = sqrt(p.x * p.x + p.z * p.z);
+        return r <= 1 ? 1 - r : 0;
+    }
+    case DENSITY_PLANAR:
+        return fabs(p.y) <= 1 ? 1 - fabs(p.y) : 0;
+    case DENSITY_GRADIENT:
+        return v3_dot(p, d->gradient);
+    case DENSITY_FUNCTION: {
+        double args[3] = {p.x, p.y, p.z};
+        return program_eval(d->function, args);
+    }
+    case DENSITY_CONSTANT:
+        break;
+    }
+    return 0;
+}
+
+static Col density_colour(const Density *d, Vec3 world)
+{
+    if (d->pattern == DENSITY_CONSTANT)
+        return col_rgb(d->constant);
+    Vec3 p = affine_point(&d->xform.inv, world);
+    double v = pattern_value(d, p);
+    if (!isfinite(v))
+        v = 0; /* a function that is undefined here gives no medium, never NaN */
+    v = wrap(v, d->pattern == DENSITY_FUNCTION || d->pattern == DENSITY_GRADIENT);
+    if (d->n_map == 0)
+        return (Col){{v, v, v}};
+    const MapEntry *e = d->map;
+    if (v <= e[0].value)
+        return col_rgb(e[0].colour);
+    for (int i = 1; i < d->n_map; i++) {
+        if (v <= e[i].value) {
+            double span = e[i].value - e[i - 1].value;
+            double f = span > 0 ? (v - e[i - 1].value) / span : 1.0;
+            return (Col){{e[i - 1].colour.r + f * (e[i].colour.r - e[i - 1].colour.r),
+                          e[i - 1].colour.g + f * (e[i].colour.g - e[i - 1].colour.g),
+                          e[i - 1].colour.b + f * (e[i].colour.b - e[i - 1].colour.b)}};
+        }
+    }
+    return col_rgb(e[d->n_map - 1].colour);
+}
+
+Col medium_density(const MediumModel *m, Vec3 p)
+{
+    Col c = {{1, 1, 1}};
+    for (int i = 0; i < m->media->n_density; i++) {
+        Col d = density_colour(&m->media->density[i], p);
+        for (int k = 0; k < 3; k++)
+            c.v[k] *= fmax(d.v[k], 0.0); /* negative density has no meaning: none */
+    }
+    return c;
+}
+
+/* ---- phase functions ---- */
+
+static double hg_denominator(double g, double cos_theta)
+{
+    /* ns-mis-design (D15): 1 + g^2 - 2 g cos, written without cancellation near cos = 1 */
+    return g >= 0 ? (1 - g) * (1 - g) + 2 * g * (1 - cos_theta)
+                  : (1 + g) * (1 + g) - 2 * g * (1 + cos_theta);
+}
+
+double phase_eval(PhaseType type, double g, double c)
+{
+    const double inv4pi = 1.0 / (4 * M_PI);
+    switch (type) {
+    case PHASE_HENYEY_GREENSTEIN: {
+        double den = hg_denominator(g, c);
+        return inv4pi * (1 - g * g) / (den * sqrt(den));
+    }
+    case PHASE_RAYLEIGH:
+        return 3.0 / (16 * M_PI) * (1 + c * c);
+    case PHASE_MIE_HAZY: {
+        /* POV-Ray's 1 + 9 ((1+c)/2)^8, whose mean over the sphere is 2 */
+        double s = 0.5 * (1 + c), s2 = s * s, s4 = s2 * s2;
+        return inv4pi * (1 + 9 * s4 * s4) / 2.0;
+    }
+    case PHASE_MIE_MURKY: {
+        double s = 0.5 * (1 + c), s2 = s * s, s4 = s2 * s2, s8 = s4 * s4, s16 = s8 * s8;
+        return inv4pi * (1 + 50 * s16 * s16) / (1 + 50.0 / 33.0);
+    }
+    case PHASE_ISOTROPIC:
+        break;
+    }
+    return inv4pi;
+}
+
+/* Any unit vector perpendicular to n, and the third axis. */
+static void basis(Vec3 n, Vec3 *a, Vec3 *b)
+{
+    Vec3 t = fabs(n.x) > 0.5 ? v3(0, 1, 0) : v3(1, 0, 0);
+    *a = v3_normalize(v3_cross(n, t));
+    *b = v3_cross(n, *a);
+}
+
+double phase_sample(PhaseType type, double g, Vec3 forward, double u1, double u2, Vec3 *out)
+{
+    double cos_theta, sin_theta;
+    if (type == PHASE_HENYEY_GREENSTEIN && g != 0) {
+        /* ns-mis-design (D14): u = 1 - |cos| sampled without cancellation, also for |g| -> 1 */
+        double ag = fabs(g);
+        double w = 1 - ag + 2 * ag * u1;
+        double u = 2 * (1 - ag) * (1 - ag) * (1 - u1) * (1 + ag * u1) / (w * w);
+        cos_theta = g > 0 ? 1 - u : u - 1;
+        sin_theta = sqrt(fmax(0.0, u * (2 - u)));
+    } else {
+        /* isotropic proposal; the other POV-Ray shapes are weighted by their value */
+        cos_theta = 1 - 2 * u1;
+        sin_theta = sqrt(fmax(0.0, 1 - cos_theta * cos_theta));
+    }
+    double phi = 2 * M_PI * u2;
+    Vec3 a, b;
+    basis(forward, &a, &b);
+    *out = v3_normalize(
+        v3_add(v3_scale(forward, cos_theta),
+               v3_add(v3_scale(a, sin_theta * cos(phi)), v3_scale(b, sin_theta * sin(phi)))));
+    if (type == PHASE_HENYEY_GREENSTEIN && g != 0)
+        return phase_eval(type, g, cos_theta);
+    return 1.0 / (4 * M_PI);
+}

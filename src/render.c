@@ -1,0 +1,798 @@
+/* render.c: the integrators. A path's life is radiance(); free flights and events follow
+ * delta tracking, shadow rays ratio tracking, and the two are combined by the balance
+ * heuristic on the null-scattering path space (Miller, Georgiev and Jarosz 2019) with the
+ * ratio state of ns-mis-design section 1.5: beta = f/q, r_u = p_uni/q, r_l = p_nee/q per
+ * channel, q being the pdf of what the hero channel actually did. Equation tags (D1)...(D13)
+ * are that note's.
+ *
+ * Never parses, never writes files; per-thread counters are summed at the end, and the hot
+ * path takes no lock and allocates nothing. */
+#include "config.h"
+
+#include "render.h"
+
+#include <math.h>
+#include <pthread.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "geometry.h"
+#include "light.h"
+#include "medium.h"
+#include "sampler.h"
+#include "world.h"
+
+enum {
+    TILE = 16,
+    MAX_COLLISIONS = 1 << 20, /* per flight: beyond this the path is dropped and counted */
+};
+#define RAY_EPSILON 1e-7 /* relative offset that keeps a ray off the surface it leaves */
+#define MAJORANT_TOLERANCE 1e-6
+
+const char *integrator_name(Integrator i)
+{
+    static const char *const names[] = {"mis", "uni", "nee", "single"};
+    return names[i];
+}
+
+typedef struct Counters {
+    uint64_t density_lookups, null_collisions, real_collisions, majorant_violations;
+    uint64_t nan_discarded, zero_pdf, null_loop_capped;
+    double worst_violation;
+} Counters;
+
+typedef struct Ctx {
+    const World *w;
+    Integrator integrator;
+    int max_depth;
+    Counters *count;
+    Sampler *s;
+} Ctx;
+
+/* ---- small colour helpers ---- */
+
+static Col col(double a, double b, double c)
+{
+    return (Col){{a, b, c}};
+}
+static Col col_all(double a)
+{
+    return col(a, a, a);
+}
+/* avg over the hero-channel choice, uniform c_k = 1/3 (ns-mis-design section 0) */
+static double avg(Col c)
+{
+    return (c.v[0] + c.v[1] + c.v[2]) / 3.0;
+}
+static bool col_zero(Col c)
+{
+    return c.v[0] == 0 && c.v[1] == 0 && c.v[2] == 0;
+}
+
+/* Mitsuba's sanitising: a ratio that is not finite carries no information; 0, never NaN. */
+static double finite_or_zero(double v)
+{
+    return isfinite(v) ? v : 0.0;
+}
+
+static Vec3 offset(Vec3 p, Vec3 dir)
+{
+    double scale = 1 + fmax(fabs(p.x), fmax(fabs(p.y), fabs(p.z)));
+    return v3_add(p, v3_scale(dir, RAY_EPSILON * scale));
+}
+
+/* ---- surfaces ---- */
+
+static Colour pigment_at(const Pigment *pig, Vec3 world)
+{
+    if (pig->kind == PIGMENT_SOLID)
+        return pig->colour[0];
+    Vec3 p = affine_point(&pig->xform.inv, world);
+    long parity = (long)(floor(p.x + 1e-9) + floor(p.y + 1e-9) + floor(p.z + 1e-9));
+    return pig->colour[parity & 1];
+}
+
+/* The chance a ray goes straight through the surface (POV-Ray's filter + transmit), and the
+ * colour it takes through: rgb * filter + transmit. */
+static double pass_probability(const Colour *c)
+{
+    return fmin(1.0, fmax(0.0, c->filter + c->transmit));
+}
+
+static Col pass_colour(const Colour *c)
+{
+    return col(c->r * c->filter + c->transmit, c->g * c->filter + c->transmit,
+               c->b * c->filter + c->transmit);
+}
+
+/* ---- media at a point ---- */
+
+typedef struct Coeffs {
+    Col sigma_a, sigma_s, sigma_sx, emission; /* sigma_sx = extinction * sigma_s */
+} Coeffs;
+
+static Coeffs coefficients(const Ctx *c, const ActiveMedia *am, Vec3 x)
+{
+    Coeffs k = {col_all(0), col_all(0), col_all(0), col_all(0)};
+    for (int i = 0; i < am->n; i++) {
+        const MediumModel *m = am->m[i];
+        Col rho = m->density_constant;
+        if (!m->homogeneous) {
+            rho = medium_density(m, x);
+            c->count->density_lookups++;
+        }
+        double ext = m->media->extinction;
+        for (int j = 0; j < 3; j++) {
+            k.sigma_a.v[j] += rho.v[j] * m->sigma_a.v[j];
+            k.sigma_s.v[j] += rho.v[j] * m->sigma_s.v[j];
+            k.sigma_sx.v[j] += rho.v[j] * ext * m->sigma_s.v[j];
+            k.emission.v[j] += rho.v[j] * m->emission.v[j];
+        }
+    }
+    for (int j = 0; j < 3; j++) {
+        double st = k.sigma_a.v[j] + k.sigma_sx.v[j], maj = am->majorant.v[j];
+        if (st > maj * (1 + MAJORANT_TOLERANCE) + 1e-300) {
+            c->count->majorant_violations++;
+            if (maj > 0 && st / maj > c->count->worst_violation)
+                c->count->worst_violation = st / maj;
+        }
+    }
+    return k;
+}
+
+/* The phase function of overlapping media is their sigma_s-weighted mixture. Directions are
+ * drawn with channel-independent weights (the channel mean of each medium's sigma_s), so that
+ * p_dir is the same for every channel (ns-mis-design, the direction row of section 1.5). */
+static double mixture_weight(const ActiveMedia *am, int i, Vec3 x, const Ctx *c, Col *ss_i)
+{
+    const MediumModel *m = am->m[i];
+    Col rho = m->homogeneous ? m->density_constant : medium_density(m, x);
+    (void)c;
+    for (int j = 0; j < 3; j++)
+        ss_i->v[j] = rho.v[j] * m->sigma_s.v[j];
+    return avg(*ss_i);
+}
+
+/* f_k(w) = sum_m sigma_s,m,k p_m / sigma_s,k and the direction pdf, for direction w given the
+ * path's direction d. */
+static double phase_at(const ActiveMedia *am, Vec3 x, Vec3 d, Vec3 w, const Coeffs *k, const Ctx *c,
+                       Col *f)
+{
+    double cos_t = v3_dot(w, d), total = 0, pdf = 0;
+    Col num = col_all(0);
+    for (int i = 0; i < am->n; i++) {
+        Col ss;
+        double wt = mixture_weight(am, i, x, c, &ss);
+        if (wt <= 0)
+            continue;
+        const Media *m = am->m[i]->media;
+        double p = phase_eval(m->phase, m->eccentricity, cos_t);
+        total += wt;
+        pdf += wt * p;
+        for (int j = 0; j < 3; j++)
+            num.v[j] += ss.v[j] * p;
+    }
+    for (int j = 0; j < 3; j++)
+        f->v[j] = k->sigma_s.v[j] > 0 ? num.v[j] / k->sigma_s.v[j] : 0;
+    return total > 0 ? pdf / total : 0;
+}
+
+static bool phase_pick(const ActiveMedia *am, Vec3 x, Vec3 d, const Ctx *c, Vec3 *w)
+{
+    double weights[MAX_ACTIVE_MEDIA], total = 0;
+    for (int i = 0; i < am->n; i++) {
+        Col ss;
+        weights[i] = mixture_weight(am, i, x, c, &ss);
+        total += weights[i];
+    }
+    if (!(total > 0))
+        return false;
+    double u = sampler_next(c->s) * total;
+    int pick = am->n - 1;
+    for (int i = 0; i < am->n; i++) {
+        if (u < weights[i]) {
+            pick = i;
+            break;
+        }
+        u -= weights[i];
+    }
+    const Media *m = am->m[pick]->media;
+    double u1 = sampler_next(c->s), u2 = sampler_next(c->s);
+    phase_sample(m->phase, m->eccentricity, d, u1, u2, w);
+    return true;
+}
+
+/* ---- shadow rays: ratio tracking (D4) with the MIS trackers of NEE step 3 ---- */
+
+typedef struct ShadowResult {
+    Col tr, a, b; /* transmittance estimate; p_nee/q and p_uni/q of the shadow path */
+} ShadowResult;
+
+static void ratio_track(const Ctx *c, const ActiveMedia *am, Ray ray, double t_end, int hero,
+                        ShadowResult *sr)
+{
+    Col maj = am->majorant;
+    double sm_h = maj.v[hero], t = 0;
+    if (!(sm_h > 0)) {
+        /* no collision can be sampled: every channel takes its analytic factor (section 1.1) */
+        for (int j = 0; j < 3; j++) {
+            double T = maj.v[j] > 0 ? exp(-maj.v[j] * (t_end - t)) : 1.0;
+            sr->tr.v[j] *= T, sr->a.v[j] *= T, sr->b.v[j] *= T;
+        }
+        return;
+    }
+    for (int n = 0;; n++) {
+        if (n >= MAX_COLLISIONS) {
+            c->count->null_loop_capped++;
+            sr->tr = col_all(0);
+            return;
+        }
+        double dt = -log1p(-sampler_next(c->s)) / sm_h; /* (D1) */
+        if (t + dt >= t_end) {
+            double left = t_end - t, Th = exp(-sm_h * left);
+            for (int j = 0; j < 3; j++) {
+                double r = finite_or_zero(exp(-maj.v[j] * left) / Th); /* end of interval */
+                sr->tr.v[j] *= r, sr->a.v[j] *= r, sr->b.v[j] *= r;
+            }
+            return;
+        }
+        t += dt;
+        Vec3 x = v3_add(ray.o, v3_scale(ray.d, t));
+        Coeffs k = coefficients(c, am, x);
+        double Th = exp(-sm_h * dt), q = Th * sm_h;
+        for (int j = 0; j < 3; j++) {
+            double T = exp(-maj.v[j] * dt);
+            double sn = fmax(0.0, maj.v[j] - k.sigma_a.v[j] - k.sigma_sx.v[j]);
+            sr->tr.v[j] = finite_or_zero(sr->tr.v[j] * T * sn / q); /* (D4) */
+            sr->a.v[j] = finite_or_zero(sr->a.v[j] * T * maj.v[j] / q);
+            sr->b.v[j] = finite_or_zero(sr->b.v[j] * T * sn / q);
+        }
+        if (col_zero(sr->tr))
+            return;
+        /* roulette on the estimate only, never on a or b (NEE step 3) */
+        Col ab = {{sr->a.v[0] + sr->b.v[0], sr->a.v[1] + sr->b.v[1], sr->a.v[2] + sr->b.v[2]}};
+        double m = fmax(sr->tr.v[0], fmax(sr->tr.v[1], sr->tr.v[2])) / avg(ab);
+        if (m < 0.05) {
+            if (sampler_next(c->s) < 0.75) {
+                sr->tr = col_all(0);
+                return;
+            }
+            for (int j = 0; j < 3; j++)
+                sr->tr.v[j] /= 0.25;
+        }
+    }
+}
+
+/* Transmittance from x towards a light sample, through interfaces and media. */
+static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, int hero, ShadowResult *sr)
+{
+    sr->tr = sr->a = sr->b = col_all(1);
+    const World *w = c->w;
+    Ray ray = {x, ls->wi};
+    double remaining = isinf(ls->dist) ? INFINITY : ls->dist * (1 - 1e-6);
+    for (int crossings = 0; crossings < 1024; crossings++) {
+        Hit hit;
+        bool has_hit = geometry_intersect(w->prims, w->n_prims, &ray, 0, remaining, &hit);
+        double t_end = has_hit ? hit.t : remaining;
+        ActiveMedia am;
+        Vec3 mid = v3_add(ray.o, v3_scale(ray.d, isinf(t_end) ? 1.0 : 0.5 * t_end));
+        world_media_at(w, mid, &am);
+        if (am.n > 0) {
+            ratio_track(c, &am, ray, t_end, hero, sr);
+            if (col_zero(sr->tr))
+                return;
+        }
+        if (!has_hit)
+            return;
+        const Prim *pr = &w->prims[hit.prim];
+        Colour pc = pigment_at(&pr->texture->pigment, hit.p);
+        double P = pass_probability(&pc);
+        if (P <= 0 || pr->emissive) {
+            sr->tr = col_all(0);
+            return;
+        }
+        Col pass = pass_colour(&pc);
+        for (int j = 0; j < 3; j++) {
+            sr->tr.v[j] *= pass.v[j];
+            sr->b.v[j] *= P; /* the unidirectional path would have chosen to pass */
+        }
+        remaining -= hit.t;
+        ray.o = offset(hit.p, ray.d);
+        if (!(remaining > 0))
+            return;
+    }
+    sr->tr = col_all(0);
+}
+
+/* ---- the path ---- */
+
+typedef struct Path {
+    Col beta, r_u, r_l, L;
+    int depth, hero;
+    bool camera_or_specular; /* the next emitter hit uses (D11) */
+    Vec3 last_vertex;        /* the last real vertex, where light pdfs are evaluated (D12) */
+} Path;
+
+/* Which lights NEE picks from, uniformly: all of them for mis and nee; only POV-Ray's
+ * point-like lights for uni (which cannot hit them, so NEE is their only technique) and for
+ * single (POV-Ray scatters light from its lights only). POV lights come first in the list. */
+static int light_candidates(const Ctx *c)
+{
+    if (c->integrator == INTEGRATOR_MIS || c->integrator == INTEGRATOR_NEE)
+        return c->w->n_lights;
+    return c->w->scene->n_lights;
+}
+
+/* A vertex for NEE: in a medium (phase) or on a surface (diffuse). */
+typedef struct Vertex {
+    Vec3 x, d; /* position and the path's direction arriving there */
+    bool in_medium;
+    const ActiveMedia *am; /* in_medium */
+    const Coeffs *k;
+    Vec3 n;                /* surface: normal on the arriving side */
+    Col albedo;            /* surface: rgb * diffuse * opacity */
+    double choose_surface; /* surface: probability the opaque lobe was chosen (1 - pass) */
+} Vertex;
+
+static double vertex_eval(const Ctx *c, const Vertex *v, Vec3 wi, Col *f)
+{
+    if (v->in_medium)
+        return phase_at(v->am, v->x, v->d, wi, v->k, c, f);
+    double cos_t = v3_dot(wi, v->n);
+    if (cos_t <= 0) {
+        *f = col_all(0);
+        return 0;
+    }
+    for (int j = 0; j < 3; j++)
+        f->v[j] = v->albedo.v[j] / M_PI * cos_t;
+    return v->choose_surface * cos_t / M_PI;
+}
+
+/* (D13): light sampled from the vertex, weighted against the unidirectional technique. */
+static void next_event(const Ctx *c, Path *p, const Vertex *v)
+{
+    int n = light_candidates(c);
+    if (n == 0)
+        return;
+    const World *w = c->w;
+    int li = (int)(sampler_next(c->s) * n);
+    if (li >= n)
+        li = n - 1;
+    double u1 = sampler_next(c->s), u2 = sampler_next(c->s);
+    const RenderLight *l = &w->lights[li];
+    if (v->in_medium && !l->lights_media)
+        return;
+    LightSample ls;
+    if (!light_sample(l, v->x, u1, u2, &ls))
+        return;
+    Col f;
+    double p_v = vertex_eval(c, v, ls.wi, &f);
+    if (col_zero(f))
+        return;
+    ShadowResult sr = {col_all(1), col_all(1), col_all(1)};
+    if (l->casts_shadows)
+        shadow(c, v->x, &ls, p->hero, &sr);
+    else if (v->in_medium)
+        return;
+    if (col_zero(sr.tr))
+        return;
+    double P_L = 1.0 / n;
+    bool uni_partner = !ls.delta && c->integrator != INTEGRATOR_NEE;
+    Col denom;
+    for (int j = 0; j < 3; j++) {
+        double A = sr.a.v[j] * p->r_u.v[j] * P_L * ls.pdf;
+        double B = uni_partner ? sr.b.v[j] * p->r_u.v[j] * p_v : 0;
+        denom.v[j] = A + B;
+    }
+    double d = avg(denom);
+    if (!(d > 0)) {
+        c->count->zero_pdf++;
+        return;
+    }
+    for (int j = 0; j < 3; j++)
+        p->L.v[j] += p->beta.v[j] * f.v[j] * sr.tr.v[j] * ls.radiance.v[j] / d;
+}
+
+/* An emitter found by the path: (D11) after the camera or a specular vertex, else (D12). */
+static void emitter_hit(const Ctx *c, Path *p, Col Le, int light, Vec3 dir)
+{
+    if (col_zero(Le))
+        return;
+    bool nee_samples_it = light >= 0 && light < light_candidates(c);
+    if (c->integrator == INTEGRATOR_NEE && nee_samples_it && !p->camera_or_specular)
+        return; /* NEE alone: this light is reached by sampling it from the last vertex */
+    if (c->integrator == INTEGRATOR_SINGLE && p->depth > 0)
+        return; /* POV-Ray scatters light from its lights only */
+    double d;
+    if (p->camera_or_specular || !nee_samples_it || c->integrator == INTEGRATOR_UNI) {
+        d = avg(p->r_u);
+    } else {
+        double pl = light_pdf(&c->w->lights[light], p->last_vertex, dir) / light_candidates(c);
+        Col s;
+        for (int j = 0; j < 3; j++)
+            s.v[j] = p->r_u.v[j] + p->r_l.v[j] * pl; /* r_l itself is not changed */
+        d = avg(s);
+    }
+    if (!(d > 0))
+        return;
+    for (int j = 0; j < 3; j++)
+        p->L.v[j] += p->beta.v[j] * Le.v[j] / d;
+}
+
+/* Russian roulette at real vertices on the MIS-aware throughput (ns-mis-design 1.7). */
+static bool survive(const Ctx *c, Path *p)
+{
+    double ru = avg(p->r_u);
+    if (!(ru > 0))
+        return false;
+    double m = fmax(p->beta.v[0], fmax(p->beta.v[1], p->beta.v[2])) / ru;
+    if (m < 1 && p->depth > 1) {
+        if (sampler_next(c->s) >= m)
+            return false;
+        for (int j = 0; j < 3; j++)
+            p->beta.v[j] /= m;
+    }
+    return true;
+}
+
+/* After a direction with pdf p_dir and value f is chosen at a real vertex (D10). */
+static bool new_direction(Path *p, Col f, double p_dir)
+{
+    if (!(p_dir > 0))
+        return false;
+    for (int j = 0; j < 3; j++) {
+        p->beta.v[j] *= f.v[j] / p_dir;
+        p->r_l.v[j] = p->r_u.v[j] / p_dir;
+    }
+    p->camera_or_specular = false;
+    return !col_zero(p->beta);
+}
+
+typedef enum FlightEnd { FLIGHT_REACHED_END, FLIGHT_SCATTERED, FLIGHT_PATH_ENDS } FlightEnd;
+
+/* Delta tracking along [0, t_end) of ray through the media am: emission scored at every
+ * tentative collision, then absorption, real scattering or a null event (D3). */
+static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, double t_end)
+{
+    const int h = p->hero;
+    Col maj = am->majorant;
+    double sm_h = maj.v[h], t = 0;
+    if (!(sm_h > 0)) {
+        for (int j = 0; j < 3; j++) {
+            double T = maj.v[j] > 0 ? exp(-maj.v[j] * (t_end - t)) : 1.0;
+            p->beta.v[j] *= T, p->r_u.v[j] *= T, p->r_l.v[j] *= T;
+        }
+        return col_zero(p->beta) ? FLIGHT_PATH_ENDS : FLIGHT_REACHED_END;
+    }
+    for (int n = 0;; n++) {
+        if (n >= MAX_COLLISIONS) {
+            c->count->null_loop_capped++;
+            return FLIGHT_PATH_ENDS;
+        }
+        double dt = -log1p(-sampler_next(c->s)) / sm_h; /* (D1) */
+        if (t + dt >= t_end) {                          /* (D2), then (D9) */
+            double left = t_end - t, Th = exp(-sm_h * left);
+            for (int j = 0; j < 3; j++) {
+                double r = finite_or_zero(exp(-maj.v[j] * left) / Th);
+                p->beta.v[j] *= r, p->r_u.v[j] *= r, p->r_l.v[j] *= r;
+            }
+            return col_zero(p->beta) ? FLIGHT_PATH_ENDS : FLIGHT_REACHED_END;
+        }
+        t += dt;
+        Vec3 x = v3_add(ray->o, v3_scale(ray->d, t));
+        Coeffs k = coefficients(c, am, x);
+        Col T;
+        for (int j = 0; j < 3; j++)
+            T.v[j] = exp(-maj.v[j] * dt);
+        double Th = T.v[h];
+
+        if (!col_zero(k.emission) && p->depth < c->max_depth) { /* (D6) */
+            double q = Th * sm_h;
+            Col re;
+            for (int j = 0; j < 3; j++)
+                re.v[j] = p->r_u.v[j] * T.v[j] * maj.v[j] / q;
+            double d = avg(re);
+            if (d > 0)
+                for (int j = 0; j < 3; j++)
+                    p->L.v[j] += p->beta.v[j] * T.v[j] * k.emission.v[j] / (q * d);
+        }
+
+        double P_a = k.sigma_a.v[h] / sm_h, P_s = k.sigma_sx.v[h] / sm_h; /* (D3) */
+        double u = sampler_next(c->s);
+        if (u < P_a)
+            return FLIGHT_PATH_ENDS; /* absorption: its emission is already scored */
+        if (u < P_a + P_s) {
+            if (p->depth >= c->max_depth)
+                return FLIGHT_PATH_ENDS;
+            p->depth++;
+            c->count->real_collisions++;
+            double q = Th * k.sigma_sx.v[h]; /* (D8) */
+            for (int j = 0; j < 3; j++) {
+                p->beta.v[j] = finite_or_zero(p->beta.v[j] * T.v[j] * k.sigma_s.v[j] / q);
+                p->r_u.v[j] = finite_or_zero(p->r_u.v[j] * T.v[j] * k.sigma_sx.v[j] / q);
+            }
+            Vertex v = {.x = x, .d = ray->d, .in_medium = true, .am = am, .k = &k};
+            next_event(c, p, &v);
+            if (c->integrator == INTEGRATOR_SINGLE)
+                return FLIGHT_PATH_ENDS;
+            Vec3 w;
+            if (!phase_pick(am, x, ray->d, c, &w))
+                return FLIGHT_PATH_ENDS;
+            Col f;
+            double p_dir = phase_at(am, x, ray->d, w, &k, c, &f);
+            if (!new_direction(p, f, p_dir))
+                return FLIGHT_PATH_ENDS;
+            p->last_vertex = x;
+            if (!survive(c, p))
+                return FLIGHT_PATH_ENDS;
+            ray->o = x;
+            ray->d = w;
+            return FLIGHT_SCATTERED;
+        }
+        c->count->null_collisions++; /* (D7) */
+        double sn_h = sm_h - k.sigma_a.v[h] - k.sigma_sx.v[h];
+        double q = Th * sn_h;
+        if (!(q > 0)) {
+            c->count->zero_pdf++;
+            return FLIGHT_PATH_ENDS;
+        }
+        for (int j = 0; j < 3; j++) {
+            double sn = fmax(0.0, maj.v[j] - k.sigma_a.v[j] - k.sigma_sx.v[j]);
+            p->beta.v[j] = finite_or_zero(p->beta.v[j] * T.v[j] * sn / q);
+            p->r_u.v[j] = finite_or_zero(p->r_u.v[j] * T.v[j] * sn / q);
+            p->r_l.v[j] = finite_or_zero(p->r_l.v[j] * T.v[j] * maj.v[j] / q);
+        }
+        if (col_zero(p->beta))
+            return FLIGHT_PATH_ENDS;
+    }
+}
+
+/* The radiance arriving along ray at the camera (ns-mis-design 1.8). */
+static Col radiance(const Ctx *c, Ray ray)
+{
+    const World *w = c->w;
+    Path p = {col_all(1), col_all(1), col_all(1), col_all(0), 0, 0, true, ray.o};
+    p.hero = (int)(sampler_next(c->s) * 3);
+    if (p.hero > 2)
+        p.hero = 2;
+    for (int bounces = 0; bounces < 1 << 16; bounces++) {
+        Hit hit;
+        bool has_hit = geometry_intersect(w->prims, w->n_prims, &ray, 0, INFINITY, &hit);
+        double t_end = has_hit ? hit.t : INFINITY;
+        ActiveMedia am;
+        Vec3 mid = v3_add(ray.o, v3_scale(ray.d, has_hit ? 0.5 * t_end : 1.0));
+        world_media_at(w, mid, &am);
+        if (am.n > 0) {
+            FlightEnd e = flight(c, &p, &am, &ray, t_end);
+            if (e == FLIGHT_PATH_ENDS)
+                return p.L;
+            if (e == FLIGHT_SCATTERED)
+                continue;
+        }
+        if (!has_hit) {
+            /* beta already holds the flight's transmittance to infinity: an absorbing
+             * atmosphere hides the background, as in POV-Ray */
+            emitter_hit(c, &p, w->background, w->background_light, ray.d);
+            return p.L;
+        }
+        const Prim *pr = &w->prims[hit.prim];
+        bool front = v3_dot(hit.n, ray.d) < 0;
+        Colour pc = pigment_at(&pr->texture->pigment, hit.p);
+        if (pr->emissive && front) {
+            const Rgb *e = &pr->texture->finish.emission;
+            emitter_hit(c, &p, col(pc.r * e->r, pc.g * e->g, pc.b * e->b), pr->light, ray.d);
+        }
+        double P = pass_probability(&pc);
+        if (P > 0 && (P >= 1 || sampler_next(c->s) < P)) {
+            /* through the surface: a transparent container only bounds media */
+            Col pass = pass_colour(&pc);
+            for (int j = 0; j < 3; j++) {
+                p.beta.v[j] *= pass.v[j] / P;
+                p.r_l.v[j] /= P; /* NEE passes without choosing */
+            }
+            if (col_zero(p.beta))
+                return p.L;
+            ray.o = offset(hit.p, ray.d);
+            continue;
+        }
+        if (p.depth >= c->max_depth)
+            return p.L;
+        p.depth++;
+        Vec3 n = front ? hit.n : v3_scale(hit.n, -1);
+        double opacity = 1 - fmin(1.0, pc.filter + pc.transmit),
+               diffuse = pr->texture->finish.diffuse;
+        Vertex v = {.x = offset(hit.p, n),
+                    .d = ray.d,
+                    .in_medium = false,
+                    .n = n,
+                    .albedo = col(pc.r * diffuse * opacity, pc.g * diffuse * opacity,
+                                  pc.b * diffuse * opacity),
+                    .choose_surface = 1 - P};
+        if (col_zero(v.albedo))
+            return p.L;
+        next_event(c, &p, &v);
+        if (c->integrator == INTEGRATOR_SINGLE)
+            return p.L;
+        /* cosine-weighted hemisphere about n */
+        double u1 = sampler_next(c->s), u2 = sampler_next(c->s);
+        double r = sqrt(u1), phi = 2 * M_PI * u2;
+        Vec3 t = fabs(n.x) > 0.5 ? v3(0, 1, 0) : v3(1, 0, 0);
+        Vec3 a = v3_normalize(v3_cross(n, t)), b = v3_cross(n, a);
+        Vec3 wo =
+            v3_normalize(v3_add(v3_scale(n, sqrt(fmax(0.0, 1 - u1))),
+                                v3_add(v3_scale(a, r * cos(phi)), v3_scale(b, r * sin(phi)))));
+        Col f;
+        double p_dir = vertex_eval(c, &v, wo, &f);
+        if (!new_direction(&p, f, p_dir))
+            return p.L;
+        p.last_vertex = v.x;
+        if (!survive(c, &p))
+            return p.L;
+        ray.o = v.x;
+        ray.d = wo;
+    }
+    return p.L;
+}
+
+/* ---- the image: passes of one sample per pixel, tiles shared by threads ---- */
+
+typedef struct Job {
+    const World *w;
+    const RenderOptions *opt;
+    const Camera *cam;
+    double *sum, *sum2; /* per pixel and channel */
+    int pass, n_tiles, tiles_x;
+    int next_tile;      /* taken with __atomic */
+    Counters *counters; /* one per thread */
+} Job;
+
+typedef struct Worker {
+    Job *job;
+    int index;
+} Worker;
+
+static void render_pixel(Job *job, Counters *count, int x, int y)
+{
+    const RenderOptions *opt = job->opt;
+    uint64_t pixel = (uint64_t)y * (uint64_t)opt->width + (uint64_t)x;
+    Sampler s = sampler_start(opt->seed, pixel, (uint64_t)job->pass);
+    Ctx c = {job->w, opt->integrator, opt->integrator == INTEGRATOR_SINGLE ? 1 : opt->max_depth,
+             count, &s};
+    /* POV-Ray's pixel mapping (povray-media-facts 8), jittered inside the pixel */
+    double x0 = (x + sampler_next(&s)) / opt->width - 0.5;
+    double y0 = 0.5 - (y + sampler_next(&s)) / opt->height;
+    const Camera *cam = job->cam;
+    Vec3 d = v3_add(cam->direction, v3_add(v3_scale(cam->right, x0), v3_scale(cam->up, y0)));
+    Ray ray = {cam->location, v3_normalize(d)};
+    Col L = radiance(&c, ray);
+    if (!isfinite(L.v[0]) || !isfinite(L.v[1]) || !isfinite(L.v[2])) {
+        count->nan_discarded++;
+        L = col_all(0);
+    }
+    double *sum = job->sum + pixel * 3, *sum2 = job->sum2 + pixel * 3;
+    for (int j = 0; j < 3; j++) {
+        sum[j] += L.v[j];
+        sum2[j] += L.v[j] * L.v[j];
+    }
+}
+
+static void *worker_main(void *arg)
+{
+    Worker *wk = arg;
+    Job *job = wk->job;
+    Counters *count = &job->counters[wk->index];
+    for (;;) {
+        int tile = __atomic_fetch_add(&job->next_tile, 1, __ATOMIC_RELAXED);
+        if (tile >= job->n_tiles)
+            return NULL;
+        int tx = tile % job->tiles_x, ty = tile / job->tiles_x;
+        for (int y = ty * TILE; y < (ty + 1) * TILE && y < job->opt->height; y++)
+            for (int x = tx * TILE; x < (tx + 1) * TILE && x < job->opt->width; x++)
+                render_pixel(job, count, x, y);
+    }
+}
+
+static double now_s(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void show_progress(int pass, int spp, double elapsed, double samples, double time_limit)
+{
+    double frac = (double)pass / spp;
+    if (time_limit > 0 && elapsed / time_limit > frac)
+        frac = fmin(1.0, elapsed / time_limit);
+    int bar = (int)(frac * 30);
+    double rate = elapsed > 0 ? samples / elapsed : 0,
+           eta = frac > 0 ? elapsed / frac - elapsed : 0;
+    fprintf(stderr, "\r[%-30.*s] %3d%%  %.2fM samples/s  ETA %.0fs ", bar,
+            "##############################", (int)(frac * 100), rate * 1e-6, eta);
+    fflush(stderr);
+}
+
+int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *variance,
+           RenderStats *stats)
+{
+    World *w = world_build(scene);
+    if (!w) {
+        fputs("nullray: out of memory\n", stderr);
+        return -1;
+    }
+    int threads = opt->threads > 0 ? opt->threads : (int)sysconf(_SC_NPROCESSORS_ONLN);
+    if (threads < 1)
+        threads = 1;
+    size_t n_pix = (size_t)opt->width * (size_t)opt->height;
+    Job job = {0};
+    job.w = w;
+    job.opt = opt;
+    job.cam = &scene->camera;
+    job.sum = calloc(n_pix * 3, sizeof(double));
+    job.sum2 = calloc(n_pix * 3, sizeof(double));
+    job.counters = calloc((size_t)threads, sizeof(Counters));
+    pthread_t *tid = calloc((size_t)threads, sizeof(pthread_t));
+    Worker *wk = calloc((size_t)threads, sizeof(Worker));
+    if (!job.sum || !job.sum2 || !job.counters || !tid || !wk) {
+        free(job.sum), free(job.sum2), free(job.counters), free(tid), free(wk);
+        world_free(w);
+        fputs("nullray: out of memory\n", stderr);
+        return -1;
+    }
+    job.tiles_x = (opt->width + TILE - 1) / TILE;
+    job.n_tiles = job.tiles_x * ((opt->height + TILE - 1) / TILE);
+    bool progress = opt->progress && isatty(2);
+    double start = now_s();
+    int pass = 0;
+    while (pass < opt->spp) {
+        job.pass = pass;
+        job.next_tile = 0;
+        for (int i = 0; i < threads; i++) {
+            wk[i] = (Worker){&job, i};
+            if (threads == 1 || pthread_create(&tid[i], NULL, worker_main, &wk[i]) != 0) {
+                worker_main(&wk[i]); /* single thread, or no thread could start: do it here */
+                tid[i] = 0;
+            }
+        }
+        for (int i = 0; i < threads; i++)
+            if (tid[i])
+                pthread_join(tid[i], NULL);
+        pass++;
+        double elapsed = now_s() - start;
+        if (progress)
+            show_progress(pass, opt->spp, elapsed, (double)pass * (double)n_pix, opt->time_s);
+        if (opt->time_s > 0 && elapsed >= opt->time_s)
+            break;
+    }
+    if (progress)
+        fputc('\n', stderr);
+    memset(stats, 0, sizeof *stats);
+    stats->time_s = now_s() - start;
+    stats->spp = pass;
+    stats->paths = (uint64_t)pass * n_pix;
+    for (int i = 0; i < threads; i++) {
+        const Counters *k = &job.counters[i];
+        stats->density_lookups += k->density_lookups;
+        stats->null_collisions += k->null_collisions;
+        stats->real_collisions += k->real_collisions;
+        stats->majorant_violations += k->majorant_violations;
+        stats->nan_discarded += k->nan_discarded;
+        stats->zero_pdf += k->zero_pdf;
+        stats->null_loop_capped += k->null_loop_capped;
+        stats->worst_violation = fmax(stats->worst_violation, k->worst_violation);
+    }
+    for (size_t i = 0; i < n_pix * 3; i++) {
+        double mean = pass > 0 ? job.sum[i] / pass : 0;
+        rgb[i] = (float)mean;
+        if (variance) {
+            double var = pass > 1 ? (job.sum2[i] / pass - mean * mean) * pass / (pass - 1) : 0;
+            variance[i] = (float)(fmax(var, 0.0) / (pass > 0 ? pass : 1));
+        }
+    }
+    free(job.sum), free(job.sum2), free(job.counters), free(tid), free(wk);
+    world_free(w);
+    return 0;
+}

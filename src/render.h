@@ -1,0 +1,46 @@
+/* render.h: from a Scene to an image of radiance, with the null-scattering estimators.
+ * render.c holds the integrators; this header is what the command line and tests use. */
+#ifndef NR_RENDER_H
+#define NR_RENDER_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "scene.h"
+
+typedef enum Integrator {
+    INTEGRATOR_MIS,   /* unidirectional + next-event estimation, balance heuristic */
+    INTEGRATOR_UNI,   /* unidirectional only: delta tracking, emitters found by hitting them */
+    INTEGRATOR_NEE,   /* next-event estimation only: ratio tracking on shadow rays */
+    INTEGRATOR_SINGLE /* at most one real scattering vertex: what POV-Ray computes */
+} Integrator;
+
+typedef struct RenderOptions {
+    int width, height;
+    int spp;       /* samples per pixel (passes) at most */
+    double time_s; /* stop after the pass that crosses this many seconds; 0 = no limit */
+    Integrator integrator;
+    int max_depth; /* scattering vertices per path at most */
+    uint64_t seed;
+    int threads;   /* 0 = all cores */
+    bool progress; /* a progress line on stderr */
+} RenderOptions;
+
+/* What the render did, for --stats: the guards of ns-mis-design section 3 each count here. */
+typedef struct RenderStats {
+    double time_s;
+    int spp;
+    uint64_t paths, density_lookups, null_collisions, real_collisions;
+    uint64_t majorant_violations, nan_discarded, zero_pdf, null_loop_capped;
+    double worst_violation; /* largest sigma_t / sigma_maj seen, when above 1 */
+} RenderStats;
+
+/* Per-pixel mean radiance (rgb, row 0 at the top) and the variance of that mean. The caller
+ * owns both arrays of width*height*3 floats. Returns 0, or -1 if the scene cannot be
+ * rendered (a message goes to stderr). */
+int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *variance,
+           RenderStats *stats);
+
+const char *integrator_name(Integrator i);
+
+#endif

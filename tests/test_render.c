@@ -1,0 +1,213 @@
+/* test_render.c: the estimators against closed forms and against each other.
+ *
+ * Each test states its tolerance: closed forms within 0.5 % where the issue asks for it (the
+ * standard error of those renders is near 0.05 %, so the bound cannot flake and still sees any
+ * bias above 0.5 %), estimator comparisons within 3 standard errors taken from the variance
+ * of the pixel means. Seeds are fixed, so every run computes the same numbers. */
+#include "config.h"
+
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "render.h"
+#include "support.h"
+
+typedef struct Frame {
+    int w, h;
+    float *rgb, *var;
+    RenderStats stats;
+} Frame;
+
+static Frame render_text(const char *text, int w, int h, int spp, Integrator integ, int threads,
+                         uint64_t seed)
+{
+    Scene *s = parse_ok(text);
+    Frame f = {w,
+               h,
+               calloc((size_t)w * h * 3, sizeof(float)),
+               calloc((size_t)w * h * 3, sizeof(float)),
+               {0}};
+    RenderOptions o = {0};
+    o.width = w, o.height = h, o.spp = spp, o.integrator = integ, o.max_depth = 1000;
+    o.seed = seed, o.threads = threads;
+    assert_int_equal(render(s, &o, f.rgb, f.var, &f.stats), 0);
+    scene_free(s);
+    assert_int_equal(f.stats.nan_discarded, 0);
+    assert_int_equal(f.stats.majorant_violations, 0);
+    assert_int_equal(f.stats.null_loop_capped, 0);
+    return f;
+}
+
+static void frame_free(Frame *f)
+{
+    free(f->rgb);
+    free(f->var);
+}
+
+/* Mean of channel k over the pixel rectangle, and its standard error from the variance layer
+ * (pixels are independent, so the variances of their means add). */
+static double region_mean(const Frame *f, int x0, int y0, int x1, int y1, int k, double *se)
+{
+    double sum = 0, var = 0;
+    int n = 0;
+    for (int y = y0; y < y1; y++)
+        for (int x = x0; x < x1; x++, n++) {
+            sum += f->rgb[(y * f->w + x) * 3 + k];
+            var += f->var[(y * f->w + x) * 3 + k];
+        }
+    *se = sqrt(var) / n;
+    return sum / n;
+}
+
+static double frame_mean(const Frame *f, int k, double *se)
+{
+    return region_mean(f, 0, 0, f->w, f->h, k, se);
+}
+
+/* A narrow camera looks along +z through slabs perpendicular to it: every ray crosses a slab
+ * of thickness d over a length d / cos(theta) with cos(theta) > 0.99996 (angle 1 degree). */
+#define SLAB_CAMERA "camera { location 0 direction z up y right x angle 1 }\n"
+
+static void beer_law_per_channel(void **state)
+{
+    (void)state;
+    Frame f = render_text(SLAB_CAMERA "background { rgb 1 }\n"
+                                      "box { <-10, -10, 1>, <10, 10, 2> pigment { rgbt 1 } hollow\n"
+                                      "  interior { media { absorption <0.5, 1, 2> } } }\n",
+                          64, 64, 128, INTEGRATOR_MIS, 2, 1);
+    const double sigma[3] = {0.5, 1, 2};
+    for (int k = 0; k < 3; k++) {
+        double se, m = frame_mean(&f, k, &se), want = exp(-sigma[k]);
+        assert_true(fabs(m - want) < 0.005 * want);
+        assert_true(se < 0.001 * want * 2); /* the bound above is > 2.5 standard errors */
+    }
+    frame_free(&f);
+}
+
+static void emission_closed_forms(void **state)
+{
+    (void)state;
+    /* back to front: background 0.5, then 1 unit of emitting and absorbing gas, then 2 units
+     * of gas that only emits: L = (0.5 T + e (1 - T) / s) + 2 e with T = exp(-s) */
+    Frame f = render_text(
+        SLAB_CAMERA "background { rgb 0.5 }\n"
+                    "box { <-10, -10, 1>, <10, 10, 3> pigment { rgbt 1 } hollow\n"
+                    "  interior { media { emission <0.3, 1, 2> } } }\n"
+                    "box { <-10, -10, 4>, <10, 10, 5> pigment { rgbt 1 } hollow\n"
+                    "  interior { media { emission <0.3, 1, 2> absorption <0.5, 1, 3> } } }\n",
+        32, 32, 256, INTEGRATOR_MIS, 2, 2);
+    const double e[3] = {0.3, 1, 2}, s[3] = {0.5, 1, 3};
+    for (int k = 0; k < 3; k++) {
+        double T = exp(-s[k]), want = 0.5 * T + e[k] * (1 - T) / s[k] + 2 * e[k];
+        double se, m = frame_mean(&f, k, &se);
+        assert_true(fabs(m - want) < 0.005 * want);
+        assert_true(fabs(m - want) < 4 * se + 1e-12 || fabs(m - want) < 0.001 * want);
+    }
+    frame_free(&f);
+}
+
+/* A medium that scatters without absorbing, lit by a uniform background of radiance 1,
+ * returns 1 in every direction: any estimator that loses or adds energy shows here. */
+static void furnace(const char *medium)
+{
+    char text[1024];
+    snprintf(text, sizeof text,
+             "camera { location <0, 0, -4> look_at 0 angle 40 }\nbackground { rgb 1 }\n"
+             "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { %s } } }\n",
+             medium);
+    for (int integ = INTEGRATOR_MIS; integ <= INTEGRATOR_NEE; integ++) {
+        Frame f = render_text(text, 24, 24, 256, (Integrator)integ, 2, 10 + (uint64_t)integ);
+        for (int k = 0; k < 3; k++) {
+            double se, m = frame_mean(&f, k, &se);
+            if (!(fabs(m - 1) <= 3 * se)) {
+                print_error("%s, channel %d: %.5f, standard error %.5f\n",
+                            integrator_name((Integrator)integ), k, m, se);
+                fail();
+            }
+        }
+        frame_free(&f);
+    }
+}
+
+static void white_furnace_isotropic(void **state)
+{
+    (void)state;
+    furnace("scattering { 1, <1, 2, 4> }");
+}
+
+static void white_furnace_henyey_greenstein(void **state)
+{
+    (void)state;
+    furnace("scattering { 5, <1, 2, 4> eccentricity 0.9 } density { spherical }");
+}
+
+/* A scattering medium, an emissive sphere and a point light: every technique estimates the
+ * same image, so the quadrant means agree within 3 combined standard errors. */
+static void estimators_agree(void **state)
+{
+    (void)state;
+    const char *scene =
+        "camera { location <0, 0, -4> look_at 0 angle 50 }\n"
+        "light_source { <2, 3, -2>, rgb <0.3, 0.25, 0.2> }\n"
+        "sphere { <-1.6, 1.2, 0.5>, 0.4 pigment { rgb 1 } finish { emission <4, 3, 2> diffuse 0 } "
+        "}\n"
+        "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
+        "  scattering { 5, <0.8, 1.2, 1.6> eccentricity 0.4 } absorption <0.3, 0.2, 0.1>\n"
+        "  density { spherical density_map { [0 rgb 0.2] [1 rgb 1] } } } } }\n"
+        "plane { y, -1 pigment { rgb 0.5 } }\n";
+    Frame f[3];
+    for (int i = 0; i < 3; i++)
+        f[i] = render_text(scene, 24, 24, 1024, (Integrator)i, 2, 100 + (uint64_t)i);
+    for (int q = 0; q < 4; q++) {
+        int x0 = (q % 2) * 12, y0 = (q / 2) * 12;
+        for (int k = 0; k < 3; k++) {
+            double se_m, m = region_mean(&f[INTEGRATOR_MIS], x0, y0, x0 + 12, y0 + 12, k, &se_m);
+            for (int i = INTEGRATOR_UNI; i <= INTEGRATOR_NEE; i++) {
+                double se, v = region_mean(&f[i], x0, y0, x0 + 12, y0 + 12, k, &se);
+                double tol = 3 * sqrt(se * se + se_m * se_m);
+                if (!(fabs(v - m) <= tol)) {
+                    print_error("quadrant %d channel %d: %s %.5f vs mis %.5f (3 se = %.5f)\n", q, k,
+                                integrator_name((Integrator)i), v, m, tol);
+                    fail();
+                }
+            }
+        }
+    }
+    for (int i = 0; i < 3; i++)
+        frame_free(&f[i]);
+}
+
+static void same_seed_same_image_for_any_thread_count(void **state)
+{
+    (void)state;
+    const char *scene = "camera { location <0, 0, -4> look_at 0 }\nbackground { rgb 0.3 }\n"
+                        "light_source { <1, 4, -3>, 1 }\n"
+                        "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
+                        "  scattering { 1, 1 } density { spherical } } } }\n";
+    Frame a = render_text(scene, 20, 13, 8, INTEGRATOR_MIS, 1, 7);
+    Frame b = render_text(scene, 20, 13, 8, INTEGRATOR_MIS, 2, 7);
+    Frame c = render_text(scene, 20, 13, 8, INTEGRATOR_MIS, 2, 8);
+    assert_memory_equal(a.rgb, b.rgb, sizeof(float) * 20 * 13 * 3);
+    assert_memory_equal(a.var, b.var, sizeof(float) * 20 * 13 * 3);
+    assert_true(memcmp(a.rgb, c.rgb, sizeof(float) * 20 * 13 * 3) != 0);
+    frame_free(&a), frame_free(&b), frame_free(&c);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(beer_law_per_channel),
+        cmocka_unit_test(emission_closed_forms),
+        cmocka_unit_test(white_furnace_isotropic),
+        cmocka_unit_test(white_furnace_henyey_greenstein),
+        cmocka_unit_test(estimators_agree),
+        cmocka_unit_test(same_seed_same_image_for_any_thread_count),
+    };
+    return cmocka_run_group_tests_name("render", tests, NULL, NULL);
+}

@@ -111,7 +111,8 @@ NR_SH_TESTS = \
 	tests/cli.sh \
 	tests/scenes.sh \
 	tests/dump.sh \
-	tests/grammar.sh
+	tests/grammar.sh \
+	tests/render.sh
 
 TESTS = $(check_PROGRAMS) $(NR_SH_TESTS)
 
@@ -157,6 +158,14 @@ EXTRA_DIST = \
 	$(srcdir)/tests/*.sh \
 	tests/bad_input.txt \
 	tests/golden \
+	bench/homogeneous_cloud.nsc \
+	bench/homogeneous_cloud.sh \
 	bootstrap \
 	.ci/run \
 	README.md
+
+# ---------------------------------------------------------------- benchmarks (not tests)
+# Speed against error, printed as figures: see bench/homogeneous_cloud.sh.
+bench: nullray$(EXEEXT)
+	$(SHELL) $(srcdir)/bench/homogeneous_cloud.sh ./nullray$(EXEEXT)
+.PHONY: bench

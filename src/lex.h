@@ -52,6 +52,7 @@
     ROW(DENSITY_MAP, "density_map")                                                                \
     ROW(DIFFUSE, "diffuse")                                                                        \
     ROW(DIRECTION, "direction")                                                                    \
+    ROW(DISTANCE, "distance")                                                                      \
     ROW(DIV, "div")                                                                                \
     ROW(ECCENTRICITY, "eccentricity")                                                              \
     ROW(ELSE, "else")                                                                              \
@@ -68,6 +69,8 @@
     ROW(FILTER, "filter")                                                                          \
     ROW(FINISH, "finish")                                                                          \
     ROW(FLOOR, "floor")                                                                            \
+    ROW(FOG, "fog")                                                                                \
+    ROW(FOG_TYPE, "fog_type")                                                                      \
     ROW(FOR, "for")                                                                                \
     ROW(FUNCTION, "function")                                                                      \
     ROW(GLOBAL_SETTINGS, "global_settings")                                                        \

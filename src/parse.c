@@ -1909,6 +1909,43 @@ static void parse_global_settings(Parser *p, Scene *scene)
     }
 }
 
+/* fog -> 'fog' '{' {'fog_type' int | 'distance' float | colour} '}' */
+/* POV-Ray's constant fog blends towards its colour as 1 - exp(-d / distance): exactly an
+ * atmosphere that absorbs 1/distance and emits colour/distance, which is what it becomes. */
+static void parse_fog(Parser *p, Media *m)
+{
+    Token open = open_block(p, "fog");
+    media_init(m);
+    double distance = 0;
+    Rgb colour = {0, 0, 0};
+    for (;;) {
+        Token *k = next(p);
+        Token kt = *k;
+        if (k->kind == TK_RBRACE)
+            break;
+        if (k->kind == TK_KEYWORD && k->kw == KW_FOG_TYPE) {
+            Token vt = *peek(p);
+            int type = parse_int(p, "fog_type");
+            if (type != 1)
+                perr(p, &vt, "fog_type %d is not supported by nullray (only constant fog, 1)",
+                     type);
+        } else if (k->kind == TK_KEYWORD && k->kw == KW_DISTANCE) {
+            distance = parse_float(p);
+            if (!(distance > 0))
+                perr(p, &kt, "fog distance must be positive");
+        } else if (starts_expression(p, k)) {
+            unget(p);
+            colour = parse_rgb(p);
+        } else {
+            unclosed(p, &open, "fog");
+        }
+    }
+    if (!(distance > 0))
+        perr(p, &open, "fog needs a distance");
+    m->absorption = (Rgb){1 / distance, 1 / distance, 1 / distance};
+    m->emission = (Rgb){colour.r / distance, colour.g / distance, colour.b / distance};
+}
+
 static void warn_hidden_media(Parser *p, const Object *o, const Token *at)
 {
     if (o->has_interior && o->interior.n_media > 0 && !o->hollow)
@@ -1926,7 +1963,8 @@ typedef struct TopLevel {
     Token camera_at;
 } TopLevel;
 
-/* statement -> object | light_source | camera | background | global_settings | media | ';'
+/* statement -> object | light_source | camera | background | global_settings | media | fog
+ *            | ';'
  * scene -> {statement} EOF */
 static void parse_statements(Parser *p, TopLevel *top)
 {
@@ -1961,6 +1999,7 @@ static void parse_statements(Parser *p, TopLevel *top)
             case KW_MEDIA:
                 parse_media(p, list_push(p, &top->atmosphere, &at));
                 continue;
+            case KW_FOG: parse_fog(p, list_push(p, &top->atmosphere, &at)); continue;
             default: {
                 Object *o = list_push(p, &top->objects, &at);
                 if (parse_object(p, o)) {

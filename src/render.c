@@ -38,8 +38,9 @@ const char *integrator_name(Integrator i)
     return names[i];
 }
 
+/* Aligned to a cache line each, so that threads counting never share one. */
 typedef struct Counters {
-    uint64_t density_lookups, null_collisions, real_collisions, majorant_violations;
+    _Alignas(64) uint64_t density_lookups, null_collisions, real_collisions, majorant_violations;
     uint64_t nan_discarded, zero_pdf, null_loop_capped;
     double worst_violation;
 } Counters;
@@ -581,7 +582,7 @@ static Col radiance(const Ctx *c, Ray ray)
         const Prim *pr = &w->prims[hit.prim];
         bool front = v3_dot(hit.n, ray.d) < 0;
         Colour pc = pigment_at(&pr->texture->pigment, hit.p);
-        if (pr->emissive && front) {
+        if (pr->emissive) { /* both sides glow, as POV-Ray's finish emission does */
             const Rgb *e = &pr->texture->finish.emission;
             emitter_hit(c, &p, col(pc.r * e->r, pc.g * e->g, pc.b * e->b), pr->light, ray.d);
         }
@@ -637,8 +638,11 @@ static Col radiance(const Ctx *c, Ray ray)
     return p.L;
 }
 
-/* ---- the image: passes of one sample per pixel, tiles shared by threads ---- */
+/* ---- the image: passes of one sample per pixel, tiles shared by a thread pool ---- */
 
+/* One pass is one sample in every pixel; the workers share its tiles, then meet at a barrier
+ * where one of them closes the pass (progress, time limit). Passes never overlap, so every
+ * pixel sums its samples in pass order whatever thread took them: same seed, same bytes. */
 typedef struct Job {
     const World *w;
     const RenderOptions *opt;
@@ -646,7 +650,13 @@ typedef struct Job {
     double *sum, *sum2; /* per pixel and channel */
     int pass, n_tiles, tiles_x;
     int next_tile;      /* taken with __atomic */
+    bool stop, progress;
+    double start, elapsed;
     Counters *counters; /* one per thread */
+    pthread_barrier_t barrier;
+    pthread_mutex_t gate;
+    pthread_cond_t open;
+    bool started;
 } Job;
 
 typedef struct Worker {
@@ -679,22 +689,6 @@ static void render_pixel(Job *job, Counters *count, int x, int y)
     }
 }
 
-static void *worker_main(void *arg)
-{
-    Worker *wk = arg;
-    Job *job = wk->job;
-    Counters *count = &job->counters[wk->index];
-    for (;;) {
-        int tile = __atomic_fetch_add(&job->next_tile, 1, __ATOMIC_RELAXED);
-        if (tile >= job->n_tiles)
-            return NULL;
-        int tx = tile % job->tiles_x, ty = tile / job->tiles_x;
-        for (int y = ty * TILE; y < (ty + 1) * TILE && y < job->opt->height; y++)
-            for (int x = tx * TILE; x < (tx + 1) * TILE && x < job->opt->width; x++)
-                render_pixel(job, count, x, y);
-    }
-}
-
 static double now_s(void)
 {
     struct timespec ts;
@@ -702,22 +696,66 @@ static double now_s(void)
     return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
-static void show_progress(int pass, int spp, double elapsed, double samples, double time_limit)
+static void show_progress(const Job *job)
 {
-    double frac = (double)pass / spp;
-    if (time_limit > 0 && elapsed / time_limit > frac)
-        frac = fmin(1.0, elapsed / time_limit);
-    int bar = (int)(frac * 30);
-    double rate = elapsed > 0 ? samples / elapsed : 0,
-           eta = frac > 0 ? elapsed / frac - elapsed : 0;
-    fprintf(stderr, "\r[%-30.*s] %3d%%  %.2fM samples/s  ETA %.0fs ", bar,
+    const RenderOptions *opt = job->opt;
+    double frac = (double)job->pass / opt->spp;
+    if (opt->time_s > 0 && job->elapsed / opt->time_s > frac)
+        frac = fmin(1.0, job->elapsed / opt->time_s);
+    double samples = (double)job->pass * opt->width * opt->height;
+    double rate = job->elapsed > 0 ? samples / job->elapsed : 0;
+    double eta = frac > 0 ? job->elapsed / frac - job->elapsed : 0;
+    fprintf(stderr, "\r[%-30.*s] %3d%%  %.2fM samples/s  ETA %.0fs ", (int)(frac * 30),
             "##############################", (int)(frac * 100), rate * 1e-6, eta);
     fflush(stderr);
+}
+
+/* Run by exactly one worker between two passes. */
+static void end_of_pass(Job *job)
+{
+    job->pass++;
+    job->elapsed = now_s() - job->start;
+    if (job->progress)
+        show_progress(job);
+    job->stop = job->pass >= job->opt->spp ||
+                (job->opt->time_s > 0 && job->elapsed >= job->opt->time_s);
+    job->next_tile = 0;
+}
+
+static void *worker_main(void *arg)
+{
+    Worker *wk = arg;
+    Job *job = wk->job;
+    Counters *count = &job->counters[wk->index];
+    pthread_mutex_lock(&job->gate); /* wait until the pool knows its size */
+    while (!job->started)
+        pthread_cond_wait(&job->open, &job->gate);
+    pthread_mutex_unlock(&job->gate);
+    for (;;) {
+        for (;;) {
+            int tile = __atomic_fetch_add(&job->next_tile, 1, __ATOMIC_RELAXED);
+            if (tile >= job->n_tiles)
+                break;
+            int tx = tile % job->tiles_x, ty = tile / job->tiles_x;
+            for (int y = ty * TILE; y < (ty + 1) * TILE && y < job->opt->height; y++)
+                for (int x = tx * TILE; x < (tx + 1) * TILE && x < job->opt->width; x++)
+                    render_pixel(job, count, x, y);
+        }
+        if (pthread_barrier_wait(&job->barrier) == PTHREAD_BARRIER_SERIAL_THREAD)
+            end_of_pass(job);
+        pthread_barrier_wait(&job->barrier);
+        if (job->stop)
+            return NULL;
+    }
 }
 
 int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *variance,
            RenderStats *stats)
 {
+    if (opt->spp < 1 || opt->width < 1 || opt->height < 1) {
+        fputs("nullray: nothing to render (spp, width and height must be at least 1)\n", stderr);
+        return -1;
+    }
     World *w = world_build(scene);
     if (!w) {
         fputs("nullray: out of memory\n", stderr);
@@ -744,33 +782,36 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
     }
     job.tiles_x = (opt->width + TILE - 1) / TILE;
     job.n_tiles = job.tiles_x * ((opt->height + TILE - 1) / TILE);
-    bool progress = opt->progress && isatty(2);
-    double start = now_s();
-    int pass = 0;
-    while (pass < opt->spp) {
-        job.pass = pass;
-        job.next_tile = 0;
-        for (int i = 0; i < threads; i++) {
-            wk[i] = (Worker){&job, i};
-            if (threads == 1 || pthread_create(&tid[i], NULL, worker_main, &wk[i]) != 0) {
-                worker_main(&wk[i]); /* single thread, or no thread could start: do it here */
-                tid[i] = 0;
-            }
-        }
-        for (int i = 0; i < threads; i++)
-            if (tid[i])
-                pthread_join(tid[i], NULL);
-        pass++;
-        double elapsed = now_s() - start;
-        if (progress)
-            show_progress(pass, opt->spp, elapsed, (double)pass * (double)n_pix, opt->time_s);
-        if (opt->time_s > 0 && elapsed >= opt->time_s)
+    job.progress = opt->progress && isatty(2);
+    job.stop = false;
+    pthread_mutex_init(&job.gate, NULL);
+    pthread_cond_init(&job.open, NULL);
+    /* the calling thread is worker 0; the others are started, then told the pool's size */
+    int started = 1;
+    for (int i = 1; i < threads; i++) {
+        wk[i] = (Worker){&job, i};
+        if (pthread_create(&tid[i], NULL, worker_main, &wk[i]) != 0)
             break;
+        started++;
     }
-    if (progress)
+    pthread_barrier_init(&job.barrier, NULL, (unsigned)started);
+    job.start = now_s();
+    pthread_mutex_lock(&job.gate);
+    job.started = true;
+    pthread_cond_broadcast(&job.open);
+    pthread_mutex_unlock(&job.gate);
+    wk[0] = (Worker){&job, 0};
+    worker_main(&wk[0]);
+    for (int i = 1; i < started; i++)
+        pthread_join(tid[i], NULL);
+    pthread_barrier_destroy(&job.barrier);
+    pthread_mutex_destroy(&job.gate);
+    pthread_cond_destroy(&job.open);
+    if (job.progress)
         fputc('\n', stderr);
+    int pass = job.pass;
     memset(stats, 0, sizeof *stats);
-    stats->time_s = now_s() - start;
+    stats->time_s = now_s() - job.start;
     stats->spp = pass;
     stats->paths = (uint64_t)pass * n_pix;
     for (int i = 0; i < threads; i++) {

@@ -32,7 +32,7 @@ static Frame render_text(const char *text, int w, int h, int spp, Integrator int
                h,
                calloc((size_t)w * h * 3, sizeof(float)),
                calloc((size_t)w * h * 3, sizeof(float)),
-               {0}};
+               {.spp = 0}};
     RenderOptions o = {0};
     o.width = w, o.height = h, o.spp = spp, o.integrator = integ, o.max_depth = 1000;
     o.seed = seed, o.threads = threads;
@@ -199,11 +199,66 @@ static void same_seed_same_image_for_any_thread_count(void **state)
     frame_free(&a), frame_free(&b), frame_free(&c);
 }
 
+/* fog { distance D color C } is an atmosphere absorbing 1/D and emitting C/D: in front of an
+ * emitting wall at distance 3 it gives wall * T + C * (1 - T), T = exp(-3 / D). */
+static void fog_is_an_absorbing_emitting_atmosphere(void **state)
+{
+    (void)state;
+    Frame f = render_text(SLAB_CAMERA "fog { distance 2 color rgb <1, 0.5, 0> }\n"
+                                      "plane { z, 3 pigment { rgb 1 }\n"
+                                      "  finish { ambient 0 diffuse 0 emission <0, 0.5, 1> } }\n",
+                          32, 32, 128, INTEGRATOR_MIS, 2, 3);
+    const double wall[3] = {0, 0.5, 1}, fog[3] = {1, 0.5, 0}, T = exp(-1.5);
+    for (int k = 0; k < 3; k++) {
+        double se, m = frame_mean(&f, k, &se), want = wall[k] * T + fog[k] * (1 - T);
+        assert_true(fabs(m - want) < 0.005 * want);
+    }
+    frame_free(&f);
+}
+
+/* A camera inside an absorbing sphere of radius 1 sees exp(-sigma) in every direction: the
+ * medium the camera starts in is found without any ray having entered it. */
+static void camera_inside_a_medium(void **state)
+{
+    (void)state;
+    Frame f = render_text("camera { location <0.2, 0, 0> look_at <1, 0.3, 1> angle 90 }\n"
+                          "background { rgb 1 }\n"
+                          "sphere { 0, 1 pigment { rgbt 1 } hollow\n"
+                          "  interior { media { absorption <0.2, 0.7, 1.5> } } }\n",
+                          32, 32, 64, INTEGRATOR_MIS, 2, 4);
+    /* the distance to the sphere differs per pixel: compare each pixel with its own ray */
+    Scene *s = parse_ok("camera { location <0.2, 0, 0> look_at <1, 0.3, 1> angle 90 }\n");
+    const double sigma[3] = {0.2, 0.7, 1.5};
+    double worst = 0;
+    for (int y = 0; y < 32; y++)
+        for (int x = 0; x < 32; x++) {
+            double x0 = (x + 0.5) / 32 - 0.5, y0 = 0.5 - (y + 0.5) / 32;
+            const Camera *c = &s->camera;
+            Vec3 d = v3_normalize(
+                v3_add(c->direction, v3_add(v3_scale(c->right, x0), v3_scale(c->up, y0))));
+            double b = v3_dot(c->location, d), cc = v3_dot(c->location, c->location) - 1;
+            double t = -b + sqrt(b * b - cc);
+            for (int k = 0; k < 3; k++) {
+                double want = exp(-sigma[k] * t), got = f.rgb[(y * 32 + x) * 3 + k];
+                double se = sqrt(f.var[(y * 32 + x) * 3 + k]);
+                /* the pixel footprint spreads t a little: allow 4 se plus 2 % of it */
+                worst = fmax(worst, fabs(got - want) / (4 * se + 0.02 * want));
+            }
+        }
+    scene_free(s);
+    assert_true(worst < 1);
+    double se, m = frame_mean(&f, 2, &se);
+    assert_true(m > 0.2 && m < 0.3); /* blue: exp(-1.5 t), t between 0.8 and 1.2 */
+    frame_free(&f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(beer_law_per_channel),
         cmocka_unit_test(emission_closed_forms),
+        cmocka_unit_test(fog_is_an_absorbing_emitting_atmosphere),
+        cmocka_unit_test(camera_inside_a_medium),
         cmocka_unit_test(white_furnace_isotropic),
         cmocka_unit_test(white_furnace_henyey_greenstein),
         cmocka_unit_test(estimators_agree),

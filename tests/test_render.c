@@ -24,6 +24,8 @@ typedef struct Frame {
     RenderStats stats;
 } Frame;
 
+static int max_depth = 1000;
+
 static Frame render_text(const char *text, int w, int h, int spp, Integrator integ, int threads,
                          uint64_t seed)
 {
@@ -34,7 +36,7 @@ static Frame render_text(const char *text, int w, int h, int spp, Integrator int
                calloc((size_t)w * h * 3, sizeof(float)),
                {.spp = 0}};
     RenderOptions o = {0};
-    o.width = w, o.height = h, o.spp = spp, o.integrator = integ, o.max_depth = 1000;
+    o.width = w, o.height = h, o.spp = spp, o.integrator = integ, o.max_depth = max_depth;
     o.seed = seed, o.threads = threads;
     assert_int_equal(render(s, &o, f.rgb, f.var, &f.stats), 0);
     scene_free(s);
@@ -252,6 +254,30 @@ static void camera_inside_a_medium(void **state)
     frame_free(&f);
 }
 
+/* With POV-Ray's lights only and one scattering vertex, `single` and `mis` cover the same
+ * transport, so they estimate the same image. */
+static void single_scattering_matches_mis_at_depth_one(void **state)
+{
+    (void)state;
+    const char *scene =
+        "camera { location <0, 0, -4> look_at 0 angle 45 }\n"
+        "light_source { <2, 3, -2>, rgb <0.4, 0.3, 0.2> }\n"
+        "light_source { <-3, 1, 0>, rgb 0.2 spotlight point_at 0 radius 10 falloff 20 }\n"
+        "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
+        "  scattering { 5, <1, 1.5, 2> eccentricity 0.5 } absorption 0.2\n"
+        "  density { spherical } } } }\n";
+    max_depth = 1;
+    Frame a = render_text(scene, 16, 16, 512, INTEGRATOR_MIS, 2, 21);
+    Frame b = render_text(scene, 16, 16, 512, INTEGRATOR_SINGLE, 2, 22);
+    max_depth = 1000;
+    for (int k = 0; k < 3; k++) {
+        double sa, sb, ma = frame_mean(&a, k, &sa), mb = frame_mean(&b, k, &sb);
+        assert_true(ma > 0.01);
+        assert_true(fabs(ma - mb) <= 3 * sqrt(sa * sa + sb * sb));
+    }
+    frame_free(&a), frame_free(&b);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -262,6 +288,7 @@ int main(void)
         cmocka_unit_test(white_furnace_isotropic),
         cmocka_unit_test(white_furnace_henyey_greenstein),
         cmocka_unit_test(estimators_agree),
+        cmocka_unit_test(single_scattering_matches_mis_at_depth_one),
         cmocka_unit_test(same_seed_same_image_for_any_thread_count),
     };
     return cmocka_run_group_tests_name("render", tests, NULL, NULL);

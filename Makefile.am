@@ -31,7 +31,8 @@ NR_CORE_SOURCES = \
 	src/medium.c \
 	src/light.c \
 	src/world.c \
-	src/render.c
+	src/render.c \
+	src/majorant.c
 
 NR_CORE_HDRS = \
 	src/arena.h \
@@ -48,7 +49,8 @@ NR_CORE_HDRS = \
 	src/light.h \
 	src/world.h \
 	src/render.h \
-	src/sampler.h
+	src/sampler.h \
+	src/majorant.h
 
 noinst_LIBRARIES = src/libnullray.a
 src_libnullray_a_SOURCES = $(NR_CORE_SOURCES) $(NR_CORE_HDRS)

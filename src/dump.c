@@ -137,6 +137,10 @@ static void media(FILE *out, int depth, const char *label, int index, const Medi
     num(out, m->eccentricity);
     fputs(" extinction ", out);
     num(out, m->extinction);
+    if (m->majorant > 0) {
+        fputs(" majorant ", out);
+        num(out, m->majorant);
+    }
     fputc('\n', out);
     const MediaSampling *s = &m->sampling;
     indent(out, depth + 1);

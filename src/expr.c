@@ -5,6 +5,7 @@
 #include "expr.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <string.h>
 
 static const struct {
@@ -113,6 +114,9 @@ double program_eval(const Program *p, const double *args)
         case OP_NOT:
             stack[sp - 1] = stack[sp - 1] == 0.0;
             break;
+        case OP_SQR:
+            stack[sp - 1] *= stack[sp - 1];
+            break;
 #define BINARY(OPC, EXPR)                                                                          \
     case OPC: {                                                                                    \
         double b = stack[--sp], a = stack[sp - 1];                                                 \
@@ -158,9 +162,297 @@ double program_eval(const Program *p, const double *args)
     return sp > 0 ? stack[sp - 1] : 0.0;
 }
 
+/* ---- interval arithmetic (ns-mis-design 2.2) ---- */
+
+static Interval iv(double lo, double hi) { return (Interval){lo, hi}; }
+static const Interval IV_ALL = {-INFINITY, INFINITY};
+static const Interval IV_BOOL = {0, 1};
+
+/* Outward widening: a few ulps of relative slack, more than libm's error on any function. */
+static Interval widen(Interval a)
+{
+    if (isnan(a.lo) || isnan(a.hi))
+        return IV_ALL;
+    a.lo -= fabs(a.lo) * 1e-13 + 1e-300;
+    a.hi += fabs(a.hi) * 1e-13 + 1e-300;
+    return a;
+}
+
+static double min4(double a, double b, double c, double d) { return fmin(fmin(a, b), fmin(c, d)); }
+static double max4(double a, double b, double c, double d) { return fmax(fmax(a, b), fmax(c, d)); }
+
+/* 0 * inf counts as 0 here: an exact zero factor keeps the product zero. */
+static double mul0(double a, double b) { return (a == 0 || b == 0) ? 0 : a * b; }
+
+static Interval iv_mul(Interval a, Interval b)
+{
+    double p1 = mul0(a.lo, b.lo), p2 = mul0(a.lo, b.hi), p3 = mul0(a.hi, b.lo),
+           p4 = mul0(a.hi, b.hi);
+    return iv(min4(p1, p2, p3, p4), max4(p1, p2, p3, p4));
+}
+
+static Interval iv_div(Interval a, Interval b)
+{
+    if (b.lo <= 0 && b.hi >= 0)
+        return (a.lo == 0 && a.hi == 0) ? iv(0, 0) : IV_ALL;
+    double q1 = a.lo / b.lo, q2 = a.lo / b.hi, q3 = a.hi / b.lo, q4 = a.hi / b.hi;
+    return iv(min4(q1, q2, q3, q4), max4(q1, q2, q3, q4));
+}
+
+static bool contains(Interval a, double v) { return a.lo <= v && v <= a.hi; }
+
+/* sin over [lo, hi]: the ends, and +-1 wherever a crest or trough lies inside. */
+static Interval iv_sin(Interval a)
+{
+    if (!isfinite(a.lo) || !isfinite(a.hi) || a.hi - a.lo >= 2 * M_PI)
+        return iv(-1, 1);
+    double lo = fmin(sin(a.lo), sin(a.hi)), hi = fmax(sin(a.lo), sin(a.hi));
+    /* crests at pi/2 + 2 k pi, troughs at -pi/2 + 2 k pi */
+    double k = ceil((a.lo - M_PI / 2) / (2 * M_PI));
+    if (M_PI / 2 + 2 * M_PI * k <= a.hi)
+        hi = 1;
+    k = ceil((a.lo + M_PI / 2) / (2 * M_PI));
+    if (-M_PI / 2 + 2 * M_PI * k <= a.hi)
+        lo = -1;
+    return iv(lo, hi);
+}
+
+static Interval iv_monotone(double (*f)(double), Interval a)
+{
+    return iv(f(a.lo), f(a.hi));
+}
+
+static Interval iv_pow(Interval x, Interval y)
+{
+    if (x.lo >= 0) {
+        /* pow is monotone in each argument on x >= 0, so the corners hold the extremes */
+        double c1 = pow(x.lo, y.lo), c2 = pow(x.lo, y.hi), c3 = pow(x.hi, y.lo),
+               c4 = pow(x.hi, y.hi);
+        return iv(min4(c1, c2, c3, c4), max4(c1, c2, c3, c4));
+    }
+    if (y.lo == y.hi && y.lo == floor(y.lo) && fabs(y.lo) < 1e9) {
+        double n = y.lo;
+        bool odd = fmod(fabs(n), 2) == 1;
+        if (n >= 0) {
+            if (odd)
+                return iv(pow(x.lo, n), pow(x.hi, n));
+            double m = fmax(fabs(x.lo), fabs(x.hi));
+            double lo = contains(x, 0) ? 0 : fmin(pow(fabs(x.lo), n), pow(fabs(x.hi), n));
+            return iv(lo, pow(m, n));
+        }
+        if (!contains(x, 0)) {
+            double c1 = pow(x.lo, n), c2 = pow(x.hi, n);
+            return iv(fmin(c1, c2), fmax(c1, c2));
+        }
+    }
+    return IV_ALL;
+}
+
+static Interval iv_builtin(BuiltinId id, const Interval *a)
+{
+    Interval x = a[0];
+    switch (id) {
+    case BUILTIN_ABS:
+        if (x.lo >= 0)
+            return x;
+        if (x.hi <= 0)
+            return iv(-x.hi, -x.lo);
+        return iv(0, fmax(-x.lo, x.hi));
+    case BUILTIN_ACOS:
+        return iv(acos(fmin(1, x.hi)), acos(fmax(-1, x.lo)));
+    case BUILTIN_ACOSH: return iv(acosh(fmax(1, x.lo)), acosh(fmax(1, x.hi)));
+    case BUILTIN_ASIN: return iv(asin(fmax(-1, x.lo)), asin(fmin(1, x.hi)));
+    case BUILTIN_ASINH: return iv_monotone(asinh, x);
+    case BUILTIN_ATAN: return iv_monotone(atan, x);
+    case BUILTIN_ATAN2: {
+        Interval y = a[0], xx = a[1];
+        if (xx.lo > 0) { /* monotone in each argument there: corners */
+            double c1 = atan2(y.lo, xx.lo), c2 = atan2(y.lo, xx.hi), c3 = atan2(y.hi, xx.lo),
+                   c4 = atan2(y.hi, xx.hi);
+            return iv(min4(c1, c2, c3, c4), max4(c1, c2, c3, c4));
+        }
+        return iv(-M_PI, M_PI);
+    }
+    case BUILTIN_ATANH:
+        return iv(x.lo <= -1 ? -INFINITY : atanh(x.lo), x.hi >= 1 ? INFINITY : atanh(x.hi));
+    case BUILTIN_CEIL: return iv_monotone(ceil, x);
+    case BUILTIN_COS: return iv_sin(iv(x.lo + M_PI / 2, x.hi + M_PI / 2));
+    case BUILTIN_COSH: {
+        double hi = fmax(cosh(x.lo), cosh(x.hi));
+        return iv(contains(x, 0) ? 1 : fmin(cosh(x.lo), cosh(x.hi)), hi);
+    }
+    case BUILTIN_DEGREES: return iv(x.lo * (180.0 / M_PI), x.hi * (180.0 / M_PI));
+    case BUILTIN_DIV: {
+        Interval q = iv_div(x, a[1]);
+        return iv(trunc(q.lo), trunc(q.hi));
+    }
+    case BUILTIN_EXP: return iv_monotone(exp, x);
+    case BUILTIN_FLOOR: return iv_monotone(floor, x);
+    case BUILTIN_INT: return iv_monotone(trunc, x);
+    case BUILTIN_LN: return iv(x.lo <= 0 ? -INFINITY : log(x.lo), x.hi <= 0 ? -INFINITY : log(x.hi));
+    case BUILTIN_LOG:
+        return iv(x.lo <= 0 ? -INFINITY : log10(x.lo), x.hi <= 0 ? -INFINITY : log10(x.hi));
+    case BUILTIN_MAX: return iv(fmax(x.lo, a[1].lo), fmax(x.hi, a[1].hi));
+    case BUILTIN_MIN: return iv(fmin(x.lo, a[1].lo), fmin(x.hi, a[1].hi));
+    case BUILTIN_MOD: {
+        /* fmod(a, b) has the sign of a and |fmod| < |b| and <= |a| */
+        Interval b = a[1];
+        double m = fmax(fabs(b.lo), fabs(b.hi));
+        if (!(b.lo > 0 || b.hi < 0))
+            m = INFINITY;
+        double babs_min = (b.lo > 0) ? b.lo : (b.hi < 0) ? -b.hi : 0;
+        if (x.lo >= 0 && x.hi < babs_min)
+            return x; /* no wrap happens */
+        if (x.lo >= 0)
+            return iv(0, fmin(x.hi, m));
+        if (x.hi <= 0)
+            return iv(fmax(x.lo, -m), 0);
+        return iv(fmax(x.lo, -m), fmin(x.hi, m));
+    }
+    case BUILTIN_POW: return iv_pow(x, a[1]);
+    case BUILTIN_RADIANS: return iv(x.lo * (M_PI / 180.0), x.hi * (M_PI / 180.0));
+    case BUILTIN_SIN: return iv_sin(x);
+    case BUILTIN_SINH: return iv_monotone(sinh, x);
+    case BUILTIN_SQRT:
+        if (x.hi < 0)
+            return iv(0, 0); /* NaN everywhere: no value to cover */
+        return iv(sqrt(fmax(0, x.lo)), sqrt(x.hi));
+    case BUILTIN_TAN: {
+        /* monotone between poles at pi/2 + k pi */
+        if (!isfinite(x.lo) || !isfinite(x.hi) || x.hi - x.lo >= M_PI)
+            return IV_ALL;
+        double k = ceil((x.lo - M_PI / 2) / M_PI);
+        if (M_PI / 2 + M_PI * k <= x.hi)
+            return IV_ALL;
+        return iv(tan(x.lo), tan(x.hi));
+    }
+    case BUILTIN_TANH: return iv_monotone(tanh, x);
+    case BUILTIN_COUNT: break;
+    }
+    return IV_ALL;
+}
+
+/* A comparison that the intervals decide, or [0, 1]. */
+static Interval iv_compare(OpCode op, Interval a, Interval b)
+{
+    bool always, never;
+    switch (op) {
+    case OP_LT: always = a.hi < b.lo, never = a.lo >= b.hi; break;
+    case OP_LE: always = a.hi <= b.lo, never = a.lo > b.hi; break;
+    case OP_GT: always = a.lo > b.hi, never = a.hi <= b.lo; break;
+    case OP_GE: always = a.lo >= b.hi, never = a.hi < b.lo; break;
+    case OP_EQ:
+        always = a.lo == a.hi && b.lo == b.hi && a.lo == b.lo;
+        never = a.hi < b.lo || b.hi < a.lo;
+        break;
+    default: /* OP_NE */
+        always = a.hi < b.lo || b.hi < a.lo;
+        never = a.lo == a.hi && b.lo == b.hi && a.lo == b.lo;
+        break;
+    }
+    return always ? iv(1, 1) : never ? iv(0, 0) : IV_BOOL;
+}
+
+static Interval iv_truth(Interval a) /* what `a != 0` can be */
+{
+    if (a.lo == 0 && a.hi == 0)
+        return iv(0, 0);
+    return contains(a, 0) ? IV_BOOL : iv(1, 1);
+}
+
+static Interval iv_union(Interval a, Interval b) { return iv(fmin(a.lo, b.lo), fmax(a.hi, b.hi)); }
+
+Interval program_bound(const Program *p, const Interval *args)
+{
+    Interval stack[PROGRAM_MAX_STACK], slot[PROGRAM_MAX_SLOTS];
+    int sp = 0;
+    for (int i = 0; i < p->n_params; i++)
+        slot[i] = args[i];
+    for (const Op *op = p->ops, *end = p->ops + p->n_ops; op < end; op++) {
+        Interval r;
+        switch ((OpCode)op->code) {
+        case OP_CONST: stack[sp++] = iv(p->consts[op->arg], p->consts[op->arg]); continue;
+        case OP_LOAD: stack[sp++] = slot[op->arg]; continue;
+        case OP_STORE: slot[op->arg] = stack[--sp]; continue;
+        case OP_NEG: r = iv(-stack[sp - 1].hi, -stack[sp - 1].lo); break;
+        case OP_SQR: {
+            Interval a = stack[sp - 1];
+            double lo2 = a.lo * a.lo, hi2 = a.hi * a.hi;
+            r = contains(a, 0) ? iv(0, fmax(lo2, hi2)) : iv(fmin(lo2, hi2), fmax(lo2, hi2));
+        } break;
+        case OP_NOT: {
+            Interval t = iv_truth(stack[sp - 1]);
+            r = iv(1 - t.hi, 1 - t.lo);
+        } break;
+        case OP_ADD:
+        case OP_SUB:
+        case OP_MUL:
+        case OP_DIV:
+        case OP_POW:
+        case OP_LT:
+        case OP_LE:
+        case OP_GT:
+        case OP_GE:
+        case OP_EQ:
+        case OP_NE:
+        case OP_AND:
+        case OP_OR: {
+            Interval b = stack[--sp], a = stack[sp - 1];
+            switch ((OpCode)op->code) {
+            case OP_ADD: r = iv(a.lo + b.lo, a.hi + b.hi); break;
+            case OP_SUB: r = iv(a.lo - b.hi, a.hi - b.lo); break;
+            case OP_MUL: r = iv_mul(a, b); break;
+            case OP_DIV: r = iv_div(a, b); break;
+            case OP_POW: r = iv_pow(a, b); break;
+            case OP_AND: {
+                Interval ta = iv_truth(a), tb = iv_truth(b);
+                r = iv(fmin(ta.lo, tb.lo), fmin(ta.hi, tb.hi));
+            } break;
+            case OP_OR: {
+                Interval ta = iv_truth(a), tb = iv_truth(b);
+                r = iv(fmax(ta.lo, tb.lo), fmax(ta.hi, tb.hi));
+            } break;
+            default: r = iv_compare((OpCode)op->code, a, b); break;
+            }
+        } break;
+        case OP_COND: {
+            sp -= 2;
+            Interval c = iv_truth(stack[sp - 1]), a = stack[sp], b = stack[sp + 1];
+            r = c.lo == 1 ? a : c.hi == 0 ? b : iv_union(a, b);
+        } break;
+        case OP_SELECT3: {
+            sp -= 2;
+            Interval s = stack[sp - 1], a = stack[sp], b = stack[sp + 1];
+            r = s.hi < 0 ? a : s.lo >= 0 ? b : iv_union(a, b);
+        } break;
+        case OP_SELECT4: {
+            sp -= 3;
+            Interval s = stack[sp - 1], a = stack[sp], b = stack[sp + 1], c = stack[sp + 2];
+            bool neg = s.lo < 0, zero = contains(s, 0), pos = s.hi > 0;
+            r = iv(INFINITY, -INFINITY);
+            if (neg)
+                r = iv_union(r, a);
+            if (zero)
+                r = iv_union(r, b);
+            if (pos)
+                r = iv_union(r, c);
+        } break;
+        case OP_CALL: {
+            int n = builtins[op->arg].nargs;
+            sp -= n;
+            r = iv_builtin((BuiltinId)op->arg, stack + sp);
+            sp++;
+        } break;
+        default: r = IV_ALL; break;
+        }
+        stack[sp - 1] = widen(r);
+    }
+    return sp > 0 ? stack[sp - 1] : iv(0, 0);
+}
+
 static const char *const op_names[OP_COUNT] = {
     [OP_CONST] = "const",     [OP_LOAD] = "load", [OP_STORE] = "store", [OP_NEG] = "neg",
-    [OP_NOT] = "not",         [OP_ADD] = "add",   [OP_SUB] = "sub",     [OP_MUL] = "mul",
+    [OP_NOT] = "not",     [OP_SQR] = "sqr",         [OP_ADD] = "add",   [OP_SUB] = "sub",     [OP_MUL] = "mul",
     [OP_DIV] = "div",         [OP_POW] = "pow",   [OP_LT] = "lt",       [OP_LE] = "le",
     [OP_GT] = "gt",           [OP_GE] = "ge",     [OP_EQ] = "eq",       [OP_NE] = "ne",
     [OP_AND] = "and",         [OP_OR] = "or",     [OP_COND] = "cond",   [OP_SELECT3] = "select3",

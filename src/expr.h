@@ -64,6 +64,7 @@ typedef enum OpCode {
     OP_STORE, /* slot[arg] = pop */
     OP_NEG,
     OP_NOT,
+    OP_SQR, /* a * a of one operand: its interval is never negative */
     OP_ADD,
     OP_SUB,
     OP_MUL,
@@ -100,6 +101,17 @@ typedef struct Program {
     int n_slots;  /* arguments plus temporaries */
     int max_stack;
 } Program;
+
+/* A closed interval of reals; lo = -INFINITY or hi = INFINITY for unbounded sides. */
+typedef struct Interval {
+    double lo, hi;
+} Interval;
+
+/* An interval that holds every value p takes when each argument ranges over its interval:
+ * interval arithmetic over the same program, widened outwards a little at every step so that
+ * rounding in libm can never make it too tight. A value p cannot compute (NaN) is not
+ * covered: the renderer treats such a density as 0. */
+Interval program_bound(const Program *p, const Interval *args);
 
 /* Evaluates p on its n_params arguments. No allocation; safe to call from many threads. */
 double program_eval(const Program *p, const double *args);

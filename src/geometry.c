@@ -199,3 +199,36 @@ bool geometry_inside(const Prim *prim, Vec3 pw)
     }
     return false;
 }
+
+bool geometry_bounds(const Prim *prim, Vec3 *lo, Vec3 *hi)
+{
+    const Object *o = prim->object;
+    Vec3 a, b;
+    switch (o->kind) {
+    case OBJECT_SPHERE: {
+        double r = o->shape.sphere.radius;
+        a = v3_sub(o->shape.sphere.center, v3(r, r, r));
+        b = v3_add(o->shape.sphere.center, v3(r, r, r));
+    } break;
+    case OBJECT_BOX:
+        a = o->shape.box.lo;
+        b = o->shape.box.hi;
+        break;
+    case OBJECT_CYLINDER: {
+        Vec3 p = o->shape.cylinder.base, q = o->shape.cylinder.cap;
+        double r = o->shape.cylinder.radius;
+        a = v3(fmin(p.x, q.x) - r, fmin(p.y, q.y) - r, fmin(p.z, q.z) - r);
+        b = v3(fmax(p.x, q.x) + r, fmax(p.y, q.y) + r, fmax(p.z, q.z) + r);
+    } break;
+    default: return false;
+    }
+    /* the object-space box through the transform: the bounding box of its corners */
+    *lo = v3(INFINITY, INFINITY, INFINITY);
+    *hi = v3(-INFINITY, -INFINITY, -INFINITY);
+    for (int c = 0; c < 8; c++) {
+        Vec3 p = affine_point(&o->xform.fwd, v3(c & 1 ? b.x : a.x, c & 2 ? b.y : a.y, c & 4 ? b.z : a.z));
+        *lo = v3(fmin(lo->x, p.x), fmin(lo->y, p.y), fmin(lo->z, p.z));
+        *hi = v3(fmax(hi->x, p.x), fmax(hi->y, p.y), fmax(hi->z, p.z));
+    }
+    return true;
+}

@@ -32,6 +32,8 @@ typedef struct Hit {
 /* Nearest hit with t in (t_min, t_max); false if none. */
 bool geometry_intersect(const Prim *prims, int n_prims, const Ray *ray, double t_min, double t_max,
                         Hit *hit);
+/* A world box holding the primitive; false for a plane, which has none. */
+bool geometry_bounds(const Prim *prim, Vec3 *lo, Vec3 *hi);
 /* Whether world point p lies inside the primitive (a plane's inside is the side its normal
  * points away from, as in POV-Ray). */
 bool geometry_inside(const Prim *prim, Vec3 p);

@@ -95,6 +95,7 @@
     ROW(LOG, "log")                                                                                \
     ROW(LOOK_AT, "look_at")                                                                        \
     ROW(MACRO, "macro")                                                                            \
+    ROW(MAJORANT, "majorant")                                                                      \
     ROW(MATRIX, "matrix")                                                                          \
     ROW(MAX, "max")                                                                                \
     ROW(MAX_TRACE_LEVEL, "max_trace_level")                                                        \

@@ -34,6 +34,8 @@ static void usage(FILE *out)
           "                     --spp and --time comes first)\n"
           "  --integrator I     mis (default), uni, nee or single\n"
           "  --max-depth N      scattering vertices per path at most (default 256)\n"
+          "  --majorant M       grid (default: per-cell bounds of heterogeneous media) or\n"
+          "                     constant (one bound per medium)\n"
           "  --seed N           random seed (default 0); same seed, same image\n"
           "  --threads N        worker threads (default: all cores)\n"
           "  --exposure E       PNG only: scale by 2^E before the sRGB curve (default 0)\n"
@@ -156,6 +158,11 @@ static int parse_args(int argc, char **argv, Options *o)
                 return bad_usage("--integrator takes mis, uni, nee or single, not '%s'",
                                  value ? value : "");
             o->render.integrator = (Integrator)found;
+            i++;
+        } else if (!strcmp(a, "--majorant")) {
+            if (!value || (strcmp(value, "grid") && strcmp(value, "constant")))
+                return bad_usage("--majorant takes grid or constant, not '%s'", value ? value : "");
+            o->render.constant_majorant = !strcmp(value, "constant");
             i++;
         } else if (!strcmp(a, "--stats")) {
             o->stats = 1;

@@ -44,10 +44,14 @@ void medium_prepare(const Media *m, MediumModel *out)
             out->homogeneous = false;
     }
     out->density_constant = dmax; /* exact when homogeneous: constants are their own max */
+    out->grid = NULL;
+    out->emission_floor = 0;
     out->emits = false;
     for (int k = 0; k < 3; k++) {
         out->sigma_t.v[k] = out->sigma_a.v[k] + m->extinction * out->sigma_s.v[k];
         out->majorant.v[k] = fmax(out->sigma_t.v[k], 0.0) * dmax.v[k];
+        if (m->majorant > 0)
+            out->majorant.v[k] = m->majorant; /* the user's bound, checked like any other */
         if (out->emission.v[k] != 0 && dmax.v[k] > 0)
             out->emits = true;
     }
@@ -60,6 +64,7 @@ void medium_emission_floor(MediumModel *m, double floor)
      * valid, so raising it costs null collisions, never correctness. */
     if (!m->emits)
         return;
+    m->emission_floor = floor;
     for (int k = 0; k < 3; k++)
         m->majorant.v[k] = fmax(m->majorant.v[k], floor);
 }
@@ -137,6 +142,135 @@ Col medium_density(const MediumModel *m, Vec3 p)
         Col d = density_colour(&m->media->density[i], p);
         for (int k = 0; k < 3; k++)
             c.v[k] *= fmax(d.v[k], 0.0); /* negative density has no meaning: none */
+    }
+    return c;
+}
+
+/* ---- bounds over boxes, for majorant grids ---- */
+
+/* The box [lo, hi] mapped by an affine map, as the bounding box of its corners (conservative
+ * for any affine map). */
+static void map_box(const Affine *a, Vec3 lo, Vec3 hi, Vec3 *out_lo, Vec3 *out_hi)
+{
+    *out_lo = v3(INFINITY, INFINITY, INFINITY);
+    *out_hi = v3(-INFINITY, -INFINITY, -INFINITY);
+    for (int c = 0; c < 8; c++) {
+        Vec3 p = affine_point(a, v3(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z));
+        *out_lo = v3(fmin(out_lo->x, p.x), fmin(out_lo->y, p.y), fmin(out_lo->z, p.z));
+        *out_hi = v3(fmax(out_hi->x, p.x), fmax(out_hi->y, p.y), fmax(out_hi->z, p.z));
+    }
+}
+
+/* The smallest and largest |coordinate| over [lo, hi] on one axis. */
+static void abs_range(double lo, double hi, double *amin, double *amax)
+{
+    *amin = (lo <= 0 && hi >= 0) ? 0 : fmin(fabs(lo), fabs(hi));
+    *amax = fmax(fabs(lo), fabs(hi));
+}
+
+/* The values pattern_value takes over the pattern-space box. */
+static Interval pattern_range(const Density *d, Vec3 lo, Vec3 hi)
+{
+    double xmin, xmax, ymin, ymax, zmin, zmax;
+    abs_range(lo.x, hi.x, &xmin, &xmax);
+    abs_range(lo.y, hi.y, &ymin, &ymax);
+    abs_range(lo.z, hi.z, &zmin, &zmax);
+    double dmin = 0, dmax = 0;
+    switch (d->pattern) {
+    case DENSITY_SPHERICAL:
+        dmin = sqrt(xmin * xmin + ymin * ymin + zmin * zmin);
+        dmax = sqrt(xmax * xmax + ymax * ymax + zmax * zmax);
+        break;
+    case DENSITY_BOXED:
+        dmin = fmax(xmin, fmax(ymin, zmin));
+        dmax = fmax(xmax, fmax(ymax, zmax));
+        break;
+    case DENSITY_CYLINDRICAL:
+        dmin = sqrt(xmin * xmin + zmin * zmin);
+        dmax = sqrt(xmax * xmax + zmax * zmax);
+        break;
+    case DENSITY_PLANAR:
+        dmin = ymin;
+        dmax = ymax;
+        break;
+    case DENSITY_GRADIENT: {
+        Vec3 g = d->gradient;
+        double a = (g.x > 0 ? g.x * lo.x : g.x * hi.x) + (g.y > 0 ? g.y * lo.y : g.y * hi.y) +
+                   (g.z > 0 ? g.z * lo.z : g.z * hi.z);
+        double b = (g.x > 0 ? g.x * hi.x : g.x * lo.x) + (g.y > 0 ? g.y * hi.y : g.y * lo.y) +
+                   (g.z > 0 ? g.z * hi.z : g.z * lo.z);
+        return (Interval){a - 1e-12 * fabs(a), b + 1e-12 * fabs(b)};
+    }
+    case DENSITY_FUNCTION: {
+        Interval args[3] = {{lo.x, hi.x}, {lo.y, hi.y}, {lo.z, hi.z}};
+        return program_bound(d->function, args);
+    }
+    case DENSITY_CONSTANT: return (Interval){1, 1};
+    }
+    /* 1 - distance inside the unit shape, 0 outside: decreasing in the distance */
+    double vmin = dmax <= 1 ? 1 - dmax : 0, vmax = dmin <= 1 ? 1 - dmin : 0;
+    return (Interval){fmax(0.0, vmin - 1e-12), vmax + 1e-12}; /* sqrt rounds either way */
+}
+
+static Col map_max(const Density *d, double a, double b)
+{
+    if (d->n_map == 0)
+        return (Col){{b, b, b}};
+    Col m = {{-INFINITY, -INFINITY, -INFINITY}};
+    const double probes[2] = {a, b};
+    for (int i = 0; i < 2; i++) {
+        const MapEntry *e = d->map;
+        double v = probes[i];
+        Col c;
+        if (v <= e[0].value) {
+            c = col_rgb(e[0].colour);
+        } else if (v >= e[d->n_map - 1].value) {
+            c = col_rgb(e[d->n_map - 1].colour);
+        } else {
+            int j = 1;
+            while (j < d->n_map - 1 && v > e[j].value)
+                j++;
+            double span = e[j].value - e[j - 1].value, f = span > 0 ? (v - e[j - 1].value) / span : 1;
+            c = (Col){{e[j - 1].colour.r + f * (e[j].colour.r - e[j - 1].colour.r),
+                       e[j - 1].colour.g + f * (e[j].colour.g - e[j - 1].colour.g),
+                       e[j - 1].colour.b + f * (e[j].colour.b - e[j - 1].colour.b)}};
+        }
+        for (int k = 0; k < 3; k++)
+            m.v[k] = fmax(m.v[k], c.v[k]);
+    }
+    /* the map is linear between entries, so inner entries are the only other extremes */
+    for (int i = 0; i < d->n_map; i++)
+        if (d->map[i].value > a && d->map[i].value < b) {
+            m.v[0] = fmax(m.v[0], d->map[i].colour.r);
+            m.v[1] = fmax(m.v[1], d->map[i].colour.g);
+            m.v[2] = fmax(m.v[2], d->map[i].colour.b);
+        }
+    return m;
+}
+
+static Col density_bound(const Density *d, Vec3 lo, Vec3 hi)
+{
+    if (d->pattern == DENSITY_CONSTANT)
+        return col_rgb(d->constant);
+    Vec3 plo, phi;
+    map_box(&d->xform.inv, lo, hi, &plo, &phi);
+    Interval v = pattern_range(d, plo, phi);
+    /* POV-Ray's wrap leaves [0, 1] alone; anything else can land anywhere in [0, 1.00001). A
+     * bound a rounding above 1 (widened interval arithmetic) may fold to near 0: include 0. */
+    if (v.lo >= 0 && v.hi > 1 && v.hi <= 1 + 1e-9)
+        v.lo = 0;
+    else if (!(v.lo >= 0 && v.hi <= 1))
+        v = (Interval){0, 1.00001};
+    return map_max(d, v.lo, v.hi);
+}
+
+Col medium_density_bound(const MediumModel *m, Vec3 lo, Vec3 hi)
+{
+    Col c = {{1, 1, 1}};
+    for (int i = 0; i < m->media->n_density; i++) {
+        Col d = density_bound(&m->media->density[i], lo, hi);
+        for (int k = 0; k < 3; k++)
+            c.v[k] *= fmax(d.v[k], 0.0);
     }
     return c;
 }

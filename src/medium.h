@@ -25,6 +25,8 @@ typedef struct MediumModel {
     bool homogeneous;     /* no density varies in space */
     Col density_constant; /* homogeneous: the product of the constant densities */
     bool emits;
+    double emission_floor;           /* least majorant where it emits (medium_emission_floor) */
+    struct MajorantGrid *grid;       /* per-cell majorants, or NULL: the constant one */
 } MediumModel;
 
 void medium_prepare(const Media *m, MediumModel *out);
@@ -33,6 +35,10 @@ void medium_emission_floor(MediumModel *m, double floor);
 
 /* The product of the media's densities at world point p (per channel). */
 Col medium_density(const MediumModel *m, Vec3 p);
+/* An upper bound of medium_density over the world box [lo, hi], per channel: each density's
+ * pattern bounded over the box mapped into its own space (interval arithmetic for functions),
+ * through POV-Ray's wrap and the density map. */
+Col medium_density_bound(const MediumModel *m, Vec3 lo, Vec3 hi);
 
 /* Phase function p(cos) of the angle between the incoming and outgoing propagation
  * directions, normalised over the sphere (POV-Ray's types 2-4 are not; nullray normalises). */

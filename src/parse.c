@@ -949,6 +949,8 @@ static void parse_map(Parser *p, Density *d, const char *what)
             perr(p, c, "']' expected (to close '[' at line %d), found %s", lb.line, describe(p, c));
         if (entries.n > 256)
             perr(p, &lb, "a map has at most 256 entries");
+        if (e->colour.r < 0 || e->colour.g < 0 || e->colour.b < 0)
+            pwarn(p, &lb, "a negative density is clamped to 0");
         if (entries.n > 1 && e->value < e[-1].value)
             perr(p, &vt, "map entries must be in ascending order (%.6g after %.6g)", e->value,
                  e[-1].value);
@@ -1102,7 +1104,7 @@ static void check_non_negative(Parser *p, const Token *at, const char *what, Rgb
  *          | density | sampling | transform} '}'
  * sampling -> 'method' int | 'intervals' int | 'samples' int [',' int] | 'confidence' float
  *           | 'variance' float | 'ratio' float | 'jitter' float | 'aa_level' int
- *           | 'aa_threshold' float */
+ *           | 'aa_threshold' float | 'majorant' float */
 static void parse_media(Parser *p, Media *m)
 {
     Token open = open_block(p, "media");
@@ -1180,6 +1182,11 @@ static void parse_media(Parser *p, Media *m)
             case KW_AA_THRESHOLD:
                 ms->aa_threshold = parse_float(p);
                 ms->given |= SAMPLING_AA_THRESHOLD;
+                continue;
+            case KW_MAJORANT: /* nullray's own: write it inside #ifdef (nullray) */
+                m->majorant = parse_float(p);
+                if (!(m->majorant > 0))
+                    perr(p, &kt, "majorant must be positive");
                 continue;
             default:
                 break;

@@ -1052,6 +1052,12 @@ static void compile_node(Parser *p, ProgramBuilder *b, Node *n, const int *slot_
         break;
     case N_BINARY:
         compile_node(p, b, n->kids[0], slot_map);
+        if (n->op == TK_STAR && n->kids[0]->kind == N_VAR && n->kids[1]->kind == N_VAR &&
+            n->kids[0]->op == n->kids[1]->op) {
+            /* x * x: one operand squared, so interval bounds know it is never negative */
+            emit(p, n, pb_emit(b, OP_SQR, 0));
+            break;
+        }
         compile_node(p, b, n->kids[1], slot_map);
         emit(p, n, pb_emit(b, binary_opcode(n->op), 0));
         break;

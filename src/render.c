@@ -21,12 +21,14 @@
 
 #include "geometry.h"
 #include "light.h"
+#include "majorant.h"
 #include "medium.h"
 #include "sampler.h"
 #include "world.h"
 
 enum {
     TILE = 16,
+    GRID_CELLS = 32, /* majorant grid cells along a medium's longest axis */
     MAX_COLLISIONS = 1 << 20, /* per flight: beyond this the path is dropped and counted */
 };
 #define RAY_EPSILON 1e-7 /* relative offset that keeps a ray off the surface it leaves */
@@ -49,6 +51,7 @@ typedef struct Ctx {
     const World *w;
     Integrator integrator;
     int max_depth;
+    bool use_grids;
     Counters *count;
     Sampler *s;
 } Ctx;
@@ -115,7 +118,7 @@ typedef struct Coeffs {
     Col sigma_a, sigma_s, sigma_sx, emission; /* sigma_sx = extinction * sigma_s */
 } Coeffs;
 
-static Coeffs coefficients(const Ctx *c, const ActiveMedia *am, Vec3 x)
+static Coeffs coefficients(const Ctx *c, const ActiveMedia *am, Vec3 x, const Col *majorant)
 {
     Coeffs k = {col_all(0), col_all(0), col_all(0), col_all(0)};
     for (int i = 0; i < am->n; i++) {
@@ -134,7 +137,7 @@ static Coeffs coefficients(const Ctx *c, const ActiveMedia *am, Vec3 x)
         }
     }
     for (int j = 0; j < 3; j++) {
-        double st = k.sigma_a.v[j] + k.sigma_sx.v[j], maj = am->majorant.v[j];
+        double st = k.sigma_a.v[j] + k.sigma_sx.v[j], maj = majorant->v[j];
         if (st > maj * (1 + MAJORANT_TOLERANCE) + 1e-300) {
             c->count->majorant_violations++;
             if (maj > 0 && st / maj > c->count->worst_violation)
@@ -206,6 +209,15 @@ static bool phase_pick(const ActiveMedia *am, Vec3 x, Vec3 d, const Ctx *c, Vec3
     return true;
 }
 
+/* The majorant segments of a stretch of ray: the medium's grid when it is alone there and has
+ * one, else the constant sum of the media's majorants. */
+static void walk_start(const Ctx *c, MajorantWalk *w, const ActiveMedia *am, const Ray *ray,
+                       double t_end)
+{
+    const MajorantGrid *g = (am->n == 1 && c->use_grids) ? am->m[0]->grid : NULL;
+    majorant_walk_start(w, g, am->majorant, ray, t_end);
+}
+
 /* ---- shadow rays: ratio tracking (D4) with the MIS trackers of NEE step 3 ---- */
 
 typedef struct ShadowResult {
@@ -215,55 +227,65 @@ typedef struct ShadowResult {
 static void ratio_track(const Ctx *c, const ActiveMedia *am, Ray ray, double t_end, int hero,
                         ShadowResult *sr)
 {
-    Col maj = am->majorant;
-    double sm_h = maj.v[hero], t = 0;
-    if (!(sm_h > 0)) {
-        /* no collision can be sampled: every channel takes its analytic factor (section 1.1) */
-        for (int j = 0; j < 3; j++) {
-            double T = maj.v[j] > 0 ? exp(-maj.v[j] * (t_end - t)) : 1.0;
-            sr->tr.v[j] *= T, sr->a.v[j] *= T, sr->b.v[j] *= T;
-        }
-        return;
-    }
-    for (int n = 0;; n++) {
-        if (n >= MAX_COLLISIONS) {
-            c->count->null_loop_capped++;
-            sr->tr = col_all(0);
-            return;
-        }
-        double dt = -log1p(-sampler_next(c->s)) / sm_h; /* (D1) */
-        if (t + dt >= t_end) {
-            double left = t_end - t, Th = exp(-sm_h * left);
-            for (int j = 0; j < 3; j++) {
-                double r = finite_or_zero(exp(-maj.v[j] * left) / Th); /* end of interval */
-                sr->tr.v[j] *= r, sr->a.v[j] *= r, sr->b.v[j] *= r;
+    MajorantWalk walk;
+    walk_start(c, &walk, am, &ray, t_end);
+    /* Optical depths since the last tentative collision: one exponential per collision, not
+     * per grid cell; the hero's target depth is drawn once per flight (D1), which the
+     * exponential's memorylessness makes the same as redrawing at every cell boundary. */
+    Col od = col_all(0);
+    double target = -log1p(-sampler_next(c->s));
+    double t0, t1;
+    Col maj;
+    int n = 0;
+    while (majorant_walk_next(&walk, &t0, &t1, &maj)) {
+        double sm_h = maj.v[hero], t = t0;
+        for (;;) {
+            double left = target - od.v[hero];
+            if (!(sm_h > 0) || sm_h * (t1 - t) < left) { /* no collision in this segment */
+                for (int j = 0; j < 3; j++)
+                    od.v[j] += maj.v[j] > 0 ? maj.v[j] * (t1 - t) : 0; /* never 0 * inf */
+                break;
             }
-            return;
-        }
-        t += dt;
-        Vec3 x = v3_add(ray.o, v3_scale(ray.d, t));
-        Coeffs k = coefficients(c, am, x);
-        double Th = exp(-sm_h * dt), q = Th * sm_h;
-        for (int j = 0; j < 3; j++) {
-            double T = exp(-maj.v[j] * dt);
-            double sn = fmax(0.0, maj.v[j] - k.sigma_a.v[j] - k.sigma_sx.v[j]);
-            sr->tr.v[j] = finite_or_zero(sr->tr.v[j] * T * sn / q); /* (D4) */
-            sr->a.v[j] = finite_or_zero(sr->a.v[j] * T * maj.v[j] / q);
-            sr->b.v[j] = finite_or_zero(sr->b.v[j] * T * sn / q);
-        }
-        if (col_zero(sr->tr))
-            return;
-        /* roulette on the estimate only, never on a or b (NEE step 3) */
-        Col ab = {{sr->a.v[0] + sr->b.v[0], sr->a.v[1] + sr->b.v[1], sr->a.v[2] + sr->b.v[2]}};
-        double m = fmax(sr->tr.v[0], fmax(sr->tr.v[1], sr->tr.v[2])) / avg(ab);
-        if (m < 0.05) {
-            if (sampler_next(c->s) < 0.75) {
+            if (++n >= MAX_COLLISIONS) {
+                c->count->null_loop_capped++;
                 sr->tr = col_all(0);
                 return;
             }
+            double dt = left / sm_h;
+            t += dt;
+            Vec3 x = v3_add(ray.o, v3_scale(ray.d, t));
+            Coeffs k = coefficients(c, am, x, &maj);
+            Col T;
             for (int j = 0; j < 3; j++)
-                sr->tr.v[j] /= 0.25;
+                T.v[j] = exp(-(od.v[j] + maj.v[j] * dt));
+            double q = T.v[hero] * sm_h;
+            for (int j = 0; j < 3; j++) {
+                double sn = fmax(0.0, maj.v[j] - k.sigma_a.v[j] - k.sigma_sx.v[j]);
+                sr->tr.v[j] = finite_or_zero(sr->tr.v[j] * T.v[j] * sn / q); /* (D4) */
+                sr->a.v[j] = finite_or_zero(sr->a.v[j] * T.v[j] * maj.v[j] / q);
+                sr->b.v[j] = finite_or_zero(sr->b.v[j] * T.v[j] * sn / q);
+            }
+            od = col_all(0);
+            target = -log1p(-sampler_next(c->s));
+            if (col_zero(sr->tr))
+                return;
+            /* roulette on the estimate only, never on a or b (NEE step 3) */
+            Col ab = {{sr->a.v[0] + sr->b.v[0], sr->a.v[1] + sr->b.v[1], sr->a.v[2] + sr->b.v[2]}};
+            double m = fmax(sr->tr.v[0], fmax(sr->tr.v[1], sr->tr.v[2])) / avg(ab);
+            if (m < 0.05) {
+                if (sampler_next(c->s) < 0.75) {
+                    sr->tr = col_all(0);
+                    return;
+                }
+                for (int j = 0; j < 3; j++)
+                    sr->tr.v[j] /= 0.25;
+            }
         }
+    }
+    /* the end of the tracked interval: T_k / T_h, infinite depths giving 0, never NaN */
+    for (int j = 0; j < 3; j++) {
+        double r = j == hero ? 1.0 : finite_or_zero(exp(od.v[hero] - od.v[j]));
+        sr->tr.v[j] *= r, sr->a.v[j] *= r, sr->b.v[j] *= r;
     }
 }
 
@@ -459,96 +481,103 @@ typedef enum FlightEnd { FLIGHT_REACHED_END, FLIGHT_SCATTERED, FLIGHT_PATH_ENDS 
 static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, double t_end)
 {
     const int h = p->hero;
-    Col maj = am->majorant;
-    double sm_h = maj.v[h], t = 0;
-    if (!(sm_h > 0)) {
-        for (int j = 0; j < 3; j++) {
-            double T = maj.v[j] > 0 ? exp(-maj.v[j] * (t_end - t)) : 1.0;
-            p->beta.v[j] *= T, p->r_u.v[j] *= T, p->r_l.v[j] *= T;
-        }
-        return col_zero(p->beta) ? FLIGHT_PATH_ENDS : FLIGHT_REACHED_END;
-    }
-    for (int n = 0;; n++) {
-        if (n >= MAX_COLLISIONS) {
-            c->count->null_loop_capped++;
-            return FLIGHT_PATH_ENDS;
-        }
-        double dt = -log1p(-sampler_next(c->s)) / sm_h; /* (D1) */
-        if (t + dt >= t_end) {                          /* (D2), then (D9) */
-            double left = t_end - t, Th = exp(-sm_h * left);
-            for (int j = 0; j < 3; j++) {
-                double r = finite_or_zero(exp(-maj.v[j] * left) / Th);
-                p->beta.v[j] *= r, p->r_u.v[j] *= r, p->r_l.v[j] *= r;
-            }
-            return col_zero(p->beta) ? FLIGHT_PATH_ENDS : FLIGHT_REACHED_END;
-        }
-        t += dt;
-        Vec3 x = v3_add(ray->o, v3_scale(ray->d, t));
-        Coeffs k = coefficients(c, am, x);
-        Col T;
-        for (int j = 0; j < 3; j++)
-            T.v[j] = exp(-maj.v[j] * dt);
-        double Th = T.v[h];
-
-        if (!col_zero(k.emission) && p->depth < c->max_depth) { /* (D6) */
-            double q = Th * sm_h;
-            Col re;
-            for (int j = 0; j < 3; j++)
-                re.v[j] = p->r_u.v[j] * T.v[j] * maj.v[j] / q;
-            double d = avg(re);
-            if (d > 0)
+    MajorantWalk walk;
+    walk_start(c, &walk, am, ray, t_end);
+    /* optical depths since the last tentative collision (see ratio_track) */
+    Col od = col_all(0);
+    double target = -log1p(-sampler_next(c->s)); /* (D1) */
+    double t0, t1;
+    Col maj;
+    int n = 0;
+    while (majorant_walk_next(&walk, &t0, &t1, &maj)) {
+        double sm_h = maj.v[h], t = t0;
+        for (;;) {
+            double left = target - od.v[h];
+            if (!(sm_h > 0) || sm_h * (t1 - t) < left) { /* (D2): on to the next segment */
                 for (int j = 0; j < 3; j++)
-                    p->L.v[j] += p->beta.v[j] * T.v[j] * k.emission.v[j] / (q * d);
-        }
-
-        double P_a = k.sigma_a.v[h] / sm_h, P_s = k.sigma_sx.v[h] / sm_h; /* (D3) */
-        double u = sampler_next(c->s);
-        if (u < P_a)
-            return FLIGHT_PATH_ENDS; /* absorption: its emission is already scored */
-        if (u < P_a + P_s) {
-            if (p->depth >= c->max_depth)
-                return FLIGHT_PATH_ENDS;
-            p->depth++;
-            c->count->real_collisions++;
-            double q = Th * k.sigma_sx.v[h]; /* (D8) */
-            for (int j = 0; j < 3; j++) {
-                p->beta.v[j] = finite_or_zero(p->beta.v[j] * T.v[j] * k.sigma_s.v[j] / q);
-                p->r_u.v[j] = finite_or_zero(p->r_u.v[j] * T.v[j] * k.sigma_sx.v[j] / q);
+                    od.v[j] += maj.v[j] > 0 ? maj.v[j] * (t1 - t) : 0; /* never 0 * inf */
+                break;
             }
-            Vertex v = {.x = x, .d = ray->d, .in_medium = true, .am = am, .k = &k};
-            next_event(c, p, &v);
-            if (c->integrator == INTEGRATOR_SINGLE)
+            if (++n >= MAX_COLLISIONS) {
+                c->count->null_loop_capped++;
                 return FLIGHT_PATH_ENDS;
-            Vec3 w;
-            if (!phase_pick(am, x, ray->d, c, &w))
+            }
+            double dt = left / sm_h;
+            t += dt;
+            Vec3 x = v3_add(ray->o, v3_scale(ray->d, t));
+            Coeffs k = coefficients(c, am, x, &maj);
+            Col T;
+            for (int j = 0; j < 3; j++)
+                T.v[j] = exp(-(od.v[j] + maj.v[j] * dt));
+            double Th = T.v[h];
+            od = col_all(0);
+            target = -log1p(-sampler_next(c->s));
+
+            if (!col_zero(k.emission) && p->depth < c->max_depth) { /* (D6) */
+                double q = Th * sm_h;
+                Col re;
+                for (int j = 0; j < 3; j++)
+                    re.v[j] = p->r_u.v[j] * T.v[j] * maj.v[j] / q;
+                double d = avg(re);
+                if (d > 0)
+                    for (int j = 0; j < 3; j++)
+                        p->L.v[j] += p->beta.v[j] * T.v[j] * k.emission.v[j] / (q * d);
+            }
+
+            double P_a = k.sigma_a.v[h] / sm_h, P_s = k.sigma_sx.v[h] / sm_h; /* (D3) */
+            double u = sampler_next(c->s);
+            if (u < P_a)
+                return FLIGHT_PATH_ENDS; /* absorption: its emission is already scored */
+            if (u < P_a + P_s) {
+                if (p->depth >= c->max_depth)
+                    return FLIGHT_PATH_ENDS;
+                p->depth++;
+                c->count->real_collisions++;
+                double q = Th * k.sigma_sx.v[h]; /* (D8) */
+                for (int j = 0; j < 3; j++) {
+                    p->beta.v[j] = finite_or_zero(p->beta.v[j] * T.v[j] * k.sigma_s.v[j] / q);
+                    p->r_u.v[j] = finite_or_zero(p->r_u.v[j] * T.v[j] * k.sigma_sx.v[j] / q);
+                }
+                Vertex v = {.x = x, .d = ray->d, .in_medium = true, .am = am, .k = &k};
+                next_event(c, p, &v);
+                if (c->integrator == INTEGRATOR_SINGLE)
+                    return FLIGHT_PATH_ENDS;
+                Vec3 w;
+                if (!phase_pick(am, x, ray->d, c, &w))
+                    return FLIGHT_PATH_ENDS;
+                Col f;
+                double p_dir = phase_at(am, x, ray->d, w, &k, c, &f);
+                if (!new_direction(p, f, p_dir))
+                    return FLIGHT_PATH_ENDS;
+                p->last_vertex = x;
+                if (!survive(c, p))
+                    return FLIGHT_PATH_ENDS;
+                ray->o = x;
+                ray->d = w;
+                return FLIGHT_SCATTERED;
+            }
+            c->count->null_collisions++; /* (D7) */
+            double sn_h = sm_h - k.sigma_a.v[h] - k.sigma_sx.v[h];
+            double q = Th * sn_h;
+            if (!(q > 0)) {
+                c->count->zero_pdf++;
                 return FLIGHT_PATH_ENDS;
-            Col f;
-            double p_dir = phase_at(am, x, ray->d, w, &k, c, &f);
-            if (!new_direction(p, f, p_dir))
+            }
+            for (int j = 0; j < 3; j++) {
+                double sn = fmax(0.0, maj.v[j] - k.sigma_a.v[j] - k.sigma_sx.v[j]);
+                p->beta.v[j] = finite_or_zero(p->beta.v[j] * T.v[j] * sn / q);
+                p->r_u.v[j] = finite_or_zero(p->r_u.v[j] * T.v[j] * sn / q);
+                p->r_l.v[j] = finite_or_zero(p->r_l.v[j] * T.v[j] * maj.v[j] / q);
+            }
+            if (col_zero(p->beta))
                 return FLIGHT_PATH_ENDS;
-            p->last_vertex = x;
-            if (!survive(c, p))
-                return FLIGHT_PATH_ENDS;
-            ray->o = x;
-            ray->d = w;
-            return FLIGHT_SCATTERED;
         }
-        c->count->null_collisions++; /* (D7) */
-        double sn_h = sm_h - k.sigma_a.v[h] - k.sigma_sx.v[h];
-        double q = Th * sn_h;
-        if (!(q > 0)) {
-            c->count->zero_pdf++;
-            return FLIGHT_PATH_ENDS;
-        }
-        for (int j = 0; j < 3; j++) {
-            double sn = fmax(0.0, maj.v[j] - k.sigma_a.v[j] - k.sigma_sx.v[j]);
-            p->beta.v[j] = finite_or_zero(p->beta.v[j] * T.v[j] * sn / q);
-            p->r_u.v[j] = finite_or_zero(p->r_u.v[j] * T.v[j] * sn / q);
-            p->r_l.v[j] = finite_or_zero(p->r_l.v[j] * T.v[j] * maj.v[j] / q);
-        }
-        if (col_zero(p->beta))
-            return FLIGHT_PATH_ENDS;
     }
+    for (int j = 0; j < 3; j++) { /* (D9): the flight reaches the end of the interval */
+        double r = j == h ? 1.0 : finite_or_zero(exp(od.v[h] - od.v[j]));
+        p->beta.v[j] *= r, p->r_u.v[j] *= r, p->r_l.v[j] *= r;
+    }
+    return col_zero(p->beta) ? FLIGHT_PATH_ENDS : FLIGHT_REACHED_END;
 }
 
 /* The radiance arriving along ray at the camera (ns-mis-design 1.8). */
@@ -670,7 +699,7 @@ static void render_pixel(Job *job, Counters *count, int x, int y)
     uint64_t pixel = (uint64_t)y * (uint64_t)opt->width + (uint64_t)x;
     Sampler s = sampler_start(opt->seed, pixel, (uint64_t)job->pass);
     Ctx c = {job->w, opt->integrator, opt->integrator == INTEGRATOR_SINGLE ? 1 : opt->max_depth,
-             count, &s};
+             !opt->constant_majorant, count, &s};
     /* POV-Ray's pixel mapping (povray-media-facts 8), jittered inside the pixel */
     double x0 = (x + sampler_next(&s)) / opt->width - 0.5;
     double y0 = 0.5 - (y + sampler_next(&s)) / opt->height;
@@ -756,7 +785,7 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
         fputs("nullray: nothing to render (spp, width and height must be at least 1)\n", stderr);
         return -1;
     }
-    World *w = world_build(scene);
+    World *w = world_build(scene, opt->constant_majorant ? 0 : GRID_CELLS);
     if (!w) {
         fputs("nullray: out of memory\n", stderr);
         return -1;

@@ -24,6 +24,7 @@ typedef struct RenderOptions {
     uint64_t seed;
     int threads;   /* 0 = all cores */
     bool progress; /* a progress line on stderr */
+    bool constant_majorant; /* one majorant per medium instead of majorant grids */
 } RenderOptions;
 
 /* What the render did, for --stats: the guards of ns-mis-design section 3 each count here. */

@@ -88,6 +88,7 @@ typedef struct Media {
     double extinction;   /* sigma_t = absorption + extinction * scattering, times density */
     int n_density;       /* several densities multiply */
     Density *density;
+    double majorant;     /* nullray's `majorant F`: a constant bound forced by the user; 0 = none */
     MediaSampling sampling;
 } Media;
 

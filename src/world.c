@@ -5,6 +5,8 @@
 
 #include "world.h"
 
+#include "majorant.h"
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -120,7 +122,30 @@ static void flatten(Builder *b, const Object *o, int container)
     }
 }
 
-World *world_build(const Scene *s)
+/* A majorant grid over each container's box, for media whose density varies. */
+static void build_grids(World *w, int cells)
+{
+    for (int c = 0; c < w->n_containers; c++) {
+        const Container *ct = &w->containers[c];
+        Vec3 lo = v3(INFINITY, INFINITY, INFINITY), hi = v3(-INFINITY, -INFINITY, -INFINITY);
+        bool bounded = ct->n_prims > 0;
+        for (int i = 0; i < ct->n_prims && bounded; i++) {
+            Vec3 a, b;
+            bounded = geometry_bounds(&w->prims[ct->prims[i]], &a, &b);
+            lo = v3(fmin(lo.x, a.x), fmin(lo.y, a.y), fmin(lo.z, a.z));
+            hi = v3(fmax(hi.x, b.x), fmax(hi.y, b.y), fmax(hi.z, b.z));
+        }
+        if (!bounded)
+            continue;
+        for (int i = 0; i < ct->n_media; i++) {
+            MediumModel *m = &w->media[ct->first_medium + i];
+            if (!m->homogeneous && m->media->majorant <= 0)
+                m->grid = majorant_grid_build(m, lo, hi, cells);
+        }
+    }
+}
+
+World *world_build(const Scene *s, int grid_cells)
 {
     World *w = calloc(1, sizeof *w);
     if (!w)
@@ -144,6 +169,8 @@ World *world_build(const Scene *s)
     w->media = grow(w->media, &b.cap_media, w->n_media + s->n_atmosphere, sizeof(MediumModel));
     for (int i = 0; i < s->n_atmosphere; i++)
         medium_prepare(&s->atmosphere[i], &w->media[w->n_media++]);
+    if (grid_cells > 0)
+        build_grids(w, grid_cells);
     w->background = (Col){{s->background.r, s->background.g, s->background.b}};
     w->background_light = -1;
     if (!is_black((Rgb){s->background.r, s->background.g, s->background.b})) {
@@ -167,6 +194,8 @@ void world_free(World *w)
         free(w->containers[i].prims);
     free(w->containers);
     free(w->prims);
+    for (int i = 0; i < w->n_media; i++)
+        majorant_grid_free(w->media[i].grid);
     free(w->media);
     free(w->lights);
     free(w);

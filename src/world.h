@@ -43,7 +43,9 @@ typedef struct World {
     int background_light; /* index in lights, or -1 when the background is black */
 } World;
 
-World *world_build(const Scene *scene);
+/* grid_cells: cells along the longest axis of each heterogeneous medium's majorant grid;
+ * 0 keeps one constant majorant per medium. */
+World *world_build(const Scene *scene, int grid_cells);
 void world_free(World *w);
 /* The media at world point p (all containers it is inside; else the atmosphere). */
 void world_media_at(const World *w, Vec3 p, ActiveMedia *out);

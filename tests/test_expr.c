@@ -238,6 +238,132 @@ static void constants_are_folded(void **state)
     scene_free(s);
 }
 
+/* ---- interval bounds: thousands of random programs, boxes and points ---- */
+
+static uint64_t prop_state = 88172645463325252ull;
+static double prop_uniform(void)
+{
+    prop_state ^= prop_state << 13;
+    prop_state ^= prop_state >> 7;
+    prop_state ^= prop_state << 17;
+    return (double)(prop_state >> 11) * 0x1p-53;
+}
+
+static const char *const unary_fns[] = {
+    "abs", "acos", "asin", "atan", "ceil", "cos",  "cosh",    "exp",     "floor", "int",   "ln",
+    "log", "sin",  "sinh", "sqrt", "tan",  "tanh", "degrees", "radians", "asinh", "acosh", "atanh"};
+static const char *const binary_fns[] = {"max", "min", "mod", "pow", "atan2", "div"};
+
+/* Long random expressions are cut at the buffer's end; a cut one simply fails to parse. */
+#pragma GCC diagnostic ignored "-Wformat-truncation"
+
+static void random_expr(char *out, size_t n, int depth)
+{
+    int choice = depth <= 0 ? (int)(prop_uniform() * 2) : (int)(prop_uniform() * 9);
+    char a[1024], b[1024], c[1024];
+    switch (choice) {
+    case 0:
+        snprintf(out, n, "%s", (const char *[]){"x", "y", "z"}[(int)(prop_uniform() * 3)]);
+        break;
+    case 1:
+        snprintf(out, n, "%.3g", (prop_uniform() - 0.5) * 8);
+        break;
+    case 2:
+        random_expr(a, sizeof a, depth - 1);
+        random_expr(b, sizeof b, depth - 1);
+        snprintf(out, n, "(%s %c %s)", a, "+-*/"[(int)(prop_uniform() * 4)], b);
+        break;
+    case 3:
+        random_expr(a, sizeof a, depth - 1);
+        snprintf(out, n, "%s(%s)", unary_fns[(int)(prop_uniform() * 22)], a);
+        break;
+    case 4:
+        random_expr(a, sizeof a, depth - 1);
+        random_expr(b, sizeof b, depth - 1);
+        snprintf(out, n, "%s(%s, %s)", binary_fns[(int)(prop_uniform() * 6)], a, b);
+        break;
+    case 5:
+        random_expr(a, sizeof a, depth - 1);
+        random_expr(b, sizeof b, depth - 1);
+        random_expr(c, sizeof c, depth - 1);
+        snprintf(out, n, "select(%s, %s, %s)", a, b, c);
+        break;
+    case 6:
+        random_expr(a, sizeof a, depth - 1);
+        random_expr(b, sizeof b, depth - 1);
+        snprintf(
+            out, n, "(%s %s %s)", a,
+            (const char *[]){"<", "<=", ">", ">=", "=", "!=", "&", "|"}[(int)(prop_uniform() * 8)],
+            b);
+        break;
+    case 7:
+        random_expr(a, sizeof a, depth - 1);
+        random_expr(b, sizeof b, depth - 1);
+        random_expr(c, sizeof c, depth - 1);
+        snprintf(out, n, "(%s ? %s : %s)", a, b, c);
+        break;
+    default:
+        random_expr(a, sizeof a, depth - 1);
+        snprintf(out, n, "(%s * %s)", a, a); /* squares: the sqr opcode */
+        break;
+    }
+}
+
+/* For every random program, box and point: the value at the point (when it is a number) lies
+ * inside the program's interval bound over the box. */
+static void interval_bounds_contain_every_value(void **state)
+{
+    (void)state;
+    int programs = 0, checked = 0;
+    for (int e = 0; e < 600; e++) {
+        char body[1024], text[2048];
+        random_expr(body, sizeof body, 1 + e % 4);
+        snprintf(text, sizeof text, "#declare F = function { %s }\n", body);
+        ParseOptions opt = {0};
+        Scene *s = parse_string("prop.nsc", "sphere { 0, 1 }\n", &opt);
+        scene_free(s);
+        /* compile through a density, so the program is the one the renderer would use */
+        snprintf(text, sizeof text,
+                 "sphere { 0, 1 hollow interior { media { density { function { %s } } } } }\n",
+                 body);
+        s = parse_string("prop.nsc", text, &opt);
+        if (!s)
+            continue; /* e.g. a constant part divides by zero: the parser said so */
+        const Program *prog = s->objects[0].interior.media[0].density[0].function;
+        programs++;
+        for (int b = 0; b < 8; b++) {
+            Interval box[3];
+            for (int i = 0; i < 3; i++) {
+                double c = (prop_uniform() - 0.5) * 6, h = prop_uniform() * prop_uniform() * 3;
+                box[i] = (Interval){c - h, c + h};
+            }
+            Interval bound = program_bound(prog, box);
+            for (int k = 0; k < 40; k++) {
+                double p[3];
+                for (int i = 0; i < 3; i++) {
+                    double f = k == 0 ? 0 : k == 1 ? 1 : prop_uniform();
+                    p[i] = fmin(box[i].hi, box[i].lo + (box[i].hi - box[i].lo) * f);
+                }
+                double v = program_eval(prog, p);
+                if (isnan(v))
+                    continue;
+                checked++;
+                if (!(v >= bound.lo && v <= bound.hi)) {
+                    print_error("f = %s at (%g, %g, %g) is %.17g, outside [%.17g, %.17g] over "
+                                "[%g,%g]x[%g,%g]x[%g,%g]\n",
+                                body, p[0], p[1], p[2], v, bound.lo, bound.hi, box[0].lo, box[0].hi,
+                                box[1].lo, box[1].hi, box[2].lo, box[2].hi);
+                    scene_free(s);
+                    fail();
+                }
+            }
+        }
+        scene_free(s);
+    }
+    assert_true(programs > 500);
+    assert_true(checked > 100000);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -249,6 +375,7 @@ int main(void)
         cmocka_unit_test(function_programs_compute_the_formula),
         cmocka_unit_test(declared_functions_are_inlined),
         cmocka_unit_test(constants_are_folded),
+        cmocka_unit_test(interval_bounds_contain_every_value),
     };
     return cmocka_run_group_tests_name("expr", tests, NULL, NULL);
 }

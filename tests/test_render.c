@@ -25,6 +25,7 @@ typedef struct Frame {
 } Frame;
 
 static int max_depth = 1000;
+static bool constant_majorant = false;
 
 static Frame render_text(const char *text, int w, int h, int spp, Integrator integ, int threads,
                          uint64_t seed)
@@ -37,7 +38,7 @@ static Frame render_text(const char *text, int w, int h, int spp, Integrator int
                {.spp = 0}};
     RenderOptions o = {0};
     o.width = w, o.height = h, o.spp = spp, o.integrator = integ, o.max_depth = max_depth;
-    o.seed = seed, o.threads = threads;
+    o.seed = seed, o.threads = threads, o.constant_majorant = constant_majorant;
     assert_int_equal(render(s, &o, f.rgb, f.var, &f.stats), 0);
     scene_free(s);
     assert_int_equal(f.stats.nan_discarded, 0);
@@ -278,6 +279,42 @@ static void single_scattering_matches_mis_at_depth_one(void **state)
     frame_free(&a), frame_free(&b);
 }
 
+/* A majorant grid only changes where tentative collisions fall, never the mean: the same
+ * heterogeneous chromatic cloud with one constant majorant and with the grid agrees within 3
+ * standard errors per quadrant, with fewer density lookups and no violation (render_text
+ * asserts none). */
+static void grid_and_constant_majorants_agree(void **state)
+{
+    (void)state;
+    const char *scene =
+        "camera { location <0, 0, -3.5> look_at 0 angle 40 }\n"
+        "background { rgb 0.5 }\n"
+        "light_source { <2, 3, -2>, rgb <0.3, 0.25, 0.2> }\n"
+        "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
+        "  scattering { 5, <1, 2, 3> eccentricity 0.3 } absorption <0.5, 0.2, 0.1>\n"
+        "  density { function { max(0, 1 - (x*x + y*y + z*z)) *\n"
+        "                       (0.6 + 0.4 * sin(5*x) * sin(5*y) * sin(5*z)) } } } } }\n";
+    constant_majorant = true;
+    Frame a = render_text(scene, 24, 24, 256, INTEGRATOR_MIS, 2, 31);
+    constant_majorant = false;
+    Frame b = render_text(scene, 24, 24, 256, INTEGRATOR_MIS, 2, 32);
+    for (int q = 0; q < 4; q++) {
+        int x0 = (q % 2) * 12, y0 = (q / 2) * 12;
+        for (int k = 0; k < 3; k++) {
+            double sa, sb;
+            double ma = region_mean(&a, x0, y0, x0 + 12, y0 + 12, k, &sa);
+            double mb = region_mean(&b, x0, y0, x0 + 12, y0 + 12, k, &sb);
+            if (!(fabs(ma - mb) <= 3 * sqrt(sa * sa + sb * sb))) {
+                print_error("quadrant %d channel %d: constant %.5f, grid %.5f\n", q, k, ma, mb);
+                fail();
+            }
+        }
+    }
+    /* per path, the grid needs clearly fewer lookups than the constant bound */
+    assert_true(1.5 * b.stats.density_lookups < a.stats.density_lookups);
+    frame_free(&a), frame_free(&b);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -288,6 +325,7 @@ int main(void)
         cmocka_unit_test(white_furnace_isotropic),
         cmocka_unit_test(white_furnace_henyey_greenstein),
         cmocka_unit_test(estimators_agree),
+        cmocka_unit_test(grid_and_constant_majorants_agree),
         cmocka_unit_test(single_scattering_matches_mis_at_depth_one),
         cmocka_unit_test(same_seed_same_image_for_any_thread_count),
     };

@@ -1,0 +1,139 @@
+/* majorant.c: majorant grids and the walk along a ray (see majorant.h). Building runs once
+ * per medium before rendering; walking allocates nothing. */
+#include "config.h"
+
+#include "majorant.h"
+
+#include <math.h>
+#include <stdlib.h>
+
+MajorantGrid *majorant_grid_build(const MediumModel *m, Vec3 lo, Vec3 hi, int longest)
+{
+    MajorantGrid *g = calloc(1, sizeof *g);
+    if (!g)
+        return NULL;
+    Vec3 ext = v3_sub(hi, lo);
+    double e[3] = {ext.x, ext.y, ext.z}, emax = fmax(e[0], fmax(e[1], e[2]));
+    for (int i = 0; i < 3; i++)
+        g->n[i] = emax > 0 ? (int)fmax(1.0, fmin((double)longest, ceil(longest * e[i] / emax))) : 1;
+    g->lo = lo;
+    g->hi = hi;
+    g->size = v3(e[0] / g->n[0], e[1] / g->n[1], e[2] / g->n[2]);
+    size_t cells = (size_t)g->n[0] * g->n[1] * g->n[2];
+    g->cell = calloc(cells, sizeof *g->cell);
+    if (!g->cell) {
+        free(g);
+        return NULL;
+    }
+    for (int z = 0; z < g->n[2]; z++)
+        for (int y = 0; y < g->n[1]; y++)
+            for (int x = 0; x < g->n[0]; x++) {
+                Vec3 a = v3(lo.x + x * g->size.x, lo.y + y * g->size.y, lo.z + z * g->size.z);
+                Vec3 b = v3_add(a, g->size);
+                Col rho = medium_density_bound(m, a, b);
+                Col *c = &g->cell[((size_t)z * g->n[1] + y) * g->n[0] + x];
+                for (int k = 0; k < 3; k++) {
+                    double maj = fmax(m->sigma_t.v[k], 0.0) * rho.v[k];
+                    if (m->emits && rho.v[k] > 0)
+                        maj = fmax(maj, m->emission_floor);
+                    /* never above the constant majorant, which is just as valid */
+                    c->v[k] = fmin(maj, m->majorant.v[k]);
+                }
+            }
+    return g;
+}
+
+void majorant_grid_free(MajorantGrid *g)
+{
+    if (!g)
+        return;
+    free(g->cell);
+    free(g);
+}
+
+void majorant_walk_start(MajorantWalk *w, const MajorantGrid *g, Col constant, const Ray *ray,
+                         double t_end)
+{
+    w->constant = constant;
+    w->g = g;
+    w->t = 0;
+    w->t_end = t_end;
+    w->done = false;
+    if (!g)
+        return;
+    /* clip the ray to the grid's box (slabs); outside it no medium of this grid exists */
+    const double o[3] = {ray->o.x, ray->o.y, ray->o.z}, d[3] = {ray->d.x, ray->d.y, ray->d.z};
+    const double lo[3] = {g->lo.x, g->lo.y, g->lo.z}, hi[3] = {g->hi.x, g->hi.y, g->hi.z};
+    const double size[3] = {g->size.x, g->size.y, g->size.z};
+    double t0 = 0, t1 = t_end;
+    for (int i = 0; i < 3; i++) {
+        if (d[i] == 0) {
+            if (o[i] < lo[i] || o[i] > hi[i])
+                t1 = -1;
+            continue;
+        }
+        double ta = (lo[i] - o[i]) / d[i], tb = (hi[i] - o[i]) / d[i];
+        if (ta > tb) {
+            double tmp = ta;
+            ta = tb;
+            tb = tmp;
+        }
+        t0 = fmax(t0, ta);
+        t1 = fmin(t1, tb);
+    }
+    if (!(t0 < t1)) {
+        w->done = true; /* the ray misses the grid: a segment of zero majorant */
+        w->t = t_end;
+        return;
+    }
+    w->t = t0;
+    w->t_end = t1;
+    for (int i = 0; i < 3; i++) {
+        double p = o[i] + d[i] * t0;
+        int c = (int)floor((p - lo[i]) / size[i]);
+        c = c < 0 ? 0 : c >= g->n[i] ? g->n[i] - 1 : c;
+        w->cell[i] = c;
+        if (d[i] > 0) {
+            w->step[i] = 1;
+            w->t_next[i] = t0 + (lo[i] + (c + 1) * size[i] - p) / d[i];
+            w->t_delta[i] = size[i] / d[i];
+        } else if (d[i] < 0) {
+            w->step[i] = -1;
+            w->t_next[i] = t0 + (lo[i] + c * size[i] - p) / d[i];
+            w->t_delta[i] = -size[i] / d[i];
+        } else {
+            w->step[i] = 0;
+            w->t_next[i] = INFINITY;
+            w->t_delta[i] = INFINITY;
+        }
+    }
+}
+
+bool majorant_walk_next(MajorantWalk *w, double *t0, double *t1, Col *maj)
+{
+    if (w->done)
+        return false;
+    if (!w->g) {
+        *t0 = 0;
+        *t1 = w->t_end;
+        *maj = w->constant;
+        w->done = true;
+        return true;
+    }
+    const MajorantGrid *g = w->g;
+    int axis = w->t_next[0] < w->t_next[1] ? (w->t_next[0] < w->t_next[2] ? 0 : 2)
+                                           : (w->t_next[1] < w->t_next[2] ? 1 : 2);
+    *t0 = w->t;
+    *t1 = fmin(w->t_next[axis], w->t_end);
+    *maj = g->cell[((size_t)w->cell[2] * g->n[1] + w->cell[1]) * g->n[0] + w->cell[0]];
+    w->t = *t1;
+    if (w->t_next[axis] >= w->t_end) {
+        w->done = true;
+    } else {
+        w->cell[axis] += w->step[axis];
+        w->t_next[axis] += w->t_delta[axis];
+        if (w->cell[axis] < 0 || w->cell[axis] >= g->n[axis])
+            w->done = true;
+    }
+    return true;
+}

@@ -1,0 +1,42 @@
+/* majorant.h: where along a ray the media are bounded by what. A majorant grid stores, per
+ * cell of a medium's bounding box and per channel, an upper bound of sigma_t (from interval
+ * bounds of the densities, medium.h); a walk cuts a ray into segments of constant majorant,
+ * one per grid cell crossed (a 3D DDA, as pbrt-v4's DDAMajorantIterator), or one segment with
+ * the medium's constant majorant. Free-flight sampling restarts at each segment boundary,
+ * which the exponential's memorylessness makes exact (ns-mis-design 1.1). */
+#ifndef NR_MAJORANT_H
+#define NR_MAJORANT_H
+
+#include <stdbool.h>
+
+#include "geometry.h"
+#include "medium.h"
+
+typedef struct MajorantGrid {
+    Vec3 lo, hi; /* world bounds the cells tile */
+    int n[3];
+    Vec3 size; /* of one cell */
+    Col *cell; /* n[0] * n[1] * n[2], x fastest */
+    double null_fraction; /* built from constant vs grid: for reports */
+} MajorantGrid;
+
+/* Cells of at most `longest` along the longest axis of [lo, hi]; NULL if out of memory. */
+MajorantGrid *majorant_grid_build(const MediumModel *m, Vec3 lo, Vec3 hi, int longest);
+void majorant_grid_free(MajorantGrid *g);
+
+typedef struct MajorantWalk {
+    Col constant;
+    const MajorantGrid *g; /* NULL: one segment of `constant` */
+    double t, t_end;
+    int cell[3], step[3];
+    double t_next[3], t_delta[3];
+    bool done;
+} MajorantWalk;
+
+/* Over [0, t_end) of the ray (t_end may be INFINITY). A grid is used when `g` is not NULL. */
+void majorant_walk_start(MajorantWalk *w, const MajorantGrid *g, Col constant, const Ray *ray,
+                         double t_end);
+/* The next segment [t0, t1) and its majorant; false when the ray's interval is done. */
+bool majorant_walk_next(MajorantWalk *w, double *t0, double *t1, Col *maj);
+
+#endif

@@ -686,6 +686,7 @@ typedef struct Job {
     pthread_mutex_t gate;
     pthread_cond_t open;
     bool started;
+    int workers;
 } Job;
 
 typedef struct Worker {
@@ -770,9 +771,13 @@ static void *worker_main(void *arg)
                 for (int x = tx * TILE; x < (tx + 1) * TILE && x < job->opt->width; x++)
                     render_pixel(job, count, x, y);
         }
-        if (pthread_barrier_wait(&job->barrier) == PTHREAD_BARRIER_SERIAL_THREAD)
+        if (job->workers == 1) { /* alone: no one to wait for */
             end_of_pass(job);
-        pthread_barrier_wait(&job->barrier);
+        } else {
+            if (pthread_barrier_wait(&job->barrier) == PTHREAD_BARRIER_SERIAL_THREAD)
+                end_of_pass(job);
+            pthread_barrier_wait(&job->barrier);
+        }
         if (job->stop)
             return NULL;
     }
@@ -824,6 +829,7 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
         started++;
     }
     pthread_barrier_init(&job.barrier, NULL, (unsigned)started);
+    job.workers = started;
     job.start = now_s();
     pthread_mutex_lock(&job.gate);
     job.started = true;

@@ -315,6 +315,112 @@ static void grid_and_constant_majorants_agree(void **state)
     frame_free(&a), frame_free(&b);
 }
 
+/* Absorption-only heterogeneous media against the optical depth integrated numerically
+ * along the same rays: a camera of tiny angle looks along one ray per render, and the
+ * pixel's transmittance is exp(-integral of sigma_a * density) within 0.5 % (a million paths:
+ * the standard error is near 0.1 % at T ~ 0.7, so the bound is about 5 standard errors). */
+static double density_spherical(Vec3 p)
+{
+    double r = v3_length(p);
+    return r <= 1 ? 1 - r : 0;
+}
+static double density_sine(Vec3 p)
+{
+    double v = 0.5 + 0.4 * sin(3 * p.x) * sin(2 * p.y + 1) * sin(4 * p.z);
+    return v; /* stays inside [0, 1]: POV-Ray's wrap leaves it alone */
+}
+
+static void heterogeneous_absorption_matches_integrated_optical_depth(void **state)
+{
+    (void)state;
+    const char *density[2] = {"spherical",
+                              "function { 0.5 + 0.4 * sin(3*x) * sin(2*y + 1) * sin(4*z) }"};
+    double (*f[2])(Vec3) = {density_spherical, density_sine};
+    const double sigma[3] = {0.3, 0.5, 0.8};
+    const Vec3 targets[3] = {{0, 0, 0}, {0.4, -0.3, 0.2}, {-0.5, 0.2, -0.1}};
+    for (int d = 0; d < 2; d++)
+        for (int r = 0; r < 3; r++) {
+            char text[1024];
+            Vec3 from = v3(0.3, 0.2, -3);
+            snprintf(text, sizeof text,
+                     "camera { location <%g, %g, %g> look_at <%g, %g, %g> angle 0.01 }\n"
+                     "background { rgb 1 }\n"
+                     "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
+                     "  absorption <0.3, 0.5, 0.8> density { %s } } } }\n",
+                     from.x, from.y, from.z, targets[r].x, targets[r].y, targets[r].z, density[d]);
+            /* 16 x 16 pixels inside 0.01 degrees see the same ray to 1e-6 */
+            Frame fr = render_text(text, 16, 16, 4000, INTEGRATOR_MIS, 2, 40 + (uint64_t)r);
+            /* the optical depth along the ray through the pixel centre, Simpson's rule */
+            Vec3 dir = v3_normalize(v3_sub(targets[r], from));
+            double b = v3_dot(from, dir), c = v3_dot(from, from) - 1, disc = b * b - c;
+            double t0 = -b - sqrt(disc), t1 = -b + sqrt(disc), tau = 0;
+            int n = 20000;
+            for (int i = 0; i <= n; i++) {
+                double t = t0 + (t1 - t0) * i / n, w = (i == 0 || i == n) ? 1 : (i % 2 ? 4 : 2);
+                tau += w * f[d](v3_add(from, v3_scale(dir, t)));
+            }
+            tau *= (t1 - t0) / (3.0 * n);
+            for (int k = 0; k < 3; k++) {
+                double se, want = exp(-sigma[k] * tau), got = frame_mean(&fr, k, &se);
+                if (!(fabs(got - want) < 0.005 * want)) {
+                    print_error("%s, ray %d, channel %d: %.5f, integrated %.5f\n", density[d], r, k,
+                                got, want);
+                    fail();
+                }
+            }
+            frame_free(&fr);
+        }
+}
+
+/* A chromatic heterogeneous cloud lit by a point light and the background: uni, nee and mis
+ * agree within 3 standard errors per quadrant, also where the density is zero. */
+static void estimators_agree_on_a_heterogeneous_chromatic_cloud(void **state)
+{
+    (void)state;
+    const char *scene =
+        "camera { location <0, 0, -3.5> look_at 0 angle 40 }\n"
+        "background { rgb <0.2, 0.3, 0.5> }\n"
+        "light_source { <-2, 3, -2>, rgb <0.4, 0.3, 0.2> }\n"
+        "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
+        "  scattering { 5, <4, 1, 0.3> eccentricity 0.6 } absorption <0, 0.5, 1>\n"
+        "  density { function { select(x, 0, max(0, 1 - (x*x + y*y + z*z))) } } } } }\n";
+    Frame f[3];
+    for (int i = 0; i < 3; i++)
+        f[i] = render_text(scene, 24, 24, 512, (Integrator)i, 2, 200 + (uint64_t)i);
+    for (int q = 0; q < 4; q++) {
+        int x0 = (q % 2) * 12, y0 = (q / 2) * 12;
+        for (int k = 0; k < 3; k++) {
+            double sm, m = region_mean(&f[0], x0, y0, x0 + 12, y0 + 12, k, &sm);
+            for (int i = 1; i < 3; i++) {
+                double se, v = region_mean(&f[i], x0, y0, x0 + 12, y0 + 12, k, &se);
+                if (!(fabs(v - m) <= 3 * sqrt(se * se + sm * sm))) {
+                    print_error("quadrant %d channel %d: %s %.5f vs mis %.5f\n", q, k,
+                                integrator_name((Integrator)i), v, m);
+                    fail();
+                }
+            }
+        }
+    }
+    for (int i = 0; i < 3; i++)
+        frame_free(&f[i]);
+}
+
+/* A density that is zero everywhere is no medium at all: the background comes through. */
+static void zero_density_everywhere(void **state)
+{
+    (void)state;
+    Frame f =
+        render_text("camera { location <0, 0, -3> look_at 0 }\nbackground { rgb <0.2, 0.4, 0.6> }\n"
+                    "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
+                    "  scattering { 1, 2 } absorption 1 density { function { 0 } } } } }\n",
+                    8, 8, 4, INTEGRATOR_MIS, 1, 5);
+    for (int i = 0; i < 64; i++) {
+        assert_close(f.rgb[i * 3 + 0], 0.2f);
+        assert_close(f.rgb[i * 3 + 2], 0.6f);
+    }
+    frame_free(&f);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -326,6 +432,9 @@ int main(void)
         cmocka_unit_test(white_furnace_henyey_greenstein),
         cmocka_unit_test(estimators_agree),
         cmocka_unit_test(grid_and_constant_majorants_agree),
+        cmocka_unit_test(heterogeneous_absorption_matches_integrated_optical_depth),
+        cmocka_unit_test(estimators_agree_on_a_heterogeneous_chromatic_cloud),
+        cmocka_unit_test(zero_density_everywhere),
         cmocka_unit_test(single_scattering_matches_mis_at_depth_one),
         cmocka_unit_test(same_seed_same_image_for_any_thread_count),
     };

@@ -32,7 +32,8 @@ NR_CORE_SOURCES = \
 	src/light.c \
 	src/world.c \
 	src/render.c \
-	src/majorant.c
+	src/majorant.c \
+	src/noise.c
 
 NR_CORE_HDRS = \
 	src/arena.h \
@@ -50,7 +51,8 @@ NR_CORE_HDRS = \
 	src/world.h \
 	src/render.h \
 	src/sampler.h \
-	src/majorant.h
+	src/majorant.h \
+	src/noise.h
 
 noinst_LIBRARIES = src/libnullray.a
 src_libnullray_a_SOURCES = $(NR_CORE_SOURCES) $(NR_CORE_HDRS)

@@ -4,6 +4,8 @@
 
 #include "expr.h"
 
+#include "noise.h"
+
 #include <math.h>
 #include <stdbool.h>
 #include <string.h>
@@ -59,6 +61,8 @@ double builtin_apply(BuiltinId id, const double *a)
         return exp(a[0]);
     case BUILTIN_FLOOR:
         return floor(a[0]);
+    case BUILTIN_F_NOISE3D:
+        return noise3(a[0], a[1], a[2]);
     case BUILTIN_INT:
         return trunc(a[0]);
     case BUILTIN_LN:
@@ -288,6 +292,7 @@ static Interval iv_builtin(BuiltinId id, const Interval *a)
     }
     case BUILTIN_EXP: return iv_monotone(exp, x);
     case BUILTIN_FLOOR: return iv_monotone(floor, x);
+    case BUILTIN_F_NOISE3D: return iv(0, 1); /* noise3 clamps into [0, 1] */
     case BUILTIN_INT: return iv_monotone(trunc, x);
     case BUILTIN_LN: return iv(x.lo <= 0 ? -INFINITY : log(x.lo), x.hi <= 0 ? -INFINITY : log(x.hi));
     case BUILTIN_LOG:

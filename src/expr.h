@@ -31,6 +31,7 @@
     X(DIV, "div", 2)                                                                               \
     X(EXP, "exp", 1)                                                                               \
     X(FLOOR, "floor", 1)                                                                           \
+    X(F_NOISE3D, "f_noise3d", 3)                                                                   \
     X(INT, "int", 1)                                                                               \
     X(LN, "ln", 1)                                                                                 \
     X(LOG, "log", 1)                                                                               \

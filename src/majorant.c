@@ -33,7 +33,7 @@ MajorantGrid *majorant_grid_build(const MediumModel *m, Vec3 lo, Vec3 hi, int lo
                 Col rho = medium_density_bound(m, a, b);
                 Col *c = &g->cell[((size_t)z * g->n[1] + y) * g->n[0] + x];
                 for (int k = 0; k < 3; k++) {
-                    double maj = fmax(m->sigma_t.v[k], 0.0) * rho.v[k];
+                    double maj = m->sigma_bound.v[k] * rho.v[k];
                     if (m->emits && rho.v[k] > 0)
                         maj = fmax(maj, m->emission_floor);
                     /* never above the constant majorant, which is just as valid */

@@ -49,7 +49,13 @@ void medium_prepare(const Media *m, MediumModel *out)
     out->emits = false;
     for (int k = 0; k < 3; k++) {
         out->sigma_t.v[k] = out->sigma_a.v[k] + m->extinction * out->sigma_s.v[k];
-        out->majorant.v[k] = fmax(out->sigma_t.v[k], 0.0) * dmax.v[k];
+        /* Scattering is sampled at its own rate, so the bound covers sigma_a + sigma_s; with
+         * extinction < 1 it also leaves room for null events, whose weight (sigma_maj -
+         * sigma_t) is then positive and must keep a positive probability. */
+        double excess = m->extinction < 1 ? (1 - m->extinction) * out->sigma_s.v[k] : 0;
+        out->sigma_bound.v[k] = fmax(
+            0.0, fmax(out->sigma_t.v[k], out->sigma_a.v[k] + out->sigma_s.v[k] + excess));
+        out->majorant.v[k] = out->sigma_bound.v[k] * dmax.v[k];
         if (m->majorant > 0)
             out->majorant.v[k] = m->majorant; /* the user's bound, checked like any other */
         if (out->emission.v[k] != 0 && dmax.v[k] > 0)

@@ -21,6 +21,8 @@ typedef struct MediumModel {
     const Media *media;
     Col sigma_a, sigma_s, emission;
     Col sigma_t;          /* sigma_a + extinction * sigma_s: what extinguishes */
+    Col sigma_bound; /* max(sigma_t, sigma_a + sigma_s): what a majorant bounds, since
+                      * absorption and scattering are sampled as events */
     Col majorant;         /* >= sigma_t * density everywhere */
     bool homogeneous;     /* no density varies in space */
     Col density_constant; /* homogeneous: the product of the constant densities */

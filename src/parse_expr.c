@@ -391,6 +391,17 @@ static Node *parse_primary(Parser *p)
         if (slot >= 0)
             return var_node(p, &tok, slot);
         Symbol *s = lookup(p, &tok);
+        if (!s && strcmp(name, "f_noise3d") == 0) {
+            /* POV-Ray declares it in functions.inc (from an internal function); nullray
+             * has it built in, so scenes need not include that file */
+            NodeList args;
+            parse_args(p, &args, name);
+            if (args.n != 3)
+                perr(p, &tok, "'f_noise3d' takes 3 arguments, %d given", args.n);
+            Node *n = list_node(p, N_CALL, &tok, &args);
+            n->op = BUILTIN_F_NOISE3D;
+            return n;
+        }
         if (!s)
             perr(p, &tok, "unknown identifier '%s'", name);
         if (s->kind == SYM_VALUE)

@@ -137,7 +137,8 @@ static Coeffs coefficients(const Ctx *c, const ActiveMedia *am, Vec3 x, const Co
         }
     }
     for (int j = 0; j < 3; j++) {
-        double st = k.sigma_a.v[j] + k.sigma_sx.v[j], maj = majorant->v[j];
+        double st = fmax(k.sigma_a.v[j] + k.sigma_sx.v[j], k.sigma_a.v[j] + k.sigma_s.v[j]);
+        double maj = majorant->v[j];
         if (st > maj * (1 + MAJORANT_TOLERANCE) + 1e-300) {
             c->count->majorant_violations++;
             if (maj > 0 && st / maj > c->count->worst_violation)
@@ -145,6 +146,21 @@ static Coeffs coefficients(const Ctx *c, const ActiveMedia *am, Vec3 x, const Co
         }
     }
     return k;
+}
+
+/* The null coefficient sigma_maj - sigma_t weighs a null event; the chance of choosing one is
+ * 1 - P_a - P_s, i.e. (sigma_maj - sigma_a - sigma_s) / sigma_maj. They differ only when a
+ * POV-Ray media has extinction != 1 (sigma_t = sigma_a + extinction * sigma_s), and then the
+ * ratio between them carries the difference, so scattering is still sampled at its own rate
+ * (extinction 0 keeps its scattering) and the estimate stays unbiased. */
+static double null_coefficient(const Coeffs *k, double maj, int j)
+{
+    return fmax(0.0, maj - k->sigma_a.v[j] - k->sigma_sx.v[j]);
+}
+
+static double null_probability(const Coeffs *k, double maj, int j)
+{
+    return fmax(0.0, maj - k->sigma_a.v[j] - k->sigma_s.v[j]);
 }
 
 /* The phase function of overlapping media is their sigma_s-weighted mixture. Directions are
@@ -174,8 +190,11 @@ static double phase_at(const ActiveMedia *am, Vec3 x, Vec3 d, Vec3 w, const Coef
             continue;
         const Media *m = am->m[i]->media;
         double p = phase_eval(m->phase, m->eccentricity, cos_t);
+        /* the direction pdf is what phase_sample draws from: HG and isotropic exactly, the
+         * other POV-Ray shapes isotropically (their value enters f, not the pdf) */
+        bool sampled_exactly = m->phase == PHASE_HENYEY_GREENSTEIN || m->phase == PHASE_ISOTROPIC;
         total += wt;
-        pdf += wt * p;
+        pdf += wt * (sampled_exactly ? p : 1.0 / (4 * M_PI));
         for (int j = 0; j < 3; j++)
             num.v[j] += ss.v[j] * p;
     }
@@ -260,10 +279,10 @@ static void ratio_track(const Ctx *c, const ActiveMedia *am, Ray ray, double t_e
                 T.v[j] = exp(-(od.v[j] + maj.v[j] * dt));
             double q = T.v[hero] * sm_h;
             for (int j = 0; j < 3; j++) {
-                double sn = fmax(0.0, maj.v[j] - k.sigma_a.v[j] - k.sigma_sx.v[j]);
+                double sn = null_coefficient(&k, maj.v[j], j), sn_p = null_probability(&k, maj.v[j], j);
                 sr->tr.v[j] = finite_or_zero(sr->tr.v[j] * T.v[j] * sn / q); /* (D4) */
                 sr->a.v[j] = finite_or_zero(sr->a.v[j] * T.v[j] * maj.v[j] / q);
-                sr->b.v[j] = finite_or_zero(sr->b.v[j] * T.v[j] * sn / q);
+                sr->b.v[j] = finite_or_zero(sr->b.v[j] * T.v[j] * sn_p / q);
             }
             od = col_all(0);
             target = -log1p(-sampler_next(c->s));
@@ -313,7 +332,7 @@ static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, int hero, Shadow
         const Prim *pr = &w->prims[hit.prim];
         Colour pc = pigment_at(&pr->texture->pigment, hit.p);
         double P = pass_probability(&pc);
-        if (P <= 0 || pr->emissive) {
+        if (P <= 0) {
             sr->tr = col_all(0);
             return;
         }
@@ -322,8 +341,11 @@ static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, int hero, Shadow
             sr->tr.v[j] *= pass.v[j];
             sr->b.v[j] *= P; /* the unidirectional path would have chosen to pass */
         }
-        remaining -= hit.t;
-        ray.o = offset(hit.p, ray.d);
+        /* the offset moves the origin past the hit: count it, or the ray overshoots its end
+         * (and hits the light it aims at) after a few crossings */
+        Vec3 next_o = offset(hit.p, ray.d);
+        remaining -= v3_length(v3_sub(next_o, ray.o));
+        ray.o = next_o;
         if (!(remaining > 0))
             return;
     }
@@ -403,10 +425,13 @@ static void next_event(const Ctx *c, Path *p, const Vertex *v)
     if (col_zero(sr.tr))
         return;
     double P_L = 1.0 / n;
+    /* at a partly transparent surface NEE runs only when the opaque lobe was chosen: that
+     * choice is part of the NEE path's pdf as much as of the unidirectional one's */
+    double chosen = v->in_medium ? 1.0 : v->choose_surface;
     bool uni_partner = !ls.delta && c->integrator != INTEGRATOR_NEE;
     Col denom;
     for (int j = 0; j < 3; j++) {
-        double A = sr.a.v[j] * p->r_u.v[j] * P_L * ls.pdf;
+        double A = sr.a.v[j] * p->r_u.v[j] * chosen * P_L * ls.pdf;
         double B = uni_partner ? sr.b.v[j] * p->r_u.v[j] * p_v : 0;
         denom.v[j] = A + B;
     }
@@ -462,13 +487,13 @@ static bool survive(const Ctx *c, Path *p)
 }
 
 /* After a direction with pdf p_dir and value f is chosen at a real vertex (D10). */
-static bool new_direction(Path *p, Col f, double p_dir)
+static bool new_direction(Path *p, Col f, double p_dir, double chosen)
 {
     if (!(p_dir > 0))
         return false;
     for (int j = 0; j < 3; j++) {
         p->beta.v[j] *= f.v[j] / p_dir;
-        p->r_l.v[j] = p->r_u.v[j] / p_dir;
+        p->r_l.v[j] = p->r_u.v[j] * chosen / p_dir; /* chosen: see next_event */
     }
     p->camera_or_specular = false;
     return !col_zero(p->beta);
@@ -524,7 +549,7 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
                         p->L.v[j] += p->beta.v[j] * T.v[j] * k.emission.v[j] / (q * d);
             }
 
-            double P_a = k.sigma_a.v[h] / sm_h, P_s = k.sigma_sx.v[h] / sm_h; /* (D3) */
+            double P_a = k.sigma_a.v[h] / sm_h, P_s = k.sigma_s.v[h] / sm_h; /* (D3) */
             double u = sampler_next(c->s);
             if (u < P_a)
                 return FLIGHT_PATH_ENDS; /* absorption: its emission is already scored */
@@ -533,10 +558,10 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
                     return FLIGHT_PATH_ENDS;
                 p->depth++;
                 c->count->real_collisions++;
-                double q = Th * k.sigma_sx.v[h]; /* (D8) */
+                double q = Th * k.sigma_s.v[h]; /* (D8) */
                 for (int j = 0; j < 3; j++) {
                     p->beta.v[j] = finite_or_zero(p->beta.v[j] * T.v[j] * k.sigma_s.v[j] / q);
-                    p->r_u.v[j] = finite_or_zero(p->r_u.v[j] * T.v[j] * k.sigma_sx.v[j] / q);
+                    p->r_u.v[j] = finite_or_zero(p->r_u.v[j] * T.v[j] * k.sigma_s.v[j] / q);
                 }
                 Vertex v = {.x = x, .d = ray->d, .in_medium = true, .am = am, .k = &k};
                 next_event(c, p, &v);
@@ -547,7 +572,7 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
                     return FLIGHT_PATH_ENDS;
                 Col f;
                 double p_dir = phase_at(am, x, ray->d, w, &k, c, &f);
-                if (!new_direction(p, f, p_dir))
+                if (!new_direction(p, f, p_dir, 1.0))
                     return FLIGHT_PATH_ENDS;
                 p->last_vertex = x;
                 if (!survive(c, p))
@@ -557,16 +582,16 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
                 return FLIGHT_SCATTERED;
             }
             c->count->null_collisions++; /* (D7) */
-            double sn_h = sm_h - k.sigma_a.v[h] - k.sigma_sx.v[h];
-            double q = Th * sn_h;
+            double q = Th * null_probability(&k, sm_h, h);
             if (!(q > 0)) {
                 c->count->zero_pdf++;
                 return FLIGHT_PATH_ENDS;
             }
             for (int j = 0; j < 3; j++) {
-                double sn = fmax(0.0, maj.v[j] - k.sigma_a.v[j] - k.sigma_sx.v[j]);
+                double sn = null_coefficient(&k, maj.v[j], j);
+                double sn_p = null_probability(&k, maj.v[j], j);
                 p->beta.v[j] = finite_or_zero(p->beta.v[j] * T.v[j] * sn / q);
-                p->r_u.v[j] = finite_or_zero(p->r_u.v[j] * T.v[j] * sn / q);
+                p->r_u.v[j] = finite_or_zero(p->r_u.v[j] * T.v[j] * sn_p / q);
                 p->r_l.v[j] = finite_or_zero(p->r_l.v[j] * T.v[j] * maj.v[j] / q);
             }
             if (col_zero(p->beta))
@@ -656,7 +681,7 @@ static Col radiance(const Ctx *c, Ray ray)
                                 v3_add(v3_scale(a, r * cos(phi)), v3_scale(b, r * sin(phi)))));
         Col f;
         double p_dir = vertex_eval(c, &v, wo, &f);
-        if (!new_direction(&p, f, p_dir))
+        if (!new_direction(&p, f, p_dir, v.choose_surface))
             return p.L;
         p.last_vertex = v.x;
         if (!survive(c, &p))

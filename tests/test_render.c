@@ -117,13 +117,8 @@ static void emission_closed_forms(void **state)
 
 /* A medium that scatters without absorbing, lit by a uniform background of radiance 1,
  * returns 1 in every direction: any estimator that loses or adds energy shows here. */
-static void furnace(const char *medium)
+static void furnace_scene(const char *text)
 {
-    char text[1024];
-    snprintf(text, sizeof text,
-             "camera { location <0, 0, -4> look_at 0 angle 40 }\nbackground { rgb 1 }\n"
-             "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { %s } } }\n",
-             medium);
     for (int integ = INTEGRATOR_MIS; integ <= INTEGRATOR_NEE; integ++) {
         Frame f = render_text(text, 24, 24, 256, (Integrator)integ, 2, 10 + (uint64_t)integ);
         for (int k = 0; k < 3; k++) {
@@ -136,6 +131,16 @@ static void furnace(const char *medium)
         }
         frame_free(&f);
     }
+}
+
+static void furnace(const char *medium)
+{
+    char text[1024];
+    snprintf(text, sizeof text,
+             "camera { location <0, 0, -4> look_at 0 angle 40 }\nbackground { rgb 1 }\n"
+             "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { %s } } }\n",
+             medium);
+    furnace_scene(text);
 }
 
 static void white_furnace_isotropic(void **state)
@@ -421,6 +426,93 @@ static void zero_density_everywhere(void **state)
     frame_free(&f);
 }
 
+/* Review found these biases; each case is a furnace or an agreement that caught one. */
+static void white_furnace_other_phase_functions(void **state)
+{
+    (void)state;
+    furnace("scattering { 2, <1, 2, 3> }"); /* Mie hazy: sampled isotropically, weighted */
+    furnace("scattering { 4, 1.5 }");       /* Rayleigh */
+}
+
+static void white_furnace_partly_transparent_surface(void **state)
+{
+    (void)state;
+    /* NEE at a surface chosen with probability 1 - (filter + transmit) */
+    furnace_scene(
+        "camera { location <0, 0, -4> look_at 0 angle 40 }\nbackground { rgb 1 }\n"
+        "sphere { 0, 1 pigment { rgbt <1, 1, 1, 0.5> } finish { diffuse 1 } }\n"
+        "sphere { <0.3, 0.2, -0.2>, 0.4 pigment { rgbf <1, 1, 1, 0.3> } finish { diffuse 1 } }\n");
+}
+
+/* Far from the origin, a shadow ray that crosses container walls must still stop before the
+ * light it aims at (the origin offsets once made it overshoot and hit the light itself). */
+static void shadow_rays_end_before_their_light(void **state)
+{
+    (void)state;
+    const char *scene =
+        "camera { location <0, 0, -4> look_at 0 angle 50 translate <30, 0, 0> }\n"
+        "box { -1, 1 pigment { rgbt 1 } hollow interior { media { scattering { 1, 0.5 } } }\n"
+        "  translate <30, 0, 0> }\n"
+        "sphere { <0.5, 1.5, 0>, 0.3 pigment { rgbt 0.9 } finish { emission 0.01 } translate <30, "
+        "0, 0> }\n"
+        "sphere { <0.5, 2.2, 0>, 0.2 pigment { rgb 1 } finish { emission 30 } translate <30, 0, 0> "
+        "}\n";
+    Frame f[3];
+    for (int i = 0; i < 3; i++)
+        f[i] = render_text(scene, 16, 16, 256, (Integrator)i, 2, 300 + (uint64_t)i);
+    for (int k = 0; k < 3; k++) {
+        double sm, m = frame_mean(&f[0], k, &sm);
+        assert_true(m > 0.001);
+        for (int i = 1; i < 3; i++) {
+            double se, v = frame_mean(&f[i], k, &se);
+            if (!(fabs(v - m) <= 3 * sqrt(se * se + sm * sm))) {
+                print_error("channel %d: %s %.5f vs mis %.5f\n", k, integrator_name((Integrator)i),
+                            v, m);
+                fail();
+            }
+        }
+    }
+    for (int i = 0; i < 3; i++)
+        frame_free(&f[i]);
+}
+
+/* POV-Ray's `extinction` scales only what scattering takes out of a ray: seen straight
+ * through a slab (single: no scattered light comes back), the background is attenuated by
+ * exp(-(sigma_a + extinction * sigma_s) d), also for extinction 0 and 0.5; and the scattered
+ * light is still there at extinction 0 (it was once sampled at a zero rate). */
+static void extinction_factor(void **state)
+{
+    (void)state;
+    const double ext[3] = {1, 0.5, 0};
+    double lit[3];
+    for (int i = 0; i < 3; i++) {
+        char text[1024];
+        snprintf(text, sizeof text,
+                 SLAB_CAMERA
+                 "background { rgb 1 }\n"
+                 "box { <-10, -10, 1>, <10, 10, 2> pigment { rgbt 1 } hollow\n"
+                 "  interior { media { absorption 0.2 scattering { 1, 0.8 extinction %g } } } }\n",
+                 ext[i]);
+        Frame f = render_text(text, 16, 16, 512, INTEGRATOR_SINGLE, 2, 50 + (uint64_t)i);
+        double se, m = frame_mean(&f, 0, &se), want = exp(-(0.2 + ext[i] * 0.8));
+        assert_true(fabs(m - want) < 0.005 * want);
+        frame_free(&f);
+        snprintf(text, sizeof text,
+                 "camera { location <0, 0, -4> look_at 0 angle 40 }\n"
+                 "light_source { <0, 3, 0>, rgb 0.3 }\n"
+                 "box { -1, 1 pigment { rgbt 1 } hollow interior { media {\n"
+                 "  scattering { 1, 0.5 extinction %g } } } }\n",
+                 ext[i]);
+        f = render_text(text, 16, 16, 128, INTEGRATOR_MIS, 2, 60 + (uint64_t)i);
+        lit[i] = frame_mean(&f, 0, &se);
+        frame_free(&f);
+    }
+    /* less extinction, more light through to scatter: as POV-Ray renders it (0.082, 0.125,
+     * 0.197 at 32x24 for this scene, measured) */
+    assert_true(lit[0] < lit[1] && lit[1] < lit[2]);
+    assert_true(lit[2] > 1.5 * lit[0]);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -430,6 +522,10 @@ int main(void)
         cmocka_unit_test(camera_inside_a_medium),
         cmocka_unit_test(white_furnace_isotropic),
         cmocka_unit_test(white_furnace_henyey_greenstein),
+        cmocka_unit_test(white_furnace_other_phase_functions),
+        cmocka_unit_test(white_furnace_partly_transparent_surface),
+        cmocka_unit_test(shadow_rays_end_before_their_light),
+        cmocka_unit_test(extinction_factor),
         cmocka_unit_test(estimators_agree),
         cmocka_unit_test(grid_and_constant_majorants_agree),
         cmocka_unit_test(heterogeneous_absorption_matches_integrated_optical_depth),

@@ -85,8 +85,8 @@ static void xform(FILE *out, int depth, const char *label, const Xform *x)
 
 static void density(FILE *out, int depth, int index, const Density *d)
 {
-    static const char *const names[] = {"constant", "spherical", "boxed",   "cylindrical",
-                                        "planar",   "gradient",  "function"};
+    static const char *const names[] = {"constant", "spherical", "boxed", "cylindrical",
+                                        "planar",   "gradient",  "function", "bozo", "df3"};
     indent(out, depth);
     fprintf(out, "density %d %s", index, names[d->pattern]);
     if (d->pattern == DENSITY_CONSTANT) {
@@ -110,6 +110,17 @@ static void density(FILE *out, int depth, int index, const Density *d)
         fputc('\n', out);
     }
     xform(out, depth + 1, "transform", &d->xform);
+    if (d->turbulence.x != 0 || d->turbulence.y != 0 || d->turbulence.z != 0) {
+        indent(out, depth + 1);
+        fputs("turbulence ", out);
+        vec(out, d->turbulence);
+        fprintf(out, " octaves %d omega %.6g lambda %.6g\n", d->octaves, d->omega, d->lambda);
+    }
+    if (d->pattern == DENSITY_DF3) {
+        indent(out, depth + 1);
+        fprintf(out, "voxels %d x %d x %d max %.6g interpolate %d\n", d->voxels->nx,
+                d->voxels->ny, d->voxels->nz, d->voxels->max, d->interpolate);
+    }
     if (d->pattern == DENSITY_FUNCTION) {
         indent(out, depth + 1);
         fprintf(out, "program %d ops, %d slots, stack %d\n", d->function->n_ops,

@@ -168,17 +168,28 @@ double program_eval(const Program *p, const double *args)
 
 /* ---- interval arithmetic (ns-mis-design 2.2) ---- */
 
-static Interval iv(double lo, double hi) { return (Interval){lo, hi}; }
-static const Interval IV_ALL = {-INFINITY, INFINITY};
-static const Interval IV_BOOL = {0, 1};
+static Interval iv(double lo, double hi) { return (Interval){lo, hi, false}; }
+static const Interval IV_ALL = {-INFINITY, INFINITY, true};
+static const Interval IV_BOOL = {0, 1, false};
 
-/* Outward widening: a few ulps of relative slack, more than libm's error on any function. */
+static Interval with_nan(Interval a, bool nan)
+{
+    a.nan = a.nan || nan;
+    return a;
+}
+
+/* Outward widening: a few ulps of relative slack, more than libm's error on any function. An
+ * exact zero stays: IEEE rounding is monotone and keeps signs, so a bound of exactly 0 (from
+ * max(0, .), a square, a product with 0, a - b with a >= b) is never crossed, and keeping it
+ * lets POV-Ray's wrap of the value be known not to happen. */
 static Interval widen(Interval a)
 {
     if (isnan(a.lo) || isnan(a.hi))
-        return IV_ALL;
-    a.lo -= fabs(a.lo) * 1e-13 + 1e-300;
-    a.hi += fabs(a.hi) * 1e-13 + 1e-300;
+        return IV_ALL; /* an endpoint we could not compute: anything, NaN included */
+    if (a.lo != 0 && isfinite(a.lo)) /* (inf - inf would be NaN) */
+        a.lo -= fabs(a.lo) * 1e-13 + 1e-300;
+    if (a.hi != 0 && isfinite(a.hi))
+        a.hi += fabs(a.hi) * 1e-13 + 1e-300;
     return a;
 }
 
@@ -188,22 +199,25 @@ static double max4(double a, double b, double c, double d) { return fmax(fmax(a,
 /* 0 * inf counts as 0 here: an exact zero factor keeps the product zero. */
 static double mul0(double a, double b) { return (a == 0 || b == 0) ? 0 : a * b; }
 
+static bool contains(Interval a, double v) { return a.lo <= v && v <= a.hi; }
+static bool unbounded(Interval a) { return isinf(a.lo) || isinf(a.hi); }
+
 static Interval iv_mul(Interval a, Interval b)
 {
     double p1 = mul0(a.lo, b.lo), p2 = mul0(a.lo, b.hi), p3 = mul0(a.hi, b.lo),
            p4 = mul0(a.hi, b.hi);
-    return iv(min4(p1, p2, p3, p4), max4(p1, p2, p3, p4));
+    /* 0 * inf is NaN at run time */
+    bool nan = (contains(a, 0) && unbounded(b)) || (contains(b, 0) && unbounded(a));
+    return with_nan(iv(min4(p1, p2, p3, p4), max4(p1, p2, p3, p4)), nan);
 }
 
 static Interval iv_div(Interval a, Interval b)
 {
     if (b.lo <= 0 && b.hi >= 0)
-        return (a.lo == 0 && a.hi == 0) ? iv(0, 0) : IV_ALL;
+        return IV_ALL; /* x / 0 is infinite, 0 / 0 NaN */
     double q1 = a.lo / b.lo, q2 = a.lo / b.hi, q3 = a.hi / b.lo, q4 = a.hi / b.hi;
     return iv(min4(q1, q2, q3, q4), max4(q1, q2, q3, q4));
 }
-
-static bool contains(Interval a, double v) { return a.lo <= v && v <= a.hi; }
 
 /* sin over [lo, hi]: the ends, and +-1 wherever a crest or trough lies inside. */
 static Interval iv_sin(Interval a)
@@ -292,7 +306,11 @@ static Interval iv_builtin(BuiltinId id, const Interval *a)
     }
     case BUILTIN_EXP: return iv_monotone(exp, x);
     case BUILTIN_FLOOR: return iv_monotone(floor, x);
-    case BUILTIN_F_NOISE3D: return iv(0, 1); /* noise3 clamps into [0, 1] */
+    case BUILTIN_F_NOISE3D: {
+        Interval r = {0, 1, false};
+        noise3_bound(x.lo, x.hi, a[1].lo, a[1].hi, a[2].lo, a[2].hi, &r.lo, &r.hi);
+        return r;
+    }
     case BUILTIN_INT: return iv_monotone(trunc, x);
     case BUILTIN_LN: return iv(x.lo <= 0 ? -INFINITY : log(x.lo), x.hi <= 0 ? -INFINITY : log(x.hi));
     case BUILTIN_LOG:
@@ -358,14 +376,40 @@ static Interval iv_compare(OpCode op, Interval a, Interval b)
     return always ? iv(1, 1) : never ? iv(0, 0) : IV_BOOL;
 }
 
-static Interval iv_truth(Interval a) /* what `a != 0` can be */
+static Interval iv_truth(Interval a) /* what `a != 0` can be; NaN != 0 is true */
 {
-    if (a.lo == 0 && a.hi == 0)
+    if (a.lo == 0 && a.hi == 0 && !a.nan)
         return iv(0, 0);
     return contains(a, 0) ? IV_BOOL : iv(1, 1);
 }
 
-static Interval iv_union(Interval a, Interval b) { return iv(fmin(a.lo, b.lo), fmax(a.hi, b.hi)); }
+/* Whether the built-in may return NaN for arguments in these intervals. */
+static bool domain_nan(BuiltinId id, const Interval *a)
+{
+    switch (id) {
+    case BUILTIN_SQRT:
+    case BUILTIN_LN:
+    case BUILTIN_LOG: return a[0].lo < 0;
+    case BUILTIN_ACOS:
+    case BUILTIN_ASIN:
+    case BUILTIN_ATANH: return a[0].lo < -1 || a[0].hi > 1;
+    case BUILTIN_ACOSH: return a[0].lo < 1;
+    case BUILTIN_POW:
+        return a[0].lo < 0 && !(a[1].lo == a[1].hi && a[1].lo == floor(a[1].lo));
+    case BUILTIN_MOD:
+    case BUILTIN_DIV: return contains(a[1], 0) || unbounded(a[0]);
+    case BUILTIN_F_NOISE3D: return unbounded(a[0]) || unbounded(a[1]) || unbounded(a[2]);
+    case BUILTIN_SIN:
+    case BUILTIN_COS:
+    case BUILTIN_TAN: return unbounded(a[0]);
+    default: return false;
+    }
+}
+
+static Interval iv_union(Interval a, Interval b)
+{
+    return with_nan(iv(fmin(a.lo, b.lo), fmax(a.hi, b.hi)), a.nan || b.nan);
+}
 
 Interval program_bound(const Program *p, const Interval *args)
 {
@@ -379,11 +423,14 @@ Interval program_bound(const Program *p, const Interval *args)
         case OP_CONST: stack[sp++] = iv(p->consts[op->arg], p->consts[op->arg]); continue;
         case OP_LOAD: stack[sp++] = slot[op->arg]; continue;
         case OP_STORE: slot[op->arg] = stack[--sp]; continue;
-        case OP_NEG: r = iv(-stack[sp - 1].hi, -stack[sp - 1].lo); break;
+        case OP_NEG:
+            r = with_nan(iv(-stack[sp - 1].hi, -stack[sp - 1].lo), stack[sp - 1].nan);
+            break;
         case OP_SQR: {
             Interval a = stack[sp - 1];
             double lo2 = a.lo * a.lo, hi2 = a.hi * a.hi;
             r = contains(a, 0) ? iv(0, fmax(lo2, hi2)) : iv(fmin(lo2, hi2), fmax(lo2, hi2));
+            r.nan = a.nan;
         } break;
         case OP_NOT: {
             Interval t = iv_truth(stack[sp - 1]);
@@ -403,12 +450,21 @@ Interval program_bound(const Program *p, const Interval *args)
         case OP_AND:
         case OP_OR: {
             Interval b = stack[--sp], a = stack[sp - 1];
+            bool either_nan = a.nan || b.nan;
             switch ((OpCode)op->code) {
-            case OP_ADD: r = iv(a.lo + b.lo, a.hi + b.hi); break;
-            case OP_SUB: r = iv(a.lo - b.hi, a.hi - b.lo); break;
-            case OP_MUL: r = iv_mul(a, b); break;
-            case OP_DIV: r = iv_div(a, b); break;
-            case OP_POW: r = iv_pow(a, b); break;
+            case OP_ADD:
+                r = iv(a.lo + b.lo, a.hi + b.hi); /* inf + -inf is NaN */
+                r.nan = either_nan || (a.hi == INFINITY && b.lo == -INFINITY) ||
+                        (a.lo == -INFINITY && b.hi == INFINITY);
+                break;
+            case OP_SUB:
+                r = iv(a.lo - b.hi, a.hi - b.lo);
+                r.nan = either_nan || (a.hi == INFINITY && b.hi == INFINITY) ||
+                        (a.lo == -INFINITY && b.lo == -INFINITY);
+                break;
+            case OP_MUL: r = with_nan(iv_mul(a, b), either_nan); break;
+            case OP_DIV: r = with_nan(iv_div(a, b), either_nan); break;
+            case OP_POW: r = with_nan(iv_pow(a, b), either_nan || a.lo < 0); break;
             case OP_AND: {
                 Interval ta = iv_truth(a), tb = iv_truth(b);
                 r = iv(fmin(ta.lo, tb.lo), fmin(ta.hi, tb.hi));
@@ -417,7 +473,11 @@ Interval program_bound(const Program *p, const Interval *args)
                 Interval ta = iv_truth(a), tb = iv_truth(b);
                 r = iv(fmax(ta.lo, tb.lo), fmax(ta.hi, tb.hi));
             } break;
-            default: r = iv_compare((OpCode)op->code, a, b); break;
+            default:
+                r = iv_compare((OpCode)op->code, a, b);
+                if (either_nan) /* NaN compares false, except != */
+                    r = iv_union(r, op->code == OP_NE ? iv(1, 1) : iv(0, 0));
+                break;
             }
         } break;
         case OP_COND: {
@@ -429,6 +489,8 @@ Interval program_bound(const Program *p, const Interval *args)
             sp -= 2;
             Interval s = stack[sp - 1], a = stack[sp], b = stack[sp + 1];
             r = s.hi < 0 ? a : s.lo >= 0 ? b : iv_union(a, b);
+            if (s.nan) /* NaN < 0 is false */
+                r = iv_union(r, b);
         } break;
         case OP_SELECT4: {
             sp -= 3;
@@ -439,13 +501,20 @@ Interval program_bound(const Program *p, const Interval *args)
                 r = iv_union(r, a);
             if (zero)
                 r = iv_union(r, b);
-            if (pos)
+            if (pos || s.nan) /* NaN is neither below nor equal to 0 */
                 r = iv_union(r, c);
         } break;
         case OP_CALL: {
             int n = builtins[op->arg].nargs;
             sp -= n;
-            r = iv_builtin((BuiltinId)op->arg, stack + sp);
+            const Interval *args_in = stack + sp;
+            r = iv_builtin((BuiltinId)op->arg, args_in);
+            bool in_nan = false;
+            for (int i = 0; i < n; i++)
+                in_nan = in_nan || args_in[i].nan;
+            if ((op->arg == BUILTIN_MIN || op->arg == BUILTIN_MAX) && in_nan)
+                r = iv_union(r, iv_union(args_in[0], args_in[1])); /* fmin(NaN, b) is b */
+            r.nan = r.nan || in_nan || domain_nan((BuiltinId)op->arg, args_in);
             sp++;
         } break;
         default: r = IV_ALL; break;

@@ -8,6 +8,7 @@
 #ifndef NR_EXPR_H
 #define NR_EXPR_H
 
+#include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
 
@@ -106,12 +107,14 @@ typedef struct Program {
 /* A closed interval of reals; lo = -INFINITY or hi = INFINITY for unbounded sides. */
 typedef struct Interval {
     double lo, hi;
+    bool nan; /* the value may also be NaN (an argument outside a function's domain) */
 } Interval;
 
 /* An interval that holds every value p takes when each argument ranges over its interval:
  * interval arithmetic over the same program, widened outwards a little at every step so that
- * rounding in libm can never make it too tight. A value p cannot compute (NaN) is not
- * covered: the renderer treats such a density as 0. */
+ * rounding in libm can never make it too tight. Where a value may be NaN the bound says so
+ * (nan), and every comparison, select or conditional that could consume the NaN keeps both
+ * outcomes; a final NaN itself is not a value (the renderer reads it as no medium). */
 Interval program_bound(const Program *p, const Interval *args);
 
 /* Evaluates p on its n_params arguments. No allocation; safe to call from many threads. */

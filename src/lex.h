@@ -30,6 +30,7 @@
     ROW(BLUE, "blue")                                                                              \
     ROW(BOX, "box")                                                                                \
     ROW(BOXED, "boxed")                                                                            \
+    ROW(BOZO, "bozo")                                                                              \
     ROW(BREAK, "break")                                                                            \
     ROW(CAMERA, "camera")                                                                          \
     ROW(CASE, "case")                                                                              \
@@ -49,7 +50,9 @@
     ROW(DEFAULT, "default")                                                                        \
     ROW(DEGREES, "degrees")                                                                        \
     ROW(DENSITY, "density")                                                                        \
+    ROW(DENSITY_FILE, "density_file")                                                              \
     ROW(DENSITY_MAP, "density_map")                                                                \
+    ROW(DF3, "df3")                                                                                \
     ROW(DIFFUSE, "diffuse")                                                                        \
     ROW(DIRECTION, "direction")                                                                    \
     ROW(DISTANCE, "distance")                                                                      \
@@ -85,9 +88,11 @@
     ROW(INCLUDE, "include")                                                                        \
     ROW(INT, "int")                                                                                \
     ROW(INTERIOR, "interior")                                                                      \
+    ROW(INTERPOLATE, "interpolate")                                                                \
     ROW(INTERVALS, "intervals")                                                                    \
     ROW(IOR, "ior")                                                                                \
     ROW(JITTER, "jitter")                                                                          \
+    ROW(LAMBDA, "lambda")                                                                          \
     ROW(LIGHT_SOURCE, "light_source")                                                              \
     ROW(LN, "ln")                                                                                  \
     ROW(LOCAL, "local")                                                                            \
@@ -108,7 +113,9 @@
     ROW(NO, "no")                                                                                  \
     ROW(NO_SHADOW, "no_shadow")                                                                    \
     ROW(OBJECT, "object")                                                                          \
+    ROW(OCTAVES, "octaves")                                                                        \
     ROW(OFF, "off")                                                                                \
+    ROW(OMEGA, "omega")                                                                            \
     ROW(ON, "on")                                                                                  \
     ROW(OPEN, "open")                                                                              \
     ROW(PARALLEL, "parallel")                                                                      \
@@ -151,6 +158,7 @@
     ROW(TRANSLATE, "translate")                                                                    \
     ROW(TRANSMIT, "transmit")                                                                      \
     ROW(TRUE, "true")                                                                              \
+    ROW(TURBULENCE, "turbulence")                                                                  \
     ROW(U, "u")                                                                                    \
     ROW(UNDEF, "undef")                                                                            \
     ROW(UNION, "union")                                                                            \

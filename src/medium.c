@@ -5,6 +5,8 @@
 
 #include "medium.h"
 
+#include "noise.h"
+
 #include <math.h>
 
 static Col col_rgb(Rgb c)
@@ -86,6 +88,63 @@ static double wrap(double v, bool fold_above_one)
     return v;
 }
 
+static double voxel_at(const Voxels *v, int i, int j, int k)
+{
+    return v->value[((size_t)k * v->ny + j) * v->nx + i];
+}
+
+/* POV-Ray's df3 sampling: the grid fills [0, 1)^3 (0 outside); interpolate 0 takes voxel
+ * floor(q n), interpolate 1 is trilinear with voxel i at q = i / n and the upper neighbour
+ * index taken modulo n, as POV-Ray does. */
+static double voxel_value(const Density *d, Vec3 p)
+{
+    const Voxels *v = d->voxels;
+    if (!(p.x >= 0 && p.x < 1 && p.y >= 0 && p.y < 1 && p.z >= 0 && p.z < 1))
+        return 0;
+    double fx = p.x * v->nx, fy = p.y * v->ny, fz = p.z * v->nz;
+    int i = (int)fx, j = (int)fy, k = (int)fz;
+    i = i >= v->nx ? v->nx - 1 : i;
+    j = j >= v->ny ? v->ny - 1 : j;
+    k = k >= v->nz ? v->nz - 1 : k;
+    if (d->interpolate == 0)
+        return voxel_at(v, i, j, k);
+    double a = fx - i, b = fy - j, c = fz - k;
+    int i1 = (i + 1) % v->nx, j1 = (j + 1) % v->ny, k1 = (k + 1) % v->nz;
+    double c00 = voxel_at(v, i, j, k) * (1 - a) + voxel_at(v, i1, j, k) * a;
+    double c10 = voxel_at(v, i, j1, k) * (1 - a) + voxel_at(v, i1, j1, k) * a;
+    double c01 = voxel_at(v, i, j, k1) * (1 - a) + voxel_at(v, i1, j, k1) * a;
+    double c11 = voxel_at(v, i, j1, k1) * (1 - a) + voxel_at(v, i1, j1, k1) * a;
+    return (c00 * (1 - b) + c10 * b) * (1 - c) + (c01 * (1 - b) + c11 * b) * c;
+}
+
+/* The largest voxel that sampling anywhere in the box can touch. */
+static double voxel_bound(const Density *d, Vec3 lo, Vec3 hi)
+{
+    const Voxels *v = d->voxels;
+    if (hi.x < 0 || hi.y < 0 || hi.z < 0 || lo.x >= 1 || lo.y >= 1 || lo.z >= 1)
+        return 0;
+    int n[3] = {v->nx, v->ny, v->nz}, a[3], b[3];
+    double l[3] = {lo.x, lo.y, lo.z}, h[3] = {hi.x, hi.y, hi.z};
+    bool wraps = false;
+    for (int t = 0; t < 3; t++) {
+        a[t] = (int)floor(fmax(0.0, l[t]) * n[t]);
+        b[t] = (int)floor(fmin(h[t], 1.0) * n[t]) + (d->interpolate ? 1 : 0);
+        a[t] = a[t] < 0 ? 0 : a[t] >= n[t] ? n[t] - 1 : a[t];
+        if (b[t] >= n[t]) {
+            wraps = wraps || d->interpolate; /* the upper neighbour wraps to index 0 */
+            b[t] = n[t] - 1;
+        }
+    }
+    if (wraps || (size_t)(b[0] - a[0] + 1) * (b[1] - a[1] + 1) * (b[2] - a[2] + 1) > 1u << 20)
+        return v->max;
+    double m = 0;
+    for (int k = a[2]; k <= b[2]; k++)
+        for (int j = a[1]; j <= b[1]; j++)
+            for (int i = a[0]; i <= b[0]; i++)
+                m = fmax(m, voxel_at(v, i, j, k));
+    return m * (1 + 1e-12);
+}
+
 static double pattern_value(const Density *d, Vec3 p)
 {
     switch (d->pattern) {
@@ -109,8 +168,9 @@ static double pattern_value(const Density *d, Vec3 p)
         double args[3] = {p.x, p.y, p.z};
         return program_eval(d->function, args);
     }
-    case DENSITY_CONSTANT:
-        break;
+    case DENSITY_BOZO: return noise3(p.x, p.y, p.z);
+    case DENSITY_DF3: return voxel_value(d, p);
+    case DENSITY_CONSTANT: break;
     }
     return 0;
 }
@@ -120,6 +180,12 @@ static Col density_colour(const Density *d, Vec3 world)
     if (d->pattern == DENSITY_CONSTANT)
         return col_rgb(d->constant);
     Vec3 p = affine_point(&d->xform.inv, world);
+    if (d->turbulence.x != 0 || d->turbulence.y != 0 || d->turbulence.z != 0) {
+        double t[3];
+        turbulence3(p.x, p.y, p.z, d->octaves, d->omega, d->lambda, t);
+        p = v3(p.x + d->turbulence.x * t[0], p.y + d->turbulence.y * t[1],
+               p.z + d->turbulence.z * t[2]);
+    }
     double v = pattern_value(d, p);
     if (!isfinite(v))
         v = 0; /* a function that is undefined here gives no medium, never NaN */
@@ -205,17 +271,23 @@ static Interval pattern_range(const Density *d, Vec3 lo, Vec3 hi)
                    (g.z > 0 ? g.z * lo.z : g.z * hi.z);
         double b = (g.x > 0 ? g.x * hi.x : g.x * lo.x) + (g.y > 0 ? g.y * hi.y : g.y * lo.y) +
                    (g.z > 0 ? g.z * hi.z : g.z * lo.z);
-        return (Interval){a - 1e-12 * fabs(a), b + 1e-12 * fabs(b)};
+        return (Interval){a - 1e-12 * fabs(a), b + 1e-12 * fabs(b), false};
     }
     case DENSITY_FUNCTION: {
-        Interval args[3] = {{lo.x, hi.x}, {lo.y, hi.y}, {lo.z, hi.z}};
+        Interval args[3] = {{lo.x, hi.x, false}, {lo.y, hi.y, false}, {lo.z, hi.z, false}};
         return program_bound(d->function, args);
     }
-    case DENSITY_CONSTANT: return (Interval){1, 1};
+    case DENSITY_BOZO: {
+        Interval r = {0, 1, false};
+        noise3_bound(lo.x, hi.x, lo.y, hi.y, lo.z, hi.z, &r.lo, &r.hi);
+        return r;
+    }
+    case DENSITY_DF3: return (Interval){0, voxel_bound(d, lo, hi), false};
+    case DENSITY_CONSTANT: return (Interval){1, 1, false};
     }
     /* 1 - distance inside the unit shape, 0 outside: decreasing in the distance */
     double vmin = dmax <= 1 ? 1 - dmax : 0, vmax = dmin <= 1 ? 1 - dmin : 0;
-    return (Interval){fmax(0.0, vmin - 1e-12), vmax + 1e-12}; /* sqrt rounds either way */
+    return (Interval){fmax(0.0, vmin - 1e-12), vmax + 1e-12, false}; /* sqrt rounds either way */
 }
 
 static Col map_max(const Density *d, double a, double b)
@@ -260,13 +332,19 @@ static Col density_bound(const Density *d, Vec3 lo, Vec3 hi)
         return col_rgb(d->constant);
     Vec3 plo, phi;
     map_box(&d->xform.inv, lo, hi, &plo, &phi);
+    /* turbulence moves points by at most |turbulence| * sum of omega^i per axis */
+    double reach = turbulence_bound(d->octaves, d->omega);
+    Vec3 grow = v3(fabs(d->turbulence.x) * reach, fabs(d->turbulence.y) * reach,
+                   fabs(d->turbulence.z) * reach);
+    plo = v3_sub(plo, grow);
+    phi = v3_add(phi, grow);
     Interval v = pattern_range(d, plo, phi);
     /* POV-Ray's wrap leaves [0, 1] alone; anything else can land anywhere in [0, 1.00001). A
      * bound a rounding above 1 (widened interval arithmetic) may fold to near 0: include 0. */
     if (v.lo >= 0 && v.hi > 1 && v.hi <= 1 + 1e-9)
         v.lo = 0;
     else if (!(v.lo >= 0 && v.hi <= 1))
-        v = (Interval){0, 1.00001};
+        v = (Interval){0, 1.00001, false};
     return map_max(d, v.lo, v.hi);
 }
 

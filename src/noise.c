@@ -22,28 +22,46 @@ static uint64_t hash3(int64_t i, int64_t j, int64_t k)
 static double grad(uint64_t h, double x, double y, double z)
 {
     switch (h % 12) {
-    case 0: return x + y;
-    case 1: return -x + y;
-    case 2: return x - y;
-    case 3: return -x - y;
-    case 4: return x + z;
-    case 5: return -x + z;
-    case 6: return x - z;
-    case 7: return -x - z;
-    case 8: return y + z;
-    case 9: return -y + z;
-    case 10: return y - z;
-    default: return -y - z;
+    case 0:
+        return x + y;
+    case 1:
+        return -x + y;
+    case 2:
+        return x - y;
+    case 3:
+        return -x - y;
+    case 4:
+        return x + z;
+    case 5:
+        return -x + z;
+    case 6:
+        return x - z;
+    case 7:
+        return -x - z;
+    case 8:
+        return y + z;
+    case 9:
+        return -y + z;
+    case 10:
+        return y - z;
+    default:
+        return -y - z;
     }
 }
 
-static double fade(double t) { return t * t * t * (t * (t * 6 - 15) + 10); }
-static double lerp(double t, double a, double b) { return a + t * (b - a); }
+static double fade(double t)
+{
+    return t * t * t * (t * (t * 6 - 15) + 10);
+}
+static double lerp(double t, double a, double b)
+{
+    return a + t * (b - a);
+}
 
 double noise3(double x, double y, double z)
 {
     if (!isfinite(x) || !isfinite(y) || !isfinite(z))
-        return 0.5;
+        return NAN; /* undefined stays undefined: the renderer reads it as no medium */
     double fx = floor(x), fy = floor(y), fz = floor(z);
     int64_t i = (int64_t)fx, j = (int64_t)fy, k = (int64_t)fz;
     double u = x - fx, v = y - fy, w = z - fz;
@@ -60,4 +78,95 @@ double noise3(double x, double y, double z)
                     lerp(b, lerp(a, n001, n101), lerp(a, n011, n111)));
     double v01 = 0.5 + 0.5 * n;
     return v01 < 0 ? 0 : v01 > 1 ? 1 : v01;
+}
+
+typedef struct Range {
+    double lo, hi;
+} Range;
+
+/* g . (u - ox, v - oy, w - oz) over the box of (u, v, w): linear, so exact at the ends. */
+static Range grad_range(uint64_t h, Range u, Range v, Range w, int ox, int oy, int oz)
+{
+    Range d[3] = {{u.lo - ox, u.hi - ox}, {v.lo - oy, v.hi - oy}, {w.lo - oz, w.hi - oz}};
+    static const signed char g[12][3] = {{1, 1, 0}, {-1, 1, 0}, {1, -1, 0}, {-1, -1, 0},
+                                         {1, 0, 1}, {-1, 0, 1}, {1, 0, -1}, {-1, 0, -1},
+                                         {0, 1, 1}, {0, -1, 1}, {0, 1, -1}, {0, -1, -1}};
+    const signed char *c = g[h % 12];
+    Range r = {0, 0};
+    for (int i = 0; i < 3; i++) {
+        if (c[i] > 0)
+            r.lo += d[i].lo, r.hi += d[i].hi;
+        else if (c[i] < 0)
+            r.lo -= d[i].hi, r.hi -= d[i].lo;
+    }
+    return r;
+}
+
+/* (1 - t) a + t b for t in [t.lo, t.hi] within [0, 1]: linear in each, so the ends bound it. */
+static Range lerp_range(Range t, Range a, Range b)
+{
+    double lo1 = (1 - t.lo) * a.lo + t.lo * b.lo, lo2 = (1 - t.hi) * a.lo + t.hi * b.lo;
+    double hi1 = (1 - t.lo) * a.hi + t.lo * b.hi, hi2 = (1 - t.hi) * a.hi + t.hi * b.hi;
+    return (Range){fmin(lo1, lo2), fmax(hi1, hi2)};
+}
+
+void noise3_bound(double xlo, double xhi, double ylo, double yhi, double zlo, double zhi,
+                  double *lo, double *hi)
+{
+    *lo = 0, *hi = 1;
+    if (!(isfinite(xlo) && isfinite(xhi) && isfinite(ylo) && isfinite(yhi) && isfinite(zlo) &&
+          isfinite(zhi)))
+        return;
+    double i0 = floor(xlo), i1 = floor(xhi), j0 = floor(ylo), j1 = floor(yhi), k0 = floor(zlo),
+           k1 = floor(zhi);
+    if ((i1 - i0 + 1) * (j1 - j0 + 1) * (k1 - k0 + 1) > 64)
+        return;
+    double nlo = INFINITY, nhi = -INFINITY;
+    for (double k = k0; k <= k1; k++)
+        for (double j = j0; j <= j1; j++)
+            for (double i = i0; i <= i1; i++) {
+                Range u = {fmax(0.0, xlo - i), fmin(1.0, xhi - i)};
+                Range v = {fmax(0.0, ylo - j), fmin(1.0, yhi - j)};
+                Range w = {fmax(0.0, zlo - k), fmin(1.0, zhi - k)};
+                Range a = {fade(u.lo), fade(u.hi)}, b = {fade(v.lo), fade(v.hi)},
+                      c = {fade(w.lo), fade(w.hi)}; /* fade is increasing on [0, 1] */
+                int64_t ii = (int64_t)i, jj = (int64_t)j, kk = (int64_t)k;
+                Range n[8];
+                for (int q = 0; q < 8; q++) {
+                    int ox = q & 1, oy = (q >> 1) & 1, oz = (q >> 2) & 1;
+                    n[q] = grad_range(hash3(ii + ox, jj + oy, kk + oz), u, v, w, ox, oy, oz);
+                }
+                Range r = lerp_range(
+                    c, lerp_range(b, lerp_range(a, n[0], n[1]), lerp_range(a, n[2], n[3])),
+                    lerp_range(b, lerp_range(a, n[4], n[5]), lerp_range(a, n[6], n[7])));
+                nlo = fmin(nlo, r.lo);
+                nhi = fmax(nhi, r.hi);
+            }
+    /* the same scaling and clamp as noise3, widened a hair for rounding */
+    *lo = fmax(0.0, 0.5 + 0.5 * nlo - 1e-12);
+    *hi = fmin(1.0, 0.5 + 0.5 * nhi + 1e-12);
+}
+
+void turbulence3(double x, double y, double z, int octaves, double omega, double lambda,
+                 double out[3])
+{
+    out[0] = out[1] = out[2] = 0;
+    double amp = 1, f = 1;
+    for (int i = 0; i < octaves; i++) {
+        double px = x * f, py = y * f, pz = z * f;
+        /* three decorrelated noises from offset lattices */
+        out[0] += amp * (2 * noise3(px, py, pz) - 1);
+        out[1] += amp * (2 * noise3(px + 31.416, py - 17.23, pz + 5.77) - 1);
+        out[2] += amp * (2 * noise3(px - 11.31, py + 43.7, pz - 23.9) - 1);
+        amp *= omega;
+        f *= lambda;
+    }
+}
+
+double turbulence_bound(int octaves, double omega)
+{
+    double sum = 0, amp = 1;
+    for (int i = 0; i < octaves; i++, amp *= fabs(omega))
+        sum += amp;
+    return sum;
 }

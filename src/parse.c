@@ -922,6 +922,76 @@ static void density_init(Density *d)
     d->pattern = DENSITY_CONSTANT;
     d->constant = (Rgb){1, 1, 1};
     xform_identity(&d->xform);
+    d->octaves = 6; /* POV-Ray's turbulence defaults */
+    d->omega = 0.5;
+    d->lambda = 2;
+}
+
+static void expect_kw(Parser *p, Keyword kw, const char *context)
+{
+    Token *t = next(p);
+    if (t->kind != TK_KEYWORD || t->kw != kw)
+        perr(p, t, "'%s' expected after %s, found %s", lex_keyword_name(kw), context,
+             describe(p, t));
+}
+
+/* density_file -> 'density_file' 'df3' STRING ['interpolate' int] */
+/* POV-Ray's df3: three big-endian 16-bit sizes, then the voxels, x fastest, 1, 2 or 4 bytes
+ * each (the file size says which), big-endian, normalised by 255, 65535 or 4294967295. */
+static void parse_df3(Parser *p, Density *d)
+{
+    expect_kw(p, KW_DF3, "'density_file'");
+    Token nt = *next(p);
+    if (nt.kind != TK_STRING)
+        perr(p, &nt, "file name (a string) expected after 'density_file df3', found %s",
+             describe(p, &nt));
+    size_t len = strlen(nt.text);
+    char *name = tmp_alloc(p, len + 1);
+    memcpy(name, nt.text, len + 1);
+    const char *path = find_include(p, name);
+    if (!path || !is_file(path))
+        perr(p, &nt, "cannot find df3 file '%s'", name);
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        perr(p, &nt, "cannot open df3 file '%s': %s", path, strerror(errno));
+    size_t size = 0;
+    unsigned char *data = (unsigned char *)read_stream(p, f, &size);
+    fclose(f);
+    if (!data)
+        perr(p, &nt, "cannot read df3 file '%s'", path);
+    if (size < 6)
+        perr(p, &nt, "df3 file '%s' is too short for its header (%zu bytes)", path, size);
+    int nx = data[0] << 8 | data[1], ny = data[2] << 8 | data[3], nz = data[4] << 8 | data[5];
+    size_t voxels = (size_t)nx * ny * nz, body = size - 6;
+    if (voxels == 0 || body % voxels != 0 ||
+        (body / voxels != 1 && body / voxels != 2 && body / voxels != 4))
+        perr(p, &nt, "df3 file '%s': %d x %d x %d voxels do not match its %zu bytes of data",
+             path, nx, ny, nz, body);
+    int bytes = (int)(body / voxels);
+    Voxels *v = keep_alloc(p, sizeof *v);
+    v->nx = nx, v->ny = ny, v->nz = nz;
+    v->value = keep_alloc(p, voxels * sizeof *v->value);
+    double scale = bytes == 1 ? 255.0 : bytes == 2 ? 65535.0 : 4294967295.0;
+    const unsigned char *q = data + 6;
+    for (size_t i = 0; i < voxels; i++, q += bytes) {
+        uint32_t u = 0;
+        for (int b = 0; b < bytes; b++)
+            u = u << 8 | q[b];
+        v->value[i] = (float)(u / scale);
+        if (v->value[i] > v->max)
+            v->max = v->value[i];
+    }
+    d->pattern = DENSITY_DF3;
+    d->voxels = v;
+    d->interpolate = 0;
+    if (accept_kw(p, KW_INTERPOLATE)) {
+        Token it = *peek(p);
+        d->interpolate = parse_int(p, "interpolate");
+        if (d->interpolate == 2)
+            perr(p, &it, "interpolate 2 (tricubic) is not supported by nullray; use 0 or 1");
+        if (d->interpolate != 0 && d->interpolate != 1)
+            perr(p, &it, "interpolate must be 0, 1 or 2");
+    }
 }
 
 /* map -> ('density_map' | 'color_map' | 'colour_map') '{' { '[' float [','] colour ']' } '}' */
@@ -961,9 +1031,11 @@ static void parse_map(Parser *p, Density *d, const char *what)
     d->map = list_keep(p, &entries);
 }
 
-/* density -> 'density' '{' [DENSITY_ID] [pattern | colour] [map] {transform} '}'
+/* density -> 'density' '{' [DENSITY_ID] [pattern | colour] [map] {density_mod | transform}
+ *            '}'
  * pattern -> 'spherical' | 'boxed' | 'cylindrical' | 'planar' | 'gradient' vector
- *          | 'function' body */
+ *          | 'function' body | 'bozo' | density_file
+ * density_mod -> 'turbulence' vector | 'octaves' int | 'omega' float | 'lambda' float */
 static void parse_density(Parser *p, Density *d)
 {
     Token open = open_block(p, "density");
@@ -1006,6 +1078,16 @@ static void parse_density(Parser *p, Density *d)
             case KW_DENSITY_MAP:
                 parse_map(p, d, "density_map");
                 continue;
+            case KW_BOZO: d->pattern = DENSITY_BOZO; continue;
+            case KW_DENSITY_FILE: parse_df3(p, d); continue;
+            case KW_TURBULENCE: d->turbulence = parse_vector(p); continue;
+            case KW_OCTAVES:
+                d->octaves = parse_int(p, "octaves");
+                if (d->octaves < 1 || d->octaves > 10)
+                    perr(p, &kt, "octaves must be 1 to 10");
+                continue;
+            case KW_OMEGA: d->omega = parse_float(p); continue;
+            case KW_LAMBDA: d->lambda = parse_float(p); continue;
             case KW_COLOR_MAP:
             case KW_COLOUR_MAP:
                 parse_map(p, d, lex_keyword_name(k->kw));

@@ -1084,13 +1084,17 @@ static void compile_node(Parser *p, ProgramBuilder *b, Node *n, const int *slot_
                      0));
         break;
     case N_CALL:
-        compile_node(p, b, n->kids[0], slot_map);
-        if (n->n == 1)
-            emit(p, n, pb_emit(b, OP_CALL, n->op));
-        for (int i = 1; i < n->n; i++) { /* min/max of many: chained */
-            compile_node(p, b, n->kids[i], slot_map);
-            emit(p, n, pb_emit(b, OP_CALL, n->op));
+        if (n->op == BUILTIN_MIN || n->op == BUILTIN_MAX) { /* of many: chained pairs */
+            compile_node(p, b, n->kids[0], slot_map);
+            for (int i = 1; i < n->n; i++) {
+                compile_node(p, b, n->kids[i], slot_map);
+                emit(p, n, pb_emit(b, OP_CALL, n->op));
+            }
+            break;
         }
+        for (int i = 0; i < n->n; i++)
+            compile_node(p, b, n->kids[i], slot_map);
+        emit(p, n, pb_emit(b, OP_CALL, n->op));
         break;
     case N_USERCALL: {
         int slots[64], first_free = pb_slot_mark(b);

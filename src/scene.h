@@ -33,8 +33,17 @@ typedef enum DensityPattern {
     DENSITY_CYLINDRICAL,
     DENSITY_PLANAR,
     DENSITY_GRADIENT,
-    DENSITY_FUNCTION
+    DENSITY_FUNCTION,
+    DENSITY_BOZO, /* smooth noise (noise.h), POV-Ray's bozo / spotted / bumps */
+    DENSITY_DF3   /* a voxel grid read from a POV-Ray df3 file */
 } DensityPattern;
+
+/* A df3 voxel grid, values normalised to [0, 1], x fastest; it occupies [0, 1)^3. */
+typedef struct Voxels {
+    int nx, ny, nz;
+    float *value;
+    float max;
+} Voxels;
 
 typedef struct MapEntry {
     double value;
@@ -49,6 +58,11 @@ typedef struct Density {
     int n_map;               /* 0: POV-Ray's default grey ramp, density = pattern value */
     MapEntry *map;           /* values ascending */
     Xform xform;             /* density space (the pattern's own) to world */
+    const Voxels *voxels;    /* DENSITY_DF3 */
+    int interpolate;         /* DENSITY_DF3: 0 nearest voxel, 1 trilinear (POV-Ray's) */
+    Vec3 turbulence;         /* displacement amplitude per axis; zero: none */
+    int octaves;             /* turbulence: 6, 0.5, 2 unless the scene says */
+    double omega, lambda;
 } Density;
 
 /* POV-Ray's media sampling settings. nullray's estimators are unbiased and ignore them; they

@@ -12,6 +12,7 @@
 
 #include <cmocka.h>
 
+#include "noise.h"
 #include "support.h"
 
 /* The float that `expr` evaluates to, read back through background's red channel. */
@@ -259,7 +260,7 @@ static const char *const binary_fns[] = {"max", "min", "mod", "pow", "atan2", "d
 
 static void random_expr(char *out, size_t n, int depth)
 {
-    int choice = depth <= 0 ? (int)(prop_uniform() * 2) : (int)(prop_uniform() * 9);
+    int choice = depth <= 0 ? (int)(prop_uniform() * 2) : (int)(prop_uniform() * 10);
     char a[1024], b[1024], c[1024];
     switch (choice) {
     case 0:
@@ -302,9 +303,14 @@ static void random_expr(char *out, size_t n, int depth)
         random_expr(c, sizeof c, depth - 1);
         snprintf(out, n, "(%s ? %s : %s)", a, b, c);
         break;
-    default:
+    case 8:
         random_expr(a, sizeof a, depth - 1);
         snprintf(out, n, "(%s * %s)", a, a); /* squares: the sqr opcode */
+        break;
+    default:
+        random_expr(a, sizeof a, depth - 1);
+        random_expr(b, sizeof b, depth - 1);
+        snprintf(out, n, "f_noise3d(%s, %s, 2 * z)", a, b);
         break;
     }
 }
@@ -335,7 +341,7 @@ static void interval_bounds_contain_every_value(void **state)
             Interval box[3];
             for (int i = 0; i < 3; i++) {
                 double c = (prop_uniform() - 0.5) * 6, h = prop_uniform() * prop_uniform() * 3;
-                box[i] = (Interval){c - h, c + h};
+                box[i] = (Interval){c - h, c + h, false};
             }
             Interval bound = program_bound(prog, box);
             for (int k = 0; k < 40; k++) {
@@ -364,6 +370,23 @@ static void interval_bounds_contain_every_value(void **state)
     assert_true(checked > 100000);
 }
 
+static void noise_builtin_is_noise3(void **state)
+{
+    (void)state;
+    Scene *s = function_scene("", "f_noise3d(x * 2, y - 1, z + 0.5) + atan2(y, x)");
+    for (double t = -2; t <= 2; t += 0.37) {
+        double x = t, y = 0.3 * t + 0.1, z = 1 - t;
+        assert_close(run_function(s, x, y, z), noise3(x * 2, y - 1, z + 0.5) + atan2(y, x));
+    }
+    scene_free(s);
+    /* the noise lies in [0, 1] and is smooth: nearby points differ little */
+    for (int i = 0; i < 1000; i++) {
+        double x = i * 0.0137, v = noise3(x, 2 * x, -x);
+        assert_true(v >= 0 && v <= 1);
+        assert_true(fabs(noise3(x + 1e-4, 2 * x, -x) - v) < 1e-3);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -375,6 +398,7 @@ int main(void)
         cmocka_unit_test(function_programs_compute_the_formula),
         cmocka_unit_test(declared_functions_are_inlined),
         cmocka_unit_test(constants_are_folded),
+        cmocka_unit_test(noise_builtin_is_noise3),
         cmocka_unit_test(interval_bounds_contain_every_value),
     };
     return cmocka_run_group_tests_name("expr", tests, NULL, NULL);

@@ -43,7 +43,7 @@ static void keyword_table_is_sorted_and_round_trips(void **state)
 static void pov_only_words_are_recognised(void **state)
 {
     (void)state;
-    const char *pov[] = {"bozo", "accuracy", "xyz", "sky_sphere", "density_file", "fog_alt", "type"};
+    const char *pov[] = {"granite", "accuracy", "xyz", "sky_sphere", "noise_generator", "fog_alt", "type"};
     for (size_t i = 0; i < sizeof pov / sizeof *pov; i++)
         assert_true(lex_is_pov_only_word(pov[i], strlen(pov[i])));
     assert_false(lex_is_pov_only_word("Cloud", 5));
@@ -53,7 +53,7 @@ static void pov_only_words_are_recognised(void **state)
 static void kinds_values_and_positions(void **state)
 {
     (void)state;
-    Source src = make_source("sphere {\n  <1, .5,2.5e-1>\t Foo_2 } \"a\\\"b\" bozo");
+    Source src = make_source("sphere {\n  <1, .5,2.5e-1>\t Foo_2 } \"a\\\"b\" wood");
     Lexer lx;
     lex_init(&lx, &src);
     struct {

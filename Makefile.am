@@ -164,6 +164,9 @@ EXTRA_DIST = \
 	tests/golden \
 	bench/homogeneous_cloud.nsc \
 	bench/homogeneous_cloud.sh \
+	bench/procedural_cloud.nsc \
+	bench/procedural_cloud.sh \
+	bench/grid_vs_constant.sh \
 	bootstrap \
 	.ci/run \
 	README.md
@@ -172,4 +175,6 @@ EXTRA_DIST = \
 # Speed against error, printed as figures: see bench/homogeneous_cloud.sh.
 bench: nullray$(EXEEXT)
 	$(SHELL) $(srcdir)/bench/homogeneous_cloud.sh ./nullray$(EXEEXT)
+	$(SHELL) $(srcdir)/bench/procedural_cloud.sh ./nullray$(EXEEXT)
+	$(SHELL) $(srcdir)/bench/grid_vs_constant.sh ./nullray$(EXEEXT)
 .PHONY: bench

@@ -226,13 +226,18 @@ static void print_stats(const RenderStats *st)
 {
     printf("time_s=%.3f spp=%d paths=%llu samples_per_s=%.0f density_lookups=%llu "
            "null_collisions=%llu real_collisions=%llu majorant_violations=%llu "
-           "nan_discarded=%llu zero_pdf=%llu null_loop_capped=%llu\n",
+           "nan_discarded=%llu zero_pdf=%llu null_loop_capped=%llu null_ratio=%.4f "
+           "lookups_per_path=%.3f\n",
            st->time_s, st->spp, (unsigned long long)st->paths,
            st->time_s > 0 ? (double)st->paths / st->time_s : 0.0,
            (unsigned long long)st->density_lookups, (unsigned long long)st->null_collisions,
            (unsigned long long)st->real_collisions, (unsigned long long)st->majorant_violations,
            (unsigned long long)st->nan_discarded, (unsigned long long)st->zero_pdf,
-           (unsigned long long)st->null_loop_capped);
+           (unsigned long long)st->null_loop_capped,
+           st->null_collisions + st->real_collisions
+               ? (double)st->null_collisions / (double)(st->null_collisions + st->real_collisions)
+               : 0.0,
+           st->paths ? (double)st->density_lookups / (double)st->paths : 0.0);
 }
 
 /* The renderer says when anything was clamped, dropped or exceeded a bound. */

@@ -513,6 +513,100 @@ static void extinction_factor(void **state)
     assert_true(lit[2] > 1.5 * lit[0]);
 }
 
+/* A density that is a constant function renders as the homogeneous medium it equals. */
+static void constant_function_density_is_homogeneous(void **state)
+{
+    (void)state;
+    const char *fmt =
+        "camera { location <0, 0, -3.5> look_at 0 angle 40 }\nbackground { rgb 0.4 }\n"
+        "light_source { <2, 3, -2>, rgb 0.3 }\n"
+        "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
+        "  scattering { 1, <1, 1.5, 2> } absorption 0.3 %s } } }\n";
+    char a_text[1024], b_text[1024];
+    snprintf(a_text, sizeof a_text, fmt, "density { function { 0.7 } }");
+    snprintf(b_text, sizeof b_text, fmt, "density { rgb 0.7 }");
+    Frame a = render_text(a_text, 20, 20, 256, INTEGRATOR_MIS, 2, 71);
+    Frame b = render_text(b_text, 20, 20, 256, INTEGRATOR_MIS, 2, 72);
+    for (int k = 0; k < 3; k++) {
+        double sa, sb, ma = frame_mean(&a, k, &sa), mb = frame_mean(&b, k, &sb);
+        assert_true(fabs(ma - mb) <= 3 * sqrt(sa * sa + sb * sb));
+    }
+    frame_free(&a), frame_free(&b);
+}
+
+/* POV-Ray's spiral.df3 (50 x 50 x 5, 8 bits) read by hand here and sampled as POV-Ray does
+ * (voxel i at i / n, trilinear, the upper neighbour wrapping): the absorption through it
+ * along a few rays matches exp(-integral) within 0.5 %. */
+static const char *spiral_path = "/usr/share/povray-3.7/include/spiral.df3";
+static unsigned char spiral[12506];
+static double spiral_density(Vec3 p)
+{
+    int n[3] = {50, 50, 5};
+    double q[3] = {p.x, p.y, p.z};
+    for (int i = 0; i < 3; i++)
+        if (!(q[i] >= 0 && q[i] < 1))
+            return 0;
+    int i0[3], i1[3];
+    double f[3];
+    for (int t = 0; t < 3; t++) {
+        double g = q[t] * n[t];
+        i0[t] = (int)g;
+        f[t] = g - i0[t];
+        i1[t] = (i0[t] + 1) % n[t];
+    }
+    double v = 0;
+    for (int c = 0; c < 8; c++) {
+        int ix = c & 1 ? i1[0] : i0[0], iy = c & 2 ? i1[1] : i0[1], iz = c & 4 ? i1[2] : i0[2];
+        double w =
+            (c & 1 ? f[0] : 1 - f[0]) * (c & 2 ? f[1] : 1 - f[1]) * (c & 4 ? f[2] : 1 - f[2]);
+        v += w * spiral[6 + (iz * 50 + iy) * 50 + ix] / 255.0;
+    }
+    return v;
+}
+
+static void df3_absorption_matches_integrated_optical_depth(void **state)
+{
+    (void)state;
+    FILE *file = fopen(spiral_path, "rb");
+    if (!file)
+        skip();
+    size_t got = fread(spiral, 1, sizeof spiral, file);
+    fclose(file);
+    assert_int_equal(got, sizeof spiral);
+    /* rays through the slab, slanted so they cross voxels in x and z */
+    const Vec3 from[3] = {{0.45, 0.55, -1}, {0.3, 0.62, -1}, {0.6, 0.4, -1}};
+    const Vec3 to[3] = {{0.5, 0.5, 1}, {0.38, 0.55, 1}, {0.52, 0.48, 1}};
+    for (int r = 0; r < 3; r++) {
+        char text[1024];
+        snprintf(
+            text, sizeof text,
+            "camera { location <%g, %g, %g> look_at <%g, %g, %g> angle 0.01 }\n"
+            "background { rgb 1 }\n"
+            "box { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
+            "  absorption <0.5, 1, 2> density { density_file df3 \"%s\" interpolate 1 } } } }\n",
+            from[r].x, from[r].y, from[r].z, to[r].x, to[r].y, to[r].z, spiral_path);
+        Frame fr = render_text(text, 16, 16, 4000, INTEGRATOR_MIS, 2, 80 + (uint64_t)r);
+        Vec3 d = v3_normalize(v3_sub(to[r], from[r]));
+        double t0 = (0 - from[r].z) / d.z, t1 = (1 - from[r].z) / d.z, tau = 0;
+        int n = 40000; /* the trilinear density has kinks: many small steps */
+        for (int i = 0; i < n; i++) {
+            double t = t0 + (t1 - t0) * (i + 0.5) / n;
+            tau += spiral_density(v3_add(from[r], v3_scale(d, t)));
+        }
+        tau *= (t1 - t0) / n;
+        const double sigma[3] = {0.5, 1, 2};
+        for (int k = 0; k < 3; k++) {
+            double se, got_k = frame_mean(&fr, k, &se), want = exp(-sigma[k] * tau);
+            if (!(fabs(got_k - want) < 0.005 * want)) {
+                print_error("ray %d channel %d: %.5f, integrated %.5f (tau %.4f)\n", r, k, got_k,
+                            want, tau);
+                fail();
+            }
+        }
+        frame_free(&fr);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -531,6 +625,8 @@ int main(void)
         cmocka_unit_test(heterogeneous_absorption_matches_integrated_optical_depth),
         cmocka_unit_test(estimators_agree_on_a_heterogeneous_chromatic_cloud),
         cmocka_unit_test(zero_density_everywhere),
+        cmocka_unit_test(constant_function_density_is_homogeneous),
+        cmocka_unit_test(df3_absorption_matches_integrated_optical_depth),
         cmocka_unit_test(single_scattering_matches_mis_at_depth_one),
         cmocka_unit_test(same_seed_same_image_for_any_thread_count),
     };

@@ -32,6 +32,7 @@
     ROW(BOXED, "boxed")                                                                            \
     ROW(BOZO, "bozo")                                                                              \
     ROW(BREAK, "break")                                                                            \
+    ROW(BUMPS, "bumps")                                                                            \
     ROW(CAMERA, "camera")                                                                          \
     ROW(CASE, "case")                                                                              \
     ROW(CEIL, "ceil")                                                                              \
@@ -148,6 +149,7 @@
     ROW(SPHERE, "sphere")                                                                          \
     ROW(SPHERICAL, "spherical")                                                                    \
     ROW(SPOTLIGHT, "spotlight")                                                                    \
+    ROW(SPOTTED, "spotted")                                                                        \
     ROW(SQRT, "sqrt")                                                                              \
     ROW(SWITCH, "switch")                                                                          \
     ROW(T, "t")                                                                                    \

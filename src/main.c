@@ -246,8 +246,9 @@ static void warn_counters(const RenderStats *st)
     if (st->majorant_violations)
         fprintf(stderr,
                 "nullray: warning: %llu density lookups exceeded their majorant (worst "
-                "sigma_t/majorant %.4g): the image may be biased\n",
-                (unsigned long long)st->majorant_violations, st->worst_violation);
+                "sigma_t/majorant %.4g, in %s): the image may be biased\n",
+                (unsigned long long)st->majorant_violations, st->worst_violation,
+                st->worst_medium);
     if (st->nan_discarded)
         fprintf(stderr, "nullray: warning: %llu samples were not finite and were dropped\n",
                 (unsigned long long)st->nan_discarded);

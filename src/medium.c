@@ -93,6 +93,34 @@ static double voxel_at(const Voxels *v, int i, int j, int k)
     return v->value[((size_t)k * v->ny + j) * v->nx + i];
 }
 
+/* Catmull-Rom through four samples at t in [0, 1] between the middle two (POV-Ray's tricubic
+ * density_file interpolation has this form). */
+static double cubic(double t, double fa, double fb, double fc, double fd)
+{
+    double b = (fc - fa) * 0.5, d = (fd - fb) * 0.5;
+    double e = 2.0 * (fb - fc) + b + d, f = -3.0 * (fb - fc) - 2.0 * b - d;
+    return ((e * t + f) * t + b) * t + fb;
+}
+
+/* Tricubic over the 4 x 4 x 4 voxels around the cell, indices wrapping as POV-Ray's do. */
+static double voxel_tricubic(const Voxels *v, int i, int j, int k, double a, double b, double c)
+{
+    double plane[4];
+    for (int dz = 0; dz < 4; dz++) {
+        int kk = ((k + dz - 1) % v->nz + v->nz) % v->nz;
+        double row[4];
+        for (int dy = 0; dy < 4; dy++) {
+            int jj = ((j + dy - 1) % v->ny + v->ny) % v->ny;
+            double s[4];
+            for (int dx = 0; dx < 4; dx++)
+                s[dx] = voxel_at(v, ((i + dx - 1) % v->nx + v->nx) % v->nx, jj, kk);
+            row[dy] = cubic(a, s[0], s[1], s[2], s[3]);
+        }
+        plane[dz] = cubic(b, row[0], row[1], row[2], row[3]);
+    }
+    return cubic(c, plane[0], plane[1], plane[2], plane[3]);
+}
+
 /* POV-Ray's df3 sampling: the grid fills [0, 1)^3 (0 outside); interpolate 0 takes voxel
  * floor(q n), interpolate 1 is trilinear with voxel i at q = i / n and the upper neighbour
  * index taken modulo n, as POV-Ray does. */
@@ -109,6 +137,8 @@ static double voxel_value(const Density *d, Vec3 p)
     if (d->interpolate == 0)
         return voxel_at(v, i, j, k);
     double a = fx - i, b = fy - j, c = fz - k;
+    if (d->interpolate == 2)
+        return voxel_tricubic(v, i, j, k, a, b, c);
     int i1 = (i + 1) % v->nx, j1 = (j + 1) % v->ny, k1 = (k + 1) % v->nz;
     double c00 = voxel_at(v, i, j, k) * (1 - a) + voxel_at(v, i1, j, k) * a;
     double c10 = voxel_at(v, i, j1, k) * (1 - a) + voxel_at(v, i1, j1, k) * a;
@@ -126,9 +156,17 @@ static double voxel_bound(const Density *d, Vec3 lo, Vec3 hi)
     int n[3] = {v->nx, v->ny, v->nz}, a[3], b[3];
     double l[3] = {lo.x, lo.y, lo.z}, h[3] = {hi.x, hi.y, hi.z};
     bool wraps = false;
+    /* tricubic reaches one voxel further on each side, and overshoots: Catmull-Rom weights
+     * sum to at most 1.25 in absolute value per axis */
+    int reach = d->interpolate == 2 ? 2 : d->interpolate;
+    double overshoot = d->interpolate == 2 ? 1.25 * 1.25 * 1.25 : 1.0;
     for (int t = 0; t < 3; t++) {
-        a[t] = (int)floor(fmax(0.0, l[t]) * n[t]);
-        b[t] = (int)floor(fmin(h[t], 1.0) * n[t]) + (d->interpolate ? 1 : 0);
+        a[t] = (int)floor(fmax(0.0, l[t]) * n[t]) - (d->interpolate == 2 ? 1 : 0);
+        if (a[t] < 0) {
+            wraps = wraps || d->interpolate == 2;
+            a[t] = 0;
+        }
+        b[t] = (int)floor(fmin(h[t], 1.0) * n[t]) + reach;
         a[t] = a[t] < 0 ? 0 : a[t] >= n[t] ? n[t] - 1 : a[t];
         if (b[t] >= n[t]) {
             wraps = wraps || d->interpolate; /* the upper neighbour wraps to index 0 */
@@ -136,13 +174,13 @@ static double voxel_bound(const Density *d, Vec3 lo, Vec3 hi)
         }
     }
     if (wraps || (size_t)(b[0] - a[0] + 1) * (b[1] - a[1] + 1) * (b[2] - a[2] + 1) > 1u << 20)
-        return v->max;
+        return v->max * overshoot;
     double m = 0;
     for (int k = a[2]; k <= b[2]; k++)
         for (int j = a[1]; j <= b[1]; j++)
             for (int i = a[0]; i <= b[0]; i++)
                 m = fmax(m, voxel_at(v, i, j, k));
-    return m * (1 + 1e-12);
+    return m * overshoot * (1 + 1e-12);
 }
 
 static double pattern_value(const Density *d, Vec3 p)
@@ -282,7 +320,12 @@ static Interval pattern_range(const Density *d, Vec3 lo, Vec3 hi)
         noise3_bound(lo.x, hi.x, lo.y, hi.y, lo.z, hi.z, &r.lo, &r.hi);
         return r;
     }
-    case DENSITY_DF3: return (Interval){0, voxel_bound(d, lo, hi), false};
+    case DENSITY_DF3: {
+        /* tricubic overshoots below 0 too, and POV-Ray's wrap sends a small negative value
+         * near 1: |value| <= the bound is all that is known then */
+        double b = voxel_bound(d, lo, hi);
+        return (Interval){d->interpolate == 2 ? -b : 0, b, false};
+    }
     case DENSITY_CONSTANT: return (Interval){1, 1, false};
     }
     /* 1 - distance inside the unit shape, 0 outside: decreasing in the distance */

@@ -29,6 +29,7 @@ typedef struct MediumModel {
     bool emits;
     double emission_floor;           /* least majorant where it emits (medium_emission_floor) */
     struct MajorantGrid *grid;       /* per-cell majorants, or NULL: the constant one */
+    char label[64];                  /* for messages: "media 1 of object 3" */
 } MediumModel;
 
 void medium_prepare(const Media *m, MediumModel *out);

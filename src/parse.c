@@ -987,9 +987,7 @@ static void parse_df3(Parser *p, Density *d)
     if (accept_kw(p, KW_INTERPOLATE)) {
         Token it = *peek(p);
         d->interpolate = parse_int(p, "interpolate");
-        if (d->interpolate == 2)
-            perr(p, &it, "interpolate 2 (tricubic) is not supported by nullray; use 0 or 1");
-        if (d->interpolate != 0 && d->interpolate != 1)
+        if (d->interpolate < 0 || d->interpolate > 2)
             perr(p, &it, "interpolate must be 0, 1 or 2");
     }
 }
@@ -1034,7 +1032,7 @@ static void parse_map(Parser *p, Density *d, const char *what)
 /* density -> 'density' '{' [DENSITY_ID] [pattern | colour] [map] {density_mod | transform}
  *            '}'
  * pattern -> 'spherical' | 'boxed' | 'cylindrical' | 'planar' | 'gradient' vector
- *          | 'function' body | 'bozo' | density_file
+ *          | 'function' body | 'bozo' | 'spotted' | 'bumps' | density_file
  * density_mod -> 'turbulence' vector | 'octaves' int | 'omega' float | 'lambda' float */
 static void parse_density(Parser *p, Density *d)
 {
@@ -1078,7 +1076,9 @@ static void parse_density(Parser *p, Density *d)
             case KW_DENSITY_MAP:
                 parse_map(p, d, "density_map");
                 continue;
-            case KW_BOZO: d->pattern = DENSITY_BOZO; continue;
+            case KW_BOZO:
+            case KW_SPOTTED:
+            case KW_BUMPS: d->pattern = DENSITY_BOZO; continue;
             case KW_DENSITY_FILE: parse_df3(p, d); continue;
             case KW_TURBULENCE: d->turbulence = parse_vector(p); continue;
             case KW_OCTAVES:
@@ -1109,6 +1109,9 @@ static void parse_density(Parser *p, Density *d)
         next(p);
         unclosed(p, &open, "density");
     }
+    if (d->pattern == DENSITY_BOZO && d->n_map == 0)
+        pwarn(p, &open, "a noise density without a density_map: nullray uses the grey ramp, "
+                        "POV-Ray its colourful default map (give a map to mean the same)");
     leave_level(p);
 }
 

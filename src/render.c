@@ -45,6 +45,7 @@ typedef struct Counters {
     _Alignas(64) uint64_t density_lookups, null_collisions, real_collisions, majorant_violations;
     uint64_t nan_discarded, zero_pdf, null_loop_capped;
     double worst_violation;
+    const MediumModel *worst_medium;
 } Counters;
 
 typedef struct Ctx {
@@ -141,8 +142,10 @@ static Coeffs coefficients(const Ctx *c, const ActiveMedia *am, Vec3 x, const Co
         double maj = majorant->v[j];
         if (st > maj * (1 + MAJORANT_TOLERANCE) + 1e-300) {
             c->count->majorant_violations++;
-            if (maj > 0 && st / maj > c->count->worst_violation)
-                c->count->worst_violation = st / maj;
+            if (!(maj > 0) || st / maj > c->count->worst_violation) {
+                c->count->worst_violation = maj > 0 ? st / maj : INFINITY;
+                c->count->worst_medium = am->n == 1 ? am->m[0] : NULL;
+            }
         }
     }
     return k;
@@ -883,7 +886,11 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
         stats->nan_discarded += k->nan_discarded;
         stats->zero_pdf += k->zero_pdf;
         stats->null_loop_capped += k->null_loop_capped;
-        stats->worst_violation = fmax(stats->worst_violation, k->worst_violation);
+        if (k->worst_violation > stats->worst_violation) {
+            stats->worst_violation = k->worst_violation;
+            snprintf(stats->worst_medium, sizeof stats->worst_medium, "%s",
+                     k->worst_medium ? k->worst_medium->label : "overlapping media");
+        }
     }
     for (size_t i = 0; i < n_pix * 3; i++) {
         double mean = pass > 0 ? job.sum[i] / pass : 0;

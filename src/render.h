@@ -34,6 +34,7 @@ typedef struct RenderStats {
     uint64_t paths, density_lookups, null_collisions, real_collisions;
     uint64_t majorant_violations, nan_discarded, zero_pdf, null_loop_capped;
     double worst_violation; /* largest sigma_t / sigma_maj seen, when above 1 */
+    char worst_medium[64];  /* the medium where it was seen */
 } RenderStats;
 
 /* Per-pixel mean radiance (rgb, row 0 at the top) and the variance of that mean. The caller

@@ -8,6 +8,7 @@
 #include "majorant.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -18,6 +19,7 @@
 
 typedef struct Builder {
     World *w;
+    int object; /* top-level object being flattened, for labels */
     int cap_prims, cap_containers, cap_media, cap_lights;
 } Builder;
 
@@ -52,6 +54,7 @@ static int add_container(Builder *b, const Object *o)
     for (int i = 0; i < c->n_media; i++) {
         MediumModel *m = &w->media[w->n_media++];
         medium_prepare(&o->interior.media[i], m);
+        snprintf(m->label, sizeof m->label, "media %d of object %d", i + 1, b->object + 1);
         medium_emission_floor(m, EMISSION_MAJORANT_FLOOR);
     }
     return w->n_containers++;
@@ -150,7 +153,7 @@ World *world_build(const Scene *s, int grid_cells)
     World *w = calloc(1, sizeof *w);
     if (!w)
         return NULL;
-    Builder b = {w, 0, 0, 0, 0};
+    Builder b = {.w = w};
     w->scene = s;
     for (int i = 0; i < s->n_lights; i++) {
         w->lights = grow(w->lights, &b.cap_lights, w->n_lights + 1, sizeof(RenderLight));
@@ -162,13 +165,18 @@ World *world_build(const Scene *s, int grid_cells)
         l->lights_media = s->lights[i].media_interaction && !s->lights[i].shadowless;
         l->casts_shadows = !s->lights[i].shadowless;
     }
-    for (int i = 0; i < s->n_objects; i++)
+    for (int i = 0; i < s->n_objects; i++) {
+        b.object = i;
         flatten(&b, &s->objects[i], -1);
+    }
     w->first_atmosphere = w->n_media;
     w->n_atmosphere = s->n_atmosphere;
     w->media = grow(w->media, &b.cap_media, w->n_media + s->n_atmosphere, sizeof(MediumModel));
-    for (int i = 0; i < s->n_atmosphere; i++)
-        medium_prepare(&s->atmosphere[i], &w->media[w->n_media++]);
+    for (int i = 0; i < s->n_atmosphere; i++) {
+        MediumModel *m = &w->media[w->n_media++];
+        medium_prepare(&s->atmosphere[i], m);
+        snprintf(m->label, sizeof m->label, "atmospheric media %d", i + 1);
+    }
     if (grid_cells > 0)
         build_grids(w, grid_cells);
     w->background = (Col){{s->background.r, s->background.g, s->background.b}};

@@ -33,7 +33,8 @@ NR_CORE_SOURCES = \
 	src/world.c \
 	src/render.c \
 	src/majorant.c \
-	src/noise.c
+	src/noise.c \
+	src/export.c
 
 NR_CORE_HDRS = \
 	src/arena.h \
@@ -52,7 +53,8 @@ NR_CORE_HDRS = \
 	src/render.h \
 	src/sampler.h \
 	src/majorant.h \
-	src/noise.h
+	src/noise.h \
+	src/export.h
 
 noinst_LIBRARIES = src/libnullray.a
 src_libnullray_a_SOURCES = $(NR_CORE_SOURCES) $(NR_CORE_HDRS)
@@ -116,7 +118,8 @@ NR_SH_TESTS = \
 	tests/scenes.sh \
 	tests/dump.sh \
 	tests/grammar.sh \
-	tests/render.sh
+	tests/render.sh \
+	tests/povray.sh
 
 TESTS = $(check_PROGRAMS) $(NR_SH_TESTS)
 
@@ -162,6 +165,8 @@ EXTRA_DIST = \
 	$(srcdir)/tests/*.sh \
 	tests/bad_input.txt \
 	tests/golden \
+	$(srcdir)/tests/povray/*.nsc \
+	doc/povray-differences.md \
 	bench/homogeneous_cloud.nsc \
 	bench/homogeneous_cloud.sh \
 	bench/procedural_cloud.nsc \

@@ -941,6 +941,30 @@ int image_compare_named(const Image *a, const char *a_name, const Image *b, cons
     out->mean_a = sum_a / (double)n;
     out->mean_b = sum_b / (double)n;
     out->maxabs = maxabs;
+    out->z_rms = -1;
+    if (a->variance) {
+        /* over blocks of 8 x 8 pixels: a pixel's own variance estimate is 0 whenever all its
+         * samples happened to be 0, a block's almost never is */
+        double z2 = 0;
+        int blocks = 0;
+        for (int by = 0; by < a->height; by += 8)
+            for (int bx = 0; bx < a->width; bx += 8)
+                for (int k = 0; k < 3; k++) {
+                    double da = 0, db = 0, var = 0;
+                    int m = 0;
+                    for (int y = by; y < by + 8 && y < a->height; y++)
+                        for (int x = bx; x < bx + 8 && x < a->width; x++, m++) {
+                            size_t i = ((size_t)y * a->width + x) * 3 + k;
+                            da += a->rgb[i];
+                            db += b->rgb[i];
+                            var += fmax(a->variance[i], 0.0);
+                        }
+                    double d = (da - db) / m, tol = 1e-3 * fabs(db / m) + 1e-4;
+                    z2 += d * d / (var / ((double)m * m) + tol * tol);
+                    blocks++;
+                }
+        out->z_rms = sqrt(z2 / blocks);
+    }
     return 0;
 }
 

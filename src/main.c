@@ -7,7 +7,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
+#include "export.h"
 #include "image.h"
 #include "lex.h"
 #include "parse.h"
@@ -42,6 +44,8 @@ static void usage(FILE *out)
           "  --stats            print one line of key=value statistics at the end\n"
           "  --check            parse and validate the scene, print a summary, render nothing\n"
           "  --dump-scene       print the scene as nullray understood it\n"
+          "  --to-pov           write the scene for POV-Ray 3.7 (stdout, or -o FILE.pov) with\n"
+          "                     converged media sampling, for comparisons\n"
           "  -L DIR, +LDIR      also search DIR for #include files (repeatable)\n"
           "  -q, --quiet        no warnings, no summary, no progress bar\n"
           "  -h, --help         this help\n"
@@ -63,7 +67,7 @@ static int parse_size(const char *s, int *out)
 }
 
 typedef struct Options {
-    int check, dump, quiet, stats;
+    int check, dump, quiet, stats, to_pov;
     const char *scene_path, *output;
     const char *lib_dirs[MAX_LIB_DIRS];
     int n_lib_dirs;
@@ -110,6 +114,8 @@ static int parse_args(int argc, char **argv, Options *o)
             o->check = 1;
         } else if (!strcmp(a, "--dump-scene")) {
             o->dump = 1;
+        } else if (!strcmp(a, "--to-pov")) {
+            o->to_pov = 1;
         } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
             o->quiet = 1;
         } else if (!strcmp(a, "-o") || !strcmp(a, "--output")) {
@@ -280,13 +286,37 @@ static int compare_main(int argc, char **argv)
     ImageDiff d;
     int rc = image_compare_named(a, argv[2], b, argv[3], &d, err, sizeof err);
     if (rc == 0)
-        printf("rmse=%.9g relmse=%.9g mean_a=%.9g mean_b=%.9g maxabs=%.9g\n", d.rmse, d.relmse,
-               d.mean_a, d.mean_b, d.maxabs);
+        printf("rmse=%.9g relmse=%.9g mean_a=%.9g mean_b=%.9g maxabs=%.9g z_rms=%.6g\n", d.rmse,
+               d.relmse, d.mean_a, d.mean_b, d.maxabs, d.z_rms);
     else
         fprintf(stderr, "nullray: %s\n", err);
     image_free(a);
     image_free(b);
     return rc == 0 ? 0 : EXIT_BAD_INPUT;
+}
+
+/* --to-pov: to stdout, or to a file written in place only when complete. */
+static int write_pov(const Scene *scene, const Options *o)
+{
+    ExportOptions eo = {o->width > 0 ? o->width : 320, o->height > 0 ? o->height : 240, 100, 8};
+    if (!o->output) {
+        export_pov(scene, &eo, stdout, o->quiet ? NULL : stderr);
+        return fflush(stdout) == 0 ? 0 : 1;
+    }
+    char tmp[4096];
+    snprintf(tmp, sizeof tmp, "%s.tmp%ld", o->output, (long)getpid());
+    FILE *f = fopen(tmp, "w");
+    if (!f) {
+        fprintf(stderr, "nullray: cannot write '%s'\n", tmp);
+        return 1;
+    }
+    export_pov(scene, &eo, f, o->quiet ? NULL : stderr);
+    if (fclose(f) != 0 || rename(tmp, o->output) != 0) {
+        remove(tmp);
+        fprintf(stderr, "nullray: cannot write '%s'\n", o->output);
+        return 1;
+    }
+    return 0;
 }
 
 int main(int argc, char **argv)
@@ -314,6 +344,11 @@ int main(int argc, char **argv)
         scene_dump(scene, stdout);
     if (o.check && !o.quiet && !o.dump)
         summary(o.scene_path, scene);
+    if (o.to_pov) {
+        status = write_pov(scene, &o);
+        scene_free(scene);
+        return status;
+    }
     if (o.check || o.dump) {
         scene_free(scene);
         return 0;

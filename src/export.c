@@ -1,0 +1,390 @@
+/* export.c: --to-pov (see export.h). Every transform is written as POV-Ray's `matrix` with
+ * the world transform nullray holds, and textures and interiors are written after the
+ * object's own matrix, so POV-Ray applies each one exactly once. Density functions are
+ * decompiled from their programs into POV-Ray's function syntax. Media sampling is set to
+ * what makes POV-Ray's answer converge (method 2, jitter 0: its default method 3 is biased),
+ * and lights attenuate in atmospheric media as nullray's always do. */
+#include "config.h"
+
+#include "export.h"
+
+#include <math.h>
+#include <stdbool.h>
+#include <stdlib.h>
+#include <string.h>
+
+static double clean(double v) { return fabs(v) < 1e-15 ? 0.0 : v; }
+
+static void vec(FILE *out, Vec3 v) { fprintf(out, "<%.17g, %.17g, %.17g>", clean(v.x), clean(v.y), clean(v.z)); }
+
+static void rgb(FILE *out, Rgb c) { fprintf(out, "rgb <%.17g, %.17g, %.17g>", c.r, c.g, c.b); }
+
+static void colour(FILE *out, Colour c)
+{
+    fprintf(out, "rgbft <%.17g, %.17g, %.17g, %.17g, %.17g>", c.r, c.g, c.b, c.filter, c.transmit);
+}
+
+/* POV-Ray multiplies row vectors: its matrix rows are our columns, translation last. */
+static void matrix(FILE *out, const Affine *a)
+{
+    fputs("matrix <", out);
+    for (int j = 0; j < 4; j++)
+        for (int i = 0; i < 3; i++)
+            fprintf(out, "%.17g%s", clean(a->m[i][j]), (j == 3 && i == 2) ? "" : ", ");
+    fputc('>', out);
+}
+
+/* ---- functions: the stack program back into an expression ---- */
+
+typedef struct Str {
+    char *s;
+    size_t n;
+} Str;
+
+static char *str_printf(const char *fmt, const char *a, const char *b, const char *c)
+{
+    size_t n = strlen(fmt) + strlen(a) + (b ? strlen(b) : 0) + (c ? strlen(c) : 0) + 1;
+    char *s = malloc(n);
+    if (s)
+        snprintf(s, n, fmt, a, b ? b : "", c ? c : "");
+    return s;
+}
+
+static char *decompile(const Program *p)
+{
+    enum { MAX = PROGRAM_MAX_STACK };
+    char *stack[MAX] = {0}, *slot[PROGRAM_MAX_SLOTS] = {0};
+    static const char *const args[3] = {"x", "y", "z"};
+    int sp = 0;
+    for (int i = 0; i < 3 && i < p->n_params; i++)
+        slot[i] = str_printf("%s", args[i], NULL, NULL);
+    for (int i = 0; i < p->n_ops; i++) {
+        const Op *op = &p->ops[i];
+        char buf[64], *r = NULL;
+        switch ((OpCode)op->code) {
+        case OP_CONST:
+            snprintf(buf, sizeof buf, "(%.17g)", p->consts[op->arg]);
+            r = str_printf("%s", buf, NULL, NULL);
+            break;
+        case OP_LOAD: r = str_printf("%s", slot[op->arg] ? slot[op->arg] : "0", NULL, NULL); break;
+        case OP_STORE:
+            free(slot[op->arg]);
+            slot[op->arg] = stack[--sp];
+            continue;
+        case OP_NEG: r = str_printf("(-%s)", stack[sp - 1], NULL, NULL); break;
+        case OP_NOT: r = str_printf("(%s = 0)", stack[sp - 1], NULL, NULL); break;
+        case OP_SQR: r = str_printf("(%s*%s)", stack[sp - 1], stack[sp - 1], NULL); break;
+        case OP_COND: /* POV-Ray functions have no ?: ; select does it on a 0/1 condition */
+            r = str_printf("select(-abs(%s), %s, %s)", stack[sp - 3], stack[sp - 2],
+                           stack[sp - 1]);
+            break;
+        case OP_SELECT3:
+            r = str_printf("select(%s, %s, %s)", stack[sp - 3], stack[sp - 2], stack[sp - 1]);
+            break;
+        case OP_SELECT4: {
+            char *inner = str_printf("%s, %s, %s", stack[sp - 3], stack[sp - 2], stack[sp - 1]);
+            r = str_printf("select(%s, %s)", stack[sp - 4], inner, NULL);
+            free(inner);
+        } break;
+        case OP_CALL: {
+            int n = builtin_arity((BuiltinId)op->arg);
+            const char *name = builtin_name((BuiltinId)op->arg);
+            char fn[32];
+            snprintf(fn, sizeof fn, "%s(", name);
+            if (n == 1)
+                r = str_printf("%s%s)", fn, stack[sp - 1], NULL);
+            else if (n == 2) {
+                char *ab = str_printf("%s, %s", stack[sp - 2], stack[sp - 1], NULL);
+                r = str_printf("%s%s)", fn, ab, NULL);
+                free(ab);
+            } else {
+                char *abc = str_printf("%s, %s, %s", stack[sp - 3], stack[sp - 2], stack[sp - 1]);
+                r = str_printf("%s%s)", fn, abc, NULL);
+                free(abc);
+            }
+        } break;
+        default: {
+            static const char *const sym[OP_COUNT] = {
+                [OP_ADD] = "+", [OP_SUB] = "-", [OP_MUL] = "*", [OP_DIV] = "/",
+                [OP_LT] = "<",  [OP_LE] = "<=", [OP_GT] = ">",  [OP_GE] = ">=",
+                [OP_EQ] = "=",  [OP_NE] = "!=", [OP_AND] = "&", [OP_OR] = "|"};
+            const char *s = op->code == OP_POW ? NULL : sym[op->code];
+            if (s) {
+                char mid[8];
+                snprintf(mid, sizeof mid, " %s ", s);
+                char *lhs = str_printf("(%s%s", stack[sp - 2], mid, NULL);
+                r = str_printf("%s%s)", lhs, stack[sp - 1], NULL);
+                free(lhs);
+            } else {
+                r = str_printf("pow(%s, %s)", stack[sp - 2], stack[sp - 1], NULL);
+            }
+        } break;
+        }
+        int pops = op->code == OP_CONST || op->code == OP_LOAD ? 0
+                   : op->code == OP_NEG || op->code == OP_NOT || op->code == OP_SQR ? 1
+                   : op->code == OP_COND || op->code == OP_SELECT3 ? 3
+                   : op->code == OP_SELECT4 ? 4
+                   : op->code == OP_CALL ? builtin_arity((BuiltinId)op->arg)
+                   : 2;
+        for (int k = 0; k < pops; k++)
+            free(stack[--sp]);
+        stack[sp++] = r;
+    }
+    char *result = sp > 0 ? stack[sp - 1] : str_printf("0", "", NULL, NULL);
+    for (int i = 0; i < sp - 1; i++)
+        free(stack[i]);
+    for (int i = 0; i < PROGRAM_MAX_SLOTS; i++)
+        free(slot[i]);
+    return result;
+}
+
+/* ---- scene parts ---- */
+
+static void density(FILE *out, const Density *d, const char *pad)
+{
+    fprintf(out, "%sdensity {\n%s  ", pad, pad);
+    switch (d->pattern) {
+    case DENSITY_CONSTANT: rgb(out, d->constant); break;
+    case DENSITY_SPHERICAL: fputs("spherical", out); break;
+    case DENSITY_BOXED: fputs("boxed", out); break;
+    case DENSITY_CYLINDRICAL: fputs("cylindrical", out); break;
+    case DENSITY_PLANAR: fputs("planar", out); break;
+    case DENSITY_GRADIENT:
+        fputs("gradient ", out);
+        vec(out, d->gradient);
+        break;
+    case DENSITY_FUNCTION: {
+        char *body = decompile(d->function);
+        fprintf(out, "function { %s }", body ? body : "0");
+        free(body);
+    } break;
+    case DENSITY_BOZO: fputs("bozo", out); break;
+    case DENSITY_DF3: fputs("rgb 0 /* df3 data cannot be embedded: see the warning */", out); break;
+    }
+    fputc('\n', out);
+    if (d->n_map) {
+        fprintf(out, "%s  density_map {", pad);
+        for (int i = 0; i < d->n_map; i++) {
+            fprintf(out, " [%.17g ", d->map[i].value);
+            rgb(out, d->map[i].colour);
+            fputc(']', out);
+        }
+        fputs(" }\n", out);
+    }
+    if (d->turbulence.x != 0 || d->turbulence.y != 0 || d->turbulence.z != 0) {
+        fprintf(out, "%s  turbulence ", pad);
+        vec(out, d->turbulence);
+        fprintf(out, " octaves %d omega %.17g lambda %.17g\n", d->octaves, d->omega, d->lambda);
+    }
+    if (d->pattern != DENSITY_CONSTANT) {
+        fprintf(out, "%s  ", pad);
+        matrix(out, &d->xform.fwd);
+        fputc('\n', out);
+    }
+    fprintf(out, "%s}\n", pad);
+}
+
+static int media(FILE *out, const Media *m, const ExportOptions *opt, const char *pad, FILE *warn)
+{
+    int dropped = 0;
+    fprintf(out, "%smedia {\n%s  absorption ", pad, pad);
+    rgb(out, m->absorption);
+    fprintf(out, "\n%s  emission ", pad);
+    rgb(out, m->emission);
+    fprintf(out, "\n%s  scattering { %d, ", pad, (int)m->phase);
+    rgb(out, m->scattering);
+    if (m->phase == PHASE_HENYEY_GREENSTEIN)
+        fprintf(out, " eccentricity %.17g", m->eccentricity);
+    fprintf(out, " extinction %.17g }\n", m->extinction);
+    /* POV-Ray's converged answer: deterministic midpoint sampling of many intervals */
+    /* a varying density costs POV-Ray a lookup per sample: half the intervals, half the
+     * samples there, still within its quadrature error of 1e-3 on smooth densities */
+    bool varies = false;
+    for (int i = 0; i < m->n_density; i++)
+        varies = varies || m->density[i].pattern != DENSITY_CONSTANT;
+    int intervals = varies ? (opt->intervals + 1) / 2 : opt->intervals;
+    int samples = varies ? (opt->samples + 1) / 2 : opt->samples;
+    fprintf(out, "%s  method 2 jitter 0 intervals %d samples %d, %d\n", pad, intervals, samples,
+            samples);
+    char inner[80];
+    snprintf(inner, sizeof inner, "%s  ", pad);
+    for (int i = 0; i < m->n_density; i++) {
+        if (m->density[i].pattern == DENSITY_DF3 && warn) {
+            fputs("nullray: warning: --to-pov: a df3 density_file is written as zero density "
+                  "(its file name is not kept)\n",
+                  warn);
+            dropped++;
+        }
+        density(out, &m->density[i], inner);
+    }
+    fprintf(out, "%s}\n", pad);
+    return dropped;
+}
+
+static int object(FILE *out, const Object *o, const ExportOptions *opt, int depth, FILE *warn)
+{
+    char pad[64];
+    snprintf(pad, sizeof pad, "%*s", 2 * depth, "");
+    int dropped = 0;
+    switch (o->kind) {
+    case OBJECT_SPHERE:
+        fprintf(out, "%ssphere { ", pad);
+        vec(out, o->shape.sphere.center);
+        fprintf(out, ", %.17g\n", o->shape.sphere.radius);
+        break;
+    case OBJECT_BOX:
+        fprintf(out, "%sbox { ", pad);
+        vec(out, o->shape.box.lo);
+        fputs(", ", out);
+        vec(out, o->shape.box.hi);
+        fputc('\n', out);
+        break;
+    case OBJECT_PLANE:
+        fprintf(out, "%splane { ", pad);
+        vec(out, o->shape.plane.normal);
+        fprintf(out, ", %.17g\n", o->shape.plane.offset);
+        break;
+    case OBJECT_CYLINDER:
+        fprintf(out, "%scylinder { ", pad);
+        vec(out, o->shape.cylinder.base);
+        fputs(", ", out);
+        vec(out, o->shape.cylinder.cap);
+        fprintf(out, ", %.17g%s\n", o->shape.cylinder.radius, o->shape.cylinder.open ? " open" : "");
+        break;
+    case OBJECT_UNION:
+        fprintf(out, "%sunion {\n", pad);
+        for (int i = 0; i < o->n_children; i++)
+            dropped += object(out, &o->children[i], opt, depth + 1, warn);
+        break;
+    }
+    if (o->kind != OBJECT_UNION) {
+        fprintf(out, "%s  ", pad);
+        matrix(out, &o->xform.fwd);
+        fputc('\n', out);
+        if (o->has_texture) {
+            const Texture *t = &o->texture;
+            fprintf(out, "%s  texture {\n%s    pigment { ", pad, pad);
+            if (t->pigment.kind == PIGMENT_SOLID) {
+                colour(out, t->pigment.colour[0]);
+            } else {
+                fputs("checker ", out);
+                colour(out, t->pigment.colour[0]);
+                fputs(", ", out);
+                colour(out, t->pigment.colour[1]);
+                fputc(' ', out);
+                matrix(out, &t->pigment.xform.fwd);
+            }
+            /* POV-Ray lights surfaces 4 times dimmer than its media (povray-media-facts 13.1)
+             * and adds ambient where nullray computes indirect light: write what makes
+             * POV-Ray's direct light equal nullray's */
+            fprintf(out, " }\n%s    finish { ambient 0 diffuse %.17g emission ", pad,
+                    4 * t->finish.diffuse);
+            rgb(out, t->finish.emission);
+            fprintf(out, " }\n%s  }\n", pad);
+        }
+    }
+    if (o->has_interior) {
+        fprintf(out, "%s  interior {\n%s    ior %.17g\n", pad, pad, o->interior.ior);
+        char inner[80];
+        snprintf(inner, sizeof inner, "%s    ", pad);
+        for (int i = 0; i < o->interior.n_media; i++)
+            dropped += media(out, &o->interior.media[i], opt, inner, warn);
+        fprintf(out, "%s  }\n", pad);
+    }
+    if (o->hollow_set || o->hollow)
+        fprintf(out, "%s  hollow %s\n", pad, o->hollow ? "on" : "off");
+    if (o->no_shadow)
+        fprintf(out, "%s  no_shadow\n", pad);
+    fprintf(out, "%s}\n", pad);
+    return dropped;
+}
+
+static void light(FILE *out, const Light *l)
+{
+    fputs("light_source {\n  ", out);
+    vec(out, l->position);
+    fputs(", ", out);
+    rgb(out, l->colour);
+    fputc('\n', out);
+    if (l->kind == LIGHT_SPOT)
+        fprintf(out, "  spotlight radius %.17g falloff %.17g tightness %.17g\n", l->radius,
+                l->falloff, l->tightness);
+    else if (l->kind == LIGHT_CYLINDER)
+        fprintf(out, "  cylinder radius %.17g falloff %.17g tightness %.17g\n", l->radius,
+                l->falloff, l->tightness);
+    if (l->parallel)
+        fputs("  parallel\n", out);
+    if (l->kind != LIGHT_POINT || l->parallel) {
+        fputs("  point_at ", out);
+        vec(out, l->point_at);
+        fputc('\n', out);
+    }
+    if (l->fade_distance > 0 && l->fade_power > 0)
+        fprintf(out, "  fade_distance %.17g fade_power %.17g\n", l->fade_distance, l->fade_power);
+    /* nullray always attenuates shadow rays in every medium: ask POV-Ray to do the same */
+    fprintf(out, "  media_interaction %s media_attenuation on%s\n",
+            l->media_interaction ? "on" : "off", l->shadowless ? " shadowless" : "");
+    fputs("}\n", out);
+}
+
+static bool program_uses_noise(const Program *p)
+{
+    for (int i = 0; i < p->n_ops; i++)
+        if (p->ops[i].code == OP_CALL && p->ops[i].arg == BUILTIN_F_NOISE3D)
+            return true;
+    return false;
+}
+
+static bool media_use_noise(const Media *m, int n)
+{
+    for (int i = 0; i < n; i++)
+        for (int j = 0; j < m[i].n_density; j++)
+            if (m[i].density[j].pattern == DENSITY_FUNCTION &&
+                program_uses_noise(m[i].density[j].function))
+                return true;
+    return false;
+}
+
+static bool object_uses_noise(const Object *o)
+{
+    if (o->has_interior && media_use_noise(o->interior.media, o->interior.n_media))
+        return true;
+    for (int i = 0; i < o->n_children; i++)
+        if (object_uses_noise(&o->children[i]))
+            return true;
+    return false;
+}
+
+int export_pov(const Scene *s, const ExportOptions *opt, FILE *out, FILE *warn)
+{
+    int dropped = 0;
+    fprintf(out,
+            "// Written by nullray --to-pov for POV-Ray 3.7. Render with:\n"
+            "//   povray +I<this file> +O<out>.exr +FE +W%d +H%d -A -D -V\n"
+            "#version 3.7;\n"
+            "global_settings { assumed_gamma 1.0 max_trace_level %d }\n",
+            opt->width, opt->height, s->max_trace_level);
+    bool noise = media_use_noise(s->atmosphere, s->n_atmosphere);
+    for (int i = 0; i < s->n_objects && !noise; i++)
+        noise = object_uses_noise(&s->objects[i]);
+    if (noise) /* POV-Ray declares f_noise3d there */
+        fputs("#include \"functions.inc\"\n", out);
+    fputs("camera {\n  perspective\n  location ", out);
+    vec(out, s->camera.location);
+    fputs("\n  direction ", out);
+    vec(out, s->camera.direction);
+    fputs("\n  right ", out);
+    vec(out, s->camera.right);
+    fputs("\n  up ", out);
+    vec(out, s->camera.up);
+    fputs("\n}\nbackground { ", out);
+    colour(out, s->background);
+    fputs(" }\n", out);
+    for (int i = 0; i < s->n_lights; i++)
+        light(out, &s->lights[i]);
+    for (int i = 0; i < s->n_atmosphere; i++)
+        dropped += media(out, &s->atmosphere[i], opt, "", warn);
+    for (int i = 0; i < s->n_objects; i++)
+        dropped += object(out, &s->objects[i], opt, 0, warn);
+    return dropped;
+}

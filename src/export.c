@@ -158,7 +158,7 @@ static void density(FILE *out, const Density *d, const char *pad)
         fprintf(out, "function { %s }", body ? body : "0");
         free(body);
     } break;
-    case DENSITY_BOZO: fputs("bozo", out); break;
+    case DENSITY_BOZO: fputs("bozo /* POV-Ray's own noise: the same statistics, not the same values */", out); break;
     case DENSITY_DF3: fputs("rgb 0 /* df3 data cannot be embedded: see the warning */", out); break;
     }
     fputc('\n', out);

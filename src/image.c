@@ -941,6 +941,21 @@ int image_compare_named(const Image *a, const char *a_name, const Image *b, cons
     out->mean_a = sum_a / (double)n;
     out->mean_b = sum_b / (double)n;
     out->maxabs = maxabs;
+    /* the largest relative difference of 8 x 8 block means, where b's block is not black */
+    out->max_block_rel = 0;
+    for (int by = 0; by < a->height; by += 8)
+        for (int bx = 0; bx < a->width; bx += 8)
+            for (int k = 0; k < 3; k++) {
+                double da = 0, db = 0;
+                for (int y = by; y < by + 8 && y < a->height; y++)
+                    for (int x = bx; x < bx + 8 && x < a->width; x++) {
+                        size_t i = ((size_t)y * a->width + x) * 3 + k;
+                        da += a->rgb[i];
+                        db += b->rgb[i];
+                    }
+                if (db > 1e-3 * 64 * fmax(out->mean_b, 1e-12))
+                    out->max_block_rel = fmax(out->max_block_rel, fabs(da - db) / db);
+            }
     out->z_rms = -1;
     if (a->variance) {
         /* over blocks of 8 x 8 pixels: a pixel's own variance estimate is 0 whenever all its

@@ -286,8 +286,9 @@ static int compare_main(int argc, char **argv)
     ImageDiff d;
     int rc = image_compare_named(a, argv[2], b, argv[3], &d, err, sizeof err);
     if (rc == 0)
-        printf("rmse=%.9g relmse=%.9g mean_a=%.9g mean_b=%.9g maxabs=%.9g z_rms=%.6g\n", d.rmse,
-               d.relmse, d.mean_a, d.mean_b, d.maxabs, d.z_rms);
+        printf("rmse=%.9g relmse=%.9g mean_a=%.9g mean_b=%.9g maxabs=%.9g max_block_rel=%.6g "
+               "z_rms=%.6g\n",
+               d.rmse, d.relmse, d.mean_a, d.mean_b, d.maxabs, d.max_block_rel, d.z_rms);
     else
         fprintf(stderr, "nullray: %s\n", err);
     image_free(a);

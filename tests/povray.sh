@@ -10,14 +10,14 @@
 # 1 % where both sides are nearly exact (absorption, emission: also checked against the closed
 # form), 2 % for single scattering, where POV-Ray's quadrature of 800 points per ray and
 # nullray's noise both enter. Prints the summary (case, times, difference, tolerance, and what
-# full multiple scattering adds) and exits 77 (skip) when povray is not installed.
+# full multiple scattering adds: on the mean, and at most over 8x8-pixel blocks) and exits 77 (skip) when povray is not installed.
 set -u
 command -v povray > /dev/null 2>&1 || { echo "povray is not installed: skipped"; exit 77; }
 S="$top_srcdir/tests/povray"
 mkdir -p povray.tmp && cd povray.tmp || exit 1
 fail=0
 now() { date +%s.%N; }
-printf '%-20s %7s %7s %9s %5s %6s %9s\n' case pov_s nr_s rel_diff tol z_rms ms_adds
+printf '%-20s %7s %7s %9s %5s %6s %9s %8s\n' case pov_s nr_s rel_diff tol z_rms ms_adds ms_max
 for spec in absorption:0.01 emission:0.01 emission_absorption:0.01 scatter_point:0.02 \
             scatter_fade:0.02 hg_forward:0.02 hg_backward:0.02 spotlight:0.02 spherical:0.02 \
             gradient_map:0.02 function:0.02 surface:0.02; do
@@ -37,9 +37,9 @@ for spec in absorption:0.01 emission:0.01 emission_absorption:0.01 scatter_point
         t0 = $(NF - 2); t1 = $(NF - 1); t2 = $NF
         rel = (v["mean_a"] - v["mean_b"]) / v["mean_b"]
         n = split(multi, m, " "); for (i = 1; i <= n; i++) if (split(m[i], kv, "=") == 2) w[kv[1]] = kv[2]
-        ms = (w["mean_a"] - w["mean_b"]) / w["mean_b"]
+        ms = (w["mean_a"] - w["mean_b"]) / w["mean_b"]; msmax = w["max_block_rel"]
         ok = (rel <= tol && rel >= -tol && v["z_rms"] <= 2.5)
-        printf "%-20s %7.2f %7.2f %+8.2f%% %4.0f%% %6.2f %+8.1f%%%s\n", name, t1 - t0, t2 - t1, 100 * rel, 100 * tol, v["z_rms"], 100 * ms, ok ? "" : "   FAIL"
+        printf "%-20s %7.2f %7.2f %+8.2f%% %4.0f%% %6.2f %+8.1f%% %7.1f%%%s\n", name, t1 - t0, t2 - t1, 100 * rel, 100 * tol, v["z_rms"], 100 * ms, 100 * msmax, ok ? "" : "   FAIL"
         exit ok ? 0 : 1
     }' || fail=1
 done

@@ -34,7 +34,8 @@ NR_CORE_SOURCES = \
 	src/render.c \
 	src/majorant.c \
 	src/noise.c \
-	src/export.c
+	src/export.c \
+	src/report.c
 
 NR_CORE_HDRS = \
 	src/arena.h \
@@ -54,7 +55,8 @@ NR_CORE_HDRS = \
 	src/sampler.h \
 	src/majorant.h \
 	src/noise.h \
-	src/export.h
+	src/export.h \
+	src/report.h
 
 noinst_LIBRARIES = src/libnullray.a
 src_libnullray_a_SOURCES = $(NR_CORE_SOURCES) $(NR_CORE_HDRS)

@@ -987,3 +987,42 @@ int image_compare(const Image *a, const Image *b, ImageDiff *out, char *err, siz
 {
     return image_compare_named(a, "a", b, "b", out, err, err_size);
 }
+
+/* sRGB-encoded stops of the false-colour ramp, from no error to the top of the scale. */
+static const float error_ramp[][3] = {
+    {0.00f, 0.00f, 0.00f}, {0.15f, 0.10f, 0.55f}, {0.70f, 0.15f, 0.55f},
+    {0.95f, 0.45f, 0.10f}, {1.00f, 0.95f, 0.40f}, {1.00f, 1.00f, 1.00f},
+};
+
+static float srgb_to_linear(float c)
+{
+    return c <= 0.04045f ? c / 12.92f : powf((c + 0.055f) / 1.055f, 2.4f);
+}
+
+int image_error_map(const Image *a, const Image *b, Image *out, char *err, size_t err_size)
+{
+    if (!a || !b || !out || a->width != b->width || a->height != b->height ||
+        out->width != a->width || out->height != a->height) {
+        set_err(err, err_size, "error image: the images differ in size");
+        return -1;
+    }
+    const int stops = (int)(sizeof error_ramp / sizeof error_ramp[0]);
+    size_t pixels = (size_t)a->width * (size_t)a->height;
+    for (size_t p = 0; p < pixels; p++) {
+        double rel2 = 0;
+        for (int k = 0; k < 3; k++) {
+            double x = a->rgb[p * 3 + k], y = b->rgb[p * 3 + k], d = x - y;
+            rel2 += d * d / (y * y + 0.01); /* the relmse of image_compare, per pixel */
+        }
+        double rel = sqrt(rel2 / 3);
+        /* log scale: 1e-3 and below is black, 1 and above (or not finite) is white */
+        double u = isfinite(rel) ? (log10(fmax(rel, 1e-3)) + 3) / 3 : 1;
+        u = fmin(fmax(u, 0.0), 1.0) * (stops - 1);
+        int i = (int)u < stops - 1 ? (int)u : stops - 2;
+        float f = (float)(u - i);
+        for (int k = 0; k < 3; k++)
+            out->rgb[p * 3 + k] =
+                srgb_to_linear(error_ramp[i][k] + f * (error_ramp[i + 1][k] - error_ramp[i][k]));
+    }
+    return 0;
+}

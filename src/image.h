@@ -46,7 +46,7 @@ typedef struct ImageDiff {
     double rmse;   /* sqrt(mean (a-b)^2) over all pixels and the three channels */
     double relmse; /* mean (a-b)^2 / (b^2 + 0.01): b is the reference */
     double mean_a, mean_b;
-    double maxabs; /* max |a-b| */
+    double maxabs;        /* max |a-b| */
     double max_block_rel; /* largest |a-b|/b of 8 x 8 block means (b's bright blocks) */
     /* When a has a variance layer: over blocks of 8 x 8 pixels and the channels, the root mean
      * square of the block mean difference over a's standard error, widened by 1e-3 |b| + 1e-4
@@ -62,5 +62,12 @@ int image_compare(const Image *a, const Image *b, ImageDiff *out, char *err, siz
 /* The same, with names for the two images in the messages ("a.exr has NaN at pixel (3, 0)"). */
 int image_compare_named(const Image *a, const char *a_name, const Image *b, const char *b_name,
                         ImageDiff *out, char *err, size_t err_size);
+
+/* A false-colour picture of where a differs from b, for a person to look at: each pixel's
+ * relative error sqrt(mean over channels (a-b)^2 / (b^2 + 0.01)) on a log scale from 1e-3
+ * (black) through blue, magenta, orange and yellow to 1 and above (white). out must have a's
+ * size; it is written linear, so a PNG of it shows the ramp. -1 with a message on a size
+ * mismatch. */
+int image_error_map(const Image *a, const Image *b, Image *out, char *err, size_t err_size);
 
 #endif

@@ -14,6 +14,7 @@
 #include "lex.h"
 #include "parse.h"
 #include "render.h"
+#include "report.h"
 #include "scene.h"
 
 enum { EXIT_BAD_INPUT = 2, MAX_LIB_DIRS = 64 };
@@ -22,7 +23,7 @@ static void usage(FILE *out)
 {
     fputs("usage: nullray [options] SCENE [-o FILE]\n"
           "       nullray --check SCENE | --dump-scene SCENE\n"
-          "       nullray compare A B\n"
+          "       nullray compare A B [--error-image FILE.png]\n"
           "\n"
           "SCENE is a .nsc (or POV-Ray .pov/.inc) scene file; '-' reads standard input.\n"
           "\n"
@@ -41,6 +42,11 @@ static void usage(FILE *out)
           "  --seed N           random seed (default 0); same seed, same image\n"
           "  --threads N        worker threads (default: all cores)\n"
           "  --exposure E       PNG only: scale by 2^E before the sRGB curve (default 0)\n"
+          "  --target-error E   stop once the estimated relative standard error is at most E\n"
+          "                     (after 16 spp; --spp then defaults to its maximum)\n"
+          "  --reference REF    an EXR/PFM of the converged image: report the error against it\n"
+          "  --report-every S   every S seconds print t_s= spp= rmse= relmse= lookups= ...\n"
+          "  --report-file F    also write those figures as a tab-separated table\n"
           "  --stats            print one line of key=value statistics at the end\n"
           "  --check            parse and validate the scene, print a summary, render nothing\n"
           "  --dump-scene       print the scene as nullray understood it\n"
@@ -67,8 +73,10 @@ static int parse_size(const char *s, int *out)
 }
 
 typedef struct Options {
-    int check, dump, quiet, stats, to_pov;
+    int check, dump, quiet, stats, to_pov, spp_given;
     const char *scene_path, *output;
+    const char *reference, *report_file;
+    double report_every;
     const char *lib_dirs[MAX_LIB_DIRS];
     int n_lib_dirs;
     int width, height;
@@ -127,9 +135,12 @@ static int parse_args(int argc, char **argv, Options *o)
             o->output = a + 2;
         } else if (!strcmp(a, "-s") || !strcmp(a, "--spp") || !strcmp(a, "--max-depth") ||
                    !strcmp(a, "--threads") || !strcmp(a, "--seed") || !strcmp(a, "--time") ||
-                   !strcmp(a, "--exposure")) {
+                   !strcmp(a, "--exposure") || !strcmp(a, "--report-every") ||
+                   !strcmp(a, "--target-error")) {
             double v;
-            int is_time = !strcmp(a, "--time"), is_exp = !strcmp(a, "--exposure");
+            int is_time = !strcmp(a, "--time") || !strcmp(a, "--report-every") ||
+                          !strcmp(a, "--target-error"),
+                is_exp = !strcmp(a, "--exposure");
             double lo = is_exp                                            ? -64
                         : is_time                                         ? 0
                         : !strcmp(a, "--seed") || !strcmp(a, "--threads") ? 0
@@ -142,7 +153,11 @@ static int parse_args(int argc, char **argv, Options *o)
                 (!is_time && !is_exp && v != (double)(long long)v))
                 return bad_usage("%s needs a number in range", a);
             if (!strcmp(a, "-s") || !strcmp(a, "--spp"))
-                o->render.spp = (int)v;
+                o->render.spp = (int)v, o->spp_given = 1;
+            else if (!strcmp(a, "--report-every"))
+                o->report_every = v;
+            else if (!strcmp(a, "--target-error"))
+                o->render.target_error = v;
             else if (!strcmp(a, "--max-depth"))
                 o->render.max_depth = (int)v;
             else if (!strcmp(a, "--threads"))
@@ -169,6 +184,11 @@ static int parse_args(int argc, char **argv, Options *o)
             if (!value || (strcmp(value, "grid") && strcmp(value, "constant")))
                 return bad_usage("--majorant takes grid or constant, not '%s'", value ? value : "");
             o->render.constant_majorant = !strcmp(value, "constant");
+            i++;
+        } else if (!strcmp(a, "--reference") || !strcmp(a, "--report-file")) {
+            if (!value)
+                return bad_usage("%s needs a file name", a);
+            *(!strcmp(a, "--reference") ? &o->reference : &o->report_file) = value;
             i++;
         } else if (!strcmp(a, "--stats")) {
             o->stats = 1;
@@ -230,11 +250,11 @@ static const char *default_output(const char *scene, char *buf, size_t n)
 
 static void print_stats(const RenderStats *st)
 {
-    printf("time_s=%.3f spp=%d paths=%llu samples_per_s=%.0f density_lookups=%llu "
+    printf("time_s=%.3f rel_stderr=%.6g spp=%d paths=%llu samples_per_s=%.0f density_lookups=%llu "
            "null_collisions=%llu real_collisions=%llu majorant_violations=%llu "
            "nan_discarded=%llu zero_pdf=%llu null_loop_capped=%llu null_ratio=%.4f "
-           "lookups_per_path=%.3f\n",
-           st->time_s, st->spp, (unsigned long long)st->paths,
+           "lookups_per_path=%.3f ltuv=%.6g\n",
+           st->time_s, st->rel_stderr, st->spp, (unsigned long long)st->paths,
            st->time_s > 0 ? (double)st->paths / st->time_s : 0.0,
            (unsigned long long)st->density_lookups, (unsigned long long)st->null_collisions,
            (unsigned long long)st->real_collisions, (unsigned long long)st->majorant_violations,
@@ -243,7 +263,7 @@ static void print_stats(const RenderStats *st)
            st->null_collisions + st->real_collisions
                ? (double)st->null_collisions / (double)(st->null_collisions + st->real_collisions)
                : 0.0,
-           st->paths ? (double)st->density_lookups / (double)st->paths : 0.0);
+           st->paths ? (double)st->density_lookups / (double)st->paths : 0.0, st->ltuv);
 }
 
 /* The renderer says when anything was clamped, dropped or exceeded a bound. */
@@ -253,8 +273,7 @@ static void warn_counters(const RenderStats *st)
         fprintf(stderr,
                 "nullray: warning: %llu density lookups exceeded their majorant (worst "
                 "sigma_t/majorant %.4g, in %s): the image may be biased\n",
-                (unsigned long long)st->majorant_violations, st->worst_violation,
-                st->worst_medium);
+                (unsigned long long)st->majorant_violations, st->worst_violation, st->worst_medium);
     if (st->nan_discarded)
         fprintf(stderr, "nullray: warning: %llu samples were not finite and were dropped\n",
                 (unsigned long long)st->nan_discarded);
@@ -265,35 +284,60 @@ static void warn_counters(const RenderStats *st)
                 (unsigned long long)st->null_loop_capped);
 }
 
+/* nullray compare A B [--error-image FILE]: the error figures, and optionally the picture. */
 static int compare_main(int argc, char **argv)
 {
-    if (argc != 4) {
-        fputs("usage: nullray compare A B   (EXR or PFM images of the same size)\n", stderr);
+    const char *paths[2] = {NULL, NULL}, *error_image = NULL;
+    int n_paths = 0, bad = 0;
+    for (int i = 2; i < argc; i++) {
+        if (!strcmp(argv[i], "--error-image") && i + 1 < argc)
+            error_image = argv[++i];
+        else if (argv[i][0] == '-' && argv[i][1] != '\0')
+            bad = 1;
+        else if (n_paths < 2)
+            paths[n_paths++] = argv[i];
+        else
+            bad = 1;
+    }
+    if (bad || n_paths != 2) {
+        fputs("usage: nullray compare A B [--error-image FILE.png]   (EXR or PFM images of the "
+              "same size)\n",
+              stderr);
         return EXIT_BAD_INPUT;
     }
     char err[512];
-    Image *a = image_read(argv[2], err, sizeof err);
+    Image *a = image_read(paths[0], err, sizeof err);
     if (!a) {
         fprintf(stderr, "nullray: %s\n", err);
         return EXIT_BAD_INPUT;
     }
-    Image *b = image_read(argv[3], err, sizeof err);
+    Image *b = image_read(paths[1], err, sizeof err);
     if (!b) {
         fprintf(stderr, "nullray: %s\n", err);
         image_free(a);
         return EXIT_BAD_INPUT;
     }
     ImageDiff d;
-    int rc = image_compare_named(a, argv[2], b, argv[3], &d, err, sizeof err);
+    int rc = image_compare_named(a, paths[0], b, paths[1], &d, err, sizeof err);
     if (rc == 0)
         printf("rmse=%.9g relmse=%.9g mean_a=%.9g mean_b=%.9g maxabs=%.9g max_block_rel=%.6g "
                "z_rms=%.6g\n",
                d.rmse, d.relmse, d.mean_a, d.mean_b, d.maxabs, d.max_block_rel, d.z_rms);
     else
         fprintf(stderr, "nullray: %s\n", err);
+    int status = rc == 0 ? 0 : EXIT_BAD_INPUT;
+    if (rc == 0 && error_image) {
+        Image *map = image_new(a->width, a->height, 0);
+        if (!map || image_error_map(a, b, map, err, sizeof err) != 0 ||
+            image_write(map, error_image, 0, err, sizeof err) != 0) {
+            fprintf(stderr, "nullray: %s\n", map ? err : "out of memory for the error image");
+            status = 1;
+        }
+        image_free(map);
+    }
     image_free(a);
     image_free(b);
-    return rc == 0 ? 0 : EXIT_BAD_INPUT;
+    return status;
 }
 
 /* --to-pov: to stdout, or to a file written in place only when complete. */
@@ -318,6 +362,53 @@ static int write_pov(const Scene *scene, const Options *o)
         return 1;
     }
     return 0;
+}
+
+/* --reference, --report-every, --report-file: the table goes to a temporary file that
+ * end_report renames into place. Returns 0 or the exit status. */
+static int start_report(const Options *o, Reporter *rep, char *tmp, size_t tmp_size)
+{
+    char err[512];
+    rep->every_s = o->report_every;
+    rep->lines = stdout;
+    if (o->reference) {
+        Image *ref = image_read(o->reference, err, sizeof err);
+        if (!ref) {
+            fprintf(stderr, "nullray: %s\n", err);
+            return EXIT_BAD_INPUT;
+        }
+        rep->reference = ref;
+    }
+    if (o->report_file) {
+        snprintf(tmp, tmp_size, "%s.tmp%ld", o->report_file, (long)getpid());
+        rep->table = fopen(tmp, "w");
+        if (!rep->table) {
+            fprintf(stderr, "nullray: cannot write '%s'\n", tmp);
+            image_free((Image *)rep->reference);
+            return 1;
+        }
+    }
+    if (reporter_start(rep, o->render.width, o->render.height, err, sizeof err) != 0) {
+        fprintf(stderr, "nullray: --reference: %s\n", err);
+        if (rep->table)
+            fclose(rep->table), remove(tmp);
+        image_free((Image *)rep->reference);
+        return EXIT_BAD_INPUT;
+    }
+    return 0;
+}
+
+static int end_report(const Options *o, Reporter *rep, const char *tmp)
+{
+    int status = 0;
+    if (rep->table && (fclose(rep->table) != 0 || rename(tmp, o->report_file) != 0)) {
+        remove(tmp);
+        fprintf(stderr, "nullray: cannot write '%s'\n", o->report_file);
+        status = 1;
+    }
+    reporter_end(rep);
+    image_free((Image *)rep->reference);
+    return status;
 }
 
 int main(int argc, char **argv)
@@ -365,9 +456,33 @@ int main(int argc, char **argv)
         scene_free(scene);
         return 1;
     }
+    if (o.render.target_error > 0 && !o.spp_given)
+        o.render.spp = 1000000; /* the target (or --time) decides */
+    Reporter rep = {0};
+    char report_tmp[4096];
+    if (o.reference || o.report_every > 0 || o.report_file) {
+        status = start_report(&o, &rep, report_tmp, sizeof report_tmp);
+        if (status) {
+            image_free(img);
+            scene_free(scene);
+            return status;
+        }
+        o.render.on_pass = reporter_pass;
+        o.render.on_pass_ctx = &rep;
+    }
     RenderStats st;
     status = render(scene, &o.render, img->rgb, img->variance, &st) == 0 ? 0 : 1;
     scene_free(scene);
+    if (o.render.on_pass && end_report(&o, &rep, report_tmp) != 0)
+        status = 1;
+    if (status == 0 && o.render.target_error > 0 && !o.quiet)
+        fprintf(stderr,
+                "nullray: target error %g %s: relative standard error %.4g after %d spp, %.2f s\n",
+                o.render.target_error,
+                st.spp >= RENDER_MIN_PASSES && st.rel_stderr <= o.render.target_error
+                    ? "reached"
+                    : "not reached",
+                st.rel_stderr, st.spp, st.time_s);
     if (status == 0) {
         char err[512];
         if (image_write(img, out, o.exposure, err, sizeof err) != 0) {

@@ -28,7 +28,7 @@
 
 enum {
     TILE = 16,
-    GRID_CELLS = 32, /* majorant grid cells along a medium's longest axis */
+    GRID_CELLS = 32,          /* majorant grid cells along a medium's longest axis */
     MAX_COLLISIONS = 1 << 20, /* per flight: beyond this the path is dropped and counted */
 };
 #define RAY_EPSILON 1e-7 /* relative offset that keeps a ray off the surface it leaves */
@@ -282,7 +282,8 @@ static void ratio_track(const Ctx *c, const ActiveMedia *am, Ray ray, double t_e
                 T.v[j] = exp(-(od.v[j] + maj.v[j] * dt));
             double q = T.v[hero] * sm_h;
             for (int j = 0; j < 3; j++) {
-                double sn = null_coefficient(&k, maj.v[j], j), sn_p = null_probability(&k, maj.v[j], j);
+                double sn = null_coefficient(&k, maj.v[j], j),
+                       sn_p = null_probability(&k, maj.v[j], j);
                 sr->tr.v[j] = finite_or_zero(sr->tr.v[j] * T.v[j] * sn / q); /* (D4) */
                 sr->a.v[j] = finite_or_zero(sr->a.v[j] * T.v[j] * maj.v[j] / q);
                 sr->b.v[j] = finite_or_zero(sr->b.v[j] * T.v[j] * sn_p / q);
@@ -705,8 +706,9 @@ typedef struct Job {
     const RenderOptions *opt;
     const Camera *cam;
     double *sum, *sum2; /* per pixel and channel */
+    size_t n_values;    /* pixels x 3 */
     int pass, n_tiles, tiles_x;
-    int next_tile;      /* taken with __atomic */
+    int next_tile; /* taken with __atomic */
     bool stop, progress;
     double start, elapsed;
     Counters *counters; /* one per thread */
@@ -727,8 +729,12 @@ static void render_pixel(Job *job, Counters *count, int x, int y)
     const RenderOptions *opt = job->opt;
     uint64_t pixel = (uint64_t)y * (uint64_t)opt->width + (uint64_t)x;
     Sampler s = sampler_start(opt->seed, pixel, (uint64_t)job->pass);
-    Ctx c = {job->w, opt->integrator, opt->integrator == INTEGRATOR_SINGLE ? 1 : opt->max_depth,
-             !opt->constant_majorant, count, &s};
+    Ctx c = {job->w,
+             opt->integrator,
+             opt->integrator == INTEGRATOR_SINGLE ? 1 : opt->max_depth,
+             !opt->constant_majorant,
+             count,
+             &s};
     /* POV-Ray's pixel mapping (povray-media-facts 8), jittered inside the pixel */
     double x0 = (x + sampler_next(&s)) / opt->width - 0.5;
     double y0 = 0.5 - (y + sampler_next(&s)) / opt->height;
@@ -768,15 +774,50 @@ static void show_progress(const Job *job)
     fflush(stderr);
 }
 
+/* The image's relative standard error: sqrt(mean variance of the pixel means) over the mean
+ * value, each pixel's variance from its own samples. 0 for a black image; meaningless (and
+ * never used) below two passes. Also gives the mean variance, for LTUV. */
+static double relative_stderr(const double *sum, const double *sum2, size_t n, int pass,
+                              double *mean_variance)
+{
+    double total = 0, var_sum = 0;
+    for (size_t i = 0; i < n && pass > 1; i++) {
+        double mean = sum[i] / pass;
+        double var = (sum2[i] / pass - mean * mean) * pass / (pass - 1);
+        total += mean;
+        var_sum += fmax(var, 0.0) / pass;
+    }
+    *mean_variance = n ? var_sum / (double)n : 0;
+    return total > 0 ? sqrt(*mean_variance) / (total / (double)n) : 0;
+}
+
+static uint64_t lookups_so_far(const Job *job)
+{
+    uint64_t n = 0;
+    for (int i = 0; i < job->workers; i++)
+        n += job->counters[i].density_lookups;
+    return n;
+}
+
 /* Run by exactly one worker between two passes. */
 static void end_of_pass(Job *job)
 {
+    const RenderOptions *opt = job->opt;
     job->pass++;
     job->elapsed = now_s() - job->start;
     if (job->progress)
         show_progress(job);
-    job->stop = job->pass >= job->opt->spp ||
-                (job->opt->time_s > 0 && job->elapsed >= job->opt->time_s);
+    job->stop = job->pass >= opt->spp || (opt->time_s > 0 && job->elapsed >= opt->time_s);
+    if (opt->target_error > 0 || opt->on_pass) {
+        double mean_var;
+        double rel = relative_stderr(job->sum, job->sum2, job->n_values, job->pass, &mean_var);
+        if (opt->target_error > 0 && job->pass >= RENDER_MIN_PASSES && rel <= opt->target_error)
+            job->stop = true;
+        if (opt->on_pass) {
+            PassReport r = {job->pass, job->elapsed, lookups_so_far(job), rel, job->stop, job->sum};
+            opt->on_pass(opt->on_pass_ctx, &r);
+        }
+    }
     job->next_tile = 0;
 }
 
@@ -831,6 +872,7 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
     job.w = w;
     job.opt = opt;
     job.cam = &scene->camera;
+    job.n_values = n_pix * 3;
     job.sum = calloc(n_pix * 3, sizeof(double));
     job.sum2 = calloc(n_pix * 3, sizeof(double));
     job.counters = calloc((size_t)threads, sizeof(Counters));
@@ -892,6 +934,8 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
                      k->worst_medium ? k->worst_medium->label : "overlapping media");
         }
     }
+    stats->rel_stderr = relative_stderr(job.sum, job.sum2, n_pix * 3, pass, &stats->mean_variance);
+    stats->ltuv = (double)stats->density_lookups * stats->mean_variance;
     for (size_t i = 0; i < n_pix * 3; i++) {
         double mean = pass > 0 ? job.sum[i] / pass : 0;
         rgb[i] = (float)mean;

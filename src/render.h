@@ -15,6 +15,19 @@ typedef enum Integrator {
     INTEGRATOR_SINGLE /* at most one real scattering vertex: what POV-Ray computes */
 } Integrator;
 
+/* What one finished pass leaves, for a caller watching convergence (--report-every,
+ * --reference). Valid only during the call. */
+typedef struct PassReport {
+    int spp; /* passes done: every pixel holds this many samples */
+    double elapsed_s;
+    uint64_t density_lookups; /* so far */
+    double rel_stderr;        /* the image's estimated relative standard error so far */
+    bool last;                /* the render stops after this pass */
+    const double *sum;        /* per pixel and channel, the sum of its spp samples */
+} PassReport;
+
+typedef void (*PassCallback)(void *ctx, const PassReport *report);
+
 typedef struct RenderOptions {
     int width, height;
     int spp;       /* samples per pixel (passes) at most */
@@ -22,10 +35,17 @@ typedef struct RenderOptions {
     Integrator integrator;
     int max_depth; /* scattering vertices per path at most */
     uint64_t seed;
-    int threads;   /* 0 = all cores */
-    bool progress; /* a progress line on stderr */
+    int threads;            /* 0 = all cores */
+    bool progress;          /* a progress line on stderr */
     bool constant_majorant; /* one majorant per medium instead of majorant grids */
+    double
+        target_error; /* stop once rel_stderr is at most this (after RENDER_MIN_PASSES); 0 = off */
+    PassCallback on_pass; /* NULL, or called by one thread after every pass while the rest wait */
+    void *on_pass_ctx;
 } RenderOptions;
+
+/* --target-error trusts the variance estimate only after this many samples per pixel. */
+#define RENDER_MIN_PASSES 16
 
 /* What the render did, for --stats: the guards of ns-mis-design section 3 each count here. */
 typedef struct RenderStats {
@@ -35,6 +55,11 @@ typedef struct RenderStats {
     uint64_t majorant_violations, nan_discarded, zero_pdf, null_loop_capped;
     double worst_violation; /* largest sigma_t / sigma_maj seen, when above 1 */
     char worst_medium[64];  /* the medium where it was seen */
+    /* Speed against error without a reference (ns-mis-design section 4): the image's relative
+     * standard error sqrt(mean v) / mean L, where v is each pixel channel's variance of its mean
+     * (the sample variance over spp); and LTUV, lookups to unit variance = density_lookups x
+     * mean v, which does not depend on the sample count. */
+    double rel_stderr, mean_variance, ltuv;
 } RenderStats;
 
 /* Per-pixel mean radiance (rgb, row 0 at the top) and the variance of that mean. The caller

@@ -63,6 +63,23 @@ has cli.out "spp=2 paths=96 "
 has cli.out "majorant_violations=0 nan_discarded=0"
 t "compare an image with itself" 0 "$NULLRAY" compare tiny.exr tiny.exr
 has cli.out "rmse=0 relmse=0"
+t "compare writes a false-colour error image" 0 "$NULLRAY" compare tiny.exr tiny.exr --error-image diff.png
+[ -s diff.png ] || { echo "FAIL: diff.png not written"; fail=1; }
+t "compare rejects an unknown option" 2 "$NULLRAY" compare tiny.exr tiny.exr --bogus
+t "a reference for --reference" 0 "$NULLRAY" -q "$S/fog_box.nsc" -W 16 -H 12 -s 64 -o ref.exr
+t "--reference with --report-every and --report-file" 0 "$NULLRAY" -q "$S/fog_box.nsc" \
+    -W 16 -H 12 -s 8 --seed 3 -o run.exr --reference ref.exr --report-every 0.000001 --report-file run.tsv
+[ "$(grep -c '^t_s=.* spp=.* rmse=.* relmse=.* lookups=.* rel_stderr=' cli.out)" -eq 8 ] ||
+    { echo "FAIL: expected a report line per pass"; cat cli.out; fail=1; }
+[ "$(wc -l < run.tsv)" -eq 9 ] && head -1 run.tsv | grep -q "^t_s	spp	rmse	relmse	lookups" &&
+    tail -1 run.tsv | cut -f2 | grep -qx 8 || { echo "FAIL: run.tsv"; cat run.tsv; fail=1; }
+t "--reference of another size" 2 "$NULLRAY" -q "$S/fog_box.nsc" -W 8 -H 6 -s 1 -o x.exr --reference ref.exr
+has cli.err "the reference is 16x12 but the render is 8x6"
+[ -e x.exr ] && { echo "FAIL: x.exr written after a bad reference"; fail=1; }
+t "--target-error stops when reached" 0 "$NULLRAY" "$S/fog_box.nsc" -W 16 -H 12 -o t.exr --target-error 0.2 --stats
+has cli.err "target error 0.2 reached"
+t "--target-error needs a number" 2 "$NULLRAY" good.nsc --target-error lots
+rm -f diff.png ref.exr run.exr run.tsv t.exr
 t "the default output is the scene's name with .png" 0 "$NULLRAY" good.nsc -W 4 -H 4 -s 1 -q
 [ -s good.png ] || { echo "FAIL: good.png not written"; fail=1; }
 rm -f tiny.exr good.png

@@ -26,6 +26,7 @@ typedef struct Frame {
 
 static int max_depth = 1000;
 static bool constant_majorant = false;
+static double target_error = 0;
 
 static Frame render_text(const char *text, int w, int h, int spp, Integrator integ, int threads,
                          uint64_t seed)
@@ -39,6 +40,7 @@ static Frame render_text(const char *text, int w, int h, int spp, Integrator int
     RenderOptions o = {0};
     o.width = w, o.height = h, o.spp = spp, o.integrator = integ, o.max_depth = max_depth;
     o.seed = seed, o.threads = threads, o.constant_majorant = constant_majorant;
+    o.target_error = target_error;
     assert_int_equal(render(s, &o, f.rgb, f.var, &f.stats), 0);
     scene_free(s);
     assert_int_equal(f.stats.nan_discarded, 0);
@@ -607,6 +609,56 @@ static void df3_absorption_matches_integrated_optical_depth(void **state)
     }
 }
 
+/* The relative error of the whole image measured against a converged reference: the root mean
+ * square difference over the reference's mean, with the reference's own variance taken out. */
+static double measured_relative_error(const Frame *a, const Frame *ref)
+{
+    size_t n = (size_t)a->w * a->h * 3;
+    double sq = 0, total = 0;
+    for (size_t i = 0; i < n; i++) {
+        double d = a->rgb[i] - ref->rgb[i];
+        sq += d * d;
+        total += ref->rgb[i];
+    }
+    double mse = sq / n - ref->stats.mean_variance;
+    return sqrt(fmax(mse, 0.0)) / (total / n);
+}
+
+/* rel_stderr comes from each pixel's own sample variance; it must predict the error measured
+ * against a reference with 64 times the samples (its own variance taken out) within a factor of 1.5
+ * (the issue's bound), for a fixed sample count and for --target-error, which must stop near its
+ * target. */
+static void relative_stderr_predicts_the_measured_error(void **state)
+{
+    (void)state;
+    const char *scene = "camera { location <0, 0, -3.5> look_at 0 angle 40 }\n"
+                        "background { rgb <0.1, 0.15, 0.25> }\n"
+                        "light_source { <-2, 3, -2>, rgb <0.4, 0.3, 0.2> }\n"
+                        "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
+                        "  scattering { 5, <3, 1.5, 0.5> eccentricity 0.5 } absorption 0.2\n"
+                        "  density { function { max(0, 1 - (x*x + y*y + z*z)) } } } } }\n";
+    Frame ref = render_text(scene, 16, 12, 4096, INTEGRATOR_MIS, 2, 7001);
+    Frame a = render_text(scene, 16, 12, 64, INTEGRATOR_MIS, 2, 7002);
+    double measured = measured_relative_error(&a, &ref);
+    print_message("# 64 spp: rel_stderr %.4f, measured %.4f\n", a.stats.rel_stderr, measured);
+    assert_true(a.stats.rel_stderr > 0);
+    assert_true(measured / a.stats.rel_stderr < 1.5 && a.stats.rel_stderr / measured < 1.5);
+    assert_true(fabs(a.stats.ltuv - a.stats.density_lookups * a.stats.mean_variance) <=
+                1e-9 * a.stats.ltuv);
+    target_error = 0.08;
+    Frame t = render_text(scene, 16, 12, 100000, INTEGRATOR_MIS, 2, 7003);
+    target_error = 0;
+    measured = measured_relative_error(&t, &ref);
+    print_message("# target 0.08: %d spp, rel_stderr %.4f, measured %.4f\n", t.stats.spp,
+                  t.stats.rel_stderr, measured);
+    assert_true(t.stats.spp >= RENDER_MIN_PASSES && t.stats.spp < 100000);
+    assert_true(t.stats.rel_stderr <= 0.08);
+    assert_true(measured < 0.08 * 1.5 && measured > 0.08 / 1.5);
+    frame_free(&ref);
+    frame_free(&a);
+    frame_free(&t);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -629,6 +681,7 @@ int main(void)
         cmocka_unit_test(df3_absorption_matches_integrated_optical_depth),
         cmocka_unit_test(single_scattering_matches_mis_at_depth_one),
         cmocka_unit_test(same_seed_same_image_for_any_thread_count),
+        cmocka_unit_test(relative_stderr_predicts_the_measured_error),
     };
     return cmocka_run_group_tests_name("render", tests, NULL, NULL);
 }

@@ -80,7 +80,8 @@ check_PROGRAMS = \
 	tests/test_errors \
 	tests/test_fuzz \
 	tests/test_render \
-	tests/test_image
+	tests/test_image \
+	tests/hard/test_hard
 LDADD = src/libnullray.a $(CMOCKA_LIBS) $(OPENEXRCORE_LIBS) $(PNG_LIBS) $(PTHREAD_LIBS)
 
 tests_test_lex_SOURCES = tests/test_lex.c
@@ -88,8 +89,9 @@ tests_test_expr_SOURCES = tests/test_expr.c tests/support.h
 tests_test_parse_SOURCES = tests/test_parse.c tests/support.h
 tests_test_errors_SOURCES = tests/test_errors.c
 tests_test_fuzz_SOURCES = tests/test_fuzz.c
-tests_test_render_SOURCES = tests/test_render.c tests/support.h
+tests_test_render_SOURCES = tests/test_render.c tests/frame.h tests/support.h
 tests_test_image_SOURCES = tests/test_image.c
+tests_hard_test_hard_SOURCES = tests/hard/test_hard.c tests/frame.h tests/support.h
 
 # The same error and fuzz tests, compiled together with the core sources under ASan+UBSan.
 # They are built and run whenever configure found that $(CC) can link sanitized programs.

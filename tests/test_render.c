@@ -15,14 +15,7 @@
 
 #include <cmocka.h>
 
-#include "render.h"
-#include "support.h"
-
-typedef struct Frame {
-    int w, h;
-    float *rgb, *var;
-    RenderStats stats;
-} Frame;
+#include "frame.h"
 
 static int max_depth = 1000;
 static bool constant_majorant = false;
@@ -31,48 +24,11 @@ static double target_error = 0;
 static Frame render_text(const char *text, int w, int h, int spp, Integrator integ, int threads,
                          uint64_t seed)
 {
-    Scene *s = parse_ok(text);
-    Frame f = {w,
-               h,
-               calloc((size_t)w * h * 3, sizeof(float)),
-               calloc((size_t)w * h * 3, sizeof(float)),
-               {.spp = 0}};
     RenderOptions o = {0};
     o.width = w, o.height = h, o.spp = spp, o.integrator = integ, o.max_depth = max_depth;
     o.seed = seed, o.threads = threads, o.constant_majorant = constant_majorant;
     o.target_error = target_error;
-    assert_int_equal(render(s, &o, f.rgb, f.var, &f.stats), 0);
-    scene_free(s);
-    assert_int_equal(f.stats.nan_discarded, 0);
-    assert_int_equal(f.stats.majorant_violations, 0);
-    assert_int_equal(f.stats.null_loop_capped, 0);
-    return f;
-}
-
-static void frame_free(Frame *f)
-{
-    free(f->rgb);
-    free(f->var);
-}
-
-/* Mean of channel k over the pixel rectangle, and its standard error from the variance layer
- * (pixels are independent, so the variances of their means add). */
-static double region_mean(const Frame *f, int x0, int y0, int x1, int y1, int k, double *se)
-{
-    double sum = 0, var = 0;
-    int n = 0;
-    for (int y = y0; y < y1; y++)
-        for (int x = x0; x < x1; x++, n++) {
-            sum += f->rgb[(y * f->w + x) * 3 + k];
-            var += f->var[(y * f->w + x) * 3 + k];
-        }
-    *se = sqrt(var) / n;
-    return sum / n;
-}
-
-static double frame_mean(const Frame *f, int k, double *se)
-{
-    return region_mean(f, 0, 0, f->w, f->h, k, se);
+    return render_frame(text, &o);
 }
 
 /* A narrow camera looks along +z through slabs perpendicular to it: every ray crosses a slab

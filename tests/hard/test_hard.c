@@ -1,0 +1,348 @@
+/* test_hard.c: the hard cases of numerical stability. Each renders a small image with all three
+ * estimators (mis, uni, nee) and asserts finite pixels, no dropped sample, no majorant
+ * exceeded, no capped collision loop (frame.h checks those on every render), and agreement
+ * with a closed form or between the estimators:
+ *   - closed forms within 4 standard errors, each render's standard error at most 0.25 %;
+ *   - estimators against mis: whole-image means per channel within 4 combined standard errors
+ *     (about 90 comparisons over the suite; at 4 sigma a correct renderer fails one with
+ *     probability below 1 %, and the seeds are fixed, so a run is repeatable).
+ * Where a technique cannot work by construction (unidirectional sampling cannot hit a light of
+ * radius 1e-4), the test says so and checks only that it stays finite. */
+#include "config.h"
+
+#include <math.h>
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <string.h>
+
+#include <cmocka.h>
+
+#include "../frame.h"
+
+enum { SIZE = 16 };
+
+static const Integrator all[3] = {INTEGRATOR_MIS, INTEGRATOR_UNI, INTEGRATOR_NEE};
+
+typedef struct Knobs {
+    int spp;
+    bool constant_majorant;
+} Knobs;
+
+static Frame render_with(const char *text, Integrator integ, const Knobs *k, uint64_t seed)
+{
+    RenderOptions o = {0};
+    o.width = SIZE, o.height = SIZE, o.spp = k->spp, o.integrator = integ, o.max_depth = 1000;
+    o.seed = seed, o.threads = 2, o.constant_majorant = k->constant_majorant;
+    return render_frame(text, &o);
+}
+
+static void agree_within(const Frame *a, const char *a_name, const Frame *b, const char *b_name)
+{
+    for (int k = 0; k < 3; k++) {
+        double sa, ma = frame_mean(a, k, &sa), sb, mb = frame_mean(b, k, &sb);
+        double tol = 4 * sqrt(sa * sa + sb * sb) + 1e-12 * fabs(mb);
+        if (!(fabs(ma - mb) <= tol)) {
+            print_error("channel %d: %s %.6g vs %s %.6g (4 se = %.3g)\n", k, a_name, ma, b_name, mb,
+                        tol);
+            fail();
+        }
+    }
+}
+
+/* Renders with all three estimators; uni and nee must agree with mis unless skip_uni. */
+static void estimators_agree(const char *text, const Knobs *k, bool skip_uni, Frame out[3])
+{
+    for (int i = 0; i < 3; i++)
+        out[i] = render_with(text, all[i], k, 900 + (uint64_t)i);
+    for (int i = skip_uni ? 2 : 1; i < 3; i++)
+        agree_within(&out[i], integrator_name(all[i]), &out[0], "mis");
+}
+
+static void frames_free(Frame f[3])
+{
+    for (int i = 0; i < 3; i++)
+        frame_free(&f[i]);
+}
+
+/* Each estimator's whole-image mean against the closed form want[k], per channel: within 4
+ * standard errors plus 1e-3, the standard error itself at most 0.25 % (so 4 of them are 1 %):
+ * spp must be chosen for that. An estimator in skip is rendered (it must stay finite) but not
+ * held to the closed form. */
+static void closed_form_but(const char *text, const Knobs *k, const double want[3], int skip)
+{
+    for (int i = 0; i < 3; i++) {
+        Frame f = render_with(text, all[i], k, 800 + (uint64_t)i);
+        for (int c = 0; c < 3 && (int)all[i] != skip; c++) {
+            double se, m = frame_mean(&f, c, &se);
+            double err = fabs(m - want[c]);
+            if (!(se <= 0.0025 * want[c] + 1e-9 && err <= 4 * se + 1e-3 * want[c] + 1e-9)) {
+                print_error("%s channel %d: %.9g, closed form %.9g (se %.3g)\n",
+                            integrator_name(all[i]), c, m, want[c], se);
+                fail();
+            }
+        }
+        frame_free(&f);
+    }
+}
+
+static void closed_form(const char *text, const Knobs *k, const double want[3])
+{
+    closed_form_but(text, k, want, -1);
+}
+
+/* A narrow camera looking along +z at slabs perpendicular to its axis (1 degree: the path
+ * length through a slab is its thickness to 4e-5). */
+#define SLAB_CAMERA "camera { location 0 direction z up y right x angle 1 }\n"
+#define SLAB(z0, z1, media)                                                                        \
+    "box { <-10, -10, " #z0 ">, <10, 10, " #z1                                                     \
+    "> pigment { rgbt 1 } hollow interior { media { " media " } } }\n"
+#define LIT_SPHERE_CAMERA "camera { location <0, 0, -3.5> look_at 0 angle 40 }\n"
+#define FURNACE_SPHERE(media)                                                                      \
+    LIT_SPHERE_CAMERA "background { rgb 1 }\n"                                                     \
+                      "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { " media          \
+                      " } } }\n"
+
+/* sigma_t 1e4 per unit: a unit slab of absorption and emission 1e4 glows with exactly
+ * e / sigma_a (1 - exp(-1e4)) = 1 and hides the background; a dense scattering cloud of albedo
+ * 1/2 (walks end after a few vertices) gives the same answer with every estimator. */
+static void extremely_dense(void **state)
+{
+    (void)state;
+    Knobs k = {64, false};
+    const double one[3] = {1, 1, 1};
+    closed_form(SLAB_CAMERA "background { rgb 5 }\n" SLAB(1, 2, "absorption 1e4 emission 1e4"), &k,
+                one);
+    Frame f[3];
+    estimators_agree(LIT_SPHERE_CAMERA "background { rgb <0.2, 0.3, 0.4> }\n"
+                                       "light_source { <-3, 3, -3>, rgb 1 }\n"
+                                       "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { "
+                                       "scattering { 1, 5e3 } absorption 5e3 } } }\n",
+                     &k, false, f);
+    frames_free(f);
+}
+
+/* sigma_t 1e-5: almost nothing happens, and what does must still be counted right. */
+static void extremely_thin(void **state)
+{
+    (void)state;
+    Knobs k = {64, false};
+    double T = exp(-1e-5), want = 0.5 * T + 2 * (1 - T); /* e / sigma_a = 2e-5 / 1e-5 */
+    const double w3[3] = {want, want, want};
+    closed_form(SLAB_CAMERA "background { rgb 0.5 }\n" SLAB(1, 2, "absorption 1e-5 emission 2e-5"),
+                &k, w3);
+    Frame f[3];
+    Knobs many = {512, false};
+    estimators_agree(LIT_SPHERE_CAMERA "light_source { <-3, 3, -3>, rgb 1e4 }\n"
+                                       "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { "
+                                       "scattering { 1, 1e-5 } } } }\n",
+                     &many, false, f);
+    double se, m = frame_mean(&f[0], 0, &se);
+    assert_true(m > 0 && m < 1); /* something scatters, not much */
+    frames_free(f);
+}
+
+/* A majorant 1000 times the density: mostly null collisions, same answer. */
+static void majorant_far_above_the_density(void **state)
+{
+    (void)state;
+    const char *tight = LIT_SPHERE_CAMERA
+        "background { rgb <0.2, 0.3, 0.4> }\nlight_source { <-3, 3, -3>, rgb 1 }\n"
+        "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { scattering { 1, 2 } "
+        "absorption 0.5 density { spherical } } } }\n";
+    const char *loose = LIT_SPHERE_CAMERA
+        "background { rgb <0.2, 0.3, 0.4> }\nlight_source { <-3, 3, -3>, rgb 1 }\n"
+        "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { scattering { 1, 2 } "
+        "absorption 0.5 density { spherical } majorant 2500 } } }\n";
+    Knobs k = {64, true};
+    Frame f[3], g = render_with(tight, INTEGRATOR_MIS, &k, 42);
+    estimators_agree(loose, &k, false, f);
+    agree_within(&f[0], "mis with majorant 1000x", &g, "mis with a tight majorant");
+    double nulls = (double)f[0].stats.null_collisions, reals = (double)f[0].stats.real_collisions;
+    assert_true(nulls > 100 * reals); /* it really was that loose */
+    frame_free(&g);
+    frames_free(f);
+}
+
+/* Henyey-Greenstein g = +-0.999 in a white furnace: albedo one, lit by a uniform background of
+ * radiance 1, so every pixel is 1 for any phase function. Next-event estimation alone fails here
+ * by construction (the paper's point): a light sample lands in the phase function's lobe of
+ * about 1e-6 sr almost never, so its mean is heavy-tailed (measured: 0.47, 1.30, 0.77 at 128,
+ * 1024, 8192 spp, rel_stderr above 1). It must stay finite; mis and uni must be exact. */
+static void henyey_greenstein_extremes(void **state)
+{
+    (void)state;
+    Knobs k = {256, false};
+    const double one[3] = {1, 1, 1};
+    closed_form_but(FURNACE_SPHERE("scattering { 5, 2 eccentricity 0.999 }"), &k, one,
+                    INTEGRATOR_NEE);
+    closed_form_but(FURNACE_SPHERE("scattering { 5, 2 eccentricity -0.999 }"), &k, one,
+                    INTEGRATOR_NEE);
+}
+
+/* A spherical light of radius 1e-4, outside the medium and inside it. Unidirectional sampling
+ * cannot find it (a hit has probability about 1e-9 per path) and returns the rest of the light
+ * only; mis and nee must agree, uni must stay finite. */
+static void tiny_spherical_light(void **state)
+{
+    (void)state;
+    Knobs k = {128, false};
+    const char *outside = LIT_SPHERE_CAMERA
+        "sphere { <-2, 1.5, -1>, 1e-4 pigment { rgb 1 } finish { emission 3e8 diffuse 0 } }\n"
+        "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { scattering { 5, 1.5 "
+        "eccentricity 0.5 } absorption 0.2 } } }\n";
+    const char *inside = LIT_SPHERE_CAMERA
+        "sphere { <0.3, 0.2, 0>, 1e-4 pigment { rgb 1 } finish { emission 3e7 diffuse 0 } }\n"
+        "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { scattering { 5, 1.5 "
+        "eccentricity 0.5 } absorption 0.2 } } }\n";
+    Frame f[3];
+    estimators_agree(outside, &k, true, f);
+    double se, m = frame_mean(&f[0], 0, &se);
+    assert_true(m > 10 * se); /* the light does reach the image */
+    frames_free(f);
+    estimators_agree(inside, &k, true, f);
+    m = frame_mean(&f[0], 0, &se);
+    assert_true(m > 10 * se);
+    frames_free(f);
+}
+
+/* sigma_t 100 in red, 1 in green, 0.01 in blue: Beer's law per channel through a slab, and a
+ * chromatic scattering cloud where the hero channel's choices must serve all three. */
+static void chromatic_extremes(void **state)
+{
+    (void)state;
+    Knobs k = {1200, false};
+    const double want[3] = {exp(-100), exp(-1), exp(-0.01)};
+    closed_form(SLAB_CAMERA "background { rgb 1 }\n" SLAB(1, 2, "absorption <100, 1, 0.01>"), &k,
+                want);
+    k.spp = 64;
+    Frame f[3];
+    estimators_agree(LIT_SPHERE_CAMERA "background { rgb <0.2, 0.3, 0.4> }\n"
+                                       "light_source { <-3, 3, -3>, rgb 1 }\n"
+                                       "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { "
+                                       "scattering { 5, <100, 1, 0.01> eccentricity 0.3 } } } }\n",
+                     &k, false, f);
+    frames_free(f);
+}
+
+/* The camera inside a scattering medium, and a point light inside one. */
+static void camera_and_light_inside_a_medium(void **state)
+{
+    (void)state;
+    Knobs k = {128, false};
+    Frame f[3];
+    estimators_agree("camera { location <0.1, 0, -0.2> look_at <0, 0, 1> angle 70 }\n"
+                     "background { rgb <0.5, 0.6, 0.8> }\n"
+                     "light_source { <1.5, 2, -1>, rgb 1 }\n"
+                     "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { "
+                     "scattering { 5, 1.2 eccentricity 0.6 } absorption 0.3 } } }\n",
+                     &k, false, f);
+    frames_free(f);
+    estimators_agree(LIT_SPHERE_CAMERA "background { rgb 0.1 }\n"
+                                       "light_source { <0.2, 0.3, -0.1>, rgb 1 }\n"
+                                       "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { "
+                                       "scattering { 1, 1.5 } absorption 0.2 } } }\n",
+                     &k, false, f);
+    frames_free(f);
+}
+
+/* Overlapping slabs and one nested inside another: optical depths add where media overlap. */
+static void nested_and_overlapping_media(void **state)
+{
+    (void)state;
+    Knobs k = {2400, false};
+    double tau = 0.2 * 2 + 0.4 * 2 + 1.0 * 0.3;
+    const double want[3] = {exp(-tau), exp(-tau), exp(-tau)};
+    closed_form(SLAB_CAMERA "background { rgb 1 }\n" SLAB(1, 3, "absorption 0.2")
+                    SLAB(2, 4, "absorption 0.4") SLAB(2.5, 2.8, "absorption 1"),
+                &k, want);
+    k.spp = 64;
+    Frame f[3];
+    estimators_agree(LIT_SPHERE_CAMERA "background { rgb <0.2, 0.3, 0.4> }\n"
+                                       "light_source { <-3, 3, -3>, rgb 1 }\n"
+                                       "sphere { <-0.4, 0, 0>, 0.8 pigment { rgbt 1 } hollow "
+                                       "interior { media { scattering { 1, 2 } } } }\n"
+                                       "sphere { <0.4, 0, 0>, 0.8 pigment { rgbt 1 } hollow "
+                                       "interior { media { scattering { 5, <0.5, 1, 2> "
+                                       "eccentricity 0.7 } absorption 0.3 } } }\n"
+                                       "sphere { <0.4, 0, 0>, 0.3 pigment { rgbt 1 } hollow "
+                                       "interior { media { absorption 3 } } }\n",
+                     &k, false, f);
+    frames_free(f);
+}
+
+/* A box of medium standing on a diffuse floor, their faces touching. */
+static void medium_touching_a_surface(void **state)
+{
+    (void)state;
+    Knobs k = {128, false};
+    Frame f[3];
+    estimators_agree("camera { location <0, 1, -4> look_at <0, -0.5, 0> angle 50 }\n"
+                     "background { rgb <0.2, 0.3, 0.4> }\n"
+                     "light_source { <-3, 4, -3>, rgb 1 }\n"
+                     "plane { y, -1 pigment { rgb 0.7 } }\n"
+                     "box { <-1, -1, -1>, <1, 0.5, 1> pigment { rgbt 1 } hollow interior { media "
+                     "{ scattering { 1, 1.5 } absorption 0.2 } } }\n",
+                     &k, false, f);
+    frames_free(f);
+}
+
+/* The same scene at 1e-3 and 1e4 units, densities divided by the scale: lit by the background
+ * and a spherical light (radiance does not change with scale), the image must not either. */
+static void scene_scale_does_not_matter(void **state)
+{
+    (void)state;
+    Knobs k = {128, false};
+    const double scales[3] = {1, 1e-3, 1e4};
+    Frame f[3][3];
+    for (int s = 0; s < 3; s++) {
+        double x = scales[s];
+        char text[1024];
+        snprintf(text, sizeof text,
+                 "camera { location <0, 0, %.17g> look_at 0 angle 40 }\n"
+                 "background { rgb <0.2, 0.3, 0.4> }\n"
+                 "sphere { <%.17g, %.17g, %.17g>, %.17g pigment { rgb 1 } finish { emission 20 "
+                 "diffuse 0 } }\n"
+                 "sphere { 0, %.17g pigment { rgbt 1 } hollow interior { media { scattering { 5, "
+                 "%.17g eccentricity 0.5 } absorption %.17g } } }\n",
+                 -3.5 * x, -1.5 * x, 1.5 * x, -1 * x, 0.3 * x, x, 2 / x, 0.3 / x);
+        estimators_agree(text, &k, false, f[s]);
+    }
+    for (int s = 1; s < 3; s++)
+        agree_within(&f[s][0], s == 1 ? "mis at scale 1e-3" : "mis at scale 1e4", &f[0][0],
+                     "mis at scale 1");
+    for (int s = 0; s < 3; s++)
+        frames_free(f[s]);
+}
+
+/* Albedo zero (a pure absorber, Beer's law) and albedo one (a white furnace). */
+static void albedo_zero_and_one(void **state)
+{
+    (void)state;
+    Knobs k = {1200, false};
+    const double want[3] = {exp(-1), exp(-1), exp(-1)};
+    closed_form(SLAB_CAMERA "background { rgb 1 }\n" SLAB(1, 2, "scattering { 1, 0 } absorption 1"),
+                &k, want);
+    k.spp = 640;
+    const double one[3] = {1, 1, 1};
+    closed_form(FURNACE_SPHERE("scattering { 1, 3 }"), &k, one);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(extremely_dense),
+        cmocka_unit_test(extremely_thin),
+        cmocka_unit_test(majorant_far_above_the_density),
+        cmocka_unit_test(henyey_greenstein_extremes),
+        cmocka_unit_test(tiny_spherical_light),
+        cmocka_unit_test(chromatic_extremes),
+        cmocka_unit_test(camera_and_light_inside_a_medium),
+        cmocka_unit_test(nested_and_overlapping_media),
+        cmocka_unit_test(medium_touching_a_surface),
+        cmocka_unit_test(scene_scale_does_not_matter),
+        cmocka_unit_test(albedo_zero_and_one),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

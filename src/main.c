@@ -35,7 +35,7 @@ static void usage(FILE *out)
           "  -s N, --spp N      samples per pixel (default 64)\n"
           "  --time SECONDS     stop after the pass that reaches this time (whichever of\n"
           "                     --spp and --time comes first)\n"
-          "  --integrator I     mis (default), uni, nee or single\n"
+          "  --integrator I     mis (default), uni, nee, single or dirmis\n"
           "  --max-depth N      scattering vertices per path at most (default 256)\n"
           "  --majorant M       grid (default: per-cell bounds of heterogeneous media) or\n"
           "                     constant (one bound per medium)\n"
@@ -170,13 +170,12 @@ static int parse_args(int argc, char **argv, Options *o)
                 o->exposure = v;
             i++;
         } else if (!strcmp(a, "--integrator")) {
-            static const char *const names[] = {"mis", "uni", "nee", "single"};
             int found = -1;
-            for (int k = 0; k < 4 && value; k++)
-                if (!strcmp(value, names[k]))
+            for (int k = 0; k < INTEGRATOR_COUNT && value; k++)
+                if (!strcmp(value, integrator_name((Integrator)k)))
                     found = k;
             if (found < 0)
-                return bad_usage("--integrator takes mis, uni, nee or single, not '%s'",
+                return bad_usage("--integrator takes mis, uni, nee, single or dirmis, not '%s'",
                                  value ? value : "");
             o->render.integrator = (Integrator)found;
             i++;

@@ -36,7 +36,7 @@ enum {
 
 const char *integrator_name(Integrator i)
 {
-    static const char *const names[] = {"mis", "uni", "nee", "single"};
+    static const char *const names[INTEGRATOR_COUNT] = {"mis", "uni", "nee", "single", "dirmis"};
     return names[i];
 }
 
@@ -161,6 +161,7 @@ static double null_coefficient(const Coeffs *k, double maj, int j)
     return fmax(0.0, maj - k->sigma_a.v[j] - k->sigma_sx.v[j]);
 }
 
+/* (named for the probability it sets; divide by maj for the probability itself) */
 static double null_probability(const Coeffs *k, double maj, int j)
 {
     return fmax(0.0, maj - k->sigma_a.v[j] - k->sigma_s.v[j]);
@@ -281,6 +282,17 @@ static void ratio_track(const Ctx *c, const ActiveMedia *am, Ray ray, double t_e
             for (int j = 0; j < 3; j++)
                 T.v[j] = exp(-(od.v[j] + maj.v[j] * dt));
             double q = T.v[hero] * sm_h;
+            if (c->integrator == INTEGRATOR_DIRMIS) {
+                /* delta tracking: ratio tracking that ends at a real collision, the choice
+                 * folded into q (next_event ignores a and b: directional MIS has no distance
+                 * pdfs) */
+                double P_null = null_probability(&k, sm_h, hero) / sm_h;
+                if (!(sampler_next(c->s) < P_null)) {
+                    sr->tr = col_all(0);
+                    return;
+                }
+                q *= P_null;
+            }
             for (int j = 0; j < 3; j++) {
                 double sn = null_coefficient(&k, maj.v[j], j),
                        sn_p = null_probability(&k, maj.v[j], j);
@@ -370,7 +382,8 @@ typedef struct Path {
  * single (POV-Ray scatters light from its lights only). POV lights come first in the list. */
 static int light_candidates(const Ctx *c)
 {
-    if (c->integrator == INTEGRATOR_MIS || c->integrator == INTEGRATOR_NEE)
+    if (c->integrator == INTEGRATOR_MIS || c->integrator == INTEGRATOR_NEE ||
+        c->integrator == INTEGRATOR_DIRMIS)
         return c->w->n_lights;
     return c->w->scene->n_lights;
 }
@@ -434,9 +447,10 @@ static void next_event(const Ctx *c, Path *p, const Vertex *v)
     double chosen = v->in_medium ? 1.0 : v->choose_surface;
     bool uni_partner = !ls.delta && c->integrator != INTEGRATOR_NEE;
     Col denom;
+    bool directional = c->integrator == INTEGRATOR_DIRMIS; /* Kutz 2017: direction pdfs only */
     for (int j = 0; j < 3; j++) {
-        double A = sr.a.v[j] * p->r_u.v[j] * chosen * P_L * ls.pdf;
-        double B = uni_partner ? sr.b.v[j] * p->r_u.v[j] * p_v : 0;
+        double A = (directional ? 1 : sr.a.v[j]) * p->r_u.v[j] * chosen * P_L * ls.pdf;
+        double B = uni_partner ? (directional ? 1 : sr.b.v[j]) * p->r_u.v[j] * p_v : 0;
         denom.v[j] = A + B;
     }
     double d = avg(denom);
@@ -596,7 +610,9 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
                 double sn_p = null_probability(&k, maj.v[j], j);
                 p->beta.v[j] = finite_or_zero(p->beta.v[j] * T.v[j] * sn / q);
                 p->r_u.v[j] = finite_or_zero(p->r_u.v[j] * T.v[j] * sn_p / q);
-                p->r_l.v[j] = finite_or_zero(p->r_l.v[j] * T.v[j] * maj.v[j] / q);
+                /* dirmis: r_l follows r_u, so that r_l / r_u stays chosen / p_dir */
+                double l_rate = c->integrator == INTEGRATOR_DIRMIS ? sn_p : maj.v[j];
+                p->r_l.v[j] = finite_or_zero(p->r_l.v[j] * T.v[j] * l_rate / q);
             }
             if (col_zero(p->beta))
                 return FLIGHT_PATH_ENDS;
@@ -650,7 +666,8 @@ static Col radiance(const Ctx *c, Ray ray)
             Col pass = pass_colour(&pc);
             for (int j = 0; j < 3; j++) {
                 p.beta.v[j] *= pass.v[j] / P;
-                p.r_l.v[j] /= P; /* NEE passes without choosing */
+                if (c->integrator != INTEGRATOR_DIRMIS)
+                    p.r_l.v[j] /= P; /* NEE passes without choosing */
             }
             if (col_zero(p.beta))
                 return p.L;

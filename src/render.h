@@ -9,11 +9,15 @@
 #include "scene.h"
 
 typedef enum Integrator {
-    INTEGRATOR_MIS,   /* unidirectional + next-event estimation, balance heuristic */
-    INTEGRATOR_UNI,   /* unidirectional only: delta tracking, emitters found by hitting them */
-    INTEGRATOR_NEE,   /* next-event estimation only: ratio tracking on shadow rays */
-    INTEGRATOR_SINGLE /* at most one real scattering vertex: what POV-Ray computes */
+    INTEGRATOR_MIS,    /* unidirectional + next-event estimation, balance heuristic */
+    INTEGRATOR_UNI,    /* unidirectional only: delta tracking, emitters found by hitting them */
+    INTEGRATOR_NEE,    /* next-event estimation only: ratio tracking on shadow rays */
+    INTEGRATOR_SINGLE, /* at most one real scattering vertex: what POV-Ray computes */
+    INTEGRATOR_DIRMIS  /* phase and light sampling by MIS on direction pdfs only, delta tracking
+                          on shadow rays (Kutz et al. 2017): the paper's comparison column */
 } Integrator;
+
+#define INTEGRATOR_COUNT 5
 
 /* What one finished pass leaves, for a caller watching convergence (--report-every,
  * --reference). Valid only during the call. */

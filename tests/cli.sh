@@ -84,7 +84,7 @@ t "the default output is the scene's name with .png" 0 "$NULLRAY" good.nsc -W 4 
 [ -s good.png ] || { echo "FAIL: good.png not written"; fail=1; }
 rm -f tiny.exr good.png
 t "unknown integrator" 2 "$NULLRAY" good.nsc --integrator fancy
-has cli.err "--integrator takes mis, uni, nee or single, not 'fancy'"
+has cli.err "--integrator takes mis, uni, nee, single or dirmis, not 'fancy'"
 t "compare needs two images" 2 "$NULLRAY" compare only-one.exr
 t "compare of a missing file" 2 "$NULLRAY" compare missing-a.exr missing-b.exr
 mkdir -p blocked.png

@@ -75,20 +75,24 @@ static void emission_closed_forms(void **state)
 
 /* A medium that scatters without absorbing, lit by a uniform background of radiance 1,
  * returns 1 in every direction: any estimator that loses or adds energy shows here. */
+static void furnace_scene_with(const char *text, Integrator integ)
+{
+    Frame f = render_text(text, 24, 24, 256, integ, 2, 10 + (uint64_t)integ);
+    for (int k = 0; k < 3; k++) {
+        double se, m = frame_mean(&f, k, &se);
+        if (!(fabs(m - 1) <= 3 * se)) {
+            print_error("%s, channel %d: %.5f, standard error %.5f\n", integrator_name(integ), k, m,
+                        se);
+            fail();
+        }
+    }
+    frame_free(&f);
+}
+
 static void furnace_scene(const char *text)
 {
-    for (int integ = INTEGRATOR_MIS; integ <= INTEGRATOR_NEE; integ++) {
-        Frame f = render_text(text, 24, 24, 256, (Integrator)integ, 2, 10 + (uint64_t)integ);
-        for (int k = 0; k < 3; k++) {
-            double se, m = frame_mean(&f, k, &se);
-            if (!(fabs(m - 1) <= 3 * se)) {
-                print_error("%s, channel %d: %.5f, standard error %.5f\n",
-                            integrator_name((Integrator)integ), k, m, se);
-                fail();
-            }
-        }
-        frame_free(&f);
-    }
+    for (int integ = INTEGRATOR_MIS; integ <= INTEGRATOR_NEE; integ++)
+        furnace_scene_with(text, (Integrator)integ);
 }
 
 static void furnace(const char *medium)
@@ -615,6 +619,43 @@ static void relative_stderr_predicts_the_measured_error(void **state)
     frame_free(&t);
 }
 
+/* Directional MIS against mis: a white furnace (albedo one, HG 0.9, light only from the
+ * background, so every pixel is 1) and the chromatic heterogeneous cloud with a point light and
+ * the background; means over the cloud within 4 standard errors. */
+static void directional_mis_agrees(void **state)
+{
+    (void)state;
+    furnace_scene_with("camera { location <0, 0, -4> look_at 0 angle 40 }\nbackground { rgb 1 }\n"
+                       "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { scattering { 5, "
+                       "<1, 2, 4> eccentricity 0.9 } density { spherical } } } }\n",
+                       INTEGRATOR_DIRMIS);
+    const char *scene =
+        "camera { location <0, 0, -3.5> look_at 0 angle 40 }\n"
+        "background { rgb <0.2, 0.3, 0.5> }\n"
+        "light_source { <-2, 3, -2>, rgb <0.4, 0.3, 0.2> }\n"
+        "sphere { <1.5, 1.2, -0.5>, 0.3 pigment { rgb 1 } finish { emission 3 diffuse 0 } }\n"
+        "plane { y, -1 pigment { rgb 0.5 } }\n"
+        "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
+        "  scattering { 5, <8, 3, 0.5> eccentricity 0.6 } absorption <0.5, 1, 1.5>\n"
+        "  density { function { 0.6 + 0.4 * max(0, 1 - (x*x + y*y + z*z)) } } } } }\n";
+    /* one majorant for the whole cloud: null coefficients above 1, where a delta-tracking
+     * shadow ray that confuses the null coefficient with its probability is biased */
+    constant_majorant = true;
+    Frame m = render_text(scene, 24, 24, 256, INTEGRATOR_MIS, 2, 300);
+    Frame d = render_text(scene, 24, 24, 256, INTEGRATOR_DIRMIS, 2, 301);
+    constant_majorant = false;
+    for (int k = 0; k < 3; k++) { /* the cloud's square, where the estimators differ */
+        double sm, vm = region_mean(&m, 6, 6, 18, 18, k, &sm);
+        double sd, vd = region_mean(&d, 6, 6, 18, 18, k, &sd);
+        if (!(fabs(vd - vm) <= 4 * sqrt(sm * sm + sd * sd))) {
+            print_error("channel %d: dirmis %.5f vs mis %.5f\n", k, vd, vm);
+            fail();
+        }
+    }
+    frame_free(&m);
+    frame_free(&d);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -638,6 +679,7 @@ int main(void)
         cmocka_unit_test(single_scattering_matches_mis_at_depth_one),
         cmocka_unit_test(same_seed_same_image_for_any_thread_count),
         cmocka_unit_test(relative_stderr_predicts_the_measured_error),
+        cmocka_unit_test(directional_mis_agrees),
     };
     return cmocka_run_group_tests_name("render", tests, NULL, NULL);
 }

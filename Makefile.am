@@ -176,6 +176,11 @@ EXTRA_DIST = \
 	bench/procedural_cloud.nsc \
 	bench/procedural_cloud.sh \
 	bench/grid_vs_constant.sh \
+	bench/paper-table \
+	bench/paper_cloud.nsc.in \
+	bench/refs \
+	bench/scaling \
+	bench/RESULTS.md \
 	bootstrap \
 	.ci/run \
 	README.md
@@ -186,4 +191,9 @@ bench: nullray$(EXEEXT)
 	$(SHELL) $(srcdir)/bench/homogeneous_cloud.sh ./nullray$(EXEEXT)
 	$(SHELL) $(srcdir)/bench/procedural_cloud.sh ./nullray$(EXEEXT)
 	$(SHELL) $(srcdir)/bench/grid_vs_constant.sh ./nullray$(EXEEXT)
-.PHONY: bench
+	$(SHELL) $(srcdir)/bench/scaling ./nullray$(EXEEXT)
+
+# The paper's comparison (about 10 minutes on 2 cores with its cached references).
+paper-table: nullray$(EXEEXT)
+	$(SHELL) $(srcdir)/bench/paper-table ./nullray$(EXEEXT)
+.PHONY: bench paper-table

@@ -161,7 +161,7 @@ static double null_coefficient(const Coeffs *k, double maj, int j)
     return fmax(0.0, maj - k->sigma_a.v[j] - k->sigma_sx.v[j]);
 }
 
-/* (named for the probability it sets; divide by maj for the probability itself) */
+/* Not a probability itself: the coefficient that sets it; divided by maj it is the chance. */
 static double null_probability(const Coeffs *k, double maj, int j)
 {
     return fmax(0.0, maj - k->sigma_a.v[j] - k->sigma_s.v[j]);
@@ -794,15 +794,22 @@ static void show_progress(const Job *job)
 /* The image's relative standard error: sqrt(mean variance of the pixel means) over the mean
  * value, each pixel's variance from its own samples. 0 for a black image; meaningless (and
  * never used) below two passes. Also gives the mean variance, for LTUV. */
+/* The variance of a pixel channel's mean of n samples: the unbiased sample variance over n. */
+static double variance_of_mean(double sum, double sum2, int n)
+{
+    if (n < 2)
+        return 0;
+    double mean = sum / n;
+    return fmax((sum2 / n - mean * mean) * n / (n - 1), 0.0) / n;
+}
+
 static double relative_stderr(const double *sum, const double *sum2, size_t n, int pass,
                               double *mean_variance)
 {
     double total = 0, var_sum = 0;
     for (size_t i = 0; i < n && pass > 1; i++) {
-        double mean = sum[i] / pass;
-        double var = (sum2[i] / pass - mean * mean) * pass / (pass - 1);
-        total += mean;
-        var_sum += fmax(var, 0.0) / pass;
+        total += sum[i] / pass;
+        var_sum += variance_of_mean(sum[i], sum2[i], pass);
     }
     *mean_variance = n ? var_sum / (double)n : 0;
     return total > 0 ? sqrt(*mean_variance) / (total / (double)n) : 0;
@@ -956,10 +963,8 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
     for (size_t i = 0; i < n_pix * 3; i++) {
         double mean = pass > 0 ? job.sum[i] / pass : 0;
         rgb[i] = (float)mean;
-        if (variance) {
-            double var = pass > 1 ? (job.sum2[i] / pass - mean * mean) * pass / (pass - 1) : 0;
-            variance[i] = (float)(fmax(var, 0.0) / (pass > 0 ? pass : 1));
-        }
+        if (variance)
+            variance[i] = (float)variance_of_mean(job.sum[i], job.sum2[i], pass);
     }
     free(job.sum), free(job.sum2), free(job.counters), free(tid), free(wk);
     world_free(w);

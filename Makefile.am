@@ -180,6 +180,7 @@ EXTRA_DIST = \
 	bench/paper_cloud.nsc.in \
 	bench/refs \
 	bench/scaling \
+	bench/vs-povray \
 	bench/RESULTS.md \
 	bootstrap \
 	.ci/run \
@@ -196,4 +197,7 @@ bench: nullray$(EXEEXT)
 # The paper's comparison (about 10 minutes on 2 cores with its cached references).
 paper-table: nullray$(EXEEXT)
 	$(SHELL) $(srcdir)/bench/paper-table ./nullray$(EXEEXT)
-.PHONY: bench paper-table
+# Time to 1 % relative RMSE against POV-Ray (several minutes; needs povray).
+vs-povray: nullray$(EXEEXT)
+	$(SHELL) $(srcdir)/bench/vs-povray ./nullray$(EXEEXT)
+.PHONY: bench paper-table vs-povray

@@ -133,3 +133,85 @@ double light_pdf(const RenderLight *l, Vec3 x, Vec3 wi)
     }
     return 0;
 }
+
+/* ---- equiangular sampling ---- */
+
+bool light_has_position(const RenderLight *l)
+{
+    return l->type == LIGHTTYPE_POV && !l->pov->parallel &&
+           (l->pov->kind == LIGHT_POINT || l->pov->kind == LIGHT_SPOT);
+}
+
+/* Narrows [*t0, *t1] to where the ray (o, d) is inside the convex cone at apex p with unit
+ * axis a and half-angle cos_f: solving (x - p).a >= cos_f |x - p| for x = o + t d. The cone
+ * meets the line in one interval (it is convex); the roots of the squared inequality bound it,
+ * and which side is inside is read from a point, so no case analysis of signs is needed.
+ * Returns false when the ray misses the cone. */
+static bool clip_to_cone(Vec3 o, Vec3 d, Vec3 p, Vec3 a, double cos_f, double *t0, double *t1)
+{
+    Vec3 q = v3_sub(o, p);
+    double qa = v3_dot(q, a), da = v3_dot(d, a), c2 = cos_f * cos_f;
+    double A = da * da - c2, B = 2 * (qa * da - c2 * v3_dot(q, d)), C = qa * qa - c2 * v3_dot(q, q);
+    double disc = B * B - 4 * A * C;
+    if (!(disc > 0) || !(fabs(A) > 1e-12))
+        return true; /* tangent or parallel to the surface: keep all (a superset is valid) */
+    double s = sqrt(disc), r0 = (-B - s) / (2 * A), r1 = (-B + s) / (2 * A);
+    if (r0 > r1) {
+        double t = r0;
+        r0 = r1, r1 = t;
+    }
+    /* the candidate pieces of the line, each tested at an inner point */
+    double lo[3] = {-INFINITY, r0, r1}, hi[3] = {r0, r1, INFINITY};
+    for (int i = 0; i < 3; i++) {
+        double t = isinf(lo[i])   ? hi[i] - 1 - fabs(hi[i])
+                   : isinf(hi[i]) ? lo[i] + 1 + fabs(lo[i])
+                                  : 0.5 * (lo[i] + hi[i]);
+        Vec3 x = v3_sub(v3_add(o, v3_scale(d, t)), p);
+        double along = v3_dot(x, a);
+        if (along > 0 && along * along >= c2 * v3_dot(x, x)) {
+            /* widen by a relative margin against rounding in the roots */
+            double pad = 1e-9 * (1 + fabs(lo[i]) + fabs(hi[i]));
+            *t0 = fmax(*t0, lo[i] - pad);
+            *t1 = fmin(*t1, hi[i] + pad);
+            return *t0 < *t1;
+        }
+    }
+    return false;
+}
+
+bool equiangular_setup(const RenderLight *l, Vec3 o, Vec3 d, double t_end, Equiangular *e)
+{
+    const Light *p = l->pov;
+    double t0 = 0, t1 = t_end;
+    if (p->kind == LIGHT_SPOT && p->falloff < 89.9) {
+        Vec3 axis = v3_normalize(v3_sub(p->point_at, p->position));
+        if (!clip_to_cone(o, d, p->position, axis, cos(p->falloff * M_PI / 180), &t0, &t1))
+            return false;
+    }
+    Vec3 to = v3_sub(p->position, o);
+    e->foot = v3_dot(to, d);
+    double h2 = v3_dot(to, to) - e->foot * e->foot;
+    e->height = sqrt(fmax(0.0, h2));
+    /* on the ray's line the density is a delta: leave it to free-flight sampling */
+    if (!(e->height > 1e-9 * (fabs(e->foot) + v3_length(to))))
+        return false;
+    e->theta_a = atan2(t0 - e->foot, e->height);
+    e->theta_b = isinf(t1) ? M_PI / 2 : atan2(t1 - e->foot, e->height);
+    return e->theta_b > e->theta_a;
+}
+
+double equiangular_sample(const Equiangular *e, double u, double *pdf)
+{
+    double theta = e->theta_a + u * (e->theta_b - e->theta_a);
+    double c = cos(theta);
+    *pdf = c * c / ((e->theta_b - e->theta_a) * e->height); /* h / (dtheta (h^2 + s^2)) */
+    return e->foot + e->height * tan(theta);
+}
+
+double equiangular_pdf(const Equiangular *e, double t)
+{
+    double s = t - e->foot, theta = atan2(s, e->height);
+    if (theta < e->theta_a || theta > e->theta_b)
+        return 0;
+    return e->height / ((e->theta_b - e->theta_a) * (e->height * e->height + s * s));
+}

@@ -41,4 +41,22 @@ bool light_sample(const RenderLight *l, Vec3 x, double u1, double u2, LightSampl
  * and directions that miss). */
 double light_pdf(const RenderLight *l, Vec3 x, Vec3 wi);
 
+/* Equiangular sampling (Kulla and Fajardo 2012): a distance t on a ray's interval (0, t_end)
+ * with density proportional to 1 / |x(t) - light|^2, for lights at a point (POV-Ray point and
+ * spot lights). A spotlight's interval is first clipped to its falloff cone, outside which it
+ * gives no light; the clip may keep more, never less. */
+typedef struct Equiangular {
+    double foot;             /* t of the ray point nearest the light */
+    double height;           /* that point's distance from the light */
+    double theta_a, theta_b; /* the angles, seen from the light, of the interval's ends */
+} Equiangular;
+
+/* Whether equiangular sampling applies to this light at all. */
+bool light_has_position(const RenderLight *l);
+/* false when it does not apply to this ray: the light on the ray's line, or its cone missed. */
+bool equiangular_setup(const RenderLight *l, Vec3 o, Vec3 d, double t_end, Equiangular *e);
+double equiangular_sample(const Equiangular *e, double u, double *pdf);
+/* The density of equiangular_sample at t; 0 outside the (clipped) interval. */
+double equiangular_pdf(const Equiangular *e, double t);
+
 #endif

@@ -39,6 +39,8 @@ static void usage(FILE *out)
           "  --max-depth N      scattering vertices per path at most (default 256)\n"
           "  --majorant M       grid (default: per-cell bounds of heterogeneous media) or\n"
           "                     constant (one bound per medium)\n"
+          "  --no-equiangular   place scattering vertices by free flight only, not also\n"
+          "                     toward point and spot lights (mis, nee, single)\n"
           "  --seed N           random seed (default 0); same seed, same image\n"
           "  --threads N        worker threads (default: all cores)\n"
           "  --exposure E       PNG only: scale by 2^E before the sRGB curve (default 0)\n"
@@ -191,6 +193,8 @@ static int parse_args(int argc, char **argv, Options *o)
             i++;
         } else if (!strcmp(a, "--stats")) {
             o->stats = 1;
+        } else if (!strcmp(a, "--no-equiangular")) {
+            o->render.no_equiangular = true;
         } else if (!strcmp(a, "-W") || !strcmp(a, "--width") || !strcmp(a, "-H") ||
                    !strcmp(a, "--height")) {
             int *dst = (a[1] == 'W' || a[2] == 'w') ? &o->width : &o->height;

@@ -53,6 +53,9 @@ typedef struct Ctx {
     Integrator integrator;
     int max_depth;
     bool use_grids;
+    bool closed_forms;      /* homogeneous media in closed form (all but dirmis) */
+    int n_equi;             /* lights the equiangular technique samples; 0 = off */
+    const int *equi_lights; /* their indices in w->lights */
     Counters *count;
     Sampler *s;
 } Ctx;
@@ -232,6 +235,35 @@ static bool phase_pick(const ActiveMedia *am, Vec3 x, Vec3 d, const Ctx *c, Vec3
     return true;
 }
 
+/* ---- closed forms in homogeneous media ---- */
+
+/* exp(-sigma t), and 1 for sigma 0 even at t = infinity (never 0 * inf) */
+static double transmit(double sigma, double t)
+{
+    return sigma > 0 ? exp(-sigma * t) : 1.0;
+}
+
+/* Media whose coefficients are the same all along an interval need no tracking: their
+ * transmittance is exp(-sigma_t t) exactly (ns-mis-design 1.1). In closed form the NEE and
+ * equiangular techniques make no null vertices there (pdf 1) and free flight samples only
+ * scattering, at rate sigma_s (absorption is a weight), so neither returns the binary
+ * estimates of tracking against a majorant equal to sigma_t. A medium that names its own
+ * majorant asks to be tracked against it, and dirmis delta-tracks by definition. */
+static bool closed_form(const Ctx *c, const ActiveMedia *am)
+{
+    if (!c->closed_forms)
+        return false;
+    for (int i = 0; i < am->n; i++)
+        if (!am->m[i]->homogeneous || am->m[i]->media->majorant > 0)
+            return false;
+    return true;
+}
+
+static double extinction_of(const Coeffs *k, int j)
+{
+    return k->sigma_a.v[j] + k->sigma_sx.v[j];
+}
+
 /* The majorant segments of a stretch of ray: the medium's grid when it is alone there and has
  * one, else the constant sum of the media's majorants. */
 static void walk_start(const Ctx *c, MajorantWalk *w, const ActiveMedia *am, const Ray *ray,
@@ -250,6 +282,14 @@ typedef struct ShadowResult {
 static void ratio_track(const Ctx *c, const ActiveMedia *am, Ray ray, double t_end, int hero,
                         ShadowResult *sr)
 {
+    if (closed_form(c, am)) { /* a (NEE's pdf) is 1; b is free flight's chance to pass */
+        Coeffs k = coefficients(c, am, ray.o, &am->majorant);
+        for (int j = 0; j < 3; j++) {
+            sr->tr.v[j] *= transmit(extinction_of(&k, j), t_end);
+            sr->b.v[j] *= transmit(k.sigma_s.v[j], t_end);
+        }
+        return;
+    }
     MajorantWalk walk;
     walk_start(c, &walk, am, &ray, t_end);
     /* Optical depths since the last tentative collision: one exponential per collision, not
@@ -388,12 +428,26 @@ static int light_candidates(const Ctx *c)
     return c->w->scene->n_lights;
 }
 
+/* The interval of one free flight, with what the equiangular technique needs to weigh the
+ * flight's own scattering vertex against it: the ratio p_E/q of the path so far, with the
+ * interval's null vertices as ratio tracking would have made them (ns-mis-design 1.5 applied
+ * to a second distance-sampling technique). */
+typedef struct Flight {
+    Vec3 o, d;
+    double t_end;
+    bool equiangular; /* the technique runs on this interval */
+    Col r_chain;      /* r_u before the interval times p_E/q of its null vertices so far */
+    double t;         /* at the flight's real vertex: its distance */
+    Col r_e;          /* at that vertex: p_E/q but for the distance pdf, which is the light's */
+} Flight;
+
 /* A vertex for NEE: in a medium (phase) or on a surface (diffuse). */
 typedef struct Vertex {
     Vec3 x, d; /* position and the path's direction arriving there */
     bool in_medium;
     const ActiveMedia *am; /* in_medium */
     const Coeffs *k;
+    const Flight *fl;      /* medium: the flight that made it, when equiangular ran there */
     Vec3 n;                /* surface: normal on the arriving side */
     Col albedo;            /* surface: rgb * diffuse * opacity */
     double choose_surface; /* surface: probability the opaque lobe was chosen (1 - pass) */
@@ -411,6 +465,21 @@ static double vertex_eval(const Ctx *c, const Vertex *v, Vec3 wi, Col *f)
     for (int j = 0; j < 3; j++)
         f->v[j] = v->albedo.v[j] / M_PI * cos_t;
     return v->choose_surface * cos_t / M_PI;
+}
+
+/* Lights the equiangular technique can aim at: at a point, and lighting media. */
+static bool equiangular_light(const RenderLight *l)
+{
+    return light_has_position(l) && l->lights_media && l->casts_shadows;
+}
+
+/* p_E of distance t on the interval for light l, over the choice of the light. */
+static double equiangular_density(const Ctx *c, const RenderLight *l, const Flight *fl)
+{
+    Equiangular eq;
+    if (!equiangular_light(l) || !equiangular_setup(l, fl->o, fl->d, fl->t_end, &eq))
+        return 0;
+    return equiangular_pdf(&eq, fl->t) / c->n_equi;
 }
 
 /* (D13): light sampled from the vertex, weighted against the unidirectional technique. */
@@ -448,10 +517,13 @@ static void next_event(const Ctx *c, Path *p, const Vertex *v)
     bool uni_partner = !ls.delta && c->integrator != INTEGRATOR_NEE;
     Col denom;
     bool directional = c->integrator == INTEGRATOR_DIRMIS; /* Kutz 2017: direction pdfs only */
+    /* the same path with this vertex placed by the equiangular technique (ns-mis-design 1.5) */
+    double p_e = v->fl ? equiangular_density(c, l, v->fl) : 0;
     for (int j = 0; j < 3; j++) {
         double A = (directional ? 1 : sr.a.v[j]) * p->r_u.v[j] * chosen * P_L * ls.pdf;
         double B = uni_partner ? (directional ? 1 : sr.b.v[j]) * p->r_u.v[j] * p_v : 0;
-        denom.v[j] = A + B;
+        double E = p_e > 0 ? sr.a.v[j] * v->fl->r_e.v[j] * p_e : 0;
+        denom.v[j] = A + B + E;
     }
     double d = avg(denom);
     if (!(d > 0)) {
@@ -519,11 +591,143 @@ static bool new_direction(Path *p, Col f, double p_dir, double chosen)
 
 typedef enum FlightEnd { FLIGHT_REACHED_END, FLIGHT_SCATTERED, FLIGHT_PATH_ENDS } FlightEnd;
 
+/* A real scattering vertex at x, beta and r_u already updated for it (D8): NEE, then a new
+ * direction from the phase function. */
+static FlightEnd scatter(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, Vec3 x,
+                         const Coeffs *k, const Flight *fl)
+{
+    p->depth++;
+    c->count->real_collisions++;
+    Vertex v = {.x = x,
+                .d = ray->d,
+                .in_medium = true,
+                .am = am,
+                .k = k,
+                .fl = fl->equiangular ? fl : NULL};
+    next_event(c, p, &v);
+    if (c->integrator == INTEGRATOR_SINGLE)
+        return FLIGHT_PATH_ENDS;
+    Vec3 w;
+    if (!phase_pick(am, x, ray->d, c, &w))
+        return FLIGHT_PATH_ENDS;
+    Col f;
+    double p_dir = phase_at(am, x, ray->d, w, k, c, &f);
+    if (!new_direction(p, f, p_dir, 1.0))
+        return FLIGHT_PATH_ENDS;
+    p->last_vertex = x;
+    if (!survive(c, p))
+        return FLIGHT_PATH_ENDS;
+    ray->o = x;
+    ray->d = w;
+    return FLIGHT_SCATTERED;
+}
+
+/* The equiangular technique on one interval (Kulla and Fajardo 2012): a scattering vertex at
+ * a distance drawn toward one point-like light, reached by ratio tracking (or in closed form)
+ * and connected to that light; weighed against free flight then NEE to the same light, with
+ * both pdfs of the same null-scattering path: p_E = p_eq(t) T_maj sigma_maj per null vertex,
+ * p_U = T_maj sigma_n per null vertex times sigma_s P_L at t. Adds to L; the path goes on. */
+static void equiangular_vertex(const Ctx *c, Path *p, const ActiveMedia *am, const Flight *fl)
+{
+    int pick = (int)(sampler_next(c->s) * c->n_equi);
+    double u = sampler_next(c->s);
+    const RenderLight *l = &c->w->lights[c->equi_lights[pick < c->n_equi ? pick : c->n_equi - 1]];
+    Equiangular eq;
+    if (!equiangular_setup(l, fl->o, fl->d, fl->t_end, &eq))
+        return;
+    double pdf_t, t = equiangular_sample(&eq, u, &pdf_t);
+    if (!(t > 0 && t < fl->t_end && pdf_t > 0 && isfinite(pdf_t)))
+        return;
+    double p_e = pdf_t / c->n_equi;
+    ShadowResult chain = {col_all(1), col_all(1), col_all(1)};
+    ratio_track(c, am, (Ray){fl->o, fl->d}, t, p->hero, &chain);
+    if (col_zero(chain.tr))
+        return;
+    Vec3 x = v3_add(fl->o, v3_scale(fl->d, t));
+    Coeffs k = coefficients(c, am, x, &am->majorant);
+    LightSample ls;
+    if (col_zero(k.sigma_s) || !light_sample(l, x, 0.5, 0.5, &ls))
+        return;
+    Vertex v = {.x = x, .d = fl->d, .in_medium = true, .am = am, .k = &k};
+    Col f;
+    vertex_eval(c, &v, ls.wi, &f);
+    if (col_zero(f))
+        return;
+    ShadowResult sr = {col_all(1), col_all(1), col_all(1)};
+    shadow(c, x, &ls, p->hero, &sr);
+    if (col_zero(sr.tr))
+        return;
+    double P_L = 1.0 / light_candidates(c);
+    Col denom;
+    for (int j = 0; j < 3; j++)
+        denom.v[j] = sr.a.v[j] * p->r_u.v[j] *
+                     (chain.a.v[j] + chain.b.v[j] * k.sigma_s.v[j] * P_L * ls.pdf / p_e);
+    double d = avg(denom);
+    if (!(d > 0)) {
+        c->count->zero_pdf++;
+        return;
+    }
+    for (int j = 0; j < 3; j++)
+        p->L.v[j] += p->beta.v[j] * chain.tr.v[j] * k.sigma_s.v[j] * f.v[j] * sr.tr.v[j] *
+                     ls.radiance.v[j] / (p_e * d);
+}
+
+/* Free flight through homogeneous media in closed form: emission integrated exactly (D6),
+ * scattering sampled at the hero's rate sigma_s, absorption and out-scattering by extinction
+ * a weight; r_u carries each channel's chance of the same event, r_l that NEE's transmittance
+ * has pdf 1 here (see closed_form). */
+static FlightEnd flight_closed_form(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray,
+                                    double t_end, Flight *fl)
+{
+    const int h = p->hero;
+    Coeffs k = coefficients(c, am, ray->o, &am->majorant);
+    if (!col_zero(k.emission) && p->depth < c->max_depth) {
+        double ru = avg(p->r_u);
+        for (int j = 0; j < 3; j++) {
+            double st = extinction_of(&k, j);
+            double along = st > 0 ? -expm1(-st * t_end) / st : t_end; /* int_0^t_end T dt */
+            if (ru > 0)
+                p->L.v[j] += finite_or_zero(p->beta.v[j] * k.emission.v[j] * along / ru);
+        }
+    }
+    double ss_h = k.sigma_s.v[h], u = sampler_next(c->s);
+    double t = ss_h > 0 ? -log1p(-u) / ss_h : INFINITY;
+    if (!(t < t_end)) { /* (D9): no scattering on the interval */
+        double q = transmit(ss_h, t_end);
+        for (int j = 0; j < 3; j++) {
+            p->beta.v[j] = finite_or_zero(p->beta.v[j] * transmit(extinction_of(&k, j), t_end) / q);
+            p->r_u.v[j] = finite_or_zero(p->r_u.v[j] * transmit(k.sigma_s.v[j], t_end) / q);
+            p->r_l.v[j] = finite_or_zero(p->r_l.v[j] / q);
+        }
+        return col_zero(p->beta) ? FLIGHT_PATH_ENDS : FLIGHT_REACHED_END;
+    }
+    if (p->depth >= c->max_depth)
+        return FLIGHT_PATH_ENDS;
+    double q = ss_h * exp(-ss_h * t); /* (D8) */
+    fl->t = t;
+    for (int j = 0; j < 3; j++) {
+        fl->r_e.v[j] = finite_or_zero(fl->r_chain.v[j] / q);
+        double ss = k.sigma_s.v[j];
+        p->beta.v[j] = finite_or_zero(p->beta.v[j] * ss * transmit(extinction_of(&k, j), t) / q);
+        p->r_u.v[j] = finite_or_zero(p->r_u.v[j] * ss * transmit(ss, t) / q);
+    }
+    return scatter(c, p, am, ray, v3_add(ray->o, v3_scale(ray->d, t)), &k, fl);
+}
+
 /* Delta tracking along [0, t_end) of ray through the media am: emission scored at every
- * tentative collision, then absorption, real scattering or a null event (D3). */
+ * tentative collision, then absorption, real scattering or a null event (D3). Before it, on
+ * the same interval, the equiangular technique when a point-like light can be aimed at. */
 static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, double t_end)
 {
     const int h = p->hero;
+    Flight fl = {.o = ray->o, .d = ray->d, .t_end = t_end};
+    if (c->n_equi > 0 && p->depth < c->max_depth) {
+        fl.equiangular = true;
+        fl.r_chain = p->r_u;
+        equiangular_vertex(c, p, am, &fl);
+    }
+    if (closed_form(c, am))
+        return flight_closed_form(c, p, am, ray, t_end, &fl);
     MajorantWalk walk;
     walk_start(c, &walk, am, ray, t_end);
     /* optical depths since the last tentative collision (see ratio_track) */
@@ -574,30 +778,14 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
             if (u < P_a + P_s) {
                 if (p->depth >= c->max_depth)
                     return FLIGHT_PATH_ENDS;
-                p->depth++;
-                c->count->real_collisions++;
                 double q = Th * k.sigma_s.v[h]; /* (D8) */
+                fl.t = t;
                 for (int j = 0; j < 3; j++) {
+                    fl.r_e.v[j] = finite_or_zero(fl.r_chain.v[j] * T.v[j] / q);
                     p->beta.v[j] = finite_or_zero(p->beta.v[j] * T.v[j] * k.sigma_s.v[j] / q);
                     p->r_u.v[j] = finite_or_zero(p->r_u.v[j] * T.v[j] * k.sigma_s.v[j] / q);
                 }
-                Vertex v = {.x = x, .d = ray->d, .in_medium = true, .am = am, .k = &k};
-                next_event(c, p, &v);
-                if (c->integrator == INTEGRATOR_SINGLE)
-                    return FLIGHT_PATH_ENDS;
-                Vec3 w;
-                if (!phase_pick(am, x, ray->d, c, &w))
-                    return FLIGHT_PATH_ENDS;
-                Col f;
-                double p_dir = phase_at(am, x, ray->d, w, &k, c, &f);
-                if (!new_direction(p, f, p_dir, 1.0))
-                    return FLIGHT_PATH_ENDS;
-                p->last_vertex = x;
-                if (!survive(c, p))
-                    return FLIGHT_PATH_ENDS;
-                ray->o = x;
-                ray->d = w;
-                return FLIGHT_SCATTERED;
+                return scatter(c, p, am, ray, x, &k, &fl);
             }
             c->count->null_collisions++; /* (D7) */
             double q = Th * null_probability(&k, sm_h, h);
@@ -613,6 +801,7 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
                 /* dirmis: r_l follows r_u, so that r_l / r_u stays chosen / p_dir */
                 double l_rate = c->integrator == INTEGRATOR_DIRMIS ? sn_p : maj.v[j];
                 p->r_l.v[j] = finite_or_zero(p->r_l.v[j] * T.v[j] * l_rate / q);
+                fl.r_chain.v[j] = finite_or_zero(fl.r_chain.v[j] * T.v[j] * maj.v[j] / q);
             }
             if (col_zero(p->beta))
                 return FLIGHT_PATH_ENDS;
@@ -729,6 +918,8 @@ typedef struct Job {
     bool stop, progress;
     double start, elapsed;
     Counters *counters; /* one per thread */
+    int n_equi;         /* lights for the equiangular technique, 0 when it is off */
+    int *equi_lights;
     pthread_barrier_t barrier;
     pthread_mutex_t gate;
     pthread_cond_t open;
@@ -750,6 +941,9 @@ static void render_pixel(Job *job, Counters *count, int x, int y)
              opt->integrator,
              opt->integrator == INTEGRATOR_SINGLE ? 1 : opt->max_depth,
              !opt->constant_majorant,
+             opt->integrator != INTEGRATOR_DIRMIS,
+             job->n_equi,
+             job->equi_lights,
              count,
              &s};
     /* POV-Ray's pixel mapping (povray-media-facts 8), jittered inside the pixel */
@@ -900,14 +1094,24 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
     job.sum = calloc(n_pix * 3, sizeof(double));
     job.sum2 = calloc(n_pix * 3, sizeof(double));
     job.counters = calloc((size_t)threads, sizeof(Counters));
+    job.equi_lights = calloc((size_t)w->n_lights + 1, sizeof(int));
     pthread_t *tid = calloc((size_t)threads, sizeof(pthread_t));
     Worker *wk = calloc((size_t)threads, sizeof(Worker));
-    if (!job.sum || !job.sum2 || !job.counters || !tid || !wk) {
-        free(job.sum), free(job.sum2), free(job.counters), free(tid), free(wk);
+    if (!job.sum || !job.sum2 || !job.counters || !job.equi_lights || !tid || !wk) {
+        free(job.sum), free(job.sum2), free(job.counters), free(job.equi_lights), free(tid),
+            free(wk);
         world_free(w);
         fputs("nullray: out of memory\n", stderr);
         return -1;
     }
+    /* Equiangular sampling where NEE reaches point-like lights, and media are lit by them;
+     * uni and dirmis stay the plain techniques the paper compares. */
+    bool equiangular = !opt->no_equiangular &&
+                       (opt->integrator == INTEGRATOR_MIS || opt->integrator == INTEGRATOR_NEE ||
+                        opt->integrator == INTEGRATOR_SINGLE);
+    for (int i = 0; equiangular && w->n_media > 0 && i < scene->n_lights; i++)
+        if (equiangular_light(&w->lights[i]))
+            job.equi_lights[job.n_equi++] = i;
     job.tiles_x = (opt->width + TILE - 1) / TILE;
     job.n_tiles = job.tiles_x * ((opt->height + TILE - 1) / TILE);
     job.progress = opt->progress && isatty(2);
@@ -966,7 +1170,7 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
         if (variance)
             variance[i] = (float)variance_of_mean(job.sum[i], job.sum2[i], pass);
     }
-    free(job.sum), free(job.sum2), free(job.counters), free(tid), free(wk);
+    free(job.sum), free(job.sum2), free(job.counters), free(job.equi_lights), free(tid), free(wk);
     world_free(w);
     return 0;
 }

@@ -42,6 +42,7 @@ typedef struct RenderOptions {
     int threads;            /* 0 = all cores */
     bool progress;          /* a progress line on stderr */
     bool constant_majorant; /* one majorant per medium instead of majorant grids */
+    bool no_equiangular;    /* free-flight distance sampling only (mis, nee, single) */
     double
         target_error; /* stop once rel_stderr is at most this (after RENDER_MIN_PASSES); 0 = off */
     PassCallback on_pass; /* NULL, or called by one thread after every pass while the rest wait */

@@ -11,6 +11,9 @@
 # form), 2 % for single scattering, where POV-Ray's quadrature of 800 points per ray and
 # nullray's noise both enter. Prints the summary (case, times, difference, tolerance, and what
 # full multiple scattering adds: on the mean, and at most over 8x8-pixel blocks) and exits 77 (skip) when povray is not installed.
+# nullray averages each pixel's area, POV-Ray with -A samples its centre; where nullray's answer
+# is in closed form (no noise left but the pixel's), that difference at a silhouette is larger
+# than the noise, so those cases (marked :aa) have POV-Ray supersample every pixel on a 3x3 grid.
 set -u
 command -v povray > /dev/null 2>&1 || { echo "povray is not installed: skipped"; exit 77; }
 S="$top_srcdir/tests/povray"
@@ -18,13 +21,14 @@ mkdir -p povray.tmp && cd povray.tmp || exit 1
 fail=0
 now() { date +%s.%N; }
 printf '%-20s %7s %7s %9s %5s %6s %9s %8s\n' case pov_s nr_s rel_diff tol z_rms ms_adds ms_max
-for spec in absorption:0.01 emission:0.01 emission_absorption:0.01 scatter_point:0.02 \
+for spec in absorption:0.01:aa emission:0.01:aa emission_absorption:0.01:aa scatter_point:0.02 \
             scatter_fade:0.02 hg_forward:0.02 hg_backward:0.02 spotlight:0.02 spherical:0.02 \
             gradient_map:0.02 function:0.02 surface:0.02; do
-    name=${spec%%:*} tol=${spec#*:}
+    name=${spec%%:*} tol=${spec#*:} aa=-A
+    case $tol in *:aa) tol=${tol%:aa} aa="+A0.0 +AM1 +R3" ;; esac
     "$NULLRAY" --to-pov "$S/$name.nsc" -W 64 -H 64 -q -o "$name.pov" || { echo "FAIL: $name: --to-pov"; fail=1; continue; }
     t0=$(now)
-    povray +I"$name.pov" +O"$name-pov.exr" +FE +W64 +H64 -A -D -V > "$name-pov.log" 2>&1 ||
+    povray +I"$name.pov" +O"$name-pov.exr" +FE +W64 +H64 $aa -D -V > "$name-pov.log" 2>&1 ||
         { echo "FAIL: $name: POV-Ray:"; tail -5 "$name-pov.log"; fail=1; continue; }
     t1=$(now)
     "$NULLRAY" "$S/$name.nsc" --integrator single -W 64 -H 64 -s 256 --seed 1 -q -o "$name-nr.exr" || { fail=1; continue; }

@@ -39,6 +39,7 @@ static void usage(FILE *out)
           "  --max-depth N      scattering vertices per path at most (default 256)\n"
           "  --majorant M       grid (default: per-cell bounds of heterogeneous media) or\n"
           "                     constant (one bound per medium)\n"
+          "  --sampler S        sobol (default: Owen-scrambled Sobol points) or independent\n"
           "  --no-equiangular   place scattering vertices by free flight only, not also\n"
           "                     toward point and spot lights (mis, nee, single)\n"
           "  --seed N           random seed (default 0); same seed, same image\n"
@@ -193,6 +194,12 @@ static int parse_args(int argc, char **argv, Options *o)
             i++;
         } else if (!strcmp(a, "--stats")) {
             o->stats = 1;
+        } else if (!strcmp(a, "--sampler")) {
+            if (!value || (strcmp(value, "sobol") && strcmp(value, "independent")))
+                return bad_usage("--sampler takes sobol or independent, not '%s'",
+                                 value ? value : "");
+            o->render.sampler = !strcmp(value, "sobol") ? SAMPLER_SOBOL : SAMPLER_INDEPENDENT;
+            i++;
         } else if (!strcmp(a, "--no-equiangular")) {
             o->render.no_equiangular = true;
         } else if (!strcmp(a, "-W") || !strcmp(a, "--width") || !strcmp(a, "-H") ||

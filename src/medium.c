@@ -55,8 +55,8 @@ void medium_prepare(const Media *m, MediumModel *out)
          * extinction < 1 it also leaves room for null events, whose weight (sigma_maj -
          * sigma_t) is then positive and must keep a positive probability. */
         double excess = m->extinction < 1 ? (1 - m->extinction) * out->sigma_s.v[k] : 0;
-        out->sigma_bound.v[k] = fmax(
-            0.0, fmax(out->sigma_t.v[k], out->sigma_a.v[k] + out->sigma_s.v[k] + excess));
+        out->sigma_bound.v[k] =
+            fmax(0.0, fmax(out->sigma_t.v[k], out->sigma_a.v[k] + out->sigma_s.v[k] + excess));
         out->majorant.v[k] = out->sigma_bound.v[k] * dmax.v[k];
         if (m->majorant > 0)
             out->majorant.v[k] = m->majorant; /* the user's bound, checked like any other */
@@ -206,9 +206,12 @@ static double pattern_value(const Density *d, Vec3 p)
         double args[3] = {p.x, p.y, p.z};
         return program_eval(d->function, args);
     }
-    case DENSITY_BOZO: return noise3(p.x, p.y, p.z);
-    case DENSITY_DF3: return voxel_value(d, p);
-    case DENSITY_CONSTANT: break;
+    case DENSITY_BOZO:
+        return noise3(p.x, p.y, p.z);
+    case DENSITY_DF3:
+        return voxel_value(d, p);
+    case DENSITY_CONSTANT:
+        break;
     }
     return 0;
 }
@@ -326,7 +329,8 @@ static Interval pattern_range(const Density *d, Vec3 lo, Vec3 hi)
         double b = voxel_bound(d, lo, hi);
         return (Interval){d->interpolate == 2 ? -b : 0, b, false};
     }
-    case DENSITY_CONSTANT: return (Interval){1, 1, false};
+    case DENSITY_CONSTANT:
+        return (Interval){1, 1, false};
     }
     /* 1 - distance inside the unit shape, 0 outside: decreasing in the distance */
     double vmin = dmax <= 1 ? 1 - dmax : 0, vmax = dmin <= 1 ? 1 - dmin : 0;
@@ -351,7 +355,8 @@ static Col map_max(const Density *d, double a, double b)
             int j = 1;
             while (j < d->n_map - 1 && v > e[j].value)
                 j++;
-            double span = e[j].value - e[j - 1].value, f = span > 0 ? (v - e[j - 1].value) / span : 1;
+            double span = e[j].value - e[j - 1].value,
+                   f = span > 0 ? (v - e[j - 1].value) / span : 1;
             c = (Col){{e[j - 1].colour.r + f * (e[j].colour.r - e[j - 1].colour.r),
                        e[j - 1].colour.g + f * (e[j].colour.g - e[j - 1].colour.g),
                        e[j - 1].colour.b + f * (e[j].colour.b - e[j - 1].colour.b)}};
@@ -454,8 +459,26 @@ double phase_sample(PhaseType type, double g, Vec3 forward, double u1, double u2
         double u = 2 * (1 - ag) * (1 - ag) * (1 - u1) * (1 + ag * u1) / (w * w);
         cos_theta = g > 0 ? 1 - u : u - 1;
         sin_theta = sqrt(fmax(0.0, u * (2 - u)));
+    } else if (type == PHASE_RAYLEIGH) {
+        /* the cdf (3/8)(c + c^3/3 + 4/3) = u1 is the cubic c^3 + 3c + 4 - 8 u1 = 0, whose one
+         * real root Cardano's formula gives */
+        double q = 4 - 8 * u1, r = sqrt(q * q / 4 + 1);
+        cos_theta = fmin(1.0, fmax(-1.0, cbrt(-q / 2 + r) + cbrt(-q / 2 - r)));
+        sin_theta = sqrt(fmax(0.0, 1 - cos_theta * cos_theta));
+    } else if (type == PHASE_MIE_HAZY || type == PHASE_MIE_MURKY) {
+        /* 1 + k s^n with s = (1 + c) / 2 is a mixture of a uniform c (weight 2) and s = v^(1/(n+1))
+         * (weight 2k / (n + 1)): pick the part with u1, reuse what is left of it */
+        double n = type == PHASE_MIE_HAZY ? 8 : 32, k = type == PHASE_MIE_HAZY ? 9 : 50;
+        double w_uniform = 2 / (2 + 2 * k / (n + 1));
+        if (u1 < w_uniform) {
+            cos_theta = 1 - 2 * (u1 / w_uniform);
+        } else {
+            double v = (u1 - w_uniform) / (1 - w_uniform);
+            cos_theta = 2 * pow(v, 1 / (n + 1)) - 1;
+        }
+        cos_theta = fmin(1.0, fmax(-1.0, cos_theta));
+        sin_theta = sqrt(fmax(0.0, 1 - cos_theta * cos_theta));
     } else {
-        /* isotropic proposal; the other POV-Ray shapes are weighted by their value */
         cos_theta = 1 - 2 * u1;
         sin_theta = sqrt(fmax(0.0, 1 - cos_theta * cos_theta));
     }
@@ -465,7 +488,5 @@ double phase_sample(PhaseType type, double g, Vec3 forward, double u1, double u2
     *out = v3_normalize(
         v3_add(v3_scale(forward, cos_theta),
                v3_add(v3_scale(a, sin_theta * cos(phi)), v3_scale(b, sin_theta * sin(phi)))));
-    if (type == PHASE_HENYEY_GREENSTEIN && g != 0)
-        return phase_eval(type, g, cos_theta);
-    return 1.0 / (4 * M_PI);
+    return phase_eval(type, g, cos_theta);
 }

@@ -21,15 +21,15 @@ typedef struct MediumModel {
     const Media *media;
     Col sigma_a, sigma_s, emission;
     Col sigma_t;          /* sigma_a + extinction * sigma_s: what extinguishes */
-    Col sigma_bound; /* max(sigma_t, sigma_a + sigma_s): what a majorant bounds, since
-                      * absorption and scattering are sampled as events */
+    Col sigma_bound;      /* max(sigma_t, sigma_a + sigma_s): what a majorant bounds, since
+                           * absorption and scattering are sampled as events */
     Col majorant;         /* >= sigma_t * density everywhere */
     bool homogeneous;     /* no density varies in space */
     Col density_constant; /* homogeneous: the product of the constant densities */
     bool emits;
-    double emission_floor;           /* least majorant where it emits (medium_emission_floor) */
-    struct MajorantGrid *grid;       /* per-cell majorants, or NULL: the constant one */
-    char label[64];                  /* for messages: "media 1 of object 3" */
+    double emission_floor;     /* least majorant where it emits (medium_emission_floor) */
+    struct MajorantGrid *grid; /* per-cell majorants, or NULL: the constant one */
+    char label[64];            /* for messages: "media 1 of object 3" */
 } MediumModel;
 
 void medium_prepare(const Media *m, MediumModel *out);
@@ -46,8 +46,8 @@ Col medium_density_bound(const MediumModel *m, Vec3 lo, Vec3 hi);
 /* Phase function p(cos) of the angle between the incoming and outgoing propagation
  * directions, normalised over the sphere (POV-Ray's types 2-4 are not; nullray normalises). */
 double phase_eval(PhaseType type, double g, double cos_theta);
-/* Samples a propagation direction about `forward` (the direction light continues in);
- * returns the pdf, equal to phase_eval of the result. */
+/* Samples a propagation direction about `forward` (the direction light continues in) exactly
+ * by the phase function, for every type; returns the pdf, equal to phase_eval of the result. */
 double phase_sample(PhaseType type, double g, Vec3 forward, double u1, double u2, Vec3 *out);
 
 #endif

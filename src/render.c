@@ -196,12 +196,9 @@ static double phase_at(const ActiveMedia *am, Vec3 x, Vec3 d, Vec3 w, const Coef
         if (wt <= 0)
             continue;
         const Media *m = am->m[i]->media;
-        double p = phase_eval(m->phase, m->eccentricity, cos_t);
-        /* the direction pdf is what phase_sample draws from: HG and isotropic exactly, the
-         * other POV-Ray shapes isotropically (their value enters f, not the pdf) */
-        bool sampled_exactly = m->phase == PHASE_HENYEY_GREENSTEIN || m->phase == PHASE_ISOTROPIC;
+        double p = phase_eval(m->phase, m->eccentricity, cos_t); /* phase_sample's pdf too */
         total += wt;
-        pdf += wt * (sampled_exactly ? p : 1.0 / (4 * M_PI));
+        pdf += wt * p;
         for (int j = 0; j < 3; j++)
             num.v[j] += ss.v[j] * p;
     }
@@ -911,7 +908,8 @@ typedef struct Job {
     const World *w;
     const RenderOptions *opt;
     const Camera *cam;
-    double *sum, *sum2; /* per pixel and channel */
+    double *sum, *sum2; /* per pixel and channel: samples, their squares */
+    double *sum_odd;    /* per pixel and channel: the samples of odd passes */
     size_t n_values;    /* pixels x 3 */
     int pass, n_tiles, tiles_x;
     int next_tile; /* taken with __atomic */
@@ -936,7 +934,7 @@ static void render_pixel(Job *job, Counters *count, int x, int y)
 {
     const RenderOptions *opt = job->opt;
     uint64_t pixel = (uint64_t)y * (uint64_t)opt->width + (uint64_t)x;
-    Sampler s = sampler_start(opt->seed, pixel, (uint64_t)job->pass);
+    Sampler s = sampler_start(opt->sampler, opt->seed, pixel, (uint64_t)job->pass);
     Ctx c = {job->w,
              opt->integrator,
              opt->integrator == INTEGRATOR_SINGLE ? 1 : opt->max_depth,
@@ -962,6 +960,9 @@ static void render_pixel(Job *job, Counters *count, int x, int y)
         sum[j] += L.v[j];
         sum2[j] += L.v[j] * L.v[j];
     }
+    if (job->pass & 1)
+        for (int j = 0; j < 3; j++)
+            job->sum_odd[pixel * 3 + j] += L.v[j];
 }
 
 static double now_s(void)
@@ -985,25 +986,34 @@ static void show_progress(const Job *job)
     fflush(stderr);
 }
 
-/* The image's relative standard error: sqrt(mean variance of the pixel means) over the mean
- * value, each pixel's variance from its own samples. 0 for a black image; meaningless (and
- * never used) below two passes. Also gives the mean variance, for LTUV. */
-/* The variance of a pixel channel's mean of n samples: the unbiased sample variance over n. */
-static double variance_of_mean(double sum, double sum2, int n)
+/* The variance of pixel value i's mean of n samples. Independent samples: the unbiased sample
+ * variance over n. Sobol samples: from the spread of the two replicates' means (sampler.h),
+ * each weighted by its count, sum_r n_r (m_r - m)^2 / ((R - 1) n), a noisier estimate (one
+ * degree of freedom per pixel, many over an image) but the only honest one. */
+_Static_assert(SAMPLER_REPLICATES == 2, "variance_of_mean reads two replicates");
+static double variance_of_mean(const Job *job, size_t i, int n)
 {
     if (n < 2)
         return 0;
-    double mean = sum / n;
-    return fmax((sum2 / n - mean * mean) * n / (n - 1), 0.0) / n;
+    double sum = job->sum[i], mean = sum / n;
+    if (job->opt->sampler == SAMPLER_INDEPENDENT)
+        return fmax((job->sum2[i] / n - mean * mean) * n / (n - 1), 0.0) / n;
+    int n1 = n / 2, n0 = n - n1; /* odd passes are replicate 1 */
+    double d0 = (sum - job->sum_odd[i]) / n0 - mean, d1 = job->sum_odd[i] / n1 - mean;
+    return (n0 * d0 * d0 + n1 * d1 * d1) / n;
 }
 
-static double relative_stderr(const double *sum, const double *sum2, size_t n, int pass,
-                              double *mean_variance)
+/* The image's relative standard error: sqrt(mean variance of the pixel means) over the mean
+ * value. 0 for a black image; meaningless (and never used) below two passes. Also gives the
+ * mean variance, for LTUV. */
+static double relative_stderr(const Job *job, double *mean_variance)
 {
+    size_t n = job->n_values;
+    int pass = job->pass;
     double total = 0, var_sum = 0;
     for (size_t i = 0; i < n && pass > 1; i++) {
-        total += sum[i] / pass;
-        var_sum += variance_of_mean(sum[i], sum2[i], pass);
+        total += job->sum[i] / pass;
+        var_sum += variance_of_mean(job, i, pass);
     }
     *mean_variance = n ? var_sum / (double)n : 0;
     return total > 0 ? sqrt(*mean_variance) / (total / (double)n) : 0;
@@ -1028,7 +1038,7 @@ static void end_of_pass(Job *job)
     job->stop = job->pass >= opt->spp || (opt->time_s > 0 && job->elapsed >= opt->time_s);
     if (opt->target_error > 0 || opt->on_pass) {
         double mean_var;
-        double rel = relative_stderr(job->sum, job->sum2, job->n_values, job->pass, &mean_var);
+        double rel = relative_stderr(job, &mean_var);
         if (opt->target_error > 0 && job->pass >= RENDER_MIN_PASSES && rel <= opt->target_error)
             job->stop = true;
         if (opt->on_pass) {
@@ -1093,13 +1103,14 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
     job.n_values = n_pix * 3;
     job.sum = calloc(n_pix * 3, sizeof(double));
     job.sum2 = calloc(n_pix * 3, sizeof(double));
+    job.sum_odd = calloc(n_pix * 3, sizeof(double));
     job.counters = calloc((size_t)threads, sizeof(Counters));
     job.equi_lights = calloc((size_t)w->n_lights + 1, sizeof(int));
     pthread_t *tid = calloc((size_t)threads, sizeof(pthread_t));
     Worker *wk = calloc((size_t)threads, sizeof(Worker));
-    if (!job.sum || !job.sum2 || !job.counters || !job.equi_lights || !tid || !wk) {
-        free(job.sum), free(job.sum2), free(job.counters), free(job.equi_lights), free(tid),
-            free(wk);
+    if (!job.sum || !job.sum2 || !job.sum_odd || !job.counters || !job.equi_lights || !tid || !wk) {
+        free(job.sum), free(job.sum2), free(job.sum_odd), free(job.counters), free(job.equi_lights),
+            free(tid), free(wk);
         world_free(w);
         fputs("nullray: out of memory\n", stderr);
         return -1;
@@ -1162,15 +1173,16 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
                      k->worst_medium ? k->worst_medium->label : "overlapping media");
         }
     }
-    stats->rel_stderr = relative_stderr(job.sum, job.sum2, n_pix * 3, pass, &stats->mean_variance);
+    stats->rel_stderr = relative_stderr(&job, &stats->mean_variance);
     stats->ltuv = (double)stats->density_lookups * stats->mean_variance;
     for (size_t i = 0; i < n_pix * 3; i++) {
         double mean = pass > 0 ? job.sum[i] / pass : 0;
         rgb[i] = (float)mean;
         if (variance)
-            variance[i] = (float)variance_of_mean(job.sum[i], job.sum2[i], pass);
+            variance[i] = (float)variance_of_mean(&job, i, pass);
     }
-    free(job.sum), free(job.sum2), free(job.counters), free(job.equi_lights), free(tid), free(wk);
+    free(job.sum), free(job.sum2), free(job.sum_odd), free(job.counters), free(job.equi_lights),
+        free(tid), free(wk);
     world_free(w);
     return 0;
 }

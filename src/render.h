@@ -6,6 +6,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "sampler.h"
 #include "scene.h"
 
 typedef enum Integrator {
@@ -43,6 +44,7 @@ typedef struct RenderOptions {
     bool progress;          /* a progress line on stderr */
     bool constant_majorant; /* one majorant per medium instead of majorant grids */
     bool no_equiangular;    /* free-flight distance sampling only (mis, nee, single) */
+    SamplerKind sampler;    /* SAMPLER_SOBOL (the zero value) or SAMPLER_INDEPENDENT */
     double
         target_error; /* stop once rel_stderr is at most this (after RENDER_MIN_PASSES); 0 = off */
     PassCallback on_pass; /* NULL, or called by one thread after every pass while the rest wait */

@@ -20,6 +20,7 @@
 static int max_depth = 1000;
 static bool constant_majorant = false;
 static double target_error = 0;
+static bool no_equiangular = false;
 
 static Frame render_text(const char *text, int w, int h, int spp, Integrator integ, int threads,
                          uint64_t seed)
@@ -27,7 +28,7 @@ static Frame render_text(const char *text, int w, int h, int spp, Integrator int
     RenderOptions o = {0};
     o.width = w, o.height = h, o.spp = spp, o.integrator = integ, o.max_depth = max_depth;
     o.seed = seed, o.threads = threads, o.constant_majorant = constant_majorant;
-    o.target_error = target_error;
+    o.target_error = target_error, o.no_equiangular = no_equiangular;
     return render_frame(text, &o);
 }
 
@@ -392,7 +393,7 @@ static void zero_density_everywhere(void **state)
 static void white_furnace_other_phase_functions(void **state)
 {
     (void)state;
-    furnace("scattering { 2, <1, 2, 3> }"); /* Mie hazy: sampled isotropically, weighted */
+    furnace("scattering { 2, <1, 2, 3> }"); /* Mie hazy */
     furnace("scattering { 4, 1.5 }");       /* Rayleigh */
 }
 
@@ -656,6 +657,123 @@ static void directional_mis_agrees(void **state)
     frame_free(&d);
 }
 
+/* Quadrant means of two renders, per channel, within n combined standard errors. */
+static void quadrants_agree(const Frame *a, const char *a_name, const Frame *b, const char *b_name,
+                            double n)
+{
+    int hw = a->w / 2, hh = a->h / 2;
+    for (int q = 0; q < 4; q++)
+        for (int k = 0; k < 3; k++) {
+            int x0 = (q % 2) * hw, y0 = (q / 2) * hh;
+            double sa, ma = region_mean(a, x0, y0, x0 + hw, y0 + hh, k, &sa);
+            double sb, mb = region_mean(b, x0, y0, x0 + hw, y0 + hh, k, &sb);
+            if (!(fabs(ma - mb) <= n * sqrt(sa * sa + sb * sb) + 1e-12)) {
+                print_error("quadrant %d channel %d: %s %.6f vs %s %.6f (%g se = %.6f)\n", q, k,
+                            a_name, ma, b_name, mb, n, n * sqrt(sa * sa + sb * sb));
+                fail();
+            }
+        }
+}
+
+/* Equiangular sampling MIS'd with free flight against free flight alone, for single and mis:
+ * a homogeneous chromatic medium (extinction 0.5, absorption, HG) under a point light and a
+ * spotlight whose cone the camera rays cross, and a heterogeneous one with a light inside it
+ * (fade_power 2, the 1/d^2 falloff equiangular sampling is made for); quadrant means within 4
+ * standard errors. On the first scene single must also be better with it: rel_stderr at least
+ * 1.33x lower at equal samples (1.54x measured; the lit floor's noise is shared). Not asserted
+ * for mis, whose noise there is dominated by multiple scattering with extinction 0.5 (light
+ * that scatters without leaving the beam, weighted up along long paths). */
+static void equiangular_agrees_with_free_flight(void **state)
+{
+    (void)state;
+    const char *scenes[2] = {
+        "camera { location <0, 0.5, -5> look_at <0, 0.3, 0> angle 45 }\n"
+        "light_source { <2.5, 2, -1.5>, rgb <0.3, 0.2, 0.1> }\n"
+        "light_source { <0, 4, 0>, rgb 0.6 spotlight point_at 0 radius 10 falloff 18 }\n"
+        "box { <-2, -1, -1>, <2, 2, 1> pigment { rgbt 1 } hollow interior { media {\n"
+        "  scattering { 5, <0.3, 0.5, 0.8> eccentricity 0.3 extinction 0.5 } absorption 0.1 } } }\n"
+        "plane { y, -1 pigment { rgb 0.6 } }\n",
+        "camera { location <0, 0, -4> look_at 0 angle 45 }\n"
+        "light_source { <0.3, 0.2, 0>, rgb <0.05, 0.04, 0.03> fade_distance 0.5 fade_power 2 }\n"
+        "sphere { 0, 1.2 pigment { rgbt 1 } hollow interior { media {\n"
+        "  scattering { 1, <1.5, 1, 0.5> } absorption 0.2\n"
+        "  density { function { 0.5 + 0.5 * sin(4 * x) * sin(3 * y) } } } } }\n",
+    };
+    const Integrator integ[2] = {INTEGRATOR_SINGLE, INTEGRATOR_MIS};
+    for (int sc = 0; sc < 2; sc++)
+        for (int i = 0; i < 2; i++) {
+            Frame e = render_text(scenes[sc], 24, 24, 256, integ[i], 2, 500 + (uint64_t)sc);
+            no_equiangular = true;
+            Frame f = render_text(scenes[sc], 24, 24, 256, integ[i], 2, 510 + (uint64_t)sc);
+            no_equiangular = false;
+            print_message("# scene %d %s: rel_stderr %.4f with equiangular, %.4f without\n", sc,
+                          integrator_name(integ[i]), e.stats.rel_stderr, f.stats.rel_stderr);
+            quadrants_agree(&e, "equiangular", &f, "free flight", 4);
+            if (sc == 0 && integ[i] == INTEGRATOR_SINGLE)
+                assert_true(e.stats.rel_stderr < 0.75 * f.stats.rel_stderr);
+            frame_free(&e);
+            frame_free(&f);
+        }
+}
+
+/* Homogeneous media in closed form against the same media tracked against a majorant of their
+ * own (which turns the closed form off): chromatic, extinction 0.6, absorbing, emitting, HG,
+ * two overlapping containers, with a point light and the background; every estimator, quadrant
+ * means within 4 standard errors. */
+static void closed_form_agrees_with_tracking(void **state)
+{
+    (void)state;
+    const char *scene = "camera { location <0, 0, -4> look_at 0 angle 50 }\n"
+                        "background { rgb <0.2, 0.3, 0.4> }\n"
+                        "light_source { <-2, 3, -2>, rgb <0.4, 0.3, 0.2> }\n"
+                        "sphere { <-0.3, 0, 0>, 1 pigment { rgbt 1 } hollow interior { media {\n"
+                        "  scattering { 5, <2, 1, 0.4> eccentricity 0.6 extinction 0.6 } "
+                        "absorption <0.2, 0.4, 0.6>\n"
+                        "  emission <0.1, 0.05, 0.02> %s } } }\n"
+                        "sphere { <0.6, 0.2, 0>, 0.7 pigment { rgbt 1 } hollow interior { media {\n"
+                        "  scattering { 1, 0.8 } %s } } }\n";
+    char closed[2048], tracked[2048];
+    snprintf(closed, sizeof closed, scene, "", "");
+    snprintf(tracked, sizeof tracked, scene, "majorant 4", "majorant 1.5");
+    for (int i = INTEGRATOR_MIS; i <= INTEGRATOR_NEE; i++) {
+        Frame c = render_text(closed, 24, 24, 256, (Integrator)i, 2, 600 + (uint64_t)i);
+        Frame t = render_text(tracked, 24, 24, 256, (Integrator)i, 2, 610 + (uint64_t)i);
+        assert_true(c.stats.null_collisions == 0 && t.stats.null_collisions > 0);
+        print_message("# %s: rel_stderr %.4f closed form, %.4f tracked\n",
+                      integrator_name((Integrator)i), c.stats.rel_stderr, t.stats.rel_stderr);
+        quadrants_agree(&c, "closed form", &t, "tracked", 4);
+        frame_free(&c);
+        frame_free(&t);
+    }
+}
+
+/* The Sobol sampler against independent numbers on a chromatic heterogeneous cloud with a
+ * surface and two lights: quadrant means within 4 standard errors (the samplers differ in noise,
+ * never in the answer). */
+static void samplers_agree(void **state)
+{
+    (void)state;
+    const char *scene =
+        "camera { location <0, 0, -3.5> look_at 0 angle 45 }\n"
+        "background { rgb <0.1, 0.2, 0.3> }\n"
+        "light_source { <2, 3, -2>, rgb <0.4, 0.3, 0.2> }\n"
+        "sphere { <-1.5, 1.2, 0.5>, 0.3 pigment { rgb 1 } finish { emission 3 diffuse 0 } }\n"
+        "plane { y, -1 pigment { rgb 0.5 } }\n"
+        "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
+        "  scattering { 1, <3, 2, 1> } absorption 0.3 density { spherical } } } }\n";
+    Frame f[2];
+    for (int k = 0; k < 2; k++) {
+        RenderOptions o = {0};
+        o.width = 24, o.height = 24, o.spp = 256, o.integrator = INTEGRATOR_MIS;
+        o.max_depth = max_depth, o.seed = 700 + (uint64_t)k, o.threads = 2;
+        o.sampler = k ? SAMPLER_INDEPENDENT : SAMPLER_SOBOL;
+        f[k] = render_frame(scene, &o);
+    }
+    quadrants_agree(&f[0], "sobol", &f[1], "independent", 4);
+    frame_free(&f[0]);
+    frame_free(&f[1]);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -680,6 +798,9 @@ int main(void)
         cmocka_unit_test(same_seed_same_image_for_any_thread_count),
         cmocka_unit_test(relative_stderr_predicts_the_measured_error),
         cmocka_unit_test(directional_mis_agrees),
+        cmocka_unit_test(equiangular_agrees_with_free_flight),
+        cmocka_unit_test(closed_form_agrees_with_tracking),
+        cmocka_unit_test(samplers_agree),
     };
     return cmocka_run_group_tests_name("render", tests, NULL, NULL);
 }

@@ -7,7 +7,8 @@
  *     (about 90 comparisons over the suite; at 4 sigma a correct renderer fails one with
  *     probability below 1 %, and the seeds are fixed, so a run is repeatable).
  * Where a technique cannot work by construction (unidirectional sampling cannot hit a light of
- * radius 1e-4), the test says so and checks only that it stays finite. */
+ * radius 1e-4, nor find the rare scattering of a medium of sigma_t 1e-5), the test says so and
+ * checks only that it stays finite. */
 #include "config.h"
 
 #include <math.h>
@@ -123,7 +124,11 @@ static void extremely_dense(void **state)
     frames_free(f);
 }
 
-/* sigma_t 1e-5: almost nothing happens, and what does must still be counted right. */
+/* sigma_t 1e-5: almost nothing happens, and what does must still be counted right. Lit by a
+ * point light, the single scattering of the thin sphere is 1e-5 x 1e4 = 0.1 per unit of chord
+ * (isotropic phase against POV-Ray's irradiance 4 pi C): mis and nee find it through the
+ * equiangular vertex on every camera ray and must agree; uni, which can only wait for free
+ * flight to scatter (about 2 in 10^5 rays), cannot by construction and is only rendered. */
 static void extremely_thin(void **state)
 {
     (void)state;
@@ -137,9 +142,10 @@ static void extremely_thin(void **state)
     estimators_agree(LIT_SPHERE_CAMERA "light_source { <-3, 3, -3>, rgb 1e4 }\n"
                                        "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { "
                                        "scattering { 1, 1e-5 } } } }\n",
-                     &many, false, f);
+                     &many, true, f);
     double se, m = frame_mean(&f[0], 0, &se);
     assert_true(m > 0 && m < 1); /* something scatters, not much */
+    assert_true(se < 0.01 * m);  /* and the equiangular vertex sees it on every ray */
     frames_free(f);
 }
 

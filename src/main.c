@@ -40,8 +40,8 @@ static void usage(FILE *out)
           "  --majorant M       grid (default: per-cell bounds of heterogeneous media) or\n"
           "                     constant (one bound per medium)\n"
           "  --sampler S        sobol (default: Owen-scrambled Sobol points) or independent\n"
-          "  --no-equiangular   place scattering vertices by free flight only, not also\n"
-          "                     toward point and spot lights (mis, nee, single)\n"
+          "  --equiangular N    scattering vertices placed toward point and spot lights per\n"
+          "                     camera ray, besides free flight (default 8; 0: free flight only)\n"
           "  --seed N           random seed (default 0); same seed, same image\n"
           "  --threads N        worker threads (default: all cores)\n"
           "  --exposure E       PNG only: scale by 2^E before the sRGB curve (default 0)\n"
@@ -200,8 +200,13 @@ static int parse_args(int argc, char **argv, Options *o)
                                  value ? value : "");
             o->render.sampler = !strcmp(value, "sobol") ? SAMPLER_SOBOL : SAMPLER_INDEPENDENT;
             i++;
-        } else if (!strcmp(a, "--no-equiangular")) {
-            o->render.no_equiangular = true;
+        } else if (!strcmp(a, "--equiangular")) {
+            double v;
+            if (!value || !parse_number(value, 0, 1024, &v) || v != (double)(int)v)
+                return bad_usage("%s needs a whole number from 0 to 1024", a);
+            o->render.no_equiangular = v == 0;
+            o->render.equiangular_samples = (int)v;
+            i++;
         } else if (!strcmp(a, "-W") || !strcmp(a, "--width") || !strcmp(a, "-H") ||
                    !strcmp(a, "--height")) {
             int *dst = (a[1] == 'W' || a[2] == 'w') ? &o->width : &o->height;

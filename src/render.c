@@ -56,6 +56,7 @@ typedef struct Ctx {
     bool closed_forms;      /* homogeneous media in closed form (all but dirmis) */
     int n_equi;             /* lights the equiangular technique samples; 0 = off */
     const int *equi_lights; /* their indices in w->lights */
+    int equi_strata;        /* equiangular vertices per camera ray through a medium */
     Counters *count;
     Sampler *s;
 } Ctx;
@@ -434,6 +435,7 @@ typedef struct Flight {
     double t_end;
     bool equiangular; /* the technique runs on this interval */
     Col r_chain;      /* r_u before the interval times p_E/q of its null vertices so far */
+    int strata;       /* equiangular vertices on the interval, one per stratum */
     double t;         /* at the flight's real vertex: its distance */
     Col r_e;          /* at that vertex: p_E/q but for the distance pdf, which is the light's */
 } Flight;
@@ -476,7 +478,7 @@ static double equiangular_density(const Ctx *c, const RenderLight *l, const Flig
     Equiangular eq;
     if (!equiangular_light(l) || !equiangular_setup(l, fl->o, fl->d, fl->t_end, &eq))
         return 0;
-    return equiangular_pdf(&eq, fl->t) / c->n_equi;
+    return fl->strata * equiangular_pdf(&eq, fl->t) / c->n_equi;
 }
 
 /* (D13): light sampled from the vertex, weighted against the unidirectional technique. */
@@ -619,27 +621,12 @@ static FlightEnd scatter(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray,
     return FLIGHT_SCATTERED;
 }
 
-/* The equiangular technique on one interval (Kulla and Fajardo 2012): a scattering vertex at
- * a distance drawn toward one point-like light, reached by ratio tracking (or in closed form)
- * and connected to that light; weighed against free flight then NEE to the same light, with
- * both pdfs of the same null-scattering path: p_E = p_eq(t) T_maj sigma_maj per null vertex,
- * p_U = T_maj sigma_n per null vertex times sigma_s P_L at t. Adds to L; the path goes on. */
-static void equiangular_vertex(const Ctx *c, Path *p, const ActiveMedia *am, const Flight *fl)
+/* One equiangular vertex at distance t, reached with the chain's estimate and trackers, lit by
+ * l; p_e is its density over the choice of light and stratum. */
+static void equiangular_connect(const Ctx *c, Path *p, const ActiveMedia *am, const Flight *fl,
+                                const RenderLight *l, double t, double p_e,
+                                const ShadowResult *chain)
 {
-    int pick = (int)(sampler_next(c->s) * c->n_equi);
-    double u = sampler_next(c->s);
-    const RenderLight *l = &c->w->lights[c->equi_lights[pick < c->n_equi ? pick : c->n_equi - 1]];
-    Equiangular eq;
-    if (!equiangular_setup(l, fl->o, fl->d, fl->t_end, &eq))
-        return;
-    double pdf_t, t = equiangular_sample(&eq, u, &pdf_t);
-    if (!(t > 0 && t < fl->t_end && pdf_t > 0 && isfinite(pdf_t)))
-        return;
-    double p_e = pdf_t / c->n_equi;
-    ShadowResult chain = {col_all(1), col_all(1), col_all(1)};
-    ratio_track(c, am, (Ray){fl->o, fl->d}, t, p->hero, &chain);
-    if (col_zero(chain.tr))
-        return;
     Vec3 x = v3_add(fl->o, v3_scale(fl->d, t));
     Coeffs k = coefficients(c, am, x, &am->majorant);
     LightSample ls;
@@ -658,15 +645,46 @@ static void equiangular_vertex(const Ctx *c, Path *p, const ActiveMedia *am, con
     Col denom;
     for (int j = 0; j < 3; j++)
         denom.v[j] = sr.a.v[j] * p->r_u.v[j] *
-                     (chain.a.v[j] + chain.b.v[j] * k.sigma_s.v[j] * P_L * ls.pdf / p_e);
+                     (chain->a.v[j] + chain->b.v[j] * k.sigma_s.v[j] * P_L * ls.pdf / p_e);
     double d = avg(denom);
     if (!(d > 0)) {
         c->count->zero_pdf++;
         return;
     }
     for (int j = 0; j < 3; j++)
-        p->L.v[j] += p->beta.v[j] * chain.tr.v[j] * k.sigma_s.v[j] * f.v[j] * sr.tr.v[j] *
+        p->L.v[j] += p->beta.v[j] * chain->tr.v[j] * k.sigma_s.v[j] * f.v[j] * sr.tr.v[j] *
                      ls.radiance.v[j] / (p_e * d);
+}
+
+/* The equiangular technique on one interval (Kulla and Fajardo 2012): scattering vertices at
+ * distances drawn toward one point-like light, reached by ratio tracking (or in closed form)
+ * and connected to that light; weighed against free flight then NEE to the same light, with
+ * both pdfs of the same null-scattering path: p_E = p_eq(t) T_maj sigma_maj per null vertex,
+ * p_U = T_maj sigma_n per null vertex times sigma_s P_L at t. fl->strata vertices split the
+ * light's distance cdf into equal strata, one shifted number placing all of them, so each has
+ * density strata x p_eq on its own stratum; one tracking pass, resumed from vertex to vertex,
+ * gives every chain (the tracker is memoryless). Adds to L; the path goes on. */
+static void equiangular_vertices(const Ctx *c, Path *p, const ActiveMedia *am, const Flight *fl)
+{
+    int pick = (int)(sampler_next(c->s) * c->n_equi);
+    double u = sampler_next(c->s);
+    const RenderLight *l = &c->w->lights[c->equi_lights[pick < c->n_equi ? pick : c->n_equi - 1]];
+    Equiangular eq;
+    if (!equiangular_setup(l, fl->o, fl->d, fl->t_end, &eq))
+        return;
+    ShadowResult chain = {col_all(1), col_all(1), col_all(1)};
+    double tracked_to = 0;
+    for (int k = 0; k < fl->strata; k++) {
+        double pdf_t, t = equiangular_sample(&eq, (k + u) / fl->strata, &pdf_t);
+        if (!(t > tracked_to && t < fl->t_end && pdf_t > 0 && isfinite(pdf_t)))
+            continue;
+        Ray from = {v3_add(fl->o, v3_scale(fl->d, tracked_to)), fl->d};
+        ratio_track(c, am, from, t - tracked_to, p->hero, &chain);
+        tracked_to = t;
+        if (col_zero(chain.tr))
+            return; /* every later vertex would carry this zero */
+        equiangular_connect(c, p, am, fl, l, t, fl->strata * pdf_t / c->n_equi, &chain);
+    }
 }
 
 /* Free flight through homogeneous media in closed form: emission integrated exactly (D6),
@@ -720,8 +738,9 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
     Flight fl = {.o = ray->o, .d = ray->d, .t_end = t_end};
     if (c->n_equi > 0 && p->depth < c->max_depth) {
         fl.equiangular = true;
+        fl.strata = p->depth == 0 ? c->equi_strata : 1;
         fl.r_chain = p->r_u;
-        equiangular_vertex(c, p, am, &fl);
+        equiangular_vertices(c, p, am, &fl);
     }
     if (closed_form(c, am))
         return flight_closed_form(c, p, am, ray, t_end, &fl);
@@ -942,6 +961,7 @@ static void render_pixel(Job *job, Counters *count, int x, int y)
              opt->integrator != INTEGRATOR_DIRMIS,
              job->n_equi,
              job->equi_lights,
+             opt->equiangular_samples > 0 ? opt->equiangular_samples : RENDER_EQUIANGULAR_SAMPLES,
              count,
              &s};
     /* POV-Ray's pixel mapping (povray-media-facts 8), jittered inside the pixel */

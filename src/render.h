@@ -40,16 +40,23 @@ typedef struct RenderOptions {
     Integrator integrator;
     int max_depth; /* scattering vertices per path at most */
     uint64_t seed;
-    int threads;            /* 0 = all cores */
-    bool progress;          /* a progress line on stderr */
-    bool constant_majorant; /* one majorant per medium instead of majorant grids */
-    bool no_equiangular;    /* free-flight distance sampling only (mis, nee, single) */
-    SamplerKind sampler;    /* SAMPLER_SOBOL (the zero value) or SAMPLER_INDEPENDENT */
+    int threads;             /* 0 = all cores */
+    bool progress;           /* a progress line on stderr */
+    bool constant_majorant;  /* one majorant per medium instead of majorant grids */
+    bool no_equiangular;     /* free-flight distance sampling only (mis, nee, single) */
+    int equiangular_samples; /* equiangular vertices per camera ray; 0 = the default */
+    SamplerKind sampler;     /* SAMPLER_SOBOL (the zero value) or SAMPLER_INDEPENDENT */
     double
         target_error; /* stop once rel_stderr is at most this (after RENDER_MIN_PASSES); 0 = off */
     PassCallback on_pass; /* NULL, or called by one thread after every pass while the rest wait */
     void *on_pass_ctx;
 } RenderOptions;
+
+/* Equiangular vertices per camera ray through a medium lit by a point or spot light, stratified
+ * over the light's distance cdf (one per later free flight). On smooth single-scattering
+ * integrands the variance falls faster than the cost grows: at 64x64 on tests/povray's point
+ * and spot light scenes, 8 of them are 12-40x as efficient as one. */
+#define RENDER_EQUIANGULAR_SAMPLES 8
 
 /* --target-error trusts the variance estimate only after this many samples per pixel. */
 #define RENDER_MIN_PASSES 16

@@ -248,9 +248,9 @@ static void single_scattering_matches_mis_at_depth_one(void **state)
 }
 
 /* A majorant grid only changes where tentative collisions fall, never the mean: the same
- * heterogeneous chromatic cloud with one constant majorant and with the grid agrees within 3
- * standard errors per quadrant, with fewer density lookups and no violation (render_text
- * asserts none). */
+ * heterogeneous chromatic cloud with one constant majorant and with the grid agrees within 4
+ * standard errors per quadrant (12 comparisons: at 3 a correct renderer fails one in 30
+ * seeds), with fewer density lookups and no violation (render_text asserts none). */
 static void grid_and_constant_majorants_agree(void **state)
 {
     (void)state;
@@ -272,7 +272,7 @@ static void grid_and_constant_majorants_agree(void **state)
             double sa, sb;
             double ma = region_mean(&a, x0, y0, x0 + 12, y0 + 12, k, &sa);
             double mb = region_mean(&b, x0, y0, x0 + 12, y0 + 12, k, &sb);
-            if (!(fabs(ma - mb) <= 3 * sqrt(sa * sa + sb * sb))) {
+            if (!(fabs(ma - mb) <= 4 * sqrt(sa * sa + sb * sb))) {
                 print_error("quadrant %d channel %d: constant %.5f, grid %.5f\n", q, k, ma, mb);
                 fail();
             }

@@ -21,8 +21,9 @@ MajorantGrid *majorant_grid_build(const MediumModel *m, Vec3 lo, Vec3 hi, int lo
     g->size = v3(e[0] / g->n[0], e[1] / g->n[1], e[2] / g->n[2]);
     size_t cells = (size_t)g->n[0] * g->n[1] * g->n[2];
     g->cell = calloc(cells, sizeof *g->cell);
-    if (!g->cell) {
-        free(g);
+    g->control = calloc(cells, sizeof *g->control);
+    if (!g->cell || !g->control) {
+        majorant_grid_free(g);
         return NULL;
     }
     for (int z = 0; z < g->n[2]; z++)
@@ -30,14 +31,17 @@ MajorantGrid *majorant_grid_build(const MediumModel *m, Vec3 lo, Vec3 hi, int lo
             for (int x = 0; x < g->n[0]; x++) {
                 Vec3 a = v3(lo.x + x * g->size.x, lo.y + y * g->size.y, lo.z + z * g->size.z);
                 Vec3 b = v3_add(a, g->size);
-                Col rho = medium_density_bound(m, a, b);
-                Col *c = &g->cell[((size_t)z * g->n[1] + y) * g->n[0] + x];
+                Col rho_lo, rho;
+                medium_density_range(m, a, b, &rho_lo, &rho);
+                size_t i = ((size_t)z * g->n[1] + y) * g->n[0] + x;
+                Col *c = &g->cell[i], *ctl = &g->control[i];
                 for (int k = 0; k < 3; k++) {
                     double maj = m->sigma_bound.v[k] * rho.v[k];
                     if (m->emits && rho.v[k] > 0)
                         maj = fmax(maj, m->emission_floor);
                     /* never above the constant majorant, which is just as valid */
                     c->v[k] = fmin(maj, m->majorant.v[k]);
+                    ctl->v[k] = fmax(0.0, fmin(m->sigma_t.v[k] * rho_lo.v[k], c->v[k]));
                 }
             }
     return g;
@@ -48,6 +52,7 @@ void majorant_grid_free(MajorantGrid *g)
     if (!g)
         return;
     free(g->cell);
+    free(g->control);
     free(g);
 }
 
@@ -109,7 +114,7 @@ void majorant_walk_start(MajorantWalk *w, const MajorantGrid *g, Col constant, c
     }
 }
 
-bool majorant_walk_next(MajorantWalk *w, double *t0, double *t1, Col *maj)
+bool majorant_walk_next(MajorantWalk *w, double *t0, double *t1, Col *maj, Col *control)
 {
     if (w->done)
         return false;
@@ -117,6 +122,7 @@ bool majorant_walk_next(MajorantWalk *w, double *t0, double *t1, Col *maj)
         *t0 = 0;
         *t1 = w->t_end;
         *maj = w->constant;
+        *control = (Col){{0, 0, 0}};
         w->done = true;
         return true;
     }
@@ -125,7 +131,9 @@ bool majorant_walk_next(MajorantWalk *w, double *t0, double *t1, Col *maj)
                                            : (w->t_next[1] < w->t_next[2] ? 1 : 2);
     *t0 = w->t;
     *t1 = fmin(w->t_next[axis], w->t_end);
-    *maj = g->cell[((size_t)w->cell[2] * g->n[1] + w->cell[1]) * g->n[0] + w->cell[0]];
+    size_t i = ((size_t)w->cell[2] * g->n[1] + w->cell[1]) * g->n[0] + w->cell[0];
+    *maj = g->cell[i];
+    *control = g->control[i];
     w->t = *t1;
     if (w->t_next[axis] >= w->t_end) {
         w->done = true;

@@ -1,6 +1,7 @@
 /* majorant.h: where along a ray the media are bounded by what. A majorant grid stores, per
  * cell of a medium's bounding box and per channel, an upper bound of sigma_t (from interval
- * bounds of the densities, medium.h); a walk cuts a ray into segments of constant majorant,
+ * bounds of the densities, medium.h) and a lower one, the control that residual ratio tracking
+ * takes in closed form (Novak et al. 2014); a walk cuts a ray into segments of constant majorant,
  * one per grid cell crossed (a 3D DDA, as pbrt-v4's DDAMajorantIterator), or one segment with
  * the medium's constant majorant. Free-flight sampling restarts at each segment boundary,
  * which the exponential's memorylessness makes exact (ns-mis-design 1.1). */
@@ -15,8 +16,9 @@
 typedef struct MajorantGrid {
     Vec3 lo, hi; /* world bounds the cells tile */
     int n[3];
-    Vec3 size; /* of one cell */
-    Col *cell; /* n[0] * n[1] * n[2], x fastest */
+    Vec3 size;            /* of one cell */
+    Col *cell;            /* n[0] * n[1] * n[2], x fastest: the majorant */
+    Col *control;         /* the same cells: sigma_t at least this everywhere in the cell */
     double null_fraction; /* built from constant vs grid: for reports */
 } MajorantGrid;
 
@@ -36,7 +38,8 @@ typedef struct MajorantWalk {
 /* Over [0, t_end) of the ray (t_end may be INFINITY). A grid is used when `g` is not NULL. */
 void majorant_walk_start(MajorantWalk *w, const MajorantGrid *g, Col constant, const Ray *ray,
                          double t_end);
-/* The next segment [t0, t1) and its majorant; false when the ray's interval is done. */
-bool majorant_walk_next(MajorantWalk *w, double *t0, double *t1, Col *maj);
+/* The next segment [t0, t1), its majorant and its control (0 without a grid); false when the
+ * ray's interval is done. */
+bool majorant_walk_next(MajorantWalk *w, double *t0, double *t1, Col *maj, Col *control);
 
 #endif

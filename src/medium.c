@@ -337,11 +337,16 @@ static Interval pattern_range(const Density *d, Vec3 lo, Vec3 hi)
     return (Interval){fmax(0.0, vmin - 1e-12), vmax + 1e-12, false}; /* sqrt rounds either way */
 }
 
-static Col map_max(const Density *d, double a, double b)
+/* The least and largest colours of the density map over pattern values [a, b]. */
+static void map_range(const Density *d, double a, double b, Col *lo, Col *hi)
 {
-    if (d->n_map == 0)
-        return (Col){{b, b, b}};
-    Col m = {{-INFINITY, -INFINITY, -INFINITY}};
+    if (d->n_map == 0) {
+        *lo = (Col){{a, a, a}};
+        *hi = (Col){{b, b, b}};
+        return;
+    }
+    *lo = (Col){{INFINITY, INFINITY, INFINITY}};
+    *hi = (Col){{-INFINITY, -INFINITY, -INFINITY}};
     const double probes[2] = {a, b};
     for (int i = 0; i < 2; i++) {
         const MapEntry *e = d->map;
@@ -361,23 +366,28 @@ static Col map_max(const Density *d, double a, double b)
                        e[j - 1].colour.g + f * (e[j].colour.g - e[j - 1].colour.g),
                        e[j - 1].colour.b + f * (e[j].colour.b - e[j - 1].colour.b)}};
         }
-        for (int k = 0; k < 3; k++)
-            m.v[k] = fmax(m.v[k], c.v[k]);
+        for (int k = 0; k < 3; k++) {
+            lo->v[k] = fmin(lo->v[k], c.v[k]);
+            hi->v[k] = fmax(hi->v[k], c.v[k]);
+        }
     }
     /* the map is linear between entries, so inner entries are the only other extremes */
     for (int i = 0; i < d->n_map; i++)
         if (d->map[i].value > a && d->map[i].value < b) {
-            m.v[0] = fmax(m.v[0], d->map[i].colour.r);
-            m.v[1] = fmax(m.v[1], d->map[i].colour.g);
-            m.v[2] = fmax(m.v[2], d->map[i].colour.b);
+            Col c = col_rgb(d->map[i].colour);
+            for (int k = 0; k < 3; k++) {
+                lo->v[k] = fmin(lo->v[k], c.v[k]);
+                hi->v[k] = fmax(hi->v[k], c.v[k]);
+            }
         }
-    return m;
 }
 
-static Col density_bound(const Density *d, Vec3 lo, Vec3 hi)
+static void density_range(const Density *d, Vec3 lo, Vec3 hi, Col *min, Col *max)
 {
-    if (d->pattern == DENSITY_CONSTANT)
-        return col_rgb(d->constant);
+    if (d->pattern == DENSITY_CONSTANT) {
+        *min = *max = col_rgb(d->constant);
+        return;
+    }
     Vec3 plo, phi;
     map_box(&d->xform.inv, lo, hi, &plo, &phi);
     /* turbulence moves points by at most |turbulence| * sum of omega^i per axis */
@@ -393,18 +403,27 @@ static Col density_bound(const Density *d, Vec3 lo, Vec3 hi)
         v.lo = 0;
     else if (!(v.lo >= 0 && v.hi <= 1))
         v = (Interval){0, 1.00001, false};
-    return map_max(d, v.lo, v.hi);
+    map_range(d, v.lo, v.hi, min, max);
+}
+
+void medium_density_range(const MediumModel *m, Vec3 lo, Vec3 hi, Col *min, Col *max)
+{
+    *min = *max = (Col){{1, 1, 1}};
+    for (int i = 0; i < m->media->n_density; i++) {
+        Col a, b;
+        density_range(&m->media->density[i], lo, hi, &a, &b);
+        for (int k = 0; k < 3; k++) {
+            min->v[k] *= fmax(a.v[k], 0.0);
+            max->v[k] *= fmax(b.v[k], 0.0);
+        }
+    }
 }
 
 Col medium_density_bound(const MediumModel *m, Vec3 lo, Vec3 hi)
 {
-    Col c = {{1, 1, 1}};
-    for (int i = 0; i < m->media->n_density; i++) {
-        Col d = density_bound(&m->media->density[i], lo, hi);
-        for (int k = 0; k < 3; k++)
-            c.v[k] *= fmax(d.v[k], 0.0);
-    }
-    return c;
+    Col min, max;
+    medium_density_range(m, lo, hi, &min, &max);
+    return max;
 }
 
 /* ---- phase functions ---- */

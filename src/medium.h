@@ -42,6 +42,9 @@ Col medium_density(const MediumModel *m, Vec3 p);
  * pattern bounded over the box mapped into its own space (interval arithmetic for functions),
  * through POV-Ray's wrap and the density map. */
 Col medium_density_bound(const MediumModel *m, Vec3 lo, Vec3 hi);
+/* Lower and upper bounds of medium_density over the box, the same way (the lower one 0 where a
+ * pattern may wrap). */
+void medium_density_range(const MediumModel *m, Vec3 lo, Vec3 hi, Col *min, Col *max);
 
 /* Phase function p(cos) of the angle between the incoming and outgoing propagation
  * directions, normalised over the sphere (POV-Ray's types 2-4 are not; nullray normalises). */

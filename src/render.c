@@ -290,21 +290,30 @@ static void ratio_track(const Ctx *c, const ActiveMedia *am, Ray ray, double t_e
     }
     MajorantWalk walk;
     walk_start(c, &walk, am, &ray, t_end);
-    /* Optical depths since the last tentative collision: one exponential per collision, not
-     * per grid cell; the hero's target depth is drawn once per flight (D1), which the
-     * exponential's memorylessness makes the same as redrawing at every cell boundary. */
-    Col od = col_all(0);
+    /* Residual ratio tracking (Novak et al. 2014): where a grid cell's sigma_t is at least
+     * its control, that much is taken in closed form and collisions come at the residual rate
+     * maj - control only. The path's value is unchanged (T_maj sigma_n per null vertex, the
+     * control being part of T_maj = T_control T_rate); only the tracker's pdf is the rate's.
+     * Optical depths since the last tentative collision, of the majorant (od) and of the rate
+     * (od_r): one exponential per collision, not per grid cell; the hero's target depth is
+     * drawn once per flight (D1), which the exponential's memorylessness makes the same as
+     * redrawing at every cell boundary. */
+    Col od = col_all(0), od_r = col_all(0);
     double target = -log1p(-sampler_next(c->s));
     double t0, t1;
-    Col maj;
+    Col maj, rate;
     int n = 0;
-    while (majorant_walk_next(&walk, &t0, &t1, &maj)) {
-        double sm_h = maj.v[hero], t = t0;
+    while (majorant_walk_next(&walk, &t0, &t1, &maj, &rate)) {
+        for (int j = 0; j < 3; j++) /* rate held the control */
+            rate.v[j] = c->closed_forms ? fmax(0.0, maj.v[j] - rate.v[j]) : maj.v[j];
+        double r_h = rate.v[hero], t = t0;
         for (;;) {
-            double left = target - od.v[hero];
-            if (!(sm_h > 0) || sm_h * (t1 - t) < left) { /* no collision in this segment */
-                for (int j = 0; j < 3; j++)
-                    od.v[j] += maj.v[j] > 0 ? maj.v[j] * (t1 - t) : 0; /* never 0 * inf */
+            double left = target - od_r.v[hero];
+            if (!(r_h > 0) || r_h * (t1 - t) < left) { /* no collision in this segment */
+                for (int j = 0; j < 3; j++) {          /* never 0 * inf */
+                    od.v[j] += maj.v[j] > 0 ? maj.v[j] * (t1 - t) : 0;
+                    od_r.v[j] += rate.v[j] > 0 ? rate.v[j] * (t1 - t) : 0;
+                }
                 break;
             }
             if (++n >= MAX_COLLISIONS) {
@@ -312,19 +321,21 @@ static void ratio_track(const Ctx *c, const ActiveMedia *am, Ray ray, double t_e
                 sr->tr = col_all(0);
                 return;
             }
-            double dt = left / sm_h;
+            double dt = left / r_h;
             t += dt;
             Vec3 x = v3_add(ray.o, v3_scale(ray.d, t));
             Coeffs k = coefficients(c, am, x, &maj);
-            Col T;
-            for (int j = 0; j < 3; j++)
+            Col T, Tr;
+            for (int j = 0; j < 3; j++) {
                 T.v[j] = exp(-(od.v[j] + maj.v[j] * dt));
-            double q = T.v[hero] * sm_h;
+                Tr.v[j] = exp(-(od_r.v[j] + rate.v[j] * dt));
+            }
+            double q = Tr.v[hero] * r_h;
             if (c->integrator == INTEGRATOR_DIRMIS) {
-                /* delta tracking: ratio tracking that ends at a real collision, the choice
-                 * folded into q (next_event ignores a and b: directional MIS has no distance
-                 * pdfs) */
-                double P_null = null_probability(&k, sm_h, hero) / sm_h;
+                /* delta tracking (rate = maj): ratio tracking that ends at a real collision,
+                 * the choice folded into q (next_event ignores a and b: directional MIS has no
+                 * distance pdfs) */
+                double P_null = null_probability(&k, r_h, hero) / r_h;
                 if (!(sampler_next(c->s) < P_null)) {
                     sr->tr = col_all(0);
                     return;
@@ -335,10 +346,10 @@ static void ratio_track(const Ctx *c, const ActiveMedia *am, Ray ray, double t_e
                 double sn = null_coefficient(&k, maj.v[j], j),
                        sn_p = null_probability(&k, maj.v[j], j);
                 sr->tr.v[j] = finite_or_zero(sr->tr.v[j] * T.v[j] * sn / q); /* (D4) */
-                sr->a.v[j] = finite_or_zero(sr->a.v[j] * T.v[j] * maj.v[j] / q);
+                sr->a.v[j] = finite_or_zero(sr->a.v[j] * Tr.v[j] * rate.v[j] / q);
                 sr->b.v[j] = finite_or_zero(sr->b.v[j] * T.v[j] * sn_p / q);
             }
-            od = col_all(0);
+            od = od_r = col_all(0);
             target = -log1p(-sampler_next(c->s));
             if (col_zero(sr->tr))
                 return;
@@ -355,10 +366,12 @@ static void ratio_track(const Ctx *c, const ActiveMedia *am, Ray ray, double t_e
             }
         }
     }
-    /* the end of the tracked interval: T_k / T_h, infinite depths giving 0, never NaN */
+    /* the end of the tracked interval: the value T_maj,k over the pdf T_rate,h, infinite
+     * depths giving 0, never NaN */
     for (int j = 0; j < 3; j++) {
-        double r = j == hero ? 1.0 : finite_or_zero(exp(od.v[hero] - od.v[j]));
-        sr->tr.v[j] *= r, sr->a.v[j] *= r, sr->b.v[j] *= r;
+        sr->tr.v[j] *= finite_or_zero(exp(od_r.v[hero] - od.v[j]));
+        sr->a.v[j] *= finite_or_zero(exp(od_r.v[hero] - od_r.v[j]));
+        sr->b.v[j] *= finite_or_zero(exp(od_r.v[hero] - od.v[j]));
     }
 }
 
@@ -746,19 +759,25 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
         return flight_closed_form(c, p, am, ray, t_end, &fl);
     MajorantWalk walk;
     walk_start(c, &walk, am, ray, t_end);
-    /* optical depths since the last tentative collision (see ratio_track) */
-    Col od = col_all(0);
+    /* optical depths since the last tentative collision, of the majorant and of the residual
+     * rate at which NEE's and the equiangular technique's trackers would have made the same
+     * null vertices (see ratio_track) */
+    Col od = col_all(0), od_r = col_all(0);
     double target = -log1p(-sampler_next(c->s)); /* (D1) */
     double t0, t1;
-    Col maj;
+    Col maj, rate;
     int n = 0;
-    while (majorant_walk_next(&walk, &t0, &t1, &maj)) {
+    while (majorant_walk_next(&walk, &t0, &t1, &maj, &rate)) {
+        for (int j = 0; j < 3; j++) /* rate held the control */
+            rate.v[j] = c->closed_forms ? fmax(0.0, maj.v[j] - rate.v[j]) : maj.v[j];
         double sm_h = maj.v[h], t = t0;
         for (;;) {
             double left = target - od.v[h];
             if (!(sm_h > 0) || sm_h * (t1 - t) < left) { /* (D2): on to the next segment */
-                for (int j = 0; j < 3; j++)
-                    od.v[j] += maj.v[j] > 0 ? maj.v[j] * (t1 - t) : 0; /* never 0 * inf */
+                for (int j = 0; j < 3; j++) {            /* never 0 * inf */
+                    od.v[j] += maj.v[j] > 0 ? maj.v[j] * (t1 - t) : 0;
+                    od_r.v[j] += rate.v[j] > 0 ? rate.v[j] * (t1 - t) : 0;
+                }
                 break;
             }
             if (++n >= MAX_COLLISIONS) {
@@ -769,11 +788,13 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
             t += dt;
             Vec3 x = v3_add(ray->o, v3_scale(ray->d, t));
             Coeffs k = coefficients(c, am, x, &maj);
-            Col T;
-            for (int j = 0; j < 3; j++)
+            Col T, Tr;
+            for (int j = 0; j < 3; j++) {
                 T.v[j] = exp(-(od.v[j] + maj.v[j] * dt));
+                Tr.v[j] = exp(-(od_r.v[j] + rate.v[j] * dt));
+            }
             double Th = T.v[h];
-            od = col_all(0);
+            od = od_r = col_all(0);
             target = -log1p(-sampler_next(c->s));
 
             if (!col_zero(k.emission) && p->depth < c->max_depth) { /* (D6) */
@@ -797,7 +818,7 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
                 double q = Th * k.sigma_s.v[h]; /* (D8) */
                 fl.t = t;
                 for (int j = 0; j < 3; j++) {
-                    fl.r_e.v[j] = finite_or_zero(fl.r_chain.v[j] * T.v[j] / q);
+                    fl.r_e.v[j] = finite_or_zero(fl.r_chain.v[j] * Tr.v[j] / q);
                     p->beta.v[j] = finite_or_zero(p->beta.v[j] * T.v[j] * k.sigma_s.v[j] / q);
                     p->r_u.v[j] = finite_or_zero(p->r_u.v[j] * T.v[j] * k.sigma_s.v[j] / q);
                 }
@@ -815,9 +836,10 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
                 p->beta.v[j] = finite_or_zero(p->beta.v[j] * T.v[j] * sn / q);
                 p->r_u.v[j] = finite_or_zero(p->r_u.v[j] * T.v[j] * sn_p / q);
                 /* dirmis: r_l follows r_u, so that r_l / r_u stays chosen / p_dir */
-                double l_rate = c->integrator == INTEGRATOR_DIRMIS ? sn_p : maj.v[j];
-                p->r_l.v[j] = finite_or_zero(p->r_l.v[j] * T.v[j] * l_rate / q);
-                fl.r_chain.v[j] = finite_or_zero(fl.r_chain.v[j] * T.v[j] * maj.v[j] / q);
+                double l_pdf =
+                    c->integrator == INTEGRATOR_DIRMIS ? T.v[j] * sn_p : Tr.v[j] * rate.v[j];
+                p->r_l.v[j] = finite_or_zero(p->r_l.v[j] * l_pdf / q);
+                fl.r_chain.v[j] = finite_or_zero(fl.r_chain.v[j] * Tr.v[j] * rate.v[j] / q);
             }
             if (col_zero(p->beta))
                 return FLIGHT_PATH_ENDS;
@@ -825,7 +847,10 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
     }
     for (int j = 0; j < 3; j++) { /* (D9): the flight reaches the end of the interval */
         double r = j == h ? 1.0 : finite_or_zero(exp(od.v[h] - od.v[j]));
-        p->beta.v[j] *= r, p->r_u.v[j] *= r, p->r_l.v[j] *= r;
+        p->beta.v[j] *= r, p->r_u.v[j] *= r;
+        /* NEE's tracker would have passed with chance T_rate,j (T_maj for dirmis) */
+        double od_l = c->integrator == INTEGRATOR_DIRMIS ? od.v[j] : od_r.v[j];
+        p->r_l.v[j] *= finite_or_zero(exp(od.v[h] - od_l));
     }
     return col_zero(p->beta) ? FLIGHT_PATH_ENDS : FLIGHT_REACHED_END;
 }

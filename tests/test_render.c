@@ -389,6 +389,39 @@ static void zero_density_everywhere(void **state)
     frame_free(&f);
 }
 
+/* A white furnace through tracked media, where the MIS of hitting the background against
+ * sampling it rests on the null-vertex pdfs of delta tracking and of (residual) ratio tracking:
+ * a chromatic density whose grid cells have high controls, and a homogeneous medium that names
+ * its majorant. Within 4 standard errors of 1 per channel; mis with 2048 spp (0.04 %), where a
+ * tracker using the majorant instead of the residual rate shows a 0.5 % deficit. */
+static void white_furnace_tracked_media(void **state)
+{
+    (void)state;
+    const char *media[2] = {
+        "scattering { 1, <2, 4, 8> } density { function { 0.7 + 0.3 * sin(6 * x) * sin(6 * y) } }",
+        "scattering { 1, <1, 2, 4> } majorant 6"};
+    for (int m = 0; m < 2; m++)
+        for (int integ = INTEGRATOR_MIS; integ <= INTEGRATOR_NEE; integ++) {
+            char text[1024];
+            snprintf(text, sizeof text,
+                     "camera { location <0, 0, -4> look_at 0 angle 40 }\nbackground { rgb 1 }\n"
+                     "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { %s } } }\n",
+                     media[m]);
+            int spp = integ == INTEGRATOR_MIS && m == 0 ? 2048 : 256;
+            Frame f = render_text(text, 24, 24, spp, (Integrator)integ, 2, 40 + (uint64_t)integ);
+            assert_true(f.stats.null_collisions > 0);
+            for (int k = 0; k < 3; k++) {
+                double se, v = frame_mean(&f, k, &se);
+                if (!(fabs(v - 1) <= 4 * se)) {
+                    print_error("medium %d %s channel %d: %.5f, standard error %.5f\n", m,
+                                integrator_name((Integrator)integ), k, v, se);
+                    fail();
+                }
+            }
+            frame_free(&f);
+        }
+}
+
 /* Review found these biases; each case is a furnace or an agreement that caught one. */
 static void white_furnace_other_phase_functions(void **state)
 {
@@ -784,6 +817,7 @@ int main(void)
         cmocka_unit_test(white_furnace_isotropic),
         cmocka_unit_test(white_furnace_henyey_greenstein),
         cmocka_unit_test(white_furnace_other_phase_functions),
+        cmocka_unit_test(white_furnace_tracked_media),
         cmocka_unit_test(white_furnace_partly_transparent_surface),
         cmocka_unit_test(shadow_rays_end_before_their_light),
         cmocka_unit_test(extinction_factor),

@@ -271,6 +271,13 @@ static void walk_start(const Ctx *c, MajorantWalk *w, const ActiveMedia *am, con
     majorant_walk_start(w, g, am->majorant, ray, t_end);
 }
 
+/* Whether channel j's residual depth since the last collision is its majorant depth, so that
+ * T_rate = T_maj needs no exponential of its own (no control on the way). */
+static bool same_depths(Col od, Col od_r, Col maj, Col rate, int j)
+{
+    return od.v[j] == od_r.v[j] && maj.v[j] == rate.v[j];
+}
+
 /* ---- shadow rays: ratio tracking (D4) with the MIS trackers of NEE step 3 ---- */
 
 typedef struct ShadowResult {
@@ -328,7 +335,8 @@ static void ratio_track(const Ctx *c, const ActiveMedia *am, Ray ray, double t_e
             Col T, Tr;
             for (int j = 0; j < 3; j++) {
                 T.v[j] = exp(-(od.v[j] + maj.v[j] * dt));
-                Tr.v[j] = exp(-(od_r.v[j] + rate.v[j] * dt));
+                Tr.v[j] = same_depths(od, od_r, maj, rate, j) ? T.v[j]
+                                                              : exp(-(od_r.v[j] + rate.v[j] * dt));
             }
             double q = Tr.v[hero] * r_h;
             if (c->integrator == INTEGRATOR_DIRMIS) {
@@ -763,13 +771,15 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
      * rate at which NEE's and the equiangular technique's trackers would have made the same
      * null vertices (see ratio_track) */
     Col od = col_all(0), od_r = col_all(0);
+    /* uni never weighs against those techniques: its rate stays the majorant (Tr = T) */
+    bool residual = c->closed_forms && c->integrator != INTEGRATOR_UNI;
     double target = -log1p(-sampler_next(c->s)); /* (D1) */
     double t0, t1;
     Col maj, rate;
     int n = 0;
     while (majorant_walk_next(&walk, &t0, &t1, &maj, &rate)) {
         for (int j = 0; j < 3; j++) /* rate held the control */
-            rate.v[j] = c->closed_forms ? fmax(0.0, maj.v[j] - rate.v[j]) : maj.v[j];
+            rate.v[j] = residual ? fmax(0.0, maj.v[j] - rate.v[j]) : maj.v[j];
         double sm_h = maj.v[h], t = t0;
         for (;;) {
             double left = target - od.v[h];
@@ -791,7 +801,8 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
             Col T, Tr;
             for (int j = 0; j < 3; j++) {
                 T.v[j] = exp(-(od.v[j] + maj.v[j] * dt));
-                Tr.v[j] = exp(-(od_r.v[j] + rate.v[j] * dt));
+                Tr.v[j] = same_depths(od, od_r, maj, rate, j) ? T.v[j]
+                                                              : exp(-(od_r.v[j] + rate.v[j] * dt));
             }
             double Th = T.v[h];
             od = od_r = col_all(0);

@@ -457,6 +457,8 @@ typedef struct Flight {
     bool equiangular; /* the technique runs on this interval */
     Col r_chain;      /* r_u before the interval times p_E/q of its null vertices so far */
     int strata;       /* equiangular vertices on the interval, one per stratum */
+    bool split;       /* closed form at the last vertex: free flight both scatters and passes */
+    Col p_scatter;    /* when split: each channel's chance of scattering on the interval */
     double t;         /* at the flight's real vertex: its distance */
     Col r_e;          /* at that vertex: p_E/q but for the distance pdf, which is the light's */
 } Flight;
@@ -664,9 +666,13 @@ static void equiangular_connect(const Ctx *c, Path *p, const ActiveMedia *am, co
         return;
     double P_L = 1.0 / light_candidates(c);
     Col denom;
-    for (int j = 0; j < 3; j++)
-        denom.v[j] = sr.a.v[j] * p->r_u.v[j] *
-                     (chain->a.v[j] + chain->b.v[j] * k.sigma_s.v[j] * P_L * ls.pdf / p_e);
+    for (int j = 0; j < 3; j++) {
+        /* free flight's density of scattering at t, given that it scatters when split */
+        double p_u = chain->b.v[j] * k.sigma_s.v[j];
+        if (fl->split)
+            p_u = fl->p_scatter.v[j] > 0 ? p_u / fl->p_scatter.v[j] : 0;
+        denom.v[j] = sr.a.v[j] * p->r_u.v[j] * (chain->a.v[j] + p_u * P_L * ls.pdf / p_e);
+    }
     double d = avg(denom);
     if (!(d > 0)) {
         c->count->zero_pdf++;
@@ -708,15 +714,44 @@ static void equiangular_vertices(const Ctx *c, Path *p, const ActiveMedia *am, c
     }
 }
 
+/* The split flight of single scattering: a vertex forced onto the interval, t drawn from
+ * sigma_s,h exp(-sigma_s,h t) / P_h with P_h the hero's chance of scattering there, for NEE on
+ * a copy of the path; and the path itself passes on with weight T(t_end) and pdf 1 (so r_u and
+ * r_l stay as they are). Each channel's pdf of the forced vertex divides by its own P_j. */
+static FlightEnd flight_split(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, double t_end,
+                              Flight *fl, const Coeffs *k, double u)
+{
+    const int h = p->hero;
+    double ss_h = k->sigma_s.v[h], P_h = fl->p_scatter.v[h];
+    double t = ss_h > 0 && P_h > 0 ? -log1p(-u * P_h) / ss_h : INFINITY;
+    if (t < t_end) {
+        Path s = *p;
+        Ray r = *ray;
+        double q = ss_h * exp(-ss_h * t) / P_h; /* (D8), conditioned on scattering */
+        fl->t = t;
+        for (int j = 0; j < 3; j++) {
+            double ss = k->sigma_s.v[j], P = fl->p_scatter.v[j];
+            fl->r_e.v[j] = finite_or_zero(fl->r_chain.v[j] / q);
+            s.beta.v[j] = finite_or_zero(s.beta.v[j] * ss * transmit(extinction_of(k, j), t) / q);
+            s.r_u.v[j] = P > 0 ? finite_or_zero(s.r_u.v[j] * ss * transmit(ss, t) / P / q) : 0;
+        }
+        scatter(c, &s, am, &r, v3_add(ray->o, v3_scale(ray->d, t)), k, fl);
+        p->L = s.L;
+    }
+    for (int j = 0; j < 3; j++)
+        p->beta.v[j] *= transmit(extinction_of(k, j), t_end);
+    return col_zero(p->beta) ? FLIGHT_PATH_ENDS : FLIGHT_REACHED_END;
+}
+
 /* Free flight through homogeneous media in closed form: emission integrated exactly (D6),
  * scattering sampled at the hero's rate sigma_s, absorption and out-scattering by extinction
  * a weight; r_u carries each channel's chance of the same event, r_l that NEE's transmittance
  * has pdf 1 here (see closed_form). */
 static FlightEnd flight_closed_form(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray,
-                                    double t_end, Flight *fl)
+                                    double t_end, Flight *fl, const Coeffs *coeffs)
 {
     const int h = p->hero;
-    Coeffs k = coefficients(c, am, ray->o, &am->majorant);
+    const Coeffs k = *coeffs;
     if (!col_zero(k.emission) && p->depth < c->max_depth) {
         double ru = avg(p->r_u);
         for (int j = 0; j < 3; j++) {
@@ -727,6 +762,8 @@ static FlightEnd flight_closed_form(const Ctx *c, Path *p, const ActiveMedia *am
         }
     }
     double ss_h = k.sigma_s.v[h], u = sampler_next(c->s);
+    if (fl->split)
+        return flight_split(c, p, am, ray, t_end, fl, &k, u);
     double t = ss_h > 0 ? -log1p(-u) / ss_h : INFINITY;
     if (!(t < t_end)) { /* (D9): no scattering on the interval */
         double q = transmit(ss_h, t_end);
@@ -757,14 +794,23 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
 {
     const int h = p->hero;
     Flight fl = {.o = ray->o, .d = ray->d, .t_end = t_end};
+    bool closed = closed_form(c, am);
+    Coeffs k0;
+    if (closed)
+        k0 = coefficients(c, am, ray->o, &am->majorant);
+    /* single scattering's one vertex ends the path, so the flight need not choose between
+     * scattering and passing on (a binary estimate of what lies beyond): it does both */
+    fl.split = closed && c->integrator == INTEGRATOR_SINGLE && p->depth + 1 == c->max_depth;
+    for (int j = 0; fl.split && j < 3; j++)
+        fl.p_scatter.v[j] = -expm1(-k0.sigma_s.v[j] * t_end);
     if (c->n_equi > 0 && p->depth < c->max_depth) {
         fl.equiangular = true;
         fl.strata = p->depth == 0 ? c->equi_strata : 1;
         fl.r_chain = p->r_u;
         equiangular_vertices(c, p, am, &fl);
     }
-    if (closed_form(c, am))
-        return flight_closed_form(c, p, am, ray, t_end, &fl);
+    if (closed)
+        return flight_closed_form(c, p, am, ray, t_end, &fl, &k0);
     MajorantWalk walk;
     walk_start(c, &walk, am, ray, t_end);
     /* optical depths since the last tentative collision, of the majorant and of the residual
@@ -1171,11 +1217,16 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
         fputs("nullray: out of memory\n", stderr);
         return -1;
     }
-    /* Equiangular sampling where NEE reaches point-like lights, and media are lit by them;
-     * uni and dirmis stay the plain techniques the paper compares. */
-    bool equiangular = !opt->no_equiangular &&
-                       (opt->integrator == INTEGRATOR_MIS || opt->integrator == INTEGRATOR_NEE ||
-                        opt->integrator == INTEGRATOR_SINGLE);
+    /* Equiangular sampling where NEE reaches point-like lights, and media are lit by them: by
+     * default for single scattering, where it is most of the answer; on request for mis and
+     * nee, where on multiple scattering (the shipped scenes) its extra connection per flight
+     * costs more than the noise it takes away. uni and dirmis stay the plain techniques the
+     * paper compares. */
+    bool asked = opt->equiangular_samples > 0;
+    bool equiangular =
+        !opt->no_equiangular &&
+        (opt->integrator == INTEGRATOR_SINGLE ||
+         (asked && (opt->integrator == INTEGRATOR_MIS || opt->integrator == INTEGRATOR_NEE)));
     for (int i = 0; equiangular && w->n_media > 0 && i < scene->n_lights; i++)
         if (equiangular_light(&w->lights[i]))
             job.equi_lights[job.n_equi++] = i;

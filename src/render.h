@@ -44,7 +44,8 @@ typedef struct RenderOptions {
     bool progress;           /* a progress line on stderr */
     bool constant_majorant;  /* one majorant per medium instead of majorant grids */
     bool no_equiangular;     /* free-flight distance sampling only (mis, nee, single) */
-    int equiangular_samples; /* equiangular vertices per camera ray; 0 = the default */
+    int equiangular_samples; /* equiangular vertices per camera ray; 0 = the default (single:
+                                RENDER_EQUIANGULAR_SAMPLES; mis and nee: none) */
     SamplerKind sampler;     /* SAMPLER_SOBOL (the zero value) or SAMPLER_INDEPENDENT */
     double
         target_error; /* stop once rel_stderr is at most this (after RENDER_MIN_PASSES); 0 = off */
@@ -55,7 +56,8 @@ typedef struct RenderOptions {
 /* Equiangular vertices per camera ray through a medium lit by a point or spot light, stratified
  * over the light's distance cdf (one per later free flight). On smooth single-scattering
  * integrands the variance falls faster than the cost grows: at 64x64 on tests/povray's point
- * and spot light scenes, 8 of them are 12-40x as efficient as one. */
+ * and spot light scenes, 8 of them are 12-40x as efficient as one. The default of single
+ * only: mis and nee take them when asked. */
 #define RENDER_EQUIANGULAR_SAMPLES 8
 
 /* --target-error trusts the variance estimate only after this many samples per pixel. */

@@ -3,7 +3,9 @@
  * Each test states its tolerance: closed forms within 0.5 % where the issue asks for it (the
  * standard error of those renders is near 0.05 %, so the bound cannot flake and still sees any
  * bias above 0.5 %), estimator comparisons within 3 standard errors taken from the variance
- * of the pixel means. Seeds are fixed, so every run computes the same numbers. */
+ * of the pixel means (4 where one test makes 12 or more comparisons: at 3, a correct renderer
+ * fails such a test for one seed in 15 or so). Seeds are fixed, so every run computes the same
+ * numbers. */
 #include "config.h"
 
 #include <math.h>
@@ -21,6 +23,7 @@ static int max_depth = 1000;
 static bool constant_majorant = false;
 static double target_error = 0;
 static bool no_equiangular = false;
+static int equiangular_samples = 0;
 
 static Frame render_text(const char *text, int w, int h, int spp, Integrator integ, int threads,
                          uint64_t seed)
@@ -29,7 +32,26 @@ static Frame render_text(const char *text, int w, int h, int spp, Integrator int
     o.width = w, o.height = h, o.spp = spp, o.integrator = integ, o.max_depth = max_depth;
     o.seed = seed, o.threads = threads, o.constant_majorant = constant_majorant;
     o.target_error = target_error, o.no_equiangular = no_equiangular;
+    o.equiangular_samples = equiangular_samples;
     return render_frame(text, &o);
+}
+
+/* Quadrant means of two renders, per channel, within n combined standard errors. */
+static void quadrants_agree(const Frame *a, const char *a_name, const Frame *b, const char *b_name,
+                            double n)
+{
+    int hw = a->w / 2, hh = a->h / 2;
+    for (int q = 0; q < 4; q++)
+        for (int k = 0; k < 3; k++) {
+            int x0 = (q % 2) * hw, y0 = (q / 2) * hh;
+            double sa, ma = region_mean(a, x0, y0, x0 + hw, y0 + hh, k, &sa);
+            double sb, mb = region_mean(b, x0, y0, x0 + hw, y0 + hh, k, &sb);
+            if (!(fabs(ma - mb) <= n * sqrt(sa * sa + sb * sb) + 1e-12)) {
+                print_error("quadrant %d channel %d: %s %.6f vs %s %.6f (%g se = %.6f)\n", q, k,
+                            a_name, ma, b_name, mb, n, n * sqrt(sa * sa + sb * sb));
+                fail();
+            }
+        }
 }
 
 /* A narrow camera looks along +z through slabs perpendicular to it: every ray crosses a slab
@@ -119,7 +141,7 @@ static void white_furnace_henyey_greenstein(void **state)
 }
 
 /* A scattering medium, an emissive sphere and a point light: every technique estimates the
- * same image, so the quadrant means agree within 3 combined standard errors. */
+ * same image, so the quadrant means agree within 4 combined standard errors (24 comparisons). */
 static void estimators_agree(void **state)
 {
     (void)state;
@@ -141,9 +163,9 @@ static void estimators_agree(void **state)
             double se_m, m = region_mean(&f[INTEGRATOR_MIS], x0, y0, x0 + 12, y0 + 12, k, &se_m);
             for (int i = INTEGRATOR_UNI; i <= INTEGRATOR_NEE; i++) {
                 double se, v = region_mean(&f[i], x0, y0, x0 + 12, y0 + 12, k, &se);
-                double tol = 3 * sqrt(se * se + se_m * se_m);
+                double tol = 4 * sqrt(se * se + se_m * se_m);
                 if (!(fabs(v - m) <= tol)) {
-                    print_error("quadrant %d channel %d: %s %.5f vs mis %.5f (3 se = %.5f)\n", q, k,
+                    print_error("quadrant %d channel %d: %s %.5f vs mis %.5f (4 se = %.5f)\n", q, k,
                                 integrator_name((Integrator)i), v, m, tol);
                     fail();
                 }
@@ -225,6 +247,32 @@ static void camera_inside_a_medium(void **state)
 
 /* With POV-Ray's lights only and one scattering vertex, `single` and `mis` cover the same
  * transport, so they estimate the same image. */
+/* In homogeneous media single's flight both scatters and passes on (the split); mis limited
+ * to one vertex chooses between them. A chromatic medium in front of a floor lit by a point
+ * light, so that both branches carry light (no background: mis would light the medium with it,
+ * single does not): means within 4 standard errors, and the split the less noisy. */
+static void split_flight_matches_mis_at_depth_one(void **state)
+{
+    (void)state;
+    const char *scene =
+        "camera { location <0, 0.5, -4> look_at 0 angle 45 }\n"
+        "light_source { <2, 3, -2>, rgb <0.4, 0.3, 0.2> }\n"
+        "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
+        "  scattering { 5, <0.5, 1, 2> eccentricity 0.5 } absorption <0.3, 0.2, 0.1> } } }\n"
+        "plane { y, -1 pigment { rgb 0.7 } }\n";
+    max_depth = 1;
+    no_equiangular = true; /* the split alone */
+    Frame a = render_text(scene, 16, 16, 512, INTEGRATOR_MIS, 2, 23);
+    Frame b = render_text(scene, 16, 16, 512, INTEGRATOR_SINGLE, 2, 24);
+    no_equiangular = false;
+    max_depth = 1000;
+    print_message("# rel_stderr: mis at depth 1 %.4f, single (split) %.4f\n", a.stats.rel_stderr,
+                  b.stats.rel_stderr);
+    quadrants_agree(&a, "mis at depth 1", &b, "single", 4);
+    assert_true(b.stats.rel_stderr < a.stats.rel_stderr);
+    frame_free(&a), frame_free(&b);
+}
+
 static void single_scattering_matches_mis_at_depth_one(void **state)
 {
     (void)state;
@@ -341,7 +389,7 @@ static void heterogeneous_absorption_matches_integrated_optical_depth(void **sta
 }
 
 /* A chromatic heterogeneous cloud lit by a point light and the background: uni, nee and mis
- * agree within 3 standard errors per quadrant, also where the density is zero. */
+ * agree within 4 standard errors per quadrant (24 comparisons), also where the density is zero. */
 static void estimators_agree_on_a_heterogeneous_chromatic_cloud(void **state)
 {
     (void)state;
@@ -361,7 +409,7 @@ static void estimators_agree_on_a_heterogeneous_chromatic_cloud(void **state)
             double sm, m = region_mean(&f[0], x0, y0, x0 + 12, y0 + 12, k, &sm);
             for (int i = 1; i < 3; i++) {
                 double se, v = region_mean(&f[i], x0, y0, x0 + 12, y0 + 12, k, &se);
-                if (!(fabs(v - m) <= 3 * sqrt(se * se + sm * sm))) {
+                if (!(fabs(v - m) <= 4 * sqrt(se * se + sm * sm))) {
                     print_error("quadrant %d channel %d: %s %.5f vs mis %.5f\n", q, k,
                                 integrator_name((Integrator)i), v, m);
                     fail();
@@ -690,24 +738,6 @@ static void directional_mis_agrees(void **state)
     frame_free(&d);
 }
 
-/* Quadrant means of two renders, per channel, within n combined standard errors. */
-static void quadrants_agree(const Frame *a, const char *a_name, const Frame *b, const char *b_name,
-                            double n)
-{
-    int hw = a->w / 2, hh = a->h / 2;
-    for (int q = 0; q < 4; q++)
-        for (int k = 0; k < 3; k++) {
-            int x0 = (q % 2) * hw, y0 = (q / 2) * hh;
-            double sa, ma = region_mean(a, x0, y0, x0 + hw, y0 + hh, k, &sa);
-            double sb, mb = region_mean(b, x0, y0, x0 + hw, y0 + hh, k, &sb);
-            if (!(fabs(ma - mb) <= n * sqrt(sa * sa + sb * sb) + 1e-12)) {
-                print_error("quadrant %d channel %d: %s %.6f vs %s %.6f (%g se = %.6f)\n", q, k,
-                            a_name, ma, b_name, mb, n, n * sqrt(sa * sa + sb * sb));
-                fail();
-            }
-        }
-}
-
 /* Equiangular sampling MIS'd with free flight against free flight alone, for single and mis:
  * a homogeneous chromatic medium (extinction 0.5, absorption, HG) under a point light and a
  * spotlight whose cone the camera rays cross, and a heterogeneous one with a light inside it
@@ -735,7 +765,9 @@ static void equiangular_agrees_with_free_flight(void **state)
     const Integrator integ[2] = {INTEGRATOR_SINGLE, INTEGRATOR_MIS};
     for (int sc = 0; sc < 2; sc++)
         for (int i = 0; i < 2; i++) {
+            equiangular_samples = 8; /* mis takes it only when asked */
             Frame e = render_text(scenes[sc], 24, 24, 256, integ[i], 2, 500 + (uint64_t)sc);
+            equiangular_samples = 0;
             no_equiangular = true;
             Frame f = render_text(scenes[sc], 24, 24, 256, integ[i], 2, 510 + (uint64_t)sc);
             no_equiangular = false;
@@ -829,6 +861,7 @@ int main(void)
         cmocka_unit_test(constant_function_density_is_homogeneous),
         cmocka_unit_test(df3_absorption_matches_integrated_optical_depth),
         cmocka_unit_test(single_scattering_matches_mis_at_depth_one),
+        cmocka_unit_test(split_flight_matches_mis_at_depth_one),
         cmocka_unit_test(same_seed_same_image_for_any_thread_count),
         cmocka_unit_test(relative_stderr_predicts_the_measured_error),
         cmocka_unit_test(directional_mis_agrees),

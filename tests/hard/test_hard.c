@@ -29,6 +29,7 @@ static const Integrator all[3] = {INTEGRATOR_MIS, INTEGRATOR_UNI, INTEGRATOR_NEE
 typedef struct Knobs {
     int spp;
     bool constant_majorant;
+    int equiangular; /* equiangular vertices per camera ray for mis and nee; 0: none */
 } Knobs;
 
 static Frame render_with(const char *text, Integrator integ, const Knobs *k, uint64_t seed)
@@ -36,6 +37,7 @@ static Frame render_with(const char *text, Integrator integ, const Knobs *k, uin
     RenderOptions o = {0};
     o.width = SIZE, o.height = SIZE, o.spp = k->spp, o.integrator = integ, o.max_depth = 1000;
     o.seed = seed, o.threads = 2, o.constant_majorant = k->constant_majorant;
+    o.equiangular_samples = k->equiangular;
     return render_frame(text, &o);
 }
 
@@ -111,7 +113,7 @@ static void closed_form(const char *text, const Knobs *k, const double want[3])
 static void extremely_dense(void **state)
 {
     (void)state;
-    Knobs k = {64, false};
+    Knobs k = {64, false, 0};
     const double one[3] = {1, 1, 1};
     closed_form(SLAB_CAMERA "background { rgb 5 }\n" SLAB(1, 2, "absorption 1e4 emission 1e4"), &k,
                 one);
@@ -126,19 +128,19 @@ static void extremely_dense(void **state)
 
 /* sigma_t 1e-5: almost nothing happens, and what does must still be counted right. Lit by a
  * point light, the single scattering of the thin sphere is 1e-5 x 1e4 = 0.1 per unit of chord
- * (isotropic phase against POV-Ray's irradiance 4 pi C): mis and nee find it through the
- * equiangular vertex on every camera ray and must agree; uni, which can only wait for free
+ * (isotropic phase against POV-Ray's irradiance 4 pi C): mis and nee, given equiangular
+ * vertices, find it on every camera ray and must agree; uni, which can only wait for free
  * flight to scatter (about 2 in 10^5 rays), cannot by construction and is only rendered. */
 static void extremely_thin(void **state)
 {
     (void)state;
-    Knobs k = {64, false};
+    Knobs k = {64, false, 0};
     double T = exp(-1e-5), want = 0.5 * T + 2 * (1 - T); /* e / sigma_a = 2e-5 / 1e-5 */
     const double w3[3] = {want, want, want};
     closed_form(SLAB_CAMERA "background { rgb 0.5 }\n" SLAB(1, 2, "absorption 1e-5 emission 2e-5"),
                 &k, w3);
     Frame f[3];
-    Knobs many = {512, false};
+    Knobs many = {512, false, 8};
     estimators_agree(LIT_SPHERE_CAMERA "light_source { <-3, 3, -3>, rgb 1e4 }\n"
                                        "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { "
                                        "scattering { 1, 1e-5 } } } }\n",
@@ -161,7 +163,7 @@ static void majorant_far_above_the_density(void **state)
         "background { rgb <0.2, 0.3, 0.4> }\nlight_source { <-3, 3, -3>, rgb 1 }\n"
         "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { scattering { 1, 2 } "
         "absorption 0.5 density { spherical } majorant 2500 } } }\n";
-    Knobs k = {64, true};
+    Knobs k = {64, true, 0};
     Frame f[3], g = render_with(tight, INTEGRATOR_MIS, &k, 42);
     estimators_agree(loose, &k, false, f);
     agree_within(&f[0], "mis with majorant 1000x", &g, "mis with a tight majorant");
@@ -179,7 +181,7 @@ static void majorant_far_above_the_density(void **state)
 static void henyey_greenstein_extremes(void **state)
 {
     (void)state;
-    Knobs k = {256, false};
+    Knobs k = {256, false, 0};
     const double one[3] = {1, 1, 1};
     closed_form_but(FURNACE_SPHERE("scattering { 5, 2 eccentricity 0.999 }"), &k, one,
                     INTEGRATOR_NEE);
@@ -193,7 +195,7 @@ static void henyey_greenstein_extremes(void **state)
 static void tiny_spherical_light(void **state)
 {
     (void)state;
-    Knobs k = {128, false};
+    Knobs k = {128, false, 0};
     const char *outside = LIT_SPHERE_CAMERA
         "sphere { <-2, 1.5, -1>, 1e-4 pigment { rgb 1 } finish { emission 3e8 diffuse 0 } }\n"
         "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { scattering { 5, 1.5 "
@@ -218,7 +220,7 @@ static void tiny_spherical_light(void **state)
 static void chromatic_extremes(void **state)
 {
     (void)state;
-    Knobs k = {1200, false};
+    Knobs k = {1200, false, 0};
     const double want[3] = {exp(-100), exp(-1), exp(-0.01)};
     closed_form(SLAB_CAMERA "background { rgb 1 }\n" SLAB(1, 2, "absorption <100, 1, 0.01>"), &k,
                 want);
@@ -236,7 +238,7 @@ static void chromatic_extremes(void **state)
 static void camera_and_light_inside_a_medium(void **state)
 {
     (void)state;
-    Knobs k = {128, false};
+    Knobs k = {128, false, 0};
     Frame f[3];
     estimators_agree("camera { location <0.1, 0, -0.2> look_at <0, 0, 1> angle 70 }\n"
                      "background { rgb <0.5, 0.6, 0.8> }\n"
@@ -257,7 +259,7 @@ static void camera_and_light_inside_a_medium(void **state)
 static void nested_and_overlapping_media(void **state)
 {
     (void)state;
-    Knobs k = {2400, false};
+    Knobs k = {2400, false, 0};
     double tau = 0.2 * 2 + 0.4 * 2 + 1.0 * 0.3;
     const double want[3] = {exp(-tau), exp(-tau), exp(-tau)};
     closed_form(SLAB_CAMERA "background { rgb 1 }\n" SLAB(1, 3, "absorption 0.2")
@@ -282,7 +284,7 @@ static void nested_and_overlapping_media(void **state)
 static void medium_touching_a_surface(void **state)
 {
     (void)state;
-    Knobs k = {128, false};
+    Knobs k = {128, false, 0};
     Frame f[3];
     estimators_agree("camera { location <0, 1, -4> look_at <0, -0.5, 0> angle 50 }\n"
                      "background { rgb <0.2, 0.3, 0.4> }\n"
@@ -299,7 +301,7 @@ static void medium_touching_a_surface(void **state)
 static void scene_scale_does_not_matter(void **state)
 {
     (void)state;
-    Knobs k = {128, false};
+    Knobs k = {128, false, 0};
     const double scales[3] = {1, 1e-3, 1e4};
     Frame f[3][3];
     for (int s = 0; s < 3; s++) {
@@ -326,7 +328,7 @@ static void scene_scale_does_not_matter(void **state)
 static void albedo_zero_and_one(void **state)
 {
     (void)state;
-    Knobs k = {1200, false};
+    Knobs k = {1200, false, 0};
     const double want[3] = {exp(-1), exp(-1), exp(-1)};
     closed_form(SLAB_CAMERA "background { rgb 1 }\n" SLAB(1, 2, "scattering { 1, 0 } absorption 1"),
                 &k, want);

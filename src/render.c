@@ -3,7 +3,10 @@
  * heuristic on the null-scattering path space (Miller, Georgiev and Jarosz 2019) with the
  * ratio state of ns-mis-design section 1.5: beta = f/q, r_u = p_uni/q, r_l = p_nee/q per
  * channel, q being the pdf of what the hero channel actually did. Equation tags (D1)...(D13)
- * are that note's.
+ * are that note's. Three refinements keep that single code path and its pdfs: homogeneous
+ * stretches in closed form (closed_form), residual ratio tracking against the grid's lower
+ * bounds (ratio_track), and equiangular vertices toward point-like lights as a second distance
+ * technique, tracked by r_chain and r_e on the Flight (equiangular_vertices).
  *
  * Never parses, never writes files; per-thread counters are summed at the end, and the hot
  * path takes no lock and allocates nothing. */

@@ -274,11 +274,38 @@ static void walk_start(const Ctx *c, MajorantWalk *w, const ActiveMedia *am, con
     majorant_walk_start(w, g, am->majorant, ray, t_end);
 }
 
-/* Whether channel j's residual depth since the last collision is its majorant depth, so that
- * T_rate = T_maj needs no exponential of its own (no control on the way). */
-static bool same_depths(Col od, Col od_r, Col maj, Col rate, int j)
+/* The optical depths a tracker keeps since its last tentative collision: of the majorant
+ * (od) and of the rate it collides at (od_r, the residual rate maj - control, or maj). */
+typedef struct Depths {
+    Col od, od_r;
+} Depths;
+
+/* The rate a segment is tracked at: the residual maj - control where controls are used. */
+static Col tracking_rate(Col maj, Col control, bool residual)
 {
-    return od.v[j] == od_r.v[j] && maj.v[j] == rate.v[j];
+    Col r;
+    for (int j = 0; j < 3; j++)
+        r.v[j] = residual ? fmax(0.0, maj.v[j] - control.v[j]) : maj.v[j];
+    return r;
+}
+
+static void depths_add(Depths *d, Col maj, Col rate, double len)
+{
+    for (int j = 0; j < 3; j++) { /* never 0 * inf */
+        d->od.v[j] += maj.v[j] > 0 ? maj.v[j] * len : 0;
+        d->od_r.v[j] += rate.v[j] > 0 ? rate.v[j] * len : 0;
+    }
+}
+
+/* T_maj and T_rate from the last collision to one dt into the current segment; T_rate needs no
+ * exponential of its own where no control was crossed (its depth is then T_maj's). */
+static void depths_transmittance(const Depths *d, Col maj, Col rate, double dt, Col *T, Col *Tr)
+{
+    for (int j = 0; j < 3; j++) {
+        T->v[j] = exp(-(d->od.v[j] + maj.v[j] * dt));
+        bool same = d->od.v[j] == d->od_r.v[j] && maj.v[j] == rate.v[j];
+        Tr->v[j] = same ? T->v[j] : exp(-(d->od_r.v[j] + rate.v[j] * dt));
+    }
 }
 
 /* ---- shadow rays: ratio tracking (D4) with the MIS trackers of NEE step 3 ---- */
@@ -308,22 +335,18 @@ static void ratio_track(const Ctx *c, const ActiveMedia *am, Ray ray, double t_e
      * (od_r): one exponential per collision, not per grid cell; the hero's target depth is
      * drawn once per flight (D1), which the exponential's memorylessness makes the same as
      * redrawing at every cell boundary. */
-    Col od = col_all(0), od_r = col_all(0);
+    Depths dep = {col_all(0), col_all(0)};
     double target = -log1p(-sampler_next(c->s));
     double t0, t1;
-    Col maj, rate;
+    Col maj, control;
     int n = 0;
-    while (majorant_walk_next(&walk, &t0, &t1, &maj, &rate)) {
-        for (int j = 0; j < 3; j++) /* rate held the control */
-            rate.v[j] = c->closed_forms ? fmax(0.0, maj.v[j] - rate.v[j]) : maj.v[j];
+    while (majorant_walk_next(&walk, &t0, &t1, &maj, &control)) {
+        Col rate = tracking_rate(maj, control, c->closed_forms);
         double r_h = rate.v[hero], t = t0;
         for (;;) {
-            double left = target - od_r.v[hero];
+            double left = target - dep.od_r.v[hero];
             if (!(r_h > 0) || r_h * (t1 - t) < left) { /* no collision in this segment */
-                for (int j = 0; j < 3; j++) {          /* never 0 * inf */
-                    od.v[j] += maj.v[j] > 0 ? maj.v[j] * (t1 - t) : 0;
-                    od_r.v[j] += rate.v[j] > 0 ? rate.v[j] * (t1 - t) : 0;
-                }
+                depths_add(&dep, maj, rate, t1 - t);
                 break;
             }
             if (++n >= MAX_COLLISIONS) {
@@ -336,11 +359,7 @@ static void ratio_track(const Ctx *c, const ActiveMedia *am, Ray ray, double t_e
             Vec3 x = v3_add(ray.o, v3_scale(ray.d, t));
             Coeffs k = coefficients(c, am, x, &maj);
             Col T, Tr;
-            for (int j = 0; j < 3; j++) {
-                T.v[j] = exp(-(od.v[j] + maj.v[j] * dt));
-                Tr.v[j] = same_depths(od, od_r, maj, rate, j) ? T.v[j]
-                                                              : exp(-(od_r.v[j] + rate.v[j] * dt));
-            }
+            depths_transmittance(&dep, maj, rate, dt, &T, &Tr);
             double q = Tr.v[hero] * r_h;
             if (c->integrator == INTEGRATOR_DIRMIS) {
                 /* delta tracking (rate = maj): ratio tracking that ends at a real collision,
@@ -360,7 +379,7 @@ static void ratio_track(const Ctx *c, const ActiveMedia *am, Ray ray, double t_e
                 sr->a.v[j] = finite_or_zero(sr->a.v[j] * Tr.v[j] * rate.v[j] / q);
                 sr->b.v[j] = finite_or_zero(sr->b.v[j] * T.v[j] * sn_p / q);
             }
-            od = od_r = col_all(0);
+            dep = (Depths){col_all(0), col_all(0)};
             target = -log1p(-sampler_next(c->s));
             if (col_zero(sr->tr))
                 return;
@@ -380,9 +399,9 @@ static void ratio_track(const Ctx *c, const ActiveMedia *am, Ray ray, double t_e
     /* the end of the tracked interval: the value T_maj,k over the pdf T_rate,h, infinite
      * depths giving 0, never NaN */
     for (int j = 0; j < 3; j++) {
-        sr->tr.v[j] *= finite_or_zero(exp(od_r.v[hero] - od.v[j]));
-        sr->a.v[j] *= finite_or_zero(exp(od_r.v[hero] - od_r.v[j]));
-        sr->b.v[j] *= finite_or_zero(exp(od_r.v[hero] - od.v[j]));
+        sr->tr.v[j] *= finite_or_zero(exp(dep.od_r.v[hero] - dep.od.v[j]));
+        sr->a.v[j] *= finite_or_zero(exp(dep.od_r.v[hero] - dep.od_r.v[j]));
+        sr->b.v[j] *= finite_or_zero(exp(dep.od_r.v[hero] - dep.od.v[j]));
     }
 }
 
@@ -819,24 +838,20 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
     /* optical depths since the last tentative collision, of the majorant and of the residual
      * rate at which NEE's and the equiangular technique's trackers would have made the same
      * null vertices (see ratio_track) */
-    Col od = col_all(0), od_r = col_all(0);
+    Depths dep = {col_all(0), col_all(0)};
     /* uni never weighs against those techniques: its rate stays the majorant (Tr = T) */
     bool residual = c->closed_forms && c->integrator != INTEGRATOR_UNI;
     double target = -log1p(-sampler_next(c->s)); /* (D1) */
     double t0, t1;
-    Col maj, rate;
+    Col maj, control;
     int n = 0;
-    while (majorant_walk_next(&walk, &t0, &t1, &maj, &rate)) {
-        for (int j = 0; j < 3; j++) /* rate held the control */
-            rate.v[j] = residual ? fmax(0.0, maj.v[j] - rate.v[j]) : maj.v[j];
+    while (majorant_walk_next(&walk, &t0, &t1, &maj, &control)) {
+        Col rate = tracking_rate(maj, control, residual);
         double sm_h = maj.v[h], t = t0;
         for (;;) {
-            double left = target - od.v[h];
+            double left = target - dep.od.v[h];
             if (!(sm_h > 0) || sm_h * (t1 - t) < left) { /* (D2): on to the next segment */
-                for (int j = 0; j < 3; j++) {            /* never 0 * inf */
-                    od.v[j] += maj.v[j] > 0 ? maj.v[j] * (t1 - t) : 0;
-                    od_r.v[j] += rate.v[j] > 0 ? rate.v[j] * (t1 - t) : 0;
-                }
+                depths_add(&dep, maj, rate, t1 - t);
                 break;
             }
             if (++n >= MAX_COLLISIONS) {
@@ -848,13 +863,9 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
             Vec3 x = v3_add(ray->o, v3_scale(ray->d, t));
             Coeffs k = coefficients(c, am, x, &maj);
             Col T, Tr;
-            for (int j = 0; j < 3; j++) {
-                T.v[j] = exp(-(od.v[j] + maj.v[j] * dt));
-                Tr.v[j] = same_depths(od, od_r, maj, rate, j) ? T.v[j]
-                                                              : exp(-(od_r.v[j] + rate.v[j] * dt));
-            }
+            depths_transmittance(&dep, maj, rate, dt, &T, &Tr);
             double Th = T.v[h];
-            od = od_r = col_all(0);
+            dep = (Depths){col_all(0), col_all(0)};
             target = -log1p(-sampler_next(c->s));
 
             if (!col_zero(k.emission) && p->depth < c->max_depth) { /* (D6) */
@@ -906,11 +917,11 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
         }
     }
     for (int j = 0; j < 3; j++) { /* (D9): the flight reaches the end of the interval */
-        double r = j == h ? 1.0 : finite_or_zero(exp(od.v[h] - od.v[j]));
+        double r = j == h ? 1.0 : finite_or_zero(exp(dep.od.v[h] - dep.od.v[j]));
         p->beta.v[j] *= r, p->r_u.v[j] *= r;
         /* NEE's tracker would have passed with chance T_rate,j (T_maj for dirmis) */
-        double od_l = c->integrator == INTEGRATOR_DIRMIS ? od.v[j] : od_r.v[j];
-        p->r_l.v[j] *= finite_or_zero(exp(od.v[h] - od_l));
+        double od_l = c->integrator == INTEGRATOR_DIRMIS ? dep.od.v[j] : dep.od_r.v[j];
+        p->r_l.v[j] *= finite_or_zero(exp(dep.od.v[h] - od_l));
     }
     return col_zero(p->beta) ? FLIGHT_PATH_ENDS : FLIGHT_REACHED_END;
 }

@@ -60,6 +60,7 @@ typedef struct Ctx {
     int n_equi;             /* lights the equiangular technique samples; 0 = off */
     const int *equi_lights; /* their indices in w->lights */
     int equi_strata;        /* equiangular vertices per camera ray through a medium */
+    bool equi_covers_media; /* every light that lights media is one of them */
     Counters *count;
     Sampler *s;
 } Ctx;
@@ -242,6 +243,14 @@ static bool phase_pick(const ActiveMedia *am, Vec3 x, Vec3 d, const Ctx *c, Vec3
 static double transmit(double sigma, double t)
 {
     return sigma > 0 ? exp(-sigma * t) : 1.0;
+}
+
+static bool emits(const ActiveMedia *am)
+{
+    for (int i = 0; i < am->n; i++)
+        if (am->m[i]->emits)
+            return true;
+    return false;
 }
 
 /* Media whose coefficients are the same all along an interval need no tracking: their
@@ -480,6 +489,7 @@ typedef struct Flight {
     Col r_chain;      /* r_u before the interval times p_E/q of its null vertices so far */
     int strata;       /* equiangular vertices on the interval, one per stratum */
     bool split;       /* closed form at the last vertex: free flight both scatters and passes */
+    bool e_only;      /* tracked, at the last vertex: equiangular vertices alone, and pass on */
     Col p_scatter;    /* when split: each channel's chance of scattering on the interval */
     double t;         /* at the flight's real vertex: its distance */
     Col r_e;          /* at that vertex: p_E/q but for the distance pdf, which is the light's */
@@ -690,7 +700,7 @@ static void equiangular_connect(const Ctx *c, Path *p, const ActiveMedia *am, co
     Col denom;
     for (int j = 0; j < 3; j++) {
         /* free flight's density of scattering at t, given that it scatters when split */
-        double p_u = chain->b.v[j] * k.sigma_s.v[j];
+        double p_u = fl->e_only ? 0 : chain->b.v[j] * k.sigma_s.v[j];
         if (fl->split)
             p_u = fl->p_scatter.v[j] > 0 ? p_u / fl->p_scatter.v[j] : 0;
         denom.v[j] = sr.a.v[j] * p->r_u.v[j] * (chain->a.v[j] + p_u * P_L * ls.pdf / p_e);
@@ -825,6 +835,12 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
     fl.split = closed && c->integrator == INTEGRATOR_SINGLE && p->depth + 1 == c->max_depth;
     for (int j = 0; fl.split && j < 3; j++)
         fl.p_scatter.v[j] = -expm1(-k0.sigma_s.v[j] * t_end);
+    /* Tracked media: where every light that lights media can be aimed at, the equiangular
+     * vertices alone cover single scattering's one vertex, and the flight only passes on, by
+     * ratio tracking (no binary choice, no second connection). Not with emission, which free
+     * flight scores (D6). */
+    fl.e_only = !closed && c->integrator == INTEGRATOR_SINGLE && p->depth + 1 == c->max_depth &&
+                c->equi_covers_media && !emits(am);
     if (c->n_equi > 0 && p->depth < c->max_depth) {
         fl.equiangular = true;
         fl.strata = p->depth == 0 ? c->equi_strata : 1;
@@ -833,6 +849,15 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
     }
     if (closed)
         return flight_closed_form(c, p, am, ray, t_end, &fl, &k0);
+    if (fl.e_only) { /* the pass on, with the tracker's pdf for every channel (r_u) */
+        ShadowResult pass = {col_all(1), col_all(1), col_all(1)};
+        ratio_track(c, am, *ray, t_end, h, &pass);
+        for (int j = 0; j < 3; j++) {
+            p->beta.v[j] *= pass.tr.v[j];
+            p->r_u.v[j] *= pass.a.v[j];
+        }
+        return col_zero(p->beta) ? FLIGHT_PATH_ENDS : FLIGHT_REACHED_END;
+    }
     MajorantWalk walk;
     walk_start(c, &walk, am, ray, t_end);
     /* optical depths since the last tentative collision, of the majorant and of the residual
@@ -1033,6 +1058,7 @@ typedef struct Job {
     Counters *counters; /* one per thread */
     int n_equi;         /* lights for the equiangular technique, 0 when it is off */
     int *equi_lights;
+    bool equi_covers_media;
     pthread_barrier_t barrier;
     pthread_mutex_t gate;
     pthread_cond_t open;
@@ -1058,6 +1084,7 @@ static void render_pixel(Job *job, Counters *count, int x, int y)
              job->n_equi,
              job->equi_lights,
              opt->equiangular_samples > 0 ? opt->equiangular_samples : RENDER_EQUIANGULAR_SAMPLES,
+             job->equi_covers_media,
              count,
              &s};
     /* POV-Ray's pixel mapping (povray-media-facts 8), jittered inside the pixel */
@@ -1241,9 +1268,14 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
         !opt->no_equiangular &&
         (opt->integrator == INTEGRATOR_SINGLE ||
          (asked && (opt->integrator == INTEGRATOR_MIS || opt->integrator == INTEGRATOR_NEE)));
-    for (int i = 0; equiangular && w->n_media > 0 && i < scene->n_lights; i++)
-        if (equiangular_light(&w->lights[i]))
+    int lighting_media = 0; /* POV lights (single's candidates) that light media */
+    for (int i = 0; equiangular && w->n_media > 0 && i < scene->n_lights; i++) {
+        const RenderLight *l = &w->lights[i];
+        lighting_media += l->lights_media && l->casts_shadows;
+        if (equiangular_light(l))
             job.equi_lights[job.n_equi++] = i;
+    }
+    job.equi_covers_media = job.n_equi > 0 && job.n_equi == lighting_media;
     job.tiles_x = (opt->width + TILE - 1) / TILE;
     job.n_tiles = job.tiles_x * ((opt->height + TILE - 1) / TILE);
     job.progress = opt->progress && isatty(2);

@@ -247,10 +247,13 @@ static void camera_inside_a_medium(void **state)
 
 /* With POV-Ray's lights only and one scattering vertex, `single` and `mis` cover the same
  * transport, so they estimate the same image. */
-/* In homogeneous media single's flight both scatters and passes on (the split); mis limited
- * to one vertex chooses between them. A chromatic medium in front of a floor lit by a point
- * light, so that both branches carry light (no background: mis would light the medium with it,
- * single does not): means within 4 standard errors, and the split the less noisy. */
+/* Single's flight does not choose between scattering and passing on: in homogeneous media it
+ * does both (the split); in tracked media lit only by lights the equiangular technique aims at,
+ * the equiangular vertices alone scatter and the flight passes on by ratio tracking. mis limited
+ * to one vertex chooses. A chromatic medium, homogeneous and then heterogeneous, in front of a
+ * floor lit by a point light, so that both branches carry light (no background: mis would light
+ * the medium with it, single does not): quadrant means within 4 standard errors, and the split
+ * the less noisy. */
 static void split_flight_matches_mis_at_depth_one(void **state)
 {
     (void)state;
@@ -258,19 +261,24 @@ static void split_flight_matches_mis_at_depth_one(void **state)
         "camera { location <0, 0.5, -4> look_at 0 angle 45 }\n"
         "light_source { <2, 3, -2>, rgb <0.4, 0.3, 0.2> }\n"
         "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
-        "  scattering { 5, <0.5, 1, 2> eccentricity 0.5 } absorption <0.3, 0.2, 0.1> } } }\n"
+        "  scattering { 5, <0.5, 1, 2> eccentricity 0.5 } absorption <0.3, 0.2, 0.1> %s } } }\n"
         "plane { y, -1 pigment { rgb 0.7 } }\n";
-    max_depth = 1;
-    no_equiangular = true; /* the split alone */
-    Frame a = render_text(scene, 16, 16, 512, INTEGRATOR_MIS, 2, 23);
-    Frame b = render_text(scene, 16, 16, 512, INTEGRATOR_SINGLE, 2, 24);
-    no_equiangular = false;
-    max_depth = 1000;
-    print_message("# rel_stderr: mis at depth 1 %.4f, single (split) %.4f\n", a.stats.rel_stderr,
-                  b.stats.rel_stderr);
-    quadrants_agree(&a, "mis at depth 1", &b, "single", 4);
-    assert_true(b.stats.rel_stderr < a.stats.rel_stderr);
-    frame_free(&a), frame_free(&b);
+    const char *density[2] = {"", "density { function { 0.6 + 0.4 * sin(4 * x) * sin(3 * y) } }"};
+    for (int m = 0; m < 2; m++) {
+        char text[1024];
+        snprintf(text, sizeof text, scene, density[m]);
+        max_depth = 1;
+        no_equiangular = m == 0; /* the split alone */
+        Frame a = render_text(text, 16, 16, 512, INTEGRATOR_MIS, 2, 23);
+        Frame b = render_text(text, 16, 16, 512, INTEGRATOR_SINGLE, 2, 24);
+        no_equiangular = false;
+        max_depth = 1000;
+        print_message("# medium %d rel_stderr: mis at depth 1 %.4f, single %.4f\n", m,
+                      a.stats.rel_stderr, b.stats.rel_stderr);
+        quadrants_agree(&a, "mis at depth 1", &b, "single", 4);
+        assert_true(b.stats.rel_stderr < a.stats.rel_stderr);
+        frame_free(&a), frame_free(&b);
+    }
 }
 
 static void single_scattering_matches_mis_at_depth_one(void **state)

@@ -419,13 +419,6 @@ void medium_density_range(const MediumModel *m, Vec3 lo, Vec3 hi, Col *min, Col 
     }
 }
 
-Col medium_density_bound(const MediumModel *m, Vec3 lo, Vec3 hi)
-{
-    Col min, max;
-    medium_density_range(m, lo, hi, &min, &max);
-    return max;
-}
-
 /* ---- phase functions ---- */
 
 static double hg_denominator(double g, double cos_theta)

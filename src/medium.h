@@ -38,12 +38,10 @@ void medium_emission_floor(MediumModel *m, double floor);
 
 /* The product of the media's densities at world point p (per channel). */
 Col medium_density(const MediumModel *m, Vec3 p);
-/* An upper bound of medium_density over the world box [lo, hi], per channel: each density's
- * pattern bounded over the box mapped into its own space (interval arithmetic for functions),
- * through POV-Ray's wrap and the density map. */
-Col medium_density_bound(const MediumModel *m, Vec3 lo, Vec3 hi);
-/* Lower and upper bounds of medium_density over the box, the same way (the lower one 0 where a
- * pattern may wrap). */
+/* Lower and upper bounds of medium_density over the world box [lo, hi], per channel: each
+ * density's pattern bounded over the box mapped into its own space (interval arithmetic for
+ * functions), through POV-Ray's wrap (the lower bound 0 where a pattern may wrap) and the
+ * density map. */
 void medium_density_range(const MediumModel *m, Vec3 lo, Vec3 hi, Col *min, Col *max);
 
 /* Phase function p(cos) of the angle between the incoming and outgoing propagation

@@ -521,10 +521,16 @@ static double vertex_eval(const Ctx *c, const Vertex *v, Vec3 wi, Col *f)
     return v->choose_surface * cos_t / M_PI;
 }
 
+/* POV-Ray lights that shadowless or media_interaction off keep out of media (next_event). */
+static bool lights_media(const RenderLight *l)
+{
+    return l->lights_media && l->casts_shadows;
+}
+
 /* Lights the equiangular technique can aim at: at a point, and lighting media. */
 static bool equiangular_light(const RenderLight *l)
 {
-    return light_has_position(l) && l->lights_media && l->casts_shadows;
+    return light_has_position(l) && lights_media(l);
 }
 
 /* p_E of distance t on the interval for light l, over the choice of the light. */
@@ -1271,7 +1277,7 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
     int lighting_media = 0; /* POV lights (single's candidates) that light media */
     for (int i = 0; equiangular && w->n_media > 0 && i < scene->n_lights; i++) {
         const RenderLight *l = &w->lights[i];
-        lighting_media += l->lights_media && l->casts_shadows;
+        lighting_media += lights_media(l);
         if (equiangular_light(l))
             job.equi_lights[job.n_equi++] = i;
     }

@@ -87,13 +87,13 @@ LDADD = src/libnullray.a $(CMOCKA_LIBS) $(OPENEXRCORE_LIBS) $(PNG_LIBS) $(PTHREA
 
 tests_test_lex_SOURCES = tests/test_lex.c
 tests_test_expr_SOURCES = tests/test_expr.c tests/support.h
-tests_test_parse_SOURCES = tests/test_parse.c tests/support.h
+tests_test_parse_SOURCES = tests/test_parse.c tests/support.h tests/stats.h
 tests_test_errors_SOURCES = tests/test_errors.c
 tests_test_fuzz_SOURCES = tests/test_fuzz.c
-tests_test_render_SOURCES = tests/test_render.c tests/frame.h tests/support.h
-tests_test_image_SOURCES = tests/test_image.c
-tests_test_sampling_SOURCES = tests/test_sampling.c
-tests_hard_test_hard_SOURCES = tests/hard/test_hard.c tests/frame.h tests/support.h
+tests_test_render_SOURCES = tests/test_render.c tests/frame.h tests/stats.h tests/support.h
+tests_test_image_SOURCES = tests/test_image.c tests/stats.h tests/support.h
+tests_test_sampling_SOURCES = tests/test_sampling.c tests/stats.h
+tests_hard_test_hard_SOURCES = tests/hard/test_hard.c tests/frame.h tests/stats.h tests/support.h
 
 # The same error and fuzz tests, compiled together with the core sources under ASan+UBSan.
 # They are built and run whenever configure found that $(CC) can link sanitized programs.
@@ -125,7 +125,8 @@ NR_SH_TESTS = \
 	tests/dump.sh \
 	tests/grammar.sh \
 	tests/render.sh \
-	tests/povray.sh
+	tests/povray.sh \
+	tests/no-povray.sh
 
 TESTS = $(check_PROGRAMS) $(NR_SH_TESTS)
 
@@ -140,21 +141,19 @@ AM_TESTS_ENVIRONMENT = \
 	top_builddir='$(abs_top_builddir)'; \
 	NULLRAY='$(abs_top_builddir)/nullray$(EXEEXT)'; \
 	CMOCKA_MESSAGE_OUTPUT=TAP; \
+	NR_SAN_EXIT=$(NR_SAN_EXIT); \
 	ASAN_OPTIONS="detect_leaks=1:exitcode=$(NR_SAN_EXIT)$${ASAN_OPTIONS:+:$$ASAN_OPTIONS}"; \
 	UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=$(NR_SAN_EXIT)$${UBSAN_OPTIONS:+:$$UBSAN_OPTIONS}"; \
-	export top_srcdir top_builddir NULLRAY CMOCKA_MESSAGE_OUTPUT ASAN_OPTIONS UBSAN_OPTIONS;
+	export top_srcdir top_builddir NULLRAY CMOCKA_MESSAGE_OUTPUT NR_SAN_EXIT ASAN_OPTIONS UBSAN_OPTIONS;
 
 # C tests speak TAP (CMOCKA_MESSAGE_OUTPUT=TAP), so every test case is counted. cmocka exits
 # with the number of failed cases, which --ignore-exit keeps from counting twice; a crash still
-# shows as "too few tests run" through the TAP plan. A sanitizer report at exit (a leak, say)
-# would hide behind --ignore-exit, so the wrapper below turns exit status $(NR_SAN_EXIT) into a
-# TAP "Bail out!", which counts as an ERROR.
+# shows as "too few tests run" through the TAP plan. tests/tap-run turns a sanitizer report at
+# exit (status $(NR_SAN_EXIT)) into a TAP "Bail out!", an ERROR, and cmocka's skips ("not ok N
+# # SKIP", a FAIL to the driver) into TAP's ("ok N # SKIP").
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 AM_LOG_DRIVER_FLAGS = --ignore-exit
-LOG_COMPILER = $(SHELL) -c '"$$@"; st=$$?; \
-	if test $$st -eq $(NR_SAN_EXIT); then \
-	  echo "Bail out! $$1 exited with status $$st (a sanitizer report? see the log)"; \
-	fi; exit $$st' nr-run-test
+LOG_COMPILER = $(SHELL) $(top_srcdir)/tests/tap-run
 
 TEST_EXTENSIONS = .sh
 SH_LOG_COMPILER = $(TEST_SHELL)
@@ -169,6 +168,9 @@ EXTRA_DIST = \
 	$(srcdir)/scenes/*.inc \
 	grammar/nsc.ebnf \
 	$(srcdir)/tests/*.sh \
+	tests/tap-run \
+	tests/seed-sweep \
+	tests/README.md \
 	tests/bad_input.txt \
 	tests/golden \
 	$(srcdir)/tests/povray/*.nsc \
@@ -202,4 +204,16 @@ paper-table: nullray$(EXEEXT)
 # Time to 1 % relative RMSE against POV-Ray (several minutes; needs povray).
 vs-povray: nullray$(EXEEXT)
 	$(SHELL) $(srcdir)/bench/vs-povray ./nullray$(EXEEXT)
-.PHONY: bench paper-table vs-povray
+
+# ---------------------------------------------------------------- seed sweep (not a test)
+# How often each statistical test fails a correct renderer: every test of NR_SWEEP_BINS (or
+# those matching NR_SWEEP_TESTS, cmocka's * and ? pattern) run once per seed NR_SEED=1..SEEDS,
+# JOBS programs at a time; prints each test's failures and a 95 % bound on its rate. About an
+# hour at 200 seeds on two cores; tests/README.md records the figures.
+SEEDS = 200
+JOBS = 2
+NR_SWEEP_BINS = tests/test_render tests/hard/test_hard tests/test_sampling
+NR_SWEEP_TESTS =
+seed-sweep: $(NR_SWEEP_BINS)
+	$(SHELL) $(srcdir)/tests/seed-sweep -n $(SEEDS) -j $(JOBS) -t '$(NR_SWEEP_TESTS)' $(NR_SWEEP_BINS)
+.PHONY: bench paper-table vs-povray seed-sweep

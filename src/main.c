@@ -443,6 +443,9 @@ int main(int argc, char **argv)
     popt.quiet_warnings = o.quiet;
     popt.lib_dirs = o.lib_dirs;
     popt.n_lib_dirs = o.n_lib_dirs;
+    /* POV-Ray's include folder elsewhere, or (tests) hidden */
+    const char *pov_include = getenv("NULLRAY_POVRAY_INCLUDE");
+    popt.pov_include_dir = pov_include && *pov_include ? pov_include : NULL;
     popt.image_width = o.width;
     popt.image_height = o.height;
     Scene *scene = parse_file(o.scene_path, &popt);

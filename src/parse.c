@@ -18,7 +18,6 @@
 
 #include "parse_int.h"
 
-#define POV_INCLUDE_DIR "/usr/share/povray-3.7/include"
 enum { MAX_FILE_BYTES = 64 << 20, MAX_LIST = 1 << 20, MAX_SCENE_MIB = 1024 };
 
 /* ---- memory and messages ---- */
@@ -260,7 +259,7 @@ static const char *find_include(Parser *p, const char *name)
         if (exists(path))
             return path;
     }
-    const char *pov = p->opt->pov_include_dir ? p->opt->pov_include_dir : POV_INCLUDE_DIR;
+    const char *pov = p->opt->pov_include_dir ? p->opt->pov_include_dir : PARSE_POV_INCLUDE_DIR;
     path = join_path(p, pov, name);
     return exists(path) ? path : NULL;
 }

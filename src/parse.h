@@ -11,12 +11,16 @@
 
 #include "scene.h"
 
+/* Where POV-Ray's standard include files are searched last, unless ParseOptions names another
+ * folder (the command line takes NULLRAY_POVRAY_INCLUDE from the environment). */
+#define PARSE_POV_INCLUDE_DIR "/usr/share/povray-3.7/include"
+
 typedef struct ParseOptions {
     FILE *diag;                  /* where messages go (NULL: nowhere) */
     int quiet_warnings;          /* errors only */
     const char *const *lib_dirs; /* -L DIR / +LDIR, searched after the including file's folder */
     int n_lib_dirs;
-    const char *pov_include_dir;   /* NULL: POV-Ray's installed include folder, if present */
+    const char *pov_include_dir;   /* NULL: PARSE_POV_INCLUDE_DIR */
     int image_width, image_height; /* for image_width / image_height; 0 = 320 x 240 */
 } ParseOptions;
 

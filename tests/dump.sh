@@ -4,11 +4,18 @@
 # POV-Ray's camera rules, defaults, transforms and compiled density programs, is what was
 # checked by hand when the golden file was written. Regenerate after an intended change with
 #   for f in tests/golden/*.nsc scenes/*.nsc; do ... done   (see the loop below) and review.
+# A scene that needs POV-Ray's include files is skipped where povray-includes is not installed.
 set -u
+. "$top_srcdir/tests/povray-env.sh"
 fail=0
 n=0
 check() { # scene golden
     n=$((n + 1))
+    missing=$(missing_pov_includes "$1")
+    if [ -n "$missing" ]; then
+        echo "SKIP: $1 needs POV-Ray's $(echo $missing) (povray-includes is not installed)"
+        return
+    fi
     if ! out=$(cd "$(dirname "$1")" && "$NULLRAY" --dump-scene -W 320 -H 240 "$(basename "$1")" 2>&1); then
         echo "FAIL: $1 does not parse:"; echo "$out"; fail=1; return
     fi

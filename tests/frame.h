@@ -4,9 +4,12 @@
 #define NR_TEST_FRAME_H
 
 #include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
 #include <stdlib.h>
 
 #include "render.h"
+#include "stats.h"
 #include "support.h"
 
 typedef struct Frame {
@@ -59,6 +62,24 @@ static inline double region_mean(const Frame *f, int x0, int y0, int x1, int y1,
 static inline double frame_mean(const Frame *f, int k, double *se)
 {
     return region_mean(f, 0, 0, f->w, f->h, k, se);
+}
+
+/* Fails the test unless got is within the family's z standard errors of want, plus slack
+ * (stats.h: family is the number of comparisons the whole test makes). what says which
+ * comparison, printf-style. */
+static inline void expect_within(double got, double want, double se, int family, double slack,
+                                 const char *what, ...)
+{
+    if (within_family(got, want, se, family, slack))
+        return;
+    char name[256];
+    va_list ap;
+    va_start(ap, what);
+    vsnprintf(name, sizeof name, what, ap);
+    va_end(ap);
+    print_error("%s: %.7g, expected %.7g (se %.3g; %d comparisons, z = %.2f; slack %.3g)\n", name,
+                got, want, se, family, family_z(family), slack);
+    fail();
 }
 
 #endif

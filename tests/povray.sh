@@ -15,7 +15,8 @@
 # is in closed form (no noise left but the pixel's), that difference at a silhouette is larger
 # than the noise, so those cases (marked :aa) have POV-Ray supersample every pixel on a 3x3 grid.
 set -u
-command -v povray > /dev/null 2>&1 || { echo "povray is not installed: skipped"; exit 77; }
+. "$top_srcdir/tests/povray-env.sh"
+have_povray || { echo "$povray is not installed: skipped"; exit 77; }
 S="$top_srcdir/tests/povray"
 mkdir -p povray.tmp && cd povray.tmp || exit 1
 fail=0
@@ -23,12 +24,12 @@ now() { date +%s.%N; }
 printf '%-20s %7s %7s %9s %5s %6s %9s %8s\n' case pov_s nr_s rel_diff tol z_rms ms_adds ms_max
 for spec in absorption:0.01:aa emission:0.01:aa emission_absorption:0.01:aa scatter_point:0.02 \
             scatter_fade:0.02 hg_forward:0.02 hg_backward:0.02 spotlight:0.02 spherical:0.02 \
-            gradient_map:0.02 function:0.02 surface:0.02; do
+            gradient_map:0.02 function:0.02 surface:0.02 extinction_half:0.02 extinction_zero:0.02; do
     name=${spec%%:*} tol=${spec#*:} aa=-A
     case $tol in *:aa) tol=${tol%:aa} aa="+A0.0 +AM1 +R3" ;; esac
     "$NULLRAY" --to-pov "$S/$name.nsc" -W 64 -H 64 -q -o "$name.pov" || { echo "FAIL: $name: --to-pov"; fail=1; continue; }
     t0=$(now)
-    povray +I"$name.pov" +O"$name-pov.exr" +FE +W64 +H64 $aa -D -V > "$name-pov.log" 2>&1 ||
+    "$povray" +I"$name.pov" +O"$name-pov.exr" +FE +W64 +H64 $aa -D -V > "$name-pov.log" 2>&1 ||
         { echo "FAIL: $name: POV-Ray:"; tail -5 "$name-pov.log"; fail=1; continue; }
     t1=$(now)
     "$NULLRAY" "$S/$name.nsc" --integrator single -W 64 -H 64 -s 256 --seed 1 -q -o "$name-nr.exr" || { fail=1; continue; }
@@ -54,9 +55,10 @@ awk -v g="$got" -v w="$want" 'BEGIN { r = (g - w) / w; printf "absorption closed
 # every shipped scene's export is accepted by POV-Ray (a tiny render: parsing is the point)
 for f in "$top_srcdir"/scenes/*.nsc; do
     name=$(basename "$f" .nsc)
+    [ -z "$(missing_pov_includes "$f")" ] || { echo "SKIP: $name needs povray-includes"; continue; }
     (cd "$top_srcdir/scenes" && "$NULLRAY" --to-pov "$name.nsc" -W 8 -H 6 -q) > "scene-$name.pov" 2> /dev/null
     sed -i 's/intervals [0-9]* samples [0-9]*, [0-9]*/intervals 1 samples 1, 1/' "scene-$name.pov"
-    if povray +I"scene-$name.pov" +O"scene-$name.png" +W8 +H6 -A -D -V > "scene-$name.log" 2>&1; then
+    if "$povray" +I"scene-$name.pov" +O"scene-$name.png" +W8 +H6 -A -D -V > "scene-$name.log" 2>&1; then
         echo "ok: POV-Ray accepts the export of $name"
     else
         echo "FAIL: POV-Ray rejects the export of $name:"; grep -i error "scene-$name.log" | head -3; fail=1

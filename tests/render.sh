@@ -3,11 +3,18 @@
 # no majorant exceeded and no collision loop capped, into a file whose every pixel is finite
 # (compare refuses NaN and infinities); the same seed gives byte-identical EXR files with 1
 # and 2 threads; PNG and PFM outputs are written too.
+# A scene that needs POV-Ray's include files is skipped where povray-includes is not installed.
 set -u
+. "$top_srcdir/tests/povray-env.sh"
 fail=0
 mkdir -p render.tmp && cd render.tmp || exit 1
 for f in "$top_srcdir"/scenes/*.nsc; do
     name=$(basename "$f" .nsc)
+    missing=$(missing_pov_includes "$f")
+    if [ -n "$missing" ]; then
+        echo "SKIP: $name needs POV-Ray's $(echo $missing) (povray-includes is not installed)"
+        continue
+    fi
     if ! stats=$(cd "$top_srcdir/scenes" && "$NULLRAY" "$name.nsc" -W 32 -H 24 -s 2 -q --stats -o "$OLDPWD/$name.exr"); then
         echo "FAIL: $name does not render"; fail=1; continue
     fi

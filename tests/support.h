@@ -9,6 +9,28 @@
 
 #include "parse.h"
 
+/* POV-Ray's include folder as nullray finds it (NULLRAY_POVRAY_INCLUDE, else the default), and
+ * POV-Ray itself (POVRAY, else povray on the PATH): a test that needs either skips without it.
+ * tests/no-povray.sh hides both to check that those tests do skip. */
+static inline const char *pov_include_dir(void)
+{
+    const char *d = getenv("NULLRAY_POVRAY_INCLUDE");
+    return d && *d ? d : PARSE_POV_INCLUDE_DIR;
+}
+
+/* the path of a file in POV-Ray's include folder, in buf */
+static inline const char *pov_include_file(char *buf, size_t size, const char *name)
+{
+    snprintf(buf, size, "%s/%s", pov_include_dir(), name);
+    return buf;
+}
+
+static inline const char *povray_command(void)
+{
+    const char *p = getenv("POVRAY");
+    return p && *p ? p : "povray";
+}
+
 /* Parses text; on failure prints the message and fails the current test. */
 static inline Scene *parse_ok(const char *text)
 {

@@ -30,6 +30,8 @@
 #include <png.h>
 
 #include "image.h"
+#include "stats.h"
+#include "support.h"
 
 enum { PATH_CAP = 4096, ERR_CAP = 512 };
 
@@ -812,9 +814,10 @@ static void compare_reports_size_mismatch_and_nan(void **state)
 static void reads_an_exr_that_povray_wrote(void **state)
 {
     const Fixture *f = *state;
-    if (access("/usr/bin/povray", X_OK) != 0 && system("command -v povray >/dev/null 2>&1") != 0)
-        skip();
-    char folder[PATH_CAP], path[PATH_CAP], cmd[PATH_CAP + 200];
+    char folder[PATH_CAP], path[PATH_CAP], cmd[2 * PATH_CAP + 200];
+    snprintf(cmd, sizeof cmd, "command -v '%s' >/dev/null 2>&1", povray_command());
+    if (system(cmd) != 0)
+        skip(); /* povray is not installed */
     path_in(f, "povray", folder);
     assert_int_equal(mkdir(folder, 0755), 0);
     join(folder, "flat.pov", path);
@@ -824,7 +827,8 @@ static void reads_an_exr_that_povray_wrote(void **state)
                          "background { rgb <0.25, 0.5, 0.75> }\n";
     write_bytes(path, scene, strlen(scene));
     snprintf(cmd, sizeof cmd,
-             "cd '%s' && povray -D +W4 +H3 +FE +Iflat.pov +Oflat.exr >povray.log 2>&1", folder);
+             "cd '%s' && '%s' -D +W4 +H3 +FE +Iflat.pov +Oflat.exr >povray.log 2>&1", folder,
+             povray_command());
     if (system(cmd) != 0) {
         print_error("povray failed; see %s/povray.log\n", folder);
         fail();
@@ -865,5 +869,6 @@ int main(void)
         cmocka_unit_test(compare_reports_size_mismatch_and_nan),
         cmocka_unit_test(reads_an_exr_that_povray_wrote),
     };
+    apply_test_filter();
     return cmocka_run_group_tests_name("image", tests, setup_dir, teardown_dir);
 }

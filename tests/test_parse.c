@@ -15,6 +15,7 @@
 
 #include <cmocka.h>
 
+#include "stats.h"
 #include "support.h"
 
 static void assert_inverse(const Xform *x)
@@ -285,8 +286,9 @@ static void includes_search_and_scope(void **state)
 static void standard_colors_inc_loads(void **state)
 {
     (void)state;
-    if (access("/usr/share/povray-3.7/include/colors.inc", R_OK) != 0)
-        skip();
+    char path[4096];
+    if (access(pov_include_file(path, sizeof path, "colors.inc"), R_OK) != 0)
+        skip(); /* povray-includes is not installed */
     Scene *s = parse_ok("#include \"colors.inc\"\nbackground { Gray20 }\n"
                         "sphere { 0, 1 pigment { DarkBrown } }\n");
     assert_close(s->background.r, 0.2);
@@ -361,5 +363,5 @@ int main(void)
         cmocka_unit_test(pov_ray_semantics_of_reuse),
         cmocka_unit_test(include_guards_allow_reentry),
     };
-    return cmocka_run_group_tests_name("parse", tests, NULL, NULL);
+    return run_test_group("parse", tests);
 }

@@ -1,10 +1,13 @@
 /* test_render.c: the estimators against closed forms and against each other.
  *
- * Each test states its tolerance: closed forms within 0.5 % where the issue asks for it (the
- * standard error of those renders is near 0.05 %, so the bound cannot flake and still sees any
- * bias above 0.5 %), estimator comparisons within 3 standard errors taken from the variance
- * of the pixel means (4 where one test makes 12 or more comparisons: at 3, a correct renderer
- * fails such a test for one seed in 15 or so). Seeds are fixed, so every run computes the same
+ * Every statistical comparison is within z standard errors (from the variance of the pixel
+ * means), z derived from the number of comparisons the test makes so that a correct renderer
+ * fails it for at most one seed in a thousand (stats.h: family_z); tests/README.md records each
+ * test's failure rate over 200 seeds (make seed-sweep). A closed form that nullray computes in
+ * closed form has no noise at all (standard error 0): it is held to a stated absolute slack,
+ * the spread of path lengths over a pixel's footprint, and the same medium is rendered again
+ * against an explicit majorant, which makes the trackers meet the same closed form at their
+ * own standard error. Seeds are fixed (NR_SEED moves them), so every run computes the same
  * numbers. */
 #include "config.h"
 
@@ -30,15 +33,16 @@ static Frame render_text(const char *text, int w, int h, int spp, Integrator int
 {
     RenderOptions o = {0};
     o.width = w, o.height = h, o.spp = spp, o.integrator = integ, o.max_depth = max_depth;
-    o.seed = seed, o.threads = threads, o.constant_majorant = constant_majorant;
+    o.seed = test_seed(seed), o.threads = threads, o.constant_majorant = constant_majorant;
     o.target_error = target_error, o.no_equiangular = no_equiangular;
     o.equiangular_samples = equiangular_samples;
     return render_frame(text, &o);
 }
 
-/* Quadrant means of two renders, per channel, within n combined standard errors. */
+/* Quadrant means of two renders, per channel, within the family's z combined standard errors
+ * (12 comparisons per call; family counts the whole test's). */
 static void quadrants_agree(const Frame *a, const char *a_name, const Frame *b, const char *b_name,
-                            double n)
+                            int family)
 {
     int hw = a->w / 2, hh = a->h / 2;
     for (int q = 0; q < 4; q++)
@@ -46,32 +50,65 @@ static void quadrants_agree(const Frame *a, const char *a_name, const Frame *b, 
             int x0 = (q % 2) * hw, y0 = (q / 2) * hh;
             double sa, ma = region_mean(a, x0, y0, x0 + hw, y0 + hh, k, &sa);
             double sb, mb = region_mean(b, x0, y0, x0 + hw, y0 + hh, k, &sb);
-            if (!(fabs(ma - mb) <= n * sqrt(sa * sa + sb * sb) + 1e-12)) {
-                print_error("quadrant %d channel %d: %s %.6f vs %s %.6f (%g se = %.6f)\n", q, k,
-                            a_name, ma, b_name, mb, n, n * sqrt(sa * sa + sb * sb));
-                fail();
-            }
+            expect_within(ma, mb, sqrt(sa * sa + sb * sb), family, 1e-12,
+                          "quadrant %d channel %d: %s against %s", q, k, a_name, b_name);
         }
 }
 
 /* A narrow camera looks along +z through slabs perpendicular to it: every ray crosses a slab
- * of thickness d over a length d / cos(theta) with cos(theta) > 0.99996 (angle 1 degree). */
+ * of thickness d over a length d / cos(theta) with cos(theta) > 0.99996 (angle 1 degree), so
+ * a closed form in optical depth tau holds over a pixel to tau x 4e-5: FOOTPRINT is the
+ * relative slack of such a closed form rendered without noise. */
 #define SLAB_CAMERA "camera { location 0 direction z up y right x angle 1 }\n"
+#define FOOTPRINT 2e-4
+
+/* Renders a scene of slabs twice: as written (homogeneous media in closed form: no collision,
+ * standard error 0) and with `majorant M` added to every media block through the %s in its text
+ * (the trackers: null collisions, a standard error of their own). */
+static void render_closed_and_tracked(const char *fmt, const char *majorant, int w, int spp,
+                                      uint64_t seed, Frame out[2])
+{
+    char text[2048];
+    for (int t = 0; t < 2; t++) {
+        snprintf(text, sizeof text, fmt, t ? majorant : "", t ? majorant : "");
+        out[t] = render_text(text, w, w, t ? spp : 4, INTEGRATOR_MIS, 2, seed + (uint64_t)t);
+        if (t ? out[t].stats.null_collisions == 0 : out[t].stats.null_collisions != 0) {
+            print_error("%s render: %llu null collisions\n", t ? "tracked" : "closed-form",
+                        (unsigned long long)out[t].stats.null_collisions);
+            fail();
+        }
+    }
+}
+
+/* Both renders' channel means against want[k]: the closed form's within FOOTPRINT (its standard
+ * error is that of the footprint alone, below 1e-6: it is the closed form, no noise), the
+ * tracked one's within z standard errors plus FOOTPRINT, the standard error small enough (the
+ * test's power) that a bias of 0.5 % shows. family counts both: 6. */
+static void closed_and_tracked_match(Frame f[2], const double want[3])
+{
+    for (int t = 0; t < 2; t++)
+        for (int k = 0; k < 3; k++) {
+            double se, m = frame_mean(&f[t], k, &se);
+            expect_within(m, want[k], se, 6, FOOTPRINT * want[k], "%s, channel %d",
+                          t ? "tracked" : "closed form", k);
+            print_message("# %s channel %d: se %.3g of %.4g\n", t ? "tracked" : "closed form", k,
+                          se, want[k]);
+            assert_true(t ? family_z(6) * se < 0.005 * want[k] : se < 1e-6 * want[k]);
+        }
+    frame_free(&f[0]), frame_free(&f[1]);
+}
 
 static void beer_law_per_channel(void **state)
 {
     (void)state;
-    Frame f = render_text(SLAB_CAMERA "background { rgb 1 }\n"
-                                      "box { <-10, -10, 1>, <10, 10, 2> pigment { rgbt 1 } hollow\n"
-                                      "  interior { media { absorption <0.5, 1, 2> } } }\n",
-                          64, 64, 128, INTEGRATOR_MIS, 2, 1);
-    const double sigma[3] = {0.5, 1, 2};
-    for (int k = 0; k < 3; k++) {
-        double se, m = frame_mean(&f, k, &se), want = exp(-sigma[k]);
-        assert_true(fabs(m - want) < 0.005 * want);
-        assert_true(se < 0.001 * want * 2); /* the bound above is > 2.5 standard errors */
-    }
-    frame_free(&f);
+    Frame f[2];
+    render_closed_and_tracked(SLAB_CAMERA "background { rgb 1 }\n"
+                                          "box { <-10, -10, 1>, <10, 10, 2> pigment { rgbt 1 } "
+                                          "hollow\n  interior { media { absorption <0.5, 1, 2> %s "
+                                          "} } }\n",
+                              "majorant 3", 64, 512, 1, f);
+    const double want[3] = {exp(-0.5), exp(-1), exp(-2)};
+    closed_and_tracked_match(f, want);
 }
 
 static void emission_closed_forms(void **state)
@@ -79,69 +116,64 @@ static void emission_closed_forms(void **state)
     (void)state;
     /* back to front: background 0.5, then 1 unit of emitting and absorbing gas, then 2 units
      * of gas that only emits: L = (0.5 T + e (1 - T) / s) + 2 e with T = exp(-s) */
-    Frame f = render_text(
+    Frame f[2];
+    render_closed_and_tracked(
         SLAB_CAMERA "background { rgb 0.5 }\n"
                     "box { <-10, -10, 1>, <10, 10, 3> pigment { rgbt 1 } hollow\n"
-                    "  interior { media { emission <0.3, 1, 2> } } }\n"
+                    "  interior { media { emission <0.3, 1, 2> %s } } }\n"
                     "box { <-10, -10, 4>, <10, 10, 5> pigment { rgbt 1 } hollow\n"
-                    "  interior { media { emission <0.3, 1, 2> absorption <0.5, 1, 3> } } }\n",
-        32, 32, 256, INTEGRATOR_MIS, 2, 2);
+                    "  interior { media { emission <0.3, 1, 2> absorption <0.5, 1, 3> %s } } }\n",
+        "majorant 4", 64, 512, 2, f);
     const double e[3] = {0.3, 1, 2}, s[3] = {0.5, 1, 3};
-    for (int k = 0; k < 3; k++) {
-        double T = exp(-s[k]), want = 0.5 * T + e[k] * (1 - T) / s[k] + 2 * e[k];
-        double se, m = frame_mean(&f, k, &se);
-        assert_true(fabs(m - want) < 0.005 * want);
-        assert_true(fabs(m - want) < 4 * se + 1e-12 || fabs(m - want) < 0.001 * want);
-    }
-    frame_free(&f);
+    double want[3];
+    for (int k = 0; k < 3; k++)
+        want[k] = 0.5 * exp(-s[k]) + e[k] * (1 - exp(-s[k])) / s[k] + 2 * e[k];
+    closed_and_tracked_match(f, want);
 }
 
 /* A medium that scatters without absorbing, lit by a uniform background of radiance 1,
  * returns 1 in every direction: any estimator that loses or adds energy shows here. */
-static void furnace_scene_with(const char *text, Integrator integ)
+static void furnace_scene_with(const char *text, Integrator integ, int family)
 {
     Frame f = render_text(text, 24, 24, 256, integ, 2, 10 + (uint64_t)integ);
     for (int k = 0; k < 3; k++) {
         double se, m = frame_mean(&f, k, &se);
-        if (!(fabs(m - 1) <= 3 * se)) {
-            print_error("%s, channel %d: %.5f, standard error %.5f\n", integrator_name(integ), k, m,
-                        se);
-            fail();
-        }
+        expect_within(m, 1, se, family, 0, "%s, channel %d", integrator_name(integ), k);
     }
     frame_free(&f);
 }
 
-static void furnace_scene(const char *text)
+/* mis, uni and nee: 9 comparisons per scene; family counts the whole test's */
+static void furnace_scene(const char *text, int family)
 {
     for (int integ = INTEGRATOR_MIS; integ <= INTEGRATOR_NEE; integ++)
-        furnace_scene_with(text, (Integrator)integ);
+        furnace_scene_with(text, (Integrator)integ, family);
 }
 
-static void furnace(const char *medium)
+static void furnace(const char *medium, int family)
 {
     char text[1024];
     snprintf(text, sizeof text,
              "camera { location <0, 0, -4> look_at 0 angle 40 }\nbackground { rgb 1 }\n"
              "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { %s } } }\n",
              medium);
-    furnace_scene(text);
+    furnace_scene(text, family);
 }
 
 static void white_furnace_isotropic(void **state)
 {
     (void)state;
-    furnace("scattering { 1, <1, 2, 4> }");
+    furnace("scattering { 1, <1, 2, 4> }", 9);
 }
 
 static void white_furnace_henyey_greenstein(void **state)
 {
     (void)state;
-    furnace("scattering { 5, <1, 2, 4> eccentricity 0.9 } density { spherical }");
+    furnace("scattering { 5, <1, 2, 4> eccentricity 0.9 } density { spherical }", 9);
 }
 
 /* A scattering medium, an emissive sphere and a point light: every technique estimates the
- * same image, so the quadrant means agree within 4 combined standard errors (24 comparisons). */
+ * same image, so the quadrant means agree (24 comparisons). */
 static void estimators_agree(void **state)
 {
     (void)state;
@@ -163,12 +195,9 @@ static void estimators_agree(void **state)
             double se_m, m = region_mean(&f[INTEGRATOR_MIS], x0, y0, x0 + 12, y0 + 12, k, &se_m);
             for (int i = INTEGRATOR_UNI; i <= INTEGRATOR_NEE; i++) {
                 double se, v = region_mean(&f[i], x0, y0, x0 + 12, y0 + 12, k, &se);
-                double tol = 4 * sqrt(se * se + se_m * se_m);
-                if (!(fabs(v - m) <= tol)) {
-                    print_error("quadrant %d channel %d: %s %.5f vs mis %.5f (4 se = %.5f)\n", q, k,
-                                integrator_name((Integrator)i), v, m, tol);
-                    fail();
-                }
+                expect_within(v, m, sqrt(se * se + se_m * se_m), 24, 0,
+                              "quadrant %d channel %d: %s against mis", q, k,
+                              integrator_name((Integrator)i));
             }
         }
     }
@@ -193,20 +222,28 @@ static void same_seed_same_image_for_any_thread_count(void **state)
 }
 
 /* fog { distance D color C } is an atmosphere absorbing 1/D and emitting C/D: in front of an
- * emitting wall at distance 3 it gives wall * T + C * (1 - T), T = exp(-3 / D). */
+ * emitting wall at distance 3 it gives wall * T + C * (1 - T), T = exp(-3 / D). The tracked
+ * twin is that atmosphere written out as a media statement with a majorant of its own. */
 static void fog_is_an_absorbing_emitting_atmosphere(void **state)
 {
     (void)state;
-    Frame f = render_text(SLAB_CAMERA "fog { distance 2 color rgb <1, 0.5, 0> }\n"
-                                      "plane { z, 3 pigment { rgb 1 }\n"
-                                      "  finish { ambient 0 diffuse 0 emission <0, 0.5, 1> } }\n",
-                          32, 32, 128, INTEGRATOR_MIS, 2, 3);
-    const double wall[3] = {0, 0.5, 1}, fog[3] = {1, 0.5, 0}, T = exp(-1.5);
-    for (int k = 0; k < 3; k++) {
-        double se, m = frame_mean(&f, k, &se), want = wall[k] * T + fog[k] * (1 - T);
-        assert_true(fabs(m - want) < 0.005 * want);
+    const char *fog[2] = {"fog { distance 2 color rgb <1, 0.5, 0> }\n",
+                          "media { absorption 0.5 emission <0.5, 0.25, 0> majorant 1 }\n"};
+    Frame f[2];
+    for (int t = 0; t < 2; t++) {
+        char text[1024];
+        snprintf(text, sizeof text,
+                 SLAB_CAMERA "%splane { z, 3 pigment { rgb 1 }\n"
+                             "  finish { ambient 0 diffuse 0 emission <0, 0.5, 1> } }\n",
+                 fog[t]);
+        f[t] = render_text(text, t ? 64 : 32, t ? 64 : 32, t ? 512 : 4, INTEGRATOR_MIS, 2, 3 + (uint64_t)t);
+        assert_true(t ? f[t].stats.null_collisions > 0 : f[t].stats.null_collisions == 0);
     }
-    frame_free(&f);
+    const double wall[3] = {0, 0.5, 1}, colour[3] = {1, 0.5, 0}, T = exp(-1.5);
+    double want[3];
+    for (int k = 0; k < 3; k++)
+        want[k] = wall[k] * T + colour[k] * (1 - T);
+    closed_and_tracked_match(f, want);
 }
 
 /* A camera inside an absorbing sphere of radius 1 sees exp(-sigma) in every direction: the
@@ -234,8 +271,9 @@ static void camera_inside_a_medium(void **state)
             for (int k = 0; k < 3; k++) {
                 double want = exp(-sigma[k] * t), got = f.rgb[(y * 32 + x) * 3 + k];
                 double se = sqrt(f.var[(y * 32 + x) * 3 + k]);
-                /* the pixel footprint spreads t a little: allow 4 se plus 2 % of it */
-                worst = fmax(worst, fabs(got - want) / (4 * se + 0.02 * want));
+                /* the pixel footprint spreads t a little: allow z se plus 2 % of it (one
+                 * comparison per pixel and channel) */
+                worst = fmax(worst, fabs(got - want) / (family_z(3 * 32 * 32) * se + 0.02 * want));
             }
         }
     scene_free(s);
@@ -252,7 +290,7 @@ static void camera_inside_a_medium(void **state)
  * the equiangular vertices alone scatter and the flight passes on by ratio tracking. mis limited
  * to one vertex chooses. A chromatic medium, homogeneous and then heterogeneous, in front of a
  * floor lit by a point light, so that both branches carry light (no background: mis would light
- * the medium with it, single does not): quadrant means within 4 standard errors, and the split
+ * the medium with it, single does not): quadrant means agree (24 comparisons), and the split
  * the less noisy. */
 static void split_flight_matches_mis_at_depth_one(void **state)
 {
@@ -275,7 +313,7 @@ static void split_flight_matches_mis_at_depth_one(void **state)
         max_depth = 1000;
         print_message("# medium %d rel_stderr: mis at depth 1 %.4f, single %.4f\n", m,
                       a.stats.rel_stderr, b.stats.rel_stderr);
-        quadrants_agree(&a, "mis at depth 1", &b, "single", 4);
+        quadrants_agree(&a, "mis at depth 1", &b, "single", 24);
         assert_true(b.stats.rel_stderr < a.stats.rel_stderr);
         frame_free(&a), frame_free(&b);
     }
@@ -298,15 +336,15 @@ static void single_scattering_matches_mis_at_depth_one(void **state)
     for (int k = 0; k < 3; k++) {
         double sa, sb, ma = frame_mean(&a, k, &sa), mb = frame_mean(&b, k, &sb);
         assert_true(ma > 0.01);
-        assert_true(fabs(ma - mb) <= 3 * sqrt(sa * sa + sb * sb));
+        expect_within(mb, ma, sqrt(sa * sa + sb * sb), 3, 0, "channel %d: single against mis", k);
     }
     frame_free(&a), frame_free(&b);
 }
 
 /* A majorant grid only changes where tentative collisions fall, never the mean: the same
- * heterogeneous chromatic cloud with one constant majorant and with the grid agrees within 4
- * standard errors per quadrant (12 comparisons: at 3 a correct renderer fails one in 30
- * seeds), with fewer density lookups and no violation (render_text asserts none). */
+ * heterogeneous chromatic cloud with one constant majorant and with the grid agrees per
+ * quadrant (12 comparisons), with fewer density lookups and no violation (render_text asserts
+ * none). */
 static void grid_and_constant_majorants_agree(void **state)
 {
     (void)state;
@@ -328,10 +366,8 @@ static void grid_and_constant_majorants_agree(void **state)
             double sa, sb;
             double ma = region_mean(&a, x0, y0, x0 + 12, y0 + 12, k, &sa);
             double mb = region_mean(&b, x0, y0, x0 + 12, y0 + 12, k, &sb);
-            if (!(fabs(ma - mb) <= 4 * sqrt(sa * sa + sb * sb))) {
-                print_error("quadrant %d channel %d: constant %.5f, grid %.5f\n", q, k, ma, mb);
-                fail();
-            }
+            expect_within(mb, ma, sqrt(sa * sa + sb * sb), 12, 0,
+                          "quadrant %d channel %d: grid against constant", q, k);
         }
     }
     /* per path, the grid needs clearly fewer lookups than the constant bound */
@@ -340,9 +376,10 @@ static void grid_and_constant_majorants_agree(void **state)
 }
 
 /* Absorption-only heterogeneous media against the optical depth integrated numerically
- * along the same rays: a camera of tiny angle looks along one ray per render, and the
- * pixel's transmittance is exp(-integral of sigma_a * density) within 0.5 % (a million paths:
- * the standard error is near 0.1 % at T ~ 0.7, so the bound is about 5 standard errors). */
+ * along the same rays: a camera of tiny angle looks along one ray per render, and the image's
+ * transmittance is exp(-integral of sigma_a * density) within z standard errors (18
+ * comparisons) plus 1e-5 (Simpson's rule and the 1e-6 spread of the rays). At 512 spp the
+ * standard errors are near 0.06 %, so a bias of 0.5 % shows (asserted). */
 static double density_spherical(Vec3 p)
 {
     double r = v3_length(p);
@@ -373,7 +410,7 @@ static void heterogeneous_absorption_matches_integrated_optical_depth(void **sta
                      "  absorption <0.3, 0.5, 0.8> density { %s } } } }\n",
                      from.x, from.y, from.z, targets[r].x, targets[r].y, targets[r].z, density[d]);
             /* 16 x 16 pixels inside 0.01 degrees see the same ray to 1e-6 */
-            Frame fr = render_text(text, 16, 16, 4000, INTEGRATOR_MIS, 2, 40 + (uint64_t)r);
+            Frame fr = render_text(text, 16, 16, 512, INTEGRATOR_MIS, 2, 40 + (uint64_t)r);
             /* the optical depth along the ray through the pixel centre, Simpson's rule */
             Vec3 dir = v3_normalize(v3_sub(targets[r], from));
             double b = v3_dot(from, dir), c = v3_dot(from, from) - 1, disc = b * b - c;
@@ -386,18 +423,16 @@ static void heterogeneous_absorption_matches_integrated_optical_depth(void **sta
             tau *= (t1 - t0) / (3.0 * n);
             for (int k = 0; k < 3; k++) {
                 double se, want = exp(-sigma[k] * tau), got = frame_mean(&fr, k, &se);
-                if (!(fabs(got - want) < 0.005 * want)) {
-                    print_error("%s, ray %d, channel %d: %.5f, integrated %.5f\n", density[d], r, k,
-                                got, want);
-                    fail();
-                }
+                expect_within(got, want, se, 18, 1e-5 * want, "%s, ray %d, channel %d",
+                              density[d], r, k);
+                assert_true(family_z(18) * se < 0.005 * want);
             }
             frame_free(&fr);
         }
 }
 
 /* A chromatic heterogeneous cloud lit by a point light and the background: uni, nee and mis
- * agree within 4 standard errors per quadrant (24 comparisons), also where the density is zero. */
+ * agree per quadrant (24 comparisons), also where the density is zero. */
 static void estimators_agree_on_a_heterogeneous_chromatic_cloud(void **state)
 {
     (void)state;
@@ -417,11 +452,9 @@ static void estimators_agree_on_a_heterogeneous_chromatic_cloud(void **state)
             double sm, m = region_mean(&f[0], x0, y0, x0 + 12, y0 + 12, k, &sm);
             for (int i = 1; i < 3; i++) {
                 double se, v = region_mean(&f[i], x0, y0, x0 + 12, y0 + 12, k, &se);
-                if (!(fabs(v - m) <= 4 * sqrt(se * se + sm * sm))) {
-                    print_error("quadrant %d channel %d: %s %.5f vs mis %.5f\n", q, k,
-                                integrator_name((Integrator)i), v, m);
-                    fail();
-                }
+                expect_within(v, m, sqrt(se * se + sm * sm), 24, 0,
+                              "quadrant %d channel %d: %s against mis", q, k,
+                              integrator_name((Integrator)i));
             }
         }
     }
@@ -448,8 +481,9 @@ static void zero_density_everywhere(void **state)
 /* A white furnace through tracked media, where the MIS of hitting the background against
  * sampling it rests on the null-vertex pdfs of delta tracking and of (residual) ratio tracking:
  * a chromatic density whose grid cells have high controls, and a homogeneous medium that names
- * its majorant. Within 4 standard errors of 1 per channel; mis with 2048 spp (0.04 %), where a
- * tracker using the majorant instead of the residual rate shows a 0.5 % deficit. */
+ * its majorant. Within z standard errors of 1 per channel (18 comparisons); mis with 2048 spp
+ * (0.04 %), where a tracker using the majorant instead of the residual rate shows a 0.5 %
+ * deficit. */
 static void white_furnace_tracked_media(void **state)
 {
     (void)state;
@@ -468,11 +502,8 @@ static void white_furnace_tracked_media(void **state)
             assert_true(f.stats.null_collisions > 0);
             for (int k = 0; k < 3; k++) {
                 double se, v = frame_mean(&f, k, &se);
-                if (!(fabs(v - 1) <= 4 * se)) {
-                    print_error("medium %d %s channel %d: %.5f, standard error %.5f\n", m,
-                                integrator_name((Integrator)integ), k, v, se);
-                    fail();
-                }
+                expect_within(v, 1, se, 18, 0, "medium %d %s channel %d", m,
+                              integrator_name((Integrator)integ), k);
             }
             frame_free(&f);
         }
@@ -482,8 +513,8 @@ static void white_furnace_tracked_media(void **state)
 static void white_furnace_other_phase_functions(void **state)
 {
     (void)state;
-    furnace("scattering { 2, <1, 2, 3> }"); /* Mie hazy */
-    furnace("scattering { 4, 1.5 }");       /* Rayleigh */
+    furnace("scattering { 2, <1, 2, 3> }", 18); /* Mie hazy */
+    furnace("scattering { 4, 1.5 }", 18);       /* Rayleigh */
 }
 
 static void white_furnace_partly_transparent_surface(void **state)
@@ -493,7 +524,8 @@ static void white_furnace_partly_transparent_surface(void **state)
     furnace_scene(
         "camera { location <0, 0, -4> look_at 0 angle 40 }\nbackground { rgb 1 }\n"
         "sphere { 0, 1 pigment { rgbt <1, 1, 1, 0.5> } finish { diffuse 1 } }\n"
-        "sphere { <0.3, 0.2, -0.2>, 0.4 pigment { rgbf <1, 1, 1, 0.3> } finish { diffuse 1 } }\n");
+        "sphere { <0.3, 0.2, -0.2>, 0.4 pigment { rgbf <1, 1, 1, 0.3> } finish { diffuse 1 } }\n",
+        9);
 }
 
 /* Far from the origin, a shadow ray that crosses container walls must still stop before the
@@ -517,11 +549,8 @@ static void shadow_rays_end_before_their_light(void **state)
         assert_true(m > 0.001);
         for (int i = 1; i < 3; i++) {
             double se, v = frame_mean(&f[i], k, &se);
-            if (!(fabs(v - m) <= 3 * sqrt(se * se + sm * sm))) {
-                print_error("channel %d: %s %.5f vs mis %.5f\n", k, integrator_name((Integrator)i),
-                            v, m);
-                fail();
-            }
+            expect_within(v, m, sqrt(se * se + sm * sm), 6, 0, "channel %d: %s against mis", k,
+                          integrator_name((Integrator)i));
         }
     }
     for (int i = 0; i < 3; i++)
@@ -530,13 +559,19 @@ static void shadow_rays_end_before_their_light(void **state)
 
 /* POV-Ray's `extinction` scales only what scattering takes out of a ray: seen straight
  * through a slab (single: no scattered light comes back), the background is attenuated by
- * exp(-(sigma_a + extinction * sigma_s) d), also for extinction 0 and 0.5; and the scattered
- * light is still there at extinction 0 (it was once sampled at a zero rate). */
+ * exp(-(sigma_a + extinction * sigma_s) d), also for extinction 0 and 0.5 (in closed form: no
+ * noise); and the single scattering of a lit box is POV-Ray's, also at extinction 0 (it was
+ * once sampled at a zero rate). POV-Ray 3.7.0.10's image means at 32x24, recorded with
+ *     nullray --to-pov ext.nsc -W 32 -H 24 -o ext.pov      (the second scene below)
+ *     povray +Iext.pov +Oext.exr +FE +W32 +H24 -A -D -V    (method 2, 100 intervals x 8)
+ *     nullray compare ext.exr ext.exr                       (mean_a)
+ * are 0.0819266, 0.1245071 and 0.1965236 for extinction 1, 0.5 and 0 (nullray single at 256 spp
+ * agrees within 0.03 %); tests/povray/extinction_*.nsc repeat the comparison live. Within 1 %
+ * (POV-Ray's quadrature) plus z standard errors: a 2 % error in any of them fails. */
 static void extinction_factor(void **state)
 {
     (void)state;
-    const double ext[3] = {1, 0.5, 0};
-    double lit[3];
+    const double ext[3] = {1, 0.5, 0}, povray[3] = {0.0819266, 0.1245071, 0.1965236};
     for (int i = 0; i < 3; i++) {
         char text[1024];
         snprintf(text, sizeof text,
@@ -545,9 +580,10 @@ static void extinction_factor(void **state)
                  "box { <-10, -10, 1>, <10, 10, 2> pigment { rgbt 1 } hollow\n"
                  "  interior { media { absorption 0.2 scattering { 1, 0.8 extinction %g } } } }\n",
                  ext[i]);
-        Frame f = render_text(text, 16, 16, 512, INTEGRATOR_SINGLE, 2, 50 + (uint64_t)i);
+        Frame f = render_text(text, 16, 16, 4, INTEGRATOR_SINGLE, 2, 50 + (uint64_t)i);
         double se, m = frame_mean(&f, 0, &se), want = exp(-(0.2 + ext[i] * 0.8));
-        assert_true(fabs(m - want) < 0.005 * want);
+        expect_within(m, want, se, 6, FOOTPRINT * want, "extinction %g: transmittance", ext[i]);
+        assert_true(se < 1e-6 * want); /* a closed form: no noise */
         frame_free(&f);
         snprintf(text, sizeof text,
                  "camera { location <0, 0, -4> look_at 0 angle 40 }\n"
@@ -555,14 +591,11 @@ static void extinction_factor(void **state)
                  "box { -1, 1 pigment { rgbt 1 } hollow interior { media {\n"
                  "  scattering { 1, 0.5 extinction %g } } } }\n",
                  ext[i]);
-        f = render_text(text, 16, 16, 128, INTEGRATOR_MIS, 2, 60 + (uint64_t)i);
-        lit[i] = frame_mean(&f, 0, &se);
+        f = render_text(text, 32, 24, 64, INTEGRATOR_SINGLE, 2, 60 + (uint64_t)i);
+        m = frame_mean(&f, 0, &se);
+        expect_within(m, povray[i], se, 6, 0.01 * povray[i], "extinction %g: lit box", ext[i]);
         frame_free(&f);
     }
-    /* less extinction, more light through to scatter: as POV-Ray renders it (0.082, 0.125,
-     * 0.197 at 32x24 for this scene, measured) */
-    assert_true(lit[0] < lit[1] && lit[1] < lit[2]);
-    assert_true(lit[2] > 1.5 * lit[0]);
 }
 
 /* A density that is a constant function renders as the homogeneous medium it equals. */
@@ -581,15 +614,15 @@ static void constant_function_density_is_homogeneous(void **state)
     Frame b = render_text(b_text, 20, 20, 256, INTEGRATOR_MIS, 2, 72);
     for (int k = 0; k < 3; k++) {
         double sa, sb, ma = frame_mean(&a, k, &sa), mb = frame_mean(&b, k, &sb);
-        assert_true(fabs(ma - mb) <= 3 * sqrt(sa * sa + sb * sb));
+        expect_within(ma, mb, sqrt(sa * sa + sb * sb), 3, 0, "channel %d", k);
     }
     frame_free(&a), frame_free(&b);
 }
 
 /* POV-Ray's spiral.df3 (50 x 50 x 5, 8 bits) read by hand here and sampled as POV-Ray does
  * (voxel i at i / n, trilinear, the upper neighbour wrapping): the absorption through it
- * along a few rays matches exp(-integral) within 0.5 %. */
-static const char *spiral_path = "/usr/share/povray-3.7/include/spiral.df3";
+ * along a few rays matches exp(-integral) within z standard errors (9 comparisons) plus 1e-5
+ * (the midpoint rule and the rays' spread), a bias of 0.5 % seen (asserted). */
 static unsigned char spiral[12506];
 static double spiral_density(Vec3 p)
 {
@@ -619,9 +652,10 @@ static double spiral_density(Vec3 p)
 static void df3_absorption_matches_integrated_optical_depth(void **state)
 {
     (void)state;
-    FILE *file = fopen(spiral_path, "rb");
+    char spiral_path[4096];
+    FILE *file = fopen(pov_include_file(spiral_path, sizeof spiral_path, "spiral.df3"), "rb");
     if (!file)
-        skip();
+        skip(); /* povray-includes is not installed */
     size_t got = fread(spiral, 1, sizeof spiral, file);
     fclose(file);
     assert_int_equal(got, sizeof spiral);
@@ -649,11 +683,10 @@ static void df3_absorption_matches_integrated_optical_depth(void **state)
         const double sigma[3] = {0.5, 1, 2};
         for (int k = 0; k < 3; k++) {
             double se, got_k = frame_mean(&fr, k, &se), want = exp(-sigma[k] * tau);
-            if (!(fabs(got_k - want) < 0.005 * want)) {
-                print_error("ray %d channel %d: %.5f, integrated %.5f (tau %.4f)\n", r, k, got_k,
-                            want, tau);
-                fail();
-            }
+            expect_within(got_k, want, se, 9, 1e-5 * want, "ray %d channel %d (tau %.4f)", r, k,
+                          tau);
+            print_message("# ray %d channel %d: se %.3g of %.4g\n", r, k, se, want);
+            assert_true(family_z(9) * se < 0.005 * want);
         }
         frame_free(&fr);
     }
@@ -675,9 +708,12 @@ static double measured_relative_error(const Frame *a, const Frame *ref)
 }
 
 /* rel_stderr comes from each pixel's own sample variance; it must predict the error measured
- * against a reference with 64 times the samples (its own variance taken out) within a factor of 1.5
- * (the issue's bound), for a fixed sample count and for --target-error, which must stop near its
- * target. */
+ * against a reference with 64 times the samples (its own variance taken out) within a factor of
+ * 1.25 (1.56 in variance), for a fixed sample count and for --target-error, which must stop near
+ * its target. The measured error is itself an estimate, from 576 pixel channels: its relative
+ * spread is near 3 %, so 1.25 leaves room for that and for the Sobol sampler's replicates
+ * (which overstate the variance a little: 1.07x here) and still catches an estimate off by a
+ * factor 1.25, where the issue's bound of 1.5 let a 2.25x error in variance pass. */
 static void relative_stderr_predicts_the_measured_error(void **state)
 {
     (void)state;
@@ -692,7 +728,7 @@ static void relative_stderr_predicts_the_measured_error(void **state)
     double measured = measured_relative_error(&a, &ref);
     print_message("# 64 spp: rel_stderr %.4f, measured %.4f\n", a.stats.rel_stderr, measured);
     assert_true(a.stats.rel_stderr > 0);
-    assert_true(measured / a.stats.rel_stderr < 1.5 && a.stats.rel_stderr / measured < 1.5);
+    assert_true(measured / a.stats.rel_stderr < 1.25 && a.stats.rel_stderr / measured < 1.25);
     assert_true(fabs(a.stats.ltuv - a.stats.density_lookups * a.stats.mean_variance) <=
                 1e-9 * a.stats.ltuv);
     target_error = 0.08;
@@ -702,8 +738,8 @@ static void relative_stderr_predicts_the_measured_error(void **state)
     print_message("# target 0.08: %d spp, rel_stderr %.4f, measured %.4f\n", t.stats.spp,
                   t.stats.rel_stderr, measured);
     assert_true(t.stats.spp >= RENDER_MIN_PASSES && t.stats.spp < 100000);
-    assert_true(t.stats.rel_stderr <= 0.08);
-    assert_true(measured < 0.08 * 1.5 && measured > 0.08 / 1.5);
+    assert_true(t.stats.rel_stderr <= 0.08 && t.stats.rel_stderr > 0.08 / 1.25);
+    assert_true(measured / t.stats.rel_stderr < 1.25 && t.stats.rel_stderr / measured < 1.25);
     frame_free(&ref);
     frame_free(&a);
     frame_free(&t);
@@ -711,14 +747,14 @@ static void relative_stderr_predicts_the_measured_error(void **state)
 
 /* Directional MIS against mis: a white furnace (albedo one, HG 0.9, light only from the
  * background, so every pixel is 1) and the chromatic heterogeneous cloud with a point light and
- * the background; means over the cloud within 4 standard errors. */
+ * the background; means over the cloud agree (6 comparisons). */
 static void directional_mis_agrees(void **state)
 {
     (void)state;
     furnace_scene_with("camera { location <0, 0, -4> look_at 0 angle 40 }\nbackground { rgb 1 }\n"
                        "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { scattering { 5, "
                        "<1, 2, 4> eccentricity 0.9 } density { spherical } } } }\n",
-                       INTEGRATOR_DIRMIS);
+                       INTEGRATOR_DIRMIS, 6);
     const char *scene =
         "camera { location <0, 0, -3.5> look_at 0 angle 40 }\n"
         "background { rgb <0.2, 0.3, 0.5> }\n"
@@ -737,10 +773,7 @@ static void directional_mis_agrees(void **state)
     for (int k = 0; k < 3; k++) { /* the cloud's square, where the estimators differ */
         double sm, vm = region_mean(&m, 6, 6, 18, 18, k, &sm);
         double sd, vd = region_mean(&d, 6, 6, 18, 18, k, &sd);
-        if (!(fabs(vd - vm) <= 4 * sqrt(sm * sm + sd * sd))) {
-            print_error("channel %d: dirmis %.5f vs mis %.5f\n", k, vd, vm);
-            fail();
-        }
+        expect_within(vd, vm, sqrt(sm * sm + sd * sd), 6, 0, "channel %d: dirmis against mis", k);
     }
     frame_free(&m);
     frame_free(&d);
@@ -749,8 +782,8 @@ static void directional_mis_agrees(void **state)
 /* Equiangular sampling MIS'd with free flight against free flight alone, for single and mis:
  * a homogeneous chromatic medium (extinction 0.5, absorption, HG) under a point light and a
  * spotlight whose cone the camera rays cross, and a heterogeneous one with a light inside it
- * (fade_power 2, the 1/d^2 falloff equiangular sampling is made for); quadrant means within 4
- * standard errors. On the first scene single must also be better with it: rel_stderr at least
+ * (fade_power 2, the 1/d^2 falloff equiangular sampling is made for); quadrant means agree (48
+ * comparisons). On the first scene single must also be better with it: rel_stderr at least
  * 1.33x lower at equal samples (1.54x measured; the lit floor's noise is shared). Not asserted
  * for mis, whose noise there is dominated by multiple scattering with extinction 0.5 (light
  * that scatters without leaving the beam, weighted up along long paths). */
@@ -781,7 +814,7 @@ static void equiangular_agrees_with_free_flight(void **state)
             no_equiangular = false;
             print_message("# scene %d %s: rel_stderr %.4f with equiangular, %.4f without\n", sc,
                           integrator_name(integ[i]), e.stats.rel_stderr, f.stats.rel_stderr);
-            quadrants_agree(&e, "equiangular", &f, "free flight", 4);
+            quadrants_agree(&e, "equiangular", &f, "free flight", 48);
             if (sc == 0 && integ[i] == INTEGRATOR_SINGLE)
                 assert_true(e.stats.rel_stderr < 0.75 * f.stats.rel_stderr);
             frame_free(&e);
@@ -792,7 +825,7 @@ static void equiangular_agrees_with_free_flight(void **state)
 /* Homogeneous media in closed form against the same media tracked against a majorant of their
  * own (which turns the closed form off): chromatic, extinction 0.6, absorbing, emitting, HG,
  * two overlapping containers, with a point light and the background; every estimator, quadrant
- * means within 4 standard errors. */
+ * means agree (36 comparisons). */
 static void closed_form_agrees_with_tracking(void **state)
 {
     (void)state;
@@ -814,14 +847,14 @@ static void closed_form_agrees_with_tracking(void **state)
         assert_true(c.stats.null_collisions == 0 && t.stats.null_collisions > 0);
         print_message("# %s: rel_stderr %.4f closed form, %.4f tracked\n",
                       integrator_name((Integrator)i), c.stats.rel_stderr, t.stats.rel_stderr);
-        quadrants_agree(&c, "closed form", &t, "tracked", 4);
+        quadrants_agree(&c, "closed form", &t, "tracked", 36);
         frame_free(&c);
         frame_free(&t);
     }
 }
 
 /* The Sobol sampler against independent numbers on a chromatic heterogeneous cloud with a
- * surface and two lights: quadrant means within 4 standard errors (the samplers differ in noise,
+ * surface and two lights: quadrant means agree (12 comparisons) (the samplers differ in noise,
  * never in the answer). */
 static void samplers_agree(void **state)
 {
@@ -838,11 +871,11 @@ static void samplers_agree(void **state)
     for (int k = 0; k < 2; k++) {
         RenderOptions o = {0};
         o.width = 24, o.height = 24, o.spp = 256, o.integrator = INTEGRATOR_MIS;
-        o.max_depth = max_depth, o.seed = 700 + (uint64_t)k, o.threads = 2;
+        o.max_depth = max_depth, o.seed = test_seed(700 + (uint64_t)k), o.threads = 2;
         o.sampler = k ? SAMPLER_INDEPENDENT : SAMPLER_SOBOL;
         f[k] = render_frame(scene, &o);
     }
-    quadrants_agree(&f[0], "sobol", &f[1], "independent", 4);
+    quadrants_agree(&f[0], "sobol", &f[1], "independent", 12);
     frame_free(&f[0]);
     frame_free(&f[1]);
 }
@@ -877,5 +910,5 @@ int main(void)
         cmocka_unit_test(closed_form_agrees_with_tracking),
         cmocka_unit_test(samplers_agree),
     };
-    return cmocka_run_group_tests_name("render", tests, NULL, NULL);
+    return run_test_group("render", tests);
 }

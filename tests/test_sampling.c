@@ -16,6 +16,7 @@
 #include "light.h"
 #include "medium.h"
 #include "sampler.h"
+#include "stats.h"
 
 /* dimension d of sample i of a pixel */
 static double draw(SamplerKind kind, uint64_t seed, uint64_t pixel, uint64_t sample, int d)
@@ -39,8 +40,8 @@ static void every_pair_is_a_net(void **state)
                 double x[N], y[N];
                 for (int i = 0; i < N; i++) {
                     uint64_t sample = (uint64_t)i * SAMPLER_REPLICATES + rep;
-                    x[i] = draw(SAMPLER_SOBOL, 5, pixel, sample, 2 * pair);
-                    y[i] = draw(SAMPLER_SOBOL, 5, pixel, sample, 2 * pair + 1);
+                    x[i] = draw(SAMPLER_SOBOL, test_seed(5), pixel, sample, 2 * pair);
+                    y[i] = draw(SAMPLER_SOBOL, test_seed(5), pixel, sample, 2 * pair + 1);
                 }
                 for (int a = 0; a <= M; a++) { /* boxes of 2^-a by 2^-(M-a) */
                     int count[N] = {0};
@@ -75,27 +76,29 @@ static void second_dimension_matches_its_direction_numbers(void **state)
 }
 
 /* Over many pixels, every dimension (Sobol and beyond) has the mean and variance of a uniform
- * number, and neighbouring dimensions and pixels are uncorrelated: each within 5 standard errors
- * of 40000 draws. */
+ * number, and neighbouring dimensions and pixels are uncorrelated: each within z standard errors
+ * of 40000 draws (2 kinds x 20 dimensions x 4 statistics: 160 comparisons, stats.h). */
 static void numbers_are_uniform_and_uncorrelated(void **state)
 {
     (void)state;
     enum { P = 40000 };
+    const double z = family_z(2 * (SAMPLER_SOBOL_DIMS + 4) * 4);
+    const uint64_t seed = test_seed(9);
     for (int kind = 0; kind < 2; kind++)
         for (int d = 0; d < SAMPLER_SOBOL_DIMS + 4; d++) {
             double m = 0, m2 = 0, cross_dim = 0, cross_pixel = 0;
             for (int p = 0; p < P; p++) {
-                double u = draw((SamplerKind)kind, 9, p, 3, d);
-                double v = draw((SamplerKind)kind, 9, p, 3, d + 2);
-                double w = draw((SamplerKind)kind, 9, p + 1, 3, d);
+                double u = draw((SamplerKind)kind, seed, p, 3, d);
+                double v = draw((SamplerKind)kind, seed, p, 3, d + 2);
+                double w = draw((SamplerKind)kind, seed, p + 1, 3, d);
                 m += u, m2 += u * u;
                 cross_dim += (u - 0.5) * (v - 0.5);
                 cross_pixel += (u - 0.5) * (w - 0.5);
             }
             m /= P, m2 /= P, cross_dim /= P, cross_pixel /= P;
             double se_m = sqrt(1.0 / 12 / P), se_c = sqrt(1.0 / 144 / P);
-            if (!(fabs(m - 0.5) < 5 * se_m && fabs(m2 - 1.0 / 3) < 5 * sqrt(4.0 / 45 / P) &&
-                  fabs(cross_dim) < 5 * se_c && fabs(cross_pixel) < 5 * se_c)) {
+            if (!(fabs(m - 0.5) < z * se_m && fabs(m2 - 1.0 / 3) < z * sqrt(4.0 / 45 / P) &&
+                  fabs(cross_dim) < z * se_c && fabs(cross_pixel) < z * se_c)) {
                 print_error("kind %d dimension %d: mean %.5f, E[u^2] %.5f, cov %.2g, %.2g\n", kind,
                             d, m, m2, cross_dim, cross_pixel);
                 fail();
@@ -130,7 +133,7 @@ static RenderLight point_light(Light *pov, LightKind kind, Vec3 at, Vec3 point_a
 }
 
 /* The density integrates to one over the interval (midpoint rule, 10^6 steps) and a histogram
- * of 10^6 samples in 20 bins follows it within 5 standard errors per bin. */
+ * of 10^6 samples in 20 bins follows it within z standard errors per bin (20 comparisons). */
 static void equiangular_density_is_normalised_and_sampled(void **state)
 {
     (void)state;
@@ -146,7 +149,7 @@ static void equiangular_density_is_normalised_and_sampled(void **state)
         total += equiangular_pdf(&e, (i + 0.5) * t_end / STEPS) * t_end / STEPS;
     assert_true(fabs(total - 1) < 1e-6);
     int hist[BINS] = {0};
-    uint64_t x = 42;
+    uint64_t x = test_seed(42);
     for (int i = 0; i < DRAWS; i++) {
         x = sampler_mix(x);
         double pdf, t = equiangular_sample(&e, (double)(x >> 11) * 0x1p-53, &pdf);
@@ -159,7 +162,7 @@ static void equiangular_density_is_normalised_and_sampled(void **state)
         for (int i = 0; i < 1000; i++)
             p += equiangular_pdf(&e, (b + (i + 0.5) / 1000) * t_end / BINS) * t_end / BINS / 1000;
         double want = p * DRAWS, se = sqrt(want * (1 - p));
-        if (!(fabs(hist[b] - want) < 5 * se)) {
+        if (!(fabs(hist[b] - want) < family_z(BINS) * se)) {
             print_error("bin %d: %d samples, expected %.0f\n", b, hist[b], want);
             fail();
         }
@@ -190,7 +193,7 @@ static Vec3 random_point(uint64_t *x, double r)
 static void spotlight_clip_keeps_every_lit_point(void **state)
 {
     (void)state;
-    uint64_t x = 7;
+    uint64_t x = test_seed(7);
     int clipped = 0, rejected = 0;
     for (int trial = 0; trial < 3000; trial++) {
         Light pov;
@@ -216,23 +219,48 @@ static void spotlight_clip_keeps_every_lit_point(void **state)
                               e.theta_b < atan2(t_end - e.foot, e.height) - 1e-9);
     }
     print_message("# of 3000 intervals the clip narrowed %d and rejected %d\n", clipped, rejected);
-    assert_true(clipped > 300 && rejected > 300); /* it does narrow and reject */
+    /* it does narrow and reject: about 570 and 325 of 3000 (binomial, standard deviations near
+     * 22 and 17), so half of each is more than nine of them away */
+    assert_true(clipped > 280 && rejected > 160);
+}
+
+/* E[mu] and E[mu^2], mu = cos(theta), of the density 1 + a ((1 + mu) / 2)^n over mu in [-1, 1]
+ * (POV-Ray's Mie hazy: a = 9, n = 8; murky: a = 50, n = 32), worked by hand: with u = (1 + mu)/2,
+ * the integrals of u^n (2u - 1)^k 2 du over [0, 1] are 2 / (n + 1), 2 (2 / (n + 2) - 1 / (n + 1))
+ * and 2 (4 / (n + 3) - 4 / (n + 2) + 1 / (n + 1)) for k = 0, 1, 2; the constant 1 adds 2, 0, 2/3. */
+static void power_lobe_moments(double a, double n, double *mean, double *second)
+{
+    double norm = 2 + a * 2 / (n + 1);
+    *mean = a * 2 * (2 / (n + 2) - 1 / (n + 1)) / norm;
+    *second = (2.0 / 3 + a * 2 * (4 / (n + 3) - 4 / (n + 2) + 1 / (n + 1))) / norm;
 }
 
 /* Every phase function is sampled by its own density: the returned pdf is phase_eval of the
- * direction, and a histogram of cos(theta) over 20 bins follows the density's integral within 5
- * standard errors per bin (10^6 draws). */
+ * direction, and a histogram of cos(theta) over 20 bins follows the density's integral per bin
+ * (10^6 draws). Since both of those rest on phase_eval, the draws' mean cosine and mean squared
+ * cosine are also held to moments derived independently of the code: isotropic 0 and 1/3;
+ * Rayleigh (1 + mu^2) 0 and 2/5; Henyey-Greenstein g and (1 + 2 g^2) / 3 (its Legendre
+ * coefficients are g^l, and mu^2 = (2 P2 + 1) / 3); Mie hazy and murky from
+ * power_lobe_moments. Each within z standard errors (sample variances of mu and mu^2) of a
+ * family of 6 x (20 + 2) comparisons. */
 static void phase_functions_are_sampled_exactly(void **state)
 {
     (void)state;
     const PhaseType types[] = {PHASE_ISOTROPIC, PHASE_RAYLEIGH,          PHASE_MIE_HAZY,
                                PHASE_MIE_MURKY, PHASE_HENYEY_GREENSTEIN, PHASE_HENYEY_GREENSTEIN};
     const double gs[] = {0, 0, 0, 0, 0.7, -0.4};
+    double mean[6] = {0, 0}, second[6] = {1.0 / 3, 0.4};
+    power_lobe_moments(9, 8, &mean[2], &second[2]);
+    power_lobe_moments(50, 32, &mean[3], &second[3]);
+    for (int t = 4; t < 6; t++)
+        mean[t] = gs[t], second[t] = (1 + 2 * gs[t] * gs[t]) / 3;
     enum { BINS = 20, DRAWS = 1000000 };
+    const double z = family_z(6 * (BINS + 2));
     Vec3 forward = v3_normalize(v3(0.3, -0.5, 0.8));
     for (int t = 0; t < 6; t++) {
         int hist[BINS] = {0};
-        uint64_t x = 99;
+        double sum1 = 0, sum2 = 0, sum4 = 0;
+        uint64_t x = test_seed(99);
         for (int i = 0; i < DRAWS; i++) {
             double u1 = (double)((x = sampler_mix(x)) >> 11) * 0x1p-53;
             double u2 = (double)((x = sampler_mix(x)) >> 11) * 0x1p-53;
@@ -242,6 +270,16 @@ static void phase_functions_are_sampled_exactly(void **state)
             assert_true(fabs(v3_length(w) - 1) < 1e-9);
             assert_true(fabs(pdf - phase_eval(types[t], gs[t], c)) <= 1e-9 * pdf);
             hist[(int)fmin(BINS - 1, (c + 1) / 2 * BINS)]++;
+            sum1 += c, sum2 += c * c, sum4 += c * c * c * c;
+        }
+        double m1 = sum1 / DRAWS, m2 = sum2 / DRAWS, m4 = sum4 / DRAWS;
+        double se1 = sqrt((m2 - m1 * m1) / DRAWS), se2 = sqrt((m4 - m2 * m2) / DRAWS);
+        print_message("# phase %d: E[mu] %.5f (%.5f), E[mu^2] %.5f (%.5f)\n", t, m1, mean[t], m2,
+                      second[t]);
+        if (!(fabs(m1 - mean[t]) <= z * se1 && fabs(m2 - second[t]) <= z * se2)) {
+            print_error("phase %d: E[mu] %.6f, closed form %.6f; E[mu^2] %.6f, closed form %.6f\n",
+                        t, m1, mean[t], m2, second[t]);
+            fail();
         }
         for (int b = 0; b < BINS; b++) {
             double p = 0; /* 2 pi times the integral of the density over the bin's cosines */
@@ -250,7 +288,7 @@ static void phase_functions_are_sampled_exactly(void **state)
                 p += 2 * M_PI * phase_eval(types[t], gs[t], c) * 2.0 / BINS / 1000;
             }
             double want = p * DRAWS, se = sqrt(want * (1 - p)) + 1;
-            if (!(fabs(hist[b] - want) < 5 * se)) {
+            if (!(fabs(hist[b] - want) < z * se)) {
                 print_error("phase %d: bin %d holds %d, expected %.0f\n", t, b, hist[b], want);
                 fail();
             }
@@ -269,5 +307,5 @@ int main(void)
         cmocka_unit_test(spotlight_clip_keeps_every_lit_point),
         cmocka_unit_test(phase_functions_are_sampled_exactly),
     };
-    return cmocka_run_group_tests_name("sampling", tests, NULL, NULL);
+    return run_test_group("sampling", tests);
 }

@@ -2,10 +2,14 @@
  * estimators (mis, uni, nee) and asserts finite pixels, no dropped sample, no majorant
  * exceeded, no capped collision loop (frame.h checks those on every render), and agreement
  * with a closed form or between the estimators:
- *   - closed forms within 4 standard errors, each render's standard error at most 0.25 %;
- *   - estimators against mis: whole-image means per channel within 4 combined standard errors
- *     (about 90 comparisons over the suite; at 4 sigma a correct renderer fails one with
- *     probability below 1 %, and the seeds are fixed, so a run is repeatable).
+ *   - closed forms within z standard errors, each render's standard error at most 0.25 %; a
+ *     slab that nullray takes in closed form has no noise (standard error below 1e-6 of the
+ *     value) and is held to the pixel footprint's slack, then rendered again against an explicit
+ *     majorant so that the trackers meet the same closed form;
+ *   - estimators against mis: whole-image means per channel within z combined standard errors.
+ * z comes from the number of comparisons the whole test makes (Knobs.family; stats.h), so that
+ * a correct renderer fails a test for at most one seed in a thousand; tests/README.md records
+ * the failure rates over 200 seeds. Seeds are fixed (NR_SEED moves them).
  * Where a technique cannot work by construction (unidirectional sampling cannot hit a light of
  * radius 1e-4, nor find the rare scattering of a medium of sigma_t 1e-5), the test says so and
  * checks only that it stays finite. */
@@ -24,43 +28,47 @@
 
 enum { SIZE = 16 };
 
+/* the relative spread of path lengths through a slab over a pixel at 1 degree (4e-5), with
+ * room for float pixels: a closed form in optical depth tau holds to tau FOOTPRINT */
+#define FOOTPRINT 2e-4
+
 static const Integrator all[3] = {INTEGRATOR_MIS, INTEGRATOR_UNI, INTEGRATOR_NEE};
 
 typedef struct Knobs {
     int spp;
     bool constant_majorant;
     int equiangular; /* equiangular vertices per camera ray for mis and nee; 0: none */
+    int family;      /* comparisons the whole test makes: sets z (stats.h) */
 } Knobs;
 
 static Frame render_with(const char *text, Integrator integ, const Knobs *k, uint64_t seed)
 {
     RenderOptions o = {0};
     o.width = SIZE, o.height = SIZE, o.spp = k->spp, o.integrator = integ, o.max_depth = 1000;
-    o.seed = seed, o.threads = 2, o.constant_majorant = k->constant_majorant;
+    o.seed = test_seed(seed), o.threads = 2, o.constant_majorant = k->constant_majorant;
     o.equiangular_samples = k->equiangular;
     return render_frame(text, &o);
 }
 
-static void agree_within(const Frame *a, const char *a_name, const Frame *b, const char *b_name)
+/* 3 comparisons */
+static void agree_within(const Frame *a, const char *a_name, const Frame *b, const char *b_name,
+                         int family)
 {
     for (int k = 0; k < 3; k++) {
         double sa, ma = frame_mean(a, k, &sa), sb, mb = frame_mean(b, k, &sb);
-        double tol = 4 * sqrt(sa * sa + sb * sb) + 1e-12 * fabs(mb);
-        if (!(fabs(ma - mb) <= tol)) {
-            print_error("channel %d: %s %.6g vs %s %.6g (4 se = %.3g)\n", k, a_name, ma, b_name, mb,
-                        tol);
-            fail();
-        }
+        expect_within(ma, mb, sqrt(sa * sa + sb * sb), family, 1e-12 * fabs(mb),
+                      "channel %d: %s against %s", k, a_name, b_name);
     }
 }
 
-/* Renders with all three estimators; uni and nee must agree with mis unless skip_uni. */
+/* Renders with all three estimators; uni and nee must agree with mis unless skip_uni (6
+ * comparisons, 3 with skip_uni). */
 static void estimators_agree(const char *text, const Knobs *k, bool skip_uni, Frame out[3])
 {
     for (int i = 0; i < 3; i++)
         out[i] = render_with(text, all[i], k, 900 + (uint64_t)i);
     for (int i = skip_uni ? 2 : 1; i < 3; i++)
-        agree_within(&out[i], integrator_name(all[i]), &out[0], "mis");
+        agree_within(&out[i], integrator_name(all[i]), &out[0], "mis", k->family);
 }
 
 static void frames_free(Frame f[3])
@@ -69,20 +77,22 @@ static void frames_free(Frame f[3])
         frame_free(&f[i]);
 }
 
-/* Each estimator's whole-image mean against the closed form want[k], per channel: within 4
- * standard errors plus 1e-3, the standard error itself at most 0.25 % (so 4 of them are 1 %):
- * spp must be chosen for that. An estimator in skip is rendered (it must stay finite) but not
- * held to the closed form. */
-static void closed_form_but(const char *text, const Knobs *k, const double want[3], int skip)
+/* Each estimator's whole-image mean against the closed form want[k], per channel (9
+ * comparisons, 6 with a skip): within z standard errors plus slack[k] (absolute), the standard
+ * error itself at most 0.25 % (so z of them are about 1 %): spp must be chosen for that. An
+ * estimator in skip is rendered (it must stay finite) but not held to the closed form. */
+static void closed_form_but(const char *text, const Knobs *k, const double want[3],
+                            const double slack[3], int skip)
 {
     for (int i = 0; i < 3; i++) {
         Frame f = render_with(text, all[i], k, 800 + (uint64_t)i);
         for (int c = 0; c < 3 && (int)all[i] != skip; c++) {
             double se, m = frame_mean(&f, c, &se);
-            double err = fabs(m - want[c]);
-            if (!(se <= 0.0025 * want[c] + 1e-9 && err <= 4 * se + 1e-3 * want[c] + 1e-9)) {
-                print_error("%s channel %d: %.9g, closed form %.9g (se %.3g)\n",
-                            integrator_name(all[i]), c, m, want[c], se);
+            expect_within(m, want[c], se, k->family, slack[c], "%s channel %d",
+                          integrator_name(all[i]), c);
+            if (!(se <= 0.0025 * want[c] + 1e-9)) {
+                print_error("%s channel %d: standard error %.3g, above 0.25 %% of %.4g\n",
+                            integrator_name(all[i]), c, se, want[c]);
                 fail();
             }
         }
@@ -92,7 +102,44 @@ static void closed_form_but(const char *text, const Knobs *k, const double want[
 
 static void closed_form(const char *text, const Knobs *k, const double want[3])
 {
-    closed_form_but(text, k, want, -1);
+    const double none[3] = {0, 0, 0};
+    closed_form_but(text, k, want, none, -1);
+}
+
+/* A scene of slabs whose media have a %s for a majorant: rendered as written, where nullray
+ * takes the homogeneous media in closed form (no collision; the standard error is the pixel
+ * footprint's, below 1e-6 of the value), and with `majorant` in every medium, where the
+ * trackers must meet the same closed form at their own standard error, with tracked_spp
+ * samples (18 comparisons). The slack is FOOTPRINT of what the media change (want against
+ * bare, the image without them) and float rounding (1e-7 of want): a slab whose effect is
+ * tiny is held to a tiny slack. The tracked twin adds rare_slack where its events are too rare
+ * for a standard error to mean anything (a handful of absorptions in all the paths). */
+static void slab_closed_form(const char *fmt, const char *majorant, const Knobs *k,
+                             int tracked_spp, const double want[3], const double bare[3],
+                             double rare_slack)
+{
+    char text[2048];
+    double slack[3];
+    for (int c = 0; c < 3; c++)
+        slack[c] = FOOTPRINT * fabs(want[c] - bare[c]) + 1e-7 * want[c];
+    snprintf(text, sizeof text, fmt, "", "", "");
+    for (int i = 0; i < 3; i++) {
+        Frame f = render_with(text, all[i], k, 700 + (uint64_t)i);
+        assert_int_equal(f.stats.null_collisions, 0);
+        for (int c = 0; c < 3; c++) {
+            double se, m = frame_mean(&f, c, &se);
+            expect_within(m, want[c], se, k->family, slack[c], "%s channel %d in closed form",
+                          integrator_name(all[i]), c);
+            assert_true(se <= 1e-6 * want[c] + 1e-12);
+        }
+        frame_free(&f);
+    }
+    snprintf(text, sizeof text, fmt, majorant, majorant, majorant);
+    Knobs tracked = *k;
+    tracked.spp = tracked_spp;
+    for (int c = 0; c < 3; c++)
+        slack[c] += rare_slack;
+    closed_form_but(text, &tracked, want, slack, -1);
 }
 
 /* A narrow camera looking along +z at slabs perpendicular to its axis (1 degree: the path
@@ -100,7 +147,7 @@ static void closed_form(const char *text, const Knobs *k, const double want[3])
 #define SLAB_CAMERA "camera { location 0 direction z up y right x angle 1 }\n"
 #define SLAB(z0, z1, media)                                                                        \
     "box { <-10, -10, " #z0 ">, <10, 10, " #z1                                                     \
-    "> pigment { rgbt 1 } hollow interior { media { " media " } } }\n"
+    "> pigment { rgbt 1 } hollow interior { media { " media " %s } } }\n"
 #define LIT_SPHERE_CAMERA "camera { location <0, 0, -3.5> look_at 0 angle 40 }\n"
 #define FURNACE_SPHERE(media)                                                                      \
     LIT_SPHERE_CAMERA "background { rgb 1 }\n"                                                     \
@@ -113,10 +160,10 @@ static void closed_form(const char *text, const Knobs *k, const double want[3])
 static void extremely_dense(void **state)
 {
     (void)state;
-    Knobs k = {64, false, 0};
-    const double one[3] = {1, 1, 1};
-    closed_form(SLAB_CAMERA "background { rgb 5 }\n" SLAB(1, 2, "absorption 1e4 emission 1e4"), &k,
-                one);
+    Knobs k = {64, false, 0, 18 + 6};
+    const double one[3] = {1, 1, 1}, five[3] = {5, 5, 5};
+    slab_closed_form(SLAB_CAMERA "background { rgb 5 }\n" SLAB(1, 2, "absorption 1e4 emission 1e4"),
+                     "majorant 1.5e4", &k, 512, one, five, 0);
     Frame f[3];
     estimators_agree(LIT_SPHERE_CAMERA "background { rgb <0.2, 0.3, 0.4> }\n"
                                        "light_source { <-3, 3, -3>, rgb 1 }\n"
@@ -126,28 +173,62 @@ static void extremely_dense(void **state)
     frames_free(f);
 }
 
-/* sigma_t 1e-5: almost nothing happens, and what does must still be counted right. Lit by a
- * point light, the single scattering of the thin sphere is 1e-5 x 1e4 = 0.1 per unit of chord
- * (isotropic phase against POV-Ray's irradiance 4 pi C): mis and nee, given equiangular
- * vertices, find it on every camera ray and must agree; uni, which can only wait for free
- * flight to scatter (about 2 in 10^5 rays), cannot by construction and is only rendered. */
+/* The mean over a SIZE x SIZE image of the chord length through the unit sphere at the origin
+ * seen from the camera of camera_text, each pixel averaged over its area on an n x n grid (the
+ * pixel's box filter). */
+static double mean_chord(const char *camera_text, int n)
+{
+    Scene *s = parse_ok(camera_text);
+    const Camera *c = &s->camera;
+    double sum = 0;
+    for (int y = 0; y < SIZE * n; y++)
+        for (int x = 0; x < SIZE * n; x++) {
+            double x0 = (x + 0.5) / (SIZE * n) - 0.5, y0 = 0.5 - (y + 0.5) / (SIZE * n);
+            Vec3 d = v3_normalize(
+                v3_add(c->direction, v3_add(v3_scale(c->right, x0), v3_scale(c->up, y0))));
+            double b = v3_dot(c->location, d), disc = b * b - (v3_dot(c->location, c->location) - 1);
+            sum += disc > 0 ? 2 * sqrt(disc) : 0;
+        }
+    scene_free(s);
+    return sum / ((double)SIZE * n * SIZE * n);
+}
+
+/* sigma_t 1e-5: almost nothing happens, and what does must still be counted right. A slab of
+ * absorption 1e-5 and emission 2e-5 in front of a background of 0.5 shows 0.5 T + 2 (1 - T),
+ * T = exp(-1e-5): 1.5e-5 above the background, and the closed form is held to 1e-3 of that
+ * (rendering no medium at all fails by 1000 times the slack). Its tracked twin absorbs or
+ * emits on about one path in 10^5, a dozen events in the whole render: no standard error
+ * describes that, so it is held only to the size of the effect (2e-5) beyond its standard
+ * error, which still catches tracking gone wrong. Lit by a point light (no falloff), the single scattering of the thin sphere is
+ * sigma_s C = 1e-5 x 1e4 = 0.1 per unit of chord (isotropic phase 1 / 4 pi against POV-Ray's
+ * irradiance 4 pi C; transmittance and multiple scattering change it by 4e-5 at most): the
+ * image mean is 0.1 times the mean chord, to which mis and nee, given equiangular vertices
+ * that find it on every camera ray, must agree within z standard errors plus 1e-4 of it. uni,
+ * which can only wait for free flight to scatter (about 2 in 10^5 rays), cannot by
+ * construction and is only rendered. */
 static void extremely_thin(void **state)
 {
     (void)state;
-    Knobs k = {64, false, 0};
+    Knobs k = {64, false, 0, 18 + 6 + 3};
     double T = exp(-1e-5), want = 0.5 * T + 2 * (1 - T); /* e / sigma_a = 2e-5 / 1e-5 */
-    const double w3[3] = {want, want, want};
-    closed_form(SLAB_CAMERA "background { rgb 0.5 }\n" SLAB(1, 2, "absorption 1e-5 emission 2e-5"),
-                &k, w3);
+    const double w3[3] = {want, want, want}, half[3] = {0.5, 0.5, 0.5};
+    slab_closed_form(SLAB_CAMERA "background { rgb 0.5 }\n"
+                                 SLAB(1, 2, "absorption 1e-5 emission 2e-5"),
+                     "majorant 1", &k, 64, w3, half, 2e-5);
     Frame f[3];
-    Knobs many = {512, false, 8};
+    Knobs many = {512, false, 8, k.family};
     estimators_agree(LIT_SPHERE_CAMERA "light_source { <-3, 3, -3>, rgb 1e4 }\n"
                                        "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { "
                                        "scattering { 1, 1e-5 } } } }\n",
                      &many, true, f);
-    double se, m = frame_mean(&f[0], 0, &se);
-    assert_true(m > 0 && m < 1); /* something scatters, not much */
-    assert_true(se < 0.01 * m);  /* and the equiangular vertex sees it on every ray */
+    double lit = 0.1 * mean_chord(LIT_SPHERE_CAMERA, 64);
+    for (int i = 0; i < 3; i += 2) /* mis and nee */
+        for (int c = 0; c < 3; c++) {
+            double se, m = frame_mean(&f[i], c, &se);
+            expect_within(m, lit, se, k.family, 1e-4 * lit, "%s channel %d: single scattering",
+                          integrator_name(all[i]), c);
+            assert_true(se < 0.002 * lit); /* the equiangular vertex sees it on every ray */
+        }
     frames_free(f);
 }
 
@@ -163,10 +244,10 @@ static void majorant_far_above_the_density(void **state)
         "background { rgb <0.2, 0.3, 0.4> }\nlight_source { <-3, 3, -3>, rgb 1 }\n"
         "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { scattering { 1, 2 } "
         "absorption 0.5 density { spherical } majorant 2500 } } }\n";
-    Knobs k = {64, true, 0};
+    Knobs k = {16, true, 0, 6 + 3};
     Frame f[3], g = render_with(tight, INTEGRATOR_MIS, &k, 42);
     estimators_agree(loose, &k, false, f);
-    agree_within(&f[0], "mis with majorant 1000x", &g, "mis with a tight majorant");
+    agree_within(&f[0], "mis with majorant 1000x", &g, "mis with a tight majorant", k.family);
     double nulls = (double)f[0].stats.null_collisions, reals = (double)f[0].stats.real_collisions;
     assert_true(nulls > 100 * reals); /* it really was that loose */
     frame_free(&g);
@@ -181,11 +262,11 @@ static void majorant_far_above_the_density(void **state)
 static void henyey_greenstein_extremes(void **state)
 {
     (void)state;
-    Knobs k = {256, false, 0};
-    const double one[3] = {1, 1, 1};
-    closed_form_but(FURNACE_SPHERE("scattering { 5, 2 eccentricity 0.999 }"), &k, one,
+    Knobs k = {256, false, 0, 6 + 6};
+    const double one[3] = {1, 1, 1}, none[3] = {0, 0, 0};
+    closed_form_but(FURNACE_SPHERE("scattering { 5, 2 eccentricity 0.999 }"), &k, one, none,
                     INTEGRATOR_NEE);
-    closed_form_but(FURNACE_SPHERE("scattering { 5, 2 eccentricity -0.999 }"), &k, one,
+    closed_form_but(FURNACE_SPHERE("scattering { 5, 2 eccentricity -0.999 }"), &k, one, none,
                     INTEGRATOR_NEE);
 }
 
@@ -195,7 +276,7 @@ static void henyey_greenstein_extremes(void **state)
 static void tiny_spherical_light(void **state)
 {
     (void)state;
-    Knobs k = {128, false, 0};
+    Knobs k = {128, false, 0, 3 + 3 + 2};
     const char *outside = LIT_SPHERE_CAMERA
         "sphere { <-2, 1.5, -1>, 1e-4 pigment { rgb 1 } finish { emission 3e8 diffuse 0 } }\n"
         "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { scattering { 5, 1.5 "
@@ -207,11 +288,13 @@ static void tiny_spherical_light(void **state)
     Frame f[3];
     estimators_agree(outside, &k, true, f);
     double se, m = frame_mean(&f[0], 0, &se);
-    assert_true(m > 10 * se); /* the light does reach the image */
+    print_message("# outside: mis %.5g, se %.3g\n", m, se);
+    assert_true(m > family_z(k.family) * se); /* the light does reach the image */
     frames_free(f);
     estimators_agree(inside, &k, true, f);
     m = frame_mean(&f[0], 0, &se);
-    assert_true(m > 10 * se);
+    print_message("# inside: mis %.5g, se %.3g\n", m, se);
+    assert_true(m > family_z(k.family) * se);
     frames_free(f);
 }
 
@@ -220,10 +303,10 @@ static void tiny_spherical_light(void **state)
 static void chromatic_extremes(void **state)
 {
     (void)state;
-    Knobs k = {1200, false, 0};
-    const double want[3] = {exp(-100), exp(-1), exp(-0.01)};
-    closed_form(SLAB_CAMERA "background { rgb 1 }\n" SLAB(1, 2, "absorption <100, 1, 0.01>"), &k,
-                want);
+    Knobs k = {4, false, 0, 18 + 6};
+    const double want[3] = {exp(-100), exp(-1), exp(-0.01)}, one[3] = {1, 1, 1};
+    slab_closed_form(SLAB_CAMERA "background { rgb 1 }\n" SLAB(1, 2, "absorption <100, 1, 0.01>"),
+                     "majorant 150", &k, 1200, want, one, 0);
     k.spp = 64;
     Frame f[3];
     estimators_agree(LIT_SPHERE_CAMERA "background { rgb <0.2, 0.3, 0.4> }\n"
@@ -238,7 +321,7 @@ static void chromatic_extremes(void **state)
 static void camera_and_light_inside_a_medium(void **state)
 {
     (void)state;
-    Knobs k = {128, false, 0};
+    Knobs k = {128, false, 0, 6 + 6};
     Frame f[3];
     estimators_agree("camera { location <0.1, 0, -0.2> look_at <0, 0, 1> angle 70 }\n"
                      "background { rgb <0.5, 0.6, 0.8> }\n"
@@ -259,12 +342,12 @@ static void camera_and_light_inside_a_medium(void **state)
 static void nested_and_overlapping_media(void **state)
 {
     (void)state;
-    Knobs k = {2400, false, 0};
+    Knobs k = {4, false, 0, 18 + 6};
     double tau = 0.2 * 2 + 0.4 * 2 + 1.0 * 0.3;
-    const double want[3] = {exp(-tau), exp(-tau), exp(-tau)};
-    closed_form(SLAB_CAMERA "background { rgb 1 }\n" SLAB(1, 3, "absorption 0.2")
-                    SLAB(2, 4, "absorption 0.4") SLAB(2.5, 2.8, "absorption 1"),
-                &k, want);
+    const double want[3] = {exp(-tau), exp(-tau), exp(-tau)}, one[3] = {1, 1, 1};
+    slab_closed_form(SLAB_CAMERA "background { rgb 1 }\n" SLAB(1, 3, "absorption 0.2")
+                         SLAB(2, 4, "absorption 0.4") SLAB(2.5, 2.8, "absorption 1"),
+                     "majorant 1.5", &k, 2400, want, one, 0);
     k.spp = 64;
     Frame f[3];
     estimators_agree(LIT_SPHERE_CAMERA "background { rgb <0.2, 0.3, 0.4> }\n"
@@ -284,7 +367,7 @@ static void nested_and_overlapping_media(void **state)
 static void medium_touching_a_surface(void **state)
 {
     (void)state;
-    Knobs k = {128, false, 0};
+    Knobs k = {128, false, 0, 6};
     Frame f[3];
     estimators_agree("camera { location <0, 1, -4> look_at <0, -0.5, 0> angle 50 }\n"
                      "background { rgb <0.2, 0.3, 0.4> }\n"
@@ -301,7 +384,7 @@ static void medium_touching_a_surface(void **state)
 static void scene_scale_does_not_matter(void **state)
 {
     (void)state;
-    Knobs k = {128, false, 0};
+    Knobs k = {512, false, 0, 3 * 6 + 2 * 3};
     const double scales[3] = {1, 1e-3, 1e4};
     Frame f[3][3];
     for (int s = 0; s < 3; s++) {
@@ -319,7 +402,7 @@ static void scene_scale_does_not_matter(void **state)
     }
     for (int s = 1; s < 3; s++)
         agree_within(&f[s][0], s == 1 ? "mis at scale 1e-3" : "mis at scale 1e4", &f[0][0],
-                     "mis at scale 1");
+                     "mis at scale 1", k.family);
     for (int s = 0; s < 3; s++)
         frames_free(f[s]);
 }
@@ -328,10 +411,11 @@ static void scene_scale_does_not_matter(void **state)
 static void albedo_zero_and_one(void **state)
 {
     (void)state;
-    Knobs k = {1200, false, 0};
-    const double want[3] = {exp(-1), exp(-1), exp(-1)};
-    closed_form(SLAB_CAMERA "background { rgb 1 }\n" SLAB(1, 2, "scattering { 1, 0 } absorption 1"),
-                &k, want);
+    Knobs k = {4, false, 0, 18 + 9};
+    const double want[3] = {exp(-1), exp(-1), exp(-1)}, one3[3] = {1, 1, 1};
+    slab_closed_form(SLAB_CAMERA "background { rgb 1 }\n"
+                                 SLAB(1, 2, "scattering { 1, 0 } absorption 1"),
+                     "majorant 1.5", &k, 1200, want, one3, 0);
     k.spp = 640;
     const double one[3] = {1, 1, 1};
     closed_form(FURNACE_SPHERE("scattering { 1, 3 }"), &k, one);
@@ -352,5 +436,5 @@ int main(void)
         cmocka_unit_test(scene_scale_does_not_matter),
         cmocka_unit_test(albedo_zero_and_one),
     };
-    return cmocka_run_group_tests(tests, NULL, NULL);
+    return run_test_group("hard", tests);
 }

@@ -1,0 +1,75 @@
+/* stats.h: what makes a statistical test honest: a tolerance derived from how many comparisons
+ * the test makes, a seed that the seed-sweep harness can move, and a test filter.
+ *
+ * The tolerance. A test that compares M estimates, each with its standard error se, fails a
+ * correct renderer when any |estimate - expected| > z se. With normal errors each comparison
+ * fails with probability P(|Z| > z) = erfc(z / sqrt 2); by the union (Bonferroni) bound the
+ * test fails with probability at most M erfc(z / sqrt 2), whatever the comparisons' correlation.
+ * Setting that to NR_FAMILY_RATE = 1e-3 gives z = sqrt 2 erfc^-1(1e-3 / M):
+ *     M = 1: 3.29   3: 3.59   4: 3.66   6: 3.76   9: 3.87   12: 3.94   18: 4.04   24: 4.11
+ *     36: 4.20   90: 4.40
+ * The estimates are means over hundreds of pixels of many samples each, so the normal law holds
+ * for them (the central limit theorem), and their standard errors come from the same samples'
+ * variance; the seed sweep (tests/seed-sweep, `make seed-sweep`) checks the resulting failure
+ * rate for every such test, and tests/README.md records it.
+ *
+ * A standard error of exactly zero means a deterministic estimate (a closed form taken in closed
+ * form): it is compared with an absolute slack that the caller states, never with equality.
+ *
+ * The seed. Each test's base seeds are fixed (so every run computes the same numbers);
+ * NR_SEED=n in the environment moves every one of them to another fixed stream, which is how
+ * the sweep repeats a test over independent randomness. NR_TEST_FILTER=name runs one test. */
+#ifndef NR_TEST_STATS_H
+#define NR_TEST_STATS_H
+
+#include <math.h>
+#include <stdint.h>
+#include <stdbool.h>
+#include <stdlib.h>
+
+/* The largest false-failure probability a statistical test may have, for any seed. */
+#define NR_FAMILY_RATE 1e-3
+
+/* z such that M comparisons at z standard errors fail together with probability at most
+ * NR_FAMILY_RATE (two-sided, Bonferroni): solves erfc(z / sqrt 2) = rate / M by bisection. */
+static inline double family_z(int comparisons)
+{
+    double per = NR_FAMILY_RATE / (comparisons > 0 ? comparisons : 1), lo = 0, hi = 40;
+    for (int i = 0; i < 200; i++) {
+        double mid = 0.5 * (lo + hi);
+        if (erfc(mid / sqrt(2.0)) > per)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    return hi;
+}
+
+/* |got - want| within z standard errors of a family of `comparisons`, plus an absolute slack
+ * (what a deterministic estimate may differ by: rounding, a pixel's footprint). */
+static inline bool within_family(double got, double want, double se, int comparisons, double slack)
+{
+    return fabs(got - want) <= family_z(comparisons) * se + slack;
+}
+
+/* The base seed moved by NR_SEED (unset or 0: the base itself). */
+static inline uint64_t test_seed(uint64_t base)
+{
+    const char *s = getenv("NR_SEED");
+    uint64_t n = s ? strtoull(s, NULL, 10) : 0;
+    return base + n * 1000003u;
+}
+
+/* Only the tests whose names match NR_TEST_FILTER will run, when it is set and not empty
+ * (cmocka's pattern: * and ?). Include after cmocka.h. */
+static inline void apply_test_filter(void)
+{
+    const char *f = getenv("NR_TEST_FILTER");
+    if (f && *f)
+        cmocka_set_test_filter(f);
+}
+
+#define run_test_group(name, tests)                                                                \
+    (apply_test_filter(), cmocka_run_group_tests_name(name, tests, NULL, NULL))
+
+#endif

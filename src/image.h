@@ -36,6 +36,10 @@ void image_free(Image *img);
  * so a failure leaves an existing file untouched. Returns 0, or -1 with a message in err. */
 int image_write(const Image *img, const char *path, double exposure, char *err, size_t err_size);
 
+/* Whether image_write knows the type of path (its extension), so a caller can refuse a name
+ * before the work that would fill the image. */
+int image_type_known(const char *path);
+
 /* Reads OpenEXR (scanline, half or float R, G, B, or Y alone as grey; variance.R/G/B too when
  * all three are there; any compression the C core decodes, with a clean error for DWA) or PFM
  * (either endianness, colour "PF" or grey "Pf"). The format comes from the file's first bytes,

@@ -33,8 +33,8 @@ static void usage(FILE *out)
           "  -W N, --width N    image width in pixels (default 320; also +WN)\n"
           "  -H N, --height N   image height in pixels (default 240; also +HN)\n"
           "  -s N, --spp N      samples per pixel (default 64)\n"
-          "  --time SECONDS     stop after the pass that reaches this time (whichever of\n"
-          "                     --spp and --time comes first)\n"
+          "  --time SECONDS     render for this long: stop after the pass that reaches it\n"
+          "                     (with --spp too, whichever comes first)\n"
           "  --integrator I     mis (default), uni, nee, single or dirmis\n"
           "  --max-depth N      scattering vertices per path at most (default 256)\n"
           "  --majorant M       grid (default: per-cell bounds of heterogeneous media) or\n"
@@ -438,6 +438,12 @@ int main(int argc, char **argv)
     int status = parse_args(argc, argv, &o);
     if (status >= 0)
         return status;
+    if (o.output && !o.check && !o.dump && !o.to_pov && !image_type_known(o.output)) {
+        /* before the scene is read or rendered: a name refused after the render loses it */
+        fprintf(stderr, "nullray: cannot write '%s': unknown image type (use .exr, .png or .pfm)\n",
+                o.output);
+        return EXIT_BAD_INPUT;
+    }
     ParseOptions popt = {0};
     popt.diag = stderr;
     popt.quiet_warnings = o.quiet;
@@ -475,8 +481,8 @@ int main(int argc, char **argv)
         scene_free(scene);
         return 1;
     }
-    if (o.render.target_error > 0 && !o.spp_given)
-        o.render.spp = 1000000; /* the target (or --time) decides */
+    if ((o.render.target_error > 0 || o.render.time_s > 0) && !o.spp_given)
+        o.render.spp = 1000000; /* the target or the time decides, not the default 64 */
     Reporter rep = {0};
     char report_tmp[4096];
     if (o.reference || o.report_every > 0 || o.report_file) {

@@ -21,6 +21,18 @@ has() { # file, fixed string
 S="$top_srcdir/scenes"
 mkdir -p cli.tmp && cd cli.tmp || exit 1
 
+# --time alone renders for that time, past the default 64 spp; with --spp, the first to come
+t "--time alone renders for that time" 0 "$NULLRAY" "$S/fog_box.nsc" -W 4 -H 3 --time 1 -q --stats -o time.exr
+awk '{ for (i = 1; i <= NF; i++) if (split($i, kv, "=") == 2) v[kv[1]] = kv[2] }
+     END { exit !(v["time_s"] >= 1 && v["spp"] > 64) }' cli.out ||
+    { echo "FAIL: --time 1 did not render for a second past 64 spp:"; cat cli.out; fail=1; }
+t "--time with --spp stops at --spp" 0 "$NULLRAY" "$S/fog_box.nsc" -W 4 -H 3 --time 30 -s 5 -q --stats -o time.exr
+has cli.out " spp=5 "
+# an output name nullray cannot write is refused before the render, and nothing is written
+t "unknown output type is refused before the render" 2 "$NULLRAY" "$S/fog_box.nsc" --time 30 -o out.jpg
+has cli.err "nullray: cannot write 'out.jpg': unknown image type (use .exr, .png or .pfm)"
+[ -e out.jpg ] && { echo "FAIL: out.jpg was written"; fail=1; }
+
 t "--help" 0 "$NULLRAY" --help
 has cli.out "--check"
 has cli.out "exit status"

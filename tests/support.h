@@ -25,6 +25,19 @@ static inline const char *pov_include_file(char *buf, size_t size, const char *n
     return buf;
 }
 
+/* A fresh folder NAME-XXXXXX under TMPDIR (or /tmp), in buf; fails the test if it cannot. */
+enum { TEMP_DIR_CAP = 256 };
+static inline char *temp_dir(char buf[TEMP_DIR_CAP], const char *name)
+{
+    const char *t = getenv("TMPDIR");
+    if (snprintf(buf, TEMP_DIR_CAP, "%s/%s-XXXXXX", t && *t ? t : "/tmp", name) >= TEMP_DIR_CAP ||
+        !mkdtemp(buf)) {
+        print_error("cannot make a temporary folder %s\n", buf);
+        fail();
+    }
+    return buf;
+}
+
 static inline const char *povray_command(void)
 {
     const char *p = getenv("POVRAY");

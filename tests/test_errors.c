@@ -24,6 +24,7 @@
 #include <cmocka.h>
 
 #include "parse.h"
+#include "support.h"
 
 enum { MAX_FILES = 40, MAX_CASES = 512 };
 
@@ -107,8 +108,8 @@ static void write_file(const char *name, const char *text)
 static void run_case(void **state)
 {
     Case *c = *state;
-    char dir[] = "/tmp/nullray-bad-XXXXXX";
-    assert_non_null(mkdtemp(dir));
+    char dir[TEMP_DIR_CAP];
+    temp_dir(dir, "nullray-bad");
     char cwd[4096];
     assert_non_null(getcwd(cwd, sizeof cwd));
     assert_int_equal(chdir(dir), 0);

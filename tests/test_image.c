@@ -784,6 +784,39 @@ static void compare_matches_a_hand_computation(void **state)
     image_free(b);
 }
 
+/* The block statistics, by hand: a 16 x 8 image is two 8 x 8 blocks. a is b except that the
+ * first block's red is 1.125 instead of 1, and every pixel of a has variance 1/64, so a block
+ * mean's variance is 64 (1/64) / 64^2 = 1/4096. z_rms (the POV-Ray suite's gate) is the rms
+ * over 2 blocks x 3 channels of d / sqrt(var + tol^2), tol = 1e-3 |b| + 1e-4: one term
+ * 0.125^2 / (1/4096 + 0.0011^2), five zeros. max_block_rel is 0.125 (64 x 0.125 over 64). */
+static void compare_block_statistics_by_hand(void **state)
+{
+    (void)state;
+    Image *a = image_new(16, 8, 1), *b = image_new(16, 8, 0);
+    assert_non_null(a);
+    assert_non_null(b);
+    for (int y = 0; y < 8; y++)
+        for (int x = 0; x < 16; x++)
+            for (int k = 0; k < 3; k++) {
+                size_t i = ((size_t)y * 16 + x) * 3 + k;
+                float v = x < 8 ? 1.0f : 2.0f;
+                b->rgb[i] = v;
+                a->rgb[i] = x < 8 && k == 0 ? 1.125f : v;
+                a->variance[i] = 1.0f / 64;
+            }
+    ImageDiff d;
+    char err[ERR_CAP] = "";
+    assert_int_equal(image_compare(a, b, &d, err, sizeof err), 0);
+    assert_near(d.z_rms, sqrt(0.125 * 0.125 / (1.0 / 4096 + 0.0011 * 0.0011) / 6));
+    assert_near(d.max_block_rel, 0.125);
+    /* without a variance layer there is no z_rms */
+    assert_int_equal(image_compare(b, a, &d, err, sizeof err), 0);
+    assert_near(d.z_rms, -1);
+    assert_near(d.max_block_rel, 0.125 / 1.125);
+    image_free(a);
+    image_free(b);
+}
+
 static void compare_reports_size_mismatch_and_nan(void **state)
 {
     (void)state;
@@ -866,6 +899,7 @@ int main(void)
         cmocka_unit_test(failed_write_leaves_the_existing_file_untouched),
         cmocka_unit_test(image_new_refuses_bad_sizes),
         cmocka_unit_test(compare_matches_a_hand_computation),
+        cmocka_unit_test(compare_block_statistics_by_hand),
         cmocka_unit_test(compare_reports_size_mismatch_and_nan),
         cmocka_unit_test(reads_an_exr_that_povray_wrote),
     };

@@ -36,7 +36,8 @@ static void transforms_apply_in_order(void **state)
                         "sphere { 0, 1 rotate <0, 0, 90> }\n"
                         "sphere { 0, 1 matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 2, 3> }\n"
                         "sphere { 0, 1 rotate <30, 40, 50> scale <1, 2, 3> translate -y "
-                        "matrix <1, 0.5, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0> }\n");
+                        "matrix <1, 0.5, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0> }\n"
+                        "sphere { 0, 1 matrix <1, 0.5, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0> }\n");
     assert_vec(affine_point(&s->objects[0].xform.fwd, v3(0, 0, 0)), 2, 0, 0);
     assert_vec(affine_point(&s->objects[1].xform.fwd, v3(0, 0, 0)), 1, 0, 0);
     /* rotations by the right-hand rule about each axis, as POV-Ray's matrices do */
@@ -45,13 +46,20 @@ static void transforms_apply_in_order(void **state)
     assert_vec(affine_vector(&s->objects[4].xform.fwd, v3(1, 0, 0)), 0, 1, 0);
     /* matrix rows are POV-Ray's: the last row is the translation, p' = p * M */
     assert_vec(affine_point(&s->objects[5].xform.fwd, v3(1, 1, 1)), 2, 3, 4);
-    /* the shear row <1, 0.5, 0> sends x to x + 0.5 y */
-    Affine shear = {{{1, 0, 0, 0}, {0.5, 1, 0, 0}, {0, 0, 1, 0}}};
+    /* the shear's first row <1, 0.5, 0> sends x to x + 0.5 y (and leaves y and z), and the
+     * composite moves a point where POV-Ray 3.7.0.10 moves it, recorded with
+     *   #include "transforms.inc"
+     *   #declare P = vtransform(<0.3, -0.2, 0.7>, transform { rotate <30, 40, 50>
+     *       scale <1, 2, 3> translate -y matrix <1, 0.5, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0> });
+     *   #debug concat(vstr(3, P, ", ", 0, 12), "\n")      (povray +Ixf.pov -D +W2 +H2) */
+    assert_vec(affine_point(&s->objects[7].xform.fwd, v3(1, 0, 0)), 1, 0.5, 0);
+    assert_vec(affine_point(&s->objects[7].xform.fwd, v3(0, 1, 0)), 0, 1, 0);
+    assert_vec(affine_point(&s->objects[7].xform.fwd, v3(0, 0, 1)), 0, 0, 1);
     Vec3 p = affine_point(&s->objects[6].xform.fwd, v3(0.3, -0.2, 0.7));
-    (void)shear;
+    assert_true(fabs(p.x - 0.757676501272) < 1e-11 && fabs(p.y + 0.443159585470) < 1e-11 &&
+                fabs(p.z - 0.584847109501) < 1e-11);
     for (int i = 0; i < s->n_objects; i++)
         assert_inverse(&s->objects[i].xform);
-    assert_true(isfinite(p.x));
     scene_free(s);
 }
 
@@ -249,9 +257,9 @@ static void write_text(const char *path, const char *text)
 static void includes_search_and_scope(void **state)
 {
     (void)state;
-    char dir[] = "/tmp/nullray-inc-XXXXXX";
-    assert_non_null(mkdtemp(dir));
-    char path[512], libdir[512];
+    char dir[TEMP_DIR_CAP];
+    temp_dir(dir, "nullray-inc");
+    char path[512], libdir[TEMP_DIR_CAP + 8];
     snprintf(libdir, sizeof libdir, "%s/lib", dir);
     mkdir(libdir, 0755);
     snprintf(path, sizeof path, "%s/scene.nsc", dir);
@@ -328,8 +336,8 @@ static void pov_ray_semantics_of_reuse(void **state)
 static void include_guards_allow_reentry(void **state)
 {
     (void)state;
-    char dir[] = "/tmp/nullray-guard-XXXXXX";
-    assert_non_null(mkdtemp(dir));
+    char dir[TEMP_DIR_CAP];
+    temp_dir(dir, "nullray-guard");
     char path[512];
     snprintf(path, sizeof path, "%s/ga.inc", dir);
     write_text(path, "#ifndef (GA_INC)\n#declare GA_INC = 1;\n#include \"gb.inc\"\n#end\n");

@@ -663,7 +663,7 @@ static void df3_absorption_matches_integrated_optical_depth(void **state)
     const Vec3 from[3] = {{0.45, 0.55, -1}, {0.3, 0.62, -1}, {0.6, 0.4, -1}};
     const Vec3 to[3] = {{0.5, 0.5, 1}, {0.38, 0.55, 1}, {0.52, 0.48, 1}};
     for (int r = 0; r < 3; r++) {
-        char text[1024];
+        char text[sizeof spiral_path + 1024];
         snprintf(
             text, sizeof text,
             "camera { location <%g, %g, %g> look_at <%g, %g, %g> angle 0.01 }\n"

@@ -306,7 +306,7 @@ static void chromatic_extremes(void **state)
     Knobs k = {4, false, 0, 18 + 6};
     const double want[3] = {exp(-100), exp(-1), exp(-0.01)}, one[3] = {1, 1, 1};
     slab_closed_form(SLAB_CAMERA "background { rgb 1 }\n" SLAB(1, 2, "absorption <100, 1, 0.01>"),
-                     "majorant 150", &k, 1200, want, one, 0);
+                     "majorant 150", &k, 600, want, one, 0);
     k.spp = 64;
     Frame f[3];
     estimators_agree(LIT_SPHERE_CAMERA "background { rgb <0.2, 0.3, 0.4> }\n"

@@ -5,7 +5,13 @@
 # for each: passes, paths/s, relative RMSE (RMSE / mean of the reference), and the efficiency
 # figure relRMSE^2 x time (lower is better). The peer it is measured against: pbrt-v4's
 # volumetric path integrator, 0.8M paths/s and relative RMSE 0.16 after 4.5 s on this scene
-# and machine kind, i.e. 0.16^2 x 4.5 = 0.115.
+# and machine kind, i.e. 0.16^2 x 4.5 = 0.115. That figure is quoted, not measured here: it is
+# the one issue 3 (the render core) gave, measured by its author on this 2-core machine kind;
+# pbrt-v4 is not installed (Debian does not package it), and this script compares no pbrt-v4
+# image: vs_pbrt is 0.115 over nullray's own figure. Whether nullray's images are right is
+# checked elsewhere: single scattering against the real POV-Ray (tests/povray.sh), multiple
+# scattering against closed forms, white furnaces and the estimators' agreement
+# (tests/test_render.c, tests/hard/test_hard.c).
 #
 #   bench/homogeneous_cloud.sh [NULLRAY] [REFERENCE_SPP]     (default ./nullray, 8192)
 set -eu
@@ -22,6 +28,8 @@ if [ ! -f "$out/cloud-ref-$ref_spp.exr" ]; then
 fi
 # The reference is itself noisy: with the same estimator its squared error is the test's times
 # spp_test/spp_ref, so the error of the test alone is measured^2 / (1 + spp_test/spp_ref).
+echo "vs_pbrt: pbrt-v4's relRMSE^2 x time on this scene, 0.115 as quoted by issue 3 (not measured"
+echo "here, no pbrt-v4 image compared), over nullray's"
 printf '%8s %7s %12s %10s %12s %10s\n' time_s spp paths_per_s rel_rmse rel_rmse2_t vs_pbrt
 for t in 1 2 4.5; do
     stats=$($nullray "$scene" $common -s 1000000 --time "$t" --seed 7 -o "$out/cloud-$t.exr" --stats)

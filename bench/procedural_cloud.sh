@@ -5,7 +5,9 @@
 # reference (corrected for the reference's own noise) and relRMSE^2 x time.
 # The peer: pbrt-v4 rendering the same density from a voxel grid, 0.79M paths/s with
 # relative RMSE 2.7/sqrt(spp) at 128x128, i.e. relRMSE^2 x time = 2.7^2 x 16384 / 0.79e6
-# = 0.151.
+# = 0.151. Quoted from issue 4 (heterogeneous media), whose author measured it on this machine
+# kind; not measured here (pbrt-v4 is not installed) and no pbrt-v4 image is compared: see
+# bench/homogeneous_cloud.sh for where the images are checked.
 #
 #   bench/procedural_cloud.sh [NULLRAY] [REFERENCE_SPP]     (default ./nullray, 4096)
 set -eu

@@ -1495,7 +1495,7 @@ static void parse_plane(Parser *p, Object *o, const Token *open)
     if (!(len > 1e-12))
         perr(p, &nt, "the plane's normal must not be zero");
     o->shape.plane.normal = v3_scale(n, 1.0 / len);
-    o->shape.plane.offset = d / len; /* POV-Ray divides by the normal's length too */
+    o->shape.plane.offset = d; /* along the unit normal, as POV-Ray 3.7 places it */
     parse_object_mods(p, o, open, "plane");
 }
 

@@ -2,7 +2,8 @@
 # dump.sh: golden tests. `nullray --dump-scene` of every file in tests/golden/*.nsc (and of
 # every shipped scene) must match its .dump file byte for byte: the scene in memory, with
 # POV-Ray's camera rules, defaults, transforms and compiled density programs, is what was
-# checked by hand when the golden file was written. Regenerate after an intended change with
+# checked by hand when the golden file was written; tests/golden/checks.txt lists the values
+# that matter with how each was derived, and they must stand in the files. Regenerate after an intended change with
 #   for f in tests/golden/*.nsc scenes/*.nsc; do ... done   (see the loop below) and review.
 # A scene that needs POV-Ray's include files is skipped where povray-includes is not installed.
 set -u
@@ -33,6 +34,18 @@ done
 for f in "$top_srcdir"/tests/golden/*.nsc; do
     check "$f" "${f%.nsc}.dump"
 done
+# the values checked by hand (tests/golden/checks.txt) are in their golden files
+golden=
+while IFS= read -r line; do
+    case $line in
+    "#"* | "") ;;
+    "  "*)
+        want=$(printf '%s\n' "${line%%##*}" | sed 's/^ *//; s/ *$//')
+        grep -qF -- "$want" "$top_srcdir/tests/golden/$golden" ||
+            { echo "FAIL: $golden lacks the hand-checked '$want'"; fail=1; } ;;
+    *) golden=$line ;;
+    esac
+done < "$top_srcdir/tests/golden/checks.txt"
 [ "$n" -ge 6 ] || { echo "FAIL: only $n golden scenes"; fail=1; }
 [ $fail -eq 0 ] && echo "$n scene dumps match their golden files"
 exit $fail

@@ -63,6 +63,21 @@ static void transforms_apply_in_order(void **state)
     scene_free(s);
 }
 
+/* POV-Ray normalises a plane's normal and keeps its distance: the plane is n.p = d with |n| = 1.
+ * POV-Ray 3.7.0.10's trace() from <0, 5, 0> along -y, recorded with
+ *   #declare Q = plane { <0, 4, 0>, 3 };
+ *   #debug concat(vstr(3, trace(Q, <0, 5, 0>, -y), ", ", 0, 6), "\n")   (povray -D +W2 +H2)
+ * hits <0, 3, 0>, and plane { <0, 0.5, 0>, 1 } at <0, 1, 0>. */
+static void plane_distance_is_along_the_unit_normal(void **state)
+{
+    (void)state;
+    Scene *s = parse_ok("plane { <0, 4, 0>, 3 }\nplane { <0, 0.5, 0>, 1 }\n");
+    assert_vec(s->objects[0].shape.plane.normal, 0, 1, 0);
+    assert_close(s->objects[0].shape.plane.offset, 3);
+    assert_close(s->objects[1].shape.plane.offset, 1);
+    scene_free(s);
+}
+
 static void camera_follows_pov_ray(void **state)
 {
     (void)state;
@@ -359,6 +374,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(transforms_apply_in_order),
+        cmocka_unit_test(plane_distance_is_along_the_unit_normal),
         cmocka_unit_test(camera_follows_pov_ray),
         cmocka_unit_test(light_defaults_depend_on_kind),
         cmocka_unit_test(csg_members_inherit_texture_and_hollow),

@@ -48,10 +48,9 @@ static void quadrants_agree(const Frame *a, const char *a_name, const Frame *b, 
     for (int q = 0; q < 4; q++)
         for (int k = 0; k < 3; k++) {
             int x0 = (q % 2) * hw, y0 = (q / 2) * hh;
-            double sa, ma = region_mean(a, x0, y0, x0 + hw, y0 + hh, k, &sa);
-            double sb, mb = region_mean(b, x0, y0, x0 + hw, y0 + hh, k, &sb);
-            expect_within(ma, mb, sqrt(sa * sa + sb * sb), family, 1e-12,
-                          "quadrant %d channel %d: %s against %s", q, k, a_name, b_name);
+            expect_agree(region_est(a, x0, y0, x0 + hw, y0 + hh, k),
+                         region_est(b, x0, y0, x0 + hw, y0 + hh, k), family, 1e-12,
+                         "quadrant %d channel %d: %s against %s", q, k, a_name, b_name);
         }
 }
 
@@ -88,9 +87,10 @@ static void closed_and_tracked_match(Frame f[2], const double want[3])
 {
     for (int t = 0; t < 2; t++)
         for (int k = 0; k < 3; k++) {
-            double se, m = frame_mean(&f[t], k, &se);
-            expect_within(m, want[k], se, 6, FOOTPRINT * want[k], "%s, channel %d",
-                          t ? "tracked" : "closed form", k);
+            Mean e = frame_est(&f[t], k);
+            double se = e.se;
+            expect_mean(e, want[k], 6, FOOTPRINT * want[k], "%s, channel %d",
+                        t ? "tracked" : "closed form", k);
             print_message("# %s channel %d: se %.3g of %.4g\n", t ? "tracked" : "closed form", k,
                           se, want[k]);
             assert_true(t ? family_z(6) * se < 0.005 * want[k] : se < 1e-6 * want[k]);
@@ -137,8 +137,7 @@ static void furnace_scene_with(const char *text, Integrator integ, int family)
 {
     Frame f = render_text(text, 24, 24, 256, integ, 2, 10 + (uint64_t)integ);
     for (int k = 0; k < 3; k++) {
-        double se, m = frame_mean(&f, k, &se);
-        expect_within(m, 1, se, family, 0, "%s, channel %d", integrator_name(integ), k);
+        expect_mean(frame_est(&f, k), 1, family, 0, "%s, channel %d", integrator_name(integ), k);
     }
     frame_free(&f);
 }
@@ -192,12 +191,11 @@ static void estimators_agree(void **state)
     for (int q = 0; q < 4; q++) {
         int x0 = (q % 2) * 12, y0 = (q / 2) * 12;
         for (int k = 0; k < 3; k++) {
-            double se_m, m = region_mean(&f[INTEGRATOR_MIS], x0, y0, x0 + 12, y0 + 12, k, &se_m);
+            Mean m = region_est(&f[INTEGRATOR_MIS], x0, y0, x0 + 12, y0 + 12, k);
             for (int i = INTEGRATOR_UNI; i <= INTEGRATOR_NEE; i++) {
-                double se, v = region_mean(&f[i], x0, y0, x0 + 12, y0 + 12, k, &se);
-                expect_within(v, m, sqrt(se * se + se_m * se_m), 24, 0,
-                              "quadrant %d channel %d: %s against mis", q, k,
-                              integrator_name((Integrator)i));
+                expect_agree(region_est(&f[i], x0, y0, x0 + 12, y0 + 12, k), m, 24, 0,
+                             "quadrant %d channel %d: %s against mis", q, k,
+                             integrator_name((Integrator)i));
             }
         }
     }
@@ -236,7 +234,8 @@ static void fog_is_an_absorbing_emitting_atmosphere(void **state)
                  SLAB_CAMERA "%splane { z, 3 pigment { rgb 1 }\n"
                              "  finish { ambient 0 diffuse 0 emission <0, 0.5, 1> } }\n",
                  fog[t]);
-        f[t] = render_text(text, t ? 64 : 32, t ? 64 : 32, t ? 512 : 4, INTEGRATOR_MIS, 2, 3 + (uint64_t)t);
+        f[t] = render_text(text, t ? 64 : 32, t ? 64 : 32, t ? 512 : 4, INTEGRATOR_MIS, 2,
+                           3 + (uint64_t)t);
         assert_true(t ? f[t].stats.null_collisions > 0 : f[t].stats.null_collisions == 0);
     }
     const double wall[3] = {0, 0.5, 1}, colour[3] = {1, 0.5, 0}, T = exp(-1.5);
@@ -334,9 +333,8 @@ static void single_scattering_matches_mis_at_depth_one(void **state)
     Frame b = render_text(scene, 16, 16, 512, INTEGRATOR_SINGLE, 2, 22);
     max_depth = 1000;
     for (int k = 0; k < 3; k++) {
-        double sa, sb, ma = frame_mean(&a, k, &sa), mb = frame_mean(&b, k, &sb);
-        assert_true(ma > 0.01);
-        expect_within(mb, ma, sqrt(sa * sa + sb * sb), 3, 0, "channel %d: single against mis", k);
+        assert_true(frame_est(&a, k).value > 0.01);
+        expect_agree(frame_est(&b, k), frame_est(&a, k), 3, 0, "channel %d: single against mis", k);
     }
     frame_free(&a), frame_free(&b);
 }
@@ -363,11 +361,9 @@ static void grid_and_constant_majorants_agree(void **state)
     for (int q = 0; q < 4; q++) {
         int x0 = (q % 2) * 12, y0 = (q / 2) * 12;
         for (int k = 0; k < 3; k++) {
-            double sa, sb;
-            double ma = region_mean(&a, x0, y0, x0 + 12, y0 + 12, k, &sa);
-            double mb = region_mean(&b, x0, y0, x0 + 12, y0 + 12, k, &sb);
-            expect_within(mb, ma, sqrt(sa * sa + sb * sb), 12, 0,
-                          "quadrant %d channel %d: grid against constant", q, k);
+            expect_agree(region_est(&b, x0, y0, x0 + 12, y0 + 12, k),
+                         region_est(&a, x0, y0, x0 + 12, y0 + 12, k), 12, 0,
+                         "quadrant %d channel %d: grid against constant", q, k);
         }
     }
     /* per path, the grid needs clearly fewer lookups than the constant bound */
@@ -422,9 +418,9 @@ static void heterogeneous_absorption_matches_integrated_optical_depth(void **sta
             }
             tau *= (t1 - t0) / (3.0 * n);
             for (int k = 0; k < 3; k++) {
-                double se, want = exp(-sigma[k] * tau), got = frame_mean(&fr, k, &se);
-                expect_within(got, want, se, 18, 1e-5 * want, "%s, ray %d, channel %d",
-                              density[d], r, k);
+                Mean got = frame_est(&fr, k);
+                double se = got.se, want = exp(-sigma[k] * tau);
+                expect_mean(got, want, 18, 1e-5 * want, "%s, ray %d, channel %d", density[d], r, k);
                 assert_true(family_z(18) * se < 0.005 * want);
             }
             frame_free(&fr);
@@ -449,12 +445,11 @@ static void estimators_agree_on_a_heterogeneous_chromatic_cloud(void **state)
     for (int q = 0; q < 4; q++) {
         int x0 = (q % 2) * 12, y0 = (q / 2) * 12;
         for (int k = 0; k < 3; k++) {
-            double sm, m = region_mean(&f[0], x0, y0, x0 + 12, y0 + 12, k, &sm);
+            Mean m = region_est(&f[0], x0, y0, x0 + 12, y0 + 12, k);
             for (int i = 1; i < 3; i++) {
-                double se, v = region_mean(&f[i], x0, y0, x0 + 12, y0 + 12, k, &se);
-                expect_within(v, m, sqrt(se * se + sm * sm), 24, 0,
-                              "quadrant %d channel %d: %s against mis", q, k,
-                              integrator_name((Integrator)i));
+                expect_agree(region_est(&f[i], x0, y0, x0 + 12, y0 + 12, k), m, 24, 0,
+                             "quadrant %d channel %d: %s against mis", q, k,
+                             integrator_name((Integrator)i));
             }
         }
     }
@@ -501,9 +496,8 @@ static void white_furnace_tracked_media(void **state)
             Frame f = render_text(text, 24, 24, spp, (Integrator)integ, 2, 40 + (uint64_t)integ);
             assert_true(f.stats.null_collisions > 0);
             for (int k = 0; k < 3; k++) {
-                double se, v = frame_mean(&f, k, &se);
-                expect_within(v, 1, se, 18, 0, "medium %d %s channel %d", m,
-                              integrator_name((Integrator)integ), k);
+                expect_mean(frame_est(&f, k), 1, 18, 0, "medium %d %s channel %d", m,
+                            integrator_name((Integrator)integ), k);
             }
             frame_free(&f);
         }
@@ -548,9 +542,8 @@ static void shadow_rays_end_before_their_light(void **state)
         double sm, m = frame_mean(&f[0], k, &sm);
         assert_true(m > 0.001);
         for (int i = 1; i < 3; i++) {
-            double se, v = frame_mean(&f[i], k, &se);
-            expect_within(v, m, sqrt(se * se + sm * sm), 6, 0, "channel %d: %s against mis", k,
-                          integrator_name((Integrator)i));
+            expect_agree(frame_est(&f[i], k), frame_est(&f[0], k), 6, 0,
+                         "channel %d: %s against mis", k, integrator_name((Integrator)i));
         }
     }
     for (int i = 0; i < 3; i++)
@@ -581,9 +574,10 @@ static void extinction_factor(void **state)
                  "  interior { media { absorption 0.2 scattering { 1, 0.8 extinction %g } } } }\n",
                  ext[i]);
         Frame f = render_text(text, 16, 16, 4, INTEGRATOR_SINGLE, 2, 50 + (uint64_t)i);
-        double se, m = frame_mean(&f, 0, &se), want = exp(-(0.2 + ext[i] * 0.8));
-        expect_within(m, want, se, 6, FOOTPRINT * want, "extinction %g: transmittance", ext[i]);
-        assert_true(se < 1e-6 * want); /* a closed form: no noise */
+        Mean through = frame_est(&f, 0);
+        double want = exp(-(0.2 + ext[i] * 0.8));
+        expect_mean(through, want, 6, FOOTPRINT * want, "extinction %g: transmittance", ext[i]);
+        assert_true(through.se < 1e-6 * want); /* a closed form: no noise */
         frame_free(&f);
         snprintf(text, sizeof text,
                  "camera { location <0, 0, -4> look_at 0 angle 40 }\n"
@@ -592,8 +586,8 @@ static void extinction_factor(void **state)
                  "  scattering { 1, 0.5 extinction %g } } } }\n",
                  ext[i]);
         f = render_text(text, 32, 24, 64, INTEGRATOR_SINGLE, 2, 60 + (uint64_t)i);
-        m = frame_mean(&f, 0, &se);
-        expect_within(m, povray[i], se, 6, 0.01 * povray[i], "extinction %g: lit box", ext[i]);
+        expect_mean(frame_est(&f, 0), povray[i], 6, 0.01 * povray[i], "extinction %g: lit box",
+                    ext[i]);
         frame_free(&f);
     }
 }
@@ -613,8 +607,7 @@ static void constant_function_density_is_homogeneous(void **state)
     Frame a = render_text(a_text, 20, 20, 256, INTEGRATOR_MIS, 2, 71);
     Frame b = render_text(b_text, 20, 20, 256, INTEGRATOR_MIS, 2, 72);
     for (int k = 0; k < 3; k++) {
-        double sa, sb, ma = frame_mean(&a, k, &sa), mb = frame_mean(&b, k, &sb);
-        expect_within(ma, mb, sqrt(sa * sa + sb * sb), 3, 0, "channel %d", k);
+        expect_agree(frame_est(&a, k), frame_est(&b, k), 3, 0, "channel %d", k);
     }
     frame_free(&a), frame_free(&b);
 }
@@ -682,9 +675,9 @@ static void df3_absorption_matches_integrated_optical_depth(void **state)
         tau *= (t1 - t0) / n;
         const double sigma[3] = {0.5, 1, 2};
         for (int k = 0; k < 3; k++) {
-            double se, got_k = frame_mean(&fr, k, &se), want = exp(-sigma[k] * tau);
-            expect_within(got_k, want, se, 9, 1e-5 * want, "ray %d channel %d (tau %.4f)", r, k,
-                          tau);
+            Mean got_k = frame_est(&fr, k);
+            double se = got_k.se, want = exp(-sigma[k] * tau);
+            expect_mean(got_k, want, 9, 1e-5 * want, "ray %d channel %d (tau %.4f)", r, k, tau);
             print_message("# ray %d channel %d: se %.3g of %.4g\n", r, k, se, want);
             assert_true(family_z(9) * se < 0.005 * want);
         }
@@ -708,12 +701,12 @@ static double measured_relative_error(const Frame *a, const Frame *ref)
 }
 
 /* rel_stderr comes from each pixel's own sample variance; it must predict the error measured
- * against a reference with 64 times the samples (its own variance taken out) within a factor of
+ * against a reference with 32 times the samples (its own variance taken out) within a factor of
  * 1.25 (1.56 in variance), for a fixed sample count and for --target-error, which must stop near
- * its target. The measured error is itself an estimate, from 576 pixel channels: its relative
- * spread is near 3 %, so 1.25 leaves room for that and for the Sobol sampler's replicates
- * (which overstate the variance a little: 1.07x here) and still catches an estimate off by a
- * factor 1.25, where the issue's bound of 1.5 let a 2.25x error in variance pass. */
+ * its target. The measured error is itself an estimate, from 2304 pixel channels: over 40 seeds
+ * the log of the ratio had mean 0.00 and standard deviation 0.05 (0.10 at 16 x 12, too wide
+ * for 1.25), so 1.25 is 4.4 of those deviations away, and an estimate off by 1.25 fails, where
+ * the bound of 1.5 let a 2.25x error in variance pass. */
 static void relative_stderr_predicts_the_measured_error(void **state)
 {
     (void)state;
@@ -723,8 +716,8 @@ static void relative_stderr_predicts_the_measured_error(void **state)
                         "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
                         "  scattering { 5, <3, 1.5, 0.5> eccentricity 0.5 } absorption 0.2\n"
                         "  density { function { max(0, 1 - (x*x + y*y + z*z)) } } } } }\n";
-    Frame ref = render_text(scene, 16, 12, 4096, INTEGRATOR_MIS, 2, 7001);
-    Frame a = render_text(scene, 16, 12, 64, INTEGRATOR_MIS, 2, 7002);
+    Frame ref = render_text(scene, 32, 24, 2048, INTEGRATOR_MIS, 2, 7001);
+    Frame a = render_text(scene, 32, 24, 64, INTEGRATOR_MIS, 2, 7002);
     double measured = measured_relative_error(&a, &ref);
     print_message("# 64 spp: rel_stderr %.4f, measured %.4f\n", a.stats.rel_stderr, measured);
     assert_true(a.stats.rel_stderr > 0);
@@ -732,7 +725,7 @@ static void relative_stderr_predicts_the_measured_error(void **state)
     assert_true(fabs(a.stats.ltuv - a.stats.density_lookups * a.stats.mean_variance) <=
                 1e-9 * a.stats.ltuv);
     target_error = 0.08;
-    Frame t = render_text(scene, 16, 12, 100000, INTEGRATOR_MIS, 2, 7003);
+    Frame t = render_text(scene, 32, 24, 100000, INTEGRATOR_MIS, 2, 7003);
     target_error = 0;
     measured = measured_relative_error(&t, &ref);
     print_message("# target 0.08: %d spp, rel_stderr %.4f, measured %.4f\n", t.stats.spp,
@@ -771,9 +764,8 @@ static void directional_mis_agrees(void **state)
     Frame d = render_text(scene, 24, 24, 256, INTEGRATOR_DIRMIS, 2, 301);
     constant_majorant = false;
     for (int k = 0; k < 3; k++) { /* the cloud's square, where the estimators differ */
-        double sm, vm = region_mean(&m, 6, 6, 18, 18, k, &sm);
-        double sd, vd = region_mean(&d, 6, 6, 18, 18, k, &sd);
-        expect_within(vd, vm, sqrt(sm * sm + sd * sd), 6, 0, "channel %d: dirmis against mis", k);
+        expect_agree(region_est(&d, 6, 6, 18, 18, k), region_est(&m, 6, 6, 18, 18, k), 6, 0,
+                     "channel %d: dirmis against mis", k);
     }
     frame_free(&m);
     frame_free(&d);

@@ -227,7 +227,8 @@ static void spotlight_clip_keeps_every_lit_point(void **state)
 /* E[mu] and E[mu^2], mu = cos(theta), of the density 1 + a ((1 + mu) / 2)^n over mu in [-1, 1]
  * (POV-Ray's Mie hazy: a = 9, n = 8; murky: a = 50, n = 32), worked by hand: with u = (1 + mu)/2,
  * the integrals of u^n (2u - 1)^k 2 du over [0, 1] are 2 / (n + 1), 2 (2 / (n + 2) - 1 / (n + 1))
- * and 2 (4 / (n + 3) - 4 / (n + 2) + 1 / (n + 1)) for k = 0, 1, 2; the constant 1 adds 2, 0, 2/3. */
+ * and 2 (4 / (n + 3) - 4 / (n + 2) + 1 / (n + 1)) for k = 0, 1, 2; the constant 1 adds 2, 0, 2/3.
+ */
 static void power_lobe_moments(double a, double n, double *mean, double *second)
 {
     double norm = 2 + a * 2 / (n + 1);

@@ -55,9 +55,9 @@ static void agree_within(const Frame *a, const char *a_name, const Frame *b, con
                          int family)
 {
     for (int k = 0; k < 3; k++) {
-        double sa, ma = frame_mean(a, k, &sa), sb, mb = frame_mean(b, k, &sb);
-        expect_within(ma, mb, sqrt(sa * sa + sb * sb), family, 1e-12 * fabs(mb),
-                      "channel %d: %s against %s", k, a_name, b_name);
+        Mean mb = frame_est(b, k);
+        expect_agree(frame_est(a, k), mb, family, 1e-12 * fabs(mb.value),
+                     "channel %d: %s against %s", k, a_name, b_name);
     }
 }
 
@@ -87,9 +87,9 @@ static void closed_form_but(const char *text, const Knobs *k, const double want[
     for (int i = 0; i < 3; i++) {
         Frame f = render_with(text, all[i], k, 800 + (uint64_t)i);
         for (int c = 0; c < 3 && (int)all[i] != skip; c++) {
-            double se, m = frame_mean(&f, c, &se);
-            expect_within(m, want[c], se, k->family, slack[c], "%s channel %d",
-                          integrator_name(all[i]), c);
+            double se = frame_est(&f, c).se;
+            expect_mean(frame_est(&f, c), want[c], k->family, slack[c], "%s channel %d",
+                        integrator_name(all[i]), c);
             if (!(se <= 0.0025 * want[c] + 1e-9)) {
                 print_error("%s channel %d: standard error %.3g, above 0.25 %% of %.4g\n",
                             integrator_name(all[i]), c, se, want[c]);
@@ -114,9 +114,8 @@ static void closed_form(const char *text, const Knobs *k, const double want[3])
  * bare, the image without them) and float rounding (1e-7 of want): a slab whose effect is
  * tiny is held to a tiny slack. The tracked twin adds rare_slack where its events are too rare
  * for a standard error to mean anything (a handful of absorptions in all the paths). */
-static void slab_closed_form(const char *fmt, const char *majorant, const Knobs *k,
-                             int tracked_spp, const double want[3], const double bare[3],
-                             double rare_slack)
+static void slab_closed_form(const char *fmt, const char *majorant, const Knobs *k, int tracked_spp,
+                             const double want[3], const double bare[3], double rare_slack)
 {
     char text[2048];
     double slack[3];
@@ -127,9 +126,9 @@ static void slab_closed_form(const char *fmt, const char *majorant, const Knobs 
         Frame f = render_with(text, all[i], k, 700 + (uint64_t)i);
         assert_int_equal(f.stats.null_collisions, 0);
         for (int c = 0; c < 3; c++) {
-            double se, m = frame_mean(&f, c, &se);
-            expect_within(m, want[c], se, k->family, slack[c], "%s channel %d in closed form",
-                          integrator_name(all[i]), c);
+            double se = frame_est(&f, c).se;
+            expect_mean(frame_est(&f, c), want[c], k->family, slack[c],
+                        "%s channel %d in closed form", integrator_name(all[i]), c);
             assert_true(se <= 1e-6 * want[c] + 1e-12);
         }
         frame_free(&f);
@@ -186,7 +185,8 @@ static double mean_chord(const char *camera_text, int n)
             double x0 = (x + 0.5) / (SIZE * n) - 0.5, y0 = 0.5 - (y + 0.5) / (SIZE * n);
             Vec3 d = v3_normalize(
                 v3_add(c->direction, v3_add(v3_scale(c->right, x0), v3_scale(c->up, y0))));
-            double b = v3_dot(c->location, d), disc = b * b - (v3_dot(c->location, c->location) - 1);
+            double b = v3_dot(c->location, d),
+                   disc = b * b - (v3_dot(c->location, c->location) - 1);
             sum += disc > 0 ? 2 * sqrt(disc) : 0;
         }
     scene_free(s);
@@ -199,12 +199,12 @@ static double mean_chord(const char *camera_text, int n)
  * (rendering no medium at all fails by 1000 times the slack). Its tracked twin absorbs or
  * emits on about one path in 10^5, a dozen events in the whole render: no standard error
  * describes that, so it is held only to the size of the effect (2e-5) beyond its standard
- * error, which still catches tracking gone wrong. Lit by a point light (no falloff), the single scattering of the thin sphere is
- * sigma_s C = 1e-5 x 1e4 = 0.1 per unit of chord (isotropic phase 1 / 4 pi against POV-Ray's
- * irradiance 4 pi C; transmittance and multiple scattering change it by 4e-5 at most): the
- * image mean is 0.1 times the mean chord, to which mis and nee, given equiangular vertices
- * that find it on every camera ray, must agree within z standard errors plus 1e-4 of it. uni,
- * which can only wait for free flight to scatter (about 2 in 10^5 rays), cannot by
+ * error, which still catches tracking gone wrong. Lit by a point light (no falloff), the single
+ * scattering of the thin sphere is sigma_s C = 1e-5 x 1e4 = 0.1 per unit of chord (isotropic phase
+ * 1 / 4 pi against POV-Ray's irradiance 4 pi C; transmittance and multiple scattering change it by
+ * 4e-5 at most): the image mean is 0.1 times the mean chord, to which mis and nee, given
+ * equiangular vertices that find it on every camera ray, must agree within z standard errors plus
+ * 1e-4 of it. uni, which can only wait for free flight to scatter (about 2 in 10^5 rays), cannot by
  * construction and is only rendered. */
 static void extremely_thin(void **state)
 {
@@ -212,8 +212,8 @@ static void extremely_thin(void **state)
     Knobs k = {64, false, 0, 18 + 6 + 3};
     double T = exp(-1e-5), want = 0.5 * T + 2 * (1 - T); /* e / sigma_a = 2e-5 / 1e-5 */
     const double w3[3] = {want, want, want}, half[3] = {0.5, 0.5, 0.5};
-    slab_closed_form(SLAB_CAMERA "background { rgb 0.5 }\n"
-                                 SLAB(1, 2, "absorption 1e-5 emission 2e-5"),
+    slab_closed_form(SLAB_CAMERA
+                     "background { rgb 0.5 }\n" SLAB(1, 2, "absorption 1e-5 emission 2e-5"),
                      "majorant 1", &k, 64, w3, half, 2e-5);
     Frame f[3];
     Knobs many = {512, false, 8, k.family};
@@ -224,9 +224,9 @@ static void extremely_thin(void **state)
     double lit = 0.1 * mean_chord(LIT_SPHERE_CAMERA, 64);
     for (int i = 0; i < 3; i += 2) /* mis and nee */
         for (int c = 0; c < 3; c++) {
-            double se, m = frame_mean(&f[i], c, &se);
-            expect_within(m, lit, se, k.family, 1e-4 * lit, "%s channel %d: single scattering",
-                          integrator_name(all[i]), c);
+            double se = frame_est(&f[i], c).se;
+            expect_mean(frame_est(&f[i], c), lit, k.family, 1e-4 * lit,
+                        "%s channel %d: single scattering", integrator_name(all[i]), c);
             assert_true(se < 0.002 * lit); /* the equiangular vertex sees it on every ray */
         }
     frames_free(f);
@@ -287,14 +287,14 @@ static void tiny_spherical_light(void **state)
         "eccentricity 0.5 } absorption 0.2 } } }\n";
     Frame f[3];
     estimators_agree(outside, &k, true, f);
-    double se, m = frame_mean(&f[0], 0, &se);
-    print_message("# outside: mis %.5g, se %.3g\n", m, se);
-    assert_true(m > family_z(k.family) * se); /* the light does reach the image */
+    Mean m = frame_est(&f[0], 0);
+    print_message("# outside: mis %.5g, se %.3g\n", m.value, m.se);
+    assert_true(m.value > family_t(k.family, m.dof) * m.se); /* the light does reach the image */
     frames_free(f);
     estimators_agree(inside, &k, true, f);
-    m = frame_mean(&f[0], 0, &se);
-    print_message("# inside: mis %.5g, se %.3g\n", m, se);
-    assert_true(m > family_z(k.family) * se);
+    m = frame_est(&f[0], 0);
+    print_message("# inside: mis %.5g, se %.3g\n", m.value, m.se);
+    assert_true(m.value > family_t(k.family, m.dof) * m.se);
     frames_free(f);
 }
 
@@ -413,8 +413,8 @@ static void albedo_zero_and_one(void **state)
     (void)state;
     Knobs k = {4, false, 0, 18 + 9};
     const double want[3] = {exp(-1), exp(-1), exp(-1)}, one3[3] = {1, 1, 1};
-    slab_closed_form(SLAB_CAMERA "background { rgb 1 }\n"
-                                 SLAB(1, 2, "scattering { 1, 0 } absorption 1"),
+    slab_closed_form(SLAB_CAMERA
+                     "background { rgb 1 }\n" SLAB(1, 2, "scattering { 1, 0 } absorption 1"),
                      "majorant 1.5", &k, 1200, want, one3, 0);
     k.spp = 640;
     const double one[3] = {1, 1, 1};

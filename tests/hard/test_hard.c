@@ -270,13 +270,27 @@ static void henyey_greenstein_extremes(void **state)
                     INTEGRATOR_NEE);
 }
 
+/* The fraction of pixels with light in them. */
+static double lit_fraction(const Frame *f)
+{
+    int lit = 0;
+    for (int i = 0; i < f->w * f->h; i++)
+        lit += f->rgb[3 * i] > 0;
+    return (double)lit / (f->w * f->h);
+}
+
 /* A spherical light of radius 1e-4, outside the medium and inside it. Unidirectional sampling
  * cannot find it (a hit has probability about 1e-9 per path) and returns the rest of the light
- * only; mis and nee must agree, uni must stay finite. */
+ * only; mis and nee must agree, uni must stay finite, and the light must reach the pixels that
+ * look through the medium (40 % of them or more; the sphere covers about half the image). Inside
+ * the medium the light samples near the light are heavy-tailed (1 / r^2 down to r = 1e-4): a few
+ * pixels carry most of the variance, the standard error has 2 to 6 degrees of freedom, and
+ * Student's t at those degrees (stats.h) is what keeps the agreement from failing a correct
+ * renderer there; it is still held, only with the width its error estimate has. */
 static void tiny_spherical_light(void **state)
 {
     (void)state;
-    Knobs k = {128, false, 0, 3 + 3 + 2};
+    Knobs k = {128, false, 0, 3 + 3};
     const char *outside = LIT_SPHERE_CAMERA
         "sphere { <-2, 1.5, -1>, 1e-4 pigment { rgb 1 } finish { emission 3e8 diffuse 0 } }\n"
         "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { scattering { 5, 1.5 "
@@ -288,13 +302,13 @@ static void tiny_spherical_light(void **state)
     Frame f[3];
     estimators_agree(outside, &k, true, f);
     Mean m = frame_est(&f[0], 0);
-    print_message("# outside: mis %.5g, se %.3g\n", m.value, m.se);
-    assert_true(m.value > family_t(k.family, m.dof) * m.se); /* the light does reach the image */
+    print_message("# outside: mis %.5g, se %.3g (%.0f degrees of freedom)\n", m.value, m.se, m.dof);
+    assert_true(lit_fraction(&f[0]) > 0.4); /* the light does reach the medium's pixels */
     frames_free(f);
     estimators_agree(inside, &k, true, f);
     m = frame_est(&f[0], 0);
-    print_message("# inside: mis %.5g, se %.3g\n", m.value, m.se);
-    assert_true(m.value > family_t(k.family, m.dof) * m.se);
+    print_message("# inside: mis %.5g, se %.3g (%.0f degrees of freedom)\n", m.value, m.se, m.dof);
+    assert_true(lit_fraction(&f[0]) > 0.4);
     frames_free(f);
 }
 

@@ -19,7 +19,7 @@ has() { # file, fixed string
     grep -qF -- "$2" "$1" || { echo "FAIL: '$2' not in $1:"; cat "$1"; fail=1; }
 }
 S="$top_srcdir/scenes"
-mkdir -p cli.tmp && cd cli.tmp || exit 1
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/nullray-cli.XXXXXX") && cd "$tmp" || exit 99
 
 # --time alone renders for that time, past the default 64 spp; with --spp, the first to come
 t "--time alone renders for that time" 0 "$NULLRAY" "$S/fog_box.nsc" -W 4 -H 3 --time 1 -q --stats -o time.exr
@@ -32,6 +32,7 @@ has cli.out " spp=5 "
 t "unknown output type is refused before the render" 2 "$NULLRAY" "$S/fog_box.nsc" --time 30 -o out.jpg
 has cli.err "nullray: cannot write 'out.jpg': unknown image type (use .exr, .png or .pfm)"
 [ -e out.jpg ] && { echo "FAIL: out.jpg was written"; fail=1; }
+rm -f time.exr
 
 t "--help" 0 "$NULLRAY" --help
 has cli.out "--check"
@@ -125,5 +126,5 @@ has cli.err "warn.nsc:1:21: warning: scale x by 0 changed to 1"
 t "-q silences warnings" 0 "$NULLRAY" --check -q warn.nsc
 [ -s cli.err ] && { echo "FAIL: -q left a warning"; fail=1; }
 
-cd .. && rm -rf cli.tmp
+cd / && rm -rf "$tmp"
 exit $fail

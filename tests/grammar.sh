@@ -47,12 +47,13 @@ done
 
 gram=$(statements ebnf "$g")
 n=0
-statements src "$top_srcdir/src/parse.c" "$top_srcdir/src/parse_expr.c" > rules.tmp
+rules=$(mktemp "${TMPDIR:-/tmp}/nullray-rules.XXXXXX") || exit 99
+statements src "$top_srcdir/src/parse.c" "$top_srcdir/src/parse_expr.c" > "$rules"
 while IFS= read -r rule; do
     n=$((n + 1))
     printf '%s\n' "$gram" | grep -Fqx -- "$rule" || { echo "rule not in grammar/nsc.ebnf as written in the parser: $rule"; fail=1; }
-done < rules.tmp
-rm -f rules.tmp
+done < "$rules"
+rm -f "$rules"
 [ "$n" -ge 30 ] || { echo "only $n rule comments found in the parser"; fail=1; }
 
 for w in $keywords; do

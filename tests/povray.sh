@@ -18,7 +18,7 @@ set -u
 . "$top_srcdir/tests/povray-env.sh"
 have_povray || { echo "$povray is not installed: skipped"; exit 77; }
 S="$top_srcdir/tests/povray"
-mkdir -p povray.tmp && cd povray.tmp || exit 1
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/nullray-povray.XXXXXX") && cd "$tmp" || exit 99
 fail=0
 now() { date +%s.%N; }
 printf '%-20s %7s %7s %9s %5s %6s %9s %8s\n' case pov_s nr_s rel_diff tol z_rms ms_adds ms_max
@@ -64,5 +64,5 @@ for f in "$top_srcdir"/scenes/*.nsc; do
         echo "FAIL: POV-Ray rejects the export of $name:"; grep -i error "scene-$name.log" | head -3; fail=1
     fi
 done
-cd .. && [ $fail -eq 0 ] && rm -rf povray.tmp
+[ $fail -eq 0 ] && { cd / && rm -rf "$tmp"; } || echo "the files are kept in $tmp"
 exit $fail

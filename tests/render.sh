@@ -7,7 +7,7 @@
 set -u
 . "$top_srcdir/tests/povray-env.sh"
 fail=0
-mkdir -p render.tmp && cd render.tmp || exit 1
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/nullray-render.XXXXXX") && cd "$tmp" || exit 99
 for f in "$top_srcdir"/scenes/*.nsc; do
     name=$(basename "$f" .nsc)
     missing=$(missing_pov_includes "$f")
@@ -34,5 +34,5 @@ cmp -s t1.exr t3.exr && { echo "FAIL: another seed gave the same image"; fail=1;
 "$NULLRAY" "$S" -W 40 -H 30 -s 1 -q -o t.png && [ -s t.png ] || { echo "FAIL: no PNG"; fail=1; }
 "$NULLRAY" "$S" -W 40 -H 30 -s 1 -q -o t.pfm && [ -s t.pfm ] || { echo "FAIL: no PFM"; fail=1; }
 "$NULLRAY" compare t.pfm t1.exr > /dev/null || { echo "FAIL: PFM and EXR do not compare"; fail=1; }
-cd .. && rm -rf render.tmp
+cd / && rm -rf "$tmp"
 exit $fail

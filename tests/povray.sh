@@ -20,6 +20,10 @@ have_povray || { echo "$povray is not installed: skipped"; exit 77; }
 S="$top_srcdir/tests/povray"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/nullray-povray.XXXXXX") && cd "$tmp" || exit 99
 fail=0
+# NR_SEED moves nullray's seeds as it does the C tests' (tests/stats.h); POVRAY_CACHE=DIR keeps
+# POV-Ray's images there (they do not depend on the seed), for a sweep over seeds
+sweep=${NR_SEED:-0}
+cache=${POVRAY_CACHE:-}
 now() { date +%s.%N; }
 printf '%-20s %7s %7s %9s %5s %6s %9s %8s\n' case pov_s nr_s rel_diff tol z_rms ms_adds ms_max
 for spec in absorption:0.01:aa emission:0.01:aa emission_absorption:0.01:aa scatter_point:0.02 \
@@ -29,12 +33,17 @@ for spec in absorption:0.01:aa emission:0.01:aa emission_absorption:0.01:aa scat
     case $tol in *:aa) tol=${tol%:aa} aa="+A0.0 +AM1 +R3" ;; esac
     "$NULLRAY" --to-pov "$S/$name.nsc" -W 64 -H 64 -q -o "$name.pov" || { echo "FAIL: $name: --to-pov"; fail=1; continue; }
     t0=$(now)
-    "$povray" +I"$name.pov" +O"$name-pov.exr" +FE +W64 +H64 $aa -D -V > "$name-pov.log" 2>&1 ||
-        { echo "FAIL: $name: POV-Ray:"; tail -5 "$name-pov.log"; fail=1; continue; }
+    if [ -n "$cache" ] && [ -f "$cache/$name-pov.exr" ]; then
+        cp "$cache/$name-pov.exr" .
+    else
+        "$povray" +I"$name.pov" +O"$name-pov.exr" +FE +W64 +H64 $aa -D -V > "$name-pov.log" 2>&1 ||
+            { echo "FAIL: $name: POV-Ray:"; tail -5 "$name-pov.log"; fail=1; continue; }
+        [ -z "$cache" ] || { mkdir -p "$cache" && cp "$name-pov.exr" "$cache/"; }
+    fi
     t1=$(now)
-    "$NULLRAY" "$S/$name.nsc" --integrator single -W 64 -H 64 -s 256 --seed 1 -q -o "$name-nr.exr" || { fail=1; continue; }
+    "$NULLRAY" "$S/$name.nsc" --integrator single -W 64 -H 64 -s 256 --seed $((1 + sweep * 1000003)) -q -o "$name-nr.exr" || { fail=1; continue; }
     t2=$(now)
-    "$NULLRAY" "$S/$name.nsc" --integrator mis -W 64 -H 64 -s 64 --seed 2 -q -o "$name-ms.exr" || { fail=1; continue; }
+    "$NULLRAY" "$S/$name.nsc" --integrator mis -W 64 -H 64 -s 64 --seed $((2 + sweep * 1000003)) -q -o "$name-ms.exr" || { fail=1; continue; }
     single=$("$NULLRAY" compare "$name-nr.exr" "$name-pov.exr") || { fail=1; continue; }
     multi=$("$NULLRAY" compare "$name-ms.exr" "$name-pov.exr") || { fail=1; continue; }
     echo "$single" "$t0 $t1 $t2" | awk -v name="$name" -v tol="$tol" -v multi="$multi" '{

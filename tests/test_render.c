@@ -776,7 +776,7 @@ static void directional_mis_agrees(void **state)
  * spotlight whose cone the camera rays cross, and a heterogeneous one with a light inside it
  * (fade_power 2, the 1/d^2 falloff equiangular sampling is made for); quadrant means agree (48
  * comparisons). On the first scene single must also be better with it: rel_stderr at least
- * 1.33x lower at equal samples (1.54x measured; the lit floor's noise is shared). Not asserted
+ * 1.33x lower at equal samples (4.6x measured at the base seeds). Not asserted
  * for mis, whose noise there is dominated by multiple scattering with extinction 0.5 (light
  * that scatters without leaving the beam, weighted up along long paths). */
 static void equiangular_agrees_with_free_flight(void **state)

@@ -2,7 +2,8 @@
  *
  * Every statistical comparison is within z standard errors (from the variance of the pixel
  * means), z derived from the number of comparisons the test makes so that a correct renderer
- * fails it for at most one seed in a thousand (stats.h: family_z); tests/README.md records each
+ * fails it for at most one seed in a thousand (stats.h: family_t, Student's t at the degrees of
+ * freedom of the error estimate); tests/README.md records each
  * test's failure rate over 200 seeds (make seed-sweep). A closed form that nullray computes in
  * closed form has no noise at all (standard error 0): it is held to a stated absolute slack,
  * the spread of path lengths over a pixel's footprint, and the same medium is rendered again
@@ -62,7 +63,7 @@ static void quadrants_agree(const Frame *a, const char *a_name, const Frame *b, 
 #define FOOTPRINT 2e-4
 
 /* Renders a scene of slabs twice: as written (homogeneous media in closed form: no collision,
- * standard error 0) and with `majorant M` added to every media block through the %s in its text
+ * no noise) and with `majorant M` added to every media block through the %s in its text
  * (the trackers: null collisions, a standard error of their own). */
 static void render_closed_and_tracked(const char *fmt, const char *majorant, int w, int spp,
                                       uint64_t seed, Frame out[2])
@@ -88,12 +89,11 @@ static void closed_and_tracked_match(Frame f[2], const double want[3])
     for (int t = 0; t < 2; t++)
         for (int k = 0; k < 3; k++) {
             Mean e = frame_est(&f[t], k);
-            double se = e.se;
             expect_mean(e, want[k], 6, FOOTPRINT * want[k], "%s, channel %d",
                         t ? "tracked" : "closed form", k);
             print_message("# %s channel %d: se %.3g of %.4g\n", t ? "tracked" : "closed form", k,
-                          se, want[k]);
-            assert_true(t ? family_z(6) * se < 0.005 * want[k] : se < 1e-6 * want[k]);
+                          e.se, want[k]);
+            assert_true(t ? family_z(6) * e.se < 0.005 * want[k] : e.se < 1e-6 * want[k]);
         }
     frame_free(&f[0]), frame_free(&f[1]);
 }

@@ -87,9 +87,10 @@ static void closed_form_but(const char *text, const Knobs *k, const double want[
     for (int i = 0; i < 3; i++) {
         Frame f = render_with(text, all[i], k, 800 + (uint64_t)i);
         for (int c = 0; c < 3 && (int)all[i] != skip; c++) {
-            double se = frame_est(&f, c).se;
-            expect_mean(frame_est(&f, c), want[c], k->family, slack[c], "%s channel %d",
-                        integrator_name(all[i]), c);
+            Mean e = frame_est(&f, c);
+            double se = e.se;
+            expect_mean(e, want[c], k->family, slack[c], "%s channel %d", integrator_name(all[i]),
+                        c);
             if (!(se <= 0.0025 * want[c] + 1e-9)) {
                 print_error("%s channel %d: standard error %.3g, above 0.25 %% of %.4g\n",
                             integrator_name(all[i]), c, se, want[c]);
@@ -126,9 +127,10 @@ static void slab_closed_form(const char *fmt, const char *majorant, const Knobs 
         Frame f = render_with(text, all[i], k, 700 + (uint64_t)i);
         assert_int_equal(f.stats.null_collisions, 0);
         for (int c = 0; c < 3; c++) {
-            double se = frame_est(&f, c).se;
-            expect_mean(frame_est(&f, c), want[c], k->family, slack[c],
-                        "%s channel %d in closed form", integrator_name(all[i]), c);
+            Mean e = frame_est(&f, c);
+            double se = e.se;
+            expect_mean(e, want[c], k->family, slack[c], "%s channel %d in closed form",
+                        integrator_name(all[i]), c);
             assert_true(se <= 1e-6 * want[c] + 1e-12);
         }
         frame_free(&f);
@@ -224,9 +226,10 @@ static void extremely_thin(void **state)
     double lit = 0.1 * mean_chord(LIT_SPHERE_CAMERA, 64);
     for (int i = 0; i < 3; i += 2) /* mis and nee */
         for (int c = 0; c < 3; c++) {
-            double se = frame_est(&f[i], c).se;
-            expect_mean(frame_est(&f[i], c), lit, k.family, 1e-4 * lit,
-                        "%s channel %d: single scattering", integrator_name(all[i]), c);
+            Mean e = frame_est(&f[i], c);
+            double se = e.se;
+            expect_mean(e, lit, k.family, 1e-4 * lit, "%s channel %d: single scattering",
+                        integrator_name(all[i]), c);
             assert_true(se < 0.002 * lit); /* the equiangular vertex sees it on every ray */
         }
     frames_free(f);

@@ -6,8 +6,8 @@
  * fails with probability P(|Z| > z) = erfc(z / sqrt 2); by the union (Bonferroni) bound the
  * test fails with probability at most M erfc(z / sqrt 2), whatever the comparisons' correlation.
  * Setting that to NR_FAMILY_RATE = 1e-3 gives z = sqrt 2 erfc^-1(1e-3 / M):
- *     M = 1: 3.29   3: 3.59   4: 3.66   6: 3.76   9: 3.87   12: 3.94   18: 4.04   24: 4.11
- *     36: 4.20   90: 4.40
+ *     M = 1: 3.29   3: 3.59   4: 3.66   6: 3.76   9: 3.86   12: 3.93   18: 4.03   24: 4.10
+ *     36: 4.19   90: 4.39
  * The estimates are means over hundreds of pixels of many samples each, so the normal law holds
  * for them (the central limit theorem). Their standard errors, though, are estimated from the
  * same samples, and with the Sobol sampler each pixel's variance comes from the spread of two
@@ -15,7 +15,7 @@
  * estimate has the Welch-Satterthwaite degrees of freedom nu = (sum v_i)^2 / sum (v_i^2 / nu_i)
  * (v_i the pixels' variances, nu_i theirs), a few dozen where a few pixels carry most of the
  * variance, and (estimate - expected) / se then follows Student's t with nu degrees, whose
- * tails are far heavier than the normal's that far out: at nu = 20, |t| > 4.11 has probability
+ * tails are far heavier than the normal's that far out: at nu = 20, |t| > 4.10 has probability
  * 5e-4, not 4e-5. So z is the t quantile, family_t(M, nu): P(|t_nu| > z) = rate / M (it tends
  * to family_z as nu grows). The seed sweep (tests/seed-sweep, `make seed-sweep`) checks the
  * resulting failure rate for every such test, and tests/README.md records it.

@@ -846,8 +846,10 @@ static void closed_form_agrees_with_tracking(void **state)
 }
 
 /* The Sobol sampler against independent numbers on a chromatic heterogeneous cloud with a
- * surface and two lights: quadrant means agree (12 comparisons) (the samplers differ in noise,
- * never in the answer). */
+ * surface and two lights: quadrant means agree (12 comparisons; the samplers differ in noise,
+ * never in the answer). At 1024 spp: at 256 the rare bright paths to the small emitter left the
+ * independent render's mean and variance both low now and then (seed 75 of the sweep: 4.8
+ * standard errors, the two agreeing to 1e-3 at 4096 spp). */
 static void samplers_agree(void **state)
 {
     (void)state;
@@ -862,7 +864,7 @@ static void samplers_agree(void **state)
     Frame f[2];
     for (int k = 0; k < 2; k++) {
         RenderOptions o = {0};
-        o.width = 24, o.height = 24, o.spp = 256, o.integrator = INTEGRATOR_MIS;
+        o.width = 24, o.height = 24, o.spp = 1024, o.integrator = INTEGRATOR_MIS;
         o.max_depth = max_depth, o.seed = test_seed(700 + (uint64_t)k), o.threads = 2;
         o.sampler = k ? SAMPLER_INDEPENDENT : SAMPLER_SOBOL;
         f[k] = render_frame(scene, &o);

@@ -334,11 +334,12 @@ static void chromatic_extremes(void **state)
     frames_free(f);
 }
 
-/* The camera inside a scattering medium, and a point light inside one. */
+/* The camera inside a scattering medium, and a point light inside one. At 512 spp: at 128 uni's
+ * rare long paths left it 4.3 standard errors from mis at seed 187 of the sweep. */
 static void camera_and_light_inside_a_medium(void **state)
 {
     (void)state;
-    Knobs k = {128, false, 0, 6 + 6};
+    Knobs k = {512, false, 0, 6 + 6};
     Frame f[3];
     estimators_agree("camera { location <0.1, 0, -0.2> look_at <0, 0, 1> angle 70 }\n"
                      "background { rgb <0.5, 0.6, 0.8> }\n"

@@ -49,26 +49,6 @@ static inline void frame_free(Frame *f)
     free(f->var);
 }
 
-/* Mean of channel k over the pixel rectangle, and its standard error from the variance layer
- * (pixels are independent, so the variances of their means add). */
-static inline double region_mean(const Frame *f, int x0, int y0, int x1, int y1, int k, double *se)
-{
-    double sum = 0, var = 0;
-    int n = 0;
-    for (int y = y0; y < y1; y++)
-        for (int x = x0; x < x1; x++, n++) {
-            sum += f->rgb[(y * f->w + x) * 3 + k];
-            var += f->var[(y * f->w + x) * 3 + k];
-        }
-    *se = sqrt(var) / n;
-    return sum / n;
-}
-
-static inline double frame_mean(const Frame *f, int k, double *se)
-{
-    return region_mean(f, 0, 0, f->w, f->h, k, se);
-}
-
 /* A region's mean of one channel, its standard error, and the Welch-Satterthwaite degrees of
  * freedom of that error (stats.h): pixels are independent, so the variances of their means add,
  * nu = (sum v)^2 / sum (v^2 / pixel_dof). */

@@ -277,7 +277,7 @@ static void camera_inside_a_medium(void **state)
         }
     scene_free(s);
     assert_true(worst < 1);
-    double se, m = frame_mean(&f, 2, &se);
+    double m = frame_est(&f, 2).value;
     assert_true(m > 0.2 && m < 0.3); /* blue: exp(-1.5 t), t between 0.8 and 1.2 */
     frame_free(&f);
 }
@@ -539,12 +539,11 @@ static void shadow_rays_end_before_their_light(void **state)
     for (int i = 0; i < 3; i++)
         f[i] = render_text(scene, 16, 16, 256, (Integrator)i, 2, 300 + (uint64_t)i);
     for (int k = 0; k < 3; k++) {
-        double sm, m = frame_mean(&f[0], k, &sm);
-        assert_true(m > 0.001);
-        for (int i = 1; i < 3; i++) {
-            expect_agree(frame_est(&f[i], k), frame_est(&f[0], k), 6, 0,
-                         "channel %d: %s against mis", k, integrator_name((Integrator)i));
-        }
+        Mean m = frame_est(&f[0], k);
+        assert_true(m.value > 0.001);
+        for (int i = 1; i < 3; i++)
+            expect_agree(frame_est(&f[i], k), m, 6, 0, "channel %d: %s against mis", k,
+                         integrator_name((Integrator)i));
     }
     for (int i = 0; i < 3; i++)
         frame_free(&f[i]);

@@ -22,7 +22,12 @@ NR_CORE_SOURCES = \
 	src/diag.c \
 	src/lex.c \
 	src/parse.c \
+	src/parse_directive.c \
 	src/parse_expr.c \
+	src/parse_object.c \
+	src/parse_texture.c \
+	src/parse_media.c \
+	src/parse_camera.c \
 	src/expr.c \
 	src/scene.c \
 	src/dump.c \

@@ -1,5 +1,6 @@
-/* parse_int.h: what parse.c (token stream, directives, statements) and parse_expr.c
- * (expressions, constant evaluation, function compilation) share. Not for other modules:
+/* parse_int.h: what the parser's files share: parse.c (driver, token stream, statements),
+ * parse_directive.c, parse_expr.c (expressions, constant evaluation, function compilation),
+ * parse_object.c, parse_texture.c, parse_media.c, parse_camera.c. Not for other modules:
  * everything here dies with the parse. */
 #ifndef NR_PARSE_INT_H
 #define NR_PARSE_INT_H
@@ -158,6 +159,68 @@ Symbol *lookup(Parser *p, const Token *ident);
 void *keep_alloc(Parser *p, size_t size);
 void *tmp_alloc(Parser *p, size_t size);
 const char *token_text(Parser *p, const Token *t);
+
+/* A growable list in the temporary arena until list_keep copies it into the scene. */
+typedef struct List {
+    void *items;
+    int n, cap;
+    size_t size;
+} List;
+
+void *list_push(Parser *p, List *l, const Token *at);
+void *list_keep(Parser *p, const List *l);
+void *keep_dup(Parser *p, const void *src, size_t size);
+/* The symbol `name` in scope `scope`, new or (when redeclared) reused. */
+Symbol *declare(Parser *p, int scope, const char *name);
+void undeclare(Parser *p, const char *name);
+char *read_stream(Parser *p, FILE *f, size_t *len);
+/* Search order: the including file's folder, then -L folders, then POV-Ray's includes. */
+const char *find_include(Parser *p, const char *name);
+bool is_file(const char *path);
+void directive_include(Parser *p, const Token *at);
+void check_conds_closed(Parser *p);
+/* The '{' that opens a block, after its keyword. */
+Token open_block(Parser *p, const char *what);
+/* The error for a token that does not belong in a block opened at `open` (current token). */
+noreturn void unclosed(Parser *p, const Token *open, const char *what);
+void expect_kw(Parser *p, Keyword kw, const char *context);
+
+/* parse_directive.c */
+void directive(Parser *p); /* runs the directive whose '#' token is current */
+void parse_declare(Parser *p, const Token *at, bool local);
+void parse_default(Parser *p);
+
+/* parse_object.c */
+void xform_identity(Xform *x);
+void xform_apply(Xform *x, const Affine *t, const Affine *t_inv);
+/* False (and the token left) when the next token starts no transform. */
+bool parse_transform(Parser *p, Affine *t, Affine *t_inv);
+/* Called with the first token current; false if it starts no object. */
+bool parse_object(Parser *p, Object *o);
+void fill_texture(Object *o, const Texture *tex);
+void inherit_hollow(Object *o, bool given, bool hollow);
+
+/* parse_texture.c */
+Texture default_texture(void);
+/* The next token's symbol if it is an identifier of that kind; else the token is left. */
+Symbol *ident_of_kind(Parser *p, SymKind kind);
+void parse_pigment(Parser *p, Pigment *pig);
+void parse_finish(Parser *p, Finish *fin);
+void parse_texture(Parser *p, Texture *tex);
+
+/* parse_media.c */
+void media_init(Media *m);
+Media *copy_media_array(Parser *p, const Media *src, int n);
+void parse_media(Parser *p, Media *m);
+void parse_interior(Parser *p, Interior *in);
+void parse_density(Parser *p, Density *d);
+void parse_fog(Parser *p, Media *m);
+
+/* parse_camera.c */
+void parse_light(Parser *p, Light *l);
+void camera_spec_init(CameraSpec *c);
+void parse_camera(Parser *p, CameraSpec *c);
+Camera resolve_camera(Parser *p, const CameraSpec *c, const Token *at);
 
 /* parse_expr.c: expressions */
 /* Can this token start an expression? (used to decide whether an optional value follows) */

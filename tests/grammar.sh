@@ -48,7 +48,7 @@ done
 gram=$(statements ebnf "$g")
 n=0
 rules=$(mktemp "${TMPDIR:-/tmp}/nullray-rules.XXXXXX") || exit 99
-statements src "$top_srcdir/src/parse.c" "$top_srcdir/src/parse_expr.c" > "$rules"
+statements src "$top_srcdir"/src/parse*.c > "$rules"
 while IFS= read -r rule; do
     n=$((n + 1))
     printf '%s\n' "$gram" | grep -Fqx -- "$rule" || { echo "rule not in grammar/nsc.ebnf as written in the parser: $rule"; fail=1; }

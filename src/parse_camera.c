@@ -1,0 +1,231 @@
+/* parse_camera.c: light sources and the camera, resolved in POV-Ray's order. Never renders;
+ * never allocates image memory. */
+#include "config.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "parse_int.h"
+/* ---- lights ---- */
+
+/* light_source -> 'light_source' '{' (LIGHT_ID | vector [','] colour) {light_mod} '}'
+ * light_mod -> 'spotlight' | 'cylinder' | 'parallel' | 'point_at' vector | 'radius' float
+ *            | 'falloff' float | 'tightness' float | 'fade_distance' float | 'fade_power' float
+ *            | 'media_interaction' [bool] | 'media_attenuation' [bool] | 'shadowless'
+ *            | transform */
+void parse_light(Parser *p, Light *l)
+{
+    Token open = open_block(p, "light_source");
+    enter_level(p);
+    Symbol *s = ident_of_kind(p, SYM_LIGHT);
+    if (s) {
+        *l = *s->u.light;
+    } else {
+        memset(l, 0, sizeof *l);
+        l->kind = LIGHT_POINT;
+        l->point_at = v3(0, 0, 1);
+        l->media_interaction = true;
+        l->position = parse_vector(p);
+        accept(p, TK_COMMA);
+        l->colour = parse_rgb(p);
+    }
+    for (;;) {
+        Affine t, ti;
+        Token *k = next(p);
+        Token kt = *k;
+        if (k->kind == TK_RBRACE)
+            break;
+        if (k->kind == TK_KEYWORD) {
+            switch (k->kw) {
+            /* as in POV-Ray, the kind keyword sets that kind's defaults, so radius and
+             * friends must follow it */
+            case KW_SPOTLIGHT:
+                l->kind = LIGHT_SPOT;
+                l->radius = 30, l->falloff = 45, l->tightness = 0;
+                continue;
+            case KW_CYLINDER:
+                l->kind = LIGHT_CYLINDER;
+                l->radius = 0.75, l->falloff = 1, l->tightness = 0;
+                continue;
+            case KW_PARALLEL:
+                l->parallel = true;
+                continue;
+            case KW_POINT_AT:
+            case KW_RADIUS:
+            case KW_FALLOFF:
+            case KW_TIGHTNESS: {
+                bool needs_spot = k->kw != KW_POINT_AT || !l->parallel;
+                if (l->kind == LIGHT_POINT && needs_spot)
+                    perr(p, &kt,
+                         "'%s' needs a spotlight%s (write 'spotlight' or 'cylinder' "
+                         "before it)",
+                         lex_keyword_name(kt.kw),
+                         kt.kw == KW_POINT_AT ? ", cylinder or parallel light"
+                                              : " or cylinder light");
+                if (kt.kw == KW_POINT_AT)
+                    l->point_at = parse_vector(p);
+                else if (kt.kw == KW_RADIUS)
+                    l->radius = parse_float(p);
+                else if (kt.kw == KW_FALLOFF)
+                    l->falloff = parse_float(p);
+                else
+                    l->tightness = parse_float(p);
+            }
+                continue;
+            case KW_FADE_DISTANCE:
+                l->fade_distance = parse_float(p);
+                if (l->fade_distance < 0)
+                    perr(p, &kt, "fade_distance must not be negative");
+                continue;
+            case KW_FADE_POWER:
+                l->fade_power = parse_float(p);
+                if (l->fade_power < 0)
+                    perr(p, &kt, "fade_power must not be negative");
+                continue;
+            case KW_MEDIA_INTERACTION:
+                l->media_interaction = parse_bool_opt(p);
+                continue;
+            case KW_MEDIA_ATTENUATION:
+                l->media_attenuation = parse_bool_opt(p);
+                continue;
+            case KW_SHADOWLESS:
+                l->shadowless = true;
+                continue;
+            default:
+                break;
+            }
+        }
+        unget(p);
+        if (parse_transform(p, &t, &ti)) {
+            l->position = affine_point(&t, l->position);
+            l->point_at = affine_point(&t, l->point_at);
+            continue;
+        }
+        next(p);
+        unclosed(p, &open, "light_source");
+    }
+    if ((l->kind != LIGHT_POINT || l->parallel) &&
+        v3_length(v3_sub(l->point_at, l->position)) < 1e-12)
+        perr(p, &open, "point_at must differ from the light's position");
+    if (l->kind == LIGHT_SPOT && (l->radius < 0 || l->falloff > 180 || l->radius > l->falloff))
+        pwarn(p, &open,
+              "spotlight radius %.6g and falloff %.6g: expected 0 <= radius <= "
+              "falloff <= 180 degrees",
+              l->radius, l->falloff);
+    leave_level(p);
+}
+
+/* ---- camera ---- */
+
+void camera_spec_init(CameraSpec *c)
+{
+    memset(c, 0, sizeof *c);
+    c->direction = v3(0, 0, 1);
+    c->up = v3(0, 1, 0);
+    c->right = v3(1.33, 0, 0);
+    c->sky = v3(0, 1, 0);
+    c->look_at = v3(0, 0, 1);
+    c->xform = c->xform_inv = affine_identity();
+}
+
+/* camera -> 'camera' '{' [CAMERA_ID] {camera_item} '}'
+ * camera_item -> 'perspective' | 'location' vector | 'look_at' vector | 'up' vector
+ *              | 'right' vector | 'sky' vector | 'direction' vector | 'angle' float | transform */
+void parse_camera(Parser *p, CameraSpec *c)
+{
+    Token open = open_block(p, "camera");
+    Symbol *s = ident_of_kind(p, SYM_CAMERA);
+    if (s)
+        *c = *s->u.camera;
+    else
+        camera_spec_init(c);
+    for (;;) {
+        Affine t, ti;
+        Token *k = next(p);
+        Token kt = *k;
+        if (k->kind == TK_RBRACE)
+            break;
+        if (k->kind == TK_KEYWORD) {
+            switch (k->kw) {
+            case KW_PERSPECTIVE:
+                continue;
+            case KW_LOCATION:
+                c->location = parse_vector(p);
+                continue;
+            case KW_LOOK_AT:
+                c->look_at = parse_vector(p);
+                c->has_look_at = true;
+                continue;
+            case KW_UP:
+                c->up = parse_vector(p);
+                continue;
+            case KW_RIGHT:
+                c->right = parse_vector(p);
+                continue;
+            case KW_SKY:
+                c->sky = parse_vector(p);
+                continue;
+            case KW_DIRECTION:
+                c->direction = parse_vector(p);
+                continue;
+            case KW_ANGLE:
+                c->angle = parse_float(p);
+                if (!(c->angle > 0 && c->angle < 180))
+                    perr(p, &kt, "camera angle must lie between 0 and 180 degrees, found %.6g",
+                         c->angle);
+                c->has_angle = true;
+                continue;
+            default:
+                break;
+            }
+        }
+        unget(p);
+        if (parse_transform(p, &t, &ti)) {
+            c->xform = affine_mul(&t, &c->xform);
+            c->xform_inv = affine_mul(&c->xform_inv, &ti);
+            continue;
+        }
+        next(p);
+        unclosed(p, &open, "camera");
+    }
+}
+
+/* POV-Ray 3.5+ applies the modifiers in a fixed order: angle, then look_at (keeping the
+ * lengths of direction, right and up, and the handedness of right), then transforms. */
+Camera resolve_camera(Parser *p, const CameraSpec *c, const Token *at)
+{
+    Camera cam = {c->location, c->direction, c->right, c->up};
+    if (v3_length(cam.direction) == 0 || v3_length(cam.right) == 0 || v3_length(cam.up) == 0)
+        perr(p, at, "camera direction, right and up must not be zero");
+    if (c->has_angle)
+        cam.direction = v3_scale(v3_normalize(cam.direction),
+                                 0.5 * v3_length(cam.right) / tan(c->angle * M_PI / 360.0));
+    if (c->has_look_at) {
+        double dl = v3_length(cam.direction), ul = v3_length(cam.up), rl = v3_length(cam.right);
+        double handed = v3_dot(v3_cross(cam.up, cam.direction), cam.right);
+        Vec3 d = v3_sub(c->look_at, c->location);
+        if (v3_length(d) < 1e-12)
+            perr(p, at, "camera look_at is the same point as its location");
+        d = v3_normalize(d);
+        Vec3 r = v3_cross(c->sky, d);
+        if (v3_length(r) < 1e-12 * v3_length(c->sky) || v3_length(c->sky) == 0) {
+            /* POV-Ray warns and keeps the given right vector */
+            pwarn(p, at, "camera looks along its sky vector: the right vector is used as given");
+            r = v3_sub(cam.right, v3_scale(d, v3_dot(cam.right, d)));
+            if (v3_length(r) < 1e-12)
+                perr(p, at, "camera right, sky and viewing direction are all parallel");
+            handed = 1; /* r already carries the sign of right */
+        }
+        r = v3_normalize(r);
+        Vec3 u = v3_normalize(v3_cross(d, r));
+        cam.direction = v3_scale(d, dl);
+        cam.up = v3_scale(u, ul);
+        cam.right = v3_scale(r, handed >= 0 ? rl : -rl);
+    }
+    cam.location = affine_point(&c->xform, cam.location);
+    cam.direction = affine_vector(&c->xform, cam.direction);
+    cam.right = affine_vector(&c->xform, cam.right);
+    cam.up = affine_vector(&c->xform, cam.up);
+    return cam;
+}

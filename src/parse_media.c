@@ -1,0 +1,468 @@
+/* parse_media.c: media, their densities (patterns, maps, df3 files), interiors and fog.
+ * Never renders; never allocates image memory. */
+#include "config.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "parse_int.h"
+/* ---- density and media ---- */
+
+static void density_init(Density *d)
+{
+    memset(d, 0, sizeof *d);
+    d->pattern = DENSITY_CONSTANT;
+    d->constant = (Rgb){1, 1, 1};
+    xform_identity(&d->xform);
+    d->octaves = 6; /* POV-Ray's turbulence defaults */
+    d->omega = 0.5;
+    d->lambda = 2;
+}
+
+void expect_kw(Parser *p, Keyword kw, const char *context)
+{
+    Token *t = next(p);
+    if (t->kind != TK_KEYWORD || t->kw != kw)
+        perr(p, t, "'%s' expected after %s, found %s", lex_keyword_name(kw), context,
+             describe(p, t));
+}
+
+/* density_file -> 'density_file' 'df3' STRING ['interpolate' int] */
+/* POV-Ray's df3: three big-endian 16-bit sizes, then the voxels, x fastest, 1, 2 or 4 bytes
+ * each (the file size says which), big-endian, normalised by 255, 65535 or 4294967295. */
+static void parse_df3(Parser *p, Density *d)
+{
+    expect_kw(p, KW_DF3, "'density_file'");
+    Token nt = *next(p);
+    if (nt.kind != TK_STRING)
+        perr(p, &nt, "file name (a string) expected after 'density_file df3', found %s",
+             describe(p, &nt));
+    size_t len = strlen(nt.text);
+    char *name = tmp_alloc(p, len + 1);
+    memcpy(name, nt.text, len + 1);
+    const char *path = find_include(p, name);
+    if (!path || !is_file(path))
+        perr(p, &nt, "cannot find df3 file '%s'", name);
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        perr(p, &nt, "cannot open df3 file '%s': %s", path, strerror(errno));
+    size_t size = 0;
+    unsigned char *data = (unsigned char *)read_stream(p, f, &size);
+    fclose(f);
+    if (!data)
+        perr(p, &nt, "cannot read df3 file '%s'", path);
+    if (size < 6)
+        perr(p, &nt, "df3 file '%s' is too short for its header (%zu bytes)", path, size);
+    int nx = data[0] << 8 | data[1], ny = data[2] << 8 | data[3], nz = data[4] << 8 | data[5];
+    size_t voxels = (size_t)nx * ny * nz, body = size - 6;
+    if (voxels == 0 || body % voxels != 0 ||
+        (body / voxels != 1 && body / voxels != 2 && body / voxels != 4))
+        perr(p, &nt, "df3 file '%s': %d x %d x %d voxels do not match its %zu bytes of data", path,
+             nx, ny, nz, body);
+    int bytes = (int)(body / voxels);
+    Voxels *v = keep_alloc(p, sizeof *v);
+    v->nx = nx, v->ny = ny, v->nz = nz;
+    v->value = keep_alloc(p, voxels * sizeof *v->value);
+    double scale = bytes == 1 ? 255.0 : bytes == 2 ? 65535.0 : 4294967295.0;
+    const unsigned char *q = data + 6;
+    for (size_t i = 0; i < voxels; i++, q += bytes) {
+        uint32_t u = 0;
+        for (int b = 0; b < bytes; b++)
+            u = u << 8 | q[b];
+        v->value[i] = (float)(u / scale);
+        if (v->value[i] > v->max)
+            v->max = v->value[i];
+    }
+    d->pattern = DENSITY_DF3;
+    d->voxels = v;
+    d->interpolate = 0;
+    if (accept_kw(p, KW_INTERPOLATE)) {
+        Token it = *peek(p);
+        d->interpolate = parse_int(p, "interpolate");
+        if (d->interpolate < 0 || d->interpolate > 2)
+            perr(p, &it, "interpolate must be 0, 1 or 2");
+    }
+}
+
+/* map -> ('density_map' | 'color_map' | 'colour_map') '{' { '[' float [','] colour ']' } '}' */
+static void parse_map(Parser *p, Density *d, const char *what)
+{
+    Token open = open_block(p, what);
+    List entries = {.size = sizeof(MapEntry)};
+    for (;;) {
+        Token *t = next(p);
+        if (t->kind == TK_RBRACE)
+            break;
+        if (t->kind != TK_LBRACKET) {
+            if (t->kind == TK_EOF)
+                unclosed(p, &open, what);
+            perr(p, t, "'[' (a map entry) or '}' expected in %s, found %s", what, describe(p, t));
+        }
+        Token lb = *t;
+        MapEntry *e = list_push(p, &entries, &lb);
+        Token vt = *peek(p);
+        e->value = parse_float(p);
+        accept(p, TK_COMMA);
+        e->colour = parse_rgb(p);
+        Token *c = next(p);
+        if (c->kind != TK_RBRACKET)
+            perr(p, c, "']' expected (to close '[' at line %d), found %s", lb.line, describe(p, c));
+        if (entries.n > 256)
+            perr(p, &lb, "a map has at most 256 entries");
+        if (e->colour.r < 0 || e->colour.g < 0 || e->colour.b < 0)
+            pwarn(p, &lb, "a negative density is clamped to 0");
+        if (entries.n > 1 && e->value < e[-1].value)
+            perr(p, &vt, "map entries must be in ascending order (%.6g after %.6g)", e->value,
+                 e[-1].value);
+    }
+    if (entries.n == 0)
+        perr(p, &open, "empty %s", what);
+    d->n_map = entries.n;
+    d->map = list_keep(p, &entries);
+}
+
+/* density -> 'density' '{' [DENSITY_ID] [pattern | colour] [map] {density_mod | transform}
+ *            '}'
+ * pattern -> 'spherical' | 'boxed' | 'cylindrical' | 'planar' | 'gradient' vector
+ *          | 'function' body | 'bozo' | 'spotted' | 'bumps' | density_file
+ * density_mod -> 'turbulence' vector | 'octaves' int | 'omega' float | 'lambda' float */
+void parse_density(Parser *p, Density *d)
+{
+    Token open = open_block(p, "density");
+    enter_level(p);
+    density_init(d);
+    Symbol *s = ident_of_kind(p, SYM_DENSITY);
+    if (s)
+        *d = *s->u.density;
+    for (;;) {
+        Affine t, ti;
+        Token *k = next(p);
+        Token kt = *k;
+        if (k->kind == TK_RBRACE)
+            break;
+        if (k->kind == TK_KEYWORD) {
+            switch (k->kw) {
+            case KW_SPHERICAL:
+                d->pattern = DENSITY_SPHERICAL;
+                continue;
+            case KW_BOXED:
+                d->pattern = DENSITY_BOXED;
+                continue;
+            case KW_CYLINDRICAL:
+                d->pattern = DENSITY_CYLINDRICAL;
+                continue;
+            case KW_PLANAR:
+                d->pattern = DENSITY_PLANAR;
+                continue;
+            case KW_GRADIENT: {
+                d->pattern = DENSITY_GRADIENT;
+                d->gradient = parse_vector(p);
+                if (v3_length(d->gradient) == 0.0)
+                    perr(p, &kt, "gradient vector must not be zero");
+            }
+                continue;
+            case KW_FUNCTION:
+                d->pattern = DENSITY_FUNCTION;
+                d->function = parse_function_pattern(p);
+                continue;
+            case KW_DENSITY_MAP:
+                parse_map(p, d, "density_map");
+                continue;
+            case KW_BOZO:
+            case KW_SPOTTED:
+            case KW_BUMPS:
+                d->pattern = DENSITY_BOZO;
+                continue;
+            case KW_DENSITY_FILE:
+                parse_df3(p, d);
+                continue;
+            case KW_TURBULENCE:
+                d->turbulence = parse_vector(p);
+                continue;
+            case KW_OCTAVES:
+                d->octaves = parse_int(p, "octaves");
+                if (d->octaves < 1 || d->octaves > 10)
+                    perr(p, &kt, "octaves must be 1 to 10");
+                continue;
+            case KW_OMEGA:
+                d->omega = parse_float(p);
+                continue;
+            case KW_LAMBDA:
+                d->lambda = parse_float(p);
+                continue;
+            case KW_COLOR_MAP:
+            case KW_COLOUR_MAP:
+                parse_map(p, d, lex_keyword_name(k->kw));
+                continue;
+            default:
+                break;
+            }
+        }
+        unget(p);
+        if (parse_transform(p, &t, &ti)) {
+            xform_apply(&d->xform, &t, &ti);
+            continue;
+        }
+        if (starts_expression(p, &kt)) {
+            d->pattern = DENSITY_CONSTANT;
+            d->constant = parse_rgb(p);
+            continue;
+        }
+        next(p);
+        unclosed(p, &open, "density");
+    }
+    if (d->pattern == DENSITY_BOZO && d->n_map == 0)
+        pwarn(p, &open,
+              "a noise density without a density_map: nullray uses the grey ramp, "
+              "POV-Ray its colourful default map (give a map to mean the same)");
+    leave_level(p);
+}
+
+void media_init(Media *m)
+{
+    memset(m, 0, sizeof *m);
+    m->phase = PHASE_ISOTROPIC;
+    m->extinction = 1.0;
+    m->sampling.method = 3; /* POV-Ray 3.7's defaults, kept for export */
+    m->sampling.intervals = 1;
+    m->sampling.samples_min = m->sampling.samples_max = 10;
+    m->sampling.aa_level = 3;
+    m->sampling.aa_threshold = 0.1;
+    m->sampling.confidence = 0.9;
+    m->sampling.variance = 1.0 / 128;
+    m->sampling.ratio = 0.9;
+}
+
+Media *copy_media_array(Parser *p, const Media *src, int n)
+{
+    Media *m = keep_dup(p, src, (size_t)n * sizeof *m);
+    for (int i = 0; i < n; i++)
+        m[i].density = m[i].n_density
+                           ? keep_dup(p, src[i].density, (size_t)src[i].n_density * sizeof(Density))
+                           : NULL;
+    return m;
+}
+
+/* scattering -> 'scattering' '{' float ',' colour {'eccentricity' float | 'extinction' float} '}'
+ */
+static void parse_scattering(Parser *p, Media *m)
+{
+    Token open = open_block(p, "scattering");
+    Token tt = *peek(p);
+    double type_value = parse_float(p);
+    int type = fabs(type_value) < 100 ? (int)type_value : 0; /* POV-Ray truncates: 1.7 is 1 */
+    if (type < 1 || type > 5) {
+        pwarn(p, &tt,
+              "unknown scattering type %.6g: isotropic (type 1) is used, as in POV-Ray "
+              "(types: 1 isotropic, 2 Mie hazy, 3 Mie murky, 4 Rayleigh, "
+              "5 Henyey-Greenstein)",
+              type_value);
+        type = PHASE_ISOTROPIC;
+    }
+    m->phase = (PhaseType)type;
+    expect(p, TK_COMMA, "the scattering type");
+    m->scattering = parse_rgb(p);
+    for (;;) {
+        Token *k = next(p);
+        Token kt = *k;
+        if (k->kind == TK_RBRACE)
+            break;
+        if (k->kind == TK_KEYWORD && k->kw == KW_ECCENTRICITY) {
+            if (m->phase != PHASE_HENYEY_GREENSTEIN)
+                perr(p, &kt, "'eccentricity' is only allowed with scattering type 5");
+            double g = parse_float(p);
+            if (!(g > -1.0 && g < 1.0))
+                perr(p, &kt, "eccentricity must lie strictly between -1 and 1, found %.6g", g);
+            m->eccentricity = g;
+        } else if (k->kind == TK_KEYWORD && k->kw == KW_EXTINCTION) {
+            m->extinction = parse_float(p);
+        } else {
+            unclosed(p, &open, "scattering");
+        }
+    }
+}
+
+static void check_non_negative(Parser *p, const Token *at, const char *what, Rgb c)
+{
+    if (c.r < 0 || c.g < 0 || c.b < 0)
+        perr(p, at, "%s must not be negative", what);
+}
+
+/* media -> 'media' '{' [MEDIA_ID] {'absorption' colour | 'emission' colour | scattering
+ *          | density | sampling | transform} '}'
+ * sampling -> 'method' int | 'intervals' int | 'samples' int [',' int] | 'confidence' float
+ *           | 'variance' float | 'ratio' float | 'jitter' float | 'aa_level' int
+ *           | 'aa_threshold' float | 'majorant' float */
+void parse_media(Parser *p, Media *m)
+{
+    Token open = open_block(p, "media");
+    enter_level(p);
+    media_init(m);
+    Symbol *s = ident_of_kind(p, SYM_MEDIA);
+    if (s)
+        *m = *copy_media_array(p, s->u.media, 1);
+    List dens = {.size = sizeof(Density)};
+    for (int i = 0; i < m->n_density; i++)
+        *(Density *)list_push(p, &dens, &open) = m->density[i];
+    MediaSampling *ms = &m->sampling;
+    for (;;) {
+        Affine t, ti;
+        Token *k = next(p);
+        Token kt = *k;
+        if (k->kind == TK_RBRACE)
+            break;
+        if (k->kind == TK_KEYWORD) {
+            switch (k->kw) {
+            case KW_ABSORPTION:
+                m->absorption = parse_rgb(p);
+                check_non_negative(p, &kt, "absorption", m->absorption);
+                continue;
+            case KW_EMISSION:
+                m->emission = parse_rgb(p);
+                continue;
+            case KW_SCATTERING:
+                parse_scattering(p, m);
+                check_non_negative(p, &kt, "scattering", m->scattering);
+                continue;
+            case KW_DENSITY:
+                parse_density(p, list_push(p, &dens, &kt));
+                continue;
+            case KW_METHOD:
+                ms->method = parse_int(p, "method");
+                if (ms->method < 1 || ms->method > 3)
+                    perr(p, &kt, "method must be 1, 2 or 3");
+                ms->given |= SAMPLING_METHOD;
+                continue;
+            case KW_INTERVALS:
+                ms->intervals = parse_int(p, "intervals");
+                if (ms->intervals < 1)
+                    perr(p, &kt, "intervals must be at least 1");
+                ms->given |= SAMPLING_INTERVALS;
+                continue;
+            case KW_SAMPLES:
+                ms->samples_min = ms->samples_max = parse_int(p, "samples");
+                if (accept(p, TK_COMMA))
+                    ms->samples_max = parse_int(p, "samples");
+                if (ms->samples_min < 1 || ms->samples_max < ms->samples_min)
+                    perr(p, &kt, "samples must be at least 1 (and max at least min)");
+                ms->given |= SAMPLING_SAMPLES;
+                continue;
+            case KW_CONFIDENCE:
+                ms->confidence = parse_float(p);
+                ms->given |= SAMPLING_CONFIDENCE;
+                continue;
+            case KW_VARIANCE:
+                ms->variance = parse_float(p);
+                ms->given |= SAMPLING_VARIANCE;
+                continue;
+            case KW_RATIO:
+                ms->ratio = parse_float(p);
+                ms->given |= SAMPLING_RATIO;
+                continue;
+            case KW_JITTER:
+                ms->jitter = parse_float(p);
+                ms->given |= SAMPLING_JITTER;
+                continue;
+            case KW_AA_LEVEL:
+                ms->aa_level = parse_int(p, "aa_level");
+                ms->given |= SAMPLING_AA_LEVEL;
+                continue;
+            case KW_AA_THRESHOLD:
+                ms->aa_threshold = parse_float(p);
+                ms->given |= SAMPLING_AA_THRESHOLD;
+                continue;
+            case KW_MAJORANT: /* nullray's own: write it inside #ifdef (nullray) */
+                m->majorant = parse_float(p);
+                if (!(m->majorant > 0))
+                    perr(p, &kt, "majorant must be positive");
+                continue;
+            default:
+                break;
+            }
+        }
+        unget(p);
+        if (parse_transform(p, &t, &ti)) { /* moves the densities given so far */
+            for (int i = 0; i < dens.n; i++)
+                xform_apply(&((Density *)dens.items)[i].xform, &t, &ti);
+            continue;
+        }
+        next(p);
+        unclosed(p, &open, "media");
+    }
+    m->n_density = dens.n;
+    m->density = list_keep(p, &dens);
+    leave_level(p);
+}
+
+/* interior -> 'interior' '{' [INTERIOR_ID] {media | 'ior' float} '}' */
+void parse_interior(Parser *p, Interior *in)
+{
+    Token open = open_block(p, "interior");
+    enter_level(p);
+    Symbol *s = ident_of_kind(p, SYM_INTERIOR);
+    /* a second interior adds to the first, as in POV-Ray; an identifier replaces it */
+    List media = {.size = sizeof(Media)};
+    const Interior *from = s ? s->u.interior : in;
+    in->ior = from->ior;
+    if (from->n_media) {
+        Media *copy = copy_media_array(p, from->media, from->n_media);
+        for (int i = 0; i < from->n_media; i++)
+            *(Media *)list_push(p, &media, &open) = copy[i];
+    }
+    for (;;) {
+        Token *k = next(p);
+        Token kt = *k;
+        if (k->kind == TK_RBRACE)
+            break;
+        if (k->kind == TK_KEYWORD && k->kw == KW_MEDIA)
+            parse_media(p, list_push(p, &media, &kt));
+        else if (k->kind == TK_KEYWORD && k->kw == KW_IOR) {
+            in->ior = parse_float(p);
+            if (in->ior <= 0)
+                perr(p, &kt, "ior must be positive");
+        } else
+            unclosed(p, &open, "interior");
+    }
+    in->n_media = media.n;
+    in->media = list_keep(p, &media);
+    leave_level(p);
+}
+
+/* fog -> 'fog' '{' {'fog_type' int | 'distance' float | colour} '}' */
+/* POV-Ray's constant fog blends towards its colour as 1 - exp(-d / distance): exactly an
+ * atmosphere that absorbs 1/distance and emits colour/distance, which is what it becomes. */
+void parse_fog(Parser *p, Media *m)
+{
+    Token open = open_block(p, "fog");
+    media_init(m);
+    double distance = 0;
+    Rgb colour = {0, 0, 0};
+    for (;;) {
+        Token *k = next(p);
+        Token kt = *k;
+        if (k->kind == TK_RBRACE)
+            break;
+        if (k->kind == TK_KEYWORD && k->kw == KW_FOG_TYPE) {
+            Token vt = *peek(p);
+            int type = parse_int(p, "fog_type");
+            if (type != 1)
+                perr(p, &vt, "fog_type %d is not supported by nullray (only constant fog, 1)",
+                     type);
+        } else if (k->kind == TK_KEYWORD && k->kw == KW_DISTANCE) {
+            distance = parse_float(p);
+            if (!(distance > 0))
+                perr(p, &kt, "fog distance must be positive");
+        } else if (starts_expression(p, k)) {
+            unget(p);
+            colour = parse_rgb(p);
+        } else {
+            unclosed(p, &open, "fog");
+        }
+    }
+    if (!(distance > 0))
+        perr(p, &open, "fog needs a distance");
+    m->absorption = (Rgb){1 / distance, 1 / distance, 1 / distance};
+    m->emission = (Rgb){colour.r / distance, colour.g / distance, colour.b / distance};
+}

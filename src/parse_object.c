@@ -1,0 +1,373 @@
+/* parse_object.c: transforms and objects (sphere, box, plane, cylinder, union, object {}),
+ * with the modifiers every object takes. Never renders; never allocates image memory. */
+#include "config.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "parse_int.h"
+/* ---- transforms ---- */
+
+void xform_identity(Xform *x)
+{
+    x->fwd = x->inv = affine_identity();
+}
+
+void xform_apply(Xform *x, const Affine *t, const Affine *t_inv)
+{
+    x->fwd = affine_mul(t, &x->fwd);
+    x->inv = affine_mul(&x->inv, t_inv);
+}
+
+static Affine rotation_axis(int axis, double degrees)
+{
+    double r = degrees * (M_PI / 180.0), c = cos(r), s = sin(r);
+    Affine a = affine_identity();
+    int i = (axis + 1) % 3, j = (axis + 2) % 3;
+    a.m[i][i] = c;
+    a.m[i][j] = -s;
+    a.m[j][i] = s;
+    a.m[j][j] = c;
+    return a;
+}
+
+/* transform -> 'translate' vector | 'rotate' vector | 'scale' vector
+ *            | 'matrix' '<' float {',' float} '>'   (12 floats, POV-Ray's row order) */
+/* Returns false (and leaves the token) when the current token starts no transform. */
+bool parse_transform(Parser *p, Affine *t, Affine *t_inv)
+{
+    Token *k = next(p);
+    if (k->kind != TK_KEYWORD ||
+        (k->kw != KW_TRANSLATE && k->kw != KW_ROTATE && k->kw != KW_SCALE && k->kw != KW_MATRIX)) {
+        unget(p);
+        return false;
+    }
+    Token at = *k;
+    *t = *t_inv = affine_identity();
+    switch (at.kw) {
+    case KW_TRANSLATE: {
+        Vec3 v = parse_vector(p);
+        t->m[0][3] = v.x, t->m[1][3] = v.y, t->m[2][3] = v.z;
+        t_inv->m[0][3] = -v.x, t_inv->m[1][3] = -v.y, t_inv->m[2][3] = -v.z;
+    } break;
+    case KW_ROTATE: {
+        Vec3 v = parse_vector(p); /* about x, then y, then z */
+        Affine rx = rotation_axis(0, v.x), ry = rotation_axis(1, v.y), rz = rotation_axis(2, v.z);
+        Affine ryx = affine_mul(&ry, &rx);
+        *t = affine_mul(&rz, &ryx);
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < 3; j++)
+                t_inv->m[i][j] = t->m[j][i];
+    } break;
+    case KW_SCALE: {
+        Token vt = *peek(p);
+        Vec3 v = parse_vector(p);
+        double *c[3] = {&v.x, &v.y, &v.z};
+        for (int i = 0; i < 3; i++) {
+            if (*c[i] == 0.0) {
+                pwarn(p, &vt, "scale %c by 0 changed to 1 (as POV-Ray does)", "xyz"[i]);
+                *c[i] = 1.0;
+            }
+            t->m[i][i] = *c[i];
+            t_inv->m[i][i] = 1.0 / *c[i];
+        }
+    } break;
+    default: { /* KW_MATRIX */
+        Token open = expect(p, TK_LT, "'matrix'");
+        double m[12];
+        bool saved = p->no_gt;
+        p->no_gt = true;
+        for (int i = 0; i < 12; i++) {
+            if (i > 0) {
+                Token *c = next(p);
+                if (c->kind != TK_COMMA)
+                    perr(p, c, "'matrix' needs 12 numbers, found %d then %s", i, describe(p, c));
+            }
+            m[i] = parse_float(p);
+        }
+        p->no_gt = saved;
+        Token *c = next(p);
+        if (c->kind != TK_GT)
+            perr(p, c, "'>' expected (to close '<' at line %d), found %s", open.line,
+                 describe(p, c));
+        /* POV-Ray multiplies row vectors: p' = (x y z 1) * M, rows m0..m3 */
+        for (int i = 0; i < 3; i++) {
+            for (int j = 0; j < 3; j++)
+                t->m[i][j] = m[j * 3 + i];
+            t->m[i][3] = m[9 + i];
+        }
+        if (!affine_inverse(t, t_inv))
+            perr(p, &at, "the matrix is singular (it cannot be inverted)");
+    } break;
+    }
+    return true;
+}
+
+/* ---- objects ---- */
+
+static void object_init(Object *o, ObjectKind kind)
+{
+    memset(o, 0, sizeof *o);
+    o->kind = kind;
+    xform_identity(&o->xform);
+    o->interior.ior = 1.0;
+}
+
+/* A deep copy in the scene's arena, so that modifying an instance leaves the declared
+ * original alone. */
+static void copy_object(Parser *p, Object *dst, const Object *src)
+{
+    *dst = *src;
+    if (src->has_interior && src->interior.n_media)
+        dst->interior.media = copy_media_array(p, src->interior.media, src->interior.n_media);
+    if (src->n_children) {
+        dst->children = keep_alloc(p, (size_t)src->n_children * sizeof *dst->children);
+        for (int i = 0; i < src->n_children; i++)
+            copy_object(p, &dst->children[i], &src->children[i]);
+    }
+}
+
+static void transform_object(Object *o, const Affine *t, const Affine *ti)
+{
+    xform_apply(&o->xform, t, ti);
+    if (o->has_texture)
+        xform_apply(&o->texture.pigment.xform, t, ti);
+    if (o->has_interior)
+        for (int i = 0; i < o->interior.n_media; i++)
+            for (int j = 0; j < o->interior.media[i].n_density; j++)
+                xform_apply(&o->interior.media[i].density[j].xform, t, ti);
+    for (int i = 0; i < o->n_children; i++)
+        transform_object(&o->children[i], t, ti);
+}
+
+/* CSG members without a texture of their own wear the union's (POV-Ray's rule). */
+void fill_texture(Object *o, const Texture *tex)
+{
+    if (!o->has_texture) {
+        o->has_texture = true;
+        o->texture = *tex;
+    }
+    for (int i = 0; i < o->n_children; i++)
+        fill_texture(&o->children[i], &o->texture);
+}
+
+/* CSG members that do not say hollow themselves follow the nearest union that does. Done
+ * once on the finished top-level object, so `object { U hollow }` reaches U's members. */
+void inherit_hollow(Object *o, bool given, bool hollow)
+{
+    if (o->hollow_set) {
+        given = true;
+        hollow = o->hollow;
+    } else if (given) {
+        o->hollow = hollow;
+    }
+    for (int i = 0; i < o->n_children; i++)
+        inherit_hollow(&o->children[i], given, hollow);
+}
+
+static void ensure_texture(Parser *p, Object *o)
+{
+    if (!o->has_texture) {
+        o->has_texture = true;
+        o->texture = p->default_texture;
+    }
+}
+
+/* object_mods -> {pigment | finish | texture | interior | 'hollow' [bool] | 'no_shadow'
+ *                | 'open' | transform} '}' */
+static void parse_object_mods(Parser *p, Object *o, const Token *open, const char *what)
+{
+    for (;;) {
+        Affine t, ti;
+        Token *k = next(p);
+        Token kt = *k;
+        if (k->kind == TK_RBRACE)
+            break;
+        if (k->kind == TK_KEYWORD) {
+            switch (k->kw) {
+            case KW_PIGMENT:
+                ensure_texture(p, o);
+                parse_pigment(p, &o->texture.pigment);
+                continue;
+            case KW_FINISH:
+                ensure_texture(p, o);
+                parse_finish(p, &o->texture.finish);
+                continue;
+            case KW_TEXTURE:
+                ensure_texture(p, o);
+                parse_texture(p, &o->texture);
+                continue;
+            case KW_INTERIOR:
+                o->has_interior = true;
+                parse_interior(p, &o->interior);
+                continue;
+            case KW_HOLLOW:
+                o->hollow = parse_bool_opt(p);
+                o->hollow_set = true;
+                continue;
+            case KW_NO_SHADOW:
+                o->no_shadow = true;
+                continue;
+            case KW_OPEN:
+                if (o->kind != OBJECT_CYLINDER)
+                    perr(p, &kt, "'open' applies to cylinders only, not to a %s", what);
+                o->shape.cylinder.open = true;
+                continue;
+            default:
+                break;
+            }
+        }
+        unget(p);
+        if (parse_transform(p, &t, &ti)) {
+            transform_object(o, &t, &ti);
+            continue;
+        }
+        next(p);
+        if (kt.kind == TK_KEYWORD && kt.kw == KW_LIGHT_SOURCE)
+            perr(p, &kt, "a light_source inside an object is not supported by nullray");
+        unclosed(p, open, what);
+    }
+}
+
+bool parse_object(Parser *p, Object *o);
+
+static double positive(Parser *p, const char *what)
+{
+    Token at = *peek(p);
+    double v = parse_float(p);
+    if (!(v > 0))
+        perr(p, &at, "%s must be positive, found %.6g", what, v);
+    return v;
+}
+
+/* sphere -> 'sphere' '{' vector ',' float object_mods */
+static void parse_sphere(Parser *p, Object *o, const Token *open)
+{
+    object_init(o, OBJECT_SPHERE);
+    o->shape.sphere.center = parse_vector(p);
+    expect(p, TK_COMMA, "the sphere's centre");
+    o->shape.sphere.radius = positive(p, "the sphere's radius");
+    parse_object_mods(p, o, open, "sphere");
+}
+
+/* box -> 'box' '{' vector ',' vector object_mods */
+static void parse_box(Parser *p, Object *o, const Token *open)
+{
+    object_init(o, OBJECT_BOX);
+    Vec3 a = parse_vector(p);
+    expect(p, TK_COMMA, "the box's first corner");
+    Vec3 b = parse_vector(p);
+    o->shape.box.lo = v3(fmin(a.x, b.x), fmin(a.y, b.y), fmin(a.z, b.z));
+    o->shape.box.hi = v3(fmax(a.x, b.x), fmax(a.y, b.y), fmax(a.z, b.z));
+    parse_object_mods(p, o, open, "box");
+}
+
+/* plane -> 'plane' '{' vector ',' float object_mods */
+static void parse_plane(Parser *p, Object *o, const Token *open)
+{
+    object_init(o, OBJECT_PLANE);
+    Token nt = *peek(p);
+    Vec3 n = parse_vector(p);
+    expect(p, TK_COMMA, "the plane's normal");
+    double d = parse_float(p);
+    double len = v3_length(n);
+    if (!(len > 1e-12))
+        perr(p, &nt, "the plane's normal must not be zero");
+    o->shape.plane.normal = v3_scale(n, 1.0 / len);
+    o->shape.plane.offset = d; /* along the unit normal, as POV-Ray 3.7 places it */
+    parse_object_mods(p, o, open, "plane");
+}
+
+/* cylinder -> 'cylinder' '{' vector ',' vector ',' float ['open'] object_mods */
+static void parse_cylinder(Parser *p, Object *o, const Token *open)
+{
+    object_init(o, OBJECT_CYLINDER);
+    Token bt = *peek(p);
+    o->shape.cylinder.base = parse_vector(p);
+    expect(p, TK_COMMA, "the cylinder's base point");
+    o->shape.cylinder.cap = parse_vector(p);
+    expect(p, TK_COMMA, "the cylinder's cap point");
+    o->shape.cylinder.radius = positive(p, "the cylinder's radius");
+    if (v3_length(v3_sub(o->shape.cylinder.cap, o->shape.cylinder.base)) < 1e-12)
+        perr(p, &bt, "the cylinder's base and cap points are the same");
+    parse_object_mods(p, o, open, "cylinder");
+}
+
+/* union -> 'union' '{' {object} object_mods */
+static void parse_union(Parser *p, Object *o, const Token *open)
+{
+    object_init(o, OBJECT_UNION);
+    List kids = {.size = sizeof(Object)};
+    for (;;) {
+        Token at = *peek(p);
+        Object child;
+        next(p);
+        if (!parse_object(p, &child)) {
+            unget(p);
+            break;
+        }
+        *(Object *)list_push(p, &kids, &at) = child;
+    }
+    if (kids.n == 0)
+        pwarn(p, open, "empty union");
+    o->n_children = kids.n;
+    o->children = list_keep(p, &kids);
+    parse_object_mods(p, o, open, "union");
+}
+
+/* object -> sphere | box | plane | cylinder | union
+ *         | 'object' '{' (OBJECT_ID | object) object_mods */
+/* Called with the first token current; false if it starts no object. */
+bool parse_object(Parser *p, Object *o)
+{
+    Token k = p->tok;
+    if (k.kind != TK_KEYWORD)
+        return false;
+    switch (k.kw) {
+    case KW_SPHERE:
+    case KW_BOX:
+    case KW_PLANE:
+    case KW_CYLINDER:
+    case KW_UNION:
+    case KW_OBJECT:
+        break;
+    default:
+        return false;
+    }
+    enter_level(p);
+    Token open = open_block(p, lex_keyword_name(k.kw));
+    switch (k.kw) {
+    case KW_SPHERE:
+        parse_sphere(p, o, &open);
+        break;
+    case KW_BOX:
+        parse_box(p, o, &open);
+        break;
+    case KW_PLANE:
+        parse_plane(p, o, &open);
+        break;
+    case KW_CYLINDER:
+        parse_cylinder(p, o, &open);
+        break;
+    case KW_UNION:
+        parse_union(p, o, &open);
+        break;
+    default: {
+        Token *t = next(p);
+        Token tt = *t;
+        Symbol *s = lookup(p, t);
+        if (s && s->kind == SYM_OBJECT) {
+            copy_object(p, o, s->u.object);
+        } else if (!parse_object(p, o)) {
+            if (tt.kind == TK_IDENT && !s)
+                perr(p, &tt, "unknown identifier '%s'", token_text(p, &tt));
+            perr(p, &tt, "object identifier or object expected after 'object {', found %s",
+                 describe(p, &tt));
+        }
+        parse_object_mods(p, o, &open, "object");
+    } break;
+    }
+    leave_level(p);
+    return true;
+}

@@ -23,6 +23,8 @@ NR_CORE_SOURCES = \
 	src/lex.c \
 	src/parse.c \
 	src/parse_directive.c \
+	src/parse_builtin.c \
+	src/parse_datafile.c \
 	src/parse_expr.c \
 	src/parse_object.c \
 	src/parse_texture.c \
@@ -129,6 +131,7 @@ NR_SH_TESTS = \
 	tests/scenes.sh \
 	tests/dump.sh \
 	tests/grammar.sh \
+	tests/language.sh \
 	tests/render.sh \
 	tests/povray.sh \
 	tests/no-povray.sh
@@ -179,6 +182,7 @@ EXTRA_DIST = \
 	tests/bad_input.txt \
 	tests/golden \
 	$(srcdir)/tests/povray/*.nsc \
+	tests/language \
 	doc/povray-differences.md \
 	bench/homogeneous_cloud.nsc \
 	bench/homogeneous_cloud.sh \

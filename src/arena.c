@@ -73,3 +73,20 @@ void arena_free(Arena *a)
     a->head = NULL;
     a->used = 0;
 }
+
+ArenaMark arena_mark(const Arena *a)
+{
+    return (ArenaMark){a->head, a->head ? a->head->off : 0, a->used};
+}
+
+void arena_release(Arena *a, ArenaMark m)
+{
+    while (a->head && a->head != m.head) {
+        ArenaBlock *b = a->head;
+        a->head = b->next;
+        free(b);
+    }
+    if (a->head)
+        a->head->off = m.off;
+    a->used = m.used;
+}

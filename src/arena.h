@@ -23,4 +23,14 @@ char *arena_strndup(Arena *a, const char *s, size_t n);
 void *arena_memdup(Arena *a, const void *p, size_t size);
 void arena_free(Arena *a);
 
+/* Scratch use: everything allocated after a mark is given back by releasing it (marks nest
+ * last in, first out). A big block allocated meanwhile may stay until arena_free. */
+typedef struct ArenaMark {
+    ArenaBlock *head;
+    size_t off, used;
+} ArenaMark;
+
+ArenaMark arena_mark(const Arena *a);
+void arena_release(Arena *a, ArenaMark m);
+
 #endif

@@ -38,21 +38,15 @@ static const char *const pov_only_words[] = {
     "anisotropy",
     "aoi",
     "aperture",
-    "append",
     "arc_angle",
     "area_illumination",
     "area_light",
-    "array",
-    "asc",
     "ascii",
     "autostop",
     "average",
     "b_spline",
     "bezier_spline",
     "bicubic_patch",
-    "bitwise_and",
-    "bitwise_or",
-    "bitwise_xor",
     "black_hole",
     "blend_gamma",
     "blend_mode",
@@ -70,16 +64,11 @@ static const char *const pov_only_words[] = {
     "caustics",
     "cells",
     "charset",
-    "chr",
     "circular",
     "clipped_by",
-    "clock",
-    "clock_delta",
-    "clock_on",
     "collect",
     "component",
     "composite",
-    "concat",
     "cone",
     "conic_sweep",
     "conserve_energy",
@@ -95,13 +84,9 @@ static const char *const pov_only_words[] = {
     "cubic_spline",
     "cubic_wave",
     "cutaway_textures",
-    "datetime",
-    "defined",
     "dents",
     "deprecated",
     "difference",
-    "dimension_size",
-    "dimensions",
     "disc",
     "dispersion",
     "dispersion_samples",
@@ -119,19 +104,13 @@ static const char *const pov_only_words[] = {
     "fade_color",
     "fade_colour",
     "falloff_angle",
-    "fclose",
-    "file_exists",
-    "final_clock",
-    "final_frame",
     "fisheye",
     "flatness",
     "flip",
     "focal_point",
     "fog_alt",
     "fog_offset",
-    "fopen",
     "form",
-    "frame_number",
     "frequency",
     "fresnel",
     "gamma",
@@ -151,9 +130,6 @@ static const char *const pov_only_words[] = {
     "image_map",
     "image_pattern",
     "importance",
-    "initial_clock",
-    "initial_frame",
-    "input_file_name",
     "inside",
     "inside_vector",
     "interior_texture",
@@ -209,7 +185,6 @@ static const char *const pov_only_words[] = {
     "normal_indices",
     "normal_map",
     "normal_vectors",
-    "now",
     "number_of_sides",
     "number_of_tiles",
     "number_of_waves",
@@ -258,26 +233,17 @@ static const char *const pov_only_words[] = {
     "radiosity",
     "rainbow",
     "ramp_wave",
-    "rand",
-    "read",
     "reciprocal",
     "recursion_limit",
     "reflection",
     "reflection_exponent",
     "refraction",
-    "render",
     "repeat",
     "ripples",
     "roughness",
     "save_file",
     "scallop_wave",
-    "seed",
     "sine_wave",
-    "sint16be",
-    "sint16le",
-    "sint32be",
-    "sint32le",
-    "sint8",
     "size",
     "sky_sphere",
     "slice",
@@ -300,16 +266,9 @@ static const char *const pov_only_words[] = {
     "srgbf",
     "srgbft",
     "srgbt",
-    "statistics",
     "steps",
-    "str",
-    "strcmp",
     "strength",
-    "strlen",
-    "strlwr",
-    "strupr",
     "sturm",
-    "substr",
     "subsurface",
     "sum",
     "superellipsoid",
@@ -338,9 +297,6 @@ static const char *const pov_only_words[] = {
     "turb_depth",
     "type",
     "u_steps",
-    "uint16be",
-    "uint16le",
-    "uint8",
     "ultra_wide_angle",
     "use_alpha",
     "use_color",
@@ -351,19 +307,13 @@ static const char *const pov_only_words[] = {
     "uv_mapping",
     "uv_vectors",
     "v_steps",
-    "val",
-    "vaxis_rotate",
     "vertex_vectors",
-    "vrotate",
-    "vstr",
-    "vturbulence",
     "warp",
     "water_level",
     "waves",
     "width",
     "wood",
     "wrinkles",
-    "write",
     "xyz",
 };
 
@@ -631,6 +581,55 @@ static Token read_string(Lexer *lx, size_t start, int line, int col)
             case '\'':
                 c = '\'';
                 break;
+            case 'a':
+                c = '\a';
+                break;
+            case 'b':
+                c = '\b';
+                break;
+            case 'f':
+                c = '\f';
+                break;
+            case 'r':
+                c = '\r';
+                break;
+            case 'v':
+                c = '\v';
+                break;
+            case 'u': { /* \uXXXX, kept as UTF-8 */
+                unsigned code = 0;
+                for (int i = 0; i < 4; i++) {
+                    int h = peekc(lx, 0);
+                    int d = h >= '0' && h <= '9'   ? h - '0'
+                            : h >= 'a' && h <= 'f' ? h - 'a' + 10
+                            : h >= 'A' && h <= 'F' ? h - 'A' + 10
+                                                   : -1;
+                    if (d < 0)
+                        return error_token(lx, lx->pos, line, (int)(lx->pos - lx->line_start) + 1,
+                                           "'\\u' needs four hexadecimal digits");
+                    code = code * 16 + (unsigned)d;
+                    lx->pos++;
+                }
+                if (code >= 0x80) {
+                    char u[3];
+                    int k = 0;
+                    if (code >= 0x800) {
+                        u[k++] = (char)(0xE0 | (code >> 12));
+                        u[k++] = (char)(0x80 | ((code >> 6) & 0x3F));
+                    } else {
+                        u[k++] = (char)(0xC0 | (code >> 6));
+                    }
+                    u[k++] = (char)(0x80 | (code & 0x3F));
+                    if (n + (size_t)k + 1 >= sizeof lx->buf)
+                        return error_token(lx, start, line, col, "string longer than %zu bytes",
+                                           sizeof lx->buf - 1);
+                    for (int i = 0; i < k - 1; i++)
+                        lx->buf[n++] = u[i];
+                    c = (unsigned char)u[k - 1];
+                } else {
+                    c = (int)code;
+                }
+            } break;
             default:
                 if (e >= 0x20 && e < 0x7f)
                     return error_token(lx, lx->pos - 2, line,
@@ -665,12 +664,13 @@ static Token read_word(Lexer *lx, size_t start, int line, int col)
     return t;
 }
 
-/* directive -> '#' {blank} word */
+/* directive -> '#' {blank | newline | comment} word   (POV-Ray allows all three) */
 static Token read_directive(Lexer *lx, size_t start, int line, int col)
 {
     lx->pos++;
-    while (peekc(lx, 0) == ' ' || peekc(lx, 0) == '\t')
-        lx->pos++;
+    Token err = skip_space(lx);
+    if (err.kind == TK_ERROR)
+        return err;
     if (!is_ident_start(peekc(lx, 0)))
         return error_token(lx, start, line, col, "'#' must be followed by a directive name");
     size_t word = lx->pos;
@@ -679,6 +679,18 @@ static Token read_directive(Lexer *lx, size_t start, int line, int col)
     Token t = make(lx, TK_DIRECTIVE, start, line, col);
     t.kw = lex_keyword(lx->src->text + word, lx->pos - word);
     return t;
+}
+
+LexMark lex_mark(const Lexer *lx)
+{
+    return (LexMark){lx->pos, lx->line_start, lx->line};
+}
+
+void lex_seek(Lexer *lx, LexMark m)
+{
+    lx->pos = m.pos;
+    lx->line_start = m.line_start;
+    lx->line = m.line;
 }
 
 Token lex_next(Lexer *lx)

@@ -20,6 +20,9 @@
     ROW(ACOSH, "acosh")                                                                            \
     ROW(AMBIENT, "ambient")                                                                        \
     ROW(ANGLE, "angle")                                                                            \
+    ROW(APPEND, "append")                                                                          \
+    ROW(ARRAY, "array")                                                                            \
+    ROW(ASC, "asc")                                                                                \
     ROW(ASIN, "asin")                                                                              \
     ROW(ASINH, "asinh")                                                                            \
     ROW(ASSUMED_GAMMA, "assumed_gamma")                                                            \
@@ -27,6 +30,9 @@
     ROW(ATAN2, "atan2")                                                                            \
     ROW(ATANH, "atanh")                                                                            \
     ROW(BACKGROUND, "background")                                                                  \
+    ROW(BITWISE_AND, "bitwise_and")                                                                \
+    ROW(BITWISE_OR, "bitwise_or")                                                                  \
+    ROW(BITWISE_XOR, "bitwise_xor")                                                                \
     ROW(BLUE, "blue")                                                                              \
     ROW(BOX, "box")                                                                                \
     ROW(BOXED, "boxed")                                                                            \
@@ -37,24 +43,32 @@
     ROW(CASE, "case")                                                                              \
     ROW(CEIL, "ceil")                                                                              \
     ROW(CHECKER, "checker")                                                                        \
+    ROW(CHR, "chr")                                                                                \
+    ROW(CLOCK, "clock")                                                                            \
+    ROW(CLOCK_ON, "clock_on")                                                                      \
     ROW(COLOR, "color")                                                                            \
     ROW(COLOR_MAP, "color_map")                                                                    \
     ROW(COLOUR, "colour")                                                                          \
     ROW(COLOUR_MAP, "colour_map")                                                                  \
+    ROW(CONCAT, "concat")                                                                          \
     ROW(CONFIDENCE, "confidence")                                                                  \
     ROW(COS, "cos")                                                                                \
     ROW(COSH, "cosh")                                                                              \
     ROW(CYLINDER, "cylinder")                                                                      \
     ROW(CYLINDRICAL, "cylindrical")                                                                \
+    ROW(DATETIME, "datetime")                                                                      \
     ROW(DEBUG, "debug")                                                                            \
     ROW(DECLARE, "declare")                                                                        \
     ROW(DEFAULT, "default")                                                                        \
+    ROW(DEFINED, "defined")                                                                        \
     ROW(DEGREES, "degrees")                                                                        \
     ROW(DENSITY, "density")                                                                        \
     ROW(DENSITY_FILE, "density_file")                                                              \
     ROW(DENSITY_MAP, "density_map")                                                                \
     ROW(DF3, "df3")                                                                                \
     ROW(DIFFUSE, "diffuse")                                                                        \
+    ROW(DIMENSION_SIZE, "dimension_size")                                                          \
+    ROW(DIMENSIONS, "dimensions")                                                                  \
     ROW(DIRECTION, "direction")                                                                    \
     ROW(DISTANCE, "distance")                                                                      \
     ROW(DIV, "div")                                                                                \
@@ -70,11 +84,14 @@
     ROW(FADE_POWER, "fade_power")                                                                  \
     ROW(FALLOFF, "falloff")                                                                        \
     ROW(FALSE, "false")                                                                            \
+    ROW(FCLOSE, "fclose")                                                                          \
+    ROW(FILE_EXISTS, "file_exists")                                                                \
     ROW(FILTER, "filter")                                                                          \
     ROW(FINISH, "finish")                                                                          \
     ROW(FLOOR, "floor")                                                                            \
     ROW(FOG, "fog")                                                                                \
     ROW(FOG_TYPE, "fog_type")                                                                      \
+    ROW(FOPEN, "fopen")                                                                            \
     ROW(FOR, "for")                                                                                \
     ROW(FUNCTION, "function")                                                                      \
     ROW(GLOBAL_SETTINGS, "global_settings")                                                        \
@@ -113,6 +130,7 @@
     ROW(MOD, "mod")                                                                                \
     ROW(NO, "no")                                                                                  \
     ROW(NO_SHADOW, "no_shadow")                                                                    \
+    ROW(NOW, "now")                                                                                \
     ROW(OBJECT, "object")                                                                          \
     ROW(OCTAVES, "octaves")                                                                        \
     ROW(OFF, "off")                                                                                \
@@ -129,9 +147,12 @@
     ROW(POW, "pow")                                                                                \
     ROW(RADIANS, "radians")                                                                        \
     ROW(RADIUS, "radius")                                                                          \
+    ROW(RAND, "rand")                                                                              \
     ROW(RANGE, "range")                                                                            \
     ROW(RATIO, "ratio")                                                                            \
+    ROW(READ, "read")                                                                              \
     ROW(RED, "red")                                                                                \
+    ROW(RENDER, "render")                                                                          \
     ROW(RGB, "rgb")                                                                                \
     ROW(RGBF, "rgbf")                                                                              \
     ROW(RGBFT, "rgbft")                                                                            \
@@ -141,16 +162,29 @@
     ROW(SAMPLES, "samples")                                                                        \
     ROW(SCALE, "scale")                                                                            \
     ROW(SCATTERING, "scattering")                                                                  \
+    ROW(SEED, "seed")                                                                              \
     ROW(SELECT, "select")                                                                          \
     ROW(SHADOWLESS, "shadowless")                                                                  \
     ROW(SIN, "sin")                                                                                \
     ROW(SINH, "sinh")                                                                              \
+    ROW(SINT16BE, "sint16be")                                                                      \
+    ROW(SINT16LE, "sint16le")                                                                      \
+    ROW(SINT32BE, "sint32be")                                                                      \
+    ROW(SINT32LE, "sint32le")                                                                      \
+    ROW(SINT8, "sint8")                                                                            \
     ROW(SKY, "sky")                                                                                \
     ROW(SPHERE, "sphere")                                                                          \
     ROW(SPHERICAL, "spherical")                                                                    \
     ROW(SPOTLIGHT, "spotlight")                                                                    \
     ROW(SPOTTED, "spotted")                                                                        \
     ROW(SQRT, "sqrt")                                                                              \
+    ROW(STATISTICS, "statistics")                                                                  \
+    ROW(STR, "str")                                                                                \
+    ROW(STRCMP, "strcmp")                                                                          \
+    ROW(STRLEN, "strlen")                                                                          \
+    ROW(STRLWR, "strlwr")                                                                          \
+    ROW(STRUPR, "strupr")                                                                          \
+    ROW(SUBSTR, "substr")                                                                          \
     ROW(SWITCH, "switch")                                                                          \
     ROW(T, "t")                                                                                    \
     ROW(TAN, "tan")                                                                                \
@@ -162,18 +196,27 @@
     ROW(TRUE, "true")                                                                              \
     ROW(TURBULENCE, "turbulence")                                                                  \
     ROW(U, "u")                                                                                    \
+    ROW(UINT16BE, "uint16be")                                                                      \
+    ROW(UINT16LE, "uint16le")                                                                      \
+    ROW(UINT8, "uint8")                                                                            \
     ROW(UNDEF, "undef")                                                                            \
     ROW(UNION, "union")                                                                            \
     ROW(UP, "up")                                                                                  \
     ROW(V, "v")                                                                                    \
+    ROW(VAL, "val")                                                                                \
     ROW(VARIANCE, "variance")                                                                      \
+    ROW(VAXIS_ROTATE, "vaxis_rotate")                                                              \
     ROW(VCROSS, "vcross")                                                                          \
     ROW(VDOT, "vdot")                                                                              \
     ROW(VERSION, "version")                                                                        \
     ROW(VLENGTH, "vlength")                                                                        \
     ROW(VNORMALIZE, "vnormalize")                                                                  \
+    ROW(VROTATE, "vrotate")                                                                        \
+    ROW(VSTR, "vstr")                                                                              \
+    ROW(VTURBULENCE, "vturbulence")                                                                \
     ROW(WARNING, "warning")                                                                        \
     ROW(WHILE, "while")                                                                            \
+    ROW(WRITE, "write")                                                                            \
     ROW(X, "x")                                                                                    \
     ROW(Y, "y")                                                                                    \
     ROW(YES, "yes")                                                                                \
@@ -243,6 +286,7 @@ typedef struct Token {
     int line, col;     /* 1-based, col counts bytes */
     double num;
     const char *text; /* TK_STRING contents or TK_ERROR message; lives in the lexer's buffer */
+    void *binding;    /* the parser's: an array element an identifier token stands for */
 } Token;
 
 typedef struct Lexer {
@@ -254,6 +298,15 @@ typedef struct Lexer {
 
 void lex_init(Lexer *lx, const Source *src);
 Token lex_next(Lexer *lx);
+
+/* A place in the text to come back to: loops and macros replay their bodies from one. */
+typedef struct LexMark {
+    size_t pos, line_start;
+    int line;
+} LexMark;
+
+LexMark lex_mark(const Lexer *lx);
+void lex_seek(Lexer *lx, LexMark m);
 
 /* Keyword for an identifier spelling, KW_NONE if it is none of ours. */
 Keyword lex_keyword(const char *s, size_t n);

@@ -27,7 +27,7 @@ enum { MAX_FILE_BYTES = 64 << 20, MAX_LIST = 1 << 20, MAX_SCENE_MIB = 1024 };
 
 static noreturn void out_of_memory(Parser *p)
 {
-    if (p->n_files > 0)
+    if (p->n_frames > 0)
         perr(p, &p->tok, "the scene needs more than %d MiB of memory (objects copied too often?)",
              MAX_SCENE_MIB);
     diag_plain(&p->diag, "out of memory");
@@ -83,6 +83,24 @@ void pwarn(Parser *p, const Token *at, const char *fmt, ...)
     va_end(ap);
 }
 
+void feature_warning(Parser *p, const Token *at, const char *feature, const char *fmt, ...)
+{
+    for (const WarnedFeature *w = p->warned; w; w = w->next)
+        if (strcmp(w->name, feature) == 0)
+            return;
+    WarnedFeature *w = tmp_alloc(p, sizeof *w);
+    w->name = feature;
+    w->next = p->warned;
+    p->warned = w;
+    va_list ap;
+    va_start(ap, fmt);
+    diag_vreport(&p->diag, p->opt->strict ? 1 : 0, at->src, at->start, at->line, at->col, fmt,
+                 ap);
+    va_end(ap);
+    if (p->opt->strict)
+        longjmp(p->fail, 1);
+}
+
 const char *describe(Parser *p, const Token *t)
 {
     char buf[160];
@@ -132,6 +150,21 @@ static unsigned hash_span(const char *s, size_t n)
     return h % SCOPE_BUCKETS;
 }
 
+const char *intern(Parser *p, const char *s, size_t n)
+{
+    unsigned h = hash_span(s, n);
+    for (Symbol *sym = p->names->bucket[h]; sym; sym = sym->next)
+        if (strncmp(sym->name, s, n) == 0 && sym->name[n] == '\0')
+            return sym->name;
+    Symbol *sym = tmp_alloc(p, sizeof *sym);
+    char *name = tmp_alloc(p, n + 1);
+    memcpy(name, s, n);
+    sym->name = name;
+    sym->next = p->names->bucket[h];
+    p->names->bucket[h] = sym;
+    return name;
+}
+
 static Symbol *lookup_span(Parser *p, const char *s, size_t n)
 {
     unsigned h = hash_span(s, n);
@@ -142,23 +175,52 @@ static Symbol *lookup_span(Parser *p, const char *s, size_t n)
     return NULL;
 }
 
-Symbol *lookup(Parser *p, const Token *ident)
+Symbol *lookup_name(Parser *p, const char *name)
 {
-    if (ident->kind != TK_IDENT)
-        return NULL;
-    return lookup_span(p, ident->src->text + ident->start, ident->len);
+    return follow_ref(lookup_span(p, name, strlen(name)));
 }
 
-/* The symbol `name` in scope `scope`, new or (when redeclared) reused. */
+Symbol *follow_ref(Symbol *s)
+{
+    while (s && s->kind == SYM_REF)
+        s = s->u.ref;
+    return s;
+}
+
+Symbol *lookup_binding(Parser *p, const Token *ident)
+{
+    if (ident->binding)
+        return ident->binding;
+    if (ident->kind != TK_IDENT)
+        return NULL;
+    return follow_ref(lookup_span(p, ident->src->text + ident->start, ident->len));
+}
+
+Symbol *lookup(Parser *p, const Token *ident)
+{
+    Symbol *s = lookup_binding(p, ident);
+    if (s && s->kind == SYM_UNSET)
+        perr(p, ident, "this element of array '%s' is read before anything was assigned to it",
+             token_text(p, ident));
+    return s;
+}
+
 Symbol *declare(Parser *p, int scope, const char *name)
 {
-    unsigned h = hash_span(name, strlen(name));
+    size_t n = strlen(name);
+    unsigned h = hash_span(name, n);
     Scope *sc = p->scopes[scope];
     for (Symbol *sym = sc->bucket[h]; sym; sym = sym->next)
         if (strcmp(sym->name, name) == 0)
             return sym;
-    Symbol *sym = tmp_alloc(p, sizeof *sym);
-    sym->name = name;
+    Symbol *sym = p->free_symbols;
+    if (sym) {
+        p->free_symbols = sym->next;
+        memset(sym, 0, sizeof *sym);
+    } else {
+        sym = tmp_alloc(p, sizeof *sym);
+    }
+    sym->name = intern(p, name, n);
     sym->next = sc->bucket[h];
     sc->bucket[h] = sym;
     return sym;
@@ -173,6 +235,34 @@ void undeclare(Parser *p, const char *name)
                 *link = (*link)->next;
                 return;
             }
+}
+
+/* Scopes are reused by depth, and a finished macro call's symbols go back to a free list, so
+ * a loop that calls a macro a million times does not grow the parse. */
+static void push_scope(Parser *p)
+{
+    int i = p->n_scopes;
+    Scope *sc = p->scope_pool[i];
+    if (sc)
+        memset(sc, 0, sizeof *sc);
+    else
+        sc = p->scope_pool[i] = tmp_alloc(p, sizeof *sc);
+    p->scopes[p->n_scopes++] = sc;
+}
+
+static void pop_scope(Parser *p, bool recycle)
+{
+    Scope *sc = p->scopes[--p->n_scopes];
+    if (!recycle) {
+        p->scope_pool[p->n_scopes] = NULL; /* symbols may still point into it: keep it */
+        return;
+    }
+    for (int b = 0; b < SCOPE_BUCKETS; b++)
+        for (Symbol *sym = sc->bucket[b], *next; sym; sym = next) {
+            next = sym->next;
+            sym->next = p->free_symbols;
+            p->free_symbols = sym;
+        }
 }
 
 /* ---- sources ---- */
@@ -214,15 +304,40 @@ static const char *dir_of(Parser *p, const char *path)
     return d;
 }
 
-static void push_source(Parser *p, Source *src, const char *real_path)
+Frame *push_frame(Parser *p, FrameKind kind, Source *src)
 {
-    SourceFile *f = &p->files[p->n_files++];
+    if (p->n_frames >= MAX_FRAMES)
+        perr(p, &p->tok, "too many files and macro calls open at once (more than %d)",
+             MAX_FRAMES);
+    Frame *f = &p->frames[p->n_frames++];
     memset(f, 0, sizeof *f);
+    f->kind = kind;
     f->src = src;
-    f->real_path = real_path ? (char *)real_path : NULL;
     f->cond_base = p->n_cond;
     lex_init(&f->lx, src);
-    p->scopes[p->n_scopes++] = tmp_alloc(p, sizeof(Scope));
+    push_scope(p);
+    if (kind == FRAME_FILE)
+        p->n_includes++;
+    else
+        p->n_macro_calls++;
+    return f;
+}
+
+void pop_frame(Parser *p)
+{
+    Frame *f = &p->frames[p->n_frames - 1];
+    pop_scope(p, f->kind == FRAME_MACRO);
+    if (f->kind == FRAME_FILE)
+        p->n_includes--;
+    else
+        p->n_macro_calls--;
+    p->n_frames--;
+}
+
+static void push_source(Parser *p, Source *src, const char *real_path)
+{
+    Frame *f = push_frame(p, FRAME_FILE, src);
+    f->real_path = real_path ? (char *)real_path : NULL;
 }
 
 bool is_file(const char *path)
@@ -254,7 +369,7 @@ const char *find_include(Parser *p, const char *name)
 {
     if (name[0] == '/')
         return exists(name) ? name : NULL;
-    const char *path = join_path(p, p->files[p->n_files - 1].src->dir, name);
+    const char *path = join_path(p, p->frames[p->n_frames - 1].src->dir, name);
     if (exists(path))
         return path;
     for (int i = 0; i < p->opt->n_lib_dirs; i++) {
@@ -267,23 +382,19 @@ const char *find_include(Parser *p, const char *name)
     return exists(path) ? path : NULL;
 }
 
-/* include -> '#include' STRING */
+/* include -> '#include' string */
 void directive_include(Parser *p, const Token *at)
 {
-    Token *t = next(p);
-    Token nt = *t;
-    const char *name = NULL;
-    if (t->kind == TK_STRING) {
-        size_t n = strlen(t->text);
-        char *s = tmp_alloc(p, n + 1);
-        memcpy(s, t->text, n + 1);
-        name = s;
-    } else if (t->kind == TK_IDENT && lookup(p, t) && lookup(p, t)->kind == SYM_STRING) {
-        name = lookup(p, t)->u.str;
-    } else {
-        perr(p, &nt, "file name (a string) expected after '#include', found %s", describe(p, &nt));
-    }
+    Token nt = *peek(p);
+    const char *name = parse_string_expr(p, "'#include'");
     const char *path = find_include(p, name);
+    if (!path && !strchr(name, '.')) { /* POV-Ray tries the name with ".inc" too */
+        size_t n = strlen(name);
+        char *with = tmp_alloc(p, n + 5);
+        memcpy(with, name, n);
+        memcpy(with + n, ".inc", 5);
+        path = find_include(p, with);
+    }
     if (!path)
         perr(p, &nt, "cannot find include file '%s'", name);
     if (!is_file(path))
@@ -295,15 +406,15 @@ void directive_include(Parser *p, const Token *at)
         strcpy(rc, real);
         real_copy = rc;
     }
-    if (p->n_files >= MAX_INCLUDE_DEPTH) {
+    if (p->n_includes >= MAX_INCLUDE_DEPTH) {
         /* A file may include itself behind a guard (#ifndef), so re-entry is allowed; one that
          * never stops shows up here, and is named as the cycle it is. */
-        for (int i = 0; real_copy && i < p->n_files; i++)
-            if (p->files[i].real_path && strcmp(p->files[i].real_path, real_copy) == 0)
+        for (int i = 0; real_copy && i < p->n_frames; i++)
+            if (p->frames[i].real_path && strcmp(p->frames[i].real_path, real_copy) == 0)
                 perr(p, &nt,
                      "include cycle: '%s' includes itself (through %s), more than %d "
                      "files deep",
-                     name, p->files[p->n_files - 1].src->name, MAX_INCLUDE_DEPTH - 1);
+                     name, p->frames[p->n_frames - 1].src->name, MAX_INCLUDE_DEPTH - 1);
         perr(p, at, "too many nested include files (more than %d)", MAX_INCLUDE_DEPTH - 1);
     }
     FILE *f = fopen(path, "rb");
@@ -320,8 +431,9 @@ void directive_include(Parser *p, const Token *at)
     src->dir = dir_of(p, path);
     src->text = text;
     src->len = len;
-    src->includer = p->files[p->n_files - 1].src;
+    src->includer = p->frames[p->n_frames - 1].src;
     src->include_line = at->line;
+    unread_pushback(p); /* what follows the name belongs after the included file */
     push_source(p, src, real_copy);
 }
 
@@ -330,7 +442,7 @@ void directive_include(Parser *p, const Token *at)
 
 void check_conds_closed(Parser *p)
 {
-    SourceFile *f = &p->files[p->n_files - 1];
+    Frame *f = &p->frames[p->n_frames - 1];
     if (p->n_cond > f->cond_base) {
         CondFrame *c = &p->cond[p->n_cond - 1];
         perr(p, &c->at, "'#end' expected (to close '%s' at line %d) before the end of the file",
@@ -338,38 +450,74 @@ void check_conds_closed(Parser *p)
     }
 }
 
-/* The next token after directives. run_directives false leaves a directive unrun, for
- * lookahead: it is given back and runs when next() takes it. */
+/* The #end that closes the macro call being read runs even in lookahead: the body's end is
+ * where its value ends (`#declare A = F();` reads past it for the ';'). */
+static bool ends_macro_call(Parser *p, const Token *t)
+{
+    const Frame *f = &p->frames[p->n_frames - 1];
+    return t->kind == TK_DIRECTIVE && t->kw == KW_END && f->kind == FRAME_MACRO &&
+           p->n_cond == f->cond_base && t->src == f->src && t->start == f->macro->end;
+}
+
+/* The next token after directives, macro calls and array subscripts. run_directives false
+ * leaves a directive unrun, for lookahead: it is given back and runs when next() takes it. */
 static Token *next_token(Parser *p, bool run_directives)
 {
     for (;;) {
+        Token t;
         if (p->n_back > 0) {
-            p->tok = p->back[--p->n_back];
-            if (p->tok.kind == TK_DIRECTIVE && run_directives) {
-                directive(p);
-                continue;
-            }
-            return &p->tok;
-        }
-        SourceFile *f = &p->files[p->n_files - 1];
-        Token t = lex_next(&f->lx);
-        if (t.kind == TK_ERROR)
-            perr(p, &t, "%s", t.text);
-        if (t.kind == TK_EOF) {
-            check_conds_closed(p);
-            if (p->n_files > 1) {
-                p->n_files--;
-                p->n_scopes--;
-                continue;
-            }
+            t = p->back[--p->n_back];
+        } else {
+            Frame *f = &p->frames[p->n_frames - 1];
+            t = lex_next(&f->lx);
+            if (t.kind == TK_ERROR)
+                perr(p, &t, "%s", t.text);
+            if (t.kind == TK_EOF)
+                check_conds_closed(p);
         }
         p->tok = t;
-        if (t.kind == TK_DIRECTIVE && run_directives) {
+        /* An included file ends when next() takes its end, not when lookahead sees it, so an
+         * #include just before it still nests inside it. */
+        if (t.kind == TK_EOF && p->n_frames > 1 && run_directives) {
+            pop_frame(p);
+            continue;
+        }
+        if (t.kind == TK_DIRECTIVE && (run_directives || ends_macro_call(p, &t))) {
             directive(p);
             continue;
         }
+        if (t.kind == TK_IDENT && !t.binding) {
+            Symbol *s = follow_ref(lookup_span(p, t.src->text + t.start, t.len));
+            if (s && s->kind == SYM_MACRO && p->no_macro == 0) {
+                invoke_macro(p, s->u.macro, &t);
+                continue;
+            }
+            if (s && s->kind == SYM_ARRAY)
+                subscript(p, &t, s);
+        }
         return &p->tok;
     }
+}
+
+Token *next_name(Parser *p)
+{
+    p->no_macro++;
+    Token *t = next_token(p, true);
+    p->no_macro--;
+    return t;
+}
+
+void unread_pushback(Parser *p)
+{
+    if (p->n_back == 0)
+        return;
+    Frame *f = &p->frames[p->n_frames - 1];
+    const Token *first = &p->back[p->n_back - 1];
+    for (int i = 0; i < p->n_back; i++)
+        if (p->back[i].src != f->src || p->back[i].start < first->start)
+            perr(p, first, "internal error: tokens read ahead cannot be given back here");
+    lex_seek(&f->lx, (LexMark){first->start, first->start - (size_t)(first->col - 1), first->line});
+    p->n_back = 0;
 }
 
 Token *next(Parser *p)
@@ -592,6 +740,31 @@ static void parse_statements(Parser *p, TopLevel *top)
     }
 }
 
+static void predeclare_float(Parser *p, const char *name, double v)
+{
+    Symbol *s = declare(p, 0, name);
+    s->kind = SYM_VALUE;
+    s->u.val.dim = 1;
+    s->u.val.v[0] = v;
+}
+
+/* POV-Ray's front end declares these before the scene is read (identifiers, not keywords:
+ * a scene may redeclare them); `nullray` lets a scene tell nullray from POV-Ray. */
+static void predeclare(Parser *p, const Source *main_src)
+{
+    const ParseOptions *o = p->opt;
+    predeclare_float(p, "nullray", 1.0);
+    predeclare_float(p, "clock_delta", o->clock_delta);
+    predeclare_float(p, "initial_clock", o->initial_clock);
+    predeclare_float(p, "final_clock", o->final_clock);
+    predeclare_float(p, "initial_frame", o->initial_frame);
+    predeclare_float(p, "final_frame", o->final_frame);
+    predeclare_float(p, "frame_number", o->frame_number);
+    Symbol *in = declare(p, 0, "input_file_name");
+    in->kind = SYM_STRING;
+    in->u.str = main_src->name ? main_src->name : "";
+}
+
 /* Everything after setup, so that parse_source keeps no locals live across setjmp. */
 static void parse_all(Parser *p, const Source *src)
 {
@@ -604,13 +777,10 @@ static void parse_all(Parser *p, const Source *src)
         if (realpath(main_src->name, real)) {
             char *rc = tmp_alloc(p, strlen(real) + 1);
             strcpy(rc, real);
-            p->files[0].real_path = rc;
+            p->frames[0].real_path = rc;
         }
     }
-    Symbol *nr = declare(p, 0, "nullray");
-    nr->kind = SYM_VALUE;
-    nr->u.val.dim = 1;
-    nr->u.val.v[0] = 1.0;
+    predeclare(p, main_src);
 
     TopLevel top = {.objects = {.size = sizeof(Object)},
                     .lights = {.size = sizeof(Light)},
@@ -650,13 +820,20 @@ static Scene *parse_source(const Source *src, const ParseOptions *opt)
      * the memory so such a scene gets a message, not the machine's whole memory */
     p->scene->arena.limit = (size_t)MAX_SCENE_MIB << 20;
     p->tmp.limit = (size_t)MAX_SCENE_MIB << 20;
+    p->nodes.limit = (size_t)MAX_SCENE_MIB << 20;
+    p->max_loop_iterations =
+        opt->max_loop_iterations > 0 ? opt->max_loop_iterations : DEFAULT_MAX_LOOP_ITERATIONS;
     Scene *result = NULL;
     if (setjmp(p->fail) == 0) {
+        p->names = tmp_alloc(p, sizeof *p->names);
         parse_all(p, src);
         result = p->scene;
     } else {
         scene_free(p->scene);
     }
+    close_data_files(p, result != NULL);
+    free(p->rand_streams);
+    arena_free(&p->nodes);
     arena_free(&p->tmp);
     free(p);
     return result;

@@ -22,6 +22,13 @@ typedef struct ParseOptions {
     int n_lib_dirs;
     const char *pov_include_dir;   /* NULL: PARSE_POV_INCLUDE_DIR */
     int image_width, image_height; /* for image_width / image_height; 0 = 320 x 240 */
+    int strict;                    /* a feature nullray does not render is an error */
+    long max_loop_iterations;      /* #while/#for iterations in all; 0 = the default, 10^7 */
+    /* POV-Ray's animation values: clock, clock_delta, frame_number, initial_/final_clock and
+     * _frame; clock_on is 1 when an animation or a clock was asked for. */
+    int clock_on;
+    double clock, clock_delta, initial_clock, final_clock;
+    int frame_number, initial_frame, final_frame;
 } ParseOptions;
 
 /* path "-" reads standard input. */

@@ -1,9 +1,13 @@
 /* parse_directive.c: the directives that run inside the token stream (POV-Ray runs them in
- * its tokenizer): conditionals, #declare and #local with every kind of value, #default,
- * #version, #debug, #warning, #error, #undef, #macro.
+ * its tokenizer): conditionals, loops (#while, #for), #switch, macros (definition and call),
+ * #declare and #local with every kind of value, arrays, #undef, #default, #version, #debug,
+ * #warning, #error.
  *
- * next() (parse.c) calls directive() whenever it meets '#'; the rules above never see a
- * directive. Never renders; never allocates image memory. */
+ * next() (parse.c) calls directive() whenever it meets '#', invoke_macro() when it meets a
+ * macro's name and subscript() when it meets an array's; the rules above never see any of
+ * them. Loops and macros replay their text: a loop seeks its frame's lexer back to a LexMark,
+ * a call pushes a frame that reads the macro's body where it was defined. Never renders;
+ * never allocates image memory. */
 #include "config.h"
 
 #include <math.h>
@@ -11,42 +15,59 @@
 #include <string.h>
 
 #include "parse_int.h"
-/* ---- directives ---- */
+
+/* ---- skipping text ---- */
+
+static bool opens_block(Keyword kw)
+{
+    return kw == KW_IF || kw == KW_IFDEF || kw == KW_IFNDEF || kw == KW_SWITCH || kw == KW_WHILE ||
+           kw == KW_FOR || kw == KW_MACRO;
+}
+
+/* A raw token of skipped text: comments and strings are still recognised, so that an #end
+ * inside them does not count; other mistakes there are POV-Ray's to ignore, not ours. */
+static Token skipped_token(Parser *p, const Token *opener)
+{
+    Frame *f = &p->frames[p->n_frames - 1];
+    for (;;) {
+        Token t = lex_next(&f->lx);
+        if (t.kind == TK_ERROR && strncmp(t.text, "unterminated", 12) == 0)
+            perr(p, &t, "%s", t.text);
+        if (t.kind == TK_EOF)
+            perr(p, opener, "'#end' expected (to close '%s' at line %d) before the end of the %s",
+                 token_text(p, opener), opener->line,
+                 f->kind == FRAME_MACRO ? "macro's body" : "file");
+        if (t.kind != TK_ERROR)
+            return t;
+    }
+}
 
 /* Skips a false branch at the raw-token level. Returns the directive that ended it
- * (KW_ELSE, KW_ELSEIF or KW_END); with stop_at_else false only #end ends it. */
+ * (KW_ELSE, KW_ELSEIF or KW_END), which is left in p->tok; with stop_at_else false only
+ * #end ends it. */
 static Keyword skip_branch(Parser *p, const Token *opener, bool stop_at_else,
                            const Token *else_seen)
 {
-    SourceFile *f = &p->files[p->n_files - 1];
+    unread_pushback(p);
     int depth = 0;
     Token first_else;
     for (;;) {
-        Token t = lex_next(&f->lx);
-        if (t.kind == TK_ERROR)
-            perr(p, &t, "%s", t.text);
-        if (t.kind == TK_EOF)
-            perr(p, opener, "'#end' expected (to close '%s' at line %d) before the end of the file",
-                 token_text(p, opener), opener->line);
+        Token t = skipped_token(p, opener);
         if (t.kind != TK_DIRECTIVE)
             continue;
-        switch (t.kw) {
-        case KW_IF:
-        case KW_IFDEF:
-        case KW_IFNDEF:
-        case KW_SWITCH:
-        case KW_WHILE:
-        case KW_FOR:
-        case KW_MACRO:
+        if (opens_block(t.kw)) {
             depth++;
-            break;
-        case KW_END:
-            if (depth-- == 0)
+            continue;
+        }
+        if (t.kw == KW_END) {
+            if (depth-- == 0) {
+                p->tok = t;
                 return KW_END;
-            break;
-        case KW_ELSE:
-        case KW_ELSEIF:
-            if (depth == 0 && else_seen)
+            }
+            continue;
+        }
+        if (t.kw == KW_ELSE || t.kw == KW_ELSEIF) {
+            if (depth == 0 && else_seen && opener->kw != KW_SWITCH)
                 perr(p, &t, "'%s' after the '#else' at line %d", token_text(p, &t),
                      else_seen->line);
             if (depth == 0 && !stop_at_else && t.kw == KW_ELSE) {
@@ -57,24 +78,32 @@ static Keyword skip_branch(Parser *p, const Token *opener, bool stop_at_else,
                 p->tok = t;
                 return t.kw;
             }
-            break;
-        default:
-            break;
         }
     }
 }
 
-static void push_cond(Parser *p, const Token *at)
+static CondFrame *push_cond(Parser *p, const Token *at, CondKind kind)
 {
     if (p->n_cond >= MAX_COND_DEPTH)
-        perr(p, at, "conditionals nested more than %d deep", MAX_COND_DEPTH);
-    p->cond[p->n_cond].at = *at;
-    p->cond[p->n_cond].file = p->n_files - 1;
-    p->n_cond++;
+        perr(p, at, "conditionals, loops and switches nested more than %d deep", MAX_COND_DEPTH);
+    CondFrame *c = &p->cond[p->n_cond++];
+    memset(c, 0, sizeof *c);
+    c->at = *at;
+    c->file = p->n_frames - 1;
+    c->kind = kind;
+    return c;
 }
 
+/* The innermost open conditional of the frame being read, or NULL. */
+static CondFrame *open_cond(Parser *p)
+{
+    return p->n_cond > p->frames[p->n_frames - 1].cond_base ? &p->cond[p->n_cond - 1] : NULL;
+}
+
+/* ---- conditionals ---- */
+
 /* cond -> '(' expr ')' */
-static bool parse_condition(Parser *p, const char *directive_name)
+static double parse_condition_value(Parser *p, const char *directive_name)
 {
     Token open = expect(p, TK_LPAREN, directive_name);
     bool saved = p->in_parens;
@@ -84,17 +113,30 @@ static bool parse_condition(Parser *p, const char *directive_name)
     Token *c = next(p);
     if (c->kind != TK_RPAREN)
         perr(p, c, "')' expected (to close '(' at line %d), found %s", open.line, describe(p, c));
-    return is_true(v);
+    return v;
+}
+
+static bool parse_condition(Parser *p, const char *directive_name)
+{
+    return is_true(parse_condition_value(p, directive_name));
+}
+
+bool name_is_defined(Parser *p, const Token *t)
+{
+    if (t->kind != TK_IDENT)
+        return false; /* keywords are never "defined" (POV-Ray) */
+    Symbol *s = lookup_binding(p, t);
+    return s && s->kind != SYM_UNSET;
 }
 
 /* ifdef -> '#ifdef' '(' IDENT ')' */
 static bool parse_defined(Parser *p, const char *directive_name)
 {
     Token open = expect(p, TK_LPAREN, directive_name);
-    Token *t = next(p);
-    if (t->kind != TK_IDENT)
+    Token *t = next_name(p);
+    if (t->kind != TK_IDENT && t->kind != TK_KEYWORD && t->kind != TK_UNSUPPORTED)
         perr(p, t, "identifier expected after '(' of %s, found %s", directive_name, describe(p, t));
-    bool defined = lookup(p, t) != NULL;
+    bool defined = name_is_defined(p, t);
     Token *c = next(p);
     if (c->kind != TK_RPAREN)
         perr(p, c, "')' expected (to close '(' at line %d), found %s", open.line, describe(p, c));
@@ -111,248 +153,711 @@ static void enter_conditional(Parser *p, const Token *at, bool taken)
         if (k == KW_END)
             return;
         if (k == KW_ELSE) {
-            push_cond(p, &p->tok);
+            push_cond(p, &p->tok, COND_IF);
             return;
         }
         elseif = p->tok;
         taken = parse_condition(p, "'#elseif'");
         at = &elseif;
     }
-    push_cond(p, at);
+    push_cond(p, at, COND_IF);
 }
 
-/* An #else/#elseif reached while running a taken branch: skip the rest up to #end. */
+/* An #else/#elseif reached while running a taken branch: skip the rest up to #end. In a
+ * #switch whose branch runs, #else falls through (POV-Ray's rule). */
 static void finish_conditional(Parser *p, const Token *at)
 {
-    SourceFile *f = &p->files[p->n_files - 1];
-    if (p->n_cond <= f->cond_base)
+    CondFrame *c = open_cond(p);
+    if (!c || c->kind == COND_WHILE || c->kind == COND_FOR)
         perr(p, at, "'%s' without a matching '#if'", token_text(p, at));
-    CondFrame *c = &p->cond[p->n_cond - 1];
+    if (c->kind == COND_SWITCH) {
+        if (at->kw == KW_ELSEIF)
+            perr(p, at, "'#elseif' in a '#switch' (use '#case' or '#range')");
+        return;
+    }
     if (c->at.kw == KW_ELSE)
         perr(p, at, "'%s' after the '#else' at line %d", token_text(p, at), c->at.line);
     skip_branch(p, &c->at, false, at->kw == KW_ELSE ? at : NULL);
     p->n_cond--;
 }
 
-static const char *string_argument(Parser *p, const char *directive_name)
+/* ---- loops ---- */
+
+static void count_iteration(Parser *p, const CondFrame *c)
 {
-    Token *t = next(p);
-    if (t->kind == TK_STRING) {
-        size_t n = strlen(t->text);
-        char *s = tmp_alloc(p, n + 1);
-        memcpy(s, t->text, n + 1);
-        return s;
-    }
-    Symbol *sym = lookup(p, t);
-    if (sym && sym->kind == SYM_STRING)
-        return sym->u.str;
-    perr(p, t, "string expected after '%s', found %s", directive_name, describe(p, t));
+    if (++p->loop_iterations > p->max_loop_iterations)
+        perr(p, &c->at,
+             "this '%s' loop has run past the limit of %ld loop iterations for the whole scene "
+             "(an endless loop? --max-loop-iterations N raises the limit)",
+             token_text(p, &c->at), p->max_loop_iterations);
 }
 
-void parse_declare(Parser *p, const Token *at, bool local);
-void parse_default(Parser *p);
-
-/* directive -> declare | local | undef | if | ifdef | ifndef | else | elseif | end | include
- *            | version | default | macro | debug | warning | error */
-void directive(Parser *p)
+/* while -> '#while' cond {token} '#end' */
+static void directive_while(Parser *p, const Token *at)
 {
-    Token at = p->tok;
-    enter_level(p);
-    switch (at.kw) {
-    case KW_DECLARE:
-        parse_declare(p, &at, false);
-        break;
-    case KW_LOCAL:
-        parse_declare(p, &at, true);
-        break;
-    case KW_UNDEF: {
-        Token *t = next(p);
-        if (t->kind != TK_IDENT)
-            perr(p, t, "identifier expected after '#undef', found %s", describe(p, t));
-        undeclare(p, token_text(p, t));
-    } break;
-    case KW_IF:
-        enter_conditional(p, &at, parse_condition(p, "'#if'"));
-        break;
-    case KW_IFDEF:
-        enter_conditional(p, &at, parse_defined(p, "'#ifdef'"));
-        break;
-    case KW_IFNDEF:
-        enter_conditional(p, &at, !parse_defined(p, "'#ifndef'"));
-        break;
-    case KW_ELSE:
-    case KW_ELSEIF:
-        finish_conditional(p, &at);
-        break;
-    case KW_END: {
-        SourceFile *f = &p->files[p->n_files - 1];
-        if (p->n_cond <= f->cond_base)
-            perr(p, &at, "'#end' without a matching '#if', '#ifdef' or '#ifndef'");
+    unread_pushback(p);
+    LexMark condition = lex_mark(&p->frames[p->n_frames - 1].lx);
+    if (!parse_condition(p, "'#while'")) {
+        skip_branch(p, at, false, NULL);
+        return;
+    }
+    push_cond(p, at, COND_WHILE)->resume = condition;
+}
+
+static bool for_runs(double v, double end, double step)
+{
+    return step > 0 ? v <= end + POV_EPSILON : v >= end - POV_EPSILON;
+}
+
+static Symbol *for_variable(Parser *p, const CondFrame *c)
+{
+    Token at = c->at;
+    Symbol *v = lookup_name(p, c->var);
+    if (!v || v->kind != SYM_VALUE || v->u.val.dim != 1)
+        perr(p, &at, "the '#for' loop variable '%s' must stay defined and a float", c->var);
+    return v;
+}
+
+/* for -> '#for' '(' IDENT ',' expr ',' expr [',' expr] ')' {token} '#end' */
+static void directive_for(Parser *p, const Token *at)
+{
+    Token open = expect(p, TK_LPAREN, "'#for'");
+    Token name = *next_name(p);
+    if (name.kind != TK_IDENT)
+        perr(p, &name, "loop variable (an identifier) expected after '#for (', found %s",
+             describe(p, &name));
+    expect(p, TK_COMMA, "the loop variable");
+    double start = parse_float(p);
+    expect(p, TK_COMMA, "the loop's start");
+    double end = parse_float(p), step = 1;
+    if (accept(p, TK_COMMA)) {
+        Token st = *peek(p);
+        step = parse_float(p);
+        if (fabs(step) < POV_EPSILON)
+            perr(p, &st, "the '#for' loop's step must not be zero");
+    }
+    Token *c = next(p);
+    if (c->kind != TK_RPAREN)
+        perr(p, c, "')' expected (to close '(' at line %d), found %s", open.line, describe(p, c));
+    const char *var = intern(p, name.src->text + name.start, name.len);
+    Symbol *v = follow_ref(declare(p, p->n_scopes - 1, var));
+    v->kind = SYM_VALUE;
+    memset(&v->u.val, 0, sizeof v->u.val);
+    v->u.val.dim = 1;
+    v->u.val.v[0] = start;
+    if (!for_runs(start, end, step)) {
+        skip_branch(p, at, false, NULL);
+        return;
+    }
+    unread_pushback(p);
+    CondFrame *f = push_cond(p, at, COND_FOR);
+    f->resume = lex_mark(&p->frames[p->n_frames - 1].lx);
+    f->var = var;
+    f->end = end;
+    f->step = step;
+}
+
+/* The #end of a loop: run the body again, or go on after the #end. */
+static void loop_end(Parser *p, CondFrame *c)
+{
+    count_iteration(p, c);
+    Frame *f = &p->frames[p->n_frames - 1];
+    unread_pushback(p);
+    LexMark after = lex_mark(&f->lx);
+    if (c->kind == COND_WHILE) {
+        lex_seek(&f->lx, c->resume);
+        if (parse_condition(p, "'#while'"))
+            return;
+        unread_pushback(p);
+        lex_seek(&f->lx, after);
+    } else {
+        Symbol *v = for_variable(p, c);
+        v->u.val.v[0] += c->step;
+        if (for_runs(v->u.val.v[0], c->end, c->step)) {
+            lex_seek(&f->lx, c->resume);
+            return;
+        }
+    }
+    p->n_cond--;
+}
+
+/* ---- #switch ---- */
+
+/* case -> '#case' '(' expr ')' | '#range' '(' expr ',' expr ')' */
+static bool case_matches(Parser *p, const Token *at, double value)
+{
+    if (at->kw == KW_CASE)
+        return fabs(parse_condition_value(p, "'#case'") - value) < POV_EPSILON;
+    Token open = expect(p, TK_LPAREN, "'#range'");
+    bool saved = p->in_parens;
+    p->in_parens = true;
+    double lo = parse_float(p);
+    expect(p, TK_COMMA, "the lower end of '#range'");
+    double hi = parse_float(p);
+    p->in_parens = saved;
+    Token *c = next(p);
+    if (c->kind != TK_RPAREN)
+        perr(p, c, "')' expected (to close '(' at line %d), found %s", open.line, describe(p, c));
+    return value >= lo && value <= hi; /* exact, as POV-Ray */
+}
+
+/* Skips to the #case, #range or #else of the innermost #switch that holds, or past its
+ * #end. */
+static void switch_seek(Parser *p, CondFrame *c)
+{
+    unread_pushback(p);
+    Token opener = c->at;
+    int depth = 0;
+    for (;;) {
+        Token t = skipped_token(p, &opener);
+        if (t.kind != TK_DIRECTIVE)
+            continue;
+        if (opens_block(t.kw)) {
+            depth++;
+        } else if (t.kw == KW_END) {
+            if (depth-- == 0) {
+                p->n_cond--;
+                return;
+            }
+        } else if (depth == 0 && (t.kw == KW_CASE || t.kw == KW_RANGE)) {
+            p->tok = t;
+            if (case_matches(p, &t, c->value)) {
+                c->matched = true;
+                return;
+            }
+            unread_pushback(p);
+        } else if (depth == 0 && t.kw == KW_ELSE) {
+            c->matched = true;
+            return;
+        }
+    }
+}
+
+/* switch -> '#switch' cond {case {token}} ['#else' {token}] '#end' */
+static void directive_switch(Parser *p, const Token *at)
+{
+    double value = parse_condition_value(p, "'#switch'");
+    CondFrame *c = push_cond(p, at, COND_SWITCH);
+    c->value = value;
+    switch_seek(p, c);
+}
+
+/* A #case or #range met while a branch runs: it falls through (its test is read and
+ * ignored). */
+static void directive_case(Parser *p, const Token *at)
+{
+    CondFrame *c = open_cond(p);
+    if (!c || c->kind != COND_SWITCH)
+        perr(p, at, "'%s' outside a '#switch'", token_text(p, at));
+    (void)case_matches(p, at, c->value);
+}
+
+/* #break leaves the innermost loop, #switch or macro call, whatever #if blocks stand in
+ * between. */
+/* break -> '#break' */
+static void directive_break(Parser *p, const Token *at)
+{
+    Frame *f = &p->frames[p->n_frames - 1];
+    for (int i = p->n_cond - 1; i >= f->cond_base; i--) {
+        if (p->cond[i].kind == COND_IF)
+            continue;
+        for (int k = p->n_cond; k > i; k--) /* the #end of each block from here out */
+            skip_branch(p, at, false, NULL);
+        p->n_cond = i;
+        return;
+    }
+    if (f->kind == FRAME_MACRO) {
+        unread_pushback(p);
+        p->n_cond = f->cond_base;
+        pop_frame(p);
+        return;
+    }
+    perr(p, at, "'#break' outside a loop, a '#switch' or a macro");
+}
+
+/* end -> '#end' */
+static void directive_end(Parser *p, const Token *at)
+{
+    Frame *f = &p->frames[p->n_frames - 1];
+    CondFrame *c = open_cond(p);
+    if (!c) {
+        if (f->kind == FRAME_MACRO) {
+            unread_pushback(p);
+            pop_frame(p);
+            return;
+        }
+        perr(p, at, "'#end' without a matching '#if', '#while', '#for', '#switch' or '#macro'");
+    }
+    if (c->kind == COND_WHILE || c->kind == COND_FOR)
+        loop_end(p, c);
+    else
         p->n_cond--;
-    } break;
-    case KW_INCLUDE:
-        directive_include(p, &at);
-        break;
-    case KW_VERSION: {
-        double v = parse_float(p);
-        if (v < 1.0 || v > 10.0)
-            perr(p, &at, "#version %.6g is not a POV-Ray version", v);
-        p->version = v;
-        accept(p, TK_SEMI);
-    } break;
-    case KW_DEFAULT:
-        parse_default(p);
-        break;
-    case KW_MACRO: {
-        /* Macros are skipped so that standard includes such as colors.inc load; using one is
-         * an error at the call. */
-        Token *t = next(p);
-        if (t->kind != TK_IDENT)
-            perr(p, t, "macro name expected after '#macro', found %s", describe(p, t));
-        Symbol *sym = declare(p, 0, token_text(p, t));
-        sym->kind = SYM_MACRO;
-        skip_branch(p, &at, false, NULL);
-    } break;
-    case KW_DEBUG: {
-        const char *s = string_argument(p, "#debug");
-        if (p->diag.out && !p->opt->quiet_warnings)
-            fputs(s, p->diag.out);
-    } break;
-    case KW_WARNING:
-        pwarn(p, &at, "%s", string_argument(p, "#warning"));
-        break;
-    case KW_ERROR:
-        perr(p, &at, "%s", string_argument(p, "#error"));
-    case KW_NONE:
-        perr(p, &at, "unknown directive '%s'", token_text(p, &at));
-    default:
-        perr(p, &at, "directive '%s' is not supported by nullray", token_text(p, &at));
+}
+
+/* ---- macros ---- */
+
+static void check_new_name(Parser *p, const Token *name, const char *what)
+{
+    if (name->kind == TK_KEYWORD || name->kind == TK_UNSUPPORTED)
+        perr(p, name, "'%s' is a reserved word and cannot be %s", token_text(p, name), what);
+    if (name->kind != TK_IDENT)
+        perr(p, name, "identifier expected, found %s", describe(p, name));
+}
+
+/* macro -> '#macro' IDENT '(' [IDENT {',' IDENT}] ')' {token} '#end' */
+static void define_macro(Parser *p, const Token *at)
+{
+    Token name = *next_name(p);
+    check_new_name(p, &name, "a macro's name");
+    Symbol *old = lookup_binding(p, &name);
+    if (old && old->kind != SYM_MACRO)
+        perr(p, &name, "'%s' is already declared (not as a macro): a macro needs a name of its own",
+             token_text(p, &name));
+    Token open = *next_name(p);
+    if (open.kind != TK_LPAREN)
+        perr(p, &open, "'(' expected after the macro name '%s', found %s", token_text(p, &name),
+             describe(p, &open));
+    const char *params[MAX_PARAMS];
+    int n = 0;
+    for (;;) {
+        Token t = *next_name(p);
+        if (t.kind == TK_RPAREN)
+            break;
+        if (n > 0) {
+            if (t.kind != TK_COMMA)
+                perr(p, &t, "',' or ')' expected in the parameters of macro '%s', found %s",
+                     token_text(p, &name), describe(p, &t));
+            t = *next_name(p);
+        }
+        check_new_name(p, &t, "a macro parameter");
+        if (n == MAX_PARAMS)
+            perr(p, &t, "a macro takes at most %d parameters", MAX_PARAMS);
+        params[n] = intern(p, t.src->text + t.start, t.len);
+        for (int i = 0; i < n; i++)
+            if (params[i] == params[n])
+                perr(p, &t, "parameter '%s' given twice", params[n]);
+        n++;
+    }
+    unread_pushback(p);
+    Frame *f = &p->frames[p->n_frames - 1];
+    Macro *m = tmp_alloc(p, sizeof *m);
+    m->name = intern(p, name.src->text + name.start, name.len);
+    m->n_params = n;
+    m->params = tmp_alloc(p, (size_t)(n ? n : 1) * sizeof *m->params);
+    memcpy(m->params, params, (size_t)n * sizeof *params);
+    m->src = f->src;
+    m->body = lex_mark(&f->lx);
+    m->at = name;
+    skip_branch(p, at, false, NULL);
+    m->end = p->tok.start;
+    Symbol *sym = declare(p, 0, m->name); /* macros are always global */
+    sym->kind = SYM_MACRO;
+    sym->u.macro = m;
+}
+
+/* One argument: a lone identifier (or array element) is passed by reference, so that the
+ * macro's assignments to its parameter reach the caller's variable; anything else is
+ * evaluated here, in the caller's scope. Functions are always copied. */
+static void parse_macro_argument(Parser *p, Symbol *out, const Macro *m)
+{
+    Token t = *next(p);
+    if (t.kind == TK_IDENT) {
+        Token after = *lookahead(p);
+        if (after.kind == TK_COMMA || after.kind == TK_RPAREN) {
+            Symbol *s = lookup_binding(p, &t);
+            if (!s || s->kind == SYM_UNSET)
+                perr(p, &t, "'%s' passed to macro '%s' is not defined (declare it first)",
+                     token_text(p, &t), m->name);
+            if (s->kind == SYM_FUNCTION || s->kind == SYM_MACRO) {
+                *out = *s;
+            } else {
+                out->kind = SYM_REF;
+                out->u.ref = s;
+            }
+            return;
+        }
+    }
+    push_token(p, &t);
+    parse_rvalue(p, out);
+}
+
+void invoke_macro(Parser *p, const Macro *m, const Token *call_token)
+{
+    Token call = *call_token;
+    if (p->n_macro_calls >= MAX_MACRO_DEPTH)
+        perr(p, &call,
+             "macro '%s' called with %d macro calls already open: calls may nest at most %d "
+             "deep (endless recursion?)",
+             m->name, p->n_macro_calls, MAX_MACRO_DEPTH);
+    Token open = *next(p);
+    if (open.kind != TK_LPAREN)
+        perr(p, &open,
+             "'(' expected after macro '%s' (a call needs its arguments, even none), found %s",
+             m->name, describe(p, &open));
+    Symbol *args = tmp_alloc(p, (size_t)(m->n_params ? m->n_params : 1) * sizeof *args);
+    int n = 0;
+    enter_level(p);
+    for (;;) {
+        Token c = *lookahead(p);
+        if (c.kind == TK_RPAREN) {
+            next(p);
+            break;
+        }
+        if (c.kind == TK_EOF)
+            perr(p, &open, "'(' of this call to macro '%s' is never closed", m->name);
+        if (n == m->n_params)
+            perr(p, &c,
+                 "')' expected after %d argument%s to macro '%s' (defined at %s:%d), found %s", n,
+                 n == 1 ? "" : "s", m->name, m->at.src->name, m->at.line, describe(p, &c));
+        parse_macro_argument(p, &args[n++], m);
+        accept(p, TK_COMMA);
     }
     leave_level(p);
+    if (n < m->n_params)
+        perr(p, &call, "macro '%s' takes %d argument%s, %d given (defined at %s:%d)", m->name,
+             m->n_params, m->n_params == 1 ? "" : "s", n, m->at.src->name, m->at.line);
+    unread_pushback(p);
+    Frame *f = push_frame(p, FRAME_MACRO, (Source *)m->src);
+    f->macro = m;
+    f->call = call;
+    lex_seek(&f->lx, m->body);
+    for (int i = 0; i < n; i++) {
+        Symbol *s = declare(p, p->n_scopes - 1, m->params[i]);
+        s->kind = args[i].kind;
+        s->u = args[i].u;
+    }
+}
+
+/* ---- arrays ---- */
+
+static long array_index(Parser *p, const Array *a, int d)
+{
+    Token at = *peek(p);
+    bool saved_gt = p->no_gt, saved_parens = p->in_parens;
+    p->no_gt = false;
+    p->in_parens = false;
+    double v = parse_float(p);
+    p->no_gt = saved_gt;
+    p->in_parens = saved_parens;
+    Token *c = next(p);
+    if (c->kind != TK_RBRACKET)
+        perr(p, c, "']' expected after an array subscript, found %s", describe(p, c));
+    if (v < 0)
+        perr(p, &at, "negative array subscript %.6g", v);
+    double i = floor(v + POV_EPSILON);
+    if (i >= a->size[d])
+        perr(p, &at, "array subscript %.6g out of range: the array has %d element%s%s", i,
+             a->size[d], a->size[d] == 1 ? "" : "s", a->ndim > 1 ? " in this dimension" : "");
+    return (long)i;
+}
+
+void subscript(Parser *p, Token *name, Symbol *s)
+{
+    Token result = *name;
+    Symbol *cur = s;
+    while (cur->kind == SYM_ARRAY) {
+        Token b = *lookahead(p);
+        if (b.kind != TK_LBRACKET)
+            break;
+        next(p);
+        Array *a = cur->u.array;
+        long index = 0;
+        for (int d = 0; d < a->ndim; d++) {
+            if (d > 0) {
+                Token *lb = next(p);
+                if (lb->kind != TK_LBRACKET)
+                    perr(p, lb, "'[' expected: array '%s' has %d dimensions, found %s",
+                         token_text(p, name), a->ndim, describe(p, lb));
+            }
+            index = index * a->size[d] + array_index(p, a, d);
+        }
+        cur = &a->elem[index];
+        result.binding = cur;
+    }
+    p->tok = result;
+}
+
+static Array *new_array(Parser *p, const Token *at, int ndim, const int *size)
+{
+    Array *a = tmp_alloc(p, sizeof *a);
+    a->ndim = ndim;
+    long n = 1;
+    for (int d = 0; d < ndim; d++) {
+        a->size[d] = size[d];
+        n *= size[d];
+        if (n > MAX_ARRAY_ELEMENTS)
+            perr(p, at, "an array has at most %d elements", MAX_ARRAY_ELEMENTS);
+    }
+    a->n = n;
+    a->elem = tmp_alloc(p, (size_t)n * sizeof *a->elem);
+    for (long i = 0; i < n; i++)
+        a->elem[i].owner = a;
+    return a;
+}
+
+static Array *copy_array(Parser *p, const Array *src)
+{
+    Array *a = new_array(p, &p->tok, src->ndim, src->size);
+    a->kind = src->kind;
+    a->dim = src->dim;
+    for (long i = 0; i < a->n; i++) {
+        a->elem[i].kind = src->elem[i].kind;
+        a->elem[i].u = src->elem[i].u;
+        if (src->elem[i].kind == SYM_ARRAY)
+            a->elem[i].u.array = copy_array(p, src->elem[i].u.array);
+    }
+    return a;
+}
+
+static const char *kind_name(SymKind kind, int dim)
+{
+    static const char *const values[] = {"?",
+                                         "float",
+                                         "2-component vector",
+                                         "vector",
+                                         "4-component vector",
+                                         "5-component vector",
+                                         "colour"};
+    static const char *const kinds[SYM_KIND_COUNT] = {
+        [SYM_UNSET] = "nothing",      [SYM_STRING] = "string",   [SYM_OBJECT] = "object",
+        [SYM_LIGHT] = "light_source", [SYM_CAMERA] = "camera",   [SYM_PIGMENT] = "pigment",
+        [SYM_FINISH] = "finish",      [SYM_TEXTURE] = "texture", [SYM_INTERIOR] = "interior",
+        [SYM_MEDIA] = "media",        [SYM_DENSITY] = "density", [SYM_FUNCTION] = "function",
+        [SYM_MACRO] = "macro",        [SYM_ARRAY] = "array",     [SYM_REF] = "reference",
+        [SYM_FILE] = "file",          [SYM_OPAQUE] = "feature"};
+    if (kind == SYM_VALUE)
+        return values[dim >= 1 && dim <= 6 ? dim : 0];
+    return kinds[kind] ? kinds[kind] : "?";
+}
+
+static int value_class(const Val *v)
+{
+    return v->colour ? 6 : v->dim;
+}
+
+/* Stores a value into an array element: every element has the type of the first one
+ * assigned (POV-Ray's rule). */
+static void check_element_type(Parser *p, const Token *at, const Symbol *elem, const Symbol *v)
+{
+    Array *a = elem->owner;
+    int cls = v->kind == SYM_VALUE ? value_class(&v->u.val) : 0;
+    if (a->kind == SYM_UNSET) {
+        a->kind = v->kind;
+        a->dim = cls;
+        return;
+    }
+    if (a->kind != v->kind || a->dim != cls)
+        perr(p, at, "this array holds %ss: a %s cannot be stored in it", kind_name(a->kind, a->dim),
+             kind_name(v->kind, cls));
+}
+
+/* An item is an rvalue, or an array_init for each dimension but the last. */
+/* array_init -> '{' item {[','] item} [','] '}' */
+static void parse_array_init(Parser *p, Array *a, int d, long *next_elem)
+{
+    Token open = open_block(p, "the array's dimensions");
+    for (int i = 0; i < a->size[d]; i++) {
+        Token at = *peek(p);
+        if (at.kind == TK_RBRACE)
+            perr(p, &at, "%d item%s given in this array initializer, %d expected", i,
+                 i == 1 ? "" : "s", a->size[d]);
+        if (d + 1 < a->ndim) {
+            parse_array_init(p, a, d + 1, next_elem);
+        } else {
+            Symbol v = {0};
+            parse_rvalue(p, &v);
+            Symbol *e = &a->elem[(*next_elem)++];
+            check_element_type(p, &at, e, &v);
+            e->kind = v.kind;
+            e->u = v.u;
+        }
+        accept(p, TK_COMMA);
+    }
+    Token *c = next(p);
+    if (c->kind != TK_RBRACE)
+        perr(p, c,
+             "'}' expected (to close '{' at line %d): this array initializer has %d item%s "
+             "in this dimension, found %s",
+             open.line, a->size[d], a->size[d] == 1 ? "" : "s", describe(p, c));
+}
+
+/* array_def -> 'array' '[' expr ']' {'[' expr ']'} [array_init] */
+static Array *parse_array(Parser *p, const Token *at)
+{
+    int size[5], ndim = 0;
+    while (lookahead(p)->kind == TK_LBRACKET) {
+        Token lb = *next(p);
+        if (ndim == 5)
+            perr(p, &lb, "an array has at most 5 dimensions");
+        Token vt = *peek(p);
+        double v = parse_float(p);
+        Token *c = next(p);
+        if (c->kind != TK_RBRACKET)
+            perr(p, c, "']' expected (to close '[' at line %d), found %s", lb.line, describe(p, c));
+        if (!(v >= 1) || v > MAX_ARRAY_ELEMENTS)
+            perr(p, &vt, "an array dimension must be at least 1, found %.6g", v);
+        size[ndim++] = (int)v;
+    }
+    if (ndim == 0)
+        perr(p, at, "an array declaration needs at least one dimension, as in array[10]");
+    Array *a = new_array(p, at, ndim, size);
+    if (lookahead(p)->kind == TK_LBRACE) {
+        long next_elem = 0;
+        parse_array_init(p, a, 0, &next_elem);
+    }
+    return a;
 }
 
 /* ---- declarations ---- */
 
-static Symbol *declare_checked(Parser *p, const Token *name_tok, bool local)
+static bool is_starter(Keyword kw)
 {
-    const char *name = token_text(p, name_tok);
-    return declare(p, local ? p->n_scopes - 1 : 0, name);
+    switch (kw) {
+    case KW_SPHERE:
+    case KW_BOX:
+    case KW_PLANE:
+    case KW_CYLINDER:
+    case KW_UNION:
+    case KW_OBJECT:
+        return true;
+    default:
+        return false;
+    }
 }
 
-/* declare -> ('#declare' | '#local') IDENT '=' rvalue [';']
- * rvalue -> object | light_source | camera | pigment | finish | texture | interior | media
- *         | density | function_def | STRING | IDENT | expr */
+/* rvalue -> object | light_source | camera | pigment | finish | texture | interior | media
+ *         | density | function_def | array_def | IDENT | expr */
+bool parse_rvalue(Parser *p, Symbol *out)
+{
+    Token vt = *next(p);
+    Symbol *src = vt.kind == TK_IDENT ? lookup(p, &vt) : NULL;
+    memset(&out->u, 0, sizeof out->u);
+    if (vt.kind == TK_KEYWORD && is_starter(vt.kw)) {
+        out->kind = SYM_OBJECT;
+        out->u.object = keep_alloc(p, sizeof(Object));
+        parse_object(p, out->u.object);
+        return false;
+    }
+    if (vt.kind == TK_KEYWORD) {
+        switch (vt.kw) {
+        case KW_LIGHT_SOURCE:
+            out->kind = SYM_LIGHT;
+            out->u.light = keep_alloc(p, sizeof(Light));
+            parse_light(p, out->u.light);
+            return false;
+        case KW_CAMERA:
+            out->kind = SYM_CAMERA;
+            out->u.camera = tmp_alloc(p, sizeof(CameraSpec));
+            parse_camera(p, out->u.camera);
+            return false;
+        case KW_PIGMENT:
+            out->kind = SYM_PIGMENT;
+            out->u.pigment = tmp_alloc(p, sizeof(Pigment));
+            *out->u.pigment = p->default_texture.pigment;
+            parse_pigment(p, out->u.pigment);
+            return false;
+        case KW_FINISH:
+            out->kind = SYM_FINISH;
+            out->u.finish = tmp_alloc(p, sizeof(Finish));
+            *out->u.finish = p->default_texture.finish;
+            parse_finish(p, out->u.finish);
+            return false;
+        case KW_TEXTURE:
+            out->kind = SYM_TEXTURE;
+            out->u.texture = tmp_alloc(p, sizeof(Texture));
+            *out->u.texture = p->default_texture;
+            parse_texture(p, out->u.texture);
+            return false;
+        case KW_INTERIOR:
+            out->kind = SYM_INTERIOR;
+            out->u.interior = keep_alloc(p, sizeof(Interior));
+            out->u.interior->ior = 1.0;
+            parse_interior(p, out->u.interior);
+            return false;
+        case KW_MEDIA:
+            out->kind = SYM_MEDIA;
+            out->u.media = keep_alloc(p, sizeof(Media));
+            parse_media(p, out->u.media);
+            return false;
+        case KW_DENSITY:
+            out->kind = SYM_DENSITY;
+            out->u.density = keep_alloc(p, sizeof(Density));
+            parse_density(p, out->u.density);
+            return false;
+        case KW_FUNCTION:
+            out->kind = SYM_FUNCTION;
+            out->u.func = parse_function_def(p);
+            return false;
+        case KW_ARRAY:
+            out->kind = SYM_ARRAY;
+            out->u.array = parse_array(p, &vt);
+            return false;
+        default:
+            break;
+        }
+    }
+    if (src && src->kind == SYM_FUNCTION && lookahead(p)->kind != TK_LPAREN) {
+        *out = *src;
+        return false;
+    }
+    if (src && src->kind == SYM_ARRAY) {
+        out->kind = SYM_ARRAY;
+        out->u.array = copy_array(p, src->u.array); /* POV-Ray copies arrays whole */
+        return false;
+    }
+    if (src && src->kind != SYM_VALUE && src->kind != SYM_STRING && src->kind != SYM_FUNCTION) {
+        out->kind = src->kind; /* instances copy on use, so sharing the declared data is safe */
+        out->u = src->u;
+        return false;
+    }
+    push_token(p, &vt);
+    Val v = parse_value(p);
+    if (v.dim == 0) {
+        out->kind = SYM_STRING;
+        out->u.str = v.str;
+        return false;
+    }
+    out->kind = SYM_VALUE;
+    out->u.val = v;
+    return true;
+}
+
+/* Where `#declare Name` or `#local Name` stores: #local in the innermost scope; #declare in
+ * the innermost scope that already has Name, else the global one (POV-Ray's rules); a
+ * parameter passed by reference stands for the caller's variable. */
+static Symbol *declare_target(Parser *p, const Token *name, bool local)
+{
+    if (name->binding)
+        return name->binding;
+    const char *s = intern(p, name->src->text + name->start, name->len);
+    if (local)
+        return follow_ref(declare(p, p->n_scopes - 1, s));
+    Symbol *visible = lookup_binding(p, name);
+    return visible ? visible : declare(p, 0, s);
+}
+
+/* declare -> ('#declare' | '#local') (IDENT | IDENT '[' expr ']' {'[' expr ']'}) '=' rvalue
+ *            [';'] */
 void parse_declare(Parser *p, const Token *at, bool local)
 {
     const char *dname = local ? "#local" : "#declare";
-    Token *t = next(p);
-    Token name = *t;
-    if (t->kind == TK_KEYWORD || t->kind == TK_UNSUPPORTED)
+    Token name = *next_name(p);
+    if (name.kind == TK_KEYWORD || name.kind == TK_UNSUPPORTED)
         perr(p, &name, "'%s' is a reserved word and cannot be declared", token_text(p, &name));
-    if (t->kind != TK_IDENT)
+    if (name.kind != TK_IDENT)
         perr(p, &name, "identifier expected after '%s', found %s", dname, describe(p, &name));
+    Symbol *old = lookup_binding(p, &name);
+    if (old && old->kind == SYM_MACRO)
+        perr(p, &name, "'%s' is a macro and cannot be declared as a value", token_text(p, &name));
     expect(p, TK_EQ, "the identifier being declared");
-    Token *v = next(p);
-    Token vt = *v;
-    Symbol tmp = {0};
-    Symbol *src = lookup(p, &vt);
-    bool needs_semicolon = false;
-    bool is_string = false;
-    if (v->kind == TK_KEYWORD) {
-        switch (v->kw) {
-        case KW_SPHERE:
-        case KW_BOX:
-        case KW_PLANE:
-        case KW_CYLINDER:
-        case KW_UNION:
-        case KW_OBJECT:
-            tmp.kind = SYM_OBJECT;
-            tmp.u.object = keep_alloc(p, sizeof(Object));
-            parse_object(p, tmp.u.object);
-            break;
-        case KW_LIGHT_SOURCE:
-            tmp.kind = SYM_LIGHT;
-            tmp.u.light = keep_alloc(p, sizeof(Light));
-            parse_light(p, tmp.u.light);
-            break;
-        case KW_CAMERA:
-            tmp.kind = SYM_CAMERA;
-            tmp.u.camera = tmp_alloc(p, sizeof(CameraSpec));
-            parse_camera(p, tmp.u.camera);
-            break;
-        case KW_PIGMENT:
-            tmp.kind = SYM_PIGMENT;
-            tmp.u.pigment = tmp_alloc(p, sizeof(Pigment));
-            *tmp.u.pigment = p->default_texture.pigment;
-            parse_pigment(p, tmp.u.pigment);
-            break;
-        case KW_FINISH:
-            tmp.kind = SYM_FINISH;
-            tmp.u.finish = tmp_alloc(p, sizeof(Finish));
-            *tmp.u.finish = p->default_texture.finish;
-            parse_finish(p, tmp.u.finish);
-            break;
-        case KW_TEXTURE:
-            tmp.kind = SYM_TEXTURE;
-            tmp.u.texture = tmp_alloc(p, sizeof(Texture));
-            *tmp.u.texture = p->default_texture;
-            parse_texture(p, tmp.u.texture);
-            break;
-        case KW_INTERIOR:
-            tmp.kind = SYM_INTERIOR;
-            tmp.u.interior = keep_alloc(p, sizeof(Interior));
-            tmp.u.interior->ior = 1.0;
-            parse_interior(p, tmp.u.interior);
-            break;
-        case KW_MEDIA:
-            tmp.kind = SYM_MEDIA;
-            tmp.u.media = keep_alloc(p, sizeof(Media));
-            parse_media(p, tmp.u.media);
-            break;
-        case KW_DENSITY:
-            tmp.kind = SYM_DENSITY;
-            tmp.u.density = keep_alloc(p, sizeof(Density));
-            parse_density(p, tmp.u.density);
-            break;
-        case KW_FUNCTION:
-            tmp.kind = SYM_FUNCTION;
-            tmp.u.func = parse_function_def(p);
-            break;
-        default:
-            unget(p);
-            tmp.kind = SYM_VALUE;
-            break;
-        }
-    } else if (v->kind == TK_STRING) {
-        tmp.kind = SYM_STRING;
-        size_t n = strlen(v->text);
-        char *s = tmp_alloc(p, n + 1);
-        memcpy(s, v->text, n + 1);
-        tmp.u.str = s;
-        is_string = true;
-    } else if (src && src->kind == SYM_FUNCTION) {
-        if (peek(p)->kind == TK_LPAREN) { /* a call: give both tokens back to the expression */
-            push_token(p, &vt);
-            tmp.kind = SYM_VALUE;
-        } else {
-            tmp = *src;
-        }
-    } else if (src && src->kind == SYM_MACRO) {
-        perr(p, &vt, "'%s' is a macro; macros are not supported by nullray", token_text(p, &vt));
-    } else if (src && src->kind != SYM_VALUE) {
-        tmp = *src; /* instances copy on use, so sharing the declared data is safe */
-    } else {
-        unget(p);
-        tmp.kind = SYM_VALUE;
-    }
-    if (tmp.kind == SYM_VALUE) {
-        tmp.u.val = parse_value(p);
-        needs_semicolon = true;
-    }
-    Symbol *sym = declare_checked(p, &name, local);
-    sym->kind = tmp.kind;
-    sym->u = tmp.u;
-    (void)is_string; /* strings, like objects, need no ';' */
+    Symbol value = {0};
+    Token vt = *peek(p);
+    bool needs_semicolon = parse_rvalue(p, &value);
+    Symbol *sym = declare_target(p, &name, local);
+    if (sym->owner)
+        check_element_type(p, &vt, sym, &value);
+    sym->kind = value.kind;
+    sym->u = value.u;
     if (!accept(p, TK_SEMI) && needs_semicolon) {
         Token after = *peek(p);
         bool op = after.kind == TK_LT || after.kind == TK_LE || after.kind == TK_GT ||
@@ -389,4 +894,125 @@ void parse_default(Parser *p)
         else
             unclosed(p, &open, "#default");
     }
+}
+
+/* ---- the directive dispatcher ---- */
+
+/* version -> '#version' [IDENT] expr [';'] */
+/* The IDENT is 'unofficial' (Debian's POV-Ray accepts '#version unofficial 3.7;'). */
+static void directive_version(Parser *p, const Token *at)
+{
+    Token *t = lookahead(p);
+    if (t->kind == TK_IDENT && t->len == 10 &&
+        memcmp(t->src->text + t->start, "unofficial", 10) == 0)
+        next(p); /* Debian's POV-Ray accepts `#version unofficial 3.7;` */
+    double v = parse_float(p);
+    if (v < 1.0 || v > 10.0)
+        perr(p, at, "#version %.6g is not a POV-Ray version", v);
+    p->version = v;
+    accept(p, TK_SEMI);
+}
+
+/* undef -> '#undef' IDENT */
+static void directive_undef(Parser *p)
+{
+    Token t = *next_name(p);
+    if (t.kind != TK_IDENT)
+        perr(p, &t, "identifier expected after '#undef', found %s", describe(p, &t));
+    if (!lookup_binding(p, &t)) {
+        pwarn(p, &t, "'#undef' of '%s', which is not defined", token_text(p, &t));
+        return;
+    }
+    undeclare(p, token_text(p, &t));
+}
+
+/* directive -> declare | undef | if | ifdef | ifndef | else | elseif | end | include
+ *            | version | default | macro | while | for | switch | case | break | debug
+ *            | warning | error | message | fopen | fclose | read | write */
+void directive(Parser *p)
+{
+    Token at = p->tok;
+    enter_level(p);
+    switch (at.kw) {
+    case KW_DECLARE:
+        parse_declare(p, &at, false);
+        break;
+    case KW_LOCAL:
+        parse_declare(p, &at, true);
+        break;
+    case KW_UNDEF:
+        directive_undef(p);
+        break;
+    case KW_IF:
+        enter_conditional(p, &at, parse_condition(p, "'#if'"));
+        break;
+    case KW_IFDEF:
+        enter_conditional(p, &at, parse_defined(p, "'#ifdef'"));
+        break;
+    case KW_IFNDEF:
+        enter_conditional(p, &at, !parse_defined(p, "'#ifndef'"));
+        break;
+    case KW_ELSE:
+    case KW_ELSEIF:
+        finish_conditional(p, &at);
+        break;
+    case KW_END:
+        directive_end(p, &at);
+        break;
+    case KW_WHILE:
+        directive_while(p, &at);
+        break;
+    case KW_FOR:
+        directive_for(p, &at);
+        break;
+    case KW_SWITCH:
+        directive_switch(p, &at);
+        break;
+    case KW_CASE:
+    case KW_RANGE:
+        directive_case(p, &at);
+        break;
+    case KW_BREAK:
+        directive_break(p, &at);
+        break;
+    case KW_INCLUDE:
+        directive_include(p, &at);
+        break;
+    case KW_VERSION:
+        directive_version(p, &at);
+        break;
+    case KW_DEFAULT:
+        parse_default(p);
+        break;
+    case KW_MACRO:
+        define_macro(p, &at);
+        break;
+    case KW_DEBUG: {
+        const char *s = parse_string_expr(p, "'#debug'");
+        if (p->diag.out && !p->opt->quiet_warnings)
+            fputs(s, p->diag.out);
+    } break;
+    case KW_WARNING:
+        pwarn(p, &at, "%s", parse_string_expr(p, "'#warning'"));
+        break;
+    case KW_ERROR:
+        perr(p, &at, "#error: %s", parse_string_expr(p, "'#error'"));
+    case KW_RENDER: /* message -> ('#render' | '#statistics') string */
+    case KW_STATISTICS: {
+        const char *s = parse_string_expr(p, lex_keyword_name(at.kw));
+        if (p->diag.out && !p->opt->quiet_warnings)
+            fputs(s, p->diag.out);
+    } break;
+    case KW_FOPEN:
+    case KW_FCLOSE:
+    case KW_READ:
+    case KW_WRITE:
+        directive_file(p, &at);
+        break;
+    case KW_NONE:
+        perr(p, &at, "unknown directive '%s'", token_text(p, &at));
+    default:
+        perr(p, &at, "'%s' is not a directive", token_text(p, &at));
+    }
+    leave_level(p);
 }

@@ -28,7 +28,8 @@ typedef enum NodeKind {
     N_COLOUR,     /* op: KW_RGB.. / KW_COLOR (bare) / KW_NONE (start black); kids[0] operand
                    * or NULL; then N_COLOUR_MOD kids */
     N_COLOUR_MOD, /* op: component index; kids[0] */
-    N_USERCALL    /* func; kids: arguments */
+    N_USERCALL,   /* func; kids: arguments */
+    N_SDL         /* op: the keyword of a parse-time built-in (parse_builtin.c); kids: args */
 } NodeKind;
 
 struct Node {
@@ -67,6 +68,8 @@ static Val val_vec3(Vec3 a)
 
 static const char *val_type(const Val *v)
 {
+    if (v->dim == 0)
+        return "string";
     static const char *const names[] = {
         "?", "float", "2-component vector", "vector", "4-component vector", "5-component vector"};
     if (v->colour)
@@ -74,15 +77,27 @@ static const char *val_type(const Val *v)
     return names[v->dim >= 1 && v->dim <= 5 ? v->dim : 0];
 }
 
+/* Constant expressions live in p->nodes, released once evaluated; function bodies are kept
+ * (calls inline them), so they live in p->tmp. */
+static void *node_alloc(Parser *p, size_t size)
+{
+    if (p->fn)
+        return tmp_alloc(p, size);
+    void *m = arena_alloc(&p->nodes, size);
+    if (!m)
+        perr(p, &p->tok, "expression too large for memory");
+    return m;
+}
+
 static Node *new_node(Parser *p, NodeKind kind, const Token *tok, int n)
 {
-    Node *node = tmp_alloc(p, sizeof *node);
+    Node *node = node_alloc(p, sizeof *node);
     node->kind = kind;
     node->tok = *tok;
     node->start = *tok;
     node->n = n;
     if (n > 0)
-        node->kids = tmp_alloc(p, (size_t)n * sizeof *node->kids);
+        node->kids = node_alloc(p, (size_t)n * sizeof *node->kids);
     return node;
 }
 
@@ -239,10 +254,11 @@ bool starts_expression(Parser *p, const Token *t)
     case TK_MINUS:
     case TK_PLUS:
     case TK_BANG:
+    case TK_STRING:
         return true;
     case TK_IDENT: {
         Symbol *s = lookup(p, t);
-        return s && (s->kind == SYM_VALUE || s->kind == SYM_FUNCTION);
+        return s && (s->kind == SYM_VALUE || s->kind == SYM_FUNCTION || s->kind == SYM_STRING);
     }
     case TK_KEYWORD:
         switch (t->kw) {
@@ -264,9 +280,18 @@ bool starts_expression(Parser *p, const Token *t)
         case KW_VNORMALIZE:
         case KW_VDOT:
         case KW_VCROSS:
+        case KW_CLOCK:
+        case KW_CLOCK_ON:
+        case KW_NOW:
+        case KW_DEFINED:
+        case KW_DIMENSIONS:
+        case KW_DIMENSION_SIZE:
             return true;
-        default:
-            return builtin_for_keyword(t->kw) >= 0 || is_colour_keyword(t->kw);
+        default: {
+            int lo, hi;
+            return builtin_for_keyword(t->kw) >= 0 || is_colour_keyword(t->kw) ||
+                   sdl_builtin_arity(t->kw, &lo, &hi);
+        }
         }
     default:
         return false;
@@ -341,9 +366,45 @@ static Node *parse_colour_node(Parser *p, Token *first)
     return n;
 }
 
-/* primary -> NUMBER | '(' expr ')' | '<' expr {',' expr} '>' | IDENT [args] | builtin args
- *          | 'x' | 'y' | 'z' | 't' | 'u' | 'v' | 'pi' | boolean | 'version' | 'image_width'
- *          | 'image_height' | colour */
+/* defined -> 'defined' '(' IDENT ')'
+ * dimensions -> 'dimensions' '(' IDENT ')'
+ * dimension_size -> 'dimension_size' '(' IDENT ',' expr ')' */
+static double parse_identifier_query(Parser *p, const Token *kw)
+{
+    const char *name = lex_keyword_name(kw->kw);
+    Token open = expect(p, TK_LPAREN, name);
+    Token id = kw->kw == KW_DEFINED ? *next_name(p) : *next(p);
+    double r = 0;
+    if (kw->kw == KW_DEFINED) {
+        r = name_is_defined(p, &id);
+    } else {
+        Symbol *s = lookup(p, &id);
+        if (!s || s->kind != SYM_ARRAY)
+            perr(p, &id, "'%s' needs an array, found %s", name, describe(p, &id));
+        const Array *a = s->u.array;
+        if (kw->kw == KW_DIMENSIONS) {
+            r = a->ndim;
+        } else {
+            expect(p, TK_COMMA, "the array");
+            bool saved = p->in_parens;
+            p->in_parens = true;
+            double d = parse_float(p);
+            p->in_parens = saved;
+            int i = (int)d;
+            r = i >= 1 && i <= a->ndim ? a->size[i - 1] : 0; /* POV-Ray: 0 outside */
+        }
+    }
+    Token *c = next(p);
+    if (c->kind != TK_RPAREN)
+        perr(p, c, "')' expected (to close '(' of '%s' at line %d), found %s", name, open.line,
+             describe(p, c));
+    return r;
+}
+
+/* primary -> NUMBER | STRING | '(' expr ')' | '<' expr {',' expr} '>' | IDENT [args]
+ *          | builtin args | parse_builtin args | 'x' | 'y' | 'z' | 't' | 'u' | 'v' | 'pi'
+ *          | boolean | 'version' | 'image_width' | 'image_height' | 'clock' | 'clock_on'
+ *          | 'now' | defined | dimensions | dimension_size | colour */
 static Node *parse_primary(Parser *p)
 {
     Token *t = next(p);
@@ -351,6 +412,16 @@ static Node *parse_primary(Parser *p)
     switch (t->kind) {
     case TK_NUMBER:
         return const_node(p, &tok, val_float(t->num));
+    case TK_STRING: {
+        if (p->fn)
+            perr(p, &tok, "strings are not allowed in a function");
+        Val v = {0};
+        size_t n = strlen(t->text);
+        char *copy = tmp_alloc(p, n + 1);
+        memcpy(copy, t->text, n + 1);
+        v.str = copy;
+        return const_node(p, &tok, v);
+    }
     case TK_LPAREN: {
         bool saved = p->no_gt, saved_parens = p->in_parens;
         p->no_gt = false;
@@ -406,6 +477,13 @@ static Node *parse_primary(Parser *p)
             perr(p, &tok, "unknown identifier '%s'", name);
         if (s->kind == SYM_VALUE)
             return const_node(p, &tok, s->u.val);
+        if (s->kind == SYM_STRING) {
+            if (p->fn)
+                perr(p, &tok, "strings are not allowed in a function");
+            Val v = {0};
+            v.str = s->u.str;
+            return const_node(p, &tok, v);
+        }
         if (s->kind == SYM_FUNCTION) {
             NodeList args;
             parse_args(p, &args, name);
@@ -416,14 +494,16 @@ static Node *parse_primary(Parser *p)
             n->func = s->u.func;
             return n;
         }
-        if (s->kind == SYM_MACRO)
-            perr(p, &tok, "'%s' is a macro; macros are not supported by nullray", name);
-        static const char *const kinds[] = {
+        if (s->kind == SYM_ARRAY)
+            perr(p, &tok, "'%s' is an array: an element is read as %s[i]", name, name);
+        static const char *const kinds[SYM_KIND_COUNT] = {
             [SYM_STRING] = "a string",      [SYM_OBJECT] = "an object",
             [SYM_LIGHT] = "a light_source", [SYM_CAMERA] = "a camera",
             [SYM_PIGMENT] = "a pigment",    [SYM_FINISH] = "a finish",
             [SYM_TEXTURE] = "a texture",    [SYM_INTERIOR] = "an interior",
             [SYM_MEDIA] = "a media",        [SYM_DENSITY] = "a density",
+            [SYM_MACRO] = "a macro",        [SYM_FILE] = "a file",
+            [SYM_OPAQUE] = "a feature nullray does not model",
         };
         perr(p, &tok, "'%s' is %s; a number, vector or colour is expected here", name,
              kinds[s->kind] ? kinds[s->kind] : "not a value");
@@ -463,6 +543,16 @@ static Node *parse_primary(Parser *p)
             return const_node(p, &tok, val_float(0));
         case KW_VERSION:
             return const_node(p, &tok, val_float(p->version));
+        case KW_CLOCK:
+            return const_node(p, &tok, val_float(p->opt->clock));
+        case KW_CLOCK_ON:
+            return const_node(p, &tok, val_float(p->opt->clock_on ? 1 : 0));
+        case KW_NOW:
+            return const_node(p, &tok, val_float(days_since_2000()));
+        case KW_DEFINED:
+        case KW_DIMENSIONS:
+        case KW_DIMENSION_SIZE:
+            return const_node(p, &tok, val_float(parse_identifier_query(p, &tok)));
         case KW_IMAGE_WIDTH:
             return const_node(p, &tok,
                               val_float(p->opt->image_width > 0 ? p->opt->image_width : 320));
@@ -512,6 +602,18 @@ static Node *parse_primary(Parser *p)
             if (p->fn)
                 perr(p, &tok, "colours are not allowed in a function");
             return parse_colour_node(p, t);
+        }
+        int lo, hi;
+        if (sdl_builtin_arity(t->kw, &lo, &hi)) {
+            NodeList args;
+            const char *name = lex_keyword_name(t->kw);
+            parse_args(p, &args, name);
+            if (args.n < lo || args.n > hi)
+                perr(p, &tok, "'%s' takes %s%d argument%s, %d given", name,
+                     hi > lo ? "at least " : "", lo, lo == 1 ? "" : "s", args.n);
+            Node *n = list_node(p, N_SDL, &tok, &args);
+            n->op = tok.kw;
+            return n;
         }
         perr(p, &tok, "expression expected, found %s", describe(p, &tok));
     }
@@ -721,6 +823,8 @@ static double need_float(Parser *p, Node *n)
 static Vec3 need_vector(Parser *p, Node *n)
 {
     Val v = eval_node(p, n);
+    if (v.dim == 0)
+        perr(p, &n->start, "vector expected, found a string");
     if (v.dim == 1)
         return v3(v.v[0], v.v[0], v.v[0]);
     return v3(v.v[0], v.v[1], v.dim > 2 ? v.v[2] : 0.0);
@@ -745,12 +849,55 @@ bool is_true(double v)
     return fabs(v) > POV_EPSILON;
 }
 
+static Val eval_numbers(Parser *p, Node *n, Val va, Val vb);
+
+/* Strings compare by strcmp inside parentheses (POV-Ray); nothing else works on them. */
+static Val eval_string_binary(Parser *p, Node *n, const Val *a, const Val *b)
+{
+    TokKind op = (TokKind)n->op;
+    if (a->dim != 0 || b->dim != 0)
+        perr(p, &n->tok, "a string and a %s cannot be combined with %s",
+             val_type(a->dim == 0 ? b : a), describe(p, &n->tok));
+    int c = strcmp(a->str, b->str);
+    double r;
+    switch (op) {
+    case TK_LT: r = c < 0; break;
+    case TK_LE: r = c <= 0; break;
+    case TK_GT: r = c > 0; break;
+    case TK_GE: r = c >= 0; break;
+    case TK_EQ: r = c == 0; break;
+    case TK_NE: r = c != 0; break;
+    default:
+        perr(p, &n->tok, "%s does not work on strings (only comparisons do)",
+             describe(p, &n->tok));
+    }
+    return val_float(r);
+}
+
 static Val eval_binary(Parser *p, Node *n)
+{
+    TokKind op = (TokKind)n->op;
+    if (op != TK_AMP && op != TK_BAR) {
+        /* strings: evaluate each side once, and only then decide */
+        Val a = eval_node(p, n->kids[0]), b = eval_node(p, n->kids[1]);
+        if (a.dim == 0 || b.dim == 0)
+            return eval_string_binary(p, n, &a, &b);
+        return eval_numbers(p, n, a, b);
+    }
+    double a = need_float(p, n->kids[0]), b = need_float(p, n->kids[1]);
+    return val_float(op == TK_AMP ? (is_true(a) && is_true(b)) : (is_true(a) || is_true(b)));
+}
+
+static Val eval_numbers(Parser *p, Node *n, Val va, Val vb)
 {
     TokKind op = (TokKind)n->op;
     if (op != TK_PLUS && op != TK_MINUS && op != TK_STAR && op != TK_SLASH) {
         /* POV-Ray compares constants with a tolerance: 1 = 1 + 1e-11 holds */
-        double a = need_float(p, n->kids[0]), b = need_float(p, n->kids[1]), r = 0;
+        if (va.dim != 1)
+            perr(p, &n->kids[0]->start, "float expected, found a %s", val_type(&va));
+        if (vb.dim != 1)
+            perr(p, &n->kids[1]->start, "float expected, found a %s", val_type(&vb));
+        double a = va.v[0], b = vb.v[0], r = 0;
         switch (op) {
         case TK_LT:
             r = a < b;
@@ -781,7 +928,7 @@ static Val eval_binary(Parser *p, Node *n)
         }
         return val_float(r);
     }
-    Val a = eval_node(p, n->kids[0]), b = eval_node(p, n->kids[1]);
+    Val a = va, b = vb;
     promote(&a, &b);
     Val r = a;
     r.colour = a.colour || b.colour;
@@ -809,10 +956,12 @@ static Val eval_binary(Parser *p, Node *n)
 /* The colour a bare value means where a colour is expected (POV-Ray's rule): a float fills
  * all five components, filter and transmit too; a vector fills r g b filter transmit in
  * order, missing components being 0. */
-static Val to_colour(Val v)
+static Val to_colour(Parser *p, const Token *at, Val v)
 {
     if (v.colour)
         return v;
+    if (v.dim == 0)
+        perr(p, at, "colour expected, found a string");
     Val c = {0};
     c.dim = 5;
     c.colour = true;
@@ -833,8 +982,10 @@ static Val eval_colour(Parser *p, Node *n)
     if (operand) {
         Val v = eval_node(p, operand);
         Keyword kind = (Keyword)n->op;
+        if (v.dim == 0)
+            perr(p, &operand->start, "colour expected, found a string");
         if (kind == KW_COLOR) {
-            c = to_colour(v);
+            c = to_colour(p, &operand->start, v);
         } else if (v.dim == 1) {
             c.v[0] = c.v[1] = c.v[2] = v.v[0];
             if (kind == KW_RGBF || kind == KW_RGBFT)
@@ -873,6 +1024,8 @@ Val eval_node(Parser *p, Node *n)
         perr(p, &n->tok, "a function argument cannot be used outside its function");
     case N_UNARY: {
         r = eval_node(p, n->kids[0]);
+        if (r.dim == 0)
+            perr(p, &n->tok, "%s does not work on a string", describe(p, &n->tok));
         if (n->op == TK_BANG) {
             if (r.dim != 1)
                 perr(p, &n->kids[0]->start, "float expected, found a %s", val_type(&r));
@@ -891,9 +1044,19 @@ Val eval_node(Parser *p, Node *n)
     case N_SELECT: {
         double s = need_float(p, n->kids[0]);
         int pick = s < 0 ? 1 : (n->n == 3 || s == 0) ? 2 : 3;
-        for (int i = 1; i < n->n; i++)
-            (void)need_float(p, n->kids[i]); /* all arguments are floats, as in POV-Ray */
-        r = eval_node(p, n->kids[pick]);
+        for (int i = 1; i < n->n; i++) { /* every argument once, as POV-Ray (rand advances) */
+            Val v = eval_node(p, n->kids[i]);
+            if (v.dim != 1)
+                perr(p, &n->kids[i]->start, "float expected, found a %s", val_type(&v));
+            if (i == pick)
+                r = v;
+        }
+    } break;
+    case N_SDL: {
+        Val *args = node_alloc(p, (size_t)(n->n ? n->n : 1) * sizeof *args);
+        for (int i = 0; i < n->n; i++)
+            args[i] = eval_node(p, n->kids[i]);
+        r = sdl_builtin(p, &n->tok, (Keyword)n->op, args, n->n);
     } break;
     case N_CALL: {
         double args[64] = {0};
@@ -933,7 +1096,7 @@ Val eval_node(Parser *p, Node *n)
         break;
     case N_MEMBER: {
         Val v = eval_node(p, n->kids[0]);
-        if (v.dim == 1 || n->op >= v.dim)
+        if (v.dim <= 1 || n->op >= v.dim)
             perr(p, &n->tok, "a %s has no component '%s'", val_type(&v), token_text(p, &n->tok));
         r = val_float(v.v[n->op]);
     } break;
@@ -955,23 +1118,55 @@ Val eval_node(Parser *p, Node *n)
     return r;
 }
 
+/* The entry points below parse one constant expression, evaluate it and give its tree back
+ * (a loop that runs a million times must not keep a million trees). */
+static ArenaMark begin_constant(Parser *p)
+{
+    return arena_mark(&p->nodes);
+}
+
+static void end_constant(Parser *p, ArenaMark m)
+{
+    if (!p->fn)
+        arena_release(&p->nodes, m);
+}
+
 Val parse_value(Parser *p)
 {
-    return eval_node(p, parse_expr_level(p));
+    ArenaMark m = begin_constant(p);
+    Val v = eval_node(p, parse_expr_level(p));
+    end_constant(p, m);
+    return v;
 }
 
 double parse_float(Parser *p)
 {
-    return need_float(p, parse_expr_level(p));
+    ArenaMark m = begin_constant(p);
+    double v = need_float(p, parse_expr_level(p));
+    end_constant(p, m);
+    return v;
 }
 
 int parse_int(Parser *p, const char *what)
 {
+    ArenaMark m = begin_constant(p);
     Node *n = parse_expr_level(p);
     double v = need_float(p, n);
     if (v != floor(v) || fabs(v) > 1e9)
         perr(p, &n->start, "%s must be a whole number, found %.6g", what, v);
+    end_constant(p, m);
     return (int)v;
+}
+
+const char *parse_string_expr(Parser *p, const char *what)
+{
+    ArenaMark m = begin_constant(p);
+    Node *n = parse_expr_level(p);
+    Val v = eval_node(p, n);
+    if (v.dim != 0)
+        perr(p, &n->start, "string expected after %s, found a %s", what, val_type(&v));
+    end_constant(p, m);
+    return v.str;
 }
 
 bool parse_bool_opt(Parser *p)
@@ -983,12 +1178,16 @@ bool parse_bool_opt(Parser *p)
 
 Vec3 parse_vector(Parser *p)
 {
-    return need_vector(p, parse_expr_level(p));
+    ArenaMark m = begin_constant(p);
+    Vec3 v = need_vector(p, parse_expr_level(p));
+    end_constant(p, m);
+    return v;
 }
 
 Colour parse_colour(Parser *p)
 {
-    Val v = to_colour(parse_value(p));
+    Token at = *peek(p);
+    Val v = to_colour(p, &at, parse_value(p));
     return (Colour){v.v[0], v.v[1], v.v[2], v.v[3], v.v[4]};
 }
 

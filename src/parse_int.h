@@ -6,6 +6,7 @@
 #define NR_PARSE_INT_H
 
 #include <setjmp.h>
+#include <stdint.h>
 #include <stdbool.h>
 #include <stdnoreturn.h>
 
@@ -17,18 +18,28 @@
 
 enum {
     MAX_INCLUDE_DEPTH = 32, /* files open at once, the scene included: POV-Ray's limit */
+    MAX_MACRO_DEPTH = 100,  /* macro calls open at once (POV-Ray stops near 98) */
+    MAX_FRAMES = MAX_INCLUDE_DEPTH + MAX_MACRO_DEPTH,
     MAX_COND_DEPTH = 256,
     MAX_NESTING = 200,     /* recursion guard for every recursive rule */
     MAX_EXPR_DEPTH = 2000, /* depth of one expression tree (a + b + c ... is deep too) */
+    MAX_PARAMS = 64,       /* of a macro or a function */
+    MAX_ARRAY_ELEMENTS = 1 << 22,
+    MAX_STRING_BYTES = 1 << 20,
     SCOPE_BUCKETS = 64
 };
 
-/* A constant value: dim 1 is a float, 2..5 a vector; `colour` marks a value built by a colour
- * keyword (rgb...), always 5 components r g b filter transmit. */
+/* How many loop iterations one parse may run unless ParseOptions says otherwise. */
+#define DEFAULT_MAX_LOOP_ITERATIONS 10000000L
+
+/* A constant value: dim 1 is a float, 2..5 a vector, 0 a string (str); `colour` marks a value
+ * built by a colour keyword (rgb...), always 5 components r g b filter transmit. A string
+ * lives only as long as the expression that made it: store_value copies what is kept. */
 typedef struct Val {
     int dim;
     bool colour;
     double v[5];
+    const char *str;
 } Val;
 
 /* POV-Ray's tolerance for comparing constants and for what counts as true. */
@@ -52,6 +63,7 @@ typedef struct CameraSpec {
 } CameraSpec;
 
 typedef enum SymKind {
+    SYM_UNSET, /* an array element not assigned yet */
     SYM_VALUE,
     SYM_STRING,
     SYM_OBJECT,
@@ -64,13 +76,33 @@ typedef enum SymKind {
     SYM_MEDIA,
     SYM_DENSITY,
     SYM_FUNCTION,
-    SYM_MACRO
+    SYM_MACRO,
+    SYM_ARRAY,
+    SYM_REF,    /* a macro parameter passed by reference: the caller's symbol */
+    SYM_FILE,   /* #fopen */
+    SYM_OPAQUE, /* something nullray parses but does not model (opaque: what it is) */
+    SYM_KIND_COUNT
 } SymKind;
+
+/* #macro Name(params) body #end: where the body is, to be replayed at each call. */
+typedef struct Macro {
+    const char *name;
+    int n_params;
+    const char **params;
+    const Source *src;
+    LexMark body; /* just after the parameter list */
+    size_t end;   /* offset of the '#' of its #end */
+    Token at;     /* its name in the #macro line */
+} Macro;
+
+typedef struct Array Array;
+typedef struct DataFile DataFile;
 
 typedef struct Symbol {
     struct Symbol *next;
     const char *name;
     SymKind kind;
+    Array *owner; /* the array this symbol is an element of, or NULL */
     union {
         Val val;
         const char *str;
@@ -84,23 +116,53 @@ typedef struct Symbol {
         Media *media;
         Density *density;
         FuncDef *func;
+        Macro *macro;
+        Array *array;
+        struct Symbol *ref;
+        DataFile *file;
+        const char *opaque;
     } u;
 } Symbol;
+
+/* array[d1][d2]...: elements in row-major order, every one of the kind the first assigned
+ * one had (POV-Ray's rule); `dim` tells float, vector sizes and colour apart for values. */
+struct Array {
+    int ndim, size[5];
+    long n;
+    Symbol *elem;
+    SymKind kind;
+    int dim; /* SYM_VALUE elements: 1..5, 6 for a colour */
+};
 
 typedef struct Scope {
     Symbol *bucket[SCOPE_BUCKETS];
 } Scope;
 
-typedef struct SourceFile {
-    Lexer lx;
-    Source *src;
-    char *real_path; /* for include-cycle detection; NULL for stdin/strings */
-    int cond_base;   /* conditionals open when this file started */
-} SourceFile;
+/* What the token stream reads from: a file, or a macro body being replayed. */
+typedef enum FrameKind { FRAME_FILE, FRAME_MACRO } FrameKind;
 
+typedef struct Frame {
+    Lexer lx;
+    FrameKind kind;
+    Source *src;
+    char *real_path;    /* for include-cycle detection; NULL for stdin/strings */
+    int cond_base;      /* conditionals open when this frame started */
+    const Macro *macro; /* FRAME_MACRO: the macro, and its name at the call */
+    Token call;
+} Frame;
+
+typedef enum CondKind { COND_IF, COND_WHILE, COND_FOR, COND_SWITCH } CondKind;
+
+/* An open #if, #while, #for or #switch. */
 typedef struct CondFrame {
-    Token at; /* the #if/#ifdef/#ifndef/#else, for "never closed" messages */
-    int file; /* index into files */
+    Token at; /* the directive, for "never closed" messages */
+    int file; /* index into frames */
+    CondKind kind;
+    LexMark resume;   /* #while: its condition; #for: its body */
+    const char *var;  /* #for: the loop variable, its last value and step */
+    double end, step;
+    double value;     /* #switch: the value, and whether a branch was taken */
+    bool matched;
 } CondFrame;
 
 /* The function being compiled, if any: its parameter names become variables. */
@@ -109,24 +171,40 @@ typedef struct FnContext {
     const char **params;
 } FnContext;
 
+typedef struct WarnedFeature {
+    struct WarnedFeature *next;
+    const char *name;
+} WarnedFeature;
+
 typedef struct Parser {
     Diag diag;
     const ParseOptions *opt;
     Scene *scene; /* everything kept goes into scene->arena */
-    Arena tmp;    /* tokens' strings, AST, symbols: freed at the end */
+    Arena tmp;    /* tokens' strings, symbols, function bodies: freed at the end */
+    Arena nodes;  /* expression trees of constant expressions: released after each */
     jmp_buf fail;
 
-    SourceFile files[MAX_INCLUDE_DEPTH];
-    int n_files;
+    Frame frames[MAX_FRAMES];
+    int n_frames, n_includes, n_macro_calls;
     Token tok;     /* the current token (after directives) */
     Token back[4]; /* tokens given back, returned by next() before new ones (last first) */
     int n_back;
+    int no_macro; /* > 0: identifiers are read as names (#macro, #undef, #ifdef, defined) */
 
     CondFrame cond[MAX_COND_DEPTH];
     int n_cond;
 
-    Scope *scopes[MAX_INCLUDE_DEPTH + 1]; /* [0] global; one per open include file */
+    Scope *scopes[MAX_FRAMES + 1]; /* [0] global; one per open include file and macro call */
     int n_scopes;
+    Scope *scope_pool[MAX_FRAMES + 1]; /* scopes of finished calls, reused */
+    Symbol *free_symbols;              /* symbols of finished calls, reused */
+    Scope *names;                      /* every identifier spelling, interned */
+
+    long loop_iterations, max_loop_iterations;
+    uint32_t *rand_streams; /* seed() handles: POV-Ray's generator states */
+    int n_rand_streams, cap_rand_streams;
+    DataFile *open_files; /* #fopen: closed at the end of the parse */
+    WarnedFeature *warned;
 
     int level;      /* nesting of recursive rules */
     int expr_depth; /* recursion of constant evaluation and function compilation */
@@ -141,6 +219,10 @@ typedef struct Parser {
 noreturn void perr(Parser *p, const Token *at, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 void pwarn(Parser *p, const Token *at, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+/* A feature nullray parses but does not render, or renders differently: warned once per
+ * feature (named by `feature`), an error under --strict. */
+void feature_warning(Parser *p, const Token *at, const char *feature, const char *fmt, ...)
+    __attribute__((format(printf, 4, 5)));
 Token *next(Parser *p);
 void unget(Parser *p); /* next() returns the current token again */
 void push_token(Parser *p, const Token *t);
@@ -155,7 +237,20 @@ void enter_level(Parser *p);
 void leave_level(Parser *p);
 /* "'sphere'", "identifier 'foo'", "number 3", "end of file" */
 const char *describe(Parser *p, const Token *t);
+/* The symbol an identifier token stands for (its array element, a reference followed); an
+ * element never assigned is an error here. lookup_binding lets it through, for targets. */
 Symbol *lookup(Parser *p, const Token *ident);
+Symbol *lookup_binding(Parser *p, const Token *ident);
+Symbol *lookup_name(Parser *p, const char *name);
+Symbol *follow_ref(Symbol *s);
+/* One stored copy of each identifier spelling. */
+const char *intern(Parser *p, const char *s, size_t n);
+/* next() that reads a macro's name as a name instead of calling it. */
+Token *next_name(Parser *p);
+/* Gives tokens read ahead back to the text, before the stream seeks or switches frame. */
+void unread_pushback(Parser *p);
+Frame *push_frame(Parser *p, FrameKind kind, Source *src);
+void pop_frame(Parser *p);
 void *keep_alloc(Parser *p, size_t size);
 void *tmp_alloc(Parser *p, size_t size);
 const char *token_text(Parser *p, const Token *t);
@@ -187,8 +282,28 @@ void expect_kw(Parser *p, Keyword kw, const char *context);
 
 /* parse_directive.c */
 void directive(Parser *p); /* runs the directive whose '#' token is current */
+/* Calls a macro whose name is the current token: arguments, then a frame on its body. */
+void invoke_macro(Parser *p, const Macro *m, const Token *call);
+/* Reads the subscripts after an array's name (if any); p->tok becomes the name bound to the
+ * element. */
+void subscript(Parser *p, Token *name, Symbol *array);
+/* Any value a #declare, a macro argument or an array item takes; true for a float, vector
+ * or colour (the ones POV-Ray wants a ';' after). */
+bool parse_rvalue(Parser *p, Symbol *out);
+bool name_is_defined(Parser *p, const Token *t);
 void parse_declare(Parser *p, const Token *at, bool local);
 void parse_default(Parser *p);
+
+/* parse_builtin.c: built-ins that exist only while parsing */
+/* Is kw such a built-in function, and with how many arguments? */
+bool sdl_builtin_arity(Keyword kw, int *min, int *max);
+Val sdl_builtin(Parser *p, const Token *at, Keyword kw, const Val *args, int n);
+double days_since_2000(void); /* POV-Ray's `now` */
+
+/* parse_datafile.c: #fopen, #read, #write, #fclose */
+void directive_file(Parser *p, const Token *at);
+/* Ends the parse's open files: written ones are kept only when keep (the parse succeeded). */
+void close_data_files(Parser *p, bool keep);
 
 /* parse_object.c */
 void xform_identity(Xform *x);
@@ -236,6 +351,8 @@ bool is_true(double v); /* POV-Ray's truth: |v| > POV_EPSILON */ /* an optional 
 Vec3 parse_vector(Parser *p);
 Colour parse_colour(Parser *p);
 Rgb parse_rgb(Parser *p);
+/* A string expression (the text lives until the parse ends); `what` names the context. */
+const char *parse_string_expr(Parser *p, const char *what);
 /* function [ '(' params ')' ] '{' expr '}' (the FUNCTION keyword already read) */
 FuncDef *parse_function_def(Parser *p);
 /* function '{' expr '}' as a density pattern: body compiled with parameters x y z */

@@ -121,6 +121,7 @@ static void run_case(void **state)
     FILE *diag = open_memstream(&got, &got_len);
     ParseOptions opt = {0};
     opt.diag = diag;
+    opt.max_loop_iterations = 100000; /* so that the runaway loop case stops quickly */
     Scene *scene = parse_file(c->file_name[0], &opt);
     fclose(diag);
 

@@ -57,6 +57,16 @@ static void usage(FILE *out)
           "  --to-pov           write the scene for POV-Ray 3.7 (stdout, or -o FILE.pov) with\n"
           "                     converged media sampling, for comparisons\n"
           "  -L DIR, +LDIR      also search DIR for #include files (repeatable)\n"
+          "  --strict           a POV-Ray feature nullray parses but does not render is an\n"
+          "                     error, not a warning\n"
+          "  --max-loop-iterations N\n"
+          "                     #while/#for iterations a scene may run in all (default 10^7)\n"
+          "  --clock T, +KT     the value of clock (POV-Ray's animation clock)\n"
+          "  --frame N          which frame of an animation to read (default: the first)\n"
+          "  --initial-frame N, +KFIN   --final-frame N, +KFFN   (default 1 and 1)\n"
+          "  --initial-clock T, +KIT    --final-clock T, +KFT    (default 0 and 1)\n"
+          "                     POV-Ray's animation: frame_number, clock = initial_clock +\n"
+          "                     clock_delta * (frame - initial_frame)\n"
           "  -q, --quiet        no warnings, no summary, no progress bar\n"
           "  -h, --help         this help\n"
           "  --version          print the version\n"
@@ -86,6 +96,12 @@ typedef struct Options {
     int width, height;
     RenderOptions render;
     double exposure;
+    int strict;
+    long max_loop_iterations;
+    /* animation: what was given (a NaN clock or a frame of INT_MIN is "not given") */
+    int animation, clock_given;
+    double clock, initial_clock, final_clock;
+    int frame, initial_frame, final_frame;
 } Options;
 
 static int parse_number(const char *s, double lo, double hi, double *out)
@@ -227,6 +243,52 @@ static int parse_args(int argc, char **argv, Options *o)
             if (o->n_lib_dirs == MAX_LIB_DIRS)
                 return bad_usage("too many include folders (%s)", dir);
             o->lib_dirs[o->n_lib_dirs++] = dir;
+        } else if (!strcmp(a, "--strict")) {
+            o->strict = 1;
+        } else if (!strcmp(a, "--max-loop-iterations")) {
+            double v;
+            if (!value || !parse_number(value, 1, 1e15, &v) || v != (double)(long)v)
+                return bad_usage("%s needs a whole number of at least 1", a);
+            o->max_loop_iterations = (long)v;
+            i++;
+        } else if (!strcmp(a, "--clock") || !strcmp(a, "--initial-clock") ||
+                   !strcmp(a, "--final-clock") || !strncmp(a, "+K", 2)) {
+            /* +KT, +KIT, +KFT (clocks) and +KFIN, +KFFN (frames), as POV-Ray spells them */
+            int frame_opt = !strncmp(a, "+KFI", 4) || !strncmp(a, "+KFF", 4);
+            if (frame_opt)
+                goto frame_option;
+            const char *v = a[0] == '+' ? a + 2 : value;
+            double *dst = &o->clock;
+            if (a[0] == '+' && (v[0] == 'I' || v[0] == 'F')) {
+                dst = v[0] == 'I' ? &o->initial_clock : &o->final_clock;
+                v++;
+            } else if (!strcmp(a, "--initial-clock")) {
+                dst = &o->initial_clock;
+            } else if (!strcmp(a, "--final-clock")) {
+                dst = &o->final_clock;
+            }
+            if (!v || !parse_number(v, -1e300, 1e300, dst))
+                return bad_usage("%s needs a number", a);
+            if (dst == &o->clock)
+                o->clock_given = 1;
+            else
+                o->animation = 1;
+            if (a[0] != '+')
+                i++;
+        } else if (!strcmp(a, "--frame") || !strcmp(a, "--initial-frame") ||
+                   !strcmp(a, "--final-frame")) {
+        frame_option:;
+            const char *v = a[0] == '+' ? a + 4 : value;
+            int *dst = !strcmp(a, "--frame")                           ? &o->frame
+                       : !strcmp(a, "--initial-frame") || a[3] == 'I' ? &o->initial_frame
+                                                                        : &o->final_frame;
+            double d;
+            if (!v || !parse_number(v, -1e9, 1e9, &d) || d != (double)(int)d)
+                return bad_usage("%s needs a whole number", a);
+            *dst = (int)d;
+            o->animation = 1;
+            if (a[0] != '+')
+                i++;
         } else if (a[0] == '-' && a[1] != '\0') {
             return bad_usage("unknown option '%s'", a);
         } else if (a[0] == '+') {
@@ -239,6 +301,14 @@ static int parse_args(int argc, char **argv, Options *o)
     }
     if (!o->scene_path)
         return bad_usage("%s", "no scene file given");
+    if (o->animation) {
+        if (o->final_frame < o->initial_frame)
+            return bad_usage("%s", "the final frame comes before the initial one");
+        if (o->frame == INT32_MIN)
+            o->frame = o->initial_frame;
+        if (o->frame < o->initial_frame || o->frame > o->final_frame)
+            return bad_usage("%s", "--frame lies outside the animation's frames");
+    }
     return -1;
 }
 
@@ -435,6 +505,9 @@ int main(int argc, char **argv)
     o.render.spp = 64;
     o.render.max_depth = 256;
     o.render.integrator = INTEGRATOR_MIS;
+    o.frame = INT32_MIN; /* not given */
+    o.initial_frame = o.final_frame = 1;
+    o.final_clock = 1;
     int status = parse_args(argc, argv, &o);
     if (status >= 0)
         return status;
@@ -454,6 +527,25 @@ int main(int argc, char **argv)
     popt.pov_include_dir = pov_include && *pov_include ? pov_include : NULL;
     popt.image_width = o.width;
     popt.image_height = o.height;
+    popt.strict = o.strict;
+    popt.max_loop_iterations = o.max_loop_iterations;
+    if (o.animation) { /* POV-Ray's animation values (its INI Initial_Frame ... Final_Clock) */
+        popt.clock_on = 1;
+        popt.initial_frame = o.initial_frame;
+        popt.final_frame = o.final_frame;
+        popt.initial_clock = o.initial_clock;
+        popt.final_clock = o.final_clock;
+        popt.frame_number = o.frame;
+        popt.clock_delta = o.final_frame > o.initial_frame
+                               ? (o.final_clock - o.initial_clock) /
+                                     (o.final_frame - o.initial_frame)
+                               : 0.0;
+        popt.clock = o.initial_clock + popt.clock_delta * (o.frame - o.initial_frame);
+    }
+    if (o.clock_given) {
+        popt.clock_on = 1;
+        popt.clock = o.clock;
+    }
     Scene *scene = parse_file(o.scene_path, &popt);
     if (!scene)
         return EXIT_BAD_INPUT;

@@ -3,7 +3,8 @@
 # For each tests/language/NAME.pov: nullray --check prints the #debug text between "@@begin"
 # and "@@end", which must equal NAME.expected (recorded from POV-Ray); where povray is
 # installed POV-Ray's own text must equal it too. --record rewrites the .expected files from
-# POV-Ray's output.
+# POV-Ray's output. Lines "// povray: OPTIONS" and "// nullray: OPTIONS" in a scene give each
+# program its options (the same animation frame, say).
 set -u
 . "$top_srcdir/tests/povray-env.sh"
 L="$top_srcdir/tests/language"
@@ -19,8 +20,11 @@ for scene in "$L"/*.pov; do
     # each side runs in a fresh copy of the folder: scenes write data files beside themselves
     rm -rf "$tmp/pov" "$tmp/nr" && mkdir "$tmp/pov" "$tmp/nr" || exit 99
     cp "$L"/*.pov "$L"/*.inc "$tmp/pov" && cp "$L"/*.pov "$L"/*.inc "$tmp/nr" || exit 99
+    # a scene may ask for options: "// povray: ..." and "// nullray: ..." lines
+    pov_opts=$(sed -n 's|^// povray: ||p' "$scene")
+    nr_opts=$(sed -n 's|^// nullray: ||p' "$scene")
     if have_povray; then
-        (cd "$tmp/pov" && "$povray" +I"$name.pov" -D -F +W8 +H8 -O/dev/null +GD > "../$name.pov.log" 2>&1)
+        (cd "$tmp/pov" && "$povray" +I"$name.pov" -D -F +W8 +H8 -O/dev/null +GD $pov_opts > "../$name.pov.log" 2>&1)
         between "$tmp/$name.pov.log" > "$tmp/$name.pov.txt"
         if [ $record = 1 ]; then
             cp "$tmp/$name.pov.txt" "$L/$name.expected"
@@ -33,7 +37,7 @@ for scene in "$L"/*.pov; do
             fail=1
         fi
     fi
-    (cd "$tmp/nr" && "$NULLRAY" --check "$name.pov" > "../$name.nr.log" 2>&1) ||
+    (cd "$tmp/nr" && "$NULLRAY" --check $nr_opts "$name.pov" > "../$name.nr.log" 2>&1) ||
         { echo "FAIL: $name: nullray --check failed:"; tail -5 "$tmp/$name.nr.log"; fail=1; continue; }
     between "$tmp/$name.nr.log" > "$tmp/$name.nr.txt"
     if ! cmp -s "$tmp/$name.nr.txt" "$L/$name.expected"; then

@@ -25,6 +25,8 @@ NR_CORE_SOURCES = \
 	src/parse_directive.c \
 	src/parse_builtin.c \
 	src/parse_datafile.c \
+	src/parse_feature.c \
+	src/parse_internal.c \
 	src/parse_expr.c \
 	src/parse_object.c \
 	src/parse_texture.c \

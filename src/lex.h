@@ -65,6 +65,7 @@
     ROW(DENSITY, "density")                                                                        \
     ROW(DENSITY_FILE, "density_file")                                                              \
     ROW(DENSITY_MAP, "density_map")                                                                \
+    ROW(DEPRECATED, "deprecated")                                                                  \
     ROW(DF3, "df3")                                                                                \
     ROW(DIFFUSE, "diffuse")                                                                        \
     ROW(DIMENSION_SIZE, "dimension_size")                                                          \
@@ -106,6 +107,7 @@
     ROW(INCLUDE, "include")                                                                        \
     ROW(INT, "int")                                                                                \
     ROW(INTERIOR, "interior")                                                                      \
+    ROW(INTERNAL, "internal")                                                                      \
     ROW(INTERPOLATE, "interpolate")                                                                \
     ROW(INTERVALS, "intervals")                                                                    \
     ROW(IOR, "ior")                                                                                \
@@ -119,6 +121,7 @@
     ROW(LOOK_AT, "look_at")                                                                        \
     ROW(MACRO, "macro")                                                                            \
     ROW(MAJORANT, "majorant")                                                                      \
+    ROW(MATERIAL, "material")                                                                      \
     ROW(MATRIX, "matrix")                                                                          \
     ROW(MAX, "max")                                                                                \
     ROW(MAX_TRACE_LEVEL, "max_trace_level")                                                        \
@@ -136,8 +139,10 @@
     ROW(OFF, "off")                                                                                \
     ROW(OMEGA, "omega")                                                                            \
     ROW(ON, "on")                                                                                  \
+    ROW(ONCE, "once")                                                                              \
     ROW(OPEN, "open")                                                                              \
     ROW(PARALLEL, "parallel")                                                                      \
+    ROW(PATTERN, "pattern")                                                                        \
     ROW(PERSPECTIVE, "perspective")                                                                \
     ROW(PI, "pi")                                                                                  \
     ROW(PIGMENT, "pigment")                                                                        \
@@ -175,6 +180,7 @@
     ROW(SKY, "sky")                                                                                \
     ROW(SPHERE, "sphere")                                                                          \
     ROW(SPHERICAL, "spherical")                                                                    \
+    ROW(SPLINE, "spline")                                                                          \
     ROW(SPOTLIGHT, "spotlight")                                                                    \
     ROW(SPOTTED, "spotted")                                                                        \
     ROW(SQRT, "sqrt")                                                                              \
@@ -191,6 +197,7 @@
     ROW(TANH, "tanh")                                                                              \
     ROW(TEXTURE, "texture")                                                                        \
     ROW(TIGHTNESS, "tightness")                                                                    \
+    ROW(TRANSFORM, "transform")                                                                    \
     ROW(TRANSLATE, "translate")                                                                    \
     ROW(TRANSMIT, "transmit")                                                                      \
     ROW(TRUE, "true")                                                                              \

@@ -83,24 +83,6 @@ void pwarn(Parser *p, const Token *at, const char *fmt, ...)
     va_end(ap);
 }
 
-void feature_warning(Parser *p, const Token *at, const char *feature, const char *fmt, ...)
-{
-    for (const WarnedFeature *w = p->warned; w; w = w->next)
-        if (strcmp(w->name, feature) == 0)
-            return;
-    WarnedFeature *w = tmp_alloc(p, sizeof *w);
-    w->name = feature;
-    w->next = p->warned;
-    p->warned = w;
-    va_list ap;
-    va_start(ap, fmt);
-    diag_vreport(&p->diag, p->opt->strict ? 1 : 0, at->src, at->start, at->line, at->col, fmt,
-                 ap);
-    va_end(ap);
-    if (p->opt->strict)
-        longjmp(p->fail, 1);
-}
-
 const char *describe(Parser *p, const Token *t)
 {
     char buf[160];
@@ -202,6 +184,12 @@ Symbol *lookup(Parser *p, const Token *ident)
     if (s && s->kind == SYM_UNSET)
         perr(p, ident, "this element of array '%s' is read before anything was assigned to it",
              token_text(p, ident));
+    if (s && s->pending) /* it holds features nullray does not render: now it is used */
+        report_pending(p, s->pending);
+    if (s && s->deprecated) {
+        pwarn(p, ident, "%s", s->deprecated);
+        s->deprecated = NULL; /* once */
+    }
     return s;
 }
 
@@ -460,7 +448,8 @@ static bool ends_macro_call(Parser *p, const Token *t)
 }
 
 /* The next token after directives, macro calls and array subscripts. run_directives false
- * leaves a directive unrun, for lookahead: it is given back and runs when next() takes it. */
+ * leaves a directive unrun and a macro uncalled, for lookahead: it is given back and runs
+ * when next() takes it. */
 static Token *next_token(Parser *p, bool run_directives)
 {
     for (;;) {
@@ -488,7 +477,9 @@ static Token *next_token(Parser *p, bool run_directives)
         }
         if (t.kind == TK_IDENT && !t.binding) {
             Symbol *s = follow_ref(lookup_span(p, t.src->text + t.start, t.len));
-            if (s && s->kind == SYM_MACRO && p->no_macro == 0) {
+            /* a macro is called when next() takes its name, not when lookahead sees it:
+             * `#declare S = "a" M(S)` calls M after S is declared, as POV-Ray does */
+            if (s && s->kind == SYM_MACRO && p->no_macro == 0 && run_directives) {
                 invoke_macro(p, s->u.macro, &t);
                 continue;
             }
@@ -623,7 +614,8 @@ void *list_keep(Parser *p, const List *l)
 
 /* ---- top level ---- */
 
-/* global_settings -> 'global_settings' '{' {'assumed_gamma' float | 'max_trace_level' int} '}' */
+/* global_settings -> 'global_settings' '{' {'assumed_gamma' float | 'max_trace_level' int
+ *                    | feature} '}' */
 static void parse_global_settings(Parser *p, Scene *scene)
 {
     Token open = open_block(p, "global_settings");
@@ -640,7 +632,7 @@ static void parse_global_settings(Parser *p, Scene *scene)
             scene->max_trace_level = parse_int(p, "max_trace_level");
             if (scene->max_trace_level < 1 || scene->max_trace_level > 256)
                 perr(p, &kt, "max_trace_level must be 1 to 256");
-        } else {
+        } else if (!unknown_item(p, &kt, "global_settings", "ignored")) {
             unclosed(p, &open, "global_settings");
         }
     }
@@ -665,7 +657,7 @@ typedef struct TopLevel {
 } TopLevel;
 
 /* statement -> object | light_source | camera | background | global_settings | media | fog
- *            | ';'
+ *            | 'default' default_body | feature | ';'
  * scene -> {statement} EOF */
 static void parse_statements(Parser *p, TopLevel *top)
 {
@@ -700,7 +692,13 @@ static void parse_statements(Parser *p, TopLevel *top)
             case KW_MEDIA:
                 parse_media(p, list_push(p, &top->atmosphere, &at));
                 continue;
-            case KW_FOG: parse_fog(p, list_push(p, &top->atmosphere, &at)); continue;
+            case KW_FOG:
+                if (!parse_fog(p, list_push(p, &top->atmosphere, &at)))
+                    top->atmosphere.n--;
+                continue;
+            case KW_DEFAULT: /* POV-Ray also reads 'default { }' without its '#' */
+                parse_default(p);
+                continue;
             default: {
                 Object *o = list_push(p, &top->objects, &at);
                 if (parse_object(p, o)) {
@@ -716,6 +714,8 @@ static void parse_statements(Parser *p, TopLevel *top)
         }
         if (t->kind == TK_IDENT) {
             Symbol *s = lookup(p, t);
+            if (s && s->kind == SYM_OPAQUE)
+                continue; /* lookup() reported what it holds */
             if (!s)
                 perr(p, &at, "unknown identifier '%s'", token_text(p, &at));
             if (s->kind == SYM_OBJECT)
@@ -729,8 +729,10 @@ static void parse_statements(Parser *p, TopLevel *top)
                  "light_source or camera expected)",
                  token_text(p, &at));
         }
-        if (t->kind == TK_UNSUPPORTED)
-            perr(p, &at, "'%s' is not supported by nullray", token_text(p, &at));
+        if (is_feature_word(t) && t->kind == TK_UNSUPPORTED) { /* torus, sky_sphere, ... */
+            skip_feature(p, &at, NULL, "it is left out of the render");
+            continue;
+        }
         if (t->kind == TK_RBRACE)
             perr(p, &at, "'}' without a matching '{'");
         perr(p, &at,

@@ -13,7 +13,7 @@
  * light_mod -> 'spotlight' | 'cylinder' | 'parallel' | 'point_at' vector | 'radius' float
  *            | 'falloff' float | 'tightness' float | 'fade_distance' float | 'fade_power' float
  *            | 'media_interaction' [bool] | 'media_attenuation' [bool] | 'shadowless'
- *            | transform */
+ *            | transform | feature */
 void parse_light(Parser *p, Light *l)
 {
     Token open = open_block(p, "light_source");
@@ -103,7 +103,9 @@ void parse_light(Parser *p, Light *l)
             continue;
         }
         next(p);
-        unclosed(p, &open, "light_source");
+        if (!unknown_item(p, &kt, "a light_source", "ignored (the light is a point, spot or "
+                                                    "cylinder light as far as nullray goes)"))
+            unclosed(p, &open, "light_source");
     }
     if ((l->kind != LIGHT_POINT || l->parallel) &&
         v3_length(v3_sub(l->point_at, l->position)) < 1e-12)
@@ -131,7 +133,8 @@ void camera_spec_init(CameraSpec *c)
 
 /* camera -> 'camera' '{' [CAMERA_ID] {camera_item} '}'
  * camera_item -> 'perspective' | 'location' vector | 'look_at' vector | 'up' vector
- *              | 'right' vector | 'sky' vector | 'direction' vector | 'angle' float | transform */
+ *              | 'right' vector | 'sky' vector | 'direction' vector | 'angle' float | transform
+ *              | feature */
 void parse_camera(Parser *p, CameraSpec *c)
 {
     Token open = open_block(p, "camera");
@@ -149,6 +152,11 @@ void parse_camera(Parser *p, CameraSpec *c)
         if (k->kind == TK_KEYWORD) {
             switch (k->kw) {
             case KW_PERSPECTIVE:
+                continue;
+            case KW_SPHERICAL:
+            case KW_CYLINDER: /* camera types nullray lacks (cylinder takes its kind, 1-4) */
+                skip_feature(p, &kt, "a camera", "it is rendered as a perspective camera");
+                c->other_type = true;
                 continue;
             case KW_LOCATION:
                 c->location = parse_vector(p);
@@ -171,6 +179,8 @@ void parse_camera(Parser *p, CameraSpec *c)
                 continue;
             case KW_ANGLE:
                 c->angle = parse_float(p);
+                if (c->other_type && c->angle >= 179 && c->angle <= 360)
+                    c->angle = 179; /* a fisheye's 180 or 360: the perspective stand-in's widest */
                 if (!(c->angle > 0 && c->angle < 180))
                     perr(p, &kt, "camera angle must lie between 0 and 180 degrees, found %.6g",
                          c->angle);
@@ -187,7 +197,9 @@ void parse_camera(Parser *p, CameraSpec *c)
             continue;
         }
         next(p);
-        unclosed(p, &open, "camera");
+        if (!unknown_item(p, &kt, "a camera", "ignored (nullray's camera is perspective)"))
+            unclosed(p, &open, "camera");
+        c->other_type = c->other_type || kt.kind == TK_UNSUPPORTED;
     }
 }
 

@@ -525,6 +525,7 @@ void invoke_macro(Parser *p, const Macro *m, const Token *call_token)
         Symbol *s = declare(p, p->n_scopes - 1, m->params[i]);
         s->kind = args[i].kind;
         s->u = args[i].u;
+        s->pending = args[i].pending;
     }
 }
 
@@ -603,6 +604,7 @@ static Array *copy_array(Parser *p, const Array *src)
     for (long i = 0; i < a->n; i++) {
         a->elem[i].kind = src->elem[i].kind;
         a->elem[i].u = src->elem[i].u;
+        a->elem[i].pending = src->elem[i].pending;
         if (src->elem[i].kind == SYM_ARRAY)
             a->elem[i].u.array = copy_array(p, src->elem[i].u.array);
     }
@@ -670,6 +672,7 @@ static void parse_array_init(Parser *p, Array *a, int d, long *next_elem)
             check_element_type(p, &at, e, &v);
             e->kind = v.kind;
             e->u = v.u;
+            e->pending = v.pending;
         }
         accept(p, TK_COMMA);
     }
@@ -726,8 +729,8 @@ static bool is_starter(Keyword kw)
 }
 
 /* rvalue -> object | light_source | camera | pigment | finish | texture | interior | media
- *         | density | function_def | array_def | IDENT | expr */
-bool parse_rvalue(Parser *p, Symbol *out)
+ *         | density | colour_map | function_def | array_def | IDENT | expr | feature */
+static bool rvalue(Parser *p, Symbol *out)
 {
     Token vt = *next(p);
     Symbol *src = vt.kind == TK_IDENT ? lookup(p, &vt) : NULL;
@@ -767,6 +770,15 @@ bool parse_rvalue(Parser *p, Symbol *out)
             out->u.texture = tmp_alloc(p, sizeof(Texture));
             *out->u.texture = p->default_texture;
             parse_texture(p, out->u.texture);
+            while (lookahead(p)->kind == TK_KEYWORD && lookahead(p)->kw == KW_TEXTURE) {
+                /* texture {...} texture {...}: POV-Ray's layered texture */
+                Token layer = *next(p);
+                Texture upper = p->default_texture;
+                parse_texture(p, &upper);
+                feature_warning(p, &layer, "layered texture",
+                                "a layered texture (one texture after another) is not "
+                                "rendered by nullray: the first layer is used");
+            }
             return false;
         case KW_INTERIOR:
             out->kind = SYM_INTERIOR;
@@ -792,6 +804,11 @@ bool parse_rvalue(Parser *p, Symbol *out)
             out->kind = SYM_ARRAY;
             out->u.array = parse_array(p, &vt);
             return false;
+        case KW_COLOR_MAP:
+        case KW_COLOUR_MAP:
+            out->kind = SYM_COLOUR_MAP;
+            out->u.colour_map = parse_colour_map(p, lex_keyword_name(vt.kw));
+            return false;
         default:
             break;
         }
@@ -808,6 +825,20 @@ bool parse_rvalue(Parser *p, Symbol *out)
     if (src && src->kind != SYM_VALUE && src->kind != SYM_STRING && src->kind != SYM_FUNCTION) {
         out->kind = src->kind; /* instances copy on use, so sharing the declared data is safe */
         out->u = src->u;
+        return false; /* lookup() put src's pending warnings into this declaration's */
+    }
+    if (is_object_word(&vt)) { /* an object nullray lacks: an empty union, reported at use */
+        out->kind = SYM_OBJECT;
+        out->u.object = keep_alloc(p, sizeof(Object));
+        object_init(out->u.object, OBJECT_UNION);
+        skip_feature(p, &vt, NULL, "it is left out of the render");
+        return false;
+    }
+    if (!starts_expression(p, &vt) && is_feature_word(&vt)) {
+        /* torus, normal, color_map, spline ...: kept as what it is, reported when used */
+        out->kind = SYM_OPAQUE;
+        out->u.opaque = intern(p, vt.src->text + vt.start, vt.len);
+        skip_feature(p, &vt, NULL, "what uses it is left out");
         return false;
     }
     push_token(p, &vt);
@@ -820,6 +851,16 @@ bool parse_rvalue(Parser *p, Symbol *out)
     out->kind = SYM_VALUE;
     out->u.val = v;
     return true;
+}
+
+bool parse_rvalue(Parser *p, Symbol *out)
+{
+    PendingWarning *pending = NULL;
+    PendingWarning **saved = collect_warnings(p, &pending);
+    bool r = rvalue(p, out);
+    stop_collecting(p, saved);
+    out->pending = pending;
+    return r;
 }
 
 /* Where `#declare Name` or `#local Name` stores: #local in the innermost scope; #declare in
@@ -836,12 +877,20 @@ static Symbol *declare_target(Parser *p, const Token *name, bool local)
     return visible ? visible : declare(p, 0, s);
 }
 
-/* declare -> ('#declare' | '#local') (IDENT | IDENT '[' expr ']' {'[' expr ']'}) '=' rvalue
- *            [';'] */
+/* declare -> ('#declare' | '#local') [deprecation] (IDENT | IDENT '[' expr ']'
+ *            {'[' expr ']'}) '=' rvalue [';']
+ * deprecation -> 'deprecated' ['once'] string */
 void parse_declare(Parser *p, const Token *at, bool local)
 {
     const char *dname = local ? "#local" : "#declare";
     Token name = *next_name(p);
+    const char *deprecated = NULL;
+    if (name.kind == TK_KEYWORD && name.kw == KW_DEPRECATED) {
+        if (lookahead(p)->kind == TK_KEYWORD && lookahead(p)->kw == KW_ONCE)
+            next(p); /* nullray says it once per identifier in any case */
+        deprecated = parse_string_expr(p, "'deprecated'");
+        name = *next_name(p);
+    }
     if (name.kind == TK_KEYWORD || name.kind == TK_UNSUPPORTED)
         perr(p, &name, "'%s' is a reserved word and cannot be declared", token_text(p, &name));
     if (name.kind != TK_IDENT)
@@ -858,6 +907,8 @@ void parse_declare(Parser *p, const Token *at, bool local)
         check_element_type(p, &vt, sym, &value);
     sym->kind = value.kind;
     sym->u = value.u;
+    sym->pending = value.pending;
+    sym->deprecated = deprecated;
     if (!accept(p, TK_SEMI) && needs_semicolon) {
         Token after = *peek(p);
         bool op = after.kind == TK_LT || after.kind == TK_LE || after.kind == TK_GT ||
@@ -877,12 +928,14 @@ void parse_declare(Parser *p, const Token *at, bool local)
     }
 }
 
-/* default -> '#default' '{' {texture | pigment | finish} '}' */
+/* default -> '#default' default_body
+ * default_body -> '{' {texture | pigment | finish | feature} '}' */
 void parse_default(Parser *p)
 {
     Token open = open_block(p, "#default");
     for (;;) {
         Token *k = next(p);
+        Token kt = *k;
         if (k->kind == TK_RBRACE)
             break;
         if (k->kind == TK_KEYWORD && k->kw == KW_TEXTURE)
@@ -891,7 +944,7 @@ void parse_default(Parser *p)
             parse_pigment(p, &p->default_texture.pigment);
         else if (k->kind == TK_KEYWORD && k->kw == KW_FINISH)
             parse_finish(p, &p->default_texture.finish);
-        else
+        else if (!unknown_item(p, &kt, "#default", "ignored"))
             unclosed(p, &open, "#default");
     }
 }

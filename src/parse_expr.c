@@ -401,7 +401,7 @@ static double parse_identifier_query(Parser *p, const Token *kw)
     return r;
 }
 
-/* primary -> NUMBER | STRING | '(' expr ')' | '<' expr {',' expr} '>' | IDENT [args]
+/* primary -> NUMBER | STRING | '(' expr ')' | '<' expr {[','] expr} '>' | IDENT [args]
  *          | builtin args | parse_builtin args | 'x' | 'y' | 'z' | 't' | 'u' | 'v' | 'pi'
  *          | boolean | 'version' | 'image_width' | 'image_height' | 'clock' | 'clock_on'
  *          | 'now' | defined | dimensions | dimension_size | colour */
@@ -441,11 +441,11 @@ static Node *parse_primary(Parser *p)
         p->no_gt = true;
         p->in_parens = false; /* a component is a sum unless it has parentheses of its own */
         NodeList comps = {.n = 0};
-        do {
+        do { /* commas are optional, as POV-Ray reads them: <-1 0 0> */
             if (comps.n == 5)
                 perr(p, &tok, "a vector has at most 5 components");
             comps.item[comps.n++] = parse_expr_level(p);
-        } while (accept(p, TK_COMMA));
+        } while (accept(p, TK_COMMA) || starts_expression(p, lookahead(p)));
         p->no_gt = saved;
         p->in_parens = saved_parens;
         Token *c = next(p);
@@ -485,6 +485,8 @@ static Node *parse_primary(Parser *p)
             return const_node(p, &tok, v);
         }
         if (s->kind == SYM_FUNCTION) {
+            if (s->u.func->missing)
+                perr(p, &tok, "'%s' is %s, which nullray does not have", name, s->u.func->missing);
             NodeList args;
             parse_args(p, &args, name);
             if (args.n != s->u.func->n_params)
@@ -504,6 +506,7 @@ static Node *parse_primary(Parser *p)
             [SYM_MEDIA] = "a media",        [SYM_DENSITY] = "a density",
             [SYM_MACRO] = "a macro",        [SYM_FILE] = "a file",
             [SYM_OPAQUE] = "a feature nullray does not model",
+            [SYM_COLOUR_MAP] = "a colour_map",
         };
         perr(p, &tok, "'%s' is %s; a number, vector or colour is expected here", name,
              kinds[s->kind] ? kinds[s->kind] : "not a value");
@@ -1349,7 +1352,60 @@ static Node *parse_body(Parser *p, FnContext *ctx)
     return body;
 }
 
-/* function_def -> 'function' ['(' param {',' param} ')'] body */
+static bool is_kw(const Token *t, Keyword kw)
+{
+    return t->kind == TK_KEYWORD && t->kw == kw;
+}
+
+/* internal -> 'internal' '(' NUMBER ')' */
+static void parse_internal(Parser *p, FuncDef *f, const Token *word)
+{
+    expect(p, TK_LPAREN, "'internal'");
+    Token nt = *next(p);
+    if (nt.kind != TK_NUMBER)
+        perr(p, &nt, "the number of an internal function expected, found %s", describe(p, &nt));
+    expect(p, TK_RPAREN, "the internal function's number");
+    const InternalFunction *in = nt.num == floor(nt.num) ? internal_function((int)nt.num) : NULL;
+    if (!in)
+        perr(p, &nt, "function 'internal(%.6g)' does not exist (POV-Ray has 0 to 78)", nt.num);
+    static const char *const extra[] = {"P0", "P1", "P2", "P3", "P4",
+                                        "P5", "P6", "P7", "P8", "P9"};
+    f->n_params = 3 + in->n_extra;
+    f->params = tmp_alloc(p, (size_t)f->n_params * sizeof *f->params);
+    for (int i = 0; i < f->n_params; i++)
+        f->params[i] = i < 3 ? xyz_params[i] : extra[i - 3];
+    char what[96];
+    snprintf(what, sizeof what, "POV-Ray's internal(%d) (%s)", (int)nt.num, in->name);
+    if (!in->body) {
+        f->missing = intern(p, what, strlen(what));
+        return;
+    }
+    /* the body is read from its text in parse_internal.c, as a file of its own */
+    Source *src = tmp_alloc(p, sizeof *src);
+    src->name = intern(p, what, strlen(what));
+    src->dir = ".";
+    src->text = in->body;
+    src->len = strlen(in->body);
+    src->includer = word->src;
+    src->include_line = word->line;
+    unread_pushback(p);
+    push_frame(p, FRAME_FILE, src);
+    FnContext ctx = {f->n_params, f->params};
+    FnContext *saved = p->fn;
+    p->fn = &ctx;
+    f->body = parse_expr_level(p);
+    p->fn = saved;
+    Token *end = lookahead(p);
+    if (end->kind != TK_EOF || end->src != src)
+        perr(p, end, "internal error: the body of %s does not end where it should", in->name);
+    p->n_back--;
+    pop_frame(p);
+    f->prog = compile_body(p, f->body, f->n_params);
+}
+
+/* function_def -> 'function' ['(' param {',' param} ')'] (body | special_body)
+ * special_body -> '{' (internal | ('pigment' | 'pattern' | 'spline' | 'transform') '{' {token}
+ *                 '}') '}' */
 FuncDef *parse_function_def(Parser *p)
 {
     FuncDef *f = tmp_alloc(p, sizeof *f);
@@ -1378,6 +1434,30 @@ FuncDef *parse_function_def(Parser *p)
     }
     f->n_params = ctx.n_params;
     f->params = ctx.params;
+    Token open = expect(p, TK_LBRACE, "function");
+    Token word = *lookahead(p);
+    if (is_kw(&word, KW_INTERNAL)) {
+        next(p);
+        parse_internal(p, f, &word);
+        expect(p, TK_RBRACE, "the internal function");
+        return f;
+    }
+    if (is_kw(&word, KW_PIGMENT) || is_kw(&word, KW_PATTERN) || is_kw(&word, KW_SPLINE) ||
+        is_kw(&word, KW_TRANSFORM)) {
+        /* vector and pattern functions: declared, but calling one is the error */
+        for (int depth = 1; depth > 0;) {
+            Token *t = next(p);
+            if (t->kind == TK_EOF)
+                perr(p, &open, "'{' of this function is never closed ('}' expected before the "
+                               "end of the file)");
+            depth += t->kind == TK_LBRACE ? 1 : t->kind == TK_RBRACE ? -1 : 0;
+        }
+        char what[64];
+        snprintf(what, sizeof what, "a %s function", token_text(p, &word));
+        f->missing = intern(p, what, strlen(what));
+        return f;
+    }
+    push_token(p, &open); /* the '{' again, before the word lookahead gave back */
     f->body = parse_body(p, &ctx);
     f->prog = compile_body(p, f->body, f->n_params);
     return f;

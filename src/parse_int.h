@@ -52,13 +52,27 @@ typedef struct FuncDef {
     const char **params;
     Node *body;
     const Program *prog; /* the same body compiled, for calls from constant expressions */
+    const char *missing; /* what nullray lacks (a pigment function, internal(8) ...): calling
+                          * it is an error; NULL for a function nullray has */
 } FuncDef;
+
+/* One of POV-Ray's internal functions: its name, how many parameters it takes after x, y, z,
+ * and its body in nullray's function language (NULL: nullray lacks it). */
+typedef struct InternalFunction {
+    const char *name;
+    int n_extra;
+    const char *body;
+} InternalFunction;
+
+/* parse_internal.c */
+const InternalFunction *internal_function(int n); /* NULL past the last, 78 */
 
 /* A camera as written: POV-Ray applies its modifiers in a fixed order at the end. */
 typedef struct CameraSpec {
     Vec3 location, direction, up, right, sky, look_at;
     double angle;
     bool has_look_at, has_angle;
+    bool other_type; /* orthographic, fisheye, ...: rendered as perspective */
     Affine xform, xform_inv;
 } CameraSpec;
 
@@ -81,6 +95,7 @@ typedef enum SymKind {
     SYM_REF,    /* a macro parameter passed by reference: the caller's symbol */
     SYM_FILE,   /* #fopen */
     SYM_OPAQUE, /* something nullray parses but does not model (opaque: what it is) */
+    SYM_COLOUR_MAP,
     SYM_KIND_COUNT
 } SymKind;
 
@@ -97,12 +112,21 @@ typedef struct Macro {
 
 typedef struct Array Array;
 typedef struct DataFile DataFile;
+typedef struct PendingWarning PendingWarning;
+
+/* A pigment's colour map, as far as nullray uses it yet: its colours. */
+typedef struct ColourMap {
+    int n;
+    Colour *colour;
+} ColourMap;
 
 typedef struct Symbol {
     struct Symbol *next;
     const char *name;
     SymKind kind;
-    Array *owner; /* the array this symbol is an element of, or NULL */
+    Array *owner;            /* the array this symbol is an element of, or NULL */
+    PendingWarning *pending; /* features it holds that nullray does not render (at use) */
+    const char *deprecated;  /* #declare deprecated "why" Name: said when it is used */
     union {
         Val val;
         const char *str;
@@ -121,6 +145,7 @@ typedef struct Symbol {
         struct Symbol *ref;
         DataFile *file;
         const char *opaque;
+        ColourMap *colour_map;
     } u;
 } Symbol;
 
@@ -205,6 +230,7 @@ typedef struct Parser {
     int n_rand_streams, cap_rand_streams;
     DataFile *open_files; /* #fopen: closed at the end of the parse */
     WarnedFeature *warned;
+    PendingWarning **collect; /* where feature warnings wait, inside a declaration */
 
     int level;      /* nesting of recursive rules */
     int expr_depth; /* recursion of constant evaluation and function compilation */
@@ -219,10 +245,29 @@ typedef struct Parser {
 noreturn void perr(Parser *p, const Token *at, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 void pwarn(Parser *p, const Token *at, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+/* parse_feature.c: what nullray parses but does not render */
 /* A feature nullray parses but does not render, or renders differently: warned once per
- * feature (named by `feature`), an error under --strict. */
+ * feature (named by `feature`), an error under --strict; inside a declaration the warning
+ * waits for the declared thing to be used. */
 void feature_warning(Parser *p, const Token *at, const char *feature, const char *fmt, ...)
     __attribute__((format(printf, 4, 5)));
+void report_pending(Parser *p, const PendingWarning *list);
+/* Collects feature warnings into *list until stop_collecting (returns what to give it). */
+PendingWarning **collect_warnings(Parser *p, PendingWarning **list);
+void stop_collecting(Parser *p, PendingWarning **saved);
+/* Reads the arguments of a feature word just read (a block, or values) and warns. `where`
+ * ("a finish") may be NULL; `instead` says what nullray does. */
+void skip_feature(Parser *p, const Token *word, const char *where, const char *instead);
+/* A token that a block's rule does not handle: a POV-Ray word is skipped as a feature (true),
+ * as is an identifier of such a feature; false leaves the error to the caller. */
+bool unknown_item(Parser *p, const Token *k, const char *where, const char *instead);
+bool is_feature_word(const Token *t);
+/* One of POV-Ray's objects that nullray lacks (torus, difference, ...). */
+bool is_object_word(const Token *t);
+/* An object or a top-level statement: what a missing '}' before it usually means. */
+bool starts_statement(const Token *t);
+/* The arguments of a feature word just read: its block, or values with optional commas. */
+void skip_arguments(Parser *p, const Token *word);
 Token *next(Parser *p);
 void unget(Parser *p); /* next() returns the current token again */
 void push_token(Parser *p, const Token *t);
@@ -312,6 +357,7 @@ void xform_apply(Xform *x, const Affine *t, const Affine *t_inv);
 bool parse_transform(Parser *p, Affine *t, Affine *t_inv);
 /* Called with the first token current; false if it starts no object. */
 bool parse_object(Parser *p, Object *o);
+void object_init(Object *o, ObjectKind kind);
 void fill_texture(Object *o, const Texture *tex);
 void inherit_hollow(Object *o, bool given, bool hollow);
 
@@ -322,6 +368,7 @@ Symbol *ident_of_kind(Parser *p, SymKind kind);
 void parse_pigment(Parser *p, Pigment *pig);
 void parse_finish(Parser *p, Finish *fin);
 void parse_texture(Parser *p, Texture *tex);
+ColourMap *parse_colour_map(Parser *p, const char *what);
 
 /* parse_media.c */
 void media_init(Media *m);
@@ -329,7 +376,7 @@ Media *copy_media_array(Parser *p, const Media *src, int n);
 void parse_media(Parser *p, Media *m);
 void parse_interior(Parser *p, Interior *in);
 void parse_density(Parser *p, Density *d);
-void parse_fog(Parser *p, Media *m);
+bool parse_fog(Parser *p, Media *m);
 
 /* parse_camera.c */
 void parse_light(Parser *p, Light *l);

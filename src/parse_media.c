@@ -123,8 +123,8 @@ static void parse_map(Parser *p, Density *d, const char *what)
     d->map = list_keep(p, &entries);
 }
 
-/* density -> 'density' '{' [DENSITY_ID] [pattern | colour] [map] {density_mod | transform}
- *            '}'
+/* density -> 'density' '{' [DENSITY_ID] [pattern | colour] [map] {density_mod | transform
+ *            | feature} '}'
  * pattern -> 'spherical' | 'boxed' | 'cylindrical' | 'planar' | 'gradient' vector
  *          | 'function' body | 'bozo' | 'spotted' | 'bumps' | density_file
  * density_mod -> 'turbulence' vector | 'octaves' int | 'omega' float | 'lambda' float */
@@ -211,7 +211,8 @@ void parse_density(Parser *p, Density *d)
             continue;
         }
         next(p);
-        unclosed(p, &open, "density");
+        if (!unknown_item(p, &kt, "a density", "ignored"))
+            unclosed(p, &open, "density");
     }
     if (d->pattern == DENSITY_BOZO && d->n_map == 0)
         pwarn(p, &open,
@@ -291,7 +292,7 @@ static void check_non_negative(Parser *p, const Token *at, const char *what, Rgb
 }
 
 /* media -> 'media' '{' [MEDIA_ID] {'absorption' colour | 'emission' colour | scattering
- *          | density | sampling | transform} '}'
+ *          | density | sampling | transform | feature} '}'
  * sampling -> 'method' int | 'intervals' int | 'samples' int [',' int] | 'confidence' float
  *           | 'variance' float | 'ratio' float | 'jitter' float | 'aa_level' int
  *           | 'aa_threshold' float | 'majorant' float */
@@ -389,14 +390,15 @@ void parse_media(Parser *p, Media *m)
             continue;
         }
         next(p);
-        unclosed(p, &open, "media");
+        if (!unknown_item(p, &kt, "a media", "ignored"))
+            unclosed(p, &open, "media");
     }
     m->n_density = dens.n;
     m->density = list_keep(p, &dens);
     leave_level(p);
 }
 
-/* interior -> 'interior' '{' [INTERIOR_ID] {media | 'ior' float} '}' */
+/* interior -> 'interior' '{' [INTERIOR_ID] {media | 'ior' float | feature} '}' */
 void parse_interior(Parser *p, Interior *in)
 {
     Token open = open_block(p, "interior");
@@ -422,19 +424,22 @@ void parse_interior(Parser *p, Interior *in)
             in->ior = parse_float(p);
             if (in->ior <= 0)
                 perr(p, &kt, "ior must be positive");
-        } else
+        } else if (!unknown_item(p, &kt, "an interior", "ignored")) {
             unclosed(p, &open, "interior");
+        }
     }
     in->n_media = media.n;
     in->media = list_keep(p, &media);
     leave_level(p);
 }
 
-/* fog -> 'fog' '{' {'fog_type' int | 'distance' float | colour} '}' */
+/* fog -> 'fog' '{' {'fog_type' int | 'distance' float | colour | feature} '}' */
 /* POV-Ray's constant fog blends towards its colour as 1 - exp(-d / distance): exactly an
- * atmosphere that absorbs 1/distance and emits colour/distance, which is what it becomes. */
-void parse_fog(Parser *p, Media *m)
+ * atmosphere that absorbs 1/distance and emits colour/distance, which is what it becomes.
+ * Ground fog (fog_type 2) is not rendered: false leaves the fog out. */
+bool parse_fog(Parser *p, Media *m)
 {
+    bool rendered = true;
     Token open = open_block(p, "fog");
     media_init(m);
     double distance = 0;
@@ -447,9 +452,13 @@ void parse_fog(Parser *p, Media *m)
         if (k->kind == TK_KEYWORD && k->kw == KW_FOG_TYPE) {
             Token vt = *peek(p);
             int type = parse_int(p, "fog_type");
-            if (type != 1)
-                perr(p, &vt, "fog_type %d is not supported by nullray (only constant fog, 1)",
-                     type);
+            if (type != 1) {
+                feature_warning(p, &vt, "fog_type 2",
+                                "ground fog (fog_type %d) is not rendered by nullray: this fog "
+                                "is left out",
+                                type);
+                rendered = false;
+            }
         } else if (k->kind == TK_KEYWORD && k->kw == KW_DISTANCE) {
             distance = parse_float(p);
             if (!(distance > 0))
@@ -457,12 +466,17 @@ void parse_fog(Parser *p, Media *m)
         } else if (starts_expression(p, k)) {
             unget(p);
             colour = parse_rgb(p);
-        } else {
+        } else if (!rendered && is_feature_word(&kt)) {
+            skip_arguments(p, &kt); /* ground fog's own settings: the fog is left out */
+        } else if (!unknown_item(p, &kt, "a fog", "ignored")) {
             unclosed(p, &open, "fog");
         }
     }
+    if (!rendered)
+        return false;
     if (!(distance > 0))
         perr(p, &open, "fog needs a distance");
     m->absorption = (Rgb){1 / distance, 1 / distance, 1 / distance};
     m->emission = (Rgb){colour.r / distance, colour.g / distance, colour.b / distance};
+    return true;
 }

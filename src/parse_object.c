@@ -3,6 +3,7 @@
 #include "config.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -106,7 +107,7 @@ bool parse_transform(Parser *p, Affine *t, Affine *t_inv)
 
 /* ---- objects ---- */
 
-static void object_init(Object *o, ObjectKind kind)
+void object_init(Object *o, ObjectKind kind)
 {
     memset(o, 0, sizeof *o);
     o->kind = kind;
@@ -174,8 +175,41 @@ static void ensure_texture(Parser *p, Object *o)
     }
 }
 
-/* object_mods -> {pigment | finish | texture | interior | 'hollow' [bool] | 'no_shadow'
- *                | 'open' | transform} '}' */
+/* material -> 'material' '{' {texture | interior | transform} '}' */
+static void parse_material(Parser *p, Object *o)
+{
+    Token open = open_block(p, "material");
+    enter_level(p);
+    for (;;) {
+        Affine t, ti;
+        Token kt = *next(p);
+        if (kt.kind == TK_RBRACE)
+            break;
+        if (kt.kind == TK_KEYWORD && kt.kw == KW_TEXTURE) {
+            ensure_texture(p, o);
+            parse_texture(p, &o->texture);
+            continue;
+        }
+        if (kt.kind == TK_KEYWORD && kt.kw == KW_INTERIOR) {
+            o->has_interior = true;
+            parse_interior(p, &o->interior);
+            continue;
+        }
+        unget(p);
+        if (parse_transform(p, &t, &ti)) { /* moves the material, not the object */
+            if (o->has_texture)
+                xform_apply(&o->texture.pigment.xform, &t, &ti);
+            continue;
+        }
+        next(p);
+        if (!unknown_item(p, &kt, "a material", "ignored"))
+            unclosed(p, &open, "material");
+    }
+    leave_level(p);
+}
+
+/* object_mods -> {pigment | finish | texture | interior | material | 'hollow' [bool]
+ *                | 'no_shadow' | 'open' | transform | feature} '}' */
 static void parse_object_mods(Parser *p, Object *o, const Token *open, const char *what)
 {
     for (;;) {
@@ -202,6 +236,9 @@ static void parse_object_mods(Parser *p, Object *o, const Token *open, const cha
                 o->has_interior = true;
                 parse_interior(p, &o->interior);
                 continue;
+            case KW_MATERIAL:
+                parse_material(p, o);
+                continue;
             case KW_HOLLOW:
                 o->hollow = parse_bool_opt(p);
                 o->hollow_set = true;
@@ -224,9 +261,10 @@ static void parse_object_mods(Parser *p, Object *o, const Token *open, const cha
             continue;
         }
         next(p);
-        if (kt.kind == TK_KEYWORD && kt.kw == KW_LIGHT_SOURCE)
-            perr(p, &kt, "a light_source inside an object is not supported by nullray");
-        unclosed(p, open, what);
+        char where[64];
+        snprintf(where, sizeof where, "a%s %s", strchr("aeiou", what[0]) ? "n" : "", what);
+        if (starts_statement(&kt) || !unknown_item(p, &kt, where, "ignored"))
+            unclosed(p, open, what);
     }
 }
 
@@ -241,35 +279,35 @@ static double positive(Parser *p, const char *what)
     return v;
 }
 
-/* sphere -> 'sphere' '{' vector ',' float object_mods */
+/* sphere -> 'sphere' '{' vector [','] float object_mods */
 static void parse_sphere(Parser *p, Object *o, const Token *open)
 {
     object_init(o, OBJECT_SPHERE);
     o->shape.sphere.center = parse_vector(p);
-    expect(p, TK_COMMA, "the sphere's centre");
+    accept(p, TK_COMMA); /* optional, as everywhere in POV-Ray's lists */
     o->shape.sphere.radius = positive(p, "the sphere's radius");
     parse_object_mods(p, o, open, "sphere");
 }
 
-/* box -> 'box' '{' vector ',' vector object_mods */
+/* box -> 'box' '{' vector [','] vector object_mods */
 static void parse_box(Parser *p, Object *o, const Token *open)
 {
     object_init(o, OBJECT_BOX);
     Vec3 a = parse_vector(p);
-    expect(p, TK_COMMA, "the box's first corner");
+    accept(p, TK_COMMA);
     Vec3 b = parse_vector(p);
     o->shape.box.lo = v3(fmin(a.x, b.x), fmin(a.y, b.y), fmin(a.z, b.z));
     o->shape.box.hi = v3(fmax(a.x, b.x), fmax(a.y, b.y), fmax(a.z, b.z));
     parse_object_mods(p, o, open, "box");
 }
 
-/* plane -> 'plane' '{' vector ',' float object_mods */
+/* plane -> 'plane' '{' vector [','] float object_mods */
 static void parse_plane(Parser *p, Object *o, const Token *open)
 {
     object_init(o, OBJECT_PLANE);
     Token nt = *peek(p);
     Vec3 n = parse_vector(p);
-    expect(p, TK_COMMA, "the plane's normal");
+    accept(p, TK_COMMA);
     double d = parse_float(p);
     double len = v3_length(n);
     if (!(len > 1e-12))
@@ -279,15 +317,15 @@ static void parse_plane(Parser *p, Object *o, const Token *open)
     parse_object_mods(p, o, open, "plane");
 }
 
-/* cylinder -> 'cylinder' '{' vector ',' vector ',' float ['open'] object_mods */
+/* cylinder -> 'cylinder' '{' vector [','] vector [','] float ['open'] object_mods */
 static void parse_cylinder(Parser *p, Object *o, const Token *open)
 {
     object_init(o, OBJECT_CYLINDER);
     Token bt = *peek(p);
     o->shape.cylinder.base = parse_vector(p);
-    expect(p, TK_COMMA, "the cylinder's base point");
+    accept(p, TK_COMMA);
     o->shape.cylinder.cap = parse_vector(p);
-    expect(p, TK_COMMA, "the cylinder's cap point");
+    accept(p, TK_COMMA);
     o->shape.cylinder.radius = positive(p, "the cylinder's radius");
     if (v3_length(v3_sub(o->shape.cylinder.cap, o->shape.cylinder.base)) < 1e-12)
         perr(p, &bt, "the cylinder's base and cap points are the same");
@@ -299,17 +337,23 @@ static void parse_union(Parser *p, Object *o, const Token *open)
 {
     object_init(o, OBJECT_UNION);
     List kids = {.size = sizeof(Object)};
+    int left_out = 0;
     for (;;) {
         Token at = *peek(p);
         Object child;
         next(p);
+        if (is_object_word(&at) || (at.kind == TK_KEYWORD && at.kw == KW_LIGHT_SOURCE)) {
+            skip_feature(p, &at, "a union", "it is left out of the render");
+            left_out++;
+            continue;
+        }
         if (!parse_object(p, &child)) {
             unget(p);
             break;
         }
         *(Object *)list_push(p, &kids, &at) = child;
     }
-    if (kids.n == 0)
+    if (kids.n == 0 && left_out == 0)
         pwarn(p, open, "empty union");
     o->n_children = kids.n;
     o->children = list_keep(p, &kids);
@@ -359,6 +403,11 @@ bool parse_object(Parser *p, Object *o)
         Symbol *s = lookup(p, t);
         if (s && s->kind == SYM_OBJECT) {
             copy_object(p, o, s->u.object);
+        } else if (s && s->kind == SYM_OPAQUE) {
+            object_init(o, OBJECT_UNION); /* lookup() reported it; an empty union is nothing */
+        } else if (is_object_word(&tt)) {
+            object_init(o, OBJECT_UNION);
+            skip_feature(p, &tt, NULL, "it is left out of the render");
         } else if (!parse_object(p, o)) {
             if (tt.kind == TK_IDENT && !s)
                 perr(p, &tt, "unknown identifier '%s'", token_text(p, &tt));

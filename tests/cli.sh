@@ -49,10 +49,10 @@ t "scene from standard input" 0 sh -c "\"$NULLRAY\" --check - < good.nsc"
 has cli.out "2 objects"
 printf 'sphere { 0, 1 }\nsphere { 0 }\n' > bad.nsc
 t "bad scene from standard input" 2 sh -c "\"$NULLRAY\" --check - < bad.nsc"
-has cli.err "<stdin>:2:12: ',' expected after the sphere's centre, found '}'"
+has cli.err "<stdin>:2:12: expression expected, found '}'"
 
 t "bad scene gives status 2" 2 "$NULLRAY" --check bad.nsc
-has cli.err "bad.nsc:2:12: ',' expected after the sphere's centre, found '}'"
+has cli.err "bad.nsc:2:12: expression expected, found '}'"
 has cli.err "  sphere { 0 }"
 has cli.err "             ^"
 

@@ -122,6 +122,7 @@ static void run_case(void **state)
     ParseOptions opt = {0};
     opt.diag = diag;
     opt.max_loop_iterations = 100000; /* so that the runaway loop case stops quickly */
+    opt.strict = strstr(c->file_text[0], "// nullray: --strict") != NULL;
     Scene *scene = parse_file(c->file_name[0], &opt);
     fclose(diag);
 

@@ -1,0 +1,191 @@
+/* parse_feature.c: what nullray parses but does not render (yet): POV-Ray's other objects,
+ * patterns, finish items, camera types, photons, radiosity ... A scene that declares or uses
+ * them still parses; each such feature is kept out of the render and reported once, with its
+ * position and what nullray does instead (--strict makes that an error).
+ *
+ * A warning for a feature inside a #declare waits until the declared thing is used (a scene
+ * that includes stones.inc for one texture hears nothing of the others): parse_rvalue
+ * collects it into the symbol, lookup() reports it. Never renders; never allocates image
+ * memory. */
+#include "config.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "parse_int.h"
+
+struct PendingWarning {
+    PendingWarning *next;
+    const char *feature, *message;
+    Token at;
+};
+
+static bool warned(const Parser *p, const char *feature)
+{
+    for (const WarnedFeature *w = p->warned; w; w = w->next)
+        if (strcmp(w->name, feature) == 0)
+            return true;
+    return false;
+}
+
+static void emit(Parser *p, const Token *at, const char *feature, const char *message)
+{
+    if (p->collect) { /* inside a declaration: reported when it is used */
+        for (const PendingWarning *w = *p->collect; w; w = w->next)
+            if (strcmp(w->feature, feature) == 0)
+                return;
+        PendingWarning *w = tmp_alloc(p, sizeof *w);
+        w->feature = feature;
+        w->message = message;
+        w->at = *at;
+        w->next = *p->collect;
+        *p->collect = w;
+        return;
+    }
+    WarnedFeature *w = tmp_alloc(p, sizeof *w);
+    w->name = feature;
+    w->next = p->warned;
+    p->warned = w;
+    if (p->opt->strict)
+        perr(p, at, "%s (--strict)", message);
+    pwarn(p, at, "%s", message);
+}
+
+void feature_warning(Parser *p, const Token *at, const char *feature, const char *fmt, ...)
+{
+    if (warned(p, feature))
+        return;
+    char buf[512];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    char *message = tmp_alloc(p, strlen(buf) + 1);
+    strcpy(message, buf);
+    emit(p, at, intern(p, feature, strlen(feature)), message);
+}
+
+void report_pending(Parser *p, const PendingWarning *list)
+{
+    for (const PendingWarning *w = list; w; w = w->next)
+        if (!warned(p, w->feature))
+            emit(p, &w->at, w->feature, w->message);
+}
+
+PendingWarning **collect_warnings(Parser *p, PendingWarning **list)
+{
+    PendingWarning **saved = p->collect;
+    p->collect = list;
+    return saved;
+}
+
+void stop_collecting(Parser *p, PendingWarning **saved)
+{
+    p->collect = saved;
+}
+
+/* The arguments of a feature: a block, or values (with optional commas between them). */
+/* feature -> WORD ['{' {token} '}' | value {[','] value}] */
+void skip_arguments(Parser *p, const Token *word)
+{
+    Token *t = lookahead(p);
+    if (t->kind == TK_LBRACE) {
+        Token open = *next(p);
+        int depth = 1;
+        enter_level(p);
+        while (depth > 0) {
+            Token *k = next(p);
+            if (k->kind == TK_EOF)
+                perr(p, &open, "'{' of this %s is never closed ('}' expected before the end of "
+                               "the file)",
+                     token_text(p, word));
+            if (k->kind == TK_LBRACE)
+                depth++;
+            else if (k->kind == TK_RBRACE)
+                depth--;
+        }
+        leave_level(p);
+        return;
+    }
+    while (starts_expression(p, lookahead(p))) {
+        (void)parse_value(p);
+        accept(p, TK_COMMA);
+    }
+}
+
+void skip_feature(Parser *p, const Token *word, const char *where, const char *instead)
+{
+    const char *name = token_text(p, word);
+    skip_arguments(p, word);
+    feature_warning(p, word, name, "'%s'%s%s is not rendered by nullray: %s", name,
+                    where ? " in " : "", where ? where : "", instead);
+}
+
+static bool word_in(const Token *t, const char *const *words, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        if (strlen(words[i]) == t->len && memcmp(t->src->text + t->start, words[i], t->len) == 0)
+            return true;
+    return false;
+}
+
+bool is_object_word(const Token *t)
+{
+    static const char *const objects[] = {
+        "bicubic_patch", "blob",      "cone",      "cubic",          "difference",
+        "disc",          "height_field", "intersection", "isosurface", "julia_fractal",
+        "lathe",         "light_group", "merge",    "mesh",           "mesh2",
+        "ovus",          "parametric", "poly",     "polygon",        "polynomial",
+        "prism",         "quadric",   "quartic",   "smooth_triangle", "sor",
+        "sphere_sweep",  "superellipsoid", "text", "torus",          "triangle"};
+    return t->kind == TK_UNSUPPORTED && word_in(t, objects, sizeof objects / sizeof *objects);
+}
+
+/* Words that start a value in POV-Ray (functions of objects and pigments nullray lacks):
+ * they are errors where they stand, never skipped. */
+static bool is_value_word(const Token *t)
+{
+    static const char *const values[] = {"inside", "max_extent", "min_extent", "trace"};
+    return t->kind == TK_UNSUPPORTED && word_in(t, values, sizeof values / sizeof *values);
+}
+
+bool is_feature_word(const Token *t)
+{
+    return (t->kind == TK_UNSUPPORTED && !is_value_word(t)) || t->kind == TK_KEYWORD;
+}
+
+bool unknown_item(Parser *p, const Token *k, const char *where, const char *instead)
+{
+    if (k->kind == TK_IDENT) { /* lookup() reports what the identifier holds */
+        Symbol *s = lookup(p, k);
+        return s && s->kind == SYM_OPAQUE;
+    }
+    if (!is_feature_word(k))
+        return false;
+    skip_feature(p, k, where, instead);
+    return true;
+}
+
+bool starts_statement(const Token *t)
+{
+    if (is_object_word(t))
+        return true;
+    if (t->kind != TK_KEYWORD)
+        return false;
+    switch (t->kw) {
+    case KW_SPHERE:
+    case KW_BOX:
+    case KW_PLANE:
+    case KW_CYLINDER:
+    case KW_UNION:
+    case KW_OBJECT:
+    case KW_CAMERA:
+    case KW_LIGHT_SOURCE:
+    case KW_GLOBAL_SETTINGS:
+    case KW_BACKGROUND:
+        return true;
+    default:
+        return false;
+    }
+}

@@ -117,7 +117,6 @@ static const char *const pov_only_words[] = {
     "gif",
     "global_lights",
     "granite",
-    "gray",
     "gray_threshold",
     "hdr",
     "height_field",
@@ -129,7 +128,6 @@ static const char *const pov_only_words[] = {
     "image_map",
     "image_pattern",
     "importance",
-    "inside",
     "inside_vector",
     "interior_texture",
     "intersection",
@@ -154,7 +152,6 @@ static const char *const pov_only_words[] = {
     "map_type",
     "marble",
     "material_map",
-    "max_extent",
     "max_gradient",
     "max_intersections",
     "max_iteration",
@@ -167,7 +164,6 @@ static const char *const pov_only_words[] = {
     "mesh_camera",
     "metallic",
     "metric",
-    "min_extent",
     "minimum_reuse",
     "mm_per_unit",
     "mortar",
@@ -205,6 +201,8 @@ static const char *const pov_only_words[] = {
     "pigment_pattern",
     "png",
     "poly",
+    "poly_wave",
+    "polygon",
     "polynomial",
     "pot",
     "ppm",
@@ -281,7 +279,6 @@ static const char *const pov_only_words[] = {
     "tolerance",
     "toroidal",
     "torus",
-    "trace",
     "translucency",
     "triangle",
     "triangle_wave",
@@ -664,8 +661,12 @@ static Token read_directive(Lexer *lx, size_t start, int line, int col)
     Token err = skip_space(lx);
     if (err.kind == TK_ERROR)
         return err;
-    if (!is_ident_start(peekc(lx, 0)))
-        return error_token(lx, start, line, col, "'#' must be followed by a directive name");
+    if (!is_ident_start(peekc(lx, 0))) { /* a lone '#': the parser decides (POV-Ray ignores it) */
+        Token t = make(lx, TK_DIRECTIVE, start, line, col);
+        t.len = 1;
+        t.kw = KW_NONE;
+        return t;
+    }
     size_t word = lx->pos;
     while (is_ident_char(peekc(lx, 0)))
         lx->pos++;

@@ -97,6 +97,7 @@
     ROW(FUNCTION, "function")                                                                      \
     ROW(GLOBAL_SETTINGS, "global_settings")                                                        \
     ROW(GRADIENT, "gradient")                                                                      \
+    ROW(GRAY, "gray")                                                                              \
     ROW(GREEN, "green")                                                                            \
     ROW(HOLLOW, "hollow")                                                                          \
     ROW(IF, "if")                                                                                  \
@@ -105,6 +106,7 @@
     ROW(IMAGE_HEIGHT, "image_height")                                                              \
     ROW(IMAGE_WIDTH, "image_width")                                                                \
     ROW(INCLUDE, "include")                                                                        \
+    ROW(INSIDE, "inside")                                                                          \
     ROW(INT, "int")                                                                                \
     ROW(INTERIOR, "interior")                                                                      \
     ROW(INTERNAL, "internal")                                                                      \
@@ -124,12 +126,14 @@
     ROW(MATERIAL, "material")                                                                      \
     ROW(MATRIX, "matrix")                                                                          \
     ROW(MAX, "max")                                                                                \
+    ROW(MAX_EXTENT, "max_extent")                                                                  \
     ROW(MAX_TRACE_LEVEL, "max_trace_level")                                                        \
     ROW(MEDIA, "media")                                                                            \
     ROW(MEDIA_ATTENUATION, "media_attenuation")                                                    \
     ROW(MEDIA_INTERACTION, "media_interaction")                                                    \
     ROW(METHOD, "method")                                                                          \
     ROW(MIN, "min")                                                                                \
+    ROW(MIN_EXTENT, "min_extent")                                                                  \
     ROW(MOD, "mod")                                                                                \
     ROW(NO, "no")                                                                                  \
     ROW(NO_SHADOW, "no_shadow")                                                                    \
@@ -197,6 +201,7 @@
     ROW(TANH, "tanh")                                                                              \
     ROW(TEXTURE, "texture")                                                                        \
     ROW(TIGHTNESS, "tightness")                                                                    \
+    ROW(TRACE, "trace")                                                                            \
     ROW(TRANSFORM, "transform")                                                                    \
     ROW(TRANSLATE, "translate")                                                                    \
     ROW(TRANSMIT, "transmit")                                                                      \

@@ -157,6 +157,16 @@ static Symbol *lookup_span(Parser *p, const char *s, size_t n)
     return NULL;
 }
 
+Symbol *lookup_in_scope(Parser *p, int scope, const char *name)
+{
+    size_t n = strlen(name);
+    unsigned h = hash_span(name, n);
+    for (Symbol *sym = p->scopes[scope]->bucket[h]; sym; sym = sym->next)
+        if (strcmp(sym->name, name) == 0)
+            return sym;
+    return NULL;
+}
+
 Symbol *lookup_name(Parser *p, const char *name)
 {
     return follow_ref(lookup_span(p, name, strlen(name)));

@@ -184,6 +184,8 @@ void parse_camera(Parser *p, CameraSpec *c)
                 if (!(c->angle > 0 && c->angle < 180))
                     perr(p, &kt, "camera angle must lie between 0 and 180 degrees, found %.6g",
                          c->angle);
+                if (c->other_type && accept(p, TK_COMMA)) /* a spherical camera's height */
+                    (void)parse_float(p);
                 c->has_angle = true;
                 continue;
             default:

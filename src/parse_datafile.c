@@ -219,7 +219,7 @@ static bool read_datum(Parser *p, DataFile *df, Val *v)
 }
 
 /* The first IDENT is the file. */
-/* read -> '#read' '(' IDENT {',' IDENT} ')' */
+/* read -> '#read' '(' IDENT {[','] IDENT} ')' */
 static void directive_read(Parser *p)
 {
     Token open = expect(p, TK_LPAREN, "'#read'");
@@ -228,7 +228,10 @@ static void directive_read(Parser *p)
     if (!df->reading)
         perr(p, &id, "'#read' of a file opened for writing");
     bool at_end = false;
-    while (accept(p, TK_COMMA)) {
+    for (;;) { /* commas between the items are optional, as POV-Ray reads them */
+        accept(p, TK_COMMA);
+        if (lookahead(p)->kind == TK_RPAREN)
+            break;
         Token var = *next_name(p);
         if (var.kind != TK_IDENT)
             perr(p, &var, "identifier expected in '#read', found %s", describe(p, &var));
@@ -286,7 +289,7 @@ static void write_binary(Parser *p, DataFile *df, const Token *at, Keyword kind,
     }
 }
 
-/* write -> '#write' '(' IDENT {',' (expr | binary_format expr)} ')'
+/* write -> '#write' '(' IDENT {[','] (expr | binary_format expr)} ')'
  * binary_format -> 'uint8' | 'sint8' | 'uint16le' | 'uint16be' | 'sint16le' | 'sint16be'
  *                | 'sint32le' | 'sint32be' */
 static void directive_write(Parser *p)
@@ -296,8 +299,11 @@ static void directive_write(Parser *p)
     DataFile *df = file_of(p, &id, "#write");
     if (df->reading)
         perr(p, &id, "'#write' to a file opened for reading");
-    while (accept(p, TK_COMMA)) {
+    for (;;) {
+        accept(p, TK_COMMA);
         Token at = *peek(p);
+        if (at.kind == TK_RPAREN)
+            break;
         if (at.kind == TK_KEYWORD &&
             (at.kw == KW_UINT8 || at.kw == KW_SINT8 || at.kw == KW_UINT16LE ||
              at.kw == KW_UINT16BE || at.kw == KW_SINT16LE || at.kw == KW_SINT16BE ||

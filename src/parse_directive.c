@@ -831,10 +831,11 @@ static bool rvalue(Parser *p, Symbol *out)
         out->kind = SYM_OBJECT;
         out->u.object = keep_alloc(p, sizeof(Object));
         object_init(out->u.object, OBJECT_UNION);
+        out->u.object->left_out = true;
         skip_feature(p, &vt, NULL, "it is left out of the render");
         return false;
     }
-    if (!starts_expression(p, &vt) && is_feature_word(&vt)) {
+    if (!starts_expression(p, &vt) && is_feature_word(&vt) && lookahead(p)->kind == TK_LBRACE) {
         /* torus, normal, color_map, spline ...: kept as what it is, reported when used */
         out->kind = SYM_OPAQUE;
         out->u.opaque = intern(p, vt.src->text + vt.start, vt.len);
@@ -865,16 +866,29 @@ bool parse_rvalue(Parser *p, Symbol *out)
 
 /* Where `#declare Name` or `#local Name` stores: #local in the innermost scope; #declare in
  * the innermost scope that already has Name, else the global one (POV-Ray's rules); a
- * parameter passed by reference stands for the caller's variable. */
-static Symbol *declare_target(Parser *p, const Token *name, bool local)
+ * parameter passed by reference stands for the caller's variable. Decided before the value
+ * is read, as POV-Ray does: a value that ends inside a macro's body (`#local A = F()`, F's
+ * last token read) must not land in the macro's scope. */
+typedef struct Target {
+    Symbol *sym;      /* the existing symbol assigned, or NULL */
+    int scope;        /* else: where a new one goes */
+    const char *name;
+} Target;
+
+static Target declare_target(Parser *p, const Token *name, bool local)
 {
-    if (name->binding)
-        return name->binding;
-    const char *s = intern(p, name->src->text + name->start, name->len);
-    if (local)
-        return follow_ref(declare(p, p->n_scopes - 1, s));
-    Symbol *visible = lookup_binding(p, name);
-    return visible ? visible : declare(p, 0, s);
+    Target t = {name->binding, p->n_scopes - 1, NULL};
+    if (t.sym)
+        return t;
+    t.name = intern(p, name->src->text + name->start, name->len);
+    if (local) {
+        Symbol *here = lookup_in_scope(p, t.scope, t.name);
+        t.sym = here ? follow_ref(here) : NULL;
+    } else {
+        t.sym = lookup_binding(p, name);
+        t.scope = 0;
+    }
+    return t;
 }
 
 /* declare -> ('#declare' | '#local') [deprecation] (IDENT | IDENT '[' expr ']'
@@ -899,10 +913,11 @@ void parse_declare(Parser *p, const Token *at, bool local)
     if (old && old->kind == SYM_MACRO)
         perr(p, &name, "'%s' is a macro and cannot be declared as a value", token_text(p, &name));
     expect(p, TK_EQ, "the identifier being declared");
+    Target target = declare_target(p, &name, local);
     Symbol value = {0};
     Token vt = *peek(p);
     bool needs_semicolon = parse_rvalue(p, &value);
-    Symbol *sym = declare_target(p, &name, local);
+    Symbol *sym = target.sym ? target.sym : declare(p, target.scope, target.name);
     if (sym->owner)
         check_element_type(p, &vt, sym, &value);
     sym->kind = value.kind;
@@ -1063,6 +1078,10 @@ void directive(Parser *p)
         directive_file(p, &at);
         break;
     case KW_NONE:
+        if (at.len == 1) { /* '#' and no word after it */
+            pwarn(p, &at, "'#' without a directive name after it is ignored (as POV-Ray does)");
+            break;
+        }
         perr(p, &at, "unknown directive '%s'", token_text(p, &at));
     default:
         perr(p, &at, "'%s' is not a directive", token_text(p, &at));

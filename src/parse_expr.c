@@ -286,6 +286,10 @@ bool starts_expression(Parser *p, const Token *t)
         case KW_DEFINED:
         case KW_DIMENSIONS:
         case KW_DIMENSION_SIZE:
+        case KW_TRACE:
+        case KW_INSIDE:
+        case KW_MIN_EXTENT:
+        case KW_MAX_EXTENT:
             return true;
         default: {
             int lo, hi;
@@ -401,10 +405,11 @@ static double parse_identifier_query(Parser *p, const Token *kw)
     return r;
 }
 
-/* primary -> NUMBER | STRING | '(' expr ')' | '<' expr {[','] expr} '>' | IDENT [args]
+/* primary -> NUMBER | STRING | '(' expr ')' | '<' expr {[','] expr} [','] '>' | IDENT [args]
  *          | builtin args | parse_builtin args | 'x' | 'y' | 'z' | 't' | 'u' | 'v' | 'pi'
  *          | boolean | 'version' | 'image_width' | 'image_height' | 'clock' | 'clock_on'
- *          | 'now' | defined | dimensions | dimension_size | colour */
+ *          | 'now' | defined | dimensions | dimension_size | trace | inside | extent
+ *          | colour */
 static Node *parse_primary(Parser *p)
 {
     Token *t = next(p);
@@ -441,11 +446,12 @@ static Node *parse_primary(Parser *p)
         p->no_gt = true;
         p->in_parens = false; /* a component is a sum unless it has parentheses of its own */
         NodeList comps = {.n = 0};
-        do { /* commas are optional, as POV-Ray reads them: <-1 0 0> */
+        do { /* commas are optional, as POV-Ray reads them: <-1 0 0>; one may end it */
             if (comps.n == 5)
                 perr(p, &tok, "a vector has at most 5 components");
             comps.item[comps.n++] = parse_expr_level(p);
-        } while (accept(p, TK_COMMA) || starts_expression(p, lookahead(p)));
+        } while ((accept(p, TK_COMMA) && lookahead(p)->kind != TK_GT) ||
+                 starts_expression(p, lookahead(p)));
         p->no_gt = saved;
         p->in_parens = saved_parens;
         Token *c = next(p);
@@ -556,6 +562,13 @@ static Node *parse_primary(Parser *p)
         case KW_DIMENSIONS:
         case KW_DIMENSION_SIZE:
             return const_node(p, &tok, val_float(parse_identifier_query(p, &tok)));
+        case KW_TRACE:
+        case KW_INSIDE:
+        case KW_MIN_EXTENT:
+        case KW_MAX_EXTENT:
+            if (p->fn)
+                perr(p, &tok, "'%s' is not allowed in a function", lex_keyword_name(tok.kw));
+            return const_node(p, &tok, parse_object_query(p, &tok));
         case KW_IMAGE_WIDTH:
             return const_node(p, &tok,
                               val_float(p->opt->image_width > 0 ? p->opt->image_width : 320));
@@ -628,7 +641,8 @@ static Node *parse_primary(Parser *p)
 }
 
 /* postfix -> primary {'.' member}
- * member -> 'x' | 'y' | 'z' | 't' | 'red' | 'green' | 'blue' | 'filter' | 'transmit' */
+ * member -> 'x' | 'y' | 'z' | 't' | 'u' | 'v' | 'red' | 'green' | 'blue' | 'filter'
+ *         | 'transmit' | 'gray' */
 static Node *parse_postfix(Parser *p)
 {
     Node *n = parse_primary(p);
@@ -643,6 +657,10 @@ static Node *parse_postfix(Parser *p)
                 index = colour_component(m->kw);
             if (m->kw == KW_T)
                 index = 3;
+            if (m->kw == KW_U || m->kw == KW_V) /* of a 2-component (uv) vector */
+                index = m->kw == KW_U ? 0 : 1;
+            if (m->kw == KW_GRAY)
+                index = 5; /* N_MEMBER 5: POV-Ray's grey of a colour */
         }
         if (index < 0)
             perr(p, &mt, "component name expected after '.', found %s", describe(p, &mt));
@@ -1099,6 +1117,10 @@ Val eval_node(Parser *p, Node *n)
         break;
     case N_MEMBER: {
         Val v = eval_node(p, n->kids[0]);
+        if (n->op == 5 && v.dim >= 3) { /* .gray: POV-Ray's weights */
+            r = val_float(0.297 * v.v[0] + 0.589 * v.v[1] + 0.114 * v.v[2]);
+            break;
+        }
         if (v.dim <= 1 || n->op >= v.dim)
             perr(p, &n->tok, "a %s has no component '%s'", val_type(&v), token_text(p, &n->tok));
         r = val_float(v.v[n->op]);

@@ -142,17 +142,9 @@ bool is_object_word(const Token *t)
     return t->kind == TK_UNSUPPORTED && word_in(t, objects, sizeof objects / sizeof *objects);
 }
 
-/* Words that start a value in POV-Ray (functions of objects and pigments nullray lacks):
- * they are errors where they stand, never skipped. */
-static bool is_value_word(const Token *t)
-{
-    static const char *const values[] = {"inside", "max_extent", "min_extent", "trace"};
-    return t->kind == TK_UNSUPPORTED && word_in(t, values, sizeof values / sizeof *values);
-}
-
 bool is_feature_word(const Token *t)
 {
-    return (t->kind == TK_UNSUPPORTED && !is_value_word(t)) || t->kind == TK_KEYWORD;
+    return t->kind == TK_UNSUPPORTED || t->kind == TK_KEYWORD;
 }
 
 bool unknown_item(Parser *p, const Token *k, const char *where, const char *instead)

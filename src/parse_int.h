@@ -287,6 +287,7 @@ const char *describe(Parser *p, const Token *t);
 Symbol *lookup(Parser *p, const Token *ident);
 Symbol *lookup_binding(Parser *p, const Token *ident);
 Symbol *lookup_name(Parser *p, const char *name);
+Symbol *lookup_in_scope(Parser *p, int scope, const char *name); /* that scope only, raw */
 Symbol *follow_ref(Symbol *s);
 /* One stored copy of each identifier spelling. */
 const char *intern(Parser *p, const char *s, size_t n);
@@ -344,6 +345,9 @@ void parse_default(Parser *p);
 bool sdl_builtin_arity(Keyword kw, int *min, int *max);
 Val sdl_builtin(Parser *p, const Token *at, Keyword kw, const Val *args, int n);
 double days_since_2000(void); /* POV-Ray's `now` */
+
+/* parse_query.c: trace(), inside(), min_extent(), max_extent() of an object */
+Val parse_object_query(Parser *p, const Token *kw);
 
 /* parse_datafile.c: #fopen, #read, #write, #fclose */
 void directive_file(Parser *p, const Token *at);

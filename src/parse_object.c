@@ -339,9 +339,8 @@ static void parse_union(Parser *p, Object *o, const Token *open)
     List kids = {.size = sizeof(Object)};
     int left_out = 0;
     for (;;) {
-        Token at = *peek(p);
+        Token at = *next(p); /* after directives: an #include may bring the members */
         Object child;
-        next(p);
         if (is_object_word(&at) || (at.kind == TK_KEYWORD && at.kw == KW_LIGHT_SOURCE)) {
             skip_feature(p, &at, "a union", "it is left out of the render");
             left_out++;
@@ -355,6 +354,7 @@ static void parse_union(Parser *p, Object *o, const Token *open)
     }
     if (kids.n == 0 && left_out == 0)
         pwarn(p, open, "empty union");
+    o->left_out = left_out > 0;
     o->n_children = kids.n;
     o->children = list_keep(p, &kids);
     parse_object_mods(p, o, open, "union");
@@ -405,8 +405,16 @@ bool parse_object(Parser *p, Object *o)
             copy_object(p, o, s->u.object);
         } else if (s && s->kind == SYM_OPAQUE) {
             object_init(o, OBJECT_UNION); /* lookup() reported it; an empty union is nothing */
+            o->left_out = true;
+        } else if (s && s->kind == SYM_LIGHT) {
+            object_init(o, OBJECT_UNION);
+            o->left_out = true;
+            feature_warning(p, &tt, "light in an object",
+                            "a light_source inside an object is not rendered by nullray: this "
+                            "light is left out");
         } else if (is_object_word(&tt)) {
             object_init(o, OBJECT_UNION);
+            o->left_out = true;
             skip_feature(p, &tt, NULL, "it is left out of the render");
         } else if (!parse_object(p, o)) {
             if (tt.kind == TK_IDENT && !s)

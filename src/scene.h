@@ -168,6 +168,7 @@ typedef struct Object {
     bool hollow_set; /* hollow written on this object itself; CSG members inherit otherwise */
     int n_children;  /* OBJECT_UNION */
     struct Object *children;
+    bool left_out; /* POV-Ray parts here that nullray does not render (for messages only) */
 } Object;
 
 typedef enum LightKind { LIGHT_POINT, LIGHT_SPOT, LIGHT_CYLINDER } LightKind;

@@ -115,7 +115,7 @@ static void comments_nest_and_lines_count(void **state)
 static void directives(void **state)
 {
     (void)state;
-    Source src = make_source("#declare # local #foo #");
+    Source src = make_source("#declare # local #foo # /* c */\n declare #");
     Lexer lx;
     lex_init(&lx, &src);
     Token t = lex_next(&lx);
@@ -127,8 +127,15 @@ static void directives(void **state)
     t = lex_next(&lx);
     assert_int_equal(t.kind, TK_DIRECTIVE);
     assert_int_equal(t.kw, KW_NONE);
-    t = lex_next(&lx);
-    assert_int_equal(t.kind, TK_ERROR);
+    assert_int_equal(t.len, 4); /* #foo: a directive nullray does not know */
+    t = lex_next(&lx);          /* '#', a comment, a newline, then the word: POV-Ray's too */
+    assert_int_equal(t.kind, TK_DIRECTIVE);
+    assert_int_equal(t.kw, KW_DECLARE);
+    t = lex_next(&lx); /* a lone '#': a directive of one byte, which the parser ignores */
+    assert_int_equal(t.kind, TK_DIRECTIVE);
+    assert_int_equal(t.kw, KW_NONE);
+    assert_int_equal(t.len, 1);
+    assert_int_equal(lex_next(&lx).kind, TK_EOF);
 }
 
 static void errors_are_tokens(void **state)

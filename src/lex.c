@@ -131,7 +131,6 @@ static const char *const pov_only_words[] = {
     "inside_vector",
     "interior_texture",
     "intersection",
-    "inverse",
     "irid",
     "irid_wavelength",
     "isosurface",

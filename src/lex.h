@@ -112,6 +112,7 @@
     ROW(INTERNAL, "internal")                                                                      \
     ROW(INTERPOLATE, "interpolate")                                                                \
     ROW(INTERVALS, "intervals")                                                                    \
+    ROW(INVERSE, "inverse")                                                                        \
     ROW(IOR, "ior")                                                                                \
     ROW(JITTER, "jitter")                                                                          \
     ROW(LAMBDA, "lambda")                                                                          \

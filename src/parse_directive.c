@@ -404,7 +404,7 @@ static void check_new_name(Parser *p, const Token *name, const char *what)
         perr(p, name, "identifier expected, found %s", describe(p, name));
 }
 
-/* macro -> '#macro' IDENT '(' [IDENT {',' IDENT}] ')' {token} '#end' */
+/* macro -> '#macro' IDENT '(' [IDENT {',' IDENT} [',']] ')' {token} '#end' */
 static void define_macro(Parser *p, const Token *at)
 {
     Token name = *next_name(p);
@@ -428,6 +428,8 @@ static void define_macro(Parser *p, const Token *at)
                 perr(p, &t, "',' or ')' expected in the parameters of macro '%s', found %s",
                      token_text(p, &name), describe(p, &t));
             t = *next_name(p);
+            if (t.kind == TK_RPAREN) /* a trailing comma, as POV-Ray allows */
+                break;
         }
         check_new_name(p, &t, "a macro parameter");
         if (n == MAX_PARAMS)
@@ -462,14 +464,21 @@ static void parse_macro_argument(Parser *p, Symbol *out, const Macro *m)
 {
     Token t = *next(p);
     if (t.kind == TK_IDENT) {
+        /* looked up before the lookahead, which may end the macro call that t came from */
+        Symbol *s = lookup_binding(p, &t);
+        Symbol seen = s ? *s : (Symbol){0};
+        int frames = p->n_frames;
         Token after = *lookahead(p);
         if (after.kind == TK_COMMA || after.kind == TK_RPAREN) {
-            Symbol *s = lookup_binding(p, &t);
-            if (!s || s->kind == SYM_UNSET)
+            if (!s || seen.kind == SYM_UNSET)
                 perr(p, &t, "'%s' passed to macro '%s' is not defined (declare it first)",
                      token_text(p, &t), m->name);
-            if (s->kind == SYM_FUNCTION || s->kind == SYM_MACRO) {
-                *out = *s;
+            if (seen.kind == SYM_FUNCTION || seen.kind == SYM_MACRO || p->n_frames < frames) {
+                /* functions are copied; so is the value a macro returned as its last token
+                 * (`M(F())`, F ending in `#local R = ...; R`): its scope is gone */
+                out->kind = seen.kind;
+                out->u = seen.u;
+                out->pending = seen.pending;
             } else {
                 out->kind = SYM_REF;
                 out->u.ref = s;
@@ -498,11 +507,10 @@ void invoke_macro(Parser *p, const Macro *m, const Token *call_token)
     int n = 0;
     enter_level(p);
     for (;;) {
-        Token c = *lookahead(p);
-        if (c.kind == TK_RPAREN) {
-            next(p);
+        Token c = *next(p); /* directives run: an argument may end inside a macro's #if */
+        if (c.kind == TK_RPAREN)
             break;
-        }
+        push_token(p, &c);
         if (c.kind == TK_EOF)
             perr(p, &open, "'(' of this call to macro '%s' is never closed", m->name);
         if (n == m->n_params)
@@ -626,7 +634,8 @@ static const char *kind_name(SymKind kind, int dim)
         [SYM_FINISH] = "finish",      [SYM_TEXTURE] = "texture", [SYM_INTERIOR] = "interior",
         [SYM_MEDIA] = "media",        [SYM_DENSITY] = "density", [SYM_FUNCTION] = "function",
         [SYM_MACRO] = "macro",        [SYM_ARRAY] = "array",     [SYM_REF] = "reference",
-        [SYM_FILE] = "file",          [SYM_OPAQUE] = "feature"};
+        [SYM_FILE] = "file",          [SYM_OPAQUE] = "feature",
+        [SYM_COLOUR_MAP] = "colour_map", [SYM_TRANSFORM] = "transform"};
     if (kind == SYM_VALUE)
         return values[dim >= 1 && dim <= 6 ? dim : 0];
     return kinds[kind] ? kinds[kind] : "?";
@@ -729,7 +738,8 @@ static bool is_starter(Keyword kw)
 }
 
 /* rvalue -> object | light_source | camera | pigment | finish | texture | interior | media
- *         | density | colour_map | function_def | array_def | IDENT | expr | feature */
+ *         | density | colour_map | 'transform' (TRANSFORM_ID | transform_block)
+ *         | function_def | array_def | IDENT | expr | feature */
 static bool rvalue(Parser *p, Symbol *out)
 {
     Token vt = *next(p);
@@ -803,6 +813,21 @@ static bool rvalue(Parser *p, Symbol *out)
         case KW_ARRAY:
             out->kind = SYM_ARRAY;
             out->u.array = parse_array(p, &vt);
+            return false;
+        case KW_TRANSFORM:
+            out->kind = SYM_TRANSFORM;
+            out->u.transform = tmp_alloc(p, 2 * sizeof(Affine));
+            if (lookahead(p)->kind != TK_LBRACE) { /* transform T, a copy */
+                Token id = *next(p);
+                Symbol *s = lookup(p, &id);
+                if (!s || s->kind != SYM_TRANSFORM)
+                    perr(p, &id, "transform identifier or '{' expected after 'transform', found %s",
+                         describe(p, &id));
+                out->u.transform[0] = s->u.transform[0];
+                out->u.transform[1] = s->u.transform[1];
+                return false;
+            }
+            parse_transform_block(p, &out->u.transform[0], &out->u.transform[1]);
             return false;
         case KW_COLOR_MAP:
         case KW_COLOUR_MAP:

@@ -513,6 +513,7 @@ static Node *parse_primary(Parser *p)
             [SYM_MACRO] = "a macro",        [SYM_FILE] = "a file",
             [SYM_OPAQUE] = "a feature nullray does not model",
             [SYM_COLOUR_MAP] = "a colour_map",
+            [SYM_TRANSFORM] = "a transform",
         };
         perr(p, &tok, "'%s' is %s; a number, vector or colour is expected here", name,
              kinds[s->kind] ? kinds[s->kind] : "not a value");
@@ -1135,7 +1136,10 @@ Val eval_node(Parser *p, Node *n)
         double args[64] = {0};
         for (int i = 0; i < n->n; i++)
             args[i] = need_float(p, n->kids[i]);
-        r = val_float(program_eval(n->func->prog, args));
+        if (n->func->transform)
+            r = val_vec3(affine_point(&n->func->transform[0], v3(args[0], args[1], args[2])));
+        else
+            r = val_float(program_eval(n->func->prog, args));
     } break;
     }
     check_finite(p, n, &r);
@@ -1321,6 +1325,8 @@ static void compile_node(Parser *p, ProgramBuilder *b, Node *n, const int *slot_
         emit(p, n, pb_emit(b, OP_CALL, n->op));
         break;
     case N_USERCALL: {
+        if (n->func->transform)
+            perr(p, &n->tok, "a transform function gives a vector: not allowed in a function");
         int slots[64], first_free = pb_slot_mark(b);
         for (int i = 0; i < n->n; i++) {
             compile_node(p, b, n->kids[i], slot_map);
@@ -1426,8 +1432,8 @@ static void parse_internal(Parser *p, FuncDef *f, const Token *word)
 }
 
 /* function_def -> 'function' ['(' param {',' param} ')'] (body | special_body)
- * special_body -> '{' (internal | ('pigment' | 'pattern' | 'spline' | 'transform') '{' {token}
- *                 '}') '}' */
+ * special_body -> '{' (internal | 'transform' (TRANSFORM_ID | transform_block)
+ *               | ('pigment' | 'pattern' | 'spline') '{' {token} '}') '}' */
 FuncDef *parse_function_def(Parser *p)
 {
     FuncDef *f = tmp_alloc(p, sizeof *f);
@@ -1464,8 +1470,23 @@ FuncDef *parse_function_def(Parser *p)
         expect(p, TK_RBRACE, "the internal function");
         return f;
     }
-    if (is_kw(&word, KW_PIGMENT) || is_kw(&word, KW_PATTERN) || is_kw(&word, KW_SPLINE) ||
-        is_kw(&word, KW_TRANSFORM)) {
+    if (is_kw(&word, KW_TRANSFORM)) { /* a vector function: the point transformed */
+        next(p);
+        Affine *a = tmp_alloc(p, 2 * sizeof *a);
+        Token *n = next(p);
+        Symbol *s = lookup(p, n);
+        if (s && s->kind == SYM_TRANSFORM) {
+            a[0] = s->u.transform[0];
+            a[1] = s->u.transform[1];
+        } else {
+            unget(p);
+            parse_transform_block(p, &a[0], &a[1]);
+        }
+        f->transform = a;
+        expect(p, TK_RBRACE, "the transform function");
+        return f;
+    }
+    if (is_kw(&word, KW_PIGMENT) || is_kw(&word, KW_PATTERN) || is_kw(&word, KW_SPLINE)) {
         /* vector and pattern functions: declared, but calling one is the error */
         for (int depth = 1; depth > 0;) {
             Token *t = next(p);

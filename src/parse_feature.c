@@ -91,19 +91,37 @@ void skip_arguments(Parser *p, const Token *word)
 {
     Token *t = lookahead(p);
     if (t->kind == TK_LBRACE) {
+        /* the block is read token by token (directives and macros run, as in POV-Ray), and
+         * its identifiers must exist, as POV-Ray would find; a function's parameters are
+         * the exception, names of its own */
         Token open = *next(p);
         int depth = 1;
+        const char *params[MAX_PARAMS];
+        int n_params = 0;
         enter_level(p);
         while (depth > 0) {
-            Token *k = next(p);
-            if (k->kind == TK_EOF)
+            Token k = *next(p);
+            if (k.kind == TK_EOF)
                 perr(p, &open, "'{' of this %s is never closed ('}' expected before the end of "
                                "the file)",
                      token_text(p, word));
-            if (k->kind == TK_LBRACE)
+            if (k.kind == TK_LBRACE)
                 depth++;
-            else if (k->kind == TK_RBRACE)
+            else if (k.kind == TK_RBRACE)
                 depth--;
+            else if (k.kind == TK_KEYWORD && k.kw == KW_FUNCTION && accept(p, TK_LPAREN)) {
+                for (Token *a = next_name(p); a->kind != TK_RPAREN && a->kind != TK_EOF;
+                     a = next_name(p))
+                    if (a->kind == TK_IDENT && n_params < MAX_PARAMS)
+                        params[n_params++] = intern(p, a->src->text + a->start, a->len);
+            } else if (k.kind == TK_IDENT && !lookup(p, &k)) {
+                const char *name = intern(p, k.src->text + k.start, k.len);
+                bool param = false;
+                for (int i = 0; i < n_params && !param; i++)
+                    param = params[i] == name;
+                if (!param)
+                    perr(p, &k, "unknown identifier '%s' in %s", name, token_text(p, word));
+            }
         }
         leave_level(p);
         return;

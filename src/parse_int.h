@@ -54,6 +54,7 @@ typedef struct FuncDef {
     const Program *prog; /* the same body compiled, for calls from constant expressions */
     const char *missing; /* what nullray lacks (a pigment function, internal(8) ...): calling
                           * it is an error; NULL for a function nullray has */
+    const Affine *transform; /* function { transform {...} }: a vector function of x, y, z */
 } FuncDef;
 
 /* One of POV-Ray's internal functions: its name, how many parameters it takes after x, y, z,
@@ -96,6 +97,7 @@ typedef enum SymKind {
     SYM_FILE,   /* #fopen */
     SYM_OPAQUE, /* something nullray parses but does not model (opaque: what it is) */
     SYM_COLOUR_MAP,
+    SYM_TRANSFORM,
     SYM_KIND_COUNT
 } SymKind;
 
@@ -146,6 +148,7 @@ typedef struct Symbol {
         DataFile *file;
         const char *opaque;
         ColourMap *colour_map;
+        Affine *transform; /* [0] forward, [1] inverse */
     } u;
 } Symbol;
 
@@ -359,6 +362,8 @@ void xform_identity(Xform *x);
 void xform_apply(Xform *x, const Affine *t, const Affine *t_inv);
 /* False (and the token left) when the next token starts no transform. */
 bool parse_transform(Parser *p, Affine *t, Affine *t_inv);
+/* The '{' ... '}' of a transform block (the 'transform' keyword already read). */
+void parse_transform_block(Parser *p, Affine *t, Affine *t_inv);
 /* Called with the first token current; false if it starts no object. */
 bool parse_object(Parser *p, Object *o);
 void object_init(Object *o, ObjectKind kind);

@@ -33,19 +33,68 @@ static Affine rotation_axis(int axis, double degrees)
     return a;
 }
 
+/* transform_block -> '{' [TRANSFORM_ID] {transform | 'inverse'} '}'   ('inverse' inverts
+ * all of the block) */
+void parse_transform_block(Parser *p, Affine *t, Affine *t_inv)
+{
+    Token open = open_block(p, "transform");
+    enter_level(p);
+    *t = *t_inv = affine_identity();
+    Symbol *s = ident_of_kind(p, SYM_TRANSFORM);
+    if (s) {
+        *t = s->u.transform[0];
+        *t_inv = s->u.transform[1];
+    }
+    bool inverse = false;
+    for (;;) {
+        Affine a, ai;
+        if (accept(p, TK_RBRACE))
+            break;
+        if (accept_kw(p, KW_INVERSE)) {
+            inverse = !inverse;
+            continue;
+        }
+        if (!parse_transform(p, &a, &ai)) {
+            next(p);
+            unclosed(p, &open, "transform");
+        }
+        *t = affine_mul(&a, t);
+        *t_inv = affine_mul(t_inv, &ai);
+    }
+    if (inverse) {
+        Affine swap = *t;
+        *t = *t_inv;
+        *t_inv = swap;
+    }
+    leave_level(p);
+}
+
 /* transform -> 'translate' vector | 'rotate' vector | 'scale' vector
- *            | 'matrix' '<' float {',' float} '>'   (12 floats, POV-Ray's row order) */
+ *            | 'matrix' '<' float {',' float} '>' | 'transform' (TRANSFORM_ID | transform_block)
+ *            (the matrix: 12 floats, POV-Ray's row order) */
 /* Returns false (and leaves the token) when the current token starts no transform. */
 bool parse_transform(Parser *p, Affine *t, Affine *t_inv)
 {
     Token *k = next(p);
-    if (k->kind != TK_KEYWORD ||
-        (k->kw != KW_TRANSLATE && k->kw != KW_ROTATE && k->kw != KW_SCALE && k->kw != KW_MATRIX)) {
+    if (k->kind != TK_KEYWORD || (k->kw != KW_TRANSLATE && k->kw != KW_ROTATE &&
+                                  k->kw != KW_SCALE && k->kw != KW_MATRIX && k->kw != KW_TRANSFORM)) {
         unget(p);
         return false;
     }
     Token at = *k;
     *t = *t_inv = affine_identity();
+    if (at.kw == KW_TRANSFORM) {
+        Token *n = next(p);
+        Symbol *s = lookup(p, n);
+        if (s && s->kind == SYM_TRANSFORM) {
+            *t = s->u.transform[0];
+            *t_inv = s->u.transform[1];
+            return true;
+        }
+        unget(p);
+        parse_transform_block(p, t, t_inv);
+        return true;
+    }
     switch (at.kw) {
     case KW_TRANSLATE: {
         Vec3 v = parse_vector(p);

@@ -134,6 +134,7 @@ NR_SH_TESTS = \
 	tests/scenes.sh \
 	tests/dump.sh \
 	tests/grammar.sh \
+	tests/includes.sh \
 	tests/language.sh \
 	tests/render.sh \
 	tests/povray.sh \

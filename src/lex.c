@@ -537,18 +537,20 @@ static Token read_number(Lexer *lx, size_t start, int line, int col)
     return t;
 }
 
-/* string -> '"' { char | '\' escape } '"'   (no newline inside, as POV-Ray) */
+/* string -> '"' { char | '\' escape } '"'   (a newline may stand inside, as in POV-Ray) */
 static Token read_string(Lexer *lx, size_t start, int line, int col)
 {
     size_t n = 0;
     lx->pos++; /* opening quote */
     for (;;) {
         int c = peekc(lx, 0);
-        if (c == -1 || c == '\n')
+        if (c == -1)
             return error_token(lx, start, line, col, "unterminated string");
         lx->pos++;
         if (c == '"')
             break;
+        if (c == '\n') /* POV-Ray keeps a newline inside a string */
+            newline(lx);
         if (c == '\\') {
             int e = peekc(lx, 0);
             if (e == -1 || e == '\n')

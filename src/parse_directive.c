@@ -404,7 +404,7 @@ static void check_new_name(Parser *p, const Token *name, const char *what)
         perr(p, name, "identifier expected, found %s", describe(p, name));
 }
 
-/* macro -> '#macro' IDENT '(' [IDENT {',' IDENT} [',']] ')' {token} '#end' */
+/* macro -> '#macro' IDENT '(' [IDENT {[','] IDENT} [',']] ')' {token} '#end' */
 static void define_macro(Parser *p, const Token *at)
 {
     Token name = *next_name(p);
@@ -423,12 +423,9 @@ static void define_macro(Parser *p, const Token *at)
         Token t = *next_name(p);
         if (t.kind == TK_RPAREN)
             break;
-        if (n > 0) {
-            if (t.kind != TK_COMMA)
-                perr(p, &t, "',' or ')' expected in the parameters of macro '%s', found %s",
-                     token_text(p, &name), describe(p, &t));
+        if (n > 0 && t.kind == TK_COMMA) { /* commas are optional, a trailing one too */
             t = *next_name(p);
-            if (t.kind == TK_RPAREN) /* a trailing comma, as POV-Ray allows */
+            if (t.kind == TK_RPAREN)
                 break;
         }
         check_new_name(p, &t, "a macro parameter");

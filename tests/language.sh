@@ -17,6 +17,11 @@ fail=0 n=0
 for scene in "$L"/*.pov; do
     name=$(basename "$scene" .pov)
     n=$((n + 1))
+    missing=$(missing_pov_includes "$scene")
+    if [ -n "$missing" ]; then
+        echo "SKIP: $name needs POV-Ray's $(echo $missing) (povray-includes is not installed)"
+        continue
+    fi
     # each side runs in a fresh copy of the folder: scenes write data files beside themselves
     rm -rf "$tmp/pov" "$tmp/nr" && mkdir "$tmp/pov" "$tmp/nr" || exit 99
     cp "$L"/*.pov "$L"/*.inc "$tmp/pov" && cp "$L"/*.pov "$L"/*.inc "$tmp/nr" || exit 99

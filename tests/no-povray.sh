@@ -6,7 +6,8 @@
 #   - the C tests that need them, through tests/tap-run and build-aux/tap-driver.sh as make
 #     check runs them: each result SKIP, none FAIL;
 #   - scenes.sh, render.sh and dump.sh pass and say they skipped the scene that includes
-#     colors.inc; povray.sh exits 77 (skip).
+#     colors.inc; povray.sh and includes.sh exit 77 (skip); language.sh passes on its
+#     recordings and says it skipped the scenes that include POV-Ray's files.
 set -u
 POVRAY=/nonexistent/povray
 NULLRAY_POVRAY_INCLUDE=/nonexistent/include
@@ -39,9 +40,20 @@ for t in scenes render dump; do
         echo "ok: $t.sh passes and skips spotlight_haze"
     fi
 done
-mkdir povray && (cd povray && "${SHELL:-/bin/sh}" "$top_srcdir/tests/povray.sh" > /dev/null 2>&1)
+for t in povray includes; do
+    mkdir "$t" && (cd "$t" && "${SHELL:-/bin/sh}" "$top_srcdir/tests/$t.sh" > /dev/null 2>&1)
+    st=$?
+    [ $st -eq 77 ] && echo "ok: $t.sh skips" || { echo "FAIL: $t.sh without POV-Ray exits $st, not 77"; fail=1; }
+done
+mkdir language && out=$(cd language && "${SHELL:-/bin/sh}" "$top_srcdir/tests/language.sh" 2>&1)
 st=$?
-[ $st -eq 77 ] && echo "ok: povray.sh skips" || { echo "FAIL: povray.sh without POV-Ray exits $st, not 77"; fail=1; }
+if [ $st -ne 0 ]; then
+    echo "FAIL: language.sh without POV-Ray exits $st:"; echo "$out"; fail=1
+elif ! echo "$out" | grep -q "^SKIP: internal needs POV-Ray's functions.inc"; then
+    echo "FAIL: language.sh did not say it skipped internal:"; echo "$out"; fail=1
+else
+    echo "ok: language.sh checks the recordings and skips what needs the includes"
+fi
 
 cd / && [ $fail -eq 0 ] && rm -rf "$dir"
 exit $fail

@@ -300,6 +300,7 @@ typedef struct Token {
     double num;
     const char *text; /* TK_STRING contents or TK_ERROR message; lives in the lexer's buffer */
     void *binding;    /* the parser's: an array element an identifier token stands for */
+    unsigned char nested; /* the parser's: its bracket was counted in the nesting depth */
 } Token;
 
 typedef struct Lexer {

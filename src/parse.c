@@ -457,11 +457,14 @@ static bool ends_macro_call(Parser *p, const Token *t)
            p->n_cond == f->cond_base && t->src == f->src && t->start == f->macro->end;
 }
 
-/* The next token after directives, macro calls and array subscripts. run_directives false
- * leaves a directive unrun and a macro uncalled, for lookahead: it is given back and runs
- * when next() takes it. */
-static Token *next_token(Parser *p, bool run_directives)
+/* The next token after directives, macro calls and array subscripts. Lookahead runs them
+ * too, as POV-Ray's tokenizer does, except while p->hold_directives is set (the top level of
+ * a declared value or a directive's string, where POV-Ray ends the expression at a '#'
+ * instead): then a directive is left unrun and a macro uncalled, given back to run when
+ * next() takes it. */
+static Token *next_token(Parser *p, bool is_lookahead)
 {
+    bool run_directives = !is_lookahead || p->hold_depth != p->nest;
     for (;;) {
         Token t;
         if (p->n_back > 0) {
@@ -477,7 +480,7 @@ static Token *next_token(Parser *p, bool run_directives)
         p->tok = t;
         /* An included file ends when next() takes its end, not when lookahead sees it, so an
          * #include just before it still nests inside it. */
-        if (t.kind == TK_EOF && p->n_frames > 1 && run_directives) {
+        if (t.kind == TK_EOF && p->n_frames > 1 && !is_lookahead) {
             pop_frame(p);
             continue;
         }
@@ -487,8 +490,8 @@ static Token *next_token(Parser *p, bool run_directives)
         }
         if (t.kind == TK_IDENT && !t.binding) {
             Symbol *s = follow_ref(lookup_span(p, t.src->text + t.start, t.len));
-            /* a macro is called when next() takes its name, not when lookahead sees it:
-             * `#declare S = "a" M(S)` calls M after S is declared, as POV-Ray does */
+            /* held, a macro is called when next() takes its name: `#declare S = "a" M(S)`
+             * calls M after S is declared, as POV-Ray does */
             if (s && s->kind == SYM_MACRO && p->no_macro == 0 && run_directives) {
                 invoke_macro(p, s->u.macro, &t);
                 continue;
@@ -496,8 +499,28 @@ static Token *next_token(Parser *p, bool run_directives)
             if (s && s->kind == SYM_ARRAY)
                 subscript(p, &t, s);
         }
+        if (!is_lookahead && !p->tok.nested) { /* each bracket counts once, when taken */
+            TokKind k = p->tok.kind;
+            if (k == TK_LBRACE || k == TK_LPAREN || k == TK_LBRACKET)
+                p->nest++;
+            else if (k == TK_RBRACE || k == TK_RPAREN || k == TK_RBRACKET)
+                p->nest--;
+            p->tok.nested = 1;
+        }
         return &p->tok;
     }
+}
+
+int begin_hold(Parser *p)
+{
+    int saved = p->hold_depth;
+    p->hold_depth = p->nest;
+    return saved;
+}
+
+void end_hold(Parser *p, int saved)
+{
+    p->hold_depth = saved;
 }
 
 Token *next_name(Parser *p)
@@ -523,7 +546,7 @@ void unread_pushback(Parser *p)
 
 Token *next(Parser *p)
 {
-    return next_token(p, true);
+    return next_token(p, false);
 }
 
 void push_token(Parser *p, const Token *t)
@@ -540,7 +563,7 @@ void unget(Parser *p)
 
 Token *lookahead(Parser *p)
 {
-    Token *t = next_token(p, false);
+    Token *t = next_token(p, true);
     push_token(p, t);
     return t;
 }
@@ -835,6 +858,7 @@ static Scene *parse_source(const Source *src, const ParseOptions *opt)
     p->nodes.limit = (size_t)MAX_SCENE_MIB << 20;
     p->max_loop_iterations =
         opt->max_loop_iterations > 0 ? opt->max_loop_iterations : DEFAULT_MAX_LOOP_ITERATIONS;
+    p->hold_depth = -1;
     Scene *result = NULL;
     if (setjmp(p->fail) == 0) {
         p->names = tmp_alloc(p, sizeof *p->names);

@@ -103,8 +103,9 @@ void parse_light(Parser *p, Light *l)
             continue;
         }
         next(p);
-        if (!unknown_item(p, &kt, "a light_source", "ignored (the light is a point, spot or "
-                                                    "cylinder light as far as nullray goes)"))
+        if (!unknown_item(p, &kt, "a light_source",
+                          "ignored (the light is a point, spot or "
+                          "cylinder light as far as nullray goes)"))
             unclosed(p, &open, "light_source");
     }
     if ((l->kind != LIGHT_POINT || l->parallel) &&

@@ -631,8 +631,8 @@ static const char *kind_name(SymKind kind, int dim)
         [SYM_FINISH] = "finish",      [SYM_TEXTURE] = "texture", [SYM_INTERIOR] = "interior",
         [SYM_MEDIA] = "media",        [SYM_DENSITY] = "density", [SYM_FUNCTION] = "function",
         [SYM_MACRO] = "macro",        [SYM_ARRAY] = "array",     [SYM_REF] = "reference",
-        [SYM_FILE] = "file",          [SYM_OPAQUE] = "feature",
-        [SYM_COLOUR_MAP] = "colour_map", [SYM_TRANSFORM] = "transform"};
+        [SYM_FILE] = "file",          [SYM_OPAQUE] = "feature",  [SYM_COLOUR_MAP] = "colour_map",
+        [SYM_TRANSFORM] = "transform"};
     if (kind == SYM_VALUE)
         return values[dim >= 1 && dim <= 6 ? dim : 0];
     return kinds[kind] ? kinds[kind] : "?";
@@ -880,7 +880,11 @@ bool parse_rvalue(Parser *p, Symbol *out)
 {
     PendingWarning *pending = NULL;
     PendingWarning **saved = collect_warnings(p, &pending);
+    /* POV-Ray: a '#' after the value, at its top level, ends it unrun (inside its braces and
+     * parentheses directives run) */
+    int hold = begin_hold(p);
     bool r = rvalue(p, out);
+    end_hold(p, hold);
     stop_collecting(p, saved);
     out->pending = pending;
     return r;
@@ -892,8 +896,8 @@ bool parse_rvalue(Parser *p, Symbol *out)
  * is read, as POV-Ray does: a value that ends inside a macro's body (`#local A = F()`, F's
  * last token read) must not land in the macro's scope. */
 typedef struct Target {
-    Symbol *sym;      /* the existing symbol assigned, or NULL */
-    int scope;        /* else: where a new one goes */
+    Symbol *sym; /* the existing symbol assigned, or NULL */
+    int scope;   /* else: where a new one goes */
     const char *name;
 } Target;
 
@@ -937,7 +941,9 @@ void parse_declare(Parser *p, const Token *at, bool local)
     expect(p, TK_EQ, "the identifier being declared");
     Target target = declare_target(p, &name, local);
     Symbol value = {0};
+    int hold = begin_hold(p); /* the value's first token, for messages: nothing runs yet */
     Token vt = *peek(p);
+    end_hold(p, hold);
     bool needs_semicolon = parse_rvalue(p, &value);
     Symbol *sym = target.sym ? target.sym : declare(p, target.scope, target.name);
     if (sym->owner)
@@ -996,7 +1002,9 @@ static void directive_version(Parser *p, const Token *at)
     if (t->kind == TK_IDENT && t->len == 10 &&
         memcmp(t->src->text + t->start, "unofficial", 10) == 0)
         next(p); /* Debian's POV-Ray accepts `#version unofficial 3.7;` */
+    int hold = begin_hold(p);
     double v = parse_float(p);
+    end_hold(p, hold);
     if (v < 1.0 || v > 10.0)
         perr(p, at, "#version %.6g is not a POV-Ray version", v);
     p->version = v;
@@ -1023,6 +1031,9 @@ void directive(Parser *p)
 {
     Token at = p->tok;
     enter_level(p);
+    /* at the directive's own level, what lookahead meets waits until the directive is done
+     * (POV-Ray runs nothing there either); inside its braces and parentheses it runs */
+    int hold = begin_hold(p);
     switch (at.kw) {
     case KW_DECLARE:
         parse_declare(p, &at, false);
@@ -1108,5 +1119,6 @@ void directive(Parser *p)
     default:
         perr(p, &at, "'%s' is not a directive", token_text(p, &at));
     }
+    end_hold(p, hold);
     leave_level(p);
 }

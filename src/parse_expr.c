@@ -431,7 +431,7 @@ static Node *parse_primary(Parser *p)
         bool saved = p->no_gt, saved_parens = p->in_parens;
         p->no_gt = false;
         p->in_parens = true;
-        Node *inner = parse_expr_level(p);
+        Node *inner = parse_expr_level(p); /* one bracket deeper: directives run there */
         p->no_gt = saved;
         p->in_parens = saved_parens;
         Token *c = next(p);
@@ -443,8 +443,10 @@ static Node *parse_primary(Parser *p)
     }
     case TK_LT: {
         bool saved = p->no_gt, saved_parens = p->in_parens;
+        int saved_hold = p->hold_depth;
         p->no_gt = true;
         p->in_parens = false; /* a component is a sum unless it has parentheses of its own */
+        p->hold_depth = -1;   /* <1, #if (0) 2 #else 5 #end, 3> works, as in POV-Ray */
         NodeList comps = {.n = 0};
         do { /* commas are optional, as POV-Ray reads them: <-1 0 0>; one may end it */
             if (comps.n == 5)
@@ -454,6 +456,7 @@ static Node *parse_primary(Parser *p)
                  starts_expression(p, lookahead(p)));
         p->no_gt = saved;
         p->in_parens = saved_parens;
+        p->hold_depth = saved_hold;
         Token *c = next(p);
         if (c->kind != TK_GT)
             perr(p, c, "'>' expected (to close '<' at line %d), found %s", tok.line,
@@ -1190,7 +1193,9 @@ int parse_int(Parser *p, const char *what)
 const char *parse_string_expr(Parser *p, const char *what)
 {
     ArenaMark m = begin_constant(p);
+    int hold = begin_hold(p); /* what follows a directive's string runs after the directive */
     Node *n = parse_expr_level(p);
+    end_hold(p, hold);
     Val v = eval_node(p, n);
     if (v.dim != 0)
         perr(p, &n->start, "string expected after %s, found a %s", what, val_type(&v));

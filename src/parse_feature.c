@@ -102,8 +102,9 @@ void skip_arguments(Parser *p, const Token *word)
         while (depth > 0) {
             Token k = *next(p);
             if (k.kind == TK_EOF)
-                perr(p, &open, "'{' of this %s is never closed ('}' expected before the end of "
-                               "the file)",
+                perr(p, &open,
+                     "'{' of this %s is never closed ('}' expected before the end of "
+                     "the file)",
                      token_text(p, word));
             if (k.kind == TK_LBRACE)
                 depth++;
@@ -151,12 +152,14 @@ static bool word_in(const Token *t, const char *const *words, size_t n)
 bool is_object_word(const Token *t)
 {
     static const char *const objects[] = {
-        "bicubic_patch", "blob",      "cone",      "cubic",          "difference",
-        "disc",          "height_field", "intersection", "isosurface", "julia_fractal",
-        "lathe",         "light_group", "merge",    "mesh",           "mesh2",
-        "ovus",          "parametric", "poly",     "polygon",        "polynomial",
-        "prism",         "quadric",   "quartic",   "smooth_triangle", "sor",
-        "sphere_sweep",  "superellipsoid", "text", "torus",          "triangle"};
+        "bicubic_patch", "blob",          "cone",           "cubic",
+        "difference",    "disc",          "height_field",   "intersection",
+        "isosurface",    "julia_fractal", "lathe",          "light_group",
+        "merge",         "mesh",          "mesh2",          "ovus",
+        "parametric",    "poly",          "polygon",        "polynomial",
+        "prism",         "quadric",       "quartic",        "smooth_triangle",
+        "sor",           "sphere_sweep",  "superellipsoid", "text",
+        "torus",         "triangle"};
     return t->kind == TK_UNSUPPORTED && word_in(t, objects, sizeof objects / sizeof *objects);
 }
 

@@ -218,6 +218,10 @@ typedef struct Parser {
     Token back[4]; /* tokens given back, returned by next() before new ones (last first) */
     int n_back;
     int no_macro; /* > 0: identifiers are read as names (#macro, #undef, #ifdef, defined) */
+    /* Brackets ( { [ open around the token taken last; while hold_depth equals it (the top
+     * level of a declared value, a directive's string), lookahead leaves directives and macro
+     * calls for next() to run, as POV-Ray ends a declaration at a '#' there. -1: no hold. */
+    int nest, hold_depth;
 
     CondFrame cond[MAX_COND_DEPTH];
     int n_cond;
@@ -296,6 +300,9 @@ Symbol *follow_ref(Symbol *s);
 const char *intern(Parser *p, const char *s, size_t n);
 /* next() that reads a macro's name as a name instead of calling it. */
 Token *next_name(Parser *p);
+/* Holds directives at the current nesting depth (returns what to give end_hold). */
+int begin_hold(Parser *p);
+void end_hold(Parser *p, int saved);
 /* Gives tokens read ahead back to the text, before the stream seeks or switches frame. */
 void unread_pushback(Parser *p);
 Frame *push_frame(Parser *p, FrameKind kind, Source *src);

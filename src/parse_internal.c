@@ -20,7 +20,7 @@
 #define E2 "exp(-P1*(P0*x*x + y*y + P0*z*z))"
 #define E3 "exp(-P1*(x*x + P0*y*y + P0*z*z))"
 #define CUSHION                                                                                    \
-    C("P0*(z*z*x*x - z*z*z*z - 2*z*x*x + 2*z*z*z + x*x - z*z - (x*x - z)*(x*x - z)"               \
+    C("P0*(z*z*x*x - z*z*z*z - 2*z*x*x + 2*z*z*z + x*x - z*z - (x*x - z)*(x*x - z)"                \
       " - y*y*y*y - 2*x*x*y*y - y*y*z*z + 2*y*y*z + y*y)")
 
 static const InternalFunction internals[] = {

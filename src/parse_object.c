@@ -76,8 +76,9 @@ void parse_transform_block(Parser *p, Affine *t, Affine *t_inv)
 bool parse_transform(Parser *p, Affine *t, Affine *t_inv)
 {
     Token *k = next(p);
-    if (k->kind != TK_KEYWORD || (k->kw != KW_TRANSLATE && k->kw != KW_ROTATE &&
-                                  k->kw != KW_SCALE && k->kw != KW_MATRIX && k->kw != KW_TRANSFORM)) {
+    if (k->kind != TK_KEYWORD ||
+        (k->kw != KW_TRANSLATE && k->kw != KW_ROTATE && k->kw != KW_SCALE && k->kw != KW_MATRIX &&
+         k->kw != KW_TRANSFORM)) {
         unget(p);
         return false;
     }

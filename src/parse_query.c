@@ -55,8 +55,8 @@ static void cylinder_box(const Object *o, Vec3 *lo, Vec3 *hi)
     *lo = v3(INFINITY, INFINITY, INFINITY);
     *hi = v3(-INFINITY, -INFINITY, -INFINITY);
     for (int c = 0; c < 8; c++) {
-        Vec3 w = affine_point(&o->xform.fwd, v3(c & 1 ? b1.x : b0.x, c & 2 ? b1.y : b0.y,
-                                                c & 4 ? b1.z : b0.z));
+        Vec3 w = affine_point(&o->xform.fwd,
+                              v3(c & 1 ? b1.x : b0.x, c & 2 ? b1.y : b0.y, c & 4 ? b1.z : b0.z));
         *lo = v3(fmin(lo->x, w.x), fmin(lo->y, w.y), fmin(lo->z, w.z));
         *hi = v3(fmax(hi->x, w.x), fmax(hi->y, w.y), fmax(hi->z, w.z));
     }

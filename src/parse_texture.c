@@ -52,8 +52,7 @@ ColourMap *parse_colour_map(Parser *p, const char *what)
         if (t.kind != TK_LBRACKET) {
             if (t.kind == TK_EOF)
                 unclosed(p, &open, what);
-            perr(p, &t, "'[' (a map entry) or '}' expected in %s, found %s", what,
-                 describe(p, &t));
+            perr(p, &t, "'[' (a map entry) or '}' expected in %s, found %s", what, describe(p, &t));
         }
         (void)parse_float(p);
         accept(p, TK_COMMA);

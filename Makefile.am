@@ -198,6 +198,7 @@ EXTRA_DIST = \
 	bench/refs \
 	bench/scaling \
 	bench/vs-povray \
+	bench/corpus \
 	bench/RESULTS.md \
 	bootstrap \
 	.ci/run \
@@ -229,4 +230,7 @@ NR_SWEEP_BINS = tests/test_render tests/hard/test_hard tests/test_sampling
 NR_SWEEP_TESTS =
 seed-sweep: $(NR_SWEEP_BINS)
 	$(SHELL) $(srcdir)/tests/seed-sweep -n $(SEEDS) -j $(JOBS) -t '$(NR_SWEEP_TESTS)' $(NR_SWEEP_BINS)
-.PHONY: bench paper-table vs-povray seed-sweep
+# POV-Ray's example scenes through --check: the corpus figure and its blockers (bench/corpus).
+corpus: nullray$(EXEEXT)
+	$(SHELL) $(srcdir)/bench/corpus ./nullray$(EXEEXT)
+.PHONY: bench paper-table vs-povray seed-sweep corpus

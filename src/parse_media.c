@@ -86,7 +86,8 @@ static void parse_df3(Parser *p, Density *d)
     }
 }
 
-/* map -> ('density_map' | 'color_map' | 'colour_map') '{' { '[' float [','] colour ']' } '}' */
+/* map -> ('density_map' | 'color_map' | 'colour_map') '{' { '[' float [','] (colour | DENSITY_ID
+ *        | density) ']' } '}' */
 static void parse_map(Parser *p, Density *d, const char *what)
 {
     Token open = open_block(p, what);
@@ -105,7 +106,22 @@ static void parse_map(Parser *p, Density *d, const char *what)
         Token vt = *peek(p);
         e->value = parse_float(p);
         accept(p, TK_COMMA);
-        e->colour = parse_rgb(p);
+        Token it = *next(p);
+        Symbol *ds = lookup(p, &it);
+        if ((ds && ds->kind == SYM_DENSITY) || (it.kind == TK_KEYWORD && it.kw == KW_DENSITY)) {
+            /* POV-Ray's density_map of densities: nullray's maps hold colours */
+            if (!ds) {
+                Density inner;
+                parse_density(p, &inner);
+            }
+            feature_warning(p, &it, "density_map of densities",
+                            "a density_map entry that is a density is not rendered by nullray: "
+                            "the entry is 0");
+            e->colour = (Rgb){0, 0, 0};
+        } else {
+            push_token(p, &it);
+            e->colour = parse_rgb(p);
+        }
         Token *c = next(p);
         if (c->kind != TK_RBRACKET)
             perr(p, c, "']' expected (to close '[' at line %d), found %s", lb.line, describe(p, c));

@@ -28,6 +28,7 @@ NR_CORE_SOURCES = \
 	src/parse_feature.c \
 	src/parse_internal.c \
 	src/parse_query.c \
+	src/parse_spline.c \
 	src/parse_expr.c \
 	src/parse_object.c \
 	src/parse_texture.c \

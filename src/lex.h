@@ -54,6 +54,7 @@
     ROW(CONFIDENCE, "confidence")                                                                  \
     ROW(COS, "cos")                                                                                \
     ROW(COSH, "cosh")                                                                              \
+    ROW(CUBIC_SPLINE, "cubic_spline")                                                              \
     ROW(CYLINDER, "cylinder")                                                                      \
     ROW(CYLINDRICAL, "cylindrical")                                                                \
     ROW(DATETIME, "datetime")                                                                      \
@@ -117,6 +118,7 @@
     ROW(JITTER, "jitter")                                                                          \
     ROW(LAMBDA, "lambda")                                                                          \
     ROW(LIGHT_SOURCE, "light_source")                                                              \
+    ROW(LINEAR_SPLINE, "linear_spline")                                                            \
     ROW(LN, "ln")                                                                                  \
     ROW(LOCAL, "local")                                                                            \
     ROW(LOCATION, "location")                                                                      \
@@ -136,6 +138,7 @@
     ROW(MIN, "min")                                                                                \
     ROW(MIN_EXTENT, "min_extent")                                                                  \
     ROW(MOD, "mod")                                                                                \
+    ROW(NATURAL_SPLINE, "natural_spline")                                                          \
     ROW(NO, "no")                                                                                  \
     ROW(NO_SHADOW, "no_shadow")                                                                    \
     ROW(NOW, "now")                                                                                \
@@ -155,6 +158,7 @@
     ROW(PLANE, "plane")                                                                            \
     ROW(POINT_AT, "point_at")                                                                      \
     ROW(POW, "pow")                                                                                \
+    ROW(QUADRATIC_SPLINE, "quadratic_spline")                                                      \
     ROW(RADIANS, "radians")                                                                        \
     ROW(RADIUS, "radius")                                                                          \
     ROW(RAND, "rand")                                                                              \

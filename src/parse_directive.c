@@ -626,13 +626,13 @@ static const char *kind_name(SymKind kind, int dim)
                                          "5-component vector",
                                          "colour"};
     static const char *const kinds[SYM_KIND_COUNT] = {
-        [SYM_UNSET] = "nothing",      [SYM_STRING] = "string",   [SYM_OBJECT] = "object",
-        [SYM_LIGHT] = "light_source", [SYM_CAMERA] = "camera",   [SYM_PIGMENT] = "pigment",
-        [SYM_FINISH] = "finish",      [SYM_TEXTURE] = "texture", [SYM_INTERIOR] = "interior",
-        [SYM_MEDIA] = "media",        [SYM_DENSITY] = "density", [SYM_FUNCTION] = "function",
-        [SYM_MACRO] = "macro",        [SYM_ARRAY] = "array",     [SYM_REF] = "reference",
-        [SYM_FILE] = "file",          [SYM_OPAQUE] = "feature",  [SYM_COLOUR_MAP] = "colour_map",
-        [SYM_TRANSFORM] = "transform"};
+        [SYM_UNSET] = "nothing",       [SYM_STRING] = "string",   [SYM_OBJECT] = "object",
+        [SYM_LIGHT] = "light_source",  [SYM_CAMERA] = "camera",   [SYM_PIGMENT] = "pigment",
+        [SYM_FINISH] = "finish",       [SYM_TEXTURE] = "texture", [SYM_INTERIOR] = "interior",
+        [SYM_MEDIA] = "media",         [SYM_DENSITY] = "density", [SYM_FUNCTION] = "function",
+        [SYM_MACRO] = "macro",         [SYM_ARRAY] = "array",     [SYM_REF] = "reference",
+        [SYM_FILE] = "file",           [SYM_OPAQUE] = "feature",  [SYM_COLOUR_MAP] = "colour_map",
+        [SYM_TRANSFORM] = "transform", [SYM_SPLINE] = "spline"};
     if (kind == SYM_VALUE)
         return values[dim >= 1 && dim <= 6 ? dim : 0];
     return kinds[kind] ? kinds[kind] : "?";
@@ -735,7 +735,7 @@ static bool is_starter(Keyword kw)
 }
 
 /* rvalue -> object | light_source | camera | pigment | finish | texture | interior | media
- *         | density | colour_map | 'transform' (TRANSFORM_ID | transform_block)
+ *         | density | colour_map | 'transform' (TRANSFORM_ID | transform_block) | spline
  *         | function_def | array_def | IDENT | expr | feature */
 static bool rvalue(Parser *p, Symbol *out)
 {
@@ -825,6 +825,10 @@ static bool rvalue(Parser *p, Symbol *out)
                 return false;
             }
             parse_transform_block(p, &out->u.transform[0], &out->u.transform[1]);
+            return false;
+        case KW_SPLINE:
+            out->kind = SYM_SPLINE;
+            out->u.spline = parse_spline(p);
             return false;
         case KW_COLOR_MAP:
         case KW_COLOUR_MAP:

@@ -258,7 +258,8 @@ bool starts_expression(Parser *p, const Token *t)
         return true;
     case TK_IDENT: {
         Symbol *s = lookup(p, t);
-        return s && (s->kind == SYM_VALUE || s->kind == SYM_FUNCTION || s->kind == SYM_STRING);
+        return s && (s->kind == SYM_VALUE || s->kind == SYM_FUNCTION || s->kind == SYM_STRING ||
+                     s->kind == SYM_SPLINE);
     }
     case TK_KEYWORD:
         switch (t->kw) {
@@ -409,7 +410,7 @@ static double parse_identifier_query(Parser *p, const Token *kw)
  *          | builtin args | parse_builtin args | 'x' | 'y' | 'z' | 't' | 'u' | 'v' | 'pi'
  *          | boolean | 'version' | 'image_width' | 'image_height' | 'clock' | 'clock_on'
  *          | 'now' | defined | dimensions | dimension_size | trace | inside | extent
- *          | colour */
+ *          | SPLINE_ID '(' expr [',' spline_kind] ')' | colour */
 static Node *parse_primary(Parser *p)
 {
     Token *t = next(p);
@@ -507,6 +508,23 @@ static Node *parse_primary(Parser *p)
         }
         if (s->kind == SYM_ARRAY)
             perr(p, &tok, "'%s' is an array: an element is read as %s[i]", name, name);
+        if (s->kind == SYM_SPLINE) { /* S(t [, kind]) */
+            if (p->fn)
+                perr(p, &tok, "a spline gives a vector: not allowed in a function");
+            Token open = expect(p, TK_LPAREN, name);
+            bool saved_parens = p->in_parens;
+            p->in_parens = true;
+            double t = parse_float(p);
+            SplineKind kind = SPLINE_NONE;
+            if (accept(p, TK_COMMA) && (kind = parse_spline_kind(p)) == SPLINE_NONE)
+                perr(p, &p->tok, "a spline kind expected after the spline's parameter");
+            p->in_parens = saved_parens;
+            Token *c = next(p);
+            if (c->kind != TK_RPAREN)
+                perr(p, c, "')' expected (to close '(' at line %d), found %s", open.line,
+                     describe(p, c));
+            return const_node(p, &tok, spline_value(p, s->u.spline, t, kind));
+        }
         static const char *const kinds[SYM_KIND_COUNT] = {
             [SYM_STRING] = "a string",      [SYM_OBJECT] = "an object",
             [SYM_LIGHT] = "a light_source", [SYM_CAMERA] = "a camera",
@@ -517,6 +535,7 @@ static Node *parse_primary(Parser *p)
             [SYM_OPAQUE] = "a feature nullray does not model",
             [SYM_COLOUR_MAP] = "a colour_map",
             [SYM_TRANSFORM] = "a transform",
+            [SYM_SPLINE] = "a spline",
         };
         perr(p, &tok, "'%s' is %s; a number, vector or colour is expected here", name,
              kinds[s->kind] ? kinds[s->kind] : "not a value");
@@ -1141,6 +1160,8 @@ Val eval_node(Parser *p, Node *n)
             args[i] = need_float(p, n->kids[i]);
         if (n->func->transform)
             r = val_vec3(affine_point(&n->func->transform[0], v3(args[0], args[1], args[2])));
+        else if (n->func->spline)
+            r = spline_value(p, n->func->spline, args[0], SPLINE_NONE);
         else
             r = val_float(program_eval(n->func->prog, args));
     } break;
@@ -1330,8 +1351,9 @@ static void compile_node(Parser *p, ProgramBuilder *b, Node *n, const int *slot_
         emit(p, n, pb_emit(b, OP_CALL, n->op));
         break;
     case N_USERCALL: {
-        if (n->func->transform)
-            perr(p, &n->tok, "a transform function gives a vector: not allowed in a function");
+        if (n->func->transform || n->func->spline)
+            perr(p, &n->tok, "a %s function gives a vector: not allowed in a function",
+                 n->func->spline ? "spline" : "transform");
         int slots[64], first_free = pb_slot_mark(b);
         for (int i = 0; i < n->n; i++) {
             compile_node(p, b, n->kids[i], slot_map);
@@ -1437,8 +1459,8 @@ static void parse_internal(Parser *p, FuncDef *f, const Token *word)
 }
 
 /* function_def -> 'function' ['(' param {',' param} ')'] (body | special_body)
- * special_body -> '{' (internal | 'transform' (TRANSFORM_ID | transform_block)
- *               | ('pigment' | 'pattern' | 'spline') '{' {token} '}') '}' */
+ * special_body -> '{' (internal | 'transform' (TRANSFORM_ID | transform_block) | spline
+ *               | ('pigment' | 'pattern') '{' {token} '}') '}' */
 FuncDef *parse_function_def(Parser *p)
 {
     FuncDef *f = tmp_alloc(p, sizeof *f);
@@ -1491,7 +1513,14 @@ FuncDef *parse_function_def(Parser *p)
         expect(p, TK_RBRACE, "the transform function");
         return f;
     }
-    if (is_kw(&word, KW_PIGMENT) || is_kw(&word, KW_PATTERN) || is_kw(&word, KW_SPLINE)) {
+    if (is_kw(&word, KW_SPLINE)) { /* a vector function of its one argument */
+        next(p);
+        f->spline = parse_spline(p);
+        f->n_params = 1;
+        expect(p, TK_RBRACE, "the spline function");
+        return f;
+    }
+    if (is_kw(&word, KW_PIGMENT) || is_kw(&word, KW_PATTERN)) {
         /* vector and pattern functions: declared, but calling one is the error */
         for (int depth = 1; depth > 0;) {
             Token *t = next(p);

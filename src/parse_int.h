@@ -55,7 +55,25 @@ typedef struct FuncDef {
     const char *missing; /* what nullray lacks (a pigment function, internal(8) ...): calling
                           * it is an error; NULL for a function nullray has */
     const Affine *transform; /* function { transform {...} }: a vector function of x, y, z */
+    struct Spline *spline;   /* function { spline {...} }: a vector function of its one argument */
 } FuncDef;
+
+typedef enum SplineKind {
+    SPLINE_NONE,
+    SPLINE_LINEAR,
+    SPLINE_QUADRATIC,
+    SPLINE_CUBIC,
+    SPLINE_NATURAL
+} SplineKind;
+
+/* spline { ... }: knots sorted by t, each a point of up to 5 components. */
+typedef struct Spline {
+    SplineKind kind;
+    int n, cap, terms; /* terms: the components of its values */
+    double *t;
+    double (*v)[5];
+    double (*second)[5]; /* natural_spline: second derivatives at the knots, once computed */
+} Spline;
 
 /* One of POV-Ray's internal functions: its name, how many parameters it takes after x, y, z,
  * and its body in nullray's function language (NULL: nullray lacks it). */
@@ -98,6 +116,7 @@ typedef enum SymKind {
     SYM_OPAQUE, /* something nullray parses but does not model (opaque: what it is) */
     SYM_COLOUR_MAP,
     SYM_TRANSFORM,
+    SYM_SPLINE,
     SYM_KIND_COUNT
 } SymKind;
 
@@ -149,6 +168,7 @@ typedef struct Symbol {
         const char *opaque;
         ColourMap *colour_map;
         Affine *transform; /* [0] forward, [1] inverse */
+        struct Spline *spline;
     } u;
 } Symbol;
 
@@ -355,6 +375,11 @@ void parse_default(Parser *p);
 bool sdl_builtin_arity(Keyword kw, int *min, int *max);
 Val sdl_builtin(Parser *p, const Token *at, Keyword kw, const Val *args, int n);
 double days_since_2000(void); /* POV-Ray's `now` */
+
+/* parse_spline.c */
+Spline *parse_spline(Parser *p);         /* after 'spline' */
+SplineKind parse_spline_kind(Parser *p); /* an optional spline kind keyword */
+Val spline_value(Parser *p, Spline *s, double t, SplineKind kind); /* SPLINE_NONE: its own */
 
 /* parse_query.c: trace(), inside(), min_extent(), max_extent() of an object */
 Val parse_object_query(Parser *p, const Token *kw);

@@ -58,12 +58,11 @@ void *keep_dup(Parser *p, const void *src, size_t size)
     return d;
 }
 
+/* Interned: a loop that reads the same identifier a million times keeps one copy (the
+ * spellings are bounded by the source text). */
 const char *token_text(Parser *p, const Token *t)
 {
-    char *s = tmp_alloc(p, t->len + 1);
-    memcpy(s, t->src->text + t->start, t->len);
-    s[t->len] = '\0';
-    return s;
+    return intern(p, t->src->text + t->start, t->len);
 }
 
 noreturn void perr(Parser *p, const Token *at, const char *fmt, ...)
@@ -134,17 +133,18 @@ static unsigned hash_span(const char *s, size_t n)
 
 const char *intern(Parser *p, const char *s, size_t n)
 {
-    unsigned h = hash_span(s, n);
-    for (Symbol *sym = p->names->bucket[h]; sym; sym = sym->next)
-        if (strncmp(sym->name, s, n) == 0 && sym->name[n] == '\0')
-            return sym->name;
-    Symbol *sym = tmp_alloc(p, sizeof *sym);
-    char *name = tmp_alloc(p, n + 1);
-    memcpy(name, s, n);
-    sym->name = name;
-    sym->next = p->names->bucket[h];
-    p->names->bucket[h] = sym;
-    return name;
+    unsigned h = 2166136261u;
+    for (size_t i = 0; i < n; i++)
+        h = (h ^ (unsigned char)s[i]) * 16777619u;
+    h %= NAME_BUCKETS;
+    for (Name *e = p->names->bucket[h]; e; e = e->next)
+        if (strncmp(e->text, s, n) == 0 && e->text[n] == '\0')
+            return e->text;
+    Name *e = tmp_alloc(p, sizeof *e + n + 1);
+    memcpy(e->text, s, n);
+    e->next = p->names->bucket[h];
+    p->names->bucket[h] = e;
+    return e->text;
 }
 
 static Symbol *lookup_span(Parser *p, const char *s, size_t n)

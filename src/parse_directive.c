@@ -500,7 +500,11 @@ void invoke_macro(Parser *p, const Macro *m, const Token *call_token)
         perr(p, &open,
              "'(' expected after macro '%s' (a call needs its arguments, even none), found %s",
              m->name, describe(p, &open));
-    Symbol *args = tmp_alloc(p, (size_t)(m->n_params ? m->n_params : 1) * sizeof *args);
+    /* the arguments live until they are bound, in scratch memory given back at once */
+    ArenaMark scratch = arena_mark(&p->nodes);
+    Symbol *args = arena_alloc(&p->nodes, (size_t)(m->n_params ? m->n_params : 1) * sizeof *args);
+    if (!args)
+        perr(p, &call, "out of memory for the arguments of macro '%s'", m->name);
     int n = 0;
     enter_level(p);
     for (;;) {
@@ -532,6 +536,7 @@ void invoke_macro(Parser *p, const Macro *m, const Token *call_token)
         s->u = args[i].u;
         s->pending = args[i].pending;
     }
+    arena_release(&p->nodes, scratch);
 }
 
 /* ---- arrays ---- */

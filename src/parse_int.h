@@ -186,6 +186,16 @@ typedef struct Scope {
     Symbol *bucket[SCOPE_BUCKETS];
 } Scope;
 
+/* Every spelling the parse has needed as a string, once (intern()). */
+enum { NAME_BUCKETS = 4096 };
+typedef struct Name {
+    struct Name *next;
+    char text[];
+} Name;
+typedef struct NameTable {
+    Name *bucket[NAME_BUCKETS];
+} NameTable;
+
 /* What the token stream reads from: a file, or a macro body being replayed. */
 typedef enum FrameKind { FRAME_FILE, FRAME_MACRO } FrameKind;
 
@@ -250,7 +260,7 @@ typedef struct Parser {
     int n_scopes;
     Scope *scope_pool[MAX_FRAMES + 1]; /* scopes of finished calls, reused */
     Symbol *free_symbols;              /* symbols of finished calls, reused */
-    Scope *names;                      /* every identifier spelling, interned */
+    NameTable *names;                  /* every spelling, interned */
 
     long loop_iterations, max_loop_iterations;
     uint32_t *rand_streams; /* seed() handles: POV-Ray's generator states */

@@ -1,8 +1,8 @@
 #!/bin/sh
 # cli.sh: the command line as a user meets it: --help, --version, --check on a file and on
 # standard input, exit statuses (0 fine, 1 render failure, 2 bad scene or usage), error
-# format on stderr, -L and +L include folders, +W/+H reaching image_width, and no output
-# file touched when the scene is bad.
+# format on stderr, -L and +L include folders, +W/+H reaching image_width, no output file
+# touched when the scene is bad, the animation options, --max-loop-iterations and --strict.
 set -u
 fail=0
 t() { # description, expected status, command...
@@ -125,6 +125,27 @@ t "a warning does not fail the check" 0 "$NULLRAY" --check warn.nsc
 has cli.err "warn.nsc:1:21: warning: scale x by 0 changed to 1"
 t "-q silences warnings" 0 "$NULLRAY" --check -q warn.nsc
 [ -s cli.err ] && { echo "FAIL: -q left a warning"; fail=1; }
+
+# POV-Ray's animation values and the parse's own limits
+printf '#if (clock != 0.5 | !clock_on) #error "clock" #end\n' > clock.pov
+t "+K sets the clock" 0 "$NULLRAY" --check +K0.5 clock.pov
+t "--clock sets the clock" 0 "$NULLRAY" --check --clock 0.5 clock.pov
+t "no clock: clock is 0, the scene's #error says so" 2 "$NULLRAY" --check clock.pov
+has cli.err "clock.pov:1:32: #error: clock"
+printf '#if (frame_number != 3 | clock != 1) #error "frame" #end\n' > frame.pov
+t "frame 3 of 1..5 with the clock from 0 to 2" 0 "$NULLRAY" --check +KFI1 +KFF5 +KI0 +KF2 --frame 3 frame.pov
+t "the same with the long options" 0 "$NULLRAY" --check --initial-frame 1 --final-frame 5 --initial-clock 0 --final-clock 2 --frame 3 frame.pov
+t "a frame outside the animation" 2 "$NULLRAY" --check +KFI1 +KFF5 --frame 7 frame.pov
+has cli.err "nullray: --frame lies outside the animation's frames"
+printf '#declare I = 0;\n#while (I < 100) #declare I = I + 1; #end\n' > loop.pov
+t "a loop within the iteration limit" 0 "$NULLRAY" --check --max-loop-iterations 100 loop.pov
+t "a loop past the iteration limit" 2 "$NULLRAY" --check --max-loop-iterations 99 loop.pov
+has cli.err "loop.pov:2:1: this '#while' loop has run past the limit of 99 loop iterations"
+printf 'sphere { 0, 1 finish { phong 1 } }\n' > phong.pov
+t "a feature nullray does not render is a warning" 0 "$NULLRAY" --check phong.pov
+has cli.err "phong.pov:1:24: warning: 'phong' in a finish is not rendered by nullray: ignored"
+t "--strict makes it an error" 2 "$NULLRAY" --check --strict phong.pov
+has cli.err "phong.pov:1:24: 'phong' in a finish is not rendered by nullray: ignored (--strict)"
 
 cd / && rm -rf "$tmp"
 exit $fail

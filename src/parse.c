@@ -598,6 +598,14 @@ Token expect(Parser *p, TokKind kind, const char *context)
     return *t;
 }
 
+void expect_close(Parser *p, TokKind kind, const Token *open)
+{
+    Token *c = next(p);
+    if (c->kind != kind)
+        perr(p, c, "%s expected (to close %s at line %d), found %s", lex_kind_name(kind),
+             lex_kind_name(open->kind), open->line, describe(p, c));
+}
+
 /* The '{' that opens a block, after its keyword. */
 Token open_block(Parser *p, const char *what)
 {

@@ -251,9 +251,7 @@ static void directive_read(Parser *p)
             target->u.val = v;
         }
     }
-    Token *c = next(p);
-    if (c->kind != TK_RPAREN)
-        perr(p, c, "')' expected (to close '(' at line %d), found %s", open.line, describe(p, c));
+    expect_close(p, TK_RPAREN, &open);
     if (at_end) /* POV-Ray: a read past the end closes the file and undefines it */
         close_file(p, &id, df);
 }
@@ -324,9 +322,7 @@ static void directive_write(Parser *p)
             fputs("> ", df->out);
         }
     }
-    Token *c = next(p);
-    if (c->kind != TK_RPAREN)
-        perr(p, c, "')' expected (to close '(' at line %d), found %s", open.line, describe(p, c));
+    expect_close(p, TK_RPAREN, &open);
 }
 
 void directive_file(Parser *p, const Token *at)

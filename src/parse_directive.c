@@ -110,9 +110,7 @@ static double parse_condition_value(Parser *p, const char *directive_name)
     p->in_parens = true;
     double v = parse_float(p);
     p->in_parens = saved;
-    Token *c = next(p);
-    if (c->kind != TK_RPAREN)
-        perr(p, c, "')' expected (to close '(' at line %d), found %s", open.line, describe(p, c));
+    expect_close(p, TK_RPAREN, &open);
     return v;
 }
 
@@ -137,9 +135,7 @@ static bool parse_defined(Parser *p, const char *directive_name)
     if (t->kind != TK_IDENT && t->kind != TK_KEYWORD && t->kind != TK_UNSUPPORTED)
         perr(p, t, "identifier expected after '(' of %s, found %s", directive_name, describe(p, t));
     bool defined = name_is_defined(p, t);
-    Token *c = next(p);
-    if (c->kind != TK_RPAREN)
-        perr(p, c, "')' expected (to close '(' at line %d), found %s", open.line, describe(p, c));
+    expect_close(p, TK_RPAREN, &open);
     return defined;
 }
 
@@ -236,9 +232,7 @@ static void directive_for(Parser *p, const Token *at)
         if (fabs(step) < POV_EPSILON)
             perr(p, &st, "the '#for' loop's step must not be zero");
     }
-    Token *c = next(p);
-    if (c->kind != TK_RPAREN)
-        perr(p, c, "')' expected (to close '(' at line %d), found %s", open.line, describe(p, c));
+    expect_close(p, TK_RPAREN, &open);
     const char *var = intern(p, name.src->text + name.start, name.len);
     Symbol *v = follow_ref(declare(p, p->n_scopes - 1, var));
     v->kind = SYM_VALUE;
@@ -295,9 +289,7 @@ static bool case_matches(Parser *p, const Token *at, double value)
     expect(p, TK_COMMA, "the lower end of '#range'");
     double hi = parse_float(p);
     p->in_parens = saved;
-    Token *c = next(p);
-    if (c->kind != TK_RPAREN)
-        perr(p, c, "')' expected (to close '(' at line %d), found %s", open.line, describe(p, c));
+    expect_close(p, TK_RPAREN, &open);
     return value >= lo && value <= hi; /* exact, as POV-Ray */
 }
 
@@ -724,21 +716,6 @@ static Array *parse_array(Parser *p, const Token *at)
 
 /* ---- declarations ---- */
 
-static bool is_starter(Keyword kw)
-{
-    switch (kw) {
-    case KW_SPHERE:
-    case KW_BOX:
-    case KW_PLANE:
-    case KW_CYLINDER:
-    case KW_UNION:
-    case KW_OBJECT:
-        return true;
-    default:
-        return false;
-    }
-}
-
 /* rvalue -> object | light_source | camera | pigment | finish | texture | interior | media
  *         | density | colour_map | 'transform' (TRANSFORM_ID | transform_block) | spline
  *         | function_def | array_def | IDENT | expr | feature */
@@ -747,7 +724,7 @@ static bool rvalue(Parser *p, Symbol *out)
     Token vt = *next(p);
     Symbol *src = vt.kind == TK_IDENT ? lookup(p, &vt) : NULL;
     memset(&out->u, 0, sizeof out->u);
-    if (vt.kind == TK_KEYWORD && is_starter(vt.kw)) {
+    if (starts_object(&vt)) {
         out->kind = SYM_OBJECT;
         out->u.object = keep_alloc(p, sizeof(Object));
         parse_object(p, out->u.object);

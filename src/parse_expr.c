@@ -435,10 +435,7 @@ static Node *parse_primary(Parser *p)
         Node *inner = parse_expr_level(p); /* one bracket deeper: directives run there */
         p->no_gt = saved;
         p->in_parens = saved_parens;
-        Token *c = next(p);
-        if (c->kind != TK_RPAREN)
-            perr(p, c, "')' expected (to close '(' at line %d), found %s", tok.line,
-                 describe(p, c));
+        expect_close(p, TK_RPAREN, &tok);
         inner->start = tok;
         return inner;
     }
@@ -519,10 +516,7 @@ static Node *parse_primary(Parser *p)
             if (accept(p, TK_COMMA) && (kind = parse_spline_kind(p)) == SPLINE_NONE)
                 perr(p, &p->tok, "a spline kind expected after the spline's parameter");
             p->in_parens = saved_parens;
-            Token *c = next(p);
-            if (c->kind != TK_RPAREN)
-                perr(p, c, "')' expected (to close '(' at line %d), found %s", open.line,
-                     describe(p, c));
+            expect_close(p, TK_RPAREN, &open);
             return const_node(p, &tok, spline_value(p, s->u.spline, t, kind));
         }
         static const char *const kinds[SYM_KIND_COUNT] = {

@@ -182,17 +182,11 @@ bool unknown_item(Parser *p, const Token *k, const char *where, const char *inst
 
 bool starts_statement(const Token *t)
 {
-    if (is_object_word(t))
+    if (is_object_word(t) || starts_object(t))
         return true;
     if (t->kind != TK_KEYWORD)
         return false;
     switch (t->kw) {
-    case KW_SPHERE:
-    case KW_BOX:
-    case KW_PLANE:
-    case KW_CYLINDER:
-    case KW_UNION:
-    case KW_OBJECT:
     case KW_CAMERA:
     case KW_LIGHT_SOURCE:
     case KW_GLOBAL_SETTINGS:

@@ -362,6 +362,8 @@ void directive_include(Parser *p, const Token *at);
 void check_conds_closed(Parser *p);
 /* The '{' that opens a block, after its keyword. */
 Token open_block(Parser *p, const char *what);
+/* The token that closes a pair opened at `open`: the error names the opener's line. */
+void expect_close(Parser *p, TokKind kind, const Token *open);
 /* The error for a token that does not belong in a block opened at `open` (current token). */
 noreturn void unclosed(Parser *p, const Token *open, const char *what);
 void expect_kw(Parser *p, Keyword kw, const char *context);
@@ -408,6 +410,7 @@ bool parse_transform(Parser *p, Affine *t, Affine *t_inv);
 void parse_transform_block(Parser *p, Affine *t, Affine *t_inv);
 /* Called with the first token current; false if it starts no object. */
 bool parse_object(Parser *p, Object *o);
+bool starts_object(const Token *t); /* one of the objects nullray renders */
 void object_init(Object *o, ObjectKind kind);
 void fill_texture(Object *o, const Texture *tex);
 void inherit_hollow(Object *o, bool given, bool hollow);

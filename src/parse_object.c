@@ -413,22 +413,28 @@ static void parse_union(Parser *p, Object *o, const Token *open)
 /* object -> sphere | box | plane | cylinder | union
  *         | 'object' '{' (OBJECT_ID | object) object_mods */
 /* Called with the first token current; false if it starts no object. */
-bool parse_object(Parser *p, Object *o)
+bool starts_object(const Token *t)
 {
-    Token k = p->tok;
-    if (k.kind != TK_KEYWORD)
+    if (t->kind != TK_KEYWORD)
         return false;
-    switch (k.kw) {
+    switch (t->kw) {
     case KW_SPHERE:
     case KW_BOX:
     case KW_PLANE:
     case KW_CYLINDER:
     case KW_UNION:
     case KW_OBJECT:
-        break;
+        return true;
     default:
         return false;
     }
+}
+
+bool parse_object(Parser *p, Object *o)
+{
+    Token k = p->tok;
+    if (!starts_object(&k))
+        return false;
     enter_level(p);
     Token open = open_block(p, lex_keyword_name(k.kw));
     switch (k.kw) {

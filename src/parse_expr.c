@@ -1156,6 +1156,12 @@ Val eval_node(Parser *p, Node *n)
             r = val_vec3(affine_point(&n->func->transform[0], v3(args[0], args[1], args[2])));
         else if (n->func->spline)
             r = spline_value(p, n->func->spline, args[0], SPLINE_NONE);
+        else if (n->func->pigment) {
+            Colour c = pigment_colour(n->func->pigment, v3(args[0], args[1], args[2]));
+            r.dim = 5;
+            r.colour = true;
+            r.v[0] = c.r, r.v[1] = c.g, r.v[2] = c.b, r.v[3] = c.filter, r.v[4] = c.transmit;
+        }
         else
             r = val_float(program_eval(n->func->prog, args));
     } break;
@@ -1345,9 +1351,9 @@ static void compile_node(Parser *p, ProgramBuilder *b, Node *n, const int *slot_
         emit(p, n, pb_emit(b, OP_CALL, n->op));
         break;
     case N_USERCALL: {
-        if (n->func->transform || n->func->spline)
+        if (n->func->transform || n->func->spline || n->func->pigment)
             perr(p, &n->tok, "a %s function gives a vector: not allowed in a function",
-                 n->func->spline ? "spline" : "transform");
+                 n->func->spline ? "spline" : n->func->pigment ? "pigment" : "transform");
         int slots[64], first_free = pb_slot_mark(b);
         for (int i = 0; i < n->n; i++) {
             compile_node(p, b, n->kids[i], slot_map);
@@ -1454,7 +1460,7 @@ static void parse_internal(Parser *p, FuncDef *f, const Token *word)
 
 /* function_def -> 'function' ['(' param {',' param} ')'] (body | special_body)
  * special_body -> '{' (internal | 'transform' (TRANSFORM_ID | transform_block) | spline
- *               | ('pigment' | 'pattern') '{' {token} '}') '}' */
+ *               | pigment | 'pattern' '{' {token} '}') '}' */
 FuncDef *parse_function_def(Parser *p)
 {
     FuncDef *f = tmp_alloc(p, sizeof *f);
@@ -1514,7 +1520,17 @@ FuncDef *parse_function_def(Parser *p)
         expect(p, TK_RBRACE, "the spline function");
         return f;
     }
-    if (is_kw(&word, KW_PIGMENT) || is_kw(&word, KW_PATTERN)) {
+    if (is_kw(&word, KW_PIGMENT)) { /* the colour at a point (functions.inc's eval_pigment) */
+        next(p);
+        Pigment *pig = tmp_alloc(p, sizeof *pig);
+        *pig = default_texture().pigment;
+        pig->colour[0] = (Colour){0, 0, 0, 0, 0}; /* POV-Ray's pigment starts black */
+        parse_pigment(p, pig);
+        f->pigment = pig;
+        expect(p, TK_RBRACE, "the pigment function");
+        return f;
+    }
+    if (is_kw(&word, KW_PATTERN)) {
         /* vector and pattern functions: declared, but calling one is the error */
         for (int depth = 1; depth > 0;) {
             Token *t = next(p);

@@ -56,6 +56,7 @@ typedef struct FuncDef {
                           * it is an error; NULL for a function nullray has */
     const Affine *transform; /* function { transform {...} }: a vector function of x, y, z */
     struct Spline *spline;   /* function { spline {...} }: a vector function of its one argument */
+    const Pigment *pigment;  /* function { pigment {...} }: its colour at x, y, z */
 } FuncDef;
 
 typedef enum SplineKind {

@@ -99,15 +99,6 @@ static Vec3 offset(Vec3 p, Vec3 dir)
 
 /* ---- surfaces ---- */
 
-static Colour pigment_at(const Pigment *pig, Vec3 world)
-{
-    if (pig->kind == PIGMENT_SOLID)
-        return pig->colour[0];
-    Vec3 p = affine_point(&pig->xform.inv, world);
-    long parity = (long)(floor(p.x + 1e-9) + floor(p.y + 1e-9) + floor(p.z + 1e-9));
-    return pig->colour[parity & 1];
-}
-
 /* The chance a ray goes straight through the surface (POV-Ray's filter + transmit), and the
  * colour it takes through: rgb * filter + transmit. */
 static double pass_probability(const Colour *c)
@@ -436,7 +427,7 @@ static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, int hero, Shadow
         if (!has_hit)
             return;
         const Prim *pr = &w->prims[hit.prim];
-        Colour pc = pigment_at(&pr->texture->pigment, hit.p);
+        Colour pc = pigment_colour(&pr->texture->pigment, hit.p);
         double P = pass_probability(&pc);
         if (P <= 0) {
             sr->tr = col_all(0);
@@ -987,7 +978,7 @@ static Col radiance(const Ctx *c, Ray ray)
         }
         const Prim *pr = &w->prims[hit.prim];
         bool front = v3_dot(hit.n, ray.d) < 0;
-        Colour pc = pigment_at(&pr->texture->pigment, hit.p);
+        Colour pc = pigment_colour(&pr->texture->pigment, hit.p);
         if (pr->emissive) { /* both sides glow, as POV-Ray's finish emission does */
             const Rgb *e = &pr->texture->finish.emission;
             emitter_hit(c, &p, col(pc.r * e->r, pc.g * e->g, pc.b * e->b), pr->light, ray.d);

@@ -1,6 +1,8 @@
 /* scene.c: the life of a Scene (see scene.h). Never parses, never renders. */
 #include "config.h"
 
+#include <math.h>
+
 #include "scene.h"
 
 #include <stdlib.h>
@@ -24,4 +26,13 @@ static int count_primitives(const Object *o, int n)
 int scene_count_primitives(const Scene *scene)
 {
     return count_primitives(scene->objects, scene->n_objects);
+}
+
+Colour pigment_colour(const Pigment *pig, Vec3 world)
+{
+    if (pig->kind == PIGMENT_SOLID)
+        return pig->colour[0];
+    Vec3 p = affine_point(&pig->xform.inv, world);
+    long parity = (long)(floor(p.x + 1e-9) + floor(p.y + 1e-9) + floor(p.z + 1e-9));
+    return pig->colour[parity & 1];
 }

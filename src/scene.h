@@ -205,6 +205,8 @@ typedef struct Scene {
 } Scene;
 
 void scene_free(Scene *scene);
+/* The pigment's colour at a world point (the renderer's, and POV-Ray's pigment functions'). */
+Colour pigment_colour(const Pigment *pig, Vec3 world);
 /* A stable, readable dump (the golden tests compare it): one item per line, numbers with
  * %.6g, transforms as matrices. */
 void scene_dump(const Scene *scene, FILE *out);

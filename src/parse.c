@@ -236,7 +236,10 @@ void undeclare(Parser *p, const char *name)
 }
 
 /* Scopes are reused by depth, and a finished macro call's symbols go back to a free list, so
- * a loop that calls a macro a million times does not grow the parse. */
+ * a loop that calls a macro a million times does not grow the parse. They go there only when
+ * the top-level directive that made them is done (release_symbols): until then a rule may
+ * still hold one (a function named by the last token of a macro's body, whose call's
+ * arguments end that macro; a reference to a local passed along), and it must stay whole. */
 static void push_scope(Parser *p)
 {
     int i = p->n_scopes;
@@ -258,9 +261,19 @@ static void pop_scope(Parser *p, bool recycle)
     for (int b = 0; b < SCOPE_BUCKETS; b++)
         for (Symbol *sym = sc->bucket[b], *next; sym; sym = next) {
             next = sym->next;
-            sym->next = p->free_symbols;
-            p->free_symbols = sym;
+            sym->next = p->dying_symbols;
+            p->dying_symbols = sym;
         }
+}
+
+void release_symbols(Parser *p)
+{
+    while (p->dying_symbols) {
+        Symbol *sym = p->dying_symbols;
+        p->dying_symbols = sym->next;
+        sym->next = p->free_symbols;
+        p->free_symbols = sym;
+    }
 }
 
 /* ---- sources ---- */
@@ -496,7 +509,7 @@ static Token *next_token(Parser *p, bool is_lookahead)
                 invoke_macro(p, s->u.macro, &t);
                 continue;
             }
-            if (s && s->kind == SYM_ARRAY)
+            if (s && s->kind == SYM_ARRAY && p->no_subscript == 0)
                 subscript(p, &t, s);
         }
         if (!is_lookahead && !p->tok.nested) { /* each bracket counts once, when taken */

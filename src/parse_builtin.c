@@ -80,14 +80,12 @@ static int32_t c_int(double v)
 static const char *format_float(Parser *p, const Token *at, double v, double w, double prec)
 {
     char fmt[32], *f = fmt;
-    int width = c_int(w), precision = c_int(prec);
+    int width = c_int(fmax(-1000, fmin(1000, w))), precision = c_int(prec);
     *f++ = '%';
     if (width < 0) {
         *f++ = '0';
         width = -width;
     }
-    if (width > 1000)
-        width = 1000;
     if (width > 0)
         f += snprintf(f, 8, "%d", width);
     if (precision >= 0)

@@ -25,6 +25,7 @@ struct DataFile {
     Lexer lx;
     FILE *out; /* writing: the temporary file, renamed to path when closed */
     char *path, *tmp_path;
+    bool closed; /* by #fclose or at its end: any other name for it is refused */
 };
 
 static void open_for_reading(Parser *p, DataFile *df, const Token *at, const char *name)
@@ -130,11 +131,14 @@ static DataFile *file_of(Parser *p, const Token *t, const char *directive)
     Symbol *s = lookup(p, t);
     if (!s || s->kind != SYM_FILE)
         perr(p, t, "'%s' needs a file opened by #fopen, found %s", directive, describe(p, t));
+    if (s->u.file->closed)
+        perr(p, t, "'%s': the file '%s' was closed", directive, s->u.file->name);
     return s->u.file;
 }
 
 static void close_file(Parser *p, const Token *id, DataFile *df)
 {
+    df->closed = true;
     unlink_file(p, df);
     if (!finish_file(df, true))
         perr(p, id, "cannot write '%s': %s", df->path, strerror(errno));

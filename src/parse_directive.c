@@ -345,19 +345,27 @@ static void directive_case(Parser *p, const Token *at)
 }
 
 /* #break leaves the innermost loop, #switch or macro call, whatever #if blocks stand in
- * between. */
+ * between; in an included file it leaves the file too, for the loop that included it. */
 /* break -> '#break' */
 static void directive_break(Parser *p, const Token *at)
 {
-    Frame *f = &p->frames[p->n_frames - 1];
-    for (int i = p->n_cond - 1; i >= f->cond_base; i--) {
-        if (p->cond[i].kind == COND_IF)
-            continue;
-        for (int k = p->n_cond; k > i; k--) /* the #end of each block from here out */
-            skip_branch(p, at, false, NULL);
-        p->n_cond = i;
-        return;
+    for (;;) {
+        Frame *f = &p->frames[p->n_frames - 1];
+        for (int i = p->n_cond - 1; i >= f->cond_base; i--) {
+            if (p->cond[i].kind == COND_IF)
+                continue;
+            for (int k = p->n_cond; k > i; k--) /* the #end of each block from here out */
+                skip_branch(p, at, false, NULL);
+            p->n_cond = i;
+            return;
+        }
+        if (f->kind == FRAME_MACRO || p->n_frames == 1)
+            break;
+        unread_pushback(p); /* an included file: leave it, and look in its includer */
+        p->n_cond = f->cond_base;
+        pop_frame(p);
     }
+    Frame *f = &p->frames[p->n_frames - 1];
     if (f->kind == FRAME_MACRO) {
         unread_pushback(p);
         p->n_cond = f->cond_base;
@@ -559,7 +567,9 @@ void subscript(Parser *p, Token *name, Symbol *s)
     Token result = *name;
     Symbol *cur = s;
     while (cur->kind == SYM_ARRAY) {
+        p->no_subscript++; /* what follows is looked at, not resolved: `A A A` stays flat */
         Token b = *lookahead(p);
+        p->no_subscript--;
         if (b.kind != TK_LBRACKET)
             break;
         next(p);
@@ -691,6 +701,7 @@ static void parse_array_init(Parser *p, Array *a, int d, long *next_elem)
 static Array *parse_array(Parser *p, const Token *at)
 {
     int size[5], ndim = 0;
+    enter_level(p); /* array { array { ... } }: nested initializers recurse */
     while (lookahead(p)->kind == TK_LBRACKET) {
         Token lb = *next(p);
         if (ndim == 5)
@@ -711,6 +722,7 @@ static Array *parse_array(Parser *p, const Token *at)
         long next_elem = 0;
         parse_array_init(p, a, 0, &next_elem);
     }
+    leave_level(p);
     return a;
 }
 
@@ -825,6 +837,8 @@ static bool rvalue(Parser *p, Symbol *out)
         *out = *src;
         return false;
     }
+    if (src && src->kind == SYM_FILE) /* POV-Ray: one name per open file */
+        perr(p, &vt, "'%s' is a file: a file identifier cannot be copied", token_text(p, &vt));
     if (src && src->kind == SYM_ARRAY) {
         out->kind = SYM_ARRAY;
         out->u.array = copy_array(p, src->u.array); /* POV-Ray copies arrays whole */
@@ -931,6 +945,8 @@ void parse_declare(Parser *p, const Token *at, bool local)
     Token vt = *peek(p);
     end_hold(p, hold);
     bool needs_semicolon = parse_rvalue(p, &value);
+    if (!target.sym && target.scope >= p->n_scopes)
+        return; /* `#local A = ... #end`: the value ended its macro, and its scope is gone */
     Symbol *sym = target.sym ? target.sym : declare(p, target.scope, target.name);
     if (sym->owner)
         check_element_type(p, &vt, sym, &value);
@@ -1107,4 +1123,6 @@ void directive(Parser *p)
     }
     end_hold(p, hold);
     leave_level(p);
+    if (p->level == 0) /* between statements: no rule holds a symbol of a finished call */
+        release_symbols(p);
 }

@@ -395,7 +395,7 @@ static double parse_identifier_query(Parser *p, const Token *kw)
             p->in_parens = true;
             double d = parse_float(p);
             p->in_parens = saved;
-            int i = (int)d;
+            int i = d >= 1 && d < 6 ? (int)d : 0;
             r = i >= 1 && i <= a->ndim ? a->size[i - 1] : 0; /* POV-Ray: 0 outside */
         }
     }
@@ -492,20 +492,22 @@ static Node *parse_primary(Parser *p)
             return const_node(p, &tok, v);
         }
         if (s->kind == SYM_FUNCTION) {
-            if (s->u.func->missing)
-                perr(p, &tok, "'%s' is %s, which nullray does not have", name, s->u.func->missing);
+            FuncDef *fd = s->u.func; /* the arguments may end the macro call s came from */
+            if (fd->missing)
+                perr(p, &tok, "'%s' is %s, which nullray does not have", name, fd->missing);
             NodeList args;
             parse_args(p, &args, name);
-            if (args.n != s->u.func->n_params)
-                perr(p, &tok, "function '%s' takes %d argument%s, %d given", name,
-                     s->u.func->n_params, s->u.func->n_params == 1 ? "" : "s", args.n);
+            if (args.n != fd->n_params)
+                perr(p, &tok, "function '%s' takes %d argument%s, %d given", name, fd->n_params,
+                     fd->n_params == 1 ? "" : "s", args.n);
             Node *n = list_node(p, N_USERCALL, &tok, &args);
-            n->func = s->u.func;
+            n->func = fd;
             return n;
         }
         if (s->kind == SYM_ARRAY)
             perr(p, &tok, "'%s' is an array: an element is read as %s[i]", name, name);
         if (s->kind == SYM_SPLINE) { /* S(t [, kind]) */
+            Spline *sp = s->u.spline;
             if (p->fn)
                 perr(p, &tok, "a spline gives a vector: not allowed in a function");
             Token open = expect(p, TK_LPAREN, name);
@@ -517,7 +519,7 @@ static Node *parse_primary(Parser *p)
                 perr(p, &p->tok, "a spline kind expected after the spline's parameter");
             p->in_parens = saved_parens;
             expect_close(p, TK_RPAREN, &open);
-            return const_node(p, &tok, spline_value(p, s->u.spline, t, kind));
+            return const_node(p, &tok, spline_value(p, sp, t, kind));
         }
         static const char *const kinds[SYM_KIND_COUNT] = {
             [SYM_STRING] = "a string",      [SYM_OBJECT] = "an object",
@@ -1420,7 +1422,9 @@ static void parse_internal(Parser *p, FuncDef *f, const Token *word)
     if (nt.kind != TK_NUMBER)
         perr(p, &nt, "the number of an internal function expected, found %s", describe(p, &nt));
     expect(p, TK_RPAREN, "the internal function's number");
-    const InternalFunction *in = nt.num == floor(nt.num) ? internal_function((int)nt.num) : NULL;
+    const InternalFunction *in =
+        nt.num == floor(nt.num) && nt.num >= 0 && nt.num < 1000 ? internal_function((int)nt.num)
+                                                                 : NULL;
     if (!in)
         perr(p, &nt, "function 'internal(%.6g)' does not exist (POV-Ray has 0 to 78)", nt.num);
     static const char *const extra[] = {"P0", "P1", "P2", "P3", "P4",

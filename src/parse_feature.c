@@ -110,11 +110,15 @@ void skip_arguments(Parser *p, const Token *word)
                 depth++;
             else if (k.kind == TK_RBRACE)
                 depth--;
-            else if (k.kind == TK_KEYWORD && k.kw == KW_FUNCTION && accept(p, TK_LPAREN)) {
-                for (Token *a = next_name(p); a->kind != TK_RPAREN && a->kind != TK_EOF;
-                     a = next_name(p))
+            else if (k.kind == TK_KEYWORD && k.kw == KW_FUNCTION &&
+                     lookahead(p)->kind == TK_LPAREN) {
+                Token lp = *next(p);
+                while (lookahead(p)->kind != TK_RPAREN && lookahead(p)->kind != TK_EOF) {
+                    Token *a = next_name(p);
                     if (a->kind == TK_IDENT && n_params < MAX_PARAMS)
                         params[n_params++] = intern(p, a->src->text + a->start, a->len);
+                }
+                expect_close(p, TK_RPAREN, &lp); /* taken as '(' was: the nesting stays even */
             } else if (k.kind == TK_IDENT && !lookup(p, &k)) {
                 const char *name = intern(p, k.src->text + k.start, k.len);
                 bool param = false;

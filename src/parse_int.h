@@ -249,6 +249,7 @@ typedef struct Parser {
     Token back[4]; /* tokens given back, returned by next() before new ones (last first) */
     int n_back;
     int no_macro; /* > 0: identifiers are read as names (#macro, #undef, #ifdef, defined) */
+    int no_subscript; /* > 0: an array's name is left unresolved (subscript's lookahead) */
     /* Brackets ( { [ open around the token taken last; while hold_depth equals it (the top
      * level of a declared value, a directive's string), lookahead leaves directives and macro
      * calls for next() to run, as POV-Ray ends a declaration at a '#' there. -1: no hold. */
@@ -261,6 +262,7 @@ typedef struct Parser {
     int n_scopes;
     Scope *scope_pool[MAX_FRAMES + 1]; /* scopes of finished calls, reused */
     Symbol *free_symbols;              /* symbols of finished calls, reused */
+    Symbol *dying_symbols;             /* ... once the top-level directive is done */
     NameTable *names;                  /* every spelling, interned */
 
     long loop_iterations, max_loop_iterations;
@@ -338,6 +340,8 @@ void end_hold(Parser *p, int saved);
 void unread_pushback(Parser *p);
 Frame *push_frame(Parser *p, FrameKind kind, Source *src);
 void pop_frame(Parser *p);
+/* Lets the symbols of finished macro calls be reused: only between top-level statements. */
+void release_symbols(Parser *p);
 void *keep_alloc(Parser *p, size_t size);
 void *tmp_alloc(Parser *p, size_t size);
 const char *token_text(Parser *p, const Token *t);

@@ -844,7 +844,9 @@ static bool rvalue(Parser *p, Symbol *out)
         out->u.array = copy_array(p, src->u.array); /* POV-Ray copies arrays whole */
         return false;
     }
-    if (src && src->kind != SYM_VALUE && src->kind != SYM_STRING && src->kind != SYM_FUNCTION) {
+    bool called = src && src->kind == SYM_SPLINE && lookahead(p)->kind == TK_LPAREN;
+    if (src && !called && src->kind != SYM_VALUE && src->kind != SYM_STRING &&
+        src->kind != SYM_FUNCTION) {
         out->kind = src->kind; /* instances copy on use, so sharing the declared data is safe */
         out->u = src->u;
         return false; /* lookup() put src's pending warnings into this declaration's */

@@ -21,6 +21,8 @@
 #debug "cubic"
 #for (T, -0.5, 5, 0.75) #debug concat(" ", str(T, 0, 2), " ", vstr(3, Points(T, cubic_spline) + <1, 1, 1>, ",", 0, 4), "\n") #end
 #debug "\n"
+#declare At = Points(1.25);
+#debug concat("a declared value: ", vstr(3, At, ",", 0, 4), "\n")
 #debug concat("at knots: ", vstr(3, Points(2.5), ",", 0, 4), " ", vstr(3, Points(2.5, cubic_spline), ",", 0, 4), "\n")
 #declare Two = spline { cubic_spline 0, <1, 1> 1, <3, 5> }
 #debug concat("cubic of two points: ", vstr(2, Two(0.3), ",", 0, 4), "\n")

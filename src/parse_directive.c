@@ -1011,6 +1011,11 @@ static void directive_version(Parser *p, const Token *at)
     end_hold(p, hold);
     if (v < 1.0 || v > 10.0)
         perr(p, at, "#version %.6g is not a POV-Ray version", v);
+    if (v > 3.705) /* POV-Ray 3.7 stops here; nullray reads on, and says so */
+        feature_warning(p, at, "version above 3.7",
+                        "#version %.6g: nullray reads POV-Ray 3.7's language (POV-Ray 3.7 "
+                        "refuses a later version)",
+                        v);
     p->version = v;
     accept(p, TK_SEMI);
 }

@@ -93,6 +93,7 @@ check_PROGRAMS = \
 	tests/test_render \
 	tests/test_image \
 	tests/test_sampling \
+	tests/test_geometry \
 	tests/hard/test_hard
 LDADD = src/libnullray.a $(CMOCKA_LIBS) $(OPENEXRCORE_LIBS) $(PNG_LIBS) $(PTHREAD_LIBS)
 
@@ -104,6 +105,7 @@ tests_test_fuzz_SOURCES = tests/test_fuzz.c
 tests_test_render_SOURCES = tests/test_render.c tests/frame.h tests/stats.h tests/support.h
 tests_test_image_SOURCES = tests/test_image.c tests/stats.h tests/support.h
 tests_test_sampling_SOURCES = tests/test_sampling.c tests/stats.h
+tests_test_geometry_SOURCES = tests/test_geometry.c tests/stats.h tests/support.h
 tests_hard_test_hard_SOURCES = tests/hard/test_hard.c tests/frame.h tests/stats.h tests/support.h
 
 # The same error and fuzz tests, compiled together with the core sources under ASan+UBSan.

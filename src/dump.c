@@ -166,7 +166,7 @@ static void media(FILE *out, int depth, const char *label, int index, const Medi
 
 static void object(FILE *out, int depth, const char *prefix, int index, const Object *o)
 {
-    static const char *const kinds[] = {"sphere", "box", "plane", "cylinder", "union"};
+    static const char *const kinds[] = {"sphere", "box", "plane", "cylinder", "cone", "union"};
     char path[256];
     snprintf(path, sizeof path, "%s%s%d", prefix, *prefix ? "." : "", index);
     indent(out, depth);
@@ -199,6 +199,17 @@ static void object(FILE *out, int depth, const char *prefix, int index, const Ob
         fputs(" radius ", out);
         num(out, o->shape.cylinder.radius);
         fprintf(out, " open %s", yes(o->shape.cylinder.open));
+        break;
+    case OBJECT_CONE:
+        fputs("base ", out);
+        vec(out, o->shape.cone.base);
+        fputs(" radius ", out);
+        num(out, o->shape.cone.base_radius);
+        fputs(" cap ", out);
+        vec(out, o->shape.cone.cap);
+        fputs(" radius ", out);
+        num(out, o->shape.cone.cap_radius);
+        fprintf(out, " open %s", yes(o->shape.cone.open));
         break;
     case OBJECT_UNION:
         fprintf(out, "members %d", o->n_children);

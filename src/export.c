@@ -251,6 +251,13 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
         vec(out, o->shape.cylinder.cap);
         fprintf(out, ", %.17g%s\n", o->shape.cylinder.radius, o->shape.cylinder.open ? " open" : "");
         break;
+    case OBJECT_CONE:
+        fprintf(out, "%scone { ", pad);
+        vec(out, o->shape.cone.base);
+        fprintf(out, ", %.17g, ", o->shape.cone.base_radius);
+        vec(out, o->shape.cone.cap);
+        fprintf(out, ", %.17g%s\n", o->shape.cone.cap_radius, o->shape.cone.open ? " open" : "");
+        break;
     case OBJECT_UNION:
         fprintf(out, "%sunion {\n", pad);
         for (int i = 0; i < o->n_children; i++)

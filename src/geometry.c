@@ -1,5 +1,4 @@
-/* geometry.c: ray intersection and containment for the four primitive shapes (see
- * geometry.h). Rays are taken into object space with the inverse transform; t stays a world
+/* geometry.c: ray intersection and containment for the primitive shapes (see geometry.h). Rays are taken into object space with the inverse transform; t stays a world
  * distance because the object-space direction is not renormalised. Never shades, never
  * allocates. */
 #include "config.h"
@@ -22,6 +21,64 @@ static bool solve_quadratic(double a, double b, double c, double *t0, double *t1
     *t0 = fmin(r0, r1);
     *t1 = fmax(r0, r1);
     return true;
+}
+
+/* A cone's frame: its unit axis, length, and radius r0 + k h at height h along the axis. */
+typedef struct ConeFrame {
+    Vec3 a;
+    double len, r0, k;
+} ConeFrame;
+
+static ConeFrame cone_frame(const Object *o)
+{
+    Vec3 axis = v3_sub(o->shape.cone.cap, o->shape.cone.base);
+    double len = v3_length(axis);
+    return (ConeFrame){v3_scale(axis, 1.0 / len), len, o->shape.cone.base_radius,
+                       (o->shape.cone.cap_radius - o->shape.cone.base_radius) / len};
+}
+
+/* The side where |q - (q.a) a| = r0 + k (q.a), 0 <= q.a <= len, and the end discs unless
+ * open: the smallest t in (t_min, best). The normal is the side's gradient. */
+static bool cone_hit(const Object *o, Vec3 ro, Vec3 rd, double t_min, double *best, Vec3 *n)
+{
+    ConeFrame f = cone_frame(o);
+    Vec3 oc = v3_sub(ro, o->shape.cone.base);
+    double h0 = v3_dot(oc, f.a), hd = v3_dot(rd, f.a);
+    Vec3 op = v3_sub(oc, v3_scale(f.a, h0)), dp = v3_sub(rd, v3_scale(f.a, hd));
+    double r_at0 = f.r0 + f.k * h0; /* the side's radius at the ray origin's height */
+    double t0, t1;
+    bool found = false;
+    if (solve_quadratic(v3_dot(dp, dp) - f.k * f.k * hd * hd, v3_dot(op, dp) - r_at0 * f.k * hd,
+                        v3_dot(op, op) - r_at0 * r_at0, &t0, &t1)) {
+        double ts[2] = {t0, t1};
+        for (int i = 0; i < 2; i++) {
+            double h = h0 + ts[i] * hd;
+            /* the other nappe of the double cone lies where r0 + k h < 0: not this cone */
+            if (ts[i] > t_min && ts[i] < *best && h >= 0 && h <= f.len && f.r0 + f.k * h >= 0) {
+                *best = ts[i];
+                Vec3 q = v3_add(op, v3_scale(dp, ts[i]));
+                double ql = v3_length(q);
+                *n = ql > 0 ? v3_sub(v3_scale(q, 1.0 / ql), v3_scale(f.a, f.k)) : f.a;
+                found = true;
+                break;
+            }
+        }
+    }
+    if (!o->shape.cone.open && hd != 0) {
+        for (int cap = 0; cap < 2; cap++) {
+            double r = cap ? o->shape.cone.cap_radius : f.r0;
+            double t = ((cap ? f.len : 0) - h0) / hd;
+            if (r <= 0 || !(t > t_min && t < *best))
+                continue;
+            Vec3 q = v3_add(op, v3_scale(dp, t));
+            if (v3_dot(q, q) <= r * r) {
+                *best = t;
+                *n = cap ? f.a : v3_scale(f.a, -1);
+                found = true;
+            }
+        }
+    }
+    return found;
 }
 
 /* Object-space hit: the smallest t in (t_min, t_max) and the object-space normal. */
@@ -134,6 +191,10 @@ static bool local_hit(const Object *o, Vec3 ro, Vec3 rd, double t_min, double t_
         if (!found)
             return false;
     } break;
+    case OBJECT_CONE:
+        if (!cone_hit(o, ro, rd, t_min, &best, &n))
+            return false;
+        break;
     case OBJECT_UNION:
         return false;
     }
@@ -194,6 +255,13 @@ bool geometry_inside(const Prim *prim, Vec3 pw)
         return h > 0 && h < len &&
                v3_dot(qp, qp) < o->shape.cylinder.radius * o->shape.cylinder.radius;
     }
+    case OBJECT_CONE: {
+        ConeFrame f = cone_frame(o);
+        Vec3 q = v3_sub(p, o->shape.cone.base);
+        double h = v3_dot(q, f.a), r = f.r0 + f.k * h;
+        Vec3 qp = v3_sub(q, v3_scale(f.a, h));
+        return h > 0 && h < f.len && r > 0 && v3_dot(qp, qp) < r * r;
+    }
     case OBJECT_UNION:
         return false;
     }
@@ -217,6 +285,12 @@ bool geometry_bounds(const Prim *prim, Vec3 *lo, Vec3 *hi)
     case OBJECT_CYLINDER: {
         Vec3 p = o->shape.cylinder.base, q = o->shape.cylinder.cap;
         double r = o->shape.cylinder.radius;
+        a = v3(fmin(p.x, q.x) - r, fmin(p.y, q.y) - r, fmin(p.z, q.z) - r);
+        b = v3(fmax(p.x, q.x) + r, fmax(p.y, q.y) + r, fmax(p.z, q.z) + r);
+    } break;
+    case OBJECT_CONE: {
+        Vec3 p = o->shape.cone.base, q = o->shape.cone.cap;
+        double r = fmax(o->shape.cone.base_radius, o->shape.cone.cap_radius);
         a = v3(fmin(p.x, q.x) - r, fmin(p.y, q.y) - r, fmin(p.z, q.z) - r);
         b = v3(fmax(p.x, q.x) + r, fmax(p.y, q.y) + r, fmax(p.z, q.z) + r);
     } break;

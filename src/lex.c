@@ -69,7 +69,6 @@ static const char *const pov_only_words[] = {
     "collect",
     "component",
     "composite",
-    "cone",
     "conic_sweep",
     "conserve_energy",
     "contained_by",

@@ -51,6 +51,7 @@
     ROW(COLOUR, "colour")                                                                          \
     ROW(COLOUR_MAP, "colour_map")                                                                  \
     ROW(CONCAT, "concat")                                                                          \
+    ROW(CONE, "cone")                                                                              \
     ROW(CONFIDENCE, "confidence")                                                                  \
     ROW(COS, "cos")                                                                                \
     ROW(COSH, "cosh")                                                                              \

@@ -297,9 +297,12 @@ static void parse_object_mods(Parser *p, Object *o, const Token *open, const cha
                 o->no_shadow = true;
                 continue;
             case KW_OPEN:
-                if (o->kind != OBJECT_CYLINDER)
-                    perr(p, &kt, "'open' applies to cylinders only, not to a %s", what);
-                o->shape.cylinder.open = true;
+                if (o->kind == OBJECT_CYLINDER)
+                    o->shape.cylinder.open = true;
+                else if (o->kind == OBJECT_CONE)
+                    o->shape.cone.open = true;
+                else
+                    perr(p, &kt, "'open' applies to cylinders and cones only, not to a %s", what);
                 continue;
             default:
                 break;
@@ -382,6 +385,27 @@ static void parse_cylinder(Parser *p, Object *o, const Token *open)
     parse_object_mods(p, o, open, "cylinder");
 }
 
+/* cone -> 'cone' '{' vector [','] float [','] vector [','] float ['open'] object_mods */
+static void parse_cone(Parser *p, Object *o, const Token *open)
+{
+    object_init(o, OBJECT_CONE);
+    Token bt = *peek(p);
+    o->shape.cone.base = parse_vector(p);
+    accept(p, TK_COMMA);
+    Token rt = *peek(p);
+    o->shape.cone.base_radius = parse_float(p);
+    accept(p, TK_COMMA);
+    o->shape.cone.cap = parse_vector(p);
+    accept(p, TK_COMMA);
+    o->shape.cone.cap_radius = parse_float(p);
+    if (o->shape.cone.base_radius < 0 || o->shape.cone.cap_radius < 0 ||
+        !(o->shape.cone.base_radius + o->shape.cone.cap_radius > 0))
+        perr(p, &rt, "a cone's radii must not be negative, nor both zero");
+    if (v3_length(v3_sub(o->shape.cone.cap, o->shape.cone.base)) < 1e-12)
+        perr(p, &bt, "the cone's base and cap points are the same");
+    parse_object_mods(p, o, open, "cone");
+}
+
 /* union -> 'union' '{' {object} object_mods */
 static void parse_union(Parser *p, Object *o, const Token *open)
 {
@@ -410,7 +434,7 @@ static void parse_union(Parser *p, Object *o, const Token *open)
     parse_object_mods(p, o, open, "union");
 }
 
-/* object -> sphere | box | plane | cylinder | union
+/* object -> sphere | box | plane | cylinder | cone | union
  *         | 'object' '{' (OBJECT_ID | object) object_mods */
 /* Called with the first token current; false if it starts no object. */
 bool starts_object(const Token *t)
@@ -422,6 +446,7 @@ bool starts_object(const Token *t)
     case KW_BOX:
     case KW_PLANE:
     case KW_CYLINDER:
+    case KW_CONE:
     case KW_UNION:
     case KW_OBJECT:
         return true;
@@ -449,6 +474,9 @@ bool parse_object(Parser *p, Object *o)
         break;
     case KW_CYLINDER:
         parse_cylinder(p, o, &open);
+        break;
+    case KW_CONE:
+        parse_cone(p, o, &open);
         break;
     case KW_UNION:
         parse_union(p, o, &open);

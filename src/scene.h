@@ -136,6 +136,7 @@ typedef enum ObjectKind {
     OBJECT_BOX,
     OBJECT_PLANE,
     OBJECT_CYLINDER,
+    OBJECT_CONE,
     OBJECT_UNION
 } ObjectKind;
 
@@ -158,6 +159,11 @@ typedef struct Object {
             double radius;
             bool open;
         } cylinder;
+        struct {
+            Vec3 base, cap;
+            double base_radius, cap_radius; /* >= 0, not both 0 */
+            bool open;
+        } cone;
     } shape;     /* in object space */
     Xform xform; /* object space to world */
     bool has_texture;

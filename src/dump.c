@@ -166,7 +166,8 @@ static void media(FILE *out, int depth, const char *label, int index, const Medi
 
 static void object(FILE *out, int depth, const char *prefix, int index, const Object *o)
 {
-    static const char *const kinds[] = {"sphere", "box", "plane", "cylinder", "cone", "union"};
+    static const char *const kinds[] = {"sphere", "box",  "plane", "cylinder",
+                                        "cone",   "disc", "union"};
     char path[256];
     snprintf(path, sizeof path, "%s%s%d", prefix, *prefix ? "." : "", index);
     indent(out, depth);
@@ -210,6 +211,16 @@ static void object(FILE *out, int depth, const char *prefix, int index, const Ob
         fputs(" radius ", out);
         num(out, o->shape.cone.cap_radius);
         fprintf(out, " open %s", yes(o->shape.cone.open));
+        break;
+    case OBJECT_DISC:
+        fputs("centre ", out);
+        vec(out, o->shape.disc.center);
+        fputs(" normal ", out);
+        vec(out, o->shape.disc.normal);
+        fputs(" radius ", out);
+        num(out, o->shape.disc.radius);
+        fputs(" hole ", out);
+        num(out, o->shape.disc.hole);
         break;
     case OBJECT_UNION:
         fprintf(out, "members %d", o->n_children);

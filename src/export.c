@@ -258,6 +258,13 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
         vec(out, o->shape.cone.cap);
         fprintf(out, ", %.17g%s\n", o->shape.cone.cap_radius, o->shape.cone.open ? " open" : "");
         break;
+    case OBJECT_DISC:
+        fprintf(out, "%sdisc { ", pad);
+        vec(out, o->shape.disc.center);
+        fputs(", ", out);
+        vec(out, o->shape.disc.normal);
+        fprintf(out, ", %.17g, %.17g\n", o->shape.disc.radius, o->shape.disc.hole);
+        break;
     case OBJECT_UNION:
         fprintf(out, "%sunion {\n", pad);
         for (int i = 0; i < o->n_children; i++)

@@ -195,6 +195,22 @@ static bool local_hit(const Object *o, Vec3 ro, Vec3 rd, double t_min, double t_
         if (!cone_hit(o, ro, rd, t_min, &best, &n))
             return false;
         break;
+    case OBJECT_DISC: {
+        Vec3 dn = o->shape.disc.normal;
+        double denom = v3_dot(dn, rd);
+        if (denom == 0)
+            return false;
+        double t = v3_dot(dn, v3_sub(o->shape.disc.center, ro)) / denom;
+        if (!(t > t_min && t < best))
+            return false;
+        Vec3 q = v3_sub(v3_add(ro, v3_scale(rd, t)), o->shape.disc.center);
+        double r2 = v3_dot(q, q);
+        if (r2 > o->shape.disc.radius * o->shape.disc.radius ||
+            r2 < o->shape.disc.hole * o->shape.disc.hole)
+            return false;
+        best = t;
+        n = denom < 0 ? dn : v3_scale(dn, -1); /* no inside: the side the ray comes from */
+    } break;
     case OBJECT_UNION:
         return false;
     }
@@ -255,6 +271,8 @@ bool geometry_inside(const Prim *prim, Vec3 pw)
         return h > 0 && h < len &&
                v3_dot(qp, qp) < o->shape.cylinder.radius * o->shape.cylinder.radius;
     }
+    case OBJECT_DISC: /* flat: nothing is inside it */
+        return false;
     case OBJECT_CONE: {
         ConeFrame f = cone_frame(o);
         Vec3 q = v3_sub(p, o->shape.cone.base);
@@ -287,6 +305,14 @@ bool geometry_bounds(const Prim *prim, Vec3 *lo, Vec3 *hi)
         double r = o->shape.cylinder.radius;
         a = v3(fmin(p.x, q.x) - r, fmin(p.y, q.y) - r, fmin(p.z, q.z) - r);
         b = v3(fmax(p.x, q.x) + r, fmax(p.y, q.y) + r, fmax(p.z, q.z) + r);
+    } break;
+    case OBJECT_DISC: {
+        Vec3 c = o->shape.disc.center, nn = o->shape.disc.normal;
+        double r = o->shape.disc.radius; /* per axis: r sqrt(1 - n_i^2) */
+        Vec3 e = v3(r * sqrt(fmax(0, 1 - nn.x * nn.x)), r * sqrt(fmax(0, 1 - nn.y * nn.y)),
+                    r * sqrt(fmax(0, 1 - nn.z * nn.z)));
+        a = v3_sub(c, e);
+        b = v3_add(c, e);
     } break;
     case OBJECT_CONE: {
         Vec3 p = o->shape.cone.base, q = o->shape.cone.cap;

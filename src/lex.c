@@ -84,7 +84,6 @@ static const char *const pov_only_words[] = {
     "cutaway_textures",
     "dents",
     "difference",
-    "disc",
     "dispersion",
     "dispersion_samples",
     "dist_exp",

@@ -73,6 +73,7 @@
     ROW(DIMENSION_SIZE, "dimension_size")                                                          \
     ROW(DIMENSIONS, "dimensions")                                                                  \
     ROW(DIRECTION, "direction")                                                                    \
+    ROW(DISC, "disc")                                                                              \
     ROW(DISTANCE, "distance")                                                                      \
     ROW(DIV, "div")                                                                                \
     ROW(ECCENTRICITY, "eccentricity")                                                              \

@@ -406,6 +406,29 @@ static void parse_cone(Parser *p, Object *o, const Token *open)
     parse_object_mods(p, o, open, "cone");
 }
 
+/* disc -> 'disc' '{' vector [','] vector [','] float [[','] float] object_mods */
+static void parse_disc(Parser *p, Object *o, const Token *open)
+{
+    object_init(o, OBJECT_DISC);
+    o->shape.disc.center = parse_vector(p);
+    accept(p, TK_COMMA);
+    Token nt = *peek(p);
+    Vec3 n = parse_vector(p);
+    accept(p, TK_COMMA);
+    if (!(v3_length(n) > 1e-12))
+        perr(p, &nt, "the disc's normal must not be zero");
+    o->shape.disc.normal = v3_normalize(n);
+    Token rt = *peek(p);
+    o->shape.disc.radius = parse_float(p);
+    if (accept(p, TK_COMMA) || starts_expression(p, lookahead(p)))
+        o->shape.disc.hole = parse_float(p);
+    if (!(o->shape.disc.radius > 0) || o->shape.disc.hole < 0 ||
+        o->shape.disc.hole >= o->shape.disc.radius)
+        perr(p, &rt, "a disc needs 0 <= hole < radius (found radius %.6g, hole %.6g)",
+             o->shape.disc.radius, o->shape.disc.hole);
+    parse_object_mods(p, o, open, "disc");
+}
+
 /* union -> 'union' '{' {object} object_mods */
 static void parse_union(Parser *p, Object *o, const Token *open)
 {
@@ -434,7 +457,7 @@ static void parse_union(Parser *p, Object *o, const Token *open)
     parse_object_mods(p, o, open, "union");
 }
 
-/* object -> sphere | box | plane | cylinder | cone | union
+/* object -> sphere | box | plane | cylinder | cone | disc | union
  *         | 'object' '{' (OBJECT_ID | object) object_mods */
 /* Called with the first token current; false if it starts no object. */
 bool starts_object(const Token *t)
@@ -447,6 +470,7 @@ bool starts_object(const Token *t)
     case KW_PLANE:
     case KW_CYLINDER:
     case KW_CONE:
+    case KW_DISC:
     case KW_UNION:
     case KW_OBJECT:
         return true;
@@ -477,6 +501,9 @@ bool parse_object(Parser *p, Object *o)
         break;
     case KW_CONE:
         parse_cone(p, o, &open);
+        break;
+    case KW_DISC:
+        parse_disc(p, o, &open);
         break;
     case KW_UNION:
         parse_union(p, o, &open);

@@ -137,6 +137,7 @@ typedef enum ObjectKind {
     OBJECT_PLANE,
     OBJECT_CYLINDER,
     OBJECT_CONE,
+    OBJECT_DISC,
     OBJECT_UNION
 } ObjectKind;
 
@@ -164,6 +165,10 @@ typedef struct Object {
             double base_radius, cap_radius; /* >= 0, not both 0 */
             bool open;
         } cone;
+        struct {
+            Vec3 center, normal; /* normal: unit */
+            double radius, hole; /* the ring hole <= |p - center| <= radius */
+        } disc; /* a flat ring: no inside, as in POV-Ray */
     } shape;     /* in object space */
     Xform xform; /* object space to world */
     bool has_texture;

@@ -6,7 +6,8 @@
  *     (the grid's edge cells bound the error: perimeter times cell size);
  *   - surface: every hit point lies on the surface, its normal points out of the solid.
  * A cone is a frustum: V = pi h (r0^2 + r0 r1 + r1^2) / 3; seen side on, a trapezoid of area
- * (r0 + r1) h; along its axis, a disc of the larger radius. */
+ * (r0 + r1) h; along its axis, a disc of the larger radius. A disc with a hole is a ring of
+ * area pi (R^2 - r^2) seen face on, from either side. */
 #include "config.h"
 
 #include <math.h>
@@ -59,7 +60,7 @@ static void expect_volume(const Prim *pr, Vec3 lo, Vec3 hi, double want_volume, 
 
 /* Rays along -dir through a square grid of side `size` around `centre`, perpendicular to
  * dir; returns the hit area and checks every hit on the way. */
-static double silhouette(const Prim *pr, Vec3 centre, Vec3 dir, double size)
+static double silhouette(const Prim *pr, Vec3 centre, Vec3 dir, double size, bool solid)
 {
     Vec3 d = v3_normalize(dir);
     Vec3 u = v3_normalize(v3_cross(fabs(d.y) < 0.9 ? v3(0, 1, 0) : v3(1, 0, 0), d));
@@ -78,7 +79,7 @@ static double silhouette(const Prim *pr, Vec3 centre, Vec3 dir, double size)
             /* just outside along the normal is outside, just inside is inside */
             Vec3 out = v3_add(hit.p, v3_scale(hit.n, 1e-6)),
                  in = v3_sub(hit.p, v3_scale(hit.n, 1e-6));
-            if (geometry_inside(pr, out) || !geometry_inside(pr, in))
+            if (solid && (geometry_inside(pr, out) || !geometry_inside(pr, in)))
                 fail_msg("the hit at <%g, %g, %g> has its normal <%g, %g, %g> the wrong way",
                          hit.p.x, hit.p.y, hit.p.z, hit.n.x, hit.n.y, hit.n.z);
             if (v3_dot(hit.n, ray.d) > 1e-12)
@@ -102,12 +103,12 @@ static void cone_volume_and_silhouettes(void **state)
     double r0 = 1, r1 = 0.4, h = 2;
     expect_volume(&pr, v3(-1, -1, -1), v3(1, 1, 1), M_PI * h * (r0 * r0 + r0 * r1 + r1 * r1) / 3, 1,
                   11);
-    double side = silhouette(&pr, v3(0, 0, 0), v3(0, 0, 1), 2.4);
+    double side = silhouette(&pr, v3(0, 0, 0), v3(0, 0, 1), 2.4, true);
     double slant = sqrt(h * h + (r0 - r1) * (r0 - r1));
     expect_area(side, (r0 + r1) * h, 2 * (r0 + r1) + 2 * slant, 2.4);
-    double axial = silhouette(&pr, v3(0, 0, 0), v3(0, 1, 0), 2.4); /* from the narrow end */
+    double axial = silhouette(&pr, v3(0, 0, 0), v3(0, 1, 0), 2.4, true); /* from the narrow end */
     expect_area(axial, M_PI * r0 * r0, 2 * M_PI * r0, 2.4);
-    double below = silhouette(&pr, v3(0, 0, 0), v3(0, -1, 0), 2.4); /* the base disc */
+    double below = silhouette(&pr, v3(0, 0, 0), v3(0, -1, 0), 2.4, true); /* the base disc */
     expect_area(below, M_PI * r0 * r0, 2 * M_PI * r0, 2.4);
     scene_free(s);
 }
@@ -119,7 +120,8 @@ static void pointed_cone_and_open_cone(void **state)
     Scene *s = parse_ok("cone { <0, 0, 0>, 0.5, <0, 0, 2>, 0 }\n");
     Prim pr = first_prim(s);
     expect_volume(&pr, v3(-0.5, -0.5, 0), v3(0.5, 0.5, 2), M_PI * 2 * 0.25 / 3, 1, 12);
-    expect_area(silhouette(&pr, v3(0, 0, 1), v3(1, 0, 0), 2.2), 0.5 * 2, 2 + 2 * sqrt(4.25), 2.2);
+    expect_area(silhouette(&pr, v3(0, 0, 1), v3(1, 0, 0), 2.2, true), 0.5 * 2, 2 + 2 * sqrt(4.25),
+                2.2);
     scene_free(s);
     /* open: seen along the axis from the wide end, rays through the missing discs pass
      * straight through (within the narrow radius) or meet the side from inside: an annulus */
@@ -140,6 +142,30 @@ static void pointed_cone_and_open_cone(void **state)
     scene_free(s);
 }
 
+static void disc_with_a_hole(void **state)
+{
+    (void)state;
+    /* seen face on: the ring's area; edge on: nothing; a disc has no inside (POV-Ray) */
+    Scene *s = parse_ok("disc { <0.1, 0, 0>, <1, 1, 0>, 1, 0.4 }\n");
+    Prim pr = first_prim(s);
+    Vec3 n = v3_normalize(v3(1, 1, 0));
+    double ring = M_PI * (1 - 0.16);
+    expect_area(silhouette(&pr, v3(0.1, 0, 0), n, 2.4, false), ring, 2 * M_PI * 1.4, 2.4);
+    expect_area(silhouette(&pr, v3(0.1, 0, 0), v3_scale(n, -1), 2.4, false), ring, 2 * M_PI * 1.4,
+                2.4);
+    assert_true(silhouette(&pr, v3(0.1, 0, 0), v3(0, 0, 1), 2.4, false) < 2.4 * 2.4 / GRID);
+    assert_false(geometry_inside(&pr, v3(0.1, 0, 0)));
+    Vec3 on_ring = v3(0.1, 0, 0.7); /* 0.7 from the centre, within the plane */
+    Ray ray = {v3_add(on_ring, v3_scale(n, 5)), v3_scale(n, -1)};
+    Hit hit;
+    assert_true(geometry_intersect(&pr, 1, &ray, 0, INFINITY, &hit));
+    assert_true(fabs(hit.t - 5) < 1e-12);
+    assert_true(v3_dot(hit.n, ray.d) < 0); /* facing the ray, the side it comes from */
+    ray.o = v3_add(v3(0.1, 0, 0), v3_scale(n, 5));
+    assert_false(geometry_intersect(&pr, 1, &ray, 0, INFINITY, &hit)); /* the hole */
+    scene_free(s);
+}
+
 static void transformed_cone(void **state)
 {
     (void)state;
@@ -157,6 +183,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(cone_volume_and_silhouettes),
         cmocka_unit_test(pointed_cone_and_open_cone),
+        cmocka_unit_test(disc_with_a_hole),
         cmocka_unit_test(transformed_cone),
     };
     return run_test_group("geometry", tests);

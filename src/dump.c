@@ -166,8 +166,8 @@ static void media(FILE *out, int depth, const char *label, int index, const Medi
 
 static void object(FILE *out, int depth, const char *prefix, int index, const Object *o)
 {
-    static const char *const kinds[] = {"sphere", "box",  "plane", "cylinder",
-                                        "cone",   "disc", "union"};
+    static const char *const kinds[] = {"sphere", "box",  "plane",    "cylinder",
+                                        "cone",   "disc", "triangle", "union"};
     char path[256];
     snprintf(path, sizeof path, "%s%s%d", prefix, *prefix ? "." : "", index);
     indent(out, depth);
@@ -211,6 +211,17 @@ static void object(FILE *out, int depth, const char *prefix, int index, const Ob
         fputs(" radius ", out);
         num(out, o->shape.cone.cap_radius);
         fprintf(out, " open %s", yes(o->shape.cone.open));
+        break;
+    case OBJECT_TRIANGLE:
+        for (int i = 0; i < 3; i++) {
+            fputs(i ? " " : "vertices ", out);
+            vec(out, o->shape.triangle.v[i]);
+        }
+        if (o->shape.triangle.smooth)
+            for (int i = 0; i < 3; i++) {
+                fputs(i ? " " : " normals ", out);
+                vec(out, o->shape.triangle.n[i]);
+            }
         break;
     case OBJECT_DISC:
         fputs("centre ", out);

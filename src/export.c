@@ -258,6 +258,19 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
         vec(out, o->shape.cone.cap);
         fprintf(out, ", %.17g%s\n", o->shape.cone.cap_radius, o->shape.cone.open ? " open" : "");
         break;
+    case OBJECT_TRIANGLE:
+        fprintf(out, "%s%s { ", pad, o->shape.triangle.smooth ? "smooth_triangle" : "triangle");
+        for (int i = 0; i < 3; i++) {
+            if (i)
+                fputs(", ", out);
+            vec(out, o->shape.triangle.v[i]);
+            if (o->shape.triangle.smooth) {
+                fputs(", ", out);
+                vec(out, o->shape.triangle.n[i]);
+            }
+        }
+        fputc('\n', out);
+        break;
     case OBJECT_DISC:
         fprintf(out, "%sdisc { ", pad);
         vec(out, o->shape.disc.center);

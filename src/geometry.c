@@ -195,6 +195,36 @@ static bool local_hit(const Object *o, Vec3 ro, Vec3 rd, double t_min, double t_
         if (!cone_hit(o, ro, rd, t_min, &best, &n))
             return false;
         break;
+    case OBJECT_TRIANGLE: { /* Moller-Trumbore, barycentric u, v */
+        const Vec3 *v = o->shape.triangle.v;
+        Vec3 e1 = v3_sub(v[1], v[0]), e2 = v3_sub(v[2], v[0]);
+        Vec3 pv = v3_cross(rd, e2);
+        double det = v3_dot(e1, pv);
+        if (det == 0 || !isfinite(det))
+            return false;
+        Vec3 tv = v3_sub(ro, v[0]);
+        double u = v3_dot(tv, pv) / det;
+        if (u < 0 || u > 1)
+            return false;
+        Vec3 qv = v3_cross(tv, e1);
+        double w = v3_dot(rd, qv) / det;
+        if (w < 0 || u + w > 1)
+            return false;
+        double t = v3_dot(e2, qv) / det;
+        if (!(t > t_min && t < best))
+            return false;
+        best = t;
+        n = v3_cross(e1, e2);
+        if (o->shape.triangle.smooth) { /* the vertex normals interpolated, on the ray's side */
+            const Vec3 *vn = o->shape.triangle.n;
+            Vec3 s = v3_add(v3_scale(vn[0], 1 - u - w),
+                            v3_add(v3_scale(vn[1], u), v3_scale(vn[2], w)));
+            if (v3_dot(s, s) > 0)
+                n = v3_dot(s, n) < 0 ? v3_scale(s, -1) : s;
+        }
+        if (v3_dot(n, rd) > 0) /* no inside: the side the ray comes from */
+            n = v3_scale(n, -1);
+    } break;
     case OBJECT_DISC: {
         Vec3 dn = o->shape.disc.normal;
         double denom = v3_dot(dn, rd);
@@ -271,7 +301,8 @@ bool geometry_inside(const Prim *prim, Vec3 pw)
         return h > 0 && h < len &&
                v3_dot(qp, qp) < o->shape.cylinder.radius * o->shape.cylinder.radius;
     }
-    case OBJECT_DISC: /* flat: nothing is inside it */
+    case OBJECT_DISC: /* flat: nothing is inside them */
+    case OBJECT_TRIANGLE:
         return false;
     case OBJECT_CONE: {
         ConeFrame f = cone_frame(o);
@@ -305,6 +336,13 @@ bool geometry_bounds(const Prim *prim, Vec3 *lo, Vec3 *hi)
         double r = o->shape.cylinder.radius;
         a = v3(fmin(p.x, q.x) - r, fmin(p.y, q.y) - r, fmin(p.z, q.z) - r);
         b = v3(fmax(p.x, q.x) + r, fmax(p.y, q.y) + r, fmax(p.z, q.z) + r);
+    } break;
+    case OBJECT_TRIANGLE: {
+        const Vec3 *v = o->shape.triangle.v;
+        a = v3(fmin(v[0].x, fmin(v[1].x, v[2].x)), fmin(v[0].y, fmin(v[1].y, v[2].y)),
+               fmin(v[0].z, fmin(v[1].z, v[2].z)));
+        b = v3(fmax(v[0].x, fmax(v[1].x, v[2].x)), fmax(v[0].y, fmax(v[1].y, v[2].y)),
+               fmax(v[0].z, fmax(v[1].z, v[2].z)));
     } break;
     case OBJECT_DISC: {
         Vec3 c = o->shape.disc.center, nn = o->shape.disc.normal;

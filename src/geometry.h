@@ -1,5 +1,5 @@
-/* geometry.h: rays against the scene's primitives (sphere, box, plane, cylinder, cone, disc
- * under any affine transform), and which primitives contain a point.
+/* geometry.h: rays against the scene's primitives (sphere, box, plane, cylinder, cone, disc,
+ * triangle under any affine transform), and which primitives contain a point.
  *
  * Works in each primitive's object space through the inverse transforms the parser already
  * computed; knows nothing of materials, media or light. */

@@ -189,6 +189,7 @@
     ROW(SINT32LE, "sint32le")                                                                      \
     ROW(SINT8, "sint8")                                                                            \
     ROW(SKY, "sky")                                                                                \
+    ROW(SMOOTH_TRIANGLE, "smooth_triangle")                                                        \
     ROW(SPHERE, "sphere")                                                                          \
     ROW(SPHERICAL, "spherical")                                                                    \
     ROW(SPLINE, "spline")                                                                          \
@@ -212,6 +213,7 @@
     ROW(TRANSFORM, "transform")                                                                    \
     ROW(TRANSLATE, "translate")                                                                    \
     ROW(TRANSMIT, "transmit")                                                                      \
+    ROW(TRIANGLE, "triangle")                                                                      \
     ROW(TRUE, "true")                                                                              \
     ROW(TURBULENCE, "turbulence")                                                                  \
     ROW(U, "u")                                                                                    \

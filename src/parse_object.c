@@ -429,6 +429,30 @@ static void parse_disc(Parser *p, Object *o, const Token *open)
     parse_object_mods(p, o, open, "disc");
 }
 
+/* triangle -> 'triangle' '{' vector [','] vector [','] vector object_mods
+ * smooth_triangle -> 'smooth_triangle' '{' vector [','] vector [','] vector [','] vector
+ *                    [','] vector [','] vector object_mods */
+static void parse_triangle(Parser *p, Object *o, const Token *open, bool smooth)
+{
+    object_init(o, OBJECT_TRIANGLE);
+    o->shape.triangle.smooth = smooth;
+    for (int i = 0; i < 3; i++) {
+        if (i)
+            accept(p, TK_COMMA);
+        o->shape.triangle.v[i] = parse_vector(p);
+        if (smooth) { /* each corner, then its normal */
+            accept(p, TK_COMMA);
+            Vec3 n = parse_vector(p);
+            o->shape.triangle.n[i] = v3_length(n) > 0 ? v3_normalize(n) : n;
+        }
+    }
+    const Vec3 *v = o->shape.triangle.v;
+    if (!(v3_length(v3_cross(v3_sub(v[1], v[0]), v3_sub(v[2], v[0]))) > 0))
+        pwarn(p, open, "a degenerate %s (its corners are on one line): it is never hit",
+              smooth ? "smooth_triangle" : "triangle");
+    parse_object_mods(p, o, open, smooth ? "smooth_triangle" : "triangle");
+}
+
 /* union -> 'union' '{' {object} object_mods */
 static void parse_union(Parser *p, Object *o, const Token *open)
 {
@@ -457,7 +481,8 @@ static void parse_union(Parser *p, Object *o, const Token *open)
     parse_object_mods(p, o, open, "union");
 }
 
-/* object -> sphere | box | plane | cylinder | cone | disc | union
+/* object -> sphere | box | plane | cylinder | cone | disc | triangle | smooth_triangle
+ *         | union
  *         | 'object' '{' (OBJECT_ID | object) object_mods */
 /* Called with the first token current; false if it starts no object. */
 bool starts_object(const Token *t)
@@ -471,6 +496,8 @@ bool starts_object(const Token *t)
     case KW_CYLINDER:
     case KW_CONE:
     case KW_DISC:
+    case KW_TRIANGLE:
+    case KW_SMOOTH_TRIANGLE:
     case KW_UNION:
     case KW_OBJECT:
         return true;
@@ -504,6 +531,10 @@ bool parse_object(Parser *p, Object *o)
         break;
     case KW_DISC:
         parse_disc(p, o, &open);
+        break;
+    case KW_TRIANGLE:
+    case KW_SMOOTH_TRIANGLE:
+        parse_triangle(p, o, &open, k.kw == KW_SMOOTH_TRIANGLE);
         break;
     case KW_UNION:
         parse_union(p, o, &open);

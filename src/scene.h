@@ -138,6 +138,7 @@ typedef enum ObjectKind {
     OBJECT_CYLINDER,
     OBJECT_CONE,
     OBJECT_DISC,
+    OBJECT_TRIANGLE,
     OBJECT_UNION
 } ObjectKind;
 
@@ -169,6 +170,11 @@ typedef struct Object {
             Vec3 center, normal; /* normal: unit */
             double radius, hole; /* the ring hole <= |p - center| <= radius */
         } disc; /* a flat ring: no inside, as in POV-Ray */
+        struct {
+            Vec3 v[3];
+            Vec3 n[3];   /* smooth_triangle: the vertex normals (unit); else unused */
+            bool smooth;
+        } triangle; /* no inside, as in POV-Ray */
     } shape;     /* in object space */
     Xform xform; /* object space to world */
     bool has_texture;

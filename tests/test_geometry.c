@@ -7,7 +7,8 @@
  *   - surface: every hit point lies on the surface, its normal points out of the solid.
  * A cone is a frustum: V = pi h (r0^2 + r0 r1 + r1^2) / 3; seen side on, a trapezoid of area
  * (r0 + r1) h; along its axis, a disc of the larger radius. A disc with a hole is a ring of
- * area pi (R^2 - r^2) seen face on, from either side. */
+ * area pi (R^2 - r^2) seen face on, from either side; a triangle, half its edges' cross
+ * product. */
 #include "config.h"
 
 #include <math.h>
@@ -166,6 +167,35 @@ static void disc_with_a_hole(void **state)
     scene_free(s);
 }
 
+static void triangles(void **state)
+{
+    (void)state;
+    /* seen along its normal, from either side: half the cross product of two edges */
+    Scene *s = parse_ok("triangle { <0, 0, 0>, <1.5, 0.2, 0>, <0.3, 1.1, 0.4> }\n"
+                        "smooth_triangle { <0, 0, 0>, <0, 0, -1>, <1, 0, 0>, <0, 0, -1>,\n"
+                        "                  <0, 1, 0>, <0.6, 0, -0.8> }\n");
+    Prim flat = first_prim(s);
+    const Vec3 *v = flat.object->shape.triangle.v;
+    Vec3 c = v3_cross(v3_sub(v[1], v[0]), v3_sub(v[2], v[0]));
+    double area = v3_length(c) / 2, perimeter = v3_length(v3_sub(v[1], v[0])) +
+                                                v3_length(v3_sub(v[2], v[1])) +
+                                                v3_length(v3_sub(v[0], v[2]));
+    Vec3 mid = v3_scale(v3_add(v[0], v3_add(v[1], v[2])), 1.0 / 3);
+    expect_area(silhouette(&flat, mid, c, 3, false), area, perimeter, 3);
+    expect_area(silhouette(&flat, mid, v3_scale(c, -1), 3, false), area, perimeter, 3);
+    assert_false(geometry_inside(&flat, mid));
+    /* smooth: at a corner the normal is that corner's own; between them, their blend */
+    Prim smooth = {.object = &s->objects[1], .texture = NULL, .container = -1, .light = -1};
+    Hit hit;
+    Ray at_corner = {v3(0.999, 0.0005, -5), v3(0, 0, 1)};
+    assert_true(geometry_intersect(&smooth, 1, &at_corner, 0, INFINITY, &hit));
+    assert_true(v3_length(v3_sub(hit.n, v3(0, 0, -1))) < 1e-2);
+    Ray near_top = {v3(0.0005, 0.999, -5), v3(0, 0, 1)};
+    assert_true(geometry_intersect(&smooth, 1, &near_top, 0, INFINITY, &hit));
+    assert_true(v3_length(v3_sub(hit.n, v3(0.6, 0, -0.8))) < 1e-2);
+    scene_free(s);
+}
+
 static void transformed_cone(void **state)
 {
     (void)state;
@@ -184,6 +214,7 @@ int main(void)
         cmocka_unit_test(cone_volume_and_silhouettes),
         cmocka_unit_test(pointed_cone_and_open_cone),
         cmocka_unit_test(disc_with_a_hole),
+        cmocka_unit_test(triangles),
         cmocka_unit_test(transformed_cone),
     };
     return run_test_group("geometry", tests);

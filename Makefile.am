@@ -39,6 +39,9 @@ NR_CORE_SOURCES = \
 	src/dump.c \
 	src/image.c \
 	src/geometry.c \
+	src/shape_basic.c \
+	src/csg.c \
+	src/bvh.c \
 	src/medium.c \
 	src/light.c \
 	src/world.c \
@@ -59,6 +62,9 @@ NR_CORE_HDRS = \
 	src/vecmath.h \
 	src/image.h \
 	src/geometry.h \
+	src/shape.h \
+	src/csg.h \
+	src/bvh.h \
 	src/medium.h \
 	src/light.h \
 	src/world.h \
@@ -94,6 +100,7 @@ check_PROGRAMS = \
 	tests/test_image \
 	tests/test_sampling \
 	tests/test_geometry \
+	tests/test_csg \
 	tests/hard/test_hard
 LDADD = src/libnullray.a $(CMOCKA_LIBS) $(OPENEXRCORE_LIBS) $(PNG_LIBS) $(PTHREAD_LIBS)
 
@@ -105,7 +112,8 @@ tests_test_fuzz_SOURCES = tests/test_fuzz.c
 tests_test_render_SOURCES = tests/test_render.c tests/frame.h tests/stats.h tests/support.h
 tests_test_image_SOURCES = tests/test_image.c tests/stats.h tests/support.h
 tests_test_sampling_SOURCES = tests/test_sampling.c tests/stats.h
-tests_test_geometry_SOURCES = tests/test_geometry.c tests/stats.h tests/support.h
+tests_test_geometry_SOURCES = tests/test_geometry.c tests/solid.h tests/stats.h tests/support.h
+tests_test_csg_SOURCES = tests/test_csg.c tests/solid.h tests/frame.h tests/stats.h tests/support.h
 tests_hard_test_hard_SOURCES = tests/hard/test_hard.c tests/frame.h tests/stats.h tests/support.h
 
 # The same error and fuzz tests, compiled together with the core sources under ASan+UBSan.

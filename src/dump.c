@@ -166,12 +166,10 @@ static void media(FILE *out, int depth, const char *label, int index, const Medi
 
 static void object(FILE *out, int depth, const char *prefix, int index, const Object *o)
 {
-    static const char *const kinds[] = {"sphere", "box",  "plane",    "cylinder",
-                                        "cone",   "disc", "triangle", "union"};
     char path[256];
     snprintf(path, sizeof path, "%s%s%d", prefix, *prefix ? "." : "", index);
     indent(out, depth);
-    fprintf(out, "object %s %s\n", path, kinds[o->kind]);
+    fprintf(out, "object %s %s\n", path, object_kind_name(o->kind));
     indent(out, depth + 1);
     switch (o->kind) {
     case OBJECT_SPHERE:
@@ -234,13 +232,17 @@ static void object(FILE *out, int depth, const char *prefix, int index, const Ob
         num(out, o->shape.disc.hole);
         break;
     case OBJECT_UNION:
+    case OBJECT_MERGE:
+    case OBJECT_INTERSECTION:
+    case OBJECT_DIFFERENCE:
         fprintf(out, "members %d", o->n_children);
         break;
     }
     fputc('\n', out);
     xform(out, depth + 1, "transform", &o->xform);
     indent(out, depth + 1);
-    fprintf(out, "hollow %s no_shadow %s\n", yes(o->hollow), yes(o->no_shadow));
+    fprintf(out, "hollow %s no_shadow %s%s\n", yes(o->hollow), yes(o->no_shadow),
+            o->inverse ? " inverse" : "");
     if (o->has_texture) {
         const Texture *t = &o->texture;
         indent(out, depth + 1);
@@ -274,6 +276,10 @@ static void object(FILE *out, int depth, const char *prefix, int index, const Ob
     }
     for (int i = 0; i < o->n_children; i++)
         object(out, depth + 1, path, i + 1, &o->children[i]);
+    char clip[sizeof path + 16];
+    snprintf(clip, sizeof clip, "%s.clipped_by", path);
+    for (int i = 0; i < o->n_clip; i++)
+        object(out, depth + 1, clip, i + 1, &o->clip[i]);
 }
 
 static void light(FILE *out, int index, const Light *l)

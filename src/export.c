@@ -279,12 +279,16 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
         fprintf(out, ", %.17g, %.17g\n", o->shape.disc.radius, o->shape.disc.hole);
         break;
     case OBJECT_UNION:
-        fprintf(out, "%sunion {\n", pad);
+    case OBJECT_MERGE:
+    case OBJECT_INTERSECTION:
+    case OBJECT_DIFFERENCE:
+        /* members carry their whole transforms and textures */
+        fprintf(out, "%s%s {\n", pad, object_kind_name(o->kind));
         for (int i = 0; i < o->n_children; i++)
             dropped += object(out, &o->children[i], opt, depth + 1, warn);
         break;
     }
-    if (o->kind != OBJECT_UNION) {
+    if (!object_is_csg(o->kind)) {
         fprintf(out, "%s  ", pad);
         matrix(out, &o->xform.fwd);
         fputc('\n', out);
@@ -322,6 +326,14 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
         fprintf(out, "%s  hollow %s\n", pad, o->hollow ? "on" : "off");
     if (o->no_shadow)
         fprintf(out, "%s  no_shadow\n", pad);
+    if (o->inverse)
+        fprintf(out, "%s  inverse\n", pad);
+    if (o->n_clip > 0) { /* after the matrix: the clip objects have their own, whole */
+        fprintf(out, "%s  clipped_by {\n", pad);
+        for (int i = 0; i < o->n_clip; i++)
+            dropped += object(out, &o->clip[i], opt, depth + 2, warn);
+        fprintf(out, "%s  }\n", pad);
+    }
     fprintf(out, "%s}\n", pad);
     return dropped;
 }

@@ -1,372 +1,235 @@
-/* geometry.c: ray intersection and containment for the primitive shapes (see geometry.h). Rays are taken into object space with the inverse transform; t stays a world
- * distance because the object-space direction is not renormalised. Never shades, never
- * allocates. */
+/* geometry.c: the nearest hit among the scene's primitives (see geometry.h): the BVH walk, the
+ * transform into each shape's space, the CSG conditions on a member's successive hits, the
+ * normal back in world space. Never shades; allocates only when building. */
 #include "config.h"
 
 #include "geometry.h"
 
-#include <float.h>
 #include <math.h>
+#include <stdlib.h>
+#include <string.h>
 
-/* Roots of a t^2 + 2 b t + c = 0 in ascending order; false if none. */
-static bool solve_quadratic(double a, double b, double c, double *t0, double *t1)
+#include "shape.h"
+
+/* A member's hits along one ray that fail its CSG conditions before one passes: a quartic has
+ * four, a box two; more than this many is a degenerate case, reported as a miss. */
+enum { MAX_MEMBER_HITS = 64 };
+
+const ShapeOps *shape_ops(ObjectKind kind)
 {
-    double disc = b * b - a * c;
-    if (disc < 0 || a == 0)
-        return false;
-    double s = sqrt(disc);
-    /* the stable form: no cancellation between -b and s */
-    double q = b > 0 ? -(b + s) : -(b - s);
-    double r0 = q / a, r1 = q != 0 ? c / q : r0;
-    *t0 = fmin(r0, r1);
-    *t1 = fmax(r0, r1);
-    return true;
-}
-
-/* A cone's frame: its unit axis, length, and radius r0 + k h at height h along the axis. */
-typedef struct ConeFrame {
-    Vec3 a;
-    double len, r0, k;
-} ConeFrame;
-
-static ConeFrame cone_frame(const Object *o)
-{
-    Vec3 axis = v3_sub(o->shape.cone.cap, o->shape.cone.base);
-    double len = v3_length(axis);
-    return (ConeFrame){v3_scale(axis, 1.0 / len), len, o->shape.cone.base_radius,
-                       (o->shape.cone.cap_radius - o->shape.cone.base_radius) / len};
-}
-
-/* The side where |q - (q.a) a| = r0 + k (q.a), 0 <= q.a <= len, and the end discs unless
- * open: the smallest t in (t_min, best). The normal is the side's gradient. */
-static bool cone_hit(const Object *o, Vec3 ro, Vec3 rd, double t_min, double *best, Vec3 *n)
-{
-    ConeFrame f = cone_frame(o);
-    Vec3 oc = v3_sub(ro, o->shape.cone.base);
-    double h0 = v3_dot(oc, f.a), hd = v3_dot(rd, f.a);
-    Vec3 op = v3_sub(oc, v3_scale(f.a, h0)), dp = v3_sub(rd, v3_scale(f.a, hd));
-    double r_at0 = f.r0 + f.k * h0; /* the side's radius at the ray origin's height */
-    double t0, t1;
-    bool found = false;
-    if (solve_quadratic(v3_dot(dp, dp) - f.k * f.k * hd * hd, v3_dot(op, dp) - r_at0 * f.k * hd,
-                        v3_dot(op, op) - r_at0 * r_at0, &t0, &t1)) {
-        double ts[2] = {t0, t1};
-        for (int i = 0; i < 2; i++) {
-            double h = h0 + ts[i] * hd;
-            /* the other nappe of the double cone lies where r0 + k h < 0: not this cone */
-            if (ts[i] > t_min && ts[i] < *best && h >= 0 && h <= f.len && f.r0 + f.k * h >= 0) {
-                *best = ts[i];
-                Vec3 q = v3_add(op, v3_scale(dp, ts[i]));
-                double ql = v3_length(q);
-                *n = ql > 0 ? v3_sub(v3_scale(q, 1.0 / ql), v3_scale(f.a, f.k)) : f.a;
-                found = true;
-                break;
-            }
-        }
-    }
-    if (!o->shape.cone.open && hd != 0) {
-        for (int cap = 0; cap < 2; cap++) {
-            double r = cap ? o->shape.cone.cap_radius : f.r0;
-            double t = ((cap ? f.len : 0) - h0) / hd;
-            if (r <= 0 || !(t > t_min && t < *best))
-                continue;
-            Vec3 q = v3_add(op, v3_scale(dp, t));
-            if (v3_dot(q, q) <= r * r) {
-                *best = t;
-                *n = cap ? f.a : v3_scale(f.a, -1);
-                found = true;
-            }
-        }
-    }
-    return found;
-}
-
-/* Object-space hit: the smallest t in (t_min, t_max) and the object-space normal. */
-static bool local_hit(const Object *o, Vec3 ro, Vec3 rd, double t_min, double t_max, double *t_out,
-                      Vec3 *n_out)
-{
-    double best = t_max;
-    Vec3 n = {0, 0, 0};
-    switch (o->kind) {
-    case OBJECT_SPHERE: {
-        Vec3 oc = v3_sub(ro, o->shape.sphere.center);
-        double r = o->shape.sphere.radius, t0, t1;
-        if (!solve_quadratic(v3_dot(rd, rd), v3_dot(oc, rd), v3_dot(oc, oc) - r * r, &t0, &t1))
-            return false;
-        double t = t0 > t_min ? t0 : t1;
-        if (!(t > t_min && t < best))
-            return false;
-        best = t;
-        n = v3_sub(v3_add(ro, v3_scale(rd, t)), o->shape.sphere.center);
-    } break;
-    case OBJECT_BOX: {
-        const double lo[3] = {o->shape.box.lo.x, o->shape.box.lo.y, o->shape.box.lo.z};
-        const double hi[3] = {o->shape.box.hi.x, o->shape.box.hi.y, o->shape.box.hi.z};
-        const double org[3] = {ro.x, ro.y, ro.z}, dir[3] = {rd.x, rd.y, rd.z};
-        double t_near = -INFINITY, t_far = INFINITY;
-        int axis_near = 0, axis_far = 0;
-        for (int i = 0; i < 3; i++) {
-            if (dir[i] == 0) {
-                if (org[i] < lo[i] || org[i] > hi[i])
-                    return false;
-                continue;
-            }
-            double ta = (lo[i] - org[i]) / dir[i], tb = (hi[i] - org[i]) / dir[i];
-            if (ta > tb) {
-                double tmp = ta;
-                ta = tb;
-                tb = tmp;
-            }
-            if (ta > t_near)
-                t_near = ta, axis_near = i;
-            if (tb < t_far)
-                t_far = tb, axis_far = i;
-        }
-        if (t_near > t_far)
-            return false;
-        int axis;
-        double t;
-        if (t_near > t_min)
-            t = t_near, axis = axis_near;
-        else
-            t = t_far, axis = axis_far;
-        if (!(t > t_min && t < best))
-            return false;
-        best = t;
-        double c[3] = {0, 0, 0};
-        double pa = (axis == 0 ? ro.x : axis == 1 ? ro.y : ro.z) + t * dir[axis];
-        c[axis] = fabs(pa - hi[axis]) < fabs(pa - lo[axis]) ? 1 : -1;
-        n = v3(c[0], c[1], c[2]);
-    } break;
-    case OBJECT_PLANE: {
-        Vec3 pn = o->shape.plane.normal;
-        double denom = v3_dot(pn, rd);
-        if (denom == 0)
-            return false;
-        double t = (o->shape.plane.offset - v3_dot(pn, ro)) / denom;
-        if (!(t > t_min && t < best))
-            return false;
-        best = t;
-        n = pn;
-    } break;
-    case OBJECT_CYLINDER: {
-        Vec3 base = o->shape.cylinder.base, axis = v3_sub(o->shape.cylinder.cap, base);
-        double len = v3_length(axis), r = o->shape.cylinder.radius;
-        Vec3 a = v3_scale(axis, 1.0 / len);
-        Vec3 oc = v3_sub(ro, base);
-        /* side: components perpendicular to the axis */
-        Vec3 dp = v3_sub(rd, v3_scale(a, v3_dot(rd, a)));
-        Vec3 op = v3_sub(oc, v3_scale(a, v3_dot(oc, a)));
-        double t0, t1;
-        bool found = false;
-        if (solve_quadratic(v3_dot(dp, dp), v3_dot(op, dp), v3_dot(op, op) - r * r, &t0, &t1)) {
-            double ts[2] = {t0, t1};
-            for (int i = 0; i < 2; i++) {
-                double h = v3_dot(oc, a) + ts[i] * v3_dot(rd, a);
-                if (ts[i] > t_min && ts[i] < best && h >= 0 && h <= len) {
-                    best = ts[i];
-                    n = v3_add(op, v3_scale(dp, ts[i]));
-                    found = true;
-                    break;
-                }
-            }
-        }
-        if (!o->shape.cylinder.open) {
-            double da = v3_dot(rd, a);
-            if (da != 0) {
-                for (int cap = 0; cap < 2; cap++) {
-                    double t = ((cap ? len : 0) - v3_dot(oc, a)) / da;
-                    if (!(t > t_min && t < best))
-                        continue;
-                    Vec3 q = v3_add(oc, v3_scale(rd, t));
-                    Vec3 qp = v3_sub(q, v3_scale(a, v3_dot(q, a)));
-                    if (v3_dot(qp, qp) <= r * r) {
-                        best = t;
-                        n = cap ? a : v3_scale(a, -1);
-                        found = true;
-                    }
-                }
-            }
-        }
-        if (!found)
-            return false;
-    } break;
-    case OBJECT_CONE:
-        if (!cone_hit(o, ro, rd, t_min, &best, &n))
-            return false;
-        break;
-    case OBJECT_TRIANGLE: { /* Moller-Trumbore, barycentric u, v */
-        const Vec3 *v = o->shape.triangle.v;
-        Vec3 e1 = v3_sub(v[1], v[0]), e2 = v3_sub(v[2], v[0]);
-        Vec3 pv = v3_cross(rd, e2);
-        double det = v3_dot(e1, pv);
-        if (det == 0 || !isfinite(det))
-            return false;
-        Vec3 tv = v3_sub(ro, v[0]);
-        double u = v3_dot(tv, pv) / det;
-        if (u < 0 || u > 1)
-            return false;
-        Vec3 qv = v3_cross(tv, e1);
-        double w = v3_dot(rd, qv) / det;
-        if (w < 0 || u + w > 1)
-            return false;
-        double t = v3_dot(e2, qv) / det;
-        if (!(t > t_min && t < best))
-            return false;
-        best = t;
-        n = v3_cross(e1, e2);
-        if (o->shape.triangle.smooth) { /* the vertex normals interpolated, on the ray's side */
-            const Vec3 *vn = o->shape.triangle.n;
-            Vec3 s = v3_add(v3_scale(vn[0], 1 - u - w),
-                            v3_add(v3_scale(vn[1], u), v3_scale(vn[2], w)));
-            if (v3_dot(s, s) > 0)
-                n = v3_dot(s, n) < 0 ? v3_scale(s, -1) : s;
-        }
-        if (v3_dot(n, rd) > 0) /* no inside: the side the ray comes from */
-            n = v3_scale(n, -1);
-    } break;
-    case OBJECT_DISC: {
-        Vec3 dn = o->shape.disc.normal;
-        double denom = v3_dot(dn, rd);
-        if (denom == 0)
-            return false;
-        double t = v3_dot(dn, v3_sub(o->shape.disc.center, ro)) / denom;
-        if (!(t > t_min && t < best))
-            return false;
-        Vec3 q = v3_sub(v3_add(ro, v3_scale(rd, t)), o->shape.disc.center);
-        double r2 = v3_dot(q, q);
-        if (r2 > o->shape.disc.radius * o->shape.disc.radius ||
-            r2 < o->shape.disc.hole * o->shape.disc.hole)
-            return false;
-        best = t;
-        n = denom < 0 ? dn : v3_scale(dn, -1); /* no inside: the side the ray comes from */
-    } break;
-    case OBJECT_UNION:
-        return false;
-    }
-    *t_out = best;
-    *n_out = n;
-    return true;
-}
-
-bool geometry_intersect(const Prim *prims, int n_prims, const Ray *ray, double t_min, double t_max,
-                        Hit *hit)
-{
-    bool found = false;
-    double best = t_max;
-    for (int i = 0; i < n_prims; i++) {
-        const Object *o = prims[i].object;
-        Vec3 ro = affine_point(&o->xform.inv, ray->o);
-        Vec3 rd = affine_vector(&o->xform.inv, ray->d);
-        double t;
-        Vec3 n;
-        if (local_hit(o, ro, rd, t_min, best, &t, &n)) {
-            best = t;
-            found = true;
-            hit->t = t;
-            hit->prim = i;
-            /* normals transform with the inverse transpose */
-            const Affine *m = &o->xform.inv;
-            Vec3 nw = v3(m->m[0][0] * n.x + m->m[1][0] * n.y + m->m[2][0] * n.z,
-                         m->m[0][1] * n.x + m->m[1][1] * n.y + m->m[2][1] * n.z,
-                         m->m[0][2] * n.x + m->m[1][2] * n.y + m->m[2][2] * n.z);
-            hit->n = v3_normalize(nw);
-        }
-    }
-    if (found)
-        hit->p = v3_add(ray->o, v3_scale(ray->d, hit->t));
-    return found;
-}
-
-bool geometry_inside(const Prim *prim, Vec3 pw)
-{
-    const Object *o = prim->object;
-    Vec3 p = affine_point(&o->xform.inv, pw);
-    switch (o->kind) {
-    case OBJECT_SPHERE: {
-        Vec3 d = v3_sub(p, o->shape.sphere.center);
-        return v3_dot(d, d) < o->shape.sphere.radius * o->shape.sphere.radius;
-    }
+    switch (kind) {
+    case OBJECT_SPHERE:
     case OBJECT_BOX:
-        return p.x > o->shape.box.lo.x && p.x < o->shape.box.hi.x && p.y > o->shape.box.lo.y &&
-               p.y < o->shape.box.hi.y && p.z > o->shape.box.lo.z && p.z < o->shape.box.hi.z;
     case OBJECT_PLANE:
-        return v3_dot(o->shape.plane.normal, p) < o->shape.plane.offset;
-    case OBJECT_CYLINDER: {
-        Vec3 axis = v3_sub(o->shape.cylinder.cap, o->shape.cylinder.base);
-        double len = v3_length(axis);
-        Vec3 a = v3_scale(axis, 1.0 / len), q = v3_sub(p, o->shape.cylinder.base);
-        double h = v3_dot(q, a);
-        Vec3 qp = v3_sub(q, v3_scale(a, h));
-        return h > 0 && h < len &&
-               v3_dot(qp, qp) < o->shape.cylinder.radius * o->shape.cylinder.radius;
-    }
-    case OBJECT_DISC: /* flat: nothing is inside them */
+    case OBJECT_CYLINDER:
+    case OBJECT_CONE:
+    case OBJECT_DISC:
     case OBJECT_TRIANGLE:
-        return false;
-    case OBJECT_CONE: {
-        ConeFrame f = cone_frame(o);
-        Vec3 q = v3_sub(p, o->shape.cone.base);
-        double h = v3_dot(q, f.a), r = f.r0 + f.k * h;
-        Vec3 qp = v3_sub(q, v3_scale(f.a, h));
-        return h > 0 && h < f.len && r > 0 && v3_dot(qp, qp) < r * r;
+        return &shape_basic_ops;
+    default:
+        return NULL;
     }
-    case OBJECT_UNION:
-        return false;
-    }
-    return false;
 }
 
-bool geometry_bounds(const Prim *prim, Vec3 *lo, Vec3 *hi)
+bool geometry_world_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 {
-    const Object *o = prim->object;
+    const ShapeOps *ops = shape_ops(o->kind);
     Vec3 a, b;
-    switch (o->kind) {
-    case OBJECT_SPHERE: {
-        double r = o->shape.sphere.radius;
-        a = v3_sub(o->shape.sphere.center, v3(r, r, r));
-        b = v3_add(o->shape.sphere.center, v3(r, r, r));
-    } break;
-    case OBJECT_BOX:
-        a = o->shape.box.lo;
-        b = o->shape.box.hi;
-        break;
-    case OBJECT_CYLINDER: {
-        Vec3 p = o->shape.cylinder.base, q = o->shape.cylinder.cap;
-        double r = o->shape.cylinder.radius;
-        a = v3(fmin(p.x, q.x) - r, fmin(p.y, q.y) - r, fmin(p.z, q.z) - r);
-        b = v3(fmax(p.x, q.x) + r, fmax(p.y, q.y) + r, fmax(p.z, q.z) + r);
-    } break;
-    case OBJECT_TRIANGLE: {
-        const Vec3 *v = o->shape.triangle.v;
-        a = v3(fmin(v[0].x, fmin(v[1].x, v[2].x)), fmin(v[0].y, fmin(v[1].y, v[2].y)),
-               fmin(v[0].z, fmin(v[1].z, v[2].z)));
-        b = v3(fmax(v[0].x, fmax(v[1].x, v[2].x)), fmax(v[0].y, fmax(v[1].y, v[2].y)),
-               fmax(v[0].z, fmax(v[1].z, v[2].z)));
-    } break;
-    case OBJECT_DISC: {
-        Vec3 c = o->shape.disc.center, nn = o->shape.disc.normal;
-        double r = o->shape.disc.radius; /* per axis: r sqrt(1 - n_i^2) */
-        Vec3 e = v3(r * sqrt(fmax(0, 1 - nn.x * nn.x)), r * sqrt(fmax(0, 1 - nn.y * nn.y)),
-                    r * sqrt(fmax(0, 1 - nn.z * nn.z)));
-        a = v3_sub(c, e);
-        b = v3_add(c, e);
-    } break;
-    case OBJECT_CONE: {
-        Vec3 p = o->shape.cone.base, q = o->shape.cone.cap;
-        double r = fmax(o->shape.cone.base_radius, o->shape.cone.cap_radius);
-        a = v3(fmin(p.x, q.x) - r, fmin(p.y, q.y) - r, fmin(p.z, q.z) - r);
-        b = v3(fmax(p.x, q.x) + r, fmax(p.y, q.y) + r, fmax(p.z, q.z) + r);
-    } break;
-    default: return false;
-    }
+    if (!ops || !ops->bounds(o, &a, &b))
+        return false;
     /* the object-space box through the transform: the bounding box of its corners */
     *lo = v3(INFINITY, INFINITY, INFINITY);
     *hi = v3(-INFINITY, -INFINITY, -INFINITY);
     for (int c = 0; c < 8; c++) {
-        Vec3 p = affine_point(&o->xform.fwd, v3(c & 1 ? b.x : a.x, c & 2 ? b.y : a.y, c & 4 ? b.z : a.z));
+        Vec3 p = affine_point(&o->xform.fwd,
+                              v3(c & 1 ? b.x : a.x, c & 2 ? b.y : a.y, c & 4 ? b.z : a.z));
         *lo = v3(fmin(lo->x, p.x), fmin(lo->y, p.y), fmin(lo->z, p.z));
         *hi = v3(fmax(hi->x, p.x), fmax(hi->y, p.y), fmax(hi->z, p.z));
     }
     return true;
+}
+
+static bool reserve(void **p, int *cap, int need, size_t elem)
+{
+    if (need <= *cap)
+        return true;
+    int ncap = *cap ? *cap : 16;
+    while (ncap < need)
+        ncap *= 2;
+    void *q = realloc(*p, (size_t)ncap * elem);
+    if (!q)
+        return false;
+    *p = q;
+    *cap = ncap;
+    return true;
+}
+
+int prim_list_keep_conditions(PrimList *l, const CsgVisit *v)
+{
+    if (!reserve((void **)&l->conditions, &l->cap_conditions, l->n_conditions + v->n_conditions,
+                 sizeof(Condition))) {
+        l->failed = true;
+        return -1;
+    }
+    int first = l->n_conditions;
+    memcpy(l->conditions + first, v->conditions, (size_t)v->n_conditions * sizeof(Condition));
+    l->n_conditions += v->n_conditions;
+    return first;
+}
+
+int prim_list_add(PrimList *l, const CsgVisit *v)
+{
+    int cap = l->cap; /* offset grows in step with prims, from the same capacity */
+    if (!reserve((void **)&l->prims, &l->cap, l->n + 1, sizeof(Prim)) ||
+        !reserve((void **)&l->offset, &cap, l->n + 1, sizeof(int))) {
+        l->failed = true;
+        return -1;
+    }
+    int first = prim_list_keep_conditions(l, v);
+    if (first < 0)
+        return -1;
+    Prim *p = &l->prims[l->n];
+    memset(p, 0, sizeof *p);
+    p->object = v->object;
+    p->container = p->light = -1;
+    p->flip = v->flip;
+    p->n_conditions = v->n_conditions;
+    p->bounded = v->bounded;
+    p->lo = v->lo;
+    p->hi = v->hi;
+    l->offset[l->n] = first;
+    return l->n++;
+}
+
+bool prim_list_finish(PrimList *l)
+{
+    for (int i = 0; i < l->n; i++)
+        l->prims[i].conditions = l->conditions + l->offset[i];
+    return !l->failed;
+}
+
+void prim_list_free(PrimList *l)
+{
+    free(l->prims);
+    free(l->conditions);
+    free(l->offset);
+    memset(l, 0, sizeof *l);
+}
+
+static void add_leaf(void *ctx, const CsgVisit *v)
+{
+    if (!object_is_csg(v->object->kind))
+        prim_list_add(ctx, v);
+}
+
+bool prim_list_of_objects(PrimList *l, const Object *objects, int n)
+{
+    memset(l, 0, sizeof *l);
+    for (int i = 0; i < n; i++)
+        if (!csg_walk(&objects[i], add_leaf, l))
+            l->failed = true;
+    return prim_list_finish(l);
+}
+
+bool geometry_build(Geometry *g, const Prim *prims, int n_prims)
+{
+    memset(g, 0, sizeof *g);
+    g->prims = prims;
+    g->n_prims = n_prims;
+    int n_bounded = 0;
+    for (int i = 0; i < n_prims; i++)
+        n_bounded += prims[i].bounded;
+    Vec3 *lo = malloc((size_t)(n_bounded + 1) * sizeof *lo);
+    Vec3 *hi = malloc((size_t)(n_bounded + 1) * sizeof *hi);
+    int *ids = malloc((size_t)(n_bounded + 1) * sizeof *ids);
+    g->unbounded = malloc((size_t)(n_prims - n_bounded + 1) * sizeof *g->unbounded);
+    bool ok = lo && hi && ids && g->unbounded;
+    if (ok) {
+        int k = 0;
+        for (int i = 0; i < n_prims; i++) {
+            if (prims[i].bounded) {
+                lo[k] = prims[i].lo, hi[k] = prims[i].hi, ids[k++] = i;
+            } else {
+                g->unbounded[g->n_unbounded++] = i;
+            }
+        }
+        ok = bvh_build(&g->bvh, lo, hi, ids, n_bounded);
+    }
+    free(lo);
+    free(hi);
+    free(ids);
+    if (!ok)
+        geometry_free(g);
+    return ok;
+}
+
+void geometry_free(Geometry *g)
+{
+    bvh_free(&g->bvh);
+    free(g->unbounded);
+    g->unbounded = NULL;
+    g->n_unbounded = 0;
+}
+
+typedef struct Nearest {
+    const Geometry *g;
+    const Ray *ray;
+    double t_min;
+    bool found;
+    Hit *hit;
+} Nearest;
+
+/* The prim's first hit in (t_min, t_max) that its CSG conditions keep. */
+static bool prim_hit(const Prim *pr, const Ray *ray, double t_min, double t_max, double *t, Vec3 *n)
+{
+    const Object *o = pr->object;
+    const ShapeOps *ops = shape_ops(o->kind);
+    if (!ops)
+        return false;
+    Vec3 ro = affine_point(&o->xform.inv, ray->o);
+    Vec3 rd = affine_vector(&o->xform.inv, ray->d);
+    double from = t_min;
+    for (int k = 0; k < MAX_MEMBER_HITS; k++) {
+        if (!ops->hit(o, ro, rd, from, t_max, t, n))
+            return false;
+        if (!(*t > from)) /* never the same hit twice: the walk must move on */
+            return false;
+        if (pr->n_conditions == 0 ||
+            conditions_hold(pr->conditions, pr->n_conditions, v3_add(ray->o, v3_scale(ray->d, *t))))
+            return true;
+        from = *t;
+    }
+    return false;
+}
+
+static double try_prim(void *ctx, int i, double t_max)
+{
+    Nearest *s = ctx;
+    const Prim *pr = &s->g->prims[i];
+    double t;
+    Vec3 n;
+    if (!prim_hit(pr, s->ray, s->t_min, t_max, &t, &n))
+        return t_max;
+    s->found = true;
+    s->hit->t = t;
+    s->hit->prim = i;
+    /* normals transform with the inverse transpose */
+    const Affine *m = &pr->object->xform.inv;
+    Vec3 nw = v3(m->m[0][0] * n.x + m->m[1][0] * n.y + m->m[2][0] * n.z,
+                 m->m[0][1] * n.x + m->m[1][1] * n.y + m->m[2][1] * n.z,
+                 m->m[0][2] * n.x + m->m[1][2] * n.y + m->m[2][2] * n.z);
+    nw = v3_normalize(nw);
+    s->hit->n = pr->flip ? v3_scale(nw, -1) : nw;
+    return t;
+}
+
+bool geometry_intersect(const Geometry *g, const Ray *ray, double t_min, double t_max, Hit *hit)
+{
+    Nearest s = {g, ray, t_min, false, hit};
+    for (int i = 0; i < g->n_unbounded; i++)
+        t_max = try_prim(&s, g->unbounded[i], t_max);
+    bvh_trace(&g->bvh, ray->o, ray->d, t_min, t_max, try_prim, &s);
+    if (s.found)
+        hit->p = v3_add(ray->o, v3_scale(ray->d, hit->t));
+    return s.found;
 }

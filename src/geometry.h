@@ -1,41 +1,77 @@
-/* geometry.h: rays against the scene's primitives (sphere, box, plane, cylinder, cone, disc,
- * triangle under any affine transform), and which primitives contain a point.
+/* geometry.h: rays against the scene's surfaces. The leaves of every object tree (csg.h walks
+ * them) become primitives with the CSG conditions their hits must pass; a BVH (bvh.h) over
+ * their boxes finds the nearest hit. Each shape works in its own space through the inverse
+ * transform the parser already computed (shape.h).
  *
- * Works in each primitive's object space through the inverse transforms the parser already
- * computed; knows nothing of materials, media or light. */
+ * Knows nothing of materials, media or light. */
 #ifndef NR_GEOMETRY_H
 #define NR_GEOMETRY_H
 
 #include <stdbool.h>
 
+#include "bvh.h"
+#include "csg.h"
 #include "scene.h"
 
 typedef struct Ray {
     Vec3 o, d; /* d is unit length, so t is a world distance */
 } Ray;
 
-/* One primitive of the flattened scene: the shape and what the renderer needs to shade it. */
+/* One leaf of the flattened scene: the shape and what the renderer needs to shade it. */
 typedef struct Prim {
     const Object *object; /* the shape (object space) and its transforms */
     const Texture *texture;
-    int container; /* index of the container whose medium this shape bounds, or -1 */
-    bool emissive; /* finish emission: an area light */
-    int light;     /* its index among the lights when it is sampled as one, else -1 */
+    int container;               /* index of the container whose medium this shape bounds, or -1 */
+    bool emissive;               /* finish emission: an area light */
+    int light;                   /* its index among the lights when it is sampled as one, else -1 */
+    bool flip;                   /* inverted (or subtracted): its normals point the other way */
+    const Condition *conditions; /* CSG: what a hit must pass to be on the whole's surface */
+    int n_conditions;
+    bool bounded; /* lo, hi: a world box holding every hit that counts */
+    Vec3 lo, hi;
 } Prim;
 
 typedef struct Hit {
     double t;
-    Vec3 p, n; /* world position; unit geometric normal, pointing out of the shape */
+    Vec3 p, n; /* world position; unit geometric normal, pointing out of the whole object */
     int prim;
 } Hit;
 
+/* The primitives with their BVH; unbounded ones (planes) are tried on every ray. */
+typedef struct Geometry {
+    const Prim *prims;
+    int n_prims;
+    Bvh bvh;
+    int *unbounded;
+    int n_unbounded;
+} Geometry;
+
+/* Leaves gathered from csg_walk visits, each with a copy of its conditions. */
+typedef struct PrimList {
+    Prim *prims;
+    int n, cap;
+    Condition *conditions;
+    int n_conditions, cap_conditions;
+    int *offset; /* each prim's first condition, until prim_list_finish points them there */
+    bool failed; /* out of memory */
+} PrimList;
+
+/* Appends the visited leaf (texture NULL, no container, no light); returns its index. */
+int prim_list_add(PrimList *l, const CsgVisit *v);
+/* Copies the visit's conditions; returns their offset in l->conditions (-1: out of memory). */
+int prim_list_keep_conditions(PrimList *l, const CsgVisit *v);
+/* Once every leaf is in: points each prim at its conditions. False when out of memory. */
+bool prim_list_finish(PrimList *l);
+void prim_list_free(PrimList *l);
+/* The leaves of n object trees, finished (for one-off questions: trace(), inside(), tests). */
+bool prim_list_of_objects(PrimList *l, const Object *objects, int n);
+/* Builds the BVH over prims (which must outlive g). False when out of memory. */
+bool geometry_build(Geometry *g, const Prim *prims, int n_prims);
+void geometry_free(Geometry *g);
+
 /* Nearest hit with t in (t_min, t_max); false if none. */
-bool geometry_intersect(const Prim *prims, int n_prims, const Ray *ray, double t_min, double t_max,
-                        Hit *hit);
-/* A world box holding the primitive; false for a plane, which has none. */
-bool geometry_bounds(const Prim *prim, Vec3 *lo, Vec3 *hi);
-/* Whether world point p lies inside the primitive (a plane's inside is the side its normal
- * points away from, as in POV-Ray). */
-bool geometry_inside(const Prim *prim, Vec3 p);
+bool geometry_intersect(const Geometry *g, const Ray *ray, double t_min, double t_max, Hit *hit);
+/* A world box holding a primitive (not CSG) object; false for a plane, which has none. */
+bool geometry_world_bounds(const Object *o, Vec3 *lo, Vec3 *hi);
 
 #endif

@@ -34,6 +34,7 @@
     ROW(BITWISE_OR, "bitwise_or")                                                                  \
     ROW(BITWISE_XOR, "bitwise_xor")                                                                \
     ROW(BLUE, "blue")                                                                              \
+    ROW(BOUNDED_BY, "bounded_by")                                                                  \
     ROW(BOX, "box")                                                                                \
     ROW(BOXED, "boxed")                                                                            \
     ROW(BOZO, "bozo")                                                                              \
@@ -44,6 +45,7 @@
     ROW(CEIL, "ceil")                                                                              \
     ROW(CHECKER, "checker")                                                                        \
     ROW(CHR, "chr")                                                                                \
+    ROW(CLIPPED_BY, "clipped_by")                                                                  \
     ROW(CLOCK, "clock")                                                                            \
     ROW(CLOCK_ON, "clock_on")                                                                      \
     ROW(COLOR, "color")                                                                            \
@@ -69,6 +71,7 @@
     ROW(DENSITY_MAP, "density_map")                                                                \
     ROW(DEPRECATED, "deprecated")                                                                  \
     ROW(DF3, "df3")                                                                                \
+    ROW(DIFFERENCE, "difference")                                                                  \
     ROW(DIFFUSE, "diffuse")                                                                        \
     ROW(DIMENSION_SIZE, "dimension_size")                                                          \
     ROW(DIMENSIONS, "dimensions")                                                                  \
@@ -114,6 +117,7 @@
     ROW(INTERIOR, "interior")                                                                      \
     ROW(INTERNAL, "internal")                                                                      \
     ROW(INTERPOLATE, "interpolate")                                                                \
+    ROW(INTERSECTION, "intersection")                                                              \
     ROW(INTERVALS, "intervals")                                                                    \
     ROW(INVERSE, "inverse")                                                                        \
     ROW(IOR, "ior")                                                                                \
@@ -136,6 +140,7 @@
     ROW(MEDIA, "media")                                                                            \
     ROW(MEDIA_ATTENUATION, "media_attenuation")                                                    \
     ROW(MEDIA_INTERACTION, "media_interaction")                                                    \
+    ROW(MERGE, "merge")                                                                            \
     ROW(METHOD, "method")                                                                          \
     ROW(MIN, "min")                                                                                \
     ROW(MIN_EXTENT, "min_extent")                                                                  \

@@ -699,7 +699,7 @@ static void warn_hidden_media(Parser *p, const Object *o, const Token *at)
         pwarn(p, at,
               "this %s has media but is not hollow: POV-Ray never shows media inside a "
               "non-hollow object (add 'hollow')",
-              o->kind == OBJECT_UNION ? "union" : "object");
+              object_is_csg(o->kind) ? object_kind_name(o->kind) : "object");
     for (int i = 0; i < o->n_children; i++)
         warn_hidden_media(p, &o->children[i], at);
 }

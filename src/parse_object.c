@@ -1,4 +1,4 @@
-/* parse_object.c: transforms and objects (sphere, box, plane, cylinder, union, object {}),
+/* parse_object.c: transforms and objects (the primitives, CSG, object {}, clipped_by),
  * with the modifiers every object takes. Never renders; never allocates image memory. */
 #include "config.h"
 
@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "csg.h"
 #include "parse_int.h"
 /* ---- transforms ---- */
 
@@ -177,11 +178,39 @@ static void copy_object(Parser *p, Object *dst, const Object *src)
         for (int i = 0; i < src->n_children; i++)
             copy_object(p, &dst->children[i], &src->children[i]);
     }
+    if (src->n_clip) {
+        dst->clip = keep_alloc(p, (size_t)src->n_clip * sizeof *dst->clip);
+        for (int i = 0; i < src->n_clip; i++)
+            copy_object(p, &dst->clip[i], &src->clip[i]);
+    }
+    if (src->n_bound) {
+        dst->bound = keep_alloc(p, (size_t)src->n_bound * sizeof *dst->bound);
+        for (int i = 0; i < src->n_bound; i++)
+            copy_object(p, &dst->bound[i], &src->bound[i]);
+    }
+}
+
+/* POV-Ray's Recompute_BBox: the box of the transformed box's corners (an unbounded side
+ * stays unbounded). */
+static void transform_pov_box(Object *o, const Affine *t)
+{
+    Vec3 a = o->pov_lo, b = o->pov_hi;
+    if (fmax(fmax(fabs(a.x), fabs(a.y)), fmax(fabs(a.z), fmax(fabs(b.x), fmax(fabs(b.y), fabs(b.z))))) >= 1e10)
+        return;
+    o->pov_lo = v3(INFINITY, INFINITY, INFINITY);
+    o->pov_hi = v3(-INFINITY, -INFINITY, -INFINITY);
+    for (int c = 0; c < 8; c++) {
+        Vec3 q = affine_point(t, v3(c & 1 ? b.x : a.x, c & 2 ? b.y : a.y, c & 4 ? b.z : a.z));
+        o->pov_lo = v3(fmin(o->pov_lo.x, q.x), fmin(o->pov_lo.y, q.y), fmin(o->pov_lo.z, q.z));
+        o->pov_hi = v3(fmax(o->pov_hi.x, q.x), fmax(o->pov_hi.y, q.y), fmax(o->pov_hi.z, q.z));
+    }
 }
 
 static void transform_object(Object *o, const Affine *t, const Affine *ti)
 {
     xform_apply(&o->xform, t, ti);
+    if (o->has_pov_box)
+        transform_pov_box(o, t);
     if (o->has_texture)
         xform_apply(&o->texture.pigment.xform, t, ti);
     if (o->has_interior)
@@ -190,6 +219,10 @@ static void transform_object(Object *o, const Affine *t, const Affine *ti)
                 xform_apply(&o->interior.media[i].density[j].xform, t, ti);
     for (int i = 0; i < o->n_children; i++)
         transform_object(&o->children[i], t, ti);
+    for (int i = 0; i < o->n_clip; i++) /* clipping and bounding objects move with it */
+        transform_object(&o->clip[i], t, ti);
+    for (int i = 0; i < o->n_bound; i++)
+        transform_object(&o->bound[i], t, ti);
 }
 
 /* CSG members without a texture of their own wear the union's (POV-Ray's rule). */
@@ -258,8 +291,67 @@ static void parse_material(Parser *p, Object *o)
     leave_level(p);
 }
 
+/* object_list -> '{' {object} '}'   (the objects of clipped_by, bounded_by) */
+static Object *parse_object_list(Parser *p, const char *what, int *n)
+{
+    Token open = open_block(p, what);
+    List items = {.size = sizeof(Object)};
+    for (;;) {
+        Token at = *next(p);
+        if (at.kind == TK_RBRACE)
+            break;
+        Object o;
+        if (is_object_word(&at)) {
+            skip_feature(p, &at, what, "it is left out");
+            continue;
+        }
+        if (!parse_object(p, &o)) {
+            if (!unknown_item(p, &at, what, "ignored"))
+                unclosed(p, &open, what);
+            continue;
+        }
+        *(Object *)list_push(p, &items, &at) = o;
+    }
+    *n = items.n;
+    return list_keep(p, &items);
+}
+
+/* clipped_by -> 'clipped_by' (object_list | '{' 'bounded_by' '}')
+ * bounded_by -> 'bounded_by' (object_list | '{' 'clipped_by' '}')
+ * ({ bounded_by } clips by the bounds, { clipped_by } bounds by the clip, as in POV-Ray) */
+static void parse_clip_or_bound(Parser *p, Object *o, bool clip)
+{
+    const char *what = clip ? "clipped_by" : "bounded_by";
+    if (peek(p)->kind == TK_LBRACE && lookahead(p)->kind == TK_KEYWORD &&
+        lookahead(p)->kw == (clip ? KW_BOUNDED_BY : KW_CLIPPED_BY)) {
+        Token open = open_block(p, what);
+        next(p);
+        Token *c = next(p);
+        if (c->kind != TK_RBRACE)
+            unclosed(p, &open, what);
+        if (clip) {
+            o->clip = o->bound;
+            o->n_clip = o->n_bound;
+        } else {
+            o->bound = o->clip;
+            o->n_bound = o->n_clip;
+        }
+        return;
+    }
+    int n;
+    Object *list = parse_object_list(p, what, &n);
+    if (clip) {
+        o->clip = list;
+        o->n_clip = n;
+    } else {
+        o->bound = list;
+        o->n_bound = n;
+    }
+}
+
 /* object_mods -> {pigment | finish | texture | interior | material | 'hollow' [bool]
- *                | 'no_shadow' | 'open' | transform | feature} '}' */
+ *                | 'no_shadow' | 'open' | 'inverse' | clipped_by | bounded_by | transform
+ *                | feature} '}' */
 static void parse_object_mods(Parser *p, Object *o, const Token *open, const char *what)
 {
     for (;;) {
@@ -295,6 +387,13 @@ static void parse_object_mods(Parser *p, Object *o, const Token *open, const cha
                 continue;
             case KW_NO_SHADOW:
                 o->no_shadow = true;
+                continue;
+            case KW_INVERSE:
+                o->inverse = !o->inverse;
+                continue;
+            case KW_CLIPPED_BY:
+            case KW_BOUNDED_BY:
+                parse_clip_or_bound(p, o, k->kw == KW_CLIPPED_BY);
                 continue;
             case KW_OPEN:
                 if (o->kind == OBJECT_CYLINDER)
@@ -453,17 +552,61 @@ static void parse_triangle(Parser *p, Object *o, const Token *open, bool smooth)
     parse_object_mods(p, o, open, smooth ? "smooth_triangle" : "triangle");
 }
 
-/* union -> 'union' '{' {object} object_mods */
-static void parse_union(Parser *p, Object *o, const Token *open)
+/* POV-Ray's box for min_extent, within +-1e10 (its CSG::Compute_BBox): the join of the
+ * members' boxes, or for an intersection the meet of those not inverted (a difference's
+ * first), with axis-aligned planes as half-spaces. */
+#define POV_HUGE 1e10
+
+static void pov_box(const Object *o, Vec3 *lo, Vec3 *hi)
 {
-    object_init(o, OBJECT_UNION);
+    if (o->has_pov_box) {
+        *lo = o->pov_lo, *hi = o->pov_hi;
+    } else if (!object_bounds(o, lo, hi)) {
+        *lo = v3(-POV_HUGE, -POV_HUGE, -POV_HUGE);
+        *hi = v3(POV_HUGE, POV_HUGE, POV_HUGE);
+    }
+}
+
+static void set_pov_box(Object *o)
+{
+    Vec3 lo, hi, a, b;
+    bool meet = o->kind == OBJECT_INTERSECTION || o->kind == OBJECT_DIFFERENCE;
+    double start = meet ? POV_HUGE : -POV_HUGE;
+    lo = v3(-start, -start, -start);
+    hi = v3(start, start, start);
+    for (int i = 0; i < o->n_children; i++) {
+        const Object *c = &o->children[i];
+        if (meet && (c->inverse || (o->kind == OBJECT_DIFFERENCE && i > 0)))
+            continue;
+        if (!(meet && plane_half_space(c, &a, &b)))
+            pov_box(c, &a, &b);
+        if (meet) {
+            lo = v3(fmax(lo.x, a.x), fmax(lo.y, a.y), fmax(lo.z, a.z));
+            hi = v3(fmin(hi.x, b.x), fmin(hi.y, b.y), fmin(hi.z, b.z));
+        } else {
+            lo = v3(fmin(lo.x, a.x), fmin(lo.y, a.y), fmin(lo.z, a.z));
+            hi = v3(fmax(hi.x, b.x), fmax(hi.y, b.y), fmax(hi.z, b.z));
+        }
+    }
+    o->pov_lo = v3(fmax(lo.x, -POV_HUGE), fmax(lo.y, -POV_HUGE), fmax(lo.z, -POV_HUGE));
+    o->pov_hi = v3(fmin(hi.x, POV_HUGE), fmin(hi.y, POV_HUGE), fmin(hi.z, POV_HUGE));
+    /* an empty result is not used (POV-Ray keeps its infinite box) */
+    o->has_pov_box = o->n_children > 0 && lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z;
+}
+
+/* csg -> ('union' | 'merge' | 'intersection' | 'difference') '{' {object} object_mods */
+static void parse_csg(Parser *p, Object *o, const Token *open, ObjectKind kind, const char *what)
+{
+    object_init(o, kind);
     List kids = {.size = sizeof(Object)};
     int left_out = 0;
     for (;;) {
         Token at = *next(p); /* after directives: an #include may bring the members */
         Object child;
         if (is_object_word(&at) || (at.kind == TK_KEYWORD && at.kw == KW_LIGHT_SOURCE)) {
-            skip_feature(p, &at, "a union", "it is left out of the render");
+            char where[40];
+            snprintf(where, sizeof where, "a%s %s", kind == OBJECT_INTERSECTION ? "n" : "", what);
+            skip_feature(p, &at, where, "it is left out of the render");
             left_out++;
             continue;
         }
@@ -474,15 +617,18 @@ static void parse_union(Parser *p, Object *o, const Token *open)
         *(Object *)list_push(p, &kids, &at) = child;
     }
     if (kids.n == 0 && left_out == 0)
-        pwarn(p, open, "empty union");
+        pwarn(p, open, "empty %s", what);
+    else if (kids.n + left_out == 1 && kind != OBJECT_UNION)
+        pwarn(p, open, "a %s of one object is that object (POV-Ray wants at least two)", what);
     o->left_out = left_out > 0;
     o->n_children = kids.n;
     o->children = list_keep(p, &kids);
-    parse_object_mods(p, o, open, "union");
+    set_pov_box(o);
+    parse_object_mods(p, o, open, what);
 }
 
 /* object -> sphere | box | plane | cylinder | cone | disc | triangle | smooth_triangle
- *         | union
+ *         | csg
  *         | 'object' '{' (OBJECT_ID | object) object_mods */
 /* Called with the first token current; false if it starts no object. */
 bool starts_object(const Token *t)
@@ -499,6 +645,9 @@ bool starts_object(const Token *t)
     case KW_TRIANGLE:
     case KW_SMOOTH_TRIANGLE:
     case KW_UNION:
+    case KW_MERGE:
+    case KW_INTERSECTION:
+    case KW_DIFFERENCE:
     case KW_OBJECT:
         return true;
     default:
@@ -537,7 +686,16 @@ bool parse_object(Parser *p, Object *o)
         parse_triangle(p, o, &open, k.kw == KW_SMOOTH_TRIANGLE);
         break;
     case KW_UNION:
-        parse_union(p, o, &open);
+        parse_csg(p, o, &open, OBJECT_UNION, "union");
+        break;
+    case KW_MERGE:
+        parse_csg(p, o, &open, OBJECT_MERGE, "merge");
+        break;
+    case KW_INTERSECTION:
+        parse_csg(p, o, &open, OBJECT_INTERSECTION, "intersection");
+        break;
+    case KW_DIFFERENCE:
+        parse_csg(p, o, &open, OBJECT_DIFFERENCE, "difference");
         break;
     default: {
         Token *t = next(p);

@@ -414,7 +414,7 @@ static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, int hero, Shadow
     double remaining = isinf(ls->dist) ? INFINITY : ls->dist * (1 - 1e-6);
     for (int crossings = 0; crossings < 1024; crossings++) {
         Hit hit;
-        bool has_hit = geometry_intersect(w->prims, w->n_prims, &ray, 0, remaining, &hit);
+        bool has_hit = geometry_intersect(&w->geometry, &ray, 0, remaining, &hit);
         double t_end = has_hit ? hit.t : remaining;
         ActiveMedia am;
         Vec3 mid = v3_add(ray.o, v3_scale(ray.d, isinf(t_end) ? 1.0 : 0.5 * t_end));
@@ -958,7 +958,7 @@ static Col radiance(const Ctx *c, Ray ray)
         p.hero = 2;
     for (int bounces = 0; bounces < 1 << 16; bounces++) {
         Hit hit;
-        bool has_hit = geometry_intersect(w->prims, w->n_prims, &ray, 0, INFINITY, &hit);
+        bool has_hit = geometry_intersect(&w->geometry, &ray, 0, INFINITY, &hit);
         double t_end = has_hit ? hit.t : INFINITY;
         ActiveMedia am;
         Vec3 mid = v3_add(ray.o, v3_scale(ray.d, has_hit ? 0.5 * t_end : 1.0));

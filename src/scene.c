@@ -19,7 +19,7 @@ static int count_primitives(const Object *o, int n)
 {
     int total = 0;
     for (int i = 0; i < n; i++)
-        total += o[i].kind == OBJECT_UNION ? count_primitives(o[i].children, o[i].n_children) : 1;
+        total += object_is_csg(o[i].kind) ? count_primitives(o[i].children, o[i].n_children) : 1;
     return total;
 }
 
@@ -35,4 +35,12 @@ Colour pigment_colour(const Pigment *pig, Vec3 world)
     Vec3 p = affine_point(&pig->xform.inv, world);
     long parity = (long)(floor(p.x + 1e-9) + floor(p.y + 1e-9) + floor(p.z + 1e-9));
     return pig->colour[parity & 1];
+}
+
+const char *object_kind_name(ObjectKind kind)
+{
+    static const char *const names[] = {"sphere",   "box",   "plane",        "cylinder",
+                                        "cone",     "disc",  "triangle",     "union",
+                                        "merge",    "intersection", "difference"};
+    return (unsigned)kind < sizeof names / sizeof *names ? names[kind] : "object";
 }

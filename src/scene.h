@@ -139,8 +139,18 @@ typedef enum ObjectKind {
     OBJECT_CONE,
     OBJECT_DISC,
     OBJECT_TRIANGLE,
-    OBJECT_UNION
+    /* CSG: children in `children` */
+    OBJECT_UNION,
+    OBJECT_MERGE,        /* a union without the surfaces inside it */
+    OBJECT_INTERSECTION, /* inside all children */
+    OBJECT_DIFFERENCE    /* inside the first child and outside the rest */
 } ObjectKind;
+
+/* Whether the kind is one of CSG's (its shape is its children). */
+static inline bool object_is_csg(ObjectKind k)
+{
+    return k >= OBJECT_UNION;
+}
 
 typedef struct Object {
     ObjectKind kind;
@@ -183,8 +193,17 @@ typedef struct Object {
     Interior interior;
     bool hollow, no_shadow;
     bool hollow_set; /* hollow written on this object itself; CSG members inherit otherwise */
-    int n_children;  /* OBJECT_UNION */
+    bool inverse;    /* inside and outside swapped */
+    int n_children;  /* CSG kinds */
     struct Object *children;
+    int n_clip; /* clipped_by: only the parts inside all of these exist */
+    struct Object *clip;
+    int n_bound; /* bounded_by: a bound only, kept for --to-pov; nullray bounds by itself */
+    struct Object *bound;
+    /* CSG: the box POV-Ray computes when the CSG closes, carried through later transforms as
+     * POV-Ray carries it (box corners), for min_extent and max_extent only */
+    bool has_pov_box;
+    Vec3 pov_lo, pov_hi;
     bool left_out; /* POV-Ray parts here that nullray does not render (for messages only) */
 } Object;
 
@@ -227,7 +246,9 @@ Colour pigment_colour(const Pigment *pig, Vec3 world);
 /* A stable, readable dump (the golden tests compare it): one item per line, numbers with
  * %.6g, transforms as matrices. */
 void scene_dump(const Scene *scene, FILE *out);
-/* Number of primitive (non-union) objects, counting union members. */
+/* Number of primitive (non-CSG) objects, counting CSG members. */
 int scene_count_primitives(const Scene *scene);
+/* POV-Ray's keyword for the kind ("sphere", "difference" ...; "triangle" for both kinds). */
+const char *object_kind_name(ObjectKind kind);
 
 #endif

@@ -1,4 +1,4 @@
-/* world.c: building the World (see world.h) from a Scene: flattening unions, assigning
+/* world.c: building the World (see world.h) from a Scene: flattening object trees (csg.h), assigning
  * primitives to the container whose interior they bound, preparing media and lights.
  * Runs once per render; never traces rays. */
 #include "config.h"
@@ -20,7 +20,12 @@
 typedef struct Builder {
     World *w;
     int object; /* top-level object being flattened, for labels */
-    int cap_prims, cap_containers, cap_media, cap_lights;
+    int cap_containers, cap_media, cap_lights;
+    int *container_at; /* per walk depth: the container its node is in, or -1 */
+    int cap_depth;
+    /* containers' condition offsets while the array may still move (pointers set at the end) */
+    int *container_conditions;
+    int cap_container_conditions;
 } Builder;
 
 static void *grow(void *p, int *cap, int need, size_t elem)
@@ -42,12 +47,21 @@ static bool has_media(const Object *o)
     return o->has_interior && o->interior.n_media > 0 && o->hollow;
 }
 
-static int add_container(Builder *b, const Object *o)
+static int add_container(Builder *b, const CsgVisit *v)
 {
     World *w = b->w;
+    const Object *o = v->object;
     w->containers = grow(w->containers, &b->cap_containers, w->n_containers + 1, sizeof(Container));
+    b->container_conditions = grow(b->container_conditions, &b->cap_container_conditions,
+                                   w->n_containers + 1, sizeof(int));
     Container *c = &w->containers[w->n_containers];
     memset(c, 0, sizeof *c);
+    c->object = o;
+    c->n_conditions = v->n_conditions;
+    b->container_conditions[w->n_containers] = prim_list_keep_conditions(&w->leaves, v);
+    c->bounded = v->bounded;
+    c->lo = v->lo;
+    c->hi = v->hi;
     c->first_medium = w->n_media;
     c->n_media = o->interior.n_media;
     w->media = grow(w->media, &b->cap_media, w->n_media + c->n_media, sizeof(MediumModel));
@@ -82,33 +96,32 @@ static bool similarity_radius(const Affine *a, double *scale)
     return fabs(s[1] - s[0]) <= 1e-9 * s[0] && fabs(s[2] - s[0]) <= 1e-9 * s[0];
 }
 
-static void flatten(Builder *b, const Object *o, int container)
+/* One node of a top-level object's tree: a container when it holds media, a primitive when
+ * it is a leaf (and an area light when it glows and is a sphere). */
+static void visit_node(void *ctx, const CsgVisit *v)
 {
-    if (has_media(o))
-        container = add_container(b, o);
-    if (o->kind == OBJECT_UNION) {
-        for (int i = 0; i < o->n_children; i++)
-            flatten(b, &o->children[i], container);
-        return;
-    }
+    Builder *b = ctx;
     World *w = b->w;
-    w->prims = grow(w->prims, &b->cap_prims, w->n_prims + 1, sizeof(Prim));
-    int index = w->n_prims++;
-    Prim *p = &w->prims[index];
-    p->object = o;
+    const Object *o = v->object;
+    b->container_at = grow(b->container_at, &b->cap_depth, v->depth + 1, sizeof(int));
+    int container = v->depth > 0 ? b->container_at[v->depth - 1] : -1;
+    if (has_media(o))
+        container = add_container(b, v);
+    b->container_at[v->depth] = container;
+    if (object_is_csg(o->kind))
+        return;
+    int index = prim_list_add(&w->leaves, v);
+    if (index < 0)
+        return; /* world_build reports it */
+    Prim *p = &w->leaves.prims[index];
     p->texture = &o->texture;
     p->container = container;
     p->emissive = !is_black(o->texture.finish.emission);
     p->light = -1;
-    if (container >= 0) {
-        Container *c = &w->containers[container];
-        c->prims = realloc(c->prims, (size_t)(c->n_prims + 1) * sizeof(int));
-        if (!c->prims)
-            abort();
-        c->prims[c->n_prims++] = index;
-    }
     double scale;
-    if (p->emissive && o->kind == OBJECT_SPHERE && similarity_radius(&o->xform.fwd, &scale)) {
+    /* a whole sphere only: a CSG member's light is not all of its surface */
+    if (p->emissive && o->kind == OBJECT_SPHERE && v->n_conditions == 0 && !o->inverse &&
+        similarity_radius(&o->xform.fwd, &scale)) {
         w->lights = grow(w->lights, &b->cap_lights, w->n_lights + 1, sizeof(RenderLight));
         RenderLight *l = &w->lights[w->n_lights];
         memset(l, 0, sizeof *l);
@@ -130,22 +143,41 @@ static void build_grids(World *w, int cells)
 {
     for (int c = 0; c < w->n_containers; c++) {
         const Container *ct = &w->containers[c];
-        Vec3 lo = v3(INFINITY, INFINITY, INFINITY), hi = v3(-INFINITY, -INFINITY, -INFINITY);
-        bool bounded = ct->n_prims > 0;
-        for (int i = 0; i < ct->n_prims && bounded; i++) {
-            Vec3 a, b;
-            bounded = geometry_bounds(&w->prims[ct->prims[i]], &a, &b);
-            lo = v3(fmin(lo.x, a.x), fmin(lo.y, a.y), fmin(lo.z, a.z));
-            hi = v3(fmax(hi.x, b.x), fmax(hi.y, b.y), fmax(hi.z, b.z));
-        }
-        if (!bounded)
+        if (!ct->bounded)
             continue;
+        Vec3 lo = ct->lo, hi = ct->hi;
         for (int i = 0; i < ct->n_media; i++) {
             MediumModel *m = &w->media[ct->first_medium + i];
             if (!m->homogeneous && m->media->majorant <= 0)
                 m->grid = majorant_grid_build(m, lo, hi, cells);
         }
     }
+}
+
+/* Containment queries go through a BVH of the containers' boxes (a scene of many lamps or
+ * smoke puffs asks it at every ray segment). */
+static bool build_container_bvh(World *w)
+{
+    int n = w->n_containers;
+    Vec3 *lo = malloc((size_t)(n + 1) * sizeof *lo), *hi = malloc((size_t)(n + 1) * sizeof *hi);
+    int *ids = malloc((size_t)(n + 1) * sizeof *ids);
+    w->unbounded_containers = malloc((size_t)(n + 1) * sizeof(int));
+    bool ok = lo && hi && ids && w->unbounded_containers;
+    if (ok) {
+        int k = 0;
+        for (int i = 0; i < n; i++) {
+            const Container *c = &w->containers[i];
+            if (c->bounded)
+                lo[k] = c->lo, hi[k] = c->hi, ids[k++] = i;
+            else
+                w->unbounded_containers[w->n_unbounded_containers++] = i;
+        }
+        ok = bvh_build(&w->container_bvh, lo, hi, ids, k);
+    }
+    free(lo);
+    free(hi);
+    free(ids);
+    return ok;
 }
 
 World *world_build(const Scene *s, int grid_cells)
@@ -167,7 +199,19 @@ World *world_build(const Scene *s, int grid_cells)
     }
     for (int i = 0; i < s->n_objects; i++) {
         b.object = i;
-        flatten(&b, &s->objects[i], -1);
+        if (!csg_walk(&s->objects[i], visit_node, &b))
+            w->leaves.failed = true;
+    }
+    bool built = prim_list_finish(&w->leaves);
+    w->prims = w->leaves.prims;
+    w->n_prims = w->leaves.n;
+    for (int i = 0; i < w->n_containers && built; i++)
+        w->containers[i].conditions = w->leaves.conditions + b.container_conditions[i];
+    free(b.container_conditions);
+    free(b.container_at);
+    if (!built || !geometry_build(&w->geometry, w->prims, w->n_prims) || !build_container_bvh(w)) {
+        world_free(w);
+        return NULL;
     }
     w->first_atmosphere = w->n_media;
     w->n_atmosphere = s->n_atmosphere;
@@ -198,10 +242,11 @@ void world_free(World *w)
 {
     if (!w)
         return;
-    for (int i = 0; i < w->n_containers; i++)
-        free(w->containers[i].prims);
+    geometry_free(&w->geometry);
+    bvh_free(&w->container_bvh);
+    free(w->unbounded_containers);
     free(w->containers);
-    free(w->prims);
+    prim_list_free(&w->leaves);
     for (int i = 0; i < w->n_media; i++)
         majorant_grid_free(w->media[i].grid);
     free(w->media);
@@ -218,23 +263,34 @@ static void add_medium(ActiveMedia *a, const MediumModel *m)
         a->majorant.v[k] += m->majorant.v[k];
 }
 
+typedef struct MediaQuery {
+    const World *w;
+    Vec3 p;
+    ActiveMedia *out;
+    bool claimed;
+} MediaQuery;
+
+static bool add_if_inside(void *ctx, int c)
+{
+    MediaQuery *q = ctx;
+    const Container *ct = &q->w->containers[c];
+    if (object_inside(ct->object, q->p) && conditions_hold(ct->conditions, ct->n_conditions, q->p)) {
+        q->claimed = true;
+        for (int i = 0; i < ct->n_media; i++)
+            add_medium(q->out, &q->w->media[ct->first_medium + i]);
+    }
+    return false; /* every container that holds p adds its media */
+}
+
 void world_media_at(const World *w, Vec3 p, ActiveMedia *out)
 {
     out->n = 0;
     out->majorant = (Col){{0, 0, 0}};
-    bool claimed = false;
-    for (int c = 0; c < w->n_containers; c++) {
-        const Container *ct = &w->containers[c];
-        bool inside = false;
-        for (int i = 0; i < ct->n_prims && !inside; i++)
-            inside = geometry_inside(&w->prims[ct->prims[i]], p);
-        if (inside) {
-            claimed = true;
-            for (int i = 0; i < ct->n_media; i++)
-                add_medium(out, &w->media[ct->first_medium + i]);
-        }
-    }
-    if (!claimed)
+    MediaQuery q = {w, p, out, false};
+    for (int i = 0; i < w->n_unbounded_containers; i++)
+        add_if_inside(&q, w->unbounded_containers[i]);
+    bvh_point(&w->container_bvh, p, add_if_inside, &q);
+    if (!q.claimed)
         for (int i = 0; i < w->n_atmosphere; i++)
             add_medium(out, &w->media[w->first_atmosphere + i]);
 }

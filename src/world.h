@@ -1,5 +1,5 @@
 /* world.h: the scene as the renderer walks it, built once before the first ray: primitives
- * flattened out of unions with their containers, media with their majorants, the lights to
+ * flattened out of CSG trees with their containers, media with their majorants, the lights to
  * sample. Precomputed so that no ray recomputes it; read-only while rendering, so threads
  * share one World. */
 #ifndef NR_WORLD_H
@@ -12,10 +12,14 @@
 #include "medium.h"
 #include "scene.h"
 
-/* A hollow object (or union) whose interior holds media: its primitives bound the media. */
+/* A hollow object (or CSG) whose interior holds media: they fill its inside, cut by the
+ * CSG conditions of the trees it is a member of. */
 typedef struct Container {
-    int n_prims;
-    int *prims;
+    const Object *object;
+    const Condition *conditions;
+    int n_conditions;
+    bool bounded; /* lo, hi: a world box around the media */
+    Vec3 lo, hi;
     int first_medium, n_media;
 } Container;
 
@@ -30,10 +34,15 @@ typedef struct ActiveMedia {
 
 typedef struct World {
     const Scene *scene;
+    PrimList leaves; /* owns prims and the conditions prims and containers point into */
     Prim *prims;
     int n_prims;
+    Geometry geometry; /* the BVH over prims */
     Container *containers;
     int n_containers;
+    Bvh container_bvh; /* over the bounded containers; the rest are in unbounded_containers */
+    int *unbounded_containers;
+    int n_unbounded_containers;
     MediumModel *media;
     int n_media;
     int first_atmosphere, n_atmosphere;
@@ -45,7 +54,7 @@ typedef struct World {
 
 /* grid_cells: cells along the longest axis of each heterogeneous medium's majorant grid;
  * 0 keeps one constant majorant per medium. */
-World *world_build(const Scene *scene, int grid_cells);
+World *world_build(const Scene *scene, int grid_cells);  /* NULL: out of memory */
 void world_free(World *w);
 /* The media at world point p (all containers it is inside; else the atmosphere). */
 void world_media_at(const World *w, Vec3 p, ActiveMedia *out);

@@ -1,0 +1,34 @@
+/* shape.h: the primitive shapes, each family in its own shape_*.c, all behind one table.
+ *
+ * Everything here works in the object's own space (scene.h's shape structs); geometry.c
+ * takes rays there and back. A hit's t is measured along the object-space direction as given
+ * (not renormalised), so it stays the world distance. Nothing here allocates or shades. */
+#ifndef NR_SHAPE_H
+#define NR_SHAPE_H
+
+#include <stdbool.h>
+
+#include "scene.h"
+
+typedef struct ShapeOps {
+    /* The smallest t in (t_min, t_max) where ro + t rd meets the surface, and the normal there
+     * (object space, any length, pointing out of the shape; for shapes with no inside, towards
+     * the side the ray came from). */
+    bool (*hit)(const Object *o, Vec3 ro, Vec3 rd, double t_min, double t_max, double *t, Vec3 *n);
+    /* Whether object-space p is inside (POV-Ray's rule: flat shapes have no inside). */
+    bool (*inside)(const Object *o, Vec3 p);
+    /* An object-space box holding the shape; false when it is unbounded (a plane). */
+    bool (*bounds)(const Object *o, Vec3 *lo, Vec3 *hi);
+} ShapeOps;
+
+/* The operations of a primitive kind; NULL for CSG kinds. */
+const ShapeOps *shape_ops(ObjectKind kind);
+
+/* The families (shape_basic.c: sphere, box, plane, cylinder, cone, disc, triangle). */
+extern const ShapeOps shape_basic_ops;
+
+/* Real roots of a t^2 + 2 b t + c = 0 in ascending order; false if none (shared by the
+ * quadratic families). */
+bool solve_quadratic(double a, double b, double c, double *t0, double *t1);
+
+#endif

@@ -205,6 +205,8 @@ EXTRA_DIST = \
 	bench/procedural_cloud.sh \
 	bench/grid_vs_constant.sh \
 	bench/paper-table \
+	bench/many_spheres \
+	bench/many_spheres.pov \
 	bench/paper_cloud.nsc.in \
 	bench/refs \
 	bench/scaling \

@@ -17,6 +17,14 @@ enum { BLOCK_BYTES = 64 * 1024 };
 
 void *arena_alloc(Arena *a, size_t size)
 {
+    void *p = arena_alloc_raw(a, size);
+    if (p)
+        memset(p, 0, size);
+    return p;
+}
+
+void *arena_alloc_raw(Arena *a, size_t size)
+{
     const size_t align = sizeof(max_align_t);
     size = (size + align - 1) / align * align;
     if (size == 0)
@@ -42,7 +50,6 @@ void *arena_alloc(Arena *a, size_t size)
     void *p = (char *)b->data + b->off;
     b->off += size;
     a->used += size;
-    memset(p, 0, size);
     return p;
 }
 
@@ -58,7 +65,7 @@ char *arena_strndup(Arena *a, const char *s, size_t n)
 
 void *arena_memdup(Arena *a, const void *p, size_t size)
 {
-    void *d = arena_alloc(a, size);
+    void *d = arena_alloc_raw(a, size);
     if (d && size)
         memcpy(d, p, size);
     return d;

@@ -18,6 +18,8 @@ typedef struct Arena {
 
 /* Zeroed memory, aligned for any type; returns NULL only when the limit or malloc fails. */
 void *arena_alloc(Arena *a, size_t size);
+/* The same, not zeroed: for memory the caller fills at once (copies, grown lists). */
+void *arena_alloc_raw(Arena *a, size_t size);
 /* A copy of n bytes of s, NUL-terminated. */
 char *arena_strndup(Arena *a, const char *s, size_t n);
 void *arena_memdup(Arena *a, const void *p, size_t size);

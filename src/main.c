@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "export.h"
@@ -334,8 +335,16 @@ static const char *default_output(const char *scene, char *buf, size_t n)
     return buf;
 }
 
-static void print_stats(const RenderStats *st)
+static double seconds_now(void)
 {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void print_stats(const RenderStats *st, double parse_s)
+{
+    printf("parse_s=%.3f build_s=%.3f prims=%d ", parse_s, st->build_s, st->prims);
     printf("time_s=%.3f rel_stderr=%.6g spp=%d paths=%llu samples_per_s=%.0f density_lookups=%llu "
            "null_collisions=%llu real_collisions=%llu majorant_violations=%llu "
            "nan_discarded=%llu zero_pdf=%llu null_loop_capped=%llu null_ratio=%.4f "
@@ -546,9 +555,11 @@ int main(int argc, char **argv)
         popt.clock_on = 1;
         popt.clock = o.clock;
     }
+    double parse_start = seconds_now();
     Scene *scene = parse_file(o.scene_path, &popt);
     if (!scene)
         return EXIT_BAD_INPUT;
+    double parse_s = seconds_now() - parse_start;
     if (o.dump)
         scene_dump(scene, stdout);
     if (o.check && !o.quiet && !o.dump)
@@ -611,7 +622,7 @@ int main(int argc, char **argv)
         if (!o.quiet)
             warn_counters(&st);
         if (o.stats)
-            print_stats(&st);
+            print_stats(&st, parse_s);
     }
     image_free(img);
     return status;

@@ -52,7 +52,9 @@ void *tmp_alloc(Parser *p, size_t size)
 
 void *keep_dup(Parser *p, const void *src, size_t size)
 {
-    void *d = keep_alloc(p, size ? size : 1);
+    void *d = arena_alloc_raw(&p->scene->arena, size ? size : 1);
+    if (!d)
+        out_of_memory(p);
     if (size)
         memcpy(d, src, size);
     return d;
@@ -652,13 +654,18 @@ void *list_push(Parser *p, List *l, const Token *at)
         perr(p, at, "more than %d items in one list", MAX_LIST);
     if (l->n == l->cap) {
         int cap = l->cap ? l->cap * 2 : 8;
-        void *items = tmp_alloc(p, (size_t)cap * l->size);
+        /* not zeroed: the old items are copied, each new one zeroed as it is pushed */
+        void *items = arena_alloc_raw(&p->tmp, (size_t)cap * l->size);
+        if (!items)
+            out_of_memory(p);
         if (l->n)
             memcpy(items, l->items, (size_t)l->n * l->size);
         l->items = items;
         l->cap = cap;
     }
-    return (char *)l->items + (size_t)l->n++ * l->size;
+    void *slot = (char *)l->items + (size_t)l->n++ * l->size;
+    memset(slot, 0, l->size);
+    return slot;
 }
 
 void *list_keep(Parser *p, const List *l)

@@ -1227,11 +1227,13 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
         fputs("nullray: nothing to render (spp, width and height must be at least 1)\n", stderr);
         return -1;
     }
+    double build_start = now_s();
     World *w = world_build(scene, opt->constant_majorant ? 0 : GRID_CELLS);
     if (!w) {
         fputs("nullray: out of memory\n", stderr);
         return -1;
     }
+    double build_s = now_s() - build_start;
     int threads = opt->threads > 0 ? opt->threads : (int)sysconf(_SC_NPROCESSORS_ONLN);
     if (threads < 1)
         threads = 1;
@@ -1306,6 +1308,8 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
     int pass = job.pass;
     memset(stats, 0, sizeof *stats);
     stats->time_s = now_s() - job.start;
+    stats->build_s = build_s;
+    stats->prims = w->n_prims;
     stats->spp = pass;
     stats->paths = (uint64_t)pass * n_pix;
     for (int i = 0; i < threads; i++) {

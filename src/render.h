@@ -65,7 +65,9 @@ typedef struct RenderOptions {
 
 /* What the render did, for --stats: the guards of ns-mis-design section 3 each count here. */
 typedef struct RenderStats {
-    double time_s;
+    double time_s;  /* rendering, after the world is built */
+    double build_s; /* building the world: BVHs, media, majorant grids */
+    int prims;      /* the primitives (CSG leaves) the BVH holds */
     int spp;
     uint64_t paths, density_lookups, null_collisions, real_collisions;
     uint64_t majorant_violations, nan_discarded, zero_pdf, null_loop_capped;

@@ -40,6 +40,9 @@ NR_CORE_SOURCES = \
 	src/image.c \
 	src/geometry.c \
 	src/shape_basic.c \
+	src/shape_poly.c \
+	src/shape_polygon.c \
+	src/shape_isosurface.c \
 	src/csg.c \
 	src/bvh.c \
 	src/medium.c \
@@ -147,6 +150,7 @@ NR_SH_TESTS = \
 	tests/grammar.sh \
 	tests/includes.sh \
 	tests/language.sh \
+	tests/isosurface.sh \
 	tests/render.sh \
 	tests/povray.sh \
 	tests/no-povray.sh
@@ -198,6 +202,7 @@ EXTRA_DIST = \
 	tests/golden \
 	$(srcdir)/tests/povray/*.nsc \
 	tests/language \
+	tests/isosurface \
 	doc/povray-differences.md \
 	bench/homogeneous_cloud.nsc \
 	bench/homogeneous_cloud.sh \

@@ -7,6 +7,7 @@
 #include <stdio.h>
 
 #include "scene.h"
+#include "shape.h"
 
 static double clean(double v)
 {
@@ -230,6 +231,51 @@ static void object(FILE *out, int depth, const char *prefix, int index, const Ob
         num(out, o->shape.disc.radius);
         fputs(" hole ", out);
         num(out, o->shape.disc.hole);
+        break;
+    case OBJECT_TORUS:
+        fputs("major ", out);
+        num(out, o->shape.torus.major);
+        fputs(" minor ", out);
+        num(out, o->shape.torus.minor);
+        break;
+    case OBJECT_QUADRIC:
+    case OBJECT_POLY:
+        fprintf(out, "order %d coefficients", o->shape.poly.order);
+        for (int i = 0; i < shape_poly_terms(o->shape.poly.order); i++) {
+            fputc(' ', out);
+            num(out, o->shape.poly.coef[i]);
+        }
+        break;
+    case OBJECT_POLYGON:
+        fprintf(out, "points %d normal ", o->shape.polygon.n);
+        vec(out, o->shape.polygon.normal);
+        for (int i = 0; i < o->shape.polygon.n; i++) {
+            fputc(' ', out);
+            vec(out, o->shape.polygon.v[i]);
+        }
+        break;
+    case OBJECT_ISOSURFACE:
+        fputs("threshold ", out);
+        num(out, o->shape.iso.threshold);
+        if (o->shape.iso.sphere) {
+            fputs(" contained_by sphere ", out);
+            vec(out, o->shape.iso.center);
+            fputc(' ', out);
+            num(out, o->shape.iso.radius);
+        } else {
+            fputs(" contained_by box ", out);
+            vec(out, o->shape.iso.lo);
+            fputc(' ', out);
+            vec(out, o->shape.iso.hi);
+        }
+        fprintf(out, " open %s accuracy ", yes(o->shape.iso.open));
+        num(out, o->shape.iso.accuracy);
+        fputs(" max_gradient ", out);
+        num(out, o->shape.iso.max_gradient);
+        fprintf(out, " max_trace %d\n", o->shape.iso.max_trace);
+        indent(out, depth + 1);
+        fprintf(out, "program %d ops, %d slots, stack %d", o->shape.iso.function->n_ops,
+                o->shape.iso.function->n_slots, o->shape.iso.function->max_stack);
         break;
     case OBJECT_UNION:
     case OBJECT_MERGE:

@@ -8,6 +8,8 @@
 
 #include "export.h"
 
+#include "shape.h"
+
 #include <math.h>
 #include <stdbool.h>
 #include <stdlib.h>
@@ -278,6 +280,54 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
         vec(out, o->shape.disc.normal);
         fprintf(out, ", %.17g, %.17g\n", o->shape.disc.radius, o->shape.disc.hole);
         break;
+    case OBJECT_TORUS:
+        fprintf(out, "%storus { %.17g, %.17g\n", pad, o->shape.torus.major, o->shape.torus.minor);
+        break;
+    case OBJECT_QUADRIC: {
+        const double *c = o->shape.poly.coef; /* poly order back to A..J */
+        fprintf(out, "%squadric { <%.17g, %.17g, %.17g>, <%.17g, %.17g, %.17g>,\n", pad, c[0], c[4],
+                c[7], c[1], c[2], c[5]);
+        fprintf(out, "%s  <%.17g, %.17g, %.17g>, %.17g\n", pad, c[3], c[6], c[8], c[9]);
+    } break;
+    case OBJECT_POLY: {
+        int terms = shape_poly_terms(o->shape.poly.order);
+        fprintf(out, "%spoly { %d, <", pad, o->shape.poly.order);
+        for (int i = 0; i < terms; i++)
+            fprintf(out, "%s%.17g", i ? ", " : "", o->shape.poly.coef[i]);
+        fprintf(out, ">%s\n", o->shape.poly.sturm ? " sturm" : "");
+    } break;
+    case OBJECT_POLYGON:
+        fprintf(out, "%spolygon { %d", pad, o->shape.polygon.n);
+        for (int i = 0; i < o->shape.polygon.n; i++) {
+            fputs(i % 4 ? ", " : ",\n  ", out);
+            vec(out, o->shape.polygon.v[i]);
+        }
+        fputc('\n', out);
+        break;
+    case OBJECT_ISOSURFACE: {
+        char *body = decompile(o->shape.iso.function);
+        fprintf(out, "%sisosurface { function { %s }\n%s  contained_by { ", pad, body ? body : "0",
+                pad);
+        free(body);
+        if (o->shape.iso.sphere) {
+            fputs("sphere { ", out);
+            vec(out, o->shape.iso.center);
+            fprintf(out, ", %.17g } }\n", o->shape.iso.radius);
+        } else {
+            fputs("box { ", out);
+            vec(out, o->shape.iso.lo);
+            fputs(", ", out);
+            vec(out, o->shape.iso.hi);
+            fputs(" } }\n", out);
+        }
+        fprintf(out, "%s  threshold %.17g accuracy %.17g max_gradient %.17g", pad,
+                o->shape.iso.threshold, o->shape.iso.accuracy, o->shape.iso.max_gradient);
+        if (o->shape.iso.max_trace > 0)
+            fprintf(out, " max_trace %d", o->shape.iso.max_trace);
+        else
+            fputs(" all_intersections", out);
+        fprintf(out, "%s\n", o->shape.iso.open ? " open" : "");
+    } break;
     case OBJECT_UNION:
     case OBJECT_MERGE:
     case OBJECT_INTERSECTION:
@@ -387,6 +437,8 @@ static bool media_use_noise(const Media *m, int n)
 static bool object_uses_noise(const Object *o)
 {
     if (o->has_interior && media_use_noise(o->interior.media, o->interior.n_media))
+        return true;
+    if (o->kind == OBJECT_ISOSURFACE && program_uses_noise(o->shape.iso.function))
         return true;
     for (int i = 0; i < o->n_children; i++)
         if (object_uses_noise(&o->children[i]))

@@ -26,6 +26,15 @@ const ShapeOps *shape_ops(ObjectKind kind)
     case OBJECT_DISC:
     case OBJECT_TRIANGLE:
         return &shape_basic_ops;
+    case OBJECT_TORUS:
+        return &shape_torus_ops;
+    case OBJECT_QUADRIC:
+    case OBJECT_POLY:
+        return &shape_poly_ops;
+    case OBJECT_POLYGON:
+        return &shape_polygon_ops;
+    case OBJECT_ISOSURFACE:
+        return &shape_isosurface_ops;
     default:
         return NULL;
     }
@@ -197,7 +206,8 @@ static bool prim_hit(const Prim *pr, const Ray *ray, double t_min, double t_max,
         if (pr->n_conditions == 0 ||
             conditions_hold(pr->conditions, pr->n_conditions, v3_add(ray->o, v3_scale(ray->d, *t))))
             return true;
-        from = *t;
+        /* past it by a hair: a root polished from the other side must not come back */
+        from = *t + 1e-12 * (1 + fabs(*t));
     }
     return false;
 }

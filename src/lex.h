@@ -16,8 +16,10 @@
     ROW(AA_THRESHOLD, "aa_threshold")                                                              \
     ROW(ABS, "abs")                                                                                \
     ROW(ABSORPTION, "absorption")                                                                  \
+    ROW(ACCURACY, "accuracy")                                                                      \
     ROW(ACOS, "acos")                                                                              \
     ROW(ACOSH, "acosh")                                                                            \
+    ROW(ALL_INTERSECTIONS, "all_intersections")                                                    \
     ROW(AMBIENT, "ambient")                                                                        \
     ROW(ANGLE, "angle")                                                                            \
     ROW(APPEND, "append")                                                                          \
@@ -55,8 +57,10 @@
     ROW(CONCAT, "concat")                                                                          \
     ROW(CONE, "cone")                                                                              \
     ROW(CONFIDENCE, "confidence")                                                                  \
+    ROW(CONTAINED_BY, "contained_by")                                                              \
     ROW(COS, "cos")                                                                                \
     ROW(COSH, "cosh")                                                                              \
+    ROW(CUBIC, "cubic")                                                                            \
     ROW(CUBIC_SPLINE, "cubic_spline")                                                              \
     ROW(CYLINDER, "cylinder")                                                                      \
     ROW(CYLINDRICAL, "cylindrical")                                                                \
@@ -85,6 +89,7 @@
     ROW(EMISSION, "emission")                                                                      \
     ROW(END, "end")                                                                                \
     ROW(ERROR, "error")                                                                            \
+    ROW(EVALUATE, "evaluate")                                                                      \
     ROW(EXP, "exp")                                                                                \
     ROW(EXTINCTION, "extinction")                                                                  \
     ROW(FADE_DISTANCE, "fade_distance")                                                            \
@@ -121,6 +126,7 @@
     ROW(INTERVALS, "intervals")                                                                    \
     ROW(INVERSE, "inverse")                                                                        \
     ROW(IOR, "ior")                                                                                \
+    ROW(ISOSURFACE, "isosurface")                                                                  \
     ROW(JITTER, "jitter")                                                                          \
     ROW(LAMBDA, "lambda")                                                                          \
     ROW(LIGHT_SOURCE, "light_source")                                                              \
@@ -136,6 +142,8 @@
     ROW(MATRIX, "matrix")                                                                          \
     ROW(MAX, "max")                                                                                \
     ROW(MAX_EXTENT, "max_extent")                                                                  \
+    ROW(MAX_GRADIENT, "max_gradient")                                                              \
+    ROW(MAX_TRACE, "max_trace")                                                                    \
     ROW(MAX_TRACE_LEVEL, "max_trace_level")                                                        \
     ROW(MEDIA, "media")                                                                            \
     ROW(MEDIA_ATTENUATION, "media_attenuation")                                                    \
@@ -164,8 +172,12 @@
     ROW(PLANAR, "planar")                                                                          \
     ROW(PLANE, "plane")                                                                            \
     ROW(POINT_AT, "point_at")                                                                      \
+    ROW(POLY, "poly")                                                                              \
+    ROW(POLYGON, "polygon")                                                                        \
     ROW(POW, "pow")                                                                                \
     ROW(QUADRATIC_SPLINE, "quadratic_spline")                                                      \
+    ROW(QUADRIC, "quadric")                                                                        \
+    ROW(QUARTIC, "quartic")                                                                        \
     ROW(RADIANS, "radians")                                                                        \
     ROW(RADIUS, "radius")                                                                          \
     ROW(RAND, "rand")                                                                              \
@@ -207,13 +219,16 @@
     ROW(STRLEN, "strlen")                                                                          \
     ROW(STRLWR, "strlwr")                                                                          \
     ROW(STRUPR, "strupr")                                                                          \
+    ROW(STURM, "sturm")                                                                            \
     ROW(SUBSTR, "substr")                                                                          \
     ROW(SWITCH, "switch")                                                                          \
     ROW(T, "t")                                                                                    \
     ROW(TAN, "tan")                                                                                \
     ROW(TANH, "tanh")                                                                              \
     ROW(TEXTURE, "texture")                                                                        \
+    ROW(THRESHOLD, "threshold")                                                                    \
     ROW(TIGHTNESS, "tightness")                                                                    \
+    ROW(TORUS, "torus")                                                                            \
     ROW(TRACE, "trace")                                                                            \
     ROW(TRANSFORM, "transform")                                                                    \
     ROW(TRANSLATE, "translate")                                                                    \

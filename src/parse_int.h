@@ -413,6 +413,8 @@ void xform_apply(Xform *x, const Affine *t, const Affine *t_inv);
 bool parse_transform(Parser *p, Affine *t, Affine *t_inv);
 /* The '{' ... '}' of a transform block (the 'transform' keyword already read). */
 void parse_transform_block(Parser *p, Affine *t, Affine *t_inv);
+/* number_list -> '<' float {',' float} '>': exactly n numbers (a matrix, a poly's coefficients). */
+void parse_number_list(Parser *p, double *out, int n, const char *what);
 /* Called with the first token current; false if it starts no object. */
 bool parse_object(Parser *p, Object *o);
 bool starts_object(const Token *t); /* one of the objects nullray renders */

@@ -9,6 +9,7 @@
 
 #include "csg.h"
 #include "parse_int.h"
+#include "shape.h"
 /* ---- transforms ---- */
 
 void xform_identity(Xform *x)
@@ -70,6 +71,27 @@ void parse_transform_block(Parser *p, Affine *t, Affine *t_inv)
     leave_level(p);
 }
 
+/* number_list -> '<' float {',' float} '>'   (exactly n of them) */
+void parse_number_list(Parser *p, double *out, int n, const char *what)
+{
+    Token open = expect(p, TK_LT, what);
+    bool saved = p->no_gt;
+    p->no_gt = true;
+    for (int i = 0; i < n; i++) {
+        if (i > 0) {
+            Token *c = next(p);
+            if (c->kind != TK_COMMA)
+                perr(p, c, "%s needs %d numbers, found %d then %s", what, n, i, describe(p, c));
+        }
+        out[i] = parse_float(p);
+    }
+    p->no_gt = saved;
+    Token *c = next(p);
+    if (c->kind != TK_GT)
+        perr(p, c, "'>' expected (%s takes %d numbers; to close '<' at line %d), found %s", what, n,
+             open.line, describe(p, c));
+}
+
 /* transform -> 'translate' vector | 'rotate' vector | 'scale' vector
  *            | 'matrix' '<' float {',' float} '>' | 'transform' (TRANSFORM_ID | transform_block)
  *            (the matrix: 12 floats, POV-Ray's row order) */
@@ -126,23 +148,8 @@ bool parse_transform(Parser *p, Affine *t, Affine *t_inv)
         }
     } break;
     default: { /* KW_MATRIX */
-        Token open = expect(p, TK_LT, "'matrix'");
         double m[12];
-        bool saved = p->no_gt;
-        p->no_gt = true;
-        for (int i = 0; i < 12; i++) {
-            if (i > 0) {
-                Token *c = next(p);
-                if (c->kind != TK_COMMA)
-                    perr(p, c, "'matrix' needs 12 numbers, found %d then %s", i, describe(p, c));
-            }
-            m[i] = parse_float(p);
-        }
-        p->no_gt = saved;
-        Token *c = next(p);
-        if (c->kind != TK_GT)
-            perr(p, c, "'>' expected (to close '<' at line %d), found %s", open.line,
-                 describe(p, c));
+        parse_number_list(p, m, 12, "'matrix'");
         /* POV-Ray multiplies row vectors: p' = (x y z 1) * M, rows m0..m3 */
         for (int i = 0; i < 3; i++) {
             for (int j = 0; j < 3; j++)
@@ -350,8 +357,8 @@ static void parse_clip_or_bound(Parser *p, Object *o, bool clip)
 }
 
 /* object_mods -> {pigment | finish | texture | interior | material | 'hollow' [bool]
- *                | 'no_shadow' | 'open' | 'inverse' | clipped_by | bounded_by | transform
- *                | feature} '}' */
+ *                | 'no_shadow' | 'open' | 'inverse' | 'sturm' | clipped_by | bounded_by
+ *                | transform | feature} '}' */
 static void parse_object_mods(Parser *p, Object *o, const Token *open, const char *what)
 {
     for (;;) {
@@ -391,17 +398,25 @@ static void parse_object_mods(Parser *p, Object *o, const Token *open, const cha
             case KW_INVERSE:
                 o->inverse = !o->inverse;
                 continue;
+            case KW_STURM:
+                if (o->kind == OBJECT_POLY || o->kind == OBJECT_QUADRIC)
+                    o->shape.poly.sturm = true;
+                else if (o->kind != OBJECT_TORUS)
+                    pwarn(p, &kt, "'sturm' has no meaning for a %s (ignored)", what);
+                continue;
             case KW_CLIPPED_BY:
             case KW_BOUNDED_BY:
                 parse_clip_or_bound(p, o, k->kw == KW_CLIPPED_BY);
                 continue;
             case KW_OPEN:
-                if (o->kind == OBJECT_CYLINDER)
+                if (o->kind == OBJECT_ISOSURFACE)
+                    o->shape.iso.open = true;
+                else if (o->kind == OBJECT_CYLINDER)
                     o->shape.cylinder.open = true;
                 else if (o->kind == OBJECT_CONE)
                     o->shape.cone.open = true;
                 else
-                    perr(p, &kt, "'open' applies to cylinders and cones only, not to a %s", what);
+                    perr(p, &kt, "'open' applies to cylinders, cones and isosurfaces only, not to a %s", what);
                 continue;
             default:
                 break;
@@ -552,6 +567,239 @@ static void parse_triangle(Parser *p, Object *o, const Token *open, bool smooth)
     parse_object_mods(p, o, open, smooth ? "smooth_triangle" : "triangle");
 }
 
+/* torus -> 'torus' '{' float [','] float object_mods   (in the xz plane, about y) */
+static void parse_torus(Parser *p, Object *o, const Token *open)
+{
+    object_init(o, OBJECT_TORUS);
+    Token at = *peek(p);
+    o->shape.torus.major = parse_float(p);
+    accept(p, TK_COMMA);
+    o->shape.torus.minor = parse_float(p);
+    if (!(o->shape.torus.major > 0) || !(o->shape.torus.minor > 0))
+        perr(p, &at, "a torus needs positive radii (found %.6g and %.6g)", o->shape.torus.major,
+             o->shape.torus.minor);
+    parse_object_mods(p, o, open, "torus");
+}
+
+enum { MAX_POLY_ORDER = 7 };
+
+static void init_poly(Parser *p, Object *o, ObjectKind kind, int order, int written)
+{
+    object_init(o, kind);
+    o->shape.poly.order = order;
+    o->shape.poly.written = written;
+    o->shape.poly.coef = keep_alloc(p, (size_t)shape_poly_terms(order) * sizeof(double));
+}
+
+/* quadric -> 'quadric' '{' vector [','] vector [','] vector [','] float object_mods
+ * (A x^2 + B y^2 + C z^2 + D xy + E xz + F yz + G x + H y + I z + J, the vectors <A, B, C>,
+ * <D, E, F>, <G, H, I>) */
+static void parse_quadric(Parser *p, Object *o, const Token *open)
+{
+    init_poly(p, o, OBJECT_QUADRIC, 2, 2);
+    Vec3 sq = parse_vector(p);
+    accept(p, TK_COMMA);
+    Vec3 mixed = parse_vector(p);
+    accept(p, TK_COMMA);
+    Vec3 lin = parse_vector(p);
+    accept(p, TK_COMMA);
+    double j = parse_float(p);
+    /* in poly order: x^2 xy xz x y^2 yz y z^2 z 1 */
+    const double c[10] = {sq.x, mixed.x, mixed.y, lin.x, sq.y, mixed.z, lin.y, sq.z, lin.z, j};
+    memcpy((double *)o->shape.poly.coef, c, sizeof c);
+    parse_object_mods(p, o, open, "quadric");
+}
+
+/* cubic -> 'cubic' '{' number_list object_mods        (20 coefficients)
+ * quartic -> 'quartic' '{' number_list object_mods    (35 coefficients)
+ * poly -> 'poly' '{' int [','] number_list object_mods  (order 2 to 7) */
+static void parse_poly(Parser *p, Object *o, const Token *open, int written)
+{
+    int order = written;
+    if (written == 0) {
+        Token at = *peek(p);
+        order = parse_int(p, "the poly's order");
+        if (order < 2 || order > 35)
+            perr(p, &at, "a poly's order must be 2 to 35, found %d", order);
+        accept(p, TK_COMMA);
+        if (order > MAX_POLY_ORDER) { /* read, and left out */
+            double *skip = tmp_alloc(p, (size_t)shape_poly_terms(order) * sizeof(double));
+            parse_number_list(p, skip, shape_poly_terms(order), "the poly");
+            feature_warning(p, &at, "poly orders above 7",
+                            "a poly of order %d: nullray renders orders 2 to 7; it is left out",
+                            order);
+            object_init(o, OBJECT_UNION);
+            o->left_out = true;
+            parse_object_mods(p, o, open, "poly");
+            return;
+        }
+    }
+    const char *what = written == 3 ? "the cubic" : written == 4 ? "the quartic" : "the poly";
+    init_poly(p, o, OBJECT_POLY, order, written);
+    parse_number_list(p, (double *)o->shape.poly.coef, shape_poly_terms(order), what);
+    parse_object_mods(p, o, open, what + 4);
+}
+
+static Vec3 newell_term(Vec3 a, Vec3 b)
+{
+    return v3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+}
+
+/* polygon -> 'polygon' '{' int {[','] vector} object_mods
+ * (the points, 2-D ones in the xy plane; a point repeating its sub-polygon's first closes
+ * it; an open last one is closed) */
+static void parse_polygon(Parser *p, Object *o, const Token *open)
+{
+    object_init(o, OBJECT_POLYGON);
+    Token at = *peek(p);
+    int n = parse_int(p, "the number of points");
+    if (n < 3)
+        perr(p, &at, "a polygon needs at least 3 points, found %d", n);
+    if (n > 1000000)
+        perr(p, &at, "a polygon of %d points is more than nullray reads (1000000)", n);
+    Vec3 *v = keep_alloc(p, (size_t)(n + 1) * sizeof *v);
+    int start = 0, m = 0;
+    Vec3 newell = {0, 0, 0};
+    for (int i = 0; i < n; i++) {
+        accept(p, TK_COMMA);
+        v[m] = parse_vector(p); /* a 2-D vector arrives with z = 0 */
+        bool closes =
+            m > start && v3_length(v3_sub(v[m], v[start])) <= 1e-9 * (1 + v3_length(v[start]));
+        if (closes)
+            v[m] = v[start]; /* exactly the first point, as the hit test compares */
+        if (m > start)       /* Newell's normal, robust for any planar loop */
+            newell = v3_add(newell, newell_term(v[m - 1], v[m]));
+        if (closes)
+            start = m + 1;
+        m++;
+    }
+    if (start < m) { /* the last sub-polygon left open: close it, as POV-Ray does */
+        pwarn(p, &at, "the polygon is not closed (its last point is not its first): closed");
+        newell = v3_add(newell, newell_term(v[m - 1], v[start]));
+        v[m++] = v[start];
+    }
+    o->shape.polygon.v = v;
+    o->shape.polygon.n = m;
+    if (!(v3_length(newell) > 0))
+        perr(p, &at, "the polygon's points are all on one line: it has no plane");
+    Vec3 nn = v3_normalize(newell);
+    o->shape.polygon.normal = nn;
+    o->shape.polygon.axis = fabs(nn.x) >= fabs(nn.y) && fabs(nn.x) >= fabs(nn.z) ? 0
+                            : fabs(nn.y) >= fabs(nn.z)                        ? 1
+                                                                              : 2;
+    double worst = 0, size = 0;
+    for (int i = 0; i < m; i++) {
+        worst = fmax(worst, fabs(v3_dot(nn, v3_sub(v[i], v[0]))));
+        size = fmax(size, v3_length(v3_sub(v[i], v[0])));
+    }
+    if (worst > 1e-6 * (1 + size))
+        pwarn(p, &at, "the polygon's points are not in one plane (off by up to %.3g): it is drawn "
+                      "in the plane of its first point",
+              worst);
+    parse_object_mods(p, o, open, "polygon");
+}
+
+/* contained_by -> 'contained_by' '{' ('box' '{' vector [','] vector '}'
+ *                                   | 'sphere' '{' vector [','] float '}') '}' */
+static void parse_contained_by(Parser *p, Object *o)
+{
+    Token open = open_block(p, "contained_by");
+    Token k = *next(p);
+    if (k.kind != TK_KEYWORD || (k.kw != KW_BOX && k.kw != KW_SPHERE))
+        perr(p, &k, "contained_by takes a box or a sphere, found %s", describe(p, &k));
+    Token inner = open_block(p, lex_keyword_name(k.kw));
+    Vec3 a = parse_vector(p);
+    accept(p, TK_COMMA);
+    if (k.kw == KW_BOX) {
+        Vec3 b = parse_vector(p);
+        o->shape.iso.sphere = false;
+        o->shape.iso.lo = v3(fmin(a.x, b.x), fmin(a.y, b.y), fmin(a.z, b.z));
+        o->shape.iso.hi = v3(fmax(a.x, b.x), fmax(a.y, b.y), fmax(a.z, b.z));
+    } else {
+        o->shape.iso.sphere = true;
+        o->shape.iso.center = a;
+        o->shape.iso.radius = positive(p, "the container's radius");
+    }
+    if (!accept(p, TK_RBRACE)) {
+        next(p);
+        unclosed(p, &inner, lex_keyword_name(k.kw));
+    }
+    if (!accept(p, TK_RBRACE)) {
+        next(p);
+        unclosed(p, &open, "contained_by");
+    }
+}
+
+/* isosurface -> 'isosurface' '{' 'function' '{' expr '}' {iso_item} object_mods
+ * iso_item -> contained_by | 'threshold' float | 'accuracy' float | 'max_gradient' float
+ *           | 'max_trace' int | 'all_intersections' | 'evaluate' float [','] float [','] float
+ *           | 'open' */
+static void parse_isosurface(Parser *p, Object *o, const Token *open)
+{
+    object_init(o, OBJECT_ISOSURFACE);
+    o->shape.iso.lo = v3(-1, -1, -1); /* POV-Ray's defaults */
+    o->shape.iso.hi = v3(1, 1, 1);
+    o->shape.iso.accuracy = 0.001;
+    o->shape.iso.max_gradient = 1.1;
+    o->shape.iso.max_trace = 1;
+    Token *f = next(p);
+    if (f->kind != TK_KEYWORD || f->kw != KW_FUNCTION)
+        perr(p, f, "an isosurface starts with its function, found %s", describe(p, f));
+    o->shape.iso.function = parse_function_pattern(p);
+    for (;;) {
+        Token kt = *next(p);
+        if (kt.kind != TK_KEYWORD) {
+            unget(p);
+            break;
+        }
+        switch (kt.kw) {
+        case KW_CONTAINED_BY:
+            parse_contained_by(p, o);
+            continue;
+        case KW_THRESHOLD:
+            o->shape.iso.threshold = parse_float(p);
+            continue;
+        case KW_ACCURACY:
+            o->shape.iso.accuracy = parse_float(p);
+            if (!(o->shape.iso.accuracy > 0)) {
+                pwarn(p, &kt, "the isosurface's accuracy is not positive: 0.001 is used");
+                o->shape.iso.accuracy = 0.001;
+            }
+            continue;
+        case KW_MAX_GRADIENT:
+            o->shape.iso.max_gradient = parse_float(p);
+            if (!(o->shape.iso.max_gradient > 0)) {
+                pwarn(p, &kt, "the isosurface's max_gradient is not positive: 1.1 is used");
+                o->shape.iso.max_gradient = 1.1;
+            }
+            continue;
+        case KW_MAX_TRACE:
+            o->shape.iso.max_trace = parse_int(p, "max_trace");
+            if (o->shape.iso.max_trace < 1)
+                perr(p, &kt, "max_trace must be at least 1");
+            continue;
+        case KW_ALL_INTERSECTIONS:
+            o->shape.iso.max_trace = 0;
+            continue;
+        case KW_EVALUATE: /* POV-Ray's adaptive max_gradient: nothing to adapt here */
+            parse_float(p);
+            accept(p, TK_COMMA);
+            parse_float(p);
+            accept(p, TK_COMMA);
+            parse_float(p);
+            continue;
+        case KW_OPEN:
+            o->shape.iso.open = true;
+            continue;
+        default:
+            unget(p);
+            break;
+        }
+        break;
+    }
+    parse_object_mods(p, o, open, "isosurface");
+}
+
 /* POV-Ray's box for min_extent, within +-1e10 (its CSG::Compute_BBox): the join of the
  * members' boxes, or for an intersection the meet of those not inverted (a difference's
  * first), with axis-aligned planes as half-spaces. */
@@ -628,7 +876,7 @@ static void parse_csg(Parser *p, Object *o, const Token *open, ObjectKind kind, 
 }
 
 /* object -> sphere | box | plane | cylinder | cone | disc | triangle | smooth_triangle
- *         | csg
+ *         | torus | quadric | cubic | quartic | poly | polygon | isosurface | csg
  *         | 'object' '{' (OBJECT_ID | object) object_mods */
 /* Called with the first token current; false if it starts no object. */
 bool starts_object(const Token *t)
@@ -644,6 +892,13 @@ bool starts_object(const Token *t)
     case KW_DISC:
     case KW_TRIANGLE:
     case KW_SMOOTH_TRIANGLE:
+    case KW_TORUS:
+    case KW_QUADRIC:
+    case KW_CUBIC:
+    case KW_QUARTIC:
+    case KW_POLY:
+    case KW_POLYGON:
+    case KW_ISOSURFACE:
     case KW_UNION:
     case KW_MERGE:
     case KW_INTERSECTION:
@@ -684,6 +939,23 @@ bool parse_object(Parser *p, Object *o)
     case KW_TRIANGLE:
     case KW_SMOOTH_TRIANGLE:
         parse_triangle(p, o, &open, k.kw == KW_SMOOTH_TRIANGLE);
+        break;
+    case KW_TORUS:
+        parse_torus(p, o, &open);
+        break;
+    case KW_QUADRIC:
+        parse_quadric(p, o, &open);
+        break;
+    case KW_CUBIC:
+    case KW_QUARTIC:
+    case KW_POLY:
+        parse_poly(p, o, &open, k.kw == KW_CUBIC ? 3 : k.kw == KW_QUARTIC ? 4 : 0);
+        break;
+    case KW_POLYGON:
+        parse_polygon(p, o, &open);
+        break;
+    case KW_ISOSURFACE:
+        parse_isosurface(p, o, &open);
         break;
     case KW_UNION:
         parse_csg(p, o, &open, OBJECT_UNION, "union");

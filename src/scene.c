@@ -39,8 +39,9 @@ Colour pigment_colour(const Pigment *pig, Vec3 world)
 
 const char *object_kind_name(ObjectKind kind)
 {
-    static const char *const names[] = {"sphere",   "box",   "plane",        "cylinder",
-                                        "cone",     "disc",  "triangle",     "union",
-                                        "merge",    "intersection", "difference"};
+    static const char *const names[] = {
+        "sphere", "box",     "plane", "cylinder", "cone",  "disc",         "triangle",
+        "torus",  "quadric", "poly",  "polygon",  "isosurface", "union", "merge",
+        "intersection", "difference"};
     return (unsigned)kind < sizeof names / sizeof *names ? names[kind] : "object";
 }

@@ -139,6 +139,11 @@ typedef enum ObjectKind {
     OBJECT_CONE,
     OBJECT_DISC,
     OBJECT_TRIANGLE,
+    OBJECT_TORUS,
+    OBJECT_QUADRIC, /* a polynomial of order 2, written as POV-Ray's quadric */
+    OBJECT_POLY,    /* poly, cubic, quartic: a polynomial of order 2 to 7 */
+    OBJECT_POLYGON,
+    OBJECT_ISOSURFACE,
     /* CSG: children in `children` */
     OBJECT_UNION,
     OBJECT_MERGE,        /* a union without the surfaces inside it */
@@ -185,6 +190,37 @@ typedef struct Object {
             Vec3 n[3];   /* smooth_triangle: the vertex normals (unit); else unused */
             bool smooth;
         } triangle; /* no inside, as in POV-Ray */
+        struct {
+            double major, minor; /* in the xz plane about y, as POV-Ray's */
+        } torus;
+        struct {
+            int order;
+            /* (order+1)(order+2)(order+3)/6 coefficients in POV-Ray's poly order: x^i y^j z^k
+             * for i from order down to 0, then j from order-i down, then k from order-i-j
+             * down; inside where the polynomial is negative */
+            const double *coef;
+            bool sturm; /* POV-Ray's choice of solver; nullray's is always the careful one */
+            int written; /* the keyword the scene used: 2 quadric, 3 cubic, 4 quartic, 0 poly */
+        } poly;
+        struct {
+            int n;         /* points, the closing repeats included */
+            const Vec3 *v; /* in one plane */
+            Vec3 normal;   /* unit */
+            int axis;      /* the normal's largest component: the plane drops it */
+        } polygon; /* no inside, as in POV-Ray */
+        struct {
+            const Program *function; /* of x, y, z */
+            double threshold;        /* the surface: function = threshold */
+            bool open;               /* the container's faces are not part of it */
+            bool sphere;             /* contained by the sphere (center, radius), else the box */
+            Vec3 lo, hi;             /* the container box */
+            Vec3 center;
+            double radius;
+            /* POV-Ray's search settings, kept for --to-pov: nullray finds every root by
+             * interval bounds and needs none of them */
+            double accuracy, max_gradient;
+            int max_trace; /* 0: all_intersections */
+        } iso;
     } shape;     /* in object space */
     Xform xform; /* object space to world */
     bool has_texture;

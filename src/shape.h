@@ -12,8 +12,8 @@
 
 typedef struct ShapeOps {
     /* The smallest t in (t_min, t_max) where ro + t rd meets the surface, and the normal there
-     * (object space, any length, pointing out of the shape; for shapes with no inside, towards
-     * the side the ray came from). */
+     * (object space, any length, pointing out of the shape; for flat shapes, which have no
+     * inside, their own fixed side, as POV-Ray's trace() reports it). */
     bool (*hit)(const Object *o, Vec3 ro, Vec3 rd, double t_min, double t_max, double *t, Vec3 *n);
     /* Whether object-space p is inside (POV-Ray's rule: flat shapes have no inside). */
     bool (*inside)(const Object *o, Vec3 p);
@@ -24,8 +24,17 @@ typedef struct ShapeOps {
 /* The operations of a primitive kind; NULL for CSG kinds. */
 const ShapeOps *shape_ops(ObjectKind kind);
 
-/* The families (shape_basic.c: sphere, box, plane, cylinder, cone, disc, triangle). */
+/* The families: shape_basic.c (sphere, box, plane, cylinder, cone, disc, triangle),
+ * shape_poly.c (torus; poly, cubic, quartic and quadric), shape_polygon.c,
+ * shape_isosurface.c. */
 extern const ShapeOps shape_basic_ops;
+extern const ShapeOps shape_torus_ops;
+extern const ShapeOps shape_poly_ops;
+extern const ShapeOps shape_polygon_ops;
+extern const ShapeOps shape_isosurface_ops;
+
+/* How many coefficients a polynomial of this order has (shape_poly.c). */
+int shape_poly_terms(int order);
 
 /* Real roots of a t^2 + 2 b t + c = 0 in ascending order; false if none (shared by the
  * quadratic families). */

@@ -213,16 +213,14 @@ static bool basic_hit(const Object *o, Vec3 ro, Vec3 rd, double t_min, double t_
         if (!(t > t_min && t < best))
             return false;
         best = t;
-        n = v3_cross(e1, e2);
-        if (o->shape.triangle.smooth) { /* the vertex normals interpolated, on the ray's side */
+        n = v3_cross(e2, e1);           /* POV-Ray's side: fixed, whichever way the ray comes */
+        if (o->shape.triangle.smooth) { /* the vertex normals interpolated, as given */
             const Vec3 *vn = o->shape.triangle.n;
             Vec3 s =
                 v3_add(v3_scale(vn[0], 1 - u - w), v3_add(v3_scale(vn[1], u), v3_scale(vn[2], w)));
             if (v3_dot(s, s) > 0)
-                n = v3_dot(s, n) < 0 ? v3_scale(s, -1) : s;
+                n = s;
         }
-        if (v3_dot(n, rd) > 0) /* no inside: the side the ray comes from */
-            n = v3_scale(n, -1);
     } break;
     case OBJECT_DISC: {
         Vec3 dn = o->shape.disc.normal;
@@ -238,7 +236,7 @@ static bool basic_hit(const Object *o, Vec3 ro, Vec3 rd, double t_min, double t_
             r2 < o->shape.disc.hole * o->shape.disc.hole)
             return false;
         best = t;
-        n = denom < 0 ? dn : v3_scale(dn, -1); /* no inside: the side the ray comes from */
+        n = dn; /* as given, whichever way the ray comes (POV-Ray's trace() says so too) */
     } break;
     default:
         return false;

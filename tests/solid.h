@@ -84,7 +84,7 @@ static double silhouette(const Solid *pr, Vec3 centre, Vec3 dir, double size, bo
             if (solid && (object_inside(pr->o, out) || !object_inside(pr->o, in)))
                 fail_msg("the hit at <%g, %g, %g> has its normal <%g, %g, %g> the wrong way",
                          hit.p.x, hit.p.y, hit.p.z, hit.n.x, hit.n.y, hit.n.z);
-            if (v3_dot(hit.n, ray.d) > 1e-12)
+            if (solid && v3_dot(hit.n, ray.d) > 1e-12)
                 fail_msg("a front hit whose normal faces away from the ray");
         }
     return area;

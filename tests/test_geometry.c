@@ -8,7 +8,10 @@
  * A cone is a frustum: V = pi h (r0^2 + r0 r1 + r1^2) / 3; seen side on, a trapezoid of area
  * (r0 + r1) h; along its axis, a disc of the larger radius. A disc with a hole is a ring of
  * area pi (R^2 - r^2) seen face on, from either side; a triangle, half its edges' cross
- * product. */
+ * product. A torus: V = 2 pi^2 R r^2, an annulus 4 pi R r along its axis; x^6 + y^6 + z^6 < 1:
+ * V = 8 Gamma(7/6)^3 / Gamma(3/2), its silhouette 4 Gamma(7/6)^2 / Gamma(4/3); an ellipsoid
+ * quadric 4/3 pi a b c; a polygon with a square hole its area along its normal; an isosurface
+ * octahedron |x| + |y| + |z| < a cut by its box, 4/3 a^3 less the six cut tips. */
 #include "config.h"
 
 #include <math.h>
@@ -90,7 +93,7 @@ static void disc_with_a_hole(void **state)
     Hit hit;
     assert_true(geometry_intersect(&pr.g, &ray, 0, INFINITY, &hit));
     assert_true(fabs(hit.t - 5) < 1e-12);
-    assert_true(v3_dot(hit.n, ray.d) < 0); /* facing the ray, the side it comes from */
+    assert_true(v3_length(v3_sub(hit.n, n)) < 1e-12); /* its own normal, as POV-Ray's trace() */
     ray.o = v3_add(v3(0.1, 0, 0), v3_scale(n, 5));
     assert_false(geometry_intersect(&pr.g, &ray, 0, INFINITY, &hit)); /* the hole */
     solid_free(&pr);
@@ -141,6 +144,80 @@ static void transformed_cone(void **state)
     scene_free(s);
 }
 
+static void torus_volume_and_silhouettes(void **state)
+{
+    (void)state;
+    /* V = 2 pi^2 R r^2; along its axis an annulus 4 pi R r; edge on a stadium 4 R r + pi r^2 */
+    Scene *s = parse_ok("torus { 1, 0.3 rotate 90*x translate <0.2, 0, 0> }\n");
+    Solid pr = solid_of(&s->objects[0]);
+    double R = 1, r = 0.3;
+    expect_volume(&pr, v3(-1.1, -1.3, -0.3), v3(1.5, 1.3, 0.3), 2 * M_PI * M_PI * R * r * r, 1, 14);
+    /* rotated 90 about x: its axis is now z, so along z it is the annulus */
+    expect_area(silhouette(&pr, v3(0.2, 0, 0), v3(0, 0, 1), 2.8, true), 4 * M_PI * R * r,
+                2 * M_PI * (R + r) + 2 * M_PI * (R - r), 2.8);
+    /* edge on: the tube's circles 2 R apart, swept: a stadium */
+    expect_area(silhouette(&pr, v3(0.2, 0, 0), v3(0, 1, 0), 2.8, true),
+                2 * R * 2 * r + M_PI * r * r, 4 * (R + r) + 4 * r, 2.8);
+    solid_free(&pr);
+    scene_free(s);
+}
+
+static void algebraic_volumes(void **state)
+{
+    (void)state;
+    /* x^6 + y^6 + z^6 < 1: 8 Gamma(7/6)^3 / Gamma(3/2); an ellipsoid quadric 4/3 pi a b c */
+    static char text[2048];
+    int len = snprintf(text, sizeof text, "poly { 6, <");
+    for (int i = 0; i < 84; i++)
+        len += snprintf(text + len, sizeof text - (size_t)len, "%s%d", i ? "," : "",
+                        i == 0 || i == 56 || i == 77 ? 1 : i == 83 ? -1 : 0);
+    snprintf(text + len, sizeof text - (size_t)len,
+             "> }\nquadric { <0.25, 1, 4>, 0, 0, -1 rotate <10, 20, 30> }\n");
+    Scene *s = parse_ok(text);
+    Solid sextic = solid_of(&s->objects[0]), ellipsoid = solid_of(&s->objects[1]);
+    double want = 8 * pow(tgamma(7.0 / 6), 3) / tgamma(1.5);
+    expect_volume(&sextic, v3(-1, -1, -1), v3(1, 1, 1), want, 3, 15);
+    expect_area(silhouette(&sextic, v3(0, 0, 0), v3(0, 0, 1), 2.2, true),
+                4 * pow(tgamma(7.0 / 6), 2) / tgamma(4.0 / 3), 8, 2.2);
+    expect_volume(&ellipsoid, v3(-2, -2, -2), v3(2, 2, 2), 4.0 / 3 * M_PI * 2 * 1 * 0.5, 3, 16);
+    solid_free(&sextic);
+    solid_free(&ellipsoid);
+    scene_free(s);
+}
+
+static void polygon_with_a_hole(void **state)
+{
+    (void)state;
+    /* a 2 x 2 square less a 1 x 1 square, tilted: area 3 seen along its normal */
+    Scene *s = parse_ok("polygon { 10, <-1, -1>, <1, -1>, <1, 1>, <-1, 1>, <-1, -1>,\n"
+                        "  <-0.5, -0.5>, <0.5, -0.5>, <0.5, 0.5>, <-0.5, 0.5>, <-0.5, -0.5>\n"
+                        "  rotate <30, 40, 0> }\n");
+    Solid pr = solid_of(&s->objects[0]);
+    Vec3 n = v3_normalize(affine_vector(&pr.o->xform.fwd, v3(0, 0, 1)));
+    expect_area(silhouette(&pr, v3(0, 0, 0), n, 3, false), 3, 12, 3);
+    expect_area(silhouette(&pr, v3(0, 0, 0), v3_scale(n, -1), 3, false), 3, 12, 3);
+    solid_free(&pr);
+    scene_free(s);
+}
+
+static void isosurface_octahedron(void **state)
+{
+    (void)state;
+    /* |x| + |y| + |z| < a: V = 4/3 a^3, its silhouette along an axis a square of area 2 a^2;
+     * closed by its box where the box cuts it (a = 0.9, box 0.8: the six tips cut off, each a
+     * pyramid of height 0.1 and base 2 * 0.1^2) */
+    Scene *s = parse_ok("isosurface { function { abs(x) + abs(y) + abs(z) } threshold 0.9\n"
+                        "  contained_by { box { -0.8, 0.8 } } max_gradient 1.8 }\n");
+    Solid pr = solid_of(&s->objects[0]);
+    double a = 0.9, tip = 0.1;
+    expect_volume(&pr, v3(-0.8, -0.8, -0.8), v3(0.8, 0.8, 0.8),
+                  4.0 / 3 * a * a * a - 6 * (2 * tip * tip) * tip / 3, 1, 17);
+    expect_area(silhouette(&pr, v3(0, 0, 0), v3(0, 0, 1), 2, true), 2 * a * a - 4 * tip * tip,
+                8 * a, 2);
+    solid_free(&pr);
+    scene_free(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -149,6 +226,10 @@ int main(void)
         cmocka_unit_test(disc_with_a_hole),
         cmocka_unit_test(triangles),
         cmocka_unit_test(transformed_cone),
+        cmocka_unit_test(torus_volume_and_silhouettes),
+        cmocka_unit_test(algebraic_volumes),
+        cmocka_unit_test(polygon_with_a_hole),
+        cmocka_unit_test(isosurface_octahedron),
     };
     return run_test_group("geometry", tests);
 }

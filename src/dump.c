@@ -255,6 +255,15 @@ static void object(FILE *out, int depth, const char *prefix, int index, const Ob
         }
         break;
     case OBJECT_ISOSURFACE:
+        if (o->shape.iso.written == WRITTEN_SUPERELLIPSOID) {
+            fputs("superellipsoid e ", out);
+            num(out, o->shape.iso.e);
+            fputs(" n ", out);
+            num(out, o->shape.iso.n);
+            fputs(" as ", out);
+        } else if (o->shape.iso.written == WRITTEN_BLOB) {
+            fprintf(out, "blob of %d components as ", o->shape.iso.n_components);
+        }
         fputs("threshold ", out);
         num(out, o->shape.iso.threshold);
         if (o->shape.iso.sphere) {

@@ -304,7 +304,29 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
         }
         fputc('\n', out);
         break;
-    case OBJECT_ISOSURFACE: {
+    case OBJECT_ISOSURFACE:
+        if (o->shape.iso.written == WRITTEN_SUPERELLIPSOID) {
+            fprintf(out, "%ssuperellipsoid { <%.17g, %.17g>\n", pad, o->shape.iso.e,
+                    o->shape.iso.n);
+            break;
+        }
+        if (o->shape.iso.written == WRITTEN_BLOB) {
+            fprintf(out, "%sblob { threshold %.17g\n", pad, -o->shape.iso.threshold);
+            for (int i = 0; i < o->shape.iso.n_components; i++) {
+                const BlobComponent *c = &o->shape.iso.components[i];
+                fprintf(out, "%s  %s { ", pad, c->cylinder ? "cylinder" : "sphere");
+                vec(out, c->a);
+                if (c->cylinder) {
+                    fputs(", ", out);
+                    vec(out, c->b);
+                }
+                fprintf(out, ", %.17g, %.17g ", c->radius, c->strength);
+                matrix(out, &c->xform.fwd);
+                fputs(" }\n", out);
+            }
+            break;
+        }
+        {
         char *body = decompile(o->shape.iso.function);
         fprintf(out, "%sisosurface { function { %s }\n%s  contained_by { ", pad, body ? body : "0",
                 pad);

@@ -35,6 +35,7 @@
     ROW(BITWISE_AND, "bitwise_and")                                                                \
     ROW(BITWISE_OR, "bitwise_or")                                                                  \
     ROW(BITWISE_XOR, "bitwise_xor")                                                                \
+    ROW(BLOB, "blob")                                                                              \
     ROW(BLUE, "blue")                                                                              \
     ROW(BOUNDED_BY, "bounded_by")                                                                  \
     ROW(BOX, "box")                                                                                \
@@ -54,6 +55,7 @@
     ROW(COLOR_MAP, "color_map")                                                                    \
     ROW(COLOUR, "colour")                                                                          \
     ROW(COLOUR_MAP, "colour_map")                                                                  \
+    ROW(COMPONENT, "component")                                                                    \
     ROW(CONCAT, "concat")                                                                          \
     ROW(CONE, "cone")                                                                              \
     ROW(CONFIDENCE, "confidence")                                                                  \
@@ -110,6 +112,7 @@
     ROW(GRADIENT, "gradient")                                                                      \
     ROW(GRAY, "gray")                                                                              \
     ROW(GREEN, "green")                                                                            \
+    ROW(HIERARCHY, "hierarchy")                                                                    \
     ROW(HOLLOW, "hollow")                                                                          \
     ROW(IF, "if")                                                                                  \
     ROW(IFDEF, "ifdef")                                                                            \
@@ -216,11 +219,13 @@
     ROW(STATISTICS, "statistics")                                                                  \
     ROW(STR, "str")                                                                                \
     ROW(STRCMP, "strcmp")                                                                          \
+    ROW(STRENGTH, "strength")                                                                      \
     ROW(STRLEN, "strlen")                                                                          \
     ROW(STRLWR, "strlwr")                                                                          \
     ROW(STRUPR, "strupr")                                                                          \
     ROW(STURM, "sturm")                                                                            \
     ROW(SUBSTR, "substr")                                                                          \
+    ROW(SUPERELLIPSOID, "superellipsoid")                                                          \
     ROW(SWITCH, "switch")                                                                          \
     ROW(T, "t")                                                                                    \
     ROW(TAN, "tan")                                                                                \

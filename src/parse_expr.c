@@ -493,10 +493,20 @@ static Node *parse_primary(Parser *p)
         }
         if (s->kind == SYM_FUNCTION) {
             FuncDef *fd = s->u.func; /* the arguments may end the macro call s came from */
-            if (fd->missing)
+            if (fd->missing && !p->fn_soft)
                 perr(p, &tok, "'%s' is %s, which nullray does not have", name, fd->missing);
             NodeList args;
             parse_args(p, &args, name);
+            const char *lacks = fd->missing;
+            if (!lacks && p->fn && p->fn_soft && (fd->pigment || fd->transform || fd->spline))
+                lacks = "a colour or vector function";
+            if (lacks) { /* fn_soft: 0 stands in; the caller leaves its object out */
+                if (!p->fn_missing) {
+                    p->fn_missing = lacks;
+                    p->fn_missing_at = tok;
+                }
+                return const_node(p, &tok, val_float(0));
+            }
             if (args.n != fd->n_params)
                 perr(p, &tok, "function '%s' takes %d argument%s, %d given", name, fd->n_params,
                      fd->n_params == 1 ? "" : "s", args.n);
@@ -683,6 +693,10 @@ static Node *parse_postfix(Parser *p)
         }
         if (index < 0)
             perr(p, &mt, "component name expected after '.', found %s", describe(p, &mt));
+        if (p->fn_soft && p->fn_missing) { /* a component of the stand-in 0 */
+            n = const_node(p, &mt, val_float(0));
+            continue;
+        }
         Node *mem = new_node(p, N_MEMBER, &mt, 1);
         mem->op = index;
         mem->start = n->start;

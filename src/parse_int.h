@@ -275,6 +275,12 @@ typedef struct Parser {
     int level;      /* nesting of recursive rules */
     int expr_depth; /* recursion of constant evaluation and function compilation */
     FnContext *fn;
+    /* An isosurface's function calling what nullray lacks (a pattern function ...) leaves the
+     * isosurface out with a warning instead of failing: fn_soft asks for it, fn_missing says
+     * what was missing and fn_missing_at where (the call compiles as 0 meanwhile). */
+    bool fn_soft;
+    const char *fn_missing;
+    Token fn_missing_at;
     bool no_gt;     /* inside '<...>': '>' closes the vector instead of comparing */
     bool in_parens; /* comparisons, logic and ?: are read only inside parentheses */
     double version;
@@ -418,6 +424,14 @@ void parse_number_list(Parser *p, double *out, int n, const char *what);
 /* Called with the first token current; false if it starts no object. */
 bool parse_object(Parser *p, Object *o);
 bool starts_object(const Token *t); /* one of the objects nullray renders */
+/* The modifiers after an object's own items, up to and with its '}'. */
+void parse_object_mods(Parser *p, Object *o, const Token *open, const char *what);
+/* A float that must be positive ("WHAT must be positive" otherwise). */
+double positive(Parser *p, const char *what);
+
+/* parse_implicit.c: POV-Ray's implicit primitives as isosurface functions */
+void parse_superellipsoid(Parser *p, Object *o, const Token *open);
+void parse_blob(Parser *p, Object *o, const Token *open);
 void object_init(Object *o, ObjectKind kind);
 void fill_texture(Object *o, const Texture *tex);
 void inherit_hollow(Object *o, bool given, bool hollow);

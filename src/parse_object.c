@@ -71,18 +71,19 @@ void parse_transform_block(Parser *p, Affine *t, Affine *t_inv)
     leave_level(p);
 }
 
-/* number_list -> '<' float {',' float} '>'   (exactly n of them) */
+/* number_list -> '<' float {[','] float} '>'   (exactly n of them; the commas optional, as
+ * POV-Ray reads them: a missing one between two numbers is no error there) */
 void parse_number_list(Parser *p, double *out, int n, const char *what)
 {
     Token open = expect(p, TK_LT, what);
     bool saved = p->no_gt;
     p->no_gt = true;
     for (int i = 0; i < n; i++) {
-        if (i > 0) {
-            Token *c = next(p);
-            if (c->kind != TK_COMMA)
-                perr(p, c, "%s needs %d numbers, found %d then %s", what, n, i, describe(p, c));
-        }
+        if (i > 0)
+            accept(p, TK_COMMA);
+        Token *c = peek(p);
+        if (c->kind == TK_GT || c->kind == TK_RBRACE || c->kind == TK_EOF)
+            perr(p, c, "%s needs %d numbers, found %d then %s", what, n, i, describe(p, c));
         out[i] = parse_float(p);
     }
     p->no_gt = saved;
@@ -359,7 +360,7 @@ static void parse_clip_or_bound(Parser *p, Object *o, bool clip)
 /* object_mods -> {pigment | finish | texture | interior | material | 'hollow' [bool]
  *                | 'no_shadow' | 'open' | 'inverse' | 'sturm' | clipped_by | bounded_by
  *                | transform | feature} '}' */
-static void parse_object_mods(Parser *p, Object *o, const Token *open, const char *what)
+void parse_object_mods(Parser *p, Object *o, const Token *open, const char *what)
 {
     for (;;) {
         Affine t, ti;
@@ -437,7 +438,7 @@ static void parse_object_mods(Parser *p, Object *o, const Token *open, const cha
 
 bool parse_object(Parser *p, Object *o);
 
-static double positive(Parser *p, const char *what)
+double positive(Parser *p, const char *what)
 {
     Token at = *peek(p);
     double v = parse_float(p);
@@ -745,7 +746,15 @@ static void parse_isosurface(Parser *p, Object *o, const Token *open)
     Token *f = next(p);
     if (f->kind != TK_KEYWORD || f->kw != KW_FUNCTION)
         perr(p, f, "an isosurface starts with its function, found %s", describe(p, f));
+    bool saved_soft = p->fn_soft;
+    const char *saved_missing = p->fn_missing;
+    p->fn_soft = true;
+    p->fn_missing = NULL;
     o->shape.iso.function = parse_function_pattern(p);
+    const char *missing = p->fn_missing;
+    Token missing_at = p->fn_missing_at;
+    p->fn_soft = saved_soft;
+    p->fn_missing = saved_missing;
     for (;;) {
         Token kt = *next(p);
         if (kt.kind != TK_KEYWORD) {
@@ -798,6 +807,18 @@ static void parse_isosurface(Parser *p, Object *o, const Token *open)
         break;
     }
     parse_object_mods(p, o, open, "isosurface");
+    if (missing) { /* read whole, and left out */
+        char what[160];
+        snprintf(what, sizeof what, "isosurfaces of %s", missing);
+        feature_warning(p, &missing_at, what,
+                        "an isosurface whose function calls %s is not rendered by nullray: it "
+                        "is left out",
+                        missing);
+        Xform keep = o->xform;
+        object_init(o, OBJECT_UNION);
+        o->xform = keep;
+        o->left_out = true;
+    }
 }
 
 /* POV-Ray's box for min_extent, within +-1e10 (its CSG::Compute_BBox): the join of the
@@ -876,7 +897,8 @@ static void parse_csg(Parser *p, Object *o, const Token *open, ObjectKind kind, 
 }
 
 /* object -> sphere | box | plane | cylinder | cone | disc | triangle | smooth_triangle
- *         | torus | quadric | cubic | quartic | poly | polygon | isosurface | csg
+ *         | torus | quadric | cubic | quartic | poly | polygon | isosurface | superellipsoid
+ *         | blob | csg
  *         | 'object' '{' (OBJECT_ID | object) object_mods */
 /* Called with the first token current; false if it starts no object. */
 bool starts_object(const Token *t)
@@ -899,6 +921,8 @@ bool starts_object(const Token *t)
     case KW_POLY:
     case KW_POLYGON:
     case KW_ISOSURFACE:
+    case KW_SUPERELLIPSOID:
+    case KW_BLOB:
     case KW_UNION:
     case KW_MERGE:
     case KW_INTERSECTION:
@@ -956,6 +980,12 @@ bool parse_object(Parser *p, Object *o)
         break;
     case KW_ISOSURFACE:
         parse_isosurface(p, o, &open);
+        break;
+    case KW_SUPERELLIPSOID:
+        parse_superellipsoid(p, o, &open);
+        break;
+    case KW_BLOB:
+        parse_blob(p, o, &open);
         break;
     case KW_UNION:
         parse_csg(p, o, &open, OBJECT_UNION, "union");

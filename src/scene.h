@@ -131,6 +131,16 @@ typedef struct Texture {
     Finish finish;
 } Texture;
 
+/* A blob's component: a sphere (centre a) or a cylinder (axis a to b, round ends) of field
+ * strength * (1 - (d / radius)^2)^2 within radius of it, in its own space (xform: to the
+ * blob's). */
+typedef struct BlobComponent {
+    bool cylinder;
+    Vec3 a, b;
+    double radius, strength;
+    Xform xform;
+} BlobComponent;
+
 typedef enum ObjectKind {
     OBJECT_SPHERE,
     OBJECT_BOX,
@@ -220,6 +230,13 @@ typedef struct Object {
              * interval bounds and needs none of them */
             double accuracy, max_gradient;
             int max_trace; /* 0: all_intersections */
+            /* what the scene wrote, for --dump-scene and --to-pov: an isosurface, or a
+             * superellipsoid { <e, n> } or blob whose field became the function */
+            enum { WRITTEN_ISOSURFACE, WRITTEN_SUPERELLIPSOID, WRITTEN_BLOB } written;
+            double e, n; /* superellipsoid */
+            int n_components; /* blob: the function is minus the sum of their fields, the
+                               * threshold minus the blob's */
+            const BlobComponent *components;
         } iso;
     } shape;     /* in object space */
     Xform xform; /* object space to world */

@@ -44,6 +44,7 @@ NR_CORE_SOURCES = \
 	src/shape_poly.c \
 	src/shape_polygon.c \
 	src/shape_isosurface.c \
+	src/shape_sweep.c \
 	src/csg.c \
 	src/bvh.c \
 	src/medium.c \

@@ -286,6 +286,23 @@ static void object(FILE *out, int depth, const char *prefix, int index, const Ob
         fprintf(out, "program %d ops, %d slots, stack %d", o->shape.iso.function->n_ops,
                 o->shape.iso.function->n_slots, o->shape.iso.function->max_stack);
         break;
+    case OBJECT_PRISM: {
+        static const char *const splines[] = {"linear", "quadratic", "cubic", "bezier"};
+        fprintf(out, "%s sweep, %s spline, heights ", o->shape.sweep.conic ? "conic" : "linear",
+                splines[o->shape.sweep.spline]);
+        num(out, o->shape.sweep.h1);
+        fputc(' ', out);
+        num(out, o->shape.sweep.h2);
+        fprintf(out, " open %s segments %d points", yes(o->shape.sweep.open),
+                o->shape.sweep.n_segments);
+        for (int i = 0; i < o->shape.sweep.n_points; i++) {
+            fputs(" <", out);
+            num(out, o->shape.sweep.points[2 * i]);
+            fputs(", ", out);
+            num(out, o->shape.sweep.points[2 * i + 1]);
+            fputc('>', out);
+        }
+    } break;
     case OBJECT_UNION:
     case OBJECT_MERGE:
     case OBJECT_INTERSECTION:

@@ -350,6 +350,18 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
             fputs(" all_intersections", out);
         fprintf(out, "%s\n", o->shape.iso.open ? " open" : "");
     } break;
+    case OBJECT_PRISM: {
+        static const char *const splines[] = {"linear_spline", "quadratic_spline", "cubic_spline",
+                                              "bezier_spline"};
+        fprintf(out, "%sprism { %s %s %.17g, %.17g, %d", pad,
+                o->shape.sweep.conic ? "conic_sweep" : "linear_sweep",
+                splines[o->shape.sweep.spline], o->shape.sweep.h1, o->shape.sweep.h2,
+                o->shape.sweep.n_points);
+        for (int i = 0; i < o->shape.sweep.n_points; i++)
+            fprintf(out, "%s<%.17g, %.17g>", i % 4 ? ", " : ",\n  ", o->shape.sweep.points[2 * i],
+                    o->shape.sweep.points[2 * i + 1]);
+        fprintf(out, "%s\n", o->shape.sweep.open ? " open" : "");
+    } break;
     case OBJECT_UNION:
     case OBJECT_MERGE:
     case OBJECT_INTERSECTION:

@@ -35,6 +35,8 @@ const ShapeOps *shape_ops(ObjectKind kind)
         return &shape_polygon_ops;
     case OBJECT_ISOSURFACE:
         return &shape_isosurface_ops;
+    case OBJECT_PRISM:
+        return &shape_sweep_ops;
     default:
         return NULL;
     }

@@ -32,6 +32,7 @@
     ROW(ATAN2, "atan2")                                                                            \
     ROW(ATANH, "atanh")                                                                            \
     ROW(BACKGROUND, "background")                                                                  \
+    ROW(BEZIER_SPLINE, "bezier_spline")                                                            \
     ROW(BITWISE_AND, "bitwise_and")                                                                \
     ROW(BITWISE_OR, "bitwise_or")                                                                  \
     ROW(BITWISE_XOR, "bitwise_xor")                                                                \
@@ -59,6 +60,7 @@
     ROW(CONCAT, "concat")                                                                          \
     ROW(CONE, "cone")                                                                              \
     ROW(CONFIDENCE, "confidence")                                                                  \
+    ROW(CONIC_SWEEP, "conic_sweep")                                                                \
     ROW(CONTAINED_BY, "contained_by")                                                              \
     ROW(COS, "cos")                                                                                \
     ROW(COSH, "cosh")                                                                              \
@@ -134,6 +136,7 @@
     ROW(LAMBDA, "lambda")                                                                          \
     ROW(LIGHT_SOURCE, "light_source")                                                              \
     ROW(LINEAR_SPLINE, "linear_spline")                                                            \
+    ROW(LINEAR_SWEEP, "linear_sweep")                                                              \
     ROW(LN, "ln")                                                                                  \
     ROW(LOCAL, "local")                                                                            \
     ROW(LOCATION, "location")                                                                      \
@@ -178,6 +181,7 @@
     ROW(POLY, "poly")                                                                              \
     ROW(POLYGON, "polygon")                                                                        \
     ROW(POW, "pow")                                                                                \
+    ROW(PRISM, "prism")                                                                            \
     ROW(QUADRATIC_SPLINE, "quadratic_spline")                                                      \
     ROW(QUADRIC, "quadric")                                                                        \
     ROW(QUARTIC, "quartic")                                                                        \

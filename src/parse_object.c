@@ -402,6 +402,8 @@ void parse_object_mods(Parser *p, Object *o, const Token *open, const char *what
             case KW_STURM:
                 if (o->kind == OBJECT_POLY || o->kind == OBJECT_QUADRIC)
                     o->shape.poly.sturm = true;
+                else if (o->kind == OBJECT_PRISM)
+                    o->shape.sweep.sturm = true;
                 else if (o->kind != OBJECT_TORUS)
                     pwarn(p, &kt, "'sturm' has no meaning for a %s (ignored)", what);
                 continue;
@@ -412,12 +414,14 @@ void parse_object_mods(Parser *p, Object *o, const Token *open, const char *what
             case KW_OPEN:
                 if (o->kind == OBJECT_ISOSURFACE)
                     o->shape.iso.open = true;
+                else if (o->kind == OBJECT_PRISM)
+                    o->shape.sweep.open = true;
                 else if (o->kind == OBJECT_CYLINDER)
                     o->shape.cylinder.open = true;
                 else if (o->kind == OBJECT_CONE)
                     o->shape.cone.open = true;
                 else
-                    perr(p, &kt, "'open' applies to cylinders, cones and isosurfaces only, not to a %s", what);
+                    perr(p, &kt, "'open' applies to cylinders, cones, prisms and isosurfaces only, not to a %s", what);
                 continue;
             default:
                 break;
@@ -821,6 +825,157 @@ static void parse_isosurface(Parser *p, Object *o, const Token *open)
     }
 }
 
+/* POV-Ray's prism segments from its points (its Compute_Prism): linear from each point to
+ * the next; quadratic and cubic through the points after a leading control point; Bezier
+ * four points a segment; a sub-outline ends where its first point comes again. Returns the
+ * number of segments. */
+static int prism_segments(const double (*pt)[2], int n, SweepSpline spline, Segment2 *out)
+{
+    const double eps = 1e-10; /* POV-Ray's EPSILON */
+    int first = spline == SWEEP_QUADRATIC || spline == SWEEP_CUBIC ? 1 : 0, count = 0;
+    for (int i = 0; i < n - 1; i++) {
+        int i1 = i + 1, i2 = i + 2, i3 = i + 3;
+        int last = spline == SWEEP_LINEAR ? i1 : spline == SWEEP_QUADRATIC ? i2 : i3;
+        if (last >= n)
+            break; /* POV-Ray's "too few points": the closing check keeps this from happening */
+        Segment2 g = {{0, 0}, {0, 0}, {0, 0}, {0, 0}};
+        for (int k = 0; k < 2; k++) {
+            switch (spline) {
+            case SWEEP_LINEAR:
+                g.c[k] = pt[i1][k] - pt[i][k];
+                g.d[k] = pt[i][k];
+                break;
+            case SWEEP_QUADRATIC:
+                g.b[k] = 0.5 * pt[i][k] - pt[i1][k] + 0.5 * pt[i2][k];
+                g.c[k] = -0.5 * pt[i][k] + 0.5 * pt[i2][k];
+                g.d[k] = pt[i1][k];
+                break;
+            case SWEEP_CUBIC:
+                g.a[k] = -0.5 * pt[i][k] + 1.5 * pt[i1][k] - 1.5 * pt[i2][k] + 0.5 * pt[i3][k];
+                g.b[k] = pt[i][k] - 2.5 * pt[i1][k] + 2.0 * pt[i2][k] - 0.5 * pt[i3][k];
+                g.c[k] = -0.5 * pt[i][k] + 0.5 * pt[i2][k];
+                g.d[k] = pt[i1][k];
+                break;
+            case SWEEP_BEZIER:
+                g.a[k] = pt[i3][k] - 3 * pt[i2][k] + 3 * pt[i1][k] - pt[i][k];
+                g.b[k] = 3 * pt[i2][k] - 6 * pt[i1][k] + 3 * pt[i][k];
+                g.c[k] = 3 * pt[i1][k] - 3 * pt[i][k];
+                g.d[k] = pt[i][k];
+                break;
+            }
+        }
+        out[count++] = g;
+        int end = spline == SWEEP_LINEAR ? i1 : i2; /* the point the segment ends on */
+        bool closes = spline != SWEEP_BEZIER && fabs(pt[end][0] - pt[first][0]) < eps &&
+                      fabs(pt[end][1] - pt[first][1]) < eps;
+        if (spline == SWEEP_BEZIER) {
+            i += 3;
+        } else if (closes) {
+            i += spline == SWEEP_LINEAR ? 1 : spline == SWEEP_QUADRATIC ? 2 : 3;
+            first = spline == SWEEP_LINEAR ? i + 1 : i + 2;
+        }
+    }
+    return count;
+}
+
+/* Whether the outline closes as POV-Ray's parser checks it (Parse_Prism). */
+static bool prism_closed(const double (*pt)[2], int n, SweepSpline spline)
+{
+    const double eps = 1e-10;
+    if (spline == SWEEP_BEZIER) {
+        int start = 0;
+        for (int i = 4; i < n; i += 4)
+            if (fabs(pt[i][0] - pt[i - 1][0]) > eps || fabs(pt[i][1] - pt[i - 1][1]) > eps) {
+                if (fabs(pt[i - 1][0] - pt[start][0]) > eps ||
+                    fabs(pt[i - 1][1] - pt[start][1]) > eps)
+                    return false;
+                start = i;
+            }
+        return fabs(pt[n - 1][0] - pt[start][0]) <= eps && fabs(pt[n - 1][1] - pt[start][1]) <= eps;
+    }
+    int i = spline == SWEEP_LINEAR ? 1 : 2;
+    const double *first = spline == SWEEP_LINEAR ? pt[0] : pt[1];
+    bool closed = false;
+    for (; i < n; i++) {
+        closed = false;
+        if (fabs(first[0] - pt[i][0]) < eps && fabs(first[1] - pt[i][1]) < eps) {
+            i += spline == SWEEP_LINEAR ? 1 : spline == SWEEP_QUADRATIC ? 2 : 3;
+            if (i < n)
+                first = pt[i];
+            closed = true;
+        }
+    }
+    return closed;
+}
+
+/* prism -> 'prism' '{' {'linear_sweep' | 'conic_sweep' | 'linear_spline' | 'quadratic_spline'
+ *          | 'cubic_spline' | 'bezier_spline'} float [','] float [','] int {[','] vector}
+ *          ['open'] object_mods   (the points are (x, z), swept along y) */
+static void parse_prism(Parser *p, Object *o, const Token *open)
+{
+    object_init(o, OBJECT_PRISM);
+    for (;;) {
+        Token *k = next(p);
+        if (k->kind != TK_KEYWORD)
+            break;
+        if (k->kw == KW_LINEAR_SWEEP || k->kw == KW_CONIC_SWEEP)
+            o->shape.sweep.conic = k->kw == KW_CONIC_SWEEP;
+        else if (k->kw == KW_LINEAR_SPLINE)
+            o->shape.sweep.spline = SWEEP_LINEAR;
+        else if (k->kw == KW_QUADRATIC_SPLINE)
+            o->shape.sweep.spline = SWEEP_QUADRATIC;
+        else if (k->kw == KW_CUBIC_SPLINE)
+            o->shape.sweep.spline = SWEEP_CUBIC;
+        else if (k->kw == KW_BEZIER_SPLINE)
+            o->shape.sweep.spline = SWEEP_BEZIER;
+        else
+            break;
+    }
+    unget(p);
+    double h1 = parse_float(p);
+    accept(p, TK_COMMA);
+    double h2 = parse_float(p);
+    accept(p, TK_COMMA);
+    o->shape.sweep.h1 = fmin(h1, h2);
+    o->shape.sweep.h2 = fmax(h1, h2);
+    Token at = *peek(p);
+    int n = parse_int(p, "the number of points");
+    SweepSpline spline = o->shape.sweep.spline;
+    static const int least[] = {3, 5, 6, 4};
+    static const char *const names[] = {"linear", "quadratic", "cubic", "Bezier"};
+    if (n < least[spline] || n > 1000000)
+        perr(p, &at, "a prism with %s splines needs at least %d points (and at most 1000000), found %d",
+             names[spline], least[spline], n);
+    if (spline == SWEEP_BEZIER && n % 4 != 0)
+        perr(p, &at, "a prism with Bezier splines needs four points per segment, found %d", n);
+    double(*pt)[2] = keep_alloc(p, (size_t)(n + 1) * sizeof *pt);
+    for (int i = 0; i < n; i++) {
+        accept(p, TK_COMMA);
+        Token vt = *peek(p);
+        Val v = parse_value(p);
+        if (v.dim < 2)
+            perr(p, &vt, "a prism's points are 2-D vectors <x, z>, found %s",
+                 v.dim == 1 ? "a float" : "a string");
+        pt[i][0] = v.v[0], pt[i][1] = v.v[1];
+    }
+    accept(p, TK_COMMA);
+    bool closed = prism_closed((const double(*)[2])pt, n, spline);
+    if (!closed && spline == SWEEP_LINEAR) {
+        pwarn(p, &at, "the linear prism is not closed: closed (as POV-Ray does)");
+        pt[n][0] = pt[0][0], pt[n][1] = pt[0][1];
+        n++;
+    }
+    o->shape.sweep.n_points = n;
+    o->shape.sweep.points = &pt[0][0];
+    Segment2 *seg = keep_alloc(p, (size_t)n * sizeof *seg);
+    o->shape.sweep.n_segments =
+        closed || spline == SWEEP_LINEAR ? prism_segments((const double(*)[2])pt, n, spline, seg) : 0;
+    o->shape.sweep.segments = seg;
+    if (!closed && spline != SWEEP_LINEAR)
+        pwarn(p, &at, "the prism is not closed: it is left out (as POV-Ray leaves it out)");
+    parse_object_mods(p, o, open, "prism");
+}
+
 /* POV-Ray's box for min_extent, within +-1e10 (its CSG::Compute_BBox): the join of the
  * members' boxes, or for an intersection the meet of those not inverted (a difference's
  * first), with axis-aligned planes as half-spaces. */
@@ -898,7 +1053,7 @@ static void parse_csg(Parser *p, Object *o, const Token *open, ObjectKind kind, 
 
 /* object -> sphere | box | plane | cylinder | cone | disc | triangle | smooth_triangle
  *         | torus | quadric | cubic | quartic | poly | polygon | isosurface | superellipsoid
- *         | blob | csg
+ *         | blob | prism | csg
  *         | 'object' '{' (OBJECT_ID | object) object_mods */
 /* Called with the first token current; false if it starts no object. */
 bool starts_object(const Token *t)
@@ -923,6 +1078,7 @@ bool starts_object(const Token *t)
     case KW_ISOSURFACE:
     case KW_SUPERELLIPSOID:
     case KW_BLOB:
+    case KW_PRISM:
     case KW_UNION:
     case KW_MERGE:
     case KW_INTERSECTION:
@@ -986,6 +1142,9 @@ bool parse_object(Parser *p, Object *o)
         break;
     case KW_BLOB:
         parse_blob(p, o, &open);
+        break;
+    case KW_PRISM:
+        parse_prism(p, o, &open);
         break;
     case KW_UNION:
         parse_csg(p, o, &open, OBJECT_UNION, "union");

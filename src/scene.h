@@ -141,6 +141,19 @@ typedef struct BlobComponent {
     Xform xform;
 } BlobComponent;
 
+/* One piece of a 2-D outline: u(t) = a[0] t^3 + b[0] t^2 + c[0] t + d[0], v(t) likewise with
+ * index 1, for t in [0, 1] (POV-Ray's prism segments; every spline kind becomes these). */
+typedef struct Segment2 {
+    double a[2], b[2], c[2], d[2];
+} Segment2;
+
+typedef enum SweepSpline {
+    SWEEP_LINEAR,
+    SWEEP_QUADRATIC,
+    SWEEP_CUBIC,
+    SWEEP_BEZIER
+} SweepSpline;
+
 typedef enum ObjectKind {
     OBJECT_SPHERE,
     OBJECT_BOX,
@@ -154,6 +167,7 @@ typedef enum ObjectKind {
     OBJECT_POLY,    /* poly, cubic, quartic: a polynomial of order 2 to 7 */
     OBJECT_POLYGON,
     OBJECT_ISOSURFACE,
+    OBJECT_PRISM,
     /* CSG: children in `children` */
     OBJECT_UNION,
     OBJECT_MERGE,        /* a union without the surfaces inside it */
@@ -238,6 +252,18 @@ typedef struct Object {
                                * threshold minus the blob's */
             const BlobComponent *components;
         } iso;
+        struct {
+            /* a region bounded by an outline, even-odd, swept along y between h1 and h2: the
+             * outline in (x, z), or for a conic sweep scaled by y (its apex at the origin) */
+            int n_segments;
+            const Segment2 *segments;
+            double h1, h2; /* h1 <= h2 */
+            bool conic, open; /* open: no end caps */
+            SweepSpline spline;
+            int n_points; /* what the scene wrote, for --to-pov */
+            const double *points; /* (x, z) pairs */
+            bool sturm;
+        } sweep;
     } shape;     /* in object space */
     Xform xform; /* object space to world */
     bool has_texture;

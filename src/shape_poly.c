@@ -57,8 +57,7 @@ static double polish(const double *c, int n, double lo, double hi)
     return x;
 }
 
-/* The real roots of c (order n) in (a, b), ascending; returns how many. */
-static int real_roots(const double *c, int n, double a, double b, double *out)
+int shape_real_roots(const double *c, int n, double a, double b, double *out)
 {
     double scale = 0;
     for (int k = 0; k <= n; k++)
@@ -78,7 +77,7 @@ static int real_roots(const double *c, int n, double a, double b, double *out)
     double d[MAX_ORDER + 1], crit[MAX_ORDER + 1];
     for (int k = 1; k <= n; k++)
         d[k - 1] = k * c[k];
-    int m = real_roots(d, n - 1, a, b, crit);
+    int m = shape_real_roots(d, n - 1, a, b, crit);
     double pts[MAX_ORDER + 3];
     pts[0] = a;
     for (int i = 0; i < m; i++)
@@ -102,7 +101,7 @@ static int real_roots(const double *c, int n, double a, double b, double *out)
 static bool first_root(const double *c, int n, double shift, double t_min, double t_max, double *t)
 {
     double roots[MAX_ORDER + 1];
-    int k = real_roots(c, n, t_min - shift, t_max - shift, roots);
+    int k = shape_real_roots(c, n, t_min - shift, t_max - shift, roots);
     for (int i = 0; i < k; i++) {
         double r = roots[i] + shift;
         if (r > t_min && r < t_max) {

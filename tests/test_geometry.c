@@ -11,7 +11,8 @@
  * product. A torus: V = 2 pi^2 R r^2, an annulus 4 pi R r along its axis; x^6 + y^6 + z^6 < 1:
  * V = 8 Gamma(7/6)^3 / Gamma(3/2), its silhouette 4 Gamma(7/6)^2 / Gamma(4/3); an ellipsoid
  * quadric 4/3 pi a b c; a polygon with a square hole its area along its normal; an isosurface
- * octahedron |x| + |y| + |z| < a cut by its box, 4/3 a^3 less the six cut tips. */
+ * octahedron |x| + |y| + |z| < a cut by its box, 4/3 a^3 less the six cut tips; prisms: area
+ * times height, a conic sweep's frustum, a Bezier circle's area. */
 #include "config.h"
 
 #include <math.h>
@@ -218,6 +219,33 @@ static void isosurface_octahedron(void **state)
     scene_free(s);
 }
 
+static void prism_volumes(void **state)
+{
+    (void)state;
+    /* a 2 x 2 square with a 1 x 1 hole swept 1.5 high: 4.5; a conic sweep of the 2 x 2 square
+     * from y = 0.2 to 1 (the section 2y wide): 4/3 (1 - 0.2^3); a Bezier outline's silhouette
+     * from above: a unit circle of four Bezier quarters, area pi within the curves' error
+     * (the standard 0.5523 handles: 2.7e-4 of the radius) */
+    Scene *s = parse_ok(
+        "prism { linear_spline 0, 1.5, 10, <-1, -1>, <1, -1>, <1, 1>, <-1, 1>, <-1, -1>,\n"
+        "  <-0.5, -0.5>, <-0.5, 0.5>, <0.5, 0.5>, <0.5, -0.5>, <-0.5, -0.5> }\n"
+        "prism { conic_sweep linear_spline 0.2, 1, 5, <-1, -1>, <1, -1>, <1, 1>, <-1, 1>, <-1, -1> }\n"
+        "#declare K = 0.5523;\n"
+        "prism { bezier_spline 0, 1, 16, <1, 0>, <1, K>, <K, 1>, <0, 1>, <0, 1>, <-K, 1>, <-1, K>,\n"
+        "  <-1, 0>, <-1, 0>, <-1, -K>, <-K, -1>, <0, -1>, <0, -1>, <K, -1>, <1, -K>, <1, 0> }\n");
+    Solid holed = solid_of(&s->objects[0]), conic = solid_of(&s->objects[1]),
+          round = solid_of(&s->objects[2]);
+    expect_volume(&holed, v3(-1, 0, -1), v3(1, 1.5, 1), 4.5, 2, 18);
+    expect_volume(&conic, v3(-1, 0.2, -1), v3(1, 1, 1), 4.0 / 3 * (1 - 0.008), 2, 19);
+    double got = silhouette(&round, v3(0, 0.5, 0), v3(0, 1, 0), 2.2, true);
+    if (fabs(got - M_PI) > 2 * M_PI * 2.7e-4 * 2 + 2 * M_PI * 2.2 / GRID)
+        fail_msg("a Bezier circle's area %.5f, expected pi", got);
+    solid_free(&holed);
+    solid_free(&conic);
+    solid_free(&round);
+    scene_free(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -230,6 +258,7 @@ int main(void)
         cmocka_unit_test(algebraic_volumes),
         cmocka_unit_test(polygon_with_a_hole),
         cmocka_unit_test(isosurface_octahedron),
+        cmocka_unit_test(prism_volumes),
     };
     return run_test_group("geometry", tests);
 }

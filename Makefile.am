@@ -9,7 +9,7 @@ ACLOCAL_AMFLAGS = -I m4 --install
 
 # -ffp-contract=off: gcc contracts a*b+c into FMA under -std=gnu*, clang always; either changes
 # results in the last bits between builds and hosts (build-facts §6).
-AM_CPPFLAGS = -I$(top_srcdir)/src $(OPENEXR_CFLAGS) $(PNG_CFLAGS) $(CMOCKA_CFLAGS)
+AM_CPPFLAGS = -I$(top_srcdir)/src $(OPENEXR_CFLAGS) $(PNG_CFLAGS) $(FREETYPE_CFLAGS) $(CMOCKA_CFLAGS)
 AM_CFLAGS = -std=c17 -O2 -Wall -Wextra -ffp-contract=off $(PTHREAD_CFLAGS)
 AM_CXXFLAGS = -O2 -Wall -Wextra -ffp-contract=off $(PTHREAD_CFLAGS)
 AM_LDFLAGS = $(PTHREAD_CFLAGS)
@@ -45,6 +45,8 @@ NR_CORE_SOURCES = \
 	src/shape_polygon.c \
 	src/shape_isosurface.c \
 	src/shape_sweep.c \
+	src/shape_revolve.c \
+	src/font.c \
 	src/csg.c \
 	src/bvh.c \
 	src/medium.c \
@@ -68,6 +70,7 @@ NR_CORE_HDRS = \
 	src/image.h \
 	src/geometry.h \
 	src/shape.h \
+	src/font.h \
 	src/csg.h \
 	src/bvh.h \
 	src/medium.h \
@@ -84,7 +87,7 @@ noinst_LIBRARIES = src/libnullray.a
 src_libnullray_a_SOURCES = $(NR_CORE_SOURCES) $(NR_CORE_HDRS)
 
 # Libraries the program links; libm is in $(LIBS), which automake appends to every link.
-NR_LIBS = src/libnullray.a $(OPENEXRCORE_LIBS) $(PNG_LIBS) $(PTHREAD_LIBS)
+NR_LIBS = src/libnullray.a $(OPENEXRCORE_LIBS) $(PNG_LIBS) $(FREETYPE_LIBS) $(PTHREAD_LIBS)
 
 # ---------------------------------------------------------------- the program
 bin_PROGRAMS = nullray
@@ -107,7 +110,7 @@ check_PROGRAMS = \
 	tests/test_geometry \
 	tests/test_csg \
 	tests/hard/test_hard
-LDADD = src/libnullray.a $(CMOCKA_LIBS) $(OPENEXRCORE_LIBS) $(PNG_LIBS) $(PTHREAD_LIBS)
+LDADD = src/libnullray.a $(CMOCKA_LIBS) $(OPENEXRCORE_LIBS) $(PNG_LIBS) $(FREETYPE_LIBS) $(PTHREAD_LIBS)
 
 tests_test_lex_SOURCES = tests/test_lex.c
 tests_test_expr_SOURCES = tests/test_expr.c tests/support.h
@@ -123,7 +126,7 @@ tests_hard_test_hard_SOURCES = tests/hard/test_hard.c tests/frame.h tests/stats.
 
 # The same error and fuzz tests, compiled together with the core sources under ASan+UBSan.
 # They are built and run whenever configure found that $(CC) can link sanitized programs.
-NR_SAN_LDADD = $(CMOCKA_LIBS) $(OPENEXRCORE_LIBS) $(PNG_LIBS) $(PTHREAD_LIBS)
+NR_SAN_LDADD = $(CMOCKA_LIBS) $(OPENEXRCORE_LIBS) $(PNG_LIBS) $(FREETYPE_LIBS) $(PTHREAD_LIBS)
 
 tests_test_errors_san_SOURCES = $(NR_CORE_SOURCES) tests/test_errors.c
 tests_test_errors_san_CFLAGS = $(AM_CFLAGS) -g $(SAN_FLAGS)

@@ -118,6 +118,9 @@ LDFLAGS=$nr_save_LDFLAGS
 LIBS=$nr_save_LIBS
 AC_SUBST([OPENEXRCORE_LIBS])
 
+PKG_CHECK_MODULES([FREETYPE], [freetype2], [],
+  [AC_MSG_ERROR([FreeType not found (the text object reads fonts with it): install libfreetype-dev (or run ./bootstrap)])])
+
 PKG_CHECK_MODULES([PNG], [libpng >= 1.6], [],
   [AC_MSG_ERROR([libpng >= 1.6 not found: install libpng-dev (or run ./bootstrap)])])
 

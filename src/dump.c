@@ -286,6 +286,31 @@ static void object(FILE *out, int depth, const char *prefix, int index, const Ob
         fprintf(out, "program %d ops, %d slots, stack %d", o->shape.iso.function->n_ops,
                 o->shape.iso.function->n_slots, o->shape.iso.function->max_stack);
         break;
+    case OBJECT_LATHE:
+    case OBJECT_SOR:
+        fprintf(out, "segments %d open %s y ", o->shape.revolve.n_segments,
+                yes(o->shape.revolve.open));
+        num(out, o->shape.revolve.ymin);
+        fputc(' ', out);
+        num(out, o->shape.revolve.ymax);
+        fputs(" rmax ", out);
+        num(out, o->shape.revolve.rmax);
+        fputs(" points", out);
+        for (int i = 0; i < o->shape.revolve.n_points; i++) {
+            fputs(" <", out);
+            num(out, o->shape.revolve.points[2 * i]);
+            fputs(", ", out);
+            num(out, o->shape.revolve.points[2 * i + 1]);
+            fputc('>', out);
+        }
+        break;
+    case OBJECT_TEXT:
+        fprintf(out, "font \"%s\" string \"%s\" depth ", o->shape.sweep.font, o->shape.sweep.string);
+        num(out, o->shape.sweep.h2);
+        fputs(" offset ", out);
+        vec(out, o->shape.sweep.offset);
+        fprintf(out, " glyphs %d segments %d", o->shape.sweep.n_pieces, o->shape.sweep.n_segments);
+        break;
     case OBJECT_PRISM: {
         static const char *const splines[] = {"linear", "quadratic", "cubic", "bezier"};
         fprintf(out, "%s sweep, %s spline, heights ", o->shape.sweep.conic ? "conic" : "linear",

@@ -350,6 +350,24 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
             fputs(" all_intersections", out);
         fprintf(out, "%s\n", o->shape.iso.open ? " open" : "");
     } break;
+    case OBJECT_LATHE:
+    case OBJECT_SOR: {
+        static const char *const splines[] = {"linear_spline", "quadratic_spline", "cubic_spline",
+                                              "bezier_spline"};
+        fprintf(out, "%s%s { %s%s%d", pad, o->kind == OBJECT_LATHE ? "lathe" : "sor",
+                o->kind == OBJECT_LATHE ? splines[o->shape.revolve.spline] : "",
+                o->kind == OBJECT_LATHE ? " " : "", o->shape.revolve.n_points);
+        for (int i = 0; i < o->shape.revolve.n_points; i++)
+            fprintf(out, "%s<%.17g, %.17g>", i % 4 ? ", " : ",\n  ", o->shape.revolve.points[2 * i],
+                    o->shape.revolve.points[2 * i + 1]);
+        fprintf(out, "%s\n", o->shape.revolve.open ? " open" : "");
+    } break;
+    case OBJECT_TEXT:
+        fprintf(out, "%stext { ttf \"%s\" \"%s\" %.17g, ", pad, o->shape.sweep.font,
+                o->shape.sweep.string, o->shape.sweep.h2);
+        vec(out, o->shape.sweep.offset);
+        fputc('\n', out);
+        break;
     case OBJECT_PRISM: {
         static const char *const splines[] = {"linear_spline", "quadratic_spline", "cubic_spline",
                                               "bezier_spline"};
@@ -374,7 +392,14 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
     }
     if (!object_is_csg(o->kind)) {
         fprintf(out, "%s  ", pad);
-        matrix(out, &o->xform.fwd);
+        Affine placed = o->xform.fwd;
+        if (o->kind == OBJECT_TEXT) { /* the scene's transforms, without the y-z swap */
+            Affine swap = affine_identity();
+            swap.m[1][1] = swap.m[2][2] = 0;
+            swap.m[1][2] = swap.m[2][1] = 1;
+            placed = affine_mul(&o->xform.fwd, &swap);
+        }
+        matrix(out, &placed);
         fputc('\n', out);
         if (o->has_texture) {
             const Texture *t = &o->texture;

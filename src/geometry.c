@@ -36,7 +36,12 @@ const ShapeOps *shape_ops(ObjectKind kind)
     case OBJECT_ISOSURFACE:
         return &shape_isosurface_ops;
     case OBJECT_PRISM:
+    case OBJECT_TEXT:
         return &shape_sweep_ops;
+    case OBJECT_LATHE:
+        return &shape_lathe_ops;
+    case OBJECT_SOR:
+        return &shape_sor_ops;
     default:
         return NULL;
     }

@@ -134,6 +134,7 @@
     ROW(ISOSURFACE, "isosurface")                                                                  \
     ROW(JITTER, "jitter")                                                                          \
     ROW(LAMBDA, "lambda")                                                                          \
+    ROW(LATHE, "lathe")                                                                            \
     ROW(LIGHT_SOURCE, "light_source")                                                              \
     ROW(LINEAR_SPLINE, "linear_spline")                                                            \
     ROW(LINEAR_SWEEP, "linear_sweep")                                                              \
@@ -214,6 +215,7 @@
     ROW(SINT8, "sint8")                                                                            \
     ROW(SKY, "sky")                                                                                \
     ROW(SMOOTH_TRIANGLE, "smooth_triangle")                                                        \
+    ROW(SOR, "sor")                                                                                \
     ROW(SPHERE, "sphere")                                                                          \
     ROW(SPHERICAL, "spherical")                                                                    \
     ROW(SPLINE, "spline")                                                                          \
@@ -234,6 +236,7 @@
     ROW(T, "t")                                                                                    \
     ROW(TAN, "tan")                                                                                \
     ROW(TANH, "tanh")                                                                              \
+    ROW(TEXT, "text")                                                                              \
     ROW(TEXTURE, "texture")                                                                        \
     ROW(THRESHOLD, "threshold")                                                                    \
     ROW(TIGHTNESS, "tightness")                                                                    \
@@ -244,6 +247,7 @@
     ROW(TRANSMIT, "transmit")                                                                      \
     ROW(TRIANGLE, "triangle")                                                                      \
     ROW(TRUE, "true")                                                                              \
+    ROW(TTF, "ttf")                                                                                \
     ROW(TURBULENCE, "turbulence")                                                                  \
     ROW(U, "u")                                                                                    \
     ROW(UINT16BE, "uint16be")                                                                      \

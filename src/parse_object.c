@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "csg.h"
+#include "font.h"
 #include "parse_int.h"
 #include "shape.h"
 /* ---- transforms ---- */
@@ -404,6 +405,8 @@ void parse_object_mods(Parser *p, Object *o, const Token *open, const char *what
                     o->shape.poly.sturm = true;
                 else if (o->kind == OBJECT_PRISM)
                     o->shape.sweep.sturm = true;
+                else if (o->kind == OBJECT_LATHE || o->kind == OBJECT_SOR)
+                    o->shape.revolve.sturm = true;
                 else if (o->kind != OBJECT_TORUS)
                     pwarn(p, &kt, "'sturm' has no meaning for a %s (ignored)", what);
                 continue;
@@ -416,12 +419,14 @@ void parse_object_mods(Parser *p, Object *o, const Token *open, const char *what
                     o->shape.iso.open = true;
                 else if (o->kind == OBJECT_PRISM)
                     o->shape.sweep.open = true;
+                else if (o->kind == OBJECT_SOR)
+                    o->shape.revolve.open = true;
                 else if (o->kind == OBJECT_CYLINDER)
                     o->shape.cylinder.open = true;
                 else if (o->kind == OBJECT_CONE)
                     o->shape.cone.open = true;
                 else
-                    perr(p, &kt, "'open' applies to cylinders, cones, prisms and isosurfaces only, not to a %s", what);
+                    perr(p, &kt, "'open' applies to cylinders, cones, prisms, sors and isosurfaces only, not to a %s", what);
                 continue;
             default:
                 break;
@@ -825,6 +830,41 @@ static void parse_isosurface(Parser *p, Object *o, const Token *open)
     }
 }
 
+/* POV-Ray's segment of the spline kind starting at point i (its Compute_Prism and
+ * Compute_Lathe): linear i to i+1; quadratic and cubic through i+1 and i+2, i and i+3 their
+ * guides; Bezier i to i+3, i+1 and i+2 its handles. */
+static Segment2 spline_segment(const double (*pt)[2], int i, SweepSpline spline)
+{
+    int i1 = i + 1, i2 = i + 2, i3 = i + 3;
+    Segment2 g = {{0, 0}, {0, 0}, {0, 0}, {0, 0}};
+    for (int k = 0; k < 2; k++) {
+        switch (spline) {
+        case SWEEP_LINEAR:
+            g.c[k] = pt[i1][k] - pt[i][k];
+            g.d[k] = pt[i][k];
+            break;
+        case SWEEP_QUADRATIC:
+            g.b[k] = 0.5 * pt[i][k] - pt[i1][k] + 0.5 * pt[i2][k];
+            g.c[k] = -0.5 * pt[i][k] + 0.5 * pt[i2][k];
+            g.d[k] = pt[i1][k];
+            break;
+        case SWEEP_CUBIC:
+            g.a[k] = -0.5 * pt[i][k] + 1.5 * pt[i1][k] - 1.5 * pt[i2][k] + 0.5 * pt[i3][k];
+            g.b[k] = pt[i][k] - 2.5 * pt[i1][k] + 2.0 * pt[i2][k] - 0.5 * pt[i3][k];
+            g.c[k] = -0.5 * pt[i][k] + 0.5 * pt[i2][k];
+            g.d[k] = pt[i1][k];
+            break;
+        case SWEEP_BEZIER:
+            g.a[k] = pt[i3][k] - 3 * pt[i2][k] + 3 * pt[i1][k] - pt[i][k];
+            g.b[k] = 3 * pt[i2][k] - 6 * pt[i1][k] + 3 * pt[i][k];
+            g.c[k] = 3 * pt[i1][k] - 3 * pt[i][k];
+            g.d[k] = pt[i][k];
+            break;
+        }
+    }
+    return g;
+}
+
 /* POV-Ray's prism segments from its points (its Compute_Prism): linear from each point to
  * the next; quadratic and cubic through the points after a leading control point; Bezier
  * four points a segment; a sub-outline ends where its first point comes again. Returns the
@@ -838,32 +878,7 @@ static int prism_segments(const double (*pt)[2], int n, SweepSpline spline, Segm
         int last = spline == SWEEP_LINEAR ? i1 : spline == SWEEP_QUADRATIC ? i2 : i3;
         if (last >= n)
             break; /* POV-Ray's "too few points": the closing check keeps this from happening */
-        Segment2 g = {{0, 0}, {0, 0}, {0, 0}, {0, 0}};
-        for (int k = 0; k < 2; k++) {
-            switch (spline) {
-            case SWEEP_LINEAR:
-                g.c[k] = pt[i1][k] - pt[i][k];
-                g.d[k] = pt[i][k];
-                break;
-            case SWEEP_QUADRATIC:
-                g.b[k] = 0.5 * pt[i][k] - pt[i1][k] + 0.5 * pt[i2][k];
-                g.c[k] = -0.5 * pt[i][k] + 0.5 * pt[i2][k];
-                g.d[k] = pt[i1][k];
-                break;
-            case SWEEP_CUBIC:
-                g.a[k] = -0.5 * pt[i][k] + 1.5 * pt[i1][k] - 1.5 * pt[i2][k] + 0.5 * pt[i3][k];
-                g.b[k] = pt[i][k] - 2.5 * pt[i1][k] + 2.0 * pt[i2][k] - 0.5 * pt[i3][k];
-                g.c[k] = -0.5 * pt[i][k] + 0.5 * pt[i2][k];
-                g.d[k] = pt[i1][k];
-                break;
-            case SWEEP_BEZIER:
-                g.a[k] = pt[i3][k] - 3 * pt[i2][k] + 3 * pt[i1][k] - pt[i][k];
-                g.b[k] = 3 * pt[i2][k] - 6 * pt[i1][k] + 3 * pt[i][k];
-                g.c[k] = 3 * pt[i1][k] - 3 * pt[i][k];
-                g.d[k] = pt[i][k];
-                break;
-            }
-        }
+        Segment2 g = spline_segment(pt, i, spline);
         out[count++] = g;
         int end = spline == SWEEP_LINEAR ? i1 : i2; /* the point the segment ends on */
         bool closes = spline != SWEEP_BEZIER && fabs(pt[end][0] - pt[first][0]) < eps &&
@@ -976,6 +991,229 @@ static void parse_prism(Parser *p, Object *o, const Token *open)
     parse_object_mods(p, o, open, "prism");
 }
 
+/* text -> 'text' '{' 'ttf' string string float [','] vector object_mods
+ * (the font file, the string, the depth, the offset added after each character) */
+static void parse_text(Parser *p, Object *o, const Token *open)
+{
+    object_init(o, OBJECT_TEXT);
+    Token *k = next(p);
+    if (k->kind != TK_KEYWORD || k->kw != KW_TTF)
+        perr(p, k, "'ttf' and a font file expected in a text, found %s", describe(p, k));
+    Token at = *peek(p);
+    const char *font = parse_string_expr(p, "the font file");
+    const char *text = parse_string_expr(p, "the text");
+    Token dt = *peek(p);
+    double depth = parse_float(p);
+    accept(p, TK_COMMA);
+    Vec3 offset = parse_vector(p);
+    const char *path = find_include(p, font);
+    if (!path)
+        perr(p, &at, "cannot find the font file '%s' (searched beside the scene, the -L folders "
+                     "and POV-Ray's include folder)",
+             font);
+    TextOutline t;
+    const char *err = font_outline(path, text, offset.x, offset.y, &p->scene->arena, &t);
+    if (err)
+        perr(p, &at, "%s: %s", path, err);
+    if (t.missing_glyphs)
+        pwarn(p, &at, "the font has no glyph for %d of the characters: its empty-box glyph "
+                      "stands in, as in POV-Ray",
+              t.missing_glyphs);
+    if (offset.z != 0)
+        pwarn(p, &dt, "a text offset's z (%.6g) moves nothing in nullray: the glyphs stay at z 0",
+              offset.z);
+    if (!(depth > 0)) { /* POV-Ray draws nothing of a text with no depth */
+        pwarn(p, &dt, "a text of depth %.6g has no inside: it is left out", depth);
+        t.n_segments = t.n_pieces = 0;
+    }
+    o->shape.sweep.segments = t.segments;
+    o->shape.sweep.n_segments = t.n_segments;
+    o->shape.sweep.pieces = t.pieces;
+    o->shape.sweep.n_pieces = t.n_pieces;
+    o->shape.sweep.h1 = 0;
+    o->shape.sweep.h2 = fmax(depth, 0);
+    o->shape.sweep.font = keep_dup(p, font, strlen(font) + 1);
+    o->shape.sweep.string = keep_dup(p, text, strlen(text) + 1);
+    o->shape.sweep.offset = offset;
+    /* the sweep's space has the outline in x, z and its depth along y: swap y and z */
+    Affine swap = affine_identity();
+    swap.m[1][1] = swap.m[2][2] = 0;
+    swap.m[1][2] = swap.m[2][1] = 1;
+    o->xform.fwd = o->xform.inv = swap;
+    if (t.n_pieces == 0 && t.n_segments > 0) /* never: every outline is in a piece */
+        o->shape.sweep.n_pieces = 0;
+    parse_object_mods(p, o, open, "text");
+}
+
+/* The exact range of a cubic c0 + c1 s + c2 s^2 + c3 s^3 over s in [0, 1]. */
+static void cubic_range(const double c[4], double *lo, double *hi)
+{
+    double d[3] = {c[1], 2 * c[2], 3 * c[3]}, r[3];
+    *lo = fmin(c[0], c[0] + c[1] + c[2] + c[3]);
+    *hi = fmax(c[0], c[0] + c[1] + c[2] + c[3]);
+    int n = shape_real_roots(d, 2, 0, 1, r);
+    for (int i = 0; i < n; i++) {
+        double v = ((c[3] * r[i] + c[2]) * r[i] + c[1]) * r[i] + c[0];
+        *lo = fmin(*lo, v);
+        *hi = fmax(*hi, v);
+    }
+}
+
+/* The points of a lathe or sor: n 2-D vectors <r, y>. */
+static double (*parse_outline_points(Parser *p, int n, const char *what))[2]
+{
+    double(*pt)[2] = keep_alloc(p, (size_t)(n + 1) * sizeof *pt);
+    for (int i = 0; i < n; i++) {
+        accept(p, TK_COMMA);
+        Token vt = *peek(p);
+        Val v = parse_value(p);
+        if (v.dim < 2)
+            perr(p, &vt, "%s's points are 2-D vectors, found %s", what,
+                 v.dim == 1 ? "a float" : "a string");
+        pt[i][0] = v.v[0], pt[i][1] = v.v[1];
+    }
+    accept(p, TK_COMMA);
+    return pt;
+}
+
+/* lathe -> 'lathe' '{' ['linear_spline' | 'quadratic_spline' | 'cubic_spline'
+ *          | 'bezier_spline'] int {[','] vector} object_mods   (points <r, y> about y) */
+static void parse_lathe(Parser *p, Object *o, const Token *open)
+{
+    object_init(o, OBJECT_LATHE);
+    SweepSpline spline = SWEEP_LINEAR;
+    Token *k = next(p);
+    if (k->kind == TK_KEYWORD && k->kw == KW_LINEAR_SPLINE)
+        spline = SWEEP_LINEAR;
+    else if (k->kind == TK_KEYWORD && k->kw == KW_QUADRATIC_SPLINE)
+        spline = SWEEP_QUADRATIC;
+    else if (k->kind == TK_KEYWORD && k->kw == KW_CUBIC_SPLINE)
+        spline = SWEEP_CUBIC;
+    else if (k->kind == TK_KEYWORD && k->kw == KW_BEZIER_SPLINE)
+        spline = SWEEP_BEZIER;
+    else
+        unget(p);
+    Token at = *peek(p);
+    int n = parse_int(p, "the number of points");
+    static const int least[] = {2, 3, 4, 4};
+    static const char *const names[] = {"linear", "quadratic", "cubic", "Bezier"};
+    if (n < least[spline] || n > 1000000)
+        perr(p, &at, "a lathe with %s splines needs at least %d points (and at most 1000000), found %d",
+             names[spline], least[spline], n);
+    if (spline == SWEEP_BEZIER && n % 4 != 0)
+        perr(p, &at, "a lathe with Bezier splines needs four points per segment, found %d", n);
+    double(*pt)[2] = parse_outline_points(p, n, "a lathe");
+    int segments = spline == SWEEP_BEZIER ? n / 4 : n - least[spline] + 1;
+    Segment2 *seg = keep_alloc(p, (size_t)segments * sizeof *seg);
+    double rmax = 0, ymin = INFINITY, ymax = -INFINITY;
+    for (int i = 0; i < segments; i++) {
+        seg[i] = spline_segment((const double(*)[2])pt, spline == SWEEP_BEZIER ? 4 * i : i, spline);
+        double r[4] = {seg[i].d[0], seg[i].c[0], seg[i].b[0], seg[i].a[0]};
+        double y[4] = {seg[i].d[1], seg[i].c[1], seg[i].b[1], seg[i].a[1]};
+        double lo, hi;
+        if (spline == SWEEP_BEZIER) { /* POV-Ray bounds a Bezier segment by its handles */
+            const double(*q)[2] = (const double(*)[2])pt + 4 * i;
+            lo = fmin(fmin(q[0][0], q[1][0]), fmin(q[2][0], q[3][0]));
+            hi = fmax(fmax(q[0][0], q[1][0]), fmax(q[2][0], q[3][0]));
+            rmax = fmax(rmax, fmax(fabs(lo), fabs(hi)));
+            lo = fmin(fmin(q[0][1], q[1][1]), fmin(q[2][1], q[3][1]));
+            hi = fmax(fmax(q[0][1], q[1][1]), fmax(q[2][1], q[3][1]));
+        } else { /* the others exactly, as POV-Ray's Compute_Lathe */
+            cubic_range(r, &lo, &hi);
+            rmax = fmax(rmax, fmax(fabs(lo), fabs(hi)));
+            cubic_range(y, &lo, &hi);
+        }
+        ymin = fmin(ymin, lo), ymax = fmax(ymax, hi);
+    }
+    o->shape.revolve.segments = seg;
+    o->shape.revolve.n_segments = segments;
+    o->shape.revolve.spline = spline;
+    o->shape.revolve.rmax = rmax;
+    o->shape.revolve.ymin = ymin;
+    o->shape.revolve.ymax = ymax;
+    o->shape.revolve.n_points = n;
+    o->shape.revolve.points = &pt[0][0];
+    parse_object_mods(p, o, open, "lathe");
+}
+
+/* sor -> 'sor' '{' int {[','] vector} ['open'] object_mods   (points <r, y>; the first and
+ * last guide the ends) */
+static void parse_sor(Parser *p, Object *o, const Token *open)
+{
+    object_init(o, OBJECT_SOR);
+    Token at = *peek(p);
+    int n = parse_int(p, "the number of points");
+    if (n < 4 || n > 1000000)
+        perr(p, &at, "a sor needs at least 4 points (and at most 1000000), found %d", n);
+    double(*pt)[2] = parse_outline_points(p, n, "a sor");
+    int segments = n - 3;
+    double *e = keep_alloc(p, (size_t)segments * 6 * sizeof *e);
+    double rmax = 0;
+    for (int i = 0; i < segments; i++) {
+        const double *p0 = pt[i], *p1 = pt[i + 1], *p2 = pt[i + 2], *p3 = pt[i + 3];
+        if (fabs(p2[1] - p0[1]) < 1e-10 || fabs(p3[1] - p1[1]) < 1e-10)
+            perr(p, &at, "the sor's points %d to %d do not climb in y (POV-Ray: incorrect point)",
+                 i + 1, i + 4);
+        /* r^2 through (y1, r1^2) and (y2, r2^2), its slopes from the neighbours (POV-Ray's) */
+        double y1 = p1[1], y2 = p2[1];
+        double m[4][5] = {{y1 * y1 * y1, y1 * y1, y1, 1, p1[0] * p1[0]},
+                          {y2 * y2 * y2, y2 * y2, y2, 1, p2[0] * p2[0]},
+                          {3 * y1 * y1, 2 * y1, 1, 0, 2 * p1[0] * (p2[0] - p0[0]) / (p2[1] - p0[1])},
+                          {3 * y2 * y2, 2 * y2, 1, 0, 2 * p2[0] * (p3[0] - p1[0]) / (p3[1] - p1[1])}};
+        for (int c = 0; c < 4; c++) { /* Gauss-Jordan with partial pivoting */
+            int piv = c;
+            for (int r = c + 1; r < 4; r++)
+                if (fabs(m[r][c]) > fabs(m[piv][c]))
+                    piv = r;
+            if (!(fabs(m[piv][c]) > 1e-300))
+                perr(p, &at, "the sor's points %d and %d are at the same height", i + 2, i + 3);
+            for (int k = 0; k < 5; k++) {
+                double t = m[c][k];
+                m[c][k] = m[piv][k];
+                m[piv][k] = t;
+            }
+            for (int r = 0; r < 4; r++) {
+                if (r == c)
+                    continue;
+                double f = m[r][c] / m[c][c];
+                for (int k = c; k < 5; k++)
+                    m[r][k] -= f * m[c][k];
+            }
+        }
+        for (int c = 0; c < 4; c++) {
+            double v = m[c][4] / m[c][c];
+            e[6 * i + c] = fabs(v) < 1e-10 ? 0 : v; /* as POV-Ray rounds them */
+        }
+        e[6 * i + 4] = fmin(y1, y2);
+        e[6 * i + 5] = fmax(y1, y2);
+        double rr[4] = {p1[0] * p1[0], p2[0] * p2[0], 0, 0};
+        rmax = fmax(rmax, sqrt(fmax(rr[0], rr[1])));
+        /* r^2's largest value between the ends: where its slope is 0 */
+        double d[3] = {e[6 * i + 2], 2 * e[6 * i + 1], 3 * e[6 * i]}, roots[3];
+        int k = shape_real_roots(d, 2, fmin(y1, y2), fmax(y1, y2), roots);
+        for (int j = 0; j < k; j++) {
+            double w = roots[j];
+            double v = ((e[6 * i] * w + e[6 * i + 1]) * w + e[6 * i + 2]) * w + e[6 * i + 3];
+            rmax = fmax(rmax, sqrt(fmax(v, 0)));
+        }
+    }
+    o->shape.revolve.sor = e;
+    o->shape.revolve.n_segments = segments;
+    o->shape.revolve.rmax = rmax;
+    o->shape.revolve.ymin = INFINITY, o->shape.revolve.ymax = -INFINITY;
+    for (int i = 0; i < segments; i++) {
+        o->shape.revolve.ymin = fmin(o->shape.revolve.ymin, e[6 * i + 4]);
+        o->shape.revolve.ymax = fmax(o->shape.revolve.ymax, e[6 * i + 5]);
+    }
+    const double *first = &e[0], *last = &e[6 * (segments - 1)];
+    double wb = first[4], wc = last[5];
+    o->shape.revolve.base_r2 = fmax(0, ((first[0] * wb + first[1]) * wb + first[2]) * wb + first[3]);
+    o->shape.revolve.cap_r2 = fmax(0, ((last[0] * wc + last[1]) * wc + last[2]) * wc + last[3]);
+    o->shape.revolve.n_points = n;
+    o->shape.revolve.points = &pt[0][0];
+    parse_object_mods(p, o, open, "sor");
+}
+
 /* POV-Ray's box for min_extent, within +-1e10 (its CSG::Compute_BBox): the join of the
  * members' boxes, or for an intersection the meet of those not inverted (a difference's
  * first), with axis-aligned planes as half-spaces. */
@@ -1053,7 +1291,7 @@ static void parse_csg(Parser *p, Object *o, const Token *open, ObjectKind kind, 
 
 /* object -> sphere | box | plane | cylinder | cone | disc | triangle | smooth_triangle
  *         | torus | quadric | cubic | quartic | poly | polygon | isosurface | superellipsoid
- *         | blob | prism | csg
+ *         | blob | prism | text | lathe | sor | csg
  *         | 'object' '{' (OBJECT_ID | object) object_mods */
 /* Called with the first token current; false if it starts no object. */
 bool starts_object(const Token *t)
@@ -1079,6 +1317,9 @@ bool starts_object(const Token *t)
     case KW_SUPERELLIPSOID:
     case KW_BLOB:
     case KW_PRISM:
+    case KW_TEXT:
+    case KW_LATHE:
+    case KW_SOR:
     case KW_UNION:
     case KW_MERGE:
     case KW_INTERSECTION:
@@ -1145,6 +1386,15 @@ bool parse_object(Parser *p, Object *o)
         break;
     case KW_PRISM:
         parse_prism(p, o, &open);
+        break;
+    case KW_TEXT:
+        parse_text(p, o, &open);
+        break;
+    case KW_LATHE:
+        parse_lathe(p, o, &open);
+        break;
+    case KW_SOR:
+        parse_sor(p, o, &open);
         break;
     case KW_UNION:
         parse_csg(p, o, &open, OBJECT_UNION, "union");

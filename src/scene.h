@@ -147,6 +147,13 @@ typedef struct Segment2 {
     double a[2], b[2], c[2], d[2];
 } Segment2;
 
+/* Segments [first, first + n) of a sweep's outline, inside the box [umin, umax] x [vmin,
+ * vmax]: one glyph of a text, tested only where a ray can meet its box. */
+typedef struct SweepPiece {
+    int first, n;
+    double umin, umax, vmin, vmax;
+} SweepPiece;
+
 typedef enum SweepSpline {
     SWEEP_LINEAR,
     SWEEP_QUADRATIC,
@@ -168,6 +175,9 @@ typedef enum ObjectKind {
     OBJECT_POLYGON,
     OBJECT_ISOSURFACE,
     OBJECT_PRISM,
+    OBJECT_TEXT, /* a sweep of glyph outlines; its xform carries the swap of y and z */
+    OBJECT_LATHE,
+    OBJECT_SOR,
     /* CSG: children in `children` */
     OBJECT_UNION,
     OBJECT_MERGE,        /* a union without the surfaces inside it */
@@ -257,13 +267,34 @@ typedef struct Object {
              * outline in (x, z), or for a conic sweep scaled by y (its apex at the origin) */
             int n_segments;
             const Segment2 *segments;
+            int n_pieces; /* 0: the segments are one piece */
+            const SweepPiece *pieces;
             double h1, h2; /* h1 <= h2 */
             bool conic, open; /* open: no end caps */
             SweepSpline spline;
             int n_points; /* what the scene wrote, for --to-pov */
             const double *points; /* (x, z) pairs */
             bool sturm;
+            /* text: what the scene wrote (the glyphs' outline lies in x, y, swept along z
+             * through depth; the object's xform maps the sweep's y to z) */
+            const char *font, *string;
+            Vec3 offset;
         } sweep;
+        struct {
+            /* lathe: an outline in (r, y) turned about y, even-odd like a prism's; sor:
+             * r^2 = A y^3 + B y^2 + C y + D on each segment's [y0, y1], closed by discs at
+             * its lowest and highest y unless open */
+            int n_segments;
+            const Segment2 *segments; /* lathe */
+            const double *sor;        /* sor: A, B, C, D, y0, y1 per segment */
+            double ymin, ymax, rmax;
+            double base_r2, cap_r2; /* sor's end discs */
+            bool open;
+            SweepSpline spline; /* lathe */
+            int n_points;       /* what the scene wrote, for --to-pov */
+            const double *points;
+            bool sturm;
+        } revolve;
     } shape;     /* in object space */
     Xform xform; /* object space to world */
     bool has_texture;

@@ -26,17 +26,23 @@ const ShapeOps *shape_ops(ObjectKind kind);
 
 /* The families: shape_basic.c (sphere, box, plane, cylinder, cone, disc, triangle),
  * shape_poly.c (torus; poly, cubic, quartic and quadric), shape_polygon.c,
- * shape_isosurface.c, shape_sweep.c (prism). */
+ * shape_isosurface.c, shape_sweep.c (prism, text), shape_revolve.c (lathe, sor). */
 extern const ShapeOps shape_basic_ops;
 extern const ShapeOps shape_torus_ops;
 extern const ShapeOps shape_poly_ops;
 extern const ShapeOps shape_polygon_ops;
 extern const ShapeOps shape_isosurface_ops;
 extern const ShapeOps shape_sweep_ops;
+extern const ShapeOps shape_lathe_ops;
+extern const ShapeOps shape_sor_ops;
 
 /* The real roots of c[0] + c[1] t + ... + c[n] t^n (n <= 7) in (a, b), ascending, each
  * isolated between critical points and polished (shape_poly.c); returns how many. */
 int shape_real_roots(const double *c, int n, double a, double b, double *out);
+
+/* Whether the outline segment crosses the ray from (u, v) towards +u an odd number of times,
+ * counting its t in [0, 1) so that a shared end counts once (shape_sweep.c). */
+bool shape_segment_crosses(const Segment2 *s, double u, double v);
 
 /* How many coefficients a polynomial of this order has (shape_poly.c). */
 int shape_poly_terms(int order);

@@ -10,6 +10,9 @@
 #     0, 0> and the render is empty (checked where povray is installed). nullray, which bounds
 #     the function by intervals, must hit the outer sphere where it is, to 1e-6; and with
 #     max_gradient 300 POV-Ray must agree with nullray to 2e-3 (its hits).
+#   - tests/isosurface/vase.pov: a quadratic lathe POV-Ray's solvers miss in places (reported
+#     where povray is installed); nullray must hit all eight rays, each hit on the spline: its
+#     distance from the axis the spline's radius at the hit's height, to 1e-6.
 set -u
 . "$top_srcdir/tests/povray-env.sh"
 D="$top_srcdir/tests/isosurface"
@@ -74,6 +77,30 @@ if have_povray; then
     grep -v '^n ' "$tmp/steep.txt" > "$tmp/steep-hits.txt"
     agree "$tmp/steep300.txt" "$tmp/steep-hits.txt" ||
         { echo "FAIL: POV-Ray with max_gradient 300 and nullray disagree on the shell"; fail=1; }
+fi
+# the vase: the spline's radius at each hit's height (its four quadratic segments, POV-Ray's
+# coefficients: B = P0/2 - P1 + P2/2, C = (P2 - P0)/2, D = P1)
+(cd "$tmp" && "$NULLRAY" --check "$D/vase.pov" > vase.log 2>&1) ||
+    { echo "FAIL: nullray --check vase.pov:"; tail -5 "$tmp/vase.log"; exit 1; }
+grep '^vase ' "$tmp/vase.log" | awk '
+    BEGIN { split("0 0 0.8 0.5 0.7 0.6", R, " "); split("-0.1 0 0.3 1 1.5 1.6", Y, " ") }
+    { split($2, p, ","); r = sqrt(p[1]^2 + p[3]^2); y = p[2]; best = 1e9
+      for (i = 1; i <= 4; i++) {
+          by = Y[i]/2 - Y[i+1] + Y[i+2]/2; cy = (Y[i+2] - Y[i])/2; dy = Y[i+1] - y
+          br = R[i]/2 - R[i+1] + R[i+2]/2; cr = (R[i+2] - R[i])/2; dr = R[i+1]
+          n = 0
+          if (by == 0) { if (cy != 0) s[++n] = -dy / cy }
+          else { disc = cy^2 - 4*by*dy; if (disc >= 0) { s[++n] = (-cy + sqrt(disc)) / (2*by); s[++n] = (-cy - sqrt(disc)) / (2*by) } }
+          for (k = 1; k <= n; k++) if (s[k] >= 0 && s[k] <= 1) {
+              e = br*s[k]^2 + cr*s[k] + dr - r; if (e < 0) e = -e; if (e < best) best = e }
+      }
+      if (r == 0 || best > 1e-6) { print "hit " $2 " is off the vase by " best; bad = 1 }
+      hits++ }
+    END { exit bad + (hits != 8) }' ||
+    { echo "FAIL: nullray misses the vase or puts it off its spline"; fail=1; }
+if have_povray; then
+    (cd "$tmp" && "$povray" +I"$D/vase.pov" -D -GR +W8 +H8 -O/dev/null > vase-pov.log 2>&1)
+    echo "ok: nullray hits the vase 8 times out of 8; POV-Ray (no sturm) $(grep '^vase ' "$tmp/vase-pov.log" | grep -vc ' 0\.0*,0\.0*,0\.0*$')"
 fi
 have_povray || echo "povray is not installed: only the recordings were checked"
 exit $fail

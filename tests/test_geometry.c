@@ -12,7 +12,7 @@
  * V = 8 Gamma(7/6)^3 / Gamma(3/2), its silhouette 4 Gamma(7/6)^2 / Gamma(4/3); an ellipsoid
  * quadric 4/3 pi a b c; a polygon with a square hole its area along its normal; an isosurface
  * octahedron |x| + |y| + |z| < a cut by its box, 4/3 a^3 less the six cut tips; prisms: area
- * times height, a conic sweep's frustum, a Bezier circle's area. */
+ * times height, a conic sweep's frustum, a Bezier circle's area; a lathe's frustum. */
 #include "config.h"
 
 #include <math.h>
@@ -246,6 +246,21 @@ static void prism_volumes(void **state)
     scene_free(s);
 }
 
+static void lathe_volume(void **state)
+{
+    (void)state;
+    /* a linear lathe of a frustum, radii 1 and 0.5, height 1, tilted: pi h (r0^2 + r0 r1 +
+     * r1^2) / 3; its silhouette along its axis a disc of radius 1 */
+    Scene *s = parse_ok("lathe { linear_spline 4, <0, 0>, <1, 0>, <0.5, 1>, <0, 1> rotate 20*x }\n");
+    Solid pr = solid_of(&s->objects[0]);
+    expect_volume(&pr, v3(-1, -1, -1), v3(1, 1.5, 1.5), M_PI * (1 + 0.5 + 0.25) / 3, 1, 20);
+    Vec3 axis = affine_vector(&pr.o->xform.fwd, v3(0, -1, 0));
+    expect_area(silhouette(&pr, affine_point(&pr.o->xform.fwd, v3(0, 0.5, 0)), axis, 2.4, true),
+                M_PI, 2 * M_PI, 2.4);
+    solid_free(&pr);
+    scene_free(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -259,6 +274,7 @@ int main(void)
         cmocka_unit_test(polygon_with_a_hole),
         cmocka_unit_test(isosurface_octahedron),
         cmocka_unit_test(prism_volumes),
+        cmocka_unit_test(lathe_volume),
     };
     return run_test_group("geometry", tests);
 }

@@ -46,6 +46,8 @@ NR_CORE_SOURCES = \
 	src/shape_isosurface.c \
 	src/shape_sweep.c \
 	src/shape_revolve.c \
+	src/shape_heightfield.c \
+	src/picture.c \
 	src/font.c \
 	src/csg.c \
 	src/bvh.c \
@@ -71,6 +73,7 @@ NR_CORE_HDRS = \
 	src/geometry.h \
 	src/shape.h \
 	src/font.h \
+	src/picture.h \
 	src/csg.h \
 	src/bvh.h \
 	src/medium.h \

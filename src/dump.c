@@ -286,6 +286,16 @@ static void object(FILE *out, int depth, const char *prefix, int index, const Ob
         fprintf(out, "program %d ops, %d slots, stack %d", o->shape.iso.function->n_ops,
                 o->shape.iso.function->n_slots, o->shape.iso.function->max_stack);
         break;
+    case OBJECT_HEIGHT_FIELD:
+        fprintf(out, "%d x %d from %s%s%s smooth %s water ", o->shape.hf.w, o->shape.hf.h,
+                o->shape.hf.source ? "\"" : "", o->shape.hf.source ? o->shape.hf.source : "a function",
+                o->shape.hf.source ? "\"" : "", yes(o->shape.hf.normal != NULL));
+        num(out, o->shape.hf.water);
+        fputs(" heights ", out);
+        num(out, o->shape.hf.min_h);
+        fputc(' ', out);
+        num(out, o->shape.hf.max_h);
+        break;
     case OBJECT_LATHE:
     case OBJECT_SOR:
         fprintf(out, "segments %d open %s y ", o->shape.revolve.n_segments,

@@ -350,6 +350,23 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
             fputs(" all_intersections", out);
         fprintf(out, "%s\n", o->shape.iso.open ? " open" : "");
     } break;
+    case OBJECT_HEIGHT_FIELD:
+        if (o->shape.hf.source) {
+            const char *dot = strrchr(o->shape.hf.source, '.');
+            fprintf(out, "%sheight_field { %s \"%s\"", pad,
+                    dot && !strcmp(dot, ".pgm") ? "pgm" : dot && !strcmp(dot, ".ppm") ? "ppm" : "png",
+                    o->shape.hf.source);
+        } else { /* the function is not kept: a flat field the same size */
+            if (warn)
+                fputs("nullray: warning: --to-pov: a height field made by a function is written "
+                      "flat (its function is not kept)\n",
+                      warn);
+            dropped++;
+            fprintf(out, "%sheight_field { function %d, %d { 0 }", pad, o->shape.hf.w, o->shape.hf.h);
+        }
+        fprintf(out, "%s water_level %.17g\n", o->shape.hf.normal ? " smooth" : "",
+                o->shape.hf.water / 65536.0);
+        break;
     case OBJECT_LATHE:
     case OBJECT_SOR: {
         static const char *const splines[] = {"linear_spline", "quadratic_spline", "cubic_spline",

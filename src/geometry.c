@@ -42,6 +42,8 @@ const ShapeOps *shape_ops(ObjectKind kind)
         return &shape_lathe_ops;
     case OBJECT_SOR:
         return &shape_sor_ops;
+    case OBJECT_HEIGHT_FIELD:
+        return &shape_heightfield_ops;
     default:
         return NULL;
     }

@@ -110,14 +110,17 @@
     ROW(FOPEN, "fopen")                                                                            \
     ROW(FOR, "for")                                                                                \
     ROW(FUNCTION, "function")                                                                      \
+    ROW(GIF, "gif")                                                                                \
     ROW(GLOBAL_SETTINGS, "global_settings")                                                        \
     ROW(GRADIENT, "gradient")                                                                      \
     ROW(GRAY, "gray")                                                                              \
     ROW(GREEN, "green")                                                                            \
+    ROW(HEIGHT_FIELD, "height_field")                                                              \
     ROW(HIERARCHY, "hierarchy")                                                                    \
     ROW(HOLLOW, "hollow")                                                                          \
     ROW(IF, "if")                                                                                  \
     ROW(IFDEF, "ifdef")                                                                            \
+    ROW(IFF, "iff")                                                                                \
     ROW(IFNDEF, "ifndef")                                                                          \
     ROW(IMAGE_HEIGHT, "image_height")                                                              \
     ROW(IMAGE_WIDTH, "image_width")                                                                \
@@ -133,6 +136,7 @@
     ROW(IOR, "ior")                                                                                \
     ROW(ISOSURFACE, "isosurface")                                                                  \
     ROW(JITTER, "jitter")                                                                          \
+    ROW(JPEG, "jpeg")                                                                              \
     ROW(LAMBDA, "lambda")                                                                          \
     ROW(LATHE, "lathe")                                                                            \
     ROW(LIGHT_SOURCE, "light_source")                                                              \
@@ -174,14 +178,18 @@
     ROW(PARALLEL, "parallel")                                                                      \
     ROW(PATTERN, "pattern")                                                                        \
     ROW(PERSPECTIVE, "perspective")                                                                \
+    ROW(PGM, "pgm")                                                                                \
     ROW(PI, "pi")                                                                                  \
     ROW(PIGMENT, "pigment")                                                                        \
     ROW(PLANAR, "planar")                                                                          \
     ROW(PLANE, "plane")                                                                            \
+    ROW(PNG, "png")                                                                                \
     ROW(POINT_AT, "point_at")                                                                      \
     ROW(POLY, "poly")                                                                              \
     ROW(POLYGON, "polygon")                                                                        \
+    ROW(POT, "pot")                                                                                \
     ROW(POW, "pow")                                                                                \
+    ROW(PPM, "ppm")                                                                                \
     ROW(PRISM, "prism")                                                                            \
     ROW(QUADRATIC_SPLINE, "quadratic_spline")                                                      \
     ROW(QUADRIC, "quadric")                                                                        \
@@ -214,6 +222,7 @@
     ROW(SINT32LE, "sint32le")                                                                      \
     ROW(SINT8, "sint8")                                                                            \
     ROW(SKY, "sky")                                                                                \
+    ROW(SMOOTH, "smooth")                                                                          \
     ROW(SMOOTH_TRIANGLE, "smooth_triangle")                                                        \
     ROW(SOR, "sor")                                                                                \
     ROW(SPHERE, "sphere")                                                                          \
@@ -233,12 +242,15 @@
     ROW(SUBSTR, "substr")                                                                          \
     ROW(SUPERELLIPSOID, "superellipsoid")                                                          \
     ROW(SWITCH, "switch")                                                                          \
+    ROW(SYS, "sys")                                                                                \
     ROW(T, "t")                                                                                    \
     ROW(TAN, "tan")                                                                                \
     ROW(TANH, "tanh")                                                                              \
     ROW(TEXT, "text")                                                                              \
     ROW(TEXTURE, "texture")                                                                        \
+    ROW(TGA, "tga")                                                                                \
     ROW(THRESHOLD, "threshold")                                                                    \
+    ROW(TIFF, "tiff")                                                                              \
     ROW(TIGHTNESS, "tightness")                                                                    \
     ROW(TORUS, "torus")                                                                            \
     ROW(TRACE, "trace")                                                                            \
@@ -269,6 +281,7 @@
     ROW(VSTR, "vstr")                                                                              \
     ROW(VTURBULENCE, "vturbulence")                                                                \
     ROW(WARNING, "warning")                                                                        \
+    ROW(WATER_LEVEL, "water_level")                                                                \
     ROW(WHILE, "while")                                                                            \
     ROW(WRITE, "write")                                                                            \
     ROW(X, "x")                                                                                    \

@@ -9,6 +9,7 @@
 
 #include "csg.h"
 #include "font.h"
+#include "picture.h"
 #include "parse_int.h"
 #include "shape.h"
 /* ---- transforms ---- */
@@ -1214,6 +1215,144 @@ static void parse_sor(Parser *p, Object *o, const Token *open)
     parse_object_mods(p, o, open, "sor");
 }
 
+/* POV-Ray's smooth height field normals (its smooth_height_field): at each grid point the
+ * sum of its four neighbouring triangles' unit normals, each turned upwards, made unit,
+ * stored in shorts. */
+static float *height_field_normals(Parser *p, const Object *o)
+{
+    int W = o->shape.hf.w, H = o->shape.hf.h;
+    const float *m = o->shape.hf.height;
+    float *out = keep_alloc(p, (size_t)W * H * 3 * sizeof *out);
+    static const int tri[4][4] = {{1, 0, 0, 1}, {0, 1, -1, 0}, {-1, 0, 0, -1}, {0, -1, 1, 0}};
+    for (int z = 0; z < H; z++)
+        for (int x = 0; x < W; x++) {
+            Vec3 n = {0, 0, 0};
+            for (int k = 0; k < 4; k++) {
+                int x1 = x + tri[k][0], z1 = z + tri[k][1], x2 = x + tri[k][2], z2 = z + tri[k][3];
+                if (x1 < 0 || z1 < 0 || x2 < 0 || z2 < 0 || x1 >= W || z1 >= H || x2 >= W || z2 >= H)
+                    continue;
+                Vec3 v0 = v3(x, m[(size_t)z * W + x], z), v1 = v3(x1, m[(size_t)z1 * W + x1], z1),
+                     v2 = v3(x2, m[(size_t)z2 * W + x2], z2);
+                Vec3 t = v3_cross(v3_sub(v2, v0), v3_sub(v1, v0));
+                if (!(v3_length(t) > 0))
+                    continue;
+                t = v3_normalize(t);
+                n = v3_add(n, t.y < 0 ? v3_scale(t, -1) : t);
+            }
+            n = v3_length(n) > 0 ? v3_normalize(n) : v3(0, 1, 0);
+            /* kept as POV-Ray keeps them, in shorts of 32767: in grid units the normal is
+             * nearly level, so that rounding shows in its shading, and POV-Ray's is this */
+            float *c = &out[3 * ((size_t)z * W + x)];
+            c[0] = (float)(short)(32767 * n.x), c[1] = (float)(short)(32767 * n.y),
+            c[2] = (float)(short)(32767 * n.z);
+        }
+    return out;
+}
+
+/* height_field -> 'height_field' '{' (picture_kind string
+ *                 | 'function' float [','] float '{' expr '}') {'smooth' | 'water_level' float
+ *                 | 'hierarchy' [bool]} object_mods
+ * picture_kind -> 'png' | 'pgm' | 'ppm' | 'tga' | 'gif' | 'jpeg' | 'tiff' | 'sys' | 'iff' | 'pot'
+ * (nullray reads the first three; a field from the others is left out, with a warning) */
+static void parse_height_field(Parser *p, Object *o, const Token *open)
+{
+    object_init(o, OBJECT_HEIGHT_FIELD);
+    Token k = *next(p);
+    const char *missing = NULL;
+    Token missing_at = k;
+    if (k.kind == TK_KEYWORD && k.kw == KW_FUNCTION) { /* f(x, y, 0) at each pixel */
+        int w = parse_int(p, "the function's width"), h;
+        accept(p, TK_COMMA);
+        h = parse_int(p, "the function's height");
+        if (w < 2 || h < 2 || w > 16384 || h > 16384)
+            perr(p, &k, "a height field function needs 2 to 16384 points each way, found %d x %d", w, h);
+        bool saved_soft = p->fn_soft;
+        const char *saved_missing = p->fn_missing;
+        p->fn_soft = true;
+        p->fn_missing = NULL;
+        const Program *f = parse_function_pattern(p);
+        missing = p->fn_missing;
+        missing_at = p->fn_missing_at;
+        p->fn_soft = saved_soft;
+        p->fn_missing = saved_missing;
+        float *v = keep_alloc(p, (size_t)w * h * sizeof *v);
+        for (int z = 0; z < h && !missing; z++)
+            for (int x = 0; x < w; x++) {
+                /* POV-Ray: a 16-bit grey picture of f, then row z from its bottom */
+                double args[3] = {(double)x / (w - 1), (double)(h - 1 - z) / (h - 1), 0};
+                double g = program_eval(f, args);
+                g = g > 0 ? (g < 1 ? g : 1) : 0; /* NaN to 0 too */
+                /* stored as 16 bits (truncated), read back as a float grey times 65535 */
+                float q = (float)floor(g * 65535.0);
+                v[(size_t)z * w + x] = (float)(int)((q / 65535.0f) * 65535.0f);
+            }
+        o->shape.hf.w = w, o->shape.hf.h = h, o->shape.hf.height = v;
+    } else if (k.kind == TK_KEYWORD && (k.kw == KW_PNG || k.kw == KW_PGM || k.kw == KW_PPM)) {
+        Token at = *peek(p);
+        const char *name = parse_string_expr(p, "the picture");
+        const char *path = find_include(p, name);
+        if (!path)
+            perr(p, &at, "cannot find the picture '%s' (searched beside the scene, the -L folders "
+                         "and POV-Ray's include folder)",
+                 name);
+        int w, h;
+        float *rows;
+        const char *err = picture_heights(path, &p->scene->arena, &w, &h, &rows);
+        if (err)
+            perr(p, &at, "%s: %s", path, err);
+        if (w < 2 || h < 2)
+            perr(p, &at, "%s: a height field needs a picture at least 2 x 2, found %d x %d", path, w, h);
+        float *v = keep_alloc(p, (size_t)w * h * sizeof *v);
+        for (int z = 0; z < h; z++) /* the picture's bottom row is z = 0 */
+            memcpy(&v[(size_t)z * w], &rows[(size_t)(h - 1 - z) * w], (size_t)w * sizeof *v);
+        o->shape.hf.w = w, o->shape.hf.h = h, o->shape.hf.height = v;
+        o->shape.hf.source = keep_dup(p, name, strlen(name) + 1);
+    } else if (k.kind == TK_KEYWORD &&
+               (k.kw == KW_TGA || k.kw == KW_GIF || k.kw == KW_JPEG || k.kw == KW_TIFF ||
+                k.kw == KW_SYS || k.kw == KW_IFF || k.kw == KW_POT)) {
+        parse_string_expr(p, "the picture");
+        missing = "a picture format nullray does not read (only png, pgm and ppm)";
+    } else {
+        perr(p, &k, "png, pgm, ppm or function expected in a height_field, found %s",
+             describe(p, &k));
+    }
+    bool smooth = false;
+    for (;;) {
+        Token *t = next(p);
+        if (t->kind == TK_KEYWORD && t->kw == KW_SMOOTH) {
+            smooth = true;
+        } else if (t->kind == TK_KEYWORD && t->kw == KW_WATER_LEVEL) {
+            double level = parse_float(p);
+            if (p->version < 2.0)
+                level /= 256; /* POV-Ray before 2.0 read it in 0 to 256 */
+            o->shape.hf.water = (float)(65536.0 * level);
+        } else if (t->kind == TK_KEYWORD && t->kw == KW_HIERARCHY) {
+            parse_bool_opt(p); /* a bounding choice: nullray walks the grid */
+        } else {
+            unget(p);
+            break;
+        }
+    }
+    if (!missing) {
+        float lo = INFINITY, hi = -INFINITY;
+        for (size_t i = 0; i < (size_t)o->shape.hf.w * o->shape.hf.h; i++)
+            lo = fminf(lo, o->shape.hf.height[i]), hi = fmaxf(hi, o->shape.hf.height[i]);
+        o->shape.hf.min_h = lo, o->shape.hf.max_h = hi;
+        if (smooth)
+            o->shape.hf.normal = height_field_normals(p, o);
+    }
+    parse_object_mods(p, o, open, "height_field");
+    if (missing) {
+        feature_warning(p, &missing_at, "height fields nullray cannot read",
+                        "a height field from %s is not rendered by nullray: it is left out",
+                        missing);
+        Xform keep = o->xform;
+        object_init(o, OBJECT_UNION);
+        o->xform = keep;
+        o->left_out = true;
+    }
+}
+
 /* POV-Ray's box for min_extent, within +-1e10 (its CSG::Compute_BBox): the join of the
  * members' boxes, or for an intersection the meet of those not inverted (a difference's
  * first), with axis-aligned planes as half-spaces. */
@@ -1291,7 +1430,7 @@ static void parse_csg(Parser *p, Object *o, const Token *open, ObjectKind kind, 
 
 /* object -> sphere | box | plane | cylinder | cone | disc | triangle | smooth_triangle
  *         | torus | quadric | cubic | quartic | poly | polygon | isosurface | superellipsoid
- *         | blob | prism | text | lathe | sor | csg
+ *         | blob | prism | text | lathe | sor | height_field | csg
  *         | 'object' '{' (OBJECT_ID | object) object_mods */
 /* Called with the first token current; false if it starts no object. */
 bool starts_object(const Token *t)
@@ -1320,6 +1459,7 @@ bool starts_object(const Token *t)
     case KW_TEXT:
     case KW_LATHE:
     case KW_SOR:
+    case KW_HEIGHT_FIELD:
     case KW_UNION:
     case KW_MERGE:
     case KW_INTERSECTION:
@@ -1395,6 +1535,9 @@ bool parse_object(Parser *p, Object *o)
         break;
     case KW_SOR:
         parse_sor(p, o, &open);
+        break;
+    case KW_HEIGHT_FIELD:
+        parse_height_field(p, o, &open);
         break;
     case KW_UNION:
         parse_csg(p, o, &open, OBJECT_UNION, "union");

@@ -178,6 +178,7 @@ typedef enum ObjectKind {
     OBJECT_TEXT, /* a sweep of glyph outlines; its xform carries the swap of y and z */
     OBJECT_LATHE,
     OBJECT_SOR,
+    OBJECT_HEIGHT_FIELD,
     /* CSG: children in `children` */
     OBJECT_UNION,
     OBJECT_MERGE,        /* a union without the surfaces inside it */
@@ -295,6 +296,17 @@ typedef struct Object {
             const double *points;
             bool sturm;
         } revolve;
+        struct {
+            /* POV-Ray's height field: a w x h grid of heights (its 16-bit values, 0 to
+             * 65535), row z = 0 the picture's bottom row, two triangles a cell, in the unit
+             * cube (the grid scaled by 1/(w-1), 1/65536, 1/(h-1)); inside below the surface */
+            int w, h;
+            const float *height;
+            const float *normal; /* smooth: POV-Ray's vertex normals in grid units; else NULL */
+            float water;         /* water_level times 65536: cells below it are not drawn */
+            float min_h, max_h;
+            const char *source;  /* the picture it came from, or NULL for a function */
+        } hf;
     } shape;     /* in object space */
     Xform xform; /* object space to world */
     bool has_texture;

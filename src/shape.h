@@ -26,7 +26,8 @@ const ShapeOps *shape_ops(ObjectKind kind);
 
 /* The families: shape_basic.c (sphere, box, plane, cylinder, cone, disc, triangle),
  * shape_poly.c (torus; poly, cubic, quartic and quadric), shape_polygon.c,
- * shape_isosurface.c, shape_sweep.c (prism, text), shape_revolve.c (lathe, sor). */
+ * shape_isosurface.c, shape_sweep.c (prism, text), shape_revolve.c (lathe, sor),
+ * shape_heightfield.c. */
 extern const ShapeOps shape_basic_ops;
 extern const ShapeOps shape_torus_ops;
 extern const ShapeOps shape_poly_ops;
@@ -35,6 +36,7 @@ extern const ShapeOps shape_isosurface_ops;
 extern const ShapeOps shape_sweep_ops;
 extern const ShapeOps shape_lathe_ops;
 extern const ShapeOps shape_sor_ops;
+extern const ShapeOps shape_heightfield_ops;
 
 /* The real roots of c[0] + c[1] t + ... + c[n] t^n (n <= 7) in (a, b), ascending, each
  * isolated between critical points and polished (shape_poly.c); returns how many. */

@@ -7,15 +7,15 @@ povray=${POVRAY:-povray}
 
 have_povray() { command -v "$povray" > /dev/null 2>&1; }
 
-# The files a scene #includes (or fonts its text objects name) that would come from POV-Ray's
+# The files a scene #includes (or fonts and pictures its objects name) that would come from POV-Ray's
 # include folder when that folder
 # is missing (povray-includes not installed), one per line; nothing when the scene can be read.
 # A file missing from an installed folder is not listed: that scene fails, as it should.
 missing_pov_includes() { # scene
     [ -d "$pov_include" ] && return 0
-    # the #include files, and the fonts a text object names (ttf "file")
+    # the #include files, and the fonts and pictures objects name (ttf "file", png "file" ...)
     sed -n -e 's/^[[:space:]]*#include[[:space:]]*"\([^"]*\)".*/\1/p' \
-        -e 's/.*[^.[:alnum:]_]ttf[[:space:]]*"\([^"]*\)".*/\1/p' "$1" | while read -r inc; do
+        -e 's/.*[^.[:alnum:]_]\(ttf\|png\|pgm\|ppm\)[[:space:]]*"\([^"]*\)".*/\2/p' "$1" | while read -r inc; do
         [ -f "$(dirname "$1")/$inc" ] || echo "$inc"
     done
 }

@@ -12,7 +12,7 @@
  * V = 8 Gamma(7/6)^3 / Gamma(3/2), its silhouette 4 Gamma(7/6)^2 / Gamma(4/3); an ellipsoid
  * quadric 4/3 pi a b c; a polygon with a square hole its area along its normal; an isosurface
  * octahedron |x| + |y| + |z| < a cut by its box, 4/3 a^3 less the six cut tips; prisms: area
- * times height, a conic sweep's frustum, a Bezier circle's area; a lathe's frustum. */
+ * times height, a conic sweep's frustum, a Bezier circle's area; a lathe's frustum; the volume under a height field. */
 #include "config.h"
 
 #include <math.h>
@@ -261,6 +261,20 @@ static void lathe_volume(void **state)
     scene_free(s);
 }
 
+static void height_field_volume(void **state)
+{
+    (void)state;
+    /* under a plane 0.25 + 0.5 x (its triangles lie on it): volume 0.5 over the unit square,
+     * less POV-Ray's truncation of heights to 16 bits (under 1 / 65536); seen from above,
+     * the whole square */
+    Scene *s = parse_ok("height_field { function 17, 9 { 0.25 + 0.5 * x } scale <2, 1, 1> }\n");
+    Solid pr = solid_of(&s->objects[0]);
+    expect_volume(&pr, v3(0, 0, 0), v3(2, 1, 1), 2 * 0.5, 1, 21);
+    expect_area(silhouette(&pr, v3(1, 0.5, 0.5), v3(0, 1, 0), 2.4, true), 2, 6, 2.4);
+    solid_free(&pr);
+    scene_free(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -275,6 +289,7 @@ int main(void)
         cmocka_unit_test(isosurface_octahedron),
         cmocka_unit_test(prism_volumes),
         cmocka_unit_test(lathe_volume),
+        cmocka_unit_test(height_field_volume),
     };
     return run_test_group("geometry", tests);
 }

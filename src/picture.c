@@ -1,0 +1,146 @@
+/* picture.c: reading pictures for the scene (see picture.h): PNG through libpng's classic
+ * interface (so that a palette stays indices and 16 bits stay 16 bits, as POV-Ray reads them),
+ * PGM and PPM by hand. Never renders. */
+#include "config.h"
+
+#include "picture.h"
+
+#include <png.h>
+#include <stdbool.h>
+#include <setjmp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { MAX_SIDE = 1 << 15 };
+
+/* POV-Ray's RGBColour::Greyscale weights */
+static double grey(double r, double g, double b)
+{
+    return 0.297 * r + 0.589 * g + 0.114 * b;
+}
+
+static const char *png_heights(FILE *f, Arena *arena, int *w, int *h, float **out)
+{
+    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+    png_infop info = png ? png_create_info_struct(png) : NULL;
+    if (!png || !info) {
+        png_destroy_read_struct(&png, &info, NULL);
+        return "out of memory reading the PNG";
+    }
+    if (setjmp(png_jmpbuf(png))) {
+        png_destroy_read_struct(&png, &info, NULL);
+        return "the PNG file is damaged";
+    }
+    png_init_io(png, f);
+    png_set_user_limits(png, MAX_SIDE, MAX_SIDE);
+    png_read_png(png, info, PNG_TRANSFORM_PACKING | PNG_TRANSFORM_STRIP_ALPHA, NULL);
+    int width = (int)png_get_image_width(png, info), height = (int)png_get_image_height(png, info);
+    int depth = png_get_bit_depth(png, info), type = png_get_color_type(png, info);
+    png_bytepp rows = png_get_rows(png, info);
+    float *v = arena_alloc_raw(arena, (size_t)width * (size_t)height * sizeof *v);
+    if (!v) {
+        png_destroy_read_struct(&png, &info, NULL);
+        return "out of memory reading the PNG";
+    }
+    double top = depth == 16 ? 65535.0 : (double)((1 << depth) - 1);
+    for (int y = 0; y < height; y++)
+        for (int x = 0; x < width; x++) {
+            const png_byte *px = rows[y];
+            double value;
+            if (type == PNG_COLOR_TYPE_PALETTE) {
+                value = px[x] * 256.0;
+            } else if (type == PNG_COLOR_TYPE_GRAY) {
+                double g = depth == 16 ? px[2 * x] * 256 + px[2 * x + 1] : px[x];
+                value = (float)(g / top) * 65535.0f; /* in floats, as POV-Ray computes it */
+            } else {                                 /* RGB */
+                double c[3];
+                for (int k = 0; k < 3; k++)
+                    c[k] = depth == 16 ? (px[6 * x + 2 * k] * 256 + px[6 * x + 2 * k + 1]) / top
+                                       : px[3 * x + k] / top;
+                value =
+                    depth == 16 ? grey(c[0], c[1], c[2]) * 65535.0 : (c[0] * 256.0 + c[1]) * 255.0;
+            }
+            v[(size_t)y * width + x] = (float)(int)value; /* POV-Ray's HF_VAL truncates */
+        }
+    png_destroy_read_struct(&png, &info, NULL);
+    *w = width, *h = height, *out = v;
+    return NULL;
+}
+
+/* A PNM header number, skipping white space and # comments. */
+static int pnm_number(FILE *f)
+{
+    int c = fgetc(f);
+    for (;;) {
+        while (c == ' ' || c == '\t' || c == '\r' || c == '\n')
+            c = fgetc(f);
+        if (c != '#')
+            break;
+        while (c != '\n' && c != EOF)
+            c = fgetc(f);
+    }
+    long n = 0;
+    if (c < '0' || c > '9')
+        return -1;
+    while (c >= '0' && c <= '9' && n < 1 << 20) {
+        n = n * 10 + (c - '0');
+        c = fgetc(f);
+    }
+    return (int)n;
+}
+
+static const char *pnm_heights(FILE *f, int kind, Arena *arena, int *w, int *h, float **out)
+{
+    int width = pnm_number(f), height = pnm_number(f), maxval = pnm_number(f);
+    if (width < 1 || height < 1 || width > MAX_SIDE || height > MAX_SIDE || maxval < 1 ||
+        maxval > 65535)
+        return "the PGM/PPM header is not valid";
+    bool colour = kind == '3' || kind == '6', binary = kind == '5' || kind == '6';
+    float *v = arena_alloc_raw(arena, (size_t)width * (size_t)height * sizeof *v);
+    if (!v)
+        return "out of memory reading the picture";
+    for (long i = 0; i < (long)width * height; i++) {
+        double c[3] = {0, 0, 0};
+        for (int k = 0; k < (colour ? 3 : 1); k++) {
+            int n;
+            if (binary && maxval < 256)
+                n = fgetc(f);
+            else if (binary)
+                n = fgetc(f) << 8, n |= fgetc(f);
+            else
+                n = pnm_number(f);
+            if (n < 0)
+                return "the PGM/PPM file ends early";
+            c[k] = (double)n / maxval;
+        }
+        double value = !colour        ? (float)c[0] * 65535.0f
+                       : maxval > 255 ? grey(c[0], c[1], c[2]) * 65535.0
+                                      : (c[0] * 256.0 + c[1]) * 255.0;
+        v[i] = (float)(int)value;
+    }
+    *w = width, *h = height, *out = v;
+    return NULL;
+}
+
+const char *picture_heights(const char *path, Arena *arena, int *width, int *height,
+                            float **heights)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return "cannot open the picture";
+    unsigned char magic[8] = {0};
+    size_t n = fread(magic, 1, sizeof magic, f);
+    const char *err;
+    if (n == 8 && !png_sig_cmp(magic, 0, 8)) {
+        rewind(f);
+        err = png_heights(f, arena, width, height, heights);
+    } else if (n >= 2 && magic[0] == 'P' && magic[1] >= '2' && magic[1] <= '6' && magic[1] != '4') {
+        fseek(f, 2, SEEK_SET);
+        err = pnm_heights(f, magic[1], arena, width, height, heights);
+    } else {
+        err = "not a PNG, PGM or PPM picture (nullray reads those for height fields)";
+    }
+    fclose(f);
+    return err;
+}

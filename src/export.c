@@ -452,6 +452,10 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
         fprintf(out, "%s  hollow %s\n", pad, o->hollow ? "on" : "off");
     if (o->no_shadow)
         fprintf(out, "%s  no_shadow\n", pad);
+    if (o->no_image)
+        fprintf(out, "%s  no_image\n", pad);
+    if (o->no_reflection)
+        fprintf(out, "%s  no_reflection\n", pad);
     if (o->inverse)
         fprintf(out, "%s  inverse\n", pad);
     if (o->n_clip > 0) { /* after the matrix: the clip objects have their own, whole */

@@ -193,6 +193,7 @@ typedef struct Nearest {
     const Geometry *g;
     const Ray *ray;
     double t_min;
+    unsigned hidden;
     bool found;
     Hit *hit;
 } Nearest;
@@ -227,7 +228,7 @@ static double try_prim(void *ctx, int i, double t_max)
     const Prim *pr = &s->g->prims[i];
     double t;
     Vec3 n;
-    if (!prim_hit(pr, s->ray, s->t_min, t_max, &t, &n))
+    if ((pr->hidden & s->hidden) || !prim_hit(pr, s->ray, s->t_min, t_max, &t, &n))
         return t_max;
     s->found = true;
     s->hit->t = t;
@@ -242,9 +243,10 @@ static double try_prim(void *ctx, int i, double t_max)
     return t;
 }
 
-bool geometry_intersect(const Geometry *g, const Ray *ray, double t_min, double t_max, Hit *hit)
+bool geometry_intersect(const Geometry *g, const Ray *ray, double t_min, double t_max,
+                        unsigned hidden, Hit *hit)
 {
-    Nearest s = {g, ray, t_min, false, hit};
+    Nearest s = {g, ray, t_min, hidden, false, hit};
     for (int i = 0; i < g->n_unbounded; i++)
         t_max = try_prim(&s, g->unbounded[i], t_max);
     bvh_trace(&g->bvh, ray->o, ray->d, t_min, t_max, try_prim, &s);

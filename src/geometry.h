@@ -25,11 +25,19 @@ typedef struct Prim {
     bool emissive;               /* finish emission: an area light */
     int light;                   /* its index among the lights when it is sampled as one, else -1 */
     bool flip;                   /* inverted (or subtracted): its normals point the other way */
+    unsigned hidden;             /* HIDDEN_FROM_* bits: the rays that pass through it */
     const Condition *conditions; /* CSG: what a hit must pass to be on the whole's surface */
     int n_conditions;
     bool bounded; /* lo, hi: a world box holding every hit that counts */
     Vec3 lo, hi;
 } Prim;
+
+/* Which rays an object is hidden from: POV-Ray's no_shadow, no_image, no_reflection. */
+enum {
+    HIDDEN_FROM_SHADOWS = 1 << 0,
+    HIDDEN_FROM_CAMERA = 1 << 1,     /* a path before its first bounce or scattering */
+    HIDDEN_FROM_REFLECTIONS = 1 << 2 /* a path after one */
+};
 
 typedef struct Hit {
     double t;
@@ -69,8 +77,10 @@ bool prim_list_of_objects(PrimList *l, const Object *objects, int n);
 bool geometry_build(Geometry *g, const Prim *prims, int n_prims);
 void geometry_free(Geometry *g);
 
-/* Nearest hit with t in (t_min, t_max); false if none. */
-bool geometry_intersect(const Geometry *g, const Ray *ray, double t_min, double t_max, Hit *hit);
+/* Nearest hit with t in (t_min, t_max) on a primitive not hidden from this ray (hidden: the
+ * HIDDEN_FROM_* bits that apply to it; 0 sees everything); false if none. */
+bool geometry_intersect(const Geometry *g, const Ray *ray, double t_min, double t_max,
+                        unsigned hidden, Hit *hit);
 /* A world box holding a primitive (not CSG) object; false for a plane, which has none. */
 bool geometry_world_bounds(const Object *o, Vec3 *lo, Vec3 *hi);
 

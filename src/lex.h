@@ -166,6 +166,8 @@
     ROW(MOD, "mod")                                                                                \
     ROW(NATURAL_SPLINE, "natural_spline")                                                          \
     ROW(NO, "no")                                                                                  \
+    ROW(NO_IMAGE, "no_image")                                                                      \
+    ROW(NO_REFLECTION, "no_reflection")                                                            \
     ROW(NO_SHADOW, "no_shadow")                                                                    \
     ROW(NOW, "now")                                                                                \
     ROW(OBJECT, "object")                                                                          \

@@ -52,7 +52,7 @@ static bool trace_object(Parser *p, const Object *o, const Ray *ray, Hit *hit)
         prim_list_free(&l);
         perr(p, &p->tok, "out of memory");
     }
-    bool found = geometry_intersect(&g, ray, 0, INFINITY, hit);
+    bool found = geometry_intersect(&g, ray, 0, INFINITY, 0, hit); /* trace() sees it all */
     geometry_free(&g);
     prim_list_free(&l);
     return found;

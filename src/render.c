@@ -414,7 +414,7 @@ static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, int hero, Shadow
     double remaining = isinf(ls->dist) ? INFINITY : ls->dist * (1 - 1e-6);
     for (int crossings = 0; crossings < 1024; crossings++) {
         Hit hit;
-        bool has_hit = geometry_intersect(&w->geometry, &ray, 0, remaining, &hit);
+        bool has_hit = geometry_intersect(&w->geometry, &ray, 0, remaining, HIDDEN_FROM_SHADOWS, &hit);
         double t_end = has_hit ? hit.t : remaining;
         ActiveMedia am;
         Vec3 mid = v3_add(ray.o, v3_scale(ray.d, isinf(t_end) ? 1.0 : 0.5 * t_end));
@@ -958,7 +958,10 @@ static Col radiance(const Ctx *c, Ray ray)
         p.hero = 2;
     for (int bounces = 0; bounces < 1 << 16; bounces++) {
         Hit hit;
-        bool has_hit = geometry_intersect(&w->geometry, &ray, 0, INFINITY, &hit);
+        /* POV-Ray's no_image and no_reflection: before the path's first vertex it is a camera
+         * ray (passing through transparent surfaces), after it a reflection */
+        unsigned hidden = p.depth == 0 ? HIDDEN_FROM_CAMERA : HIDDEN_FROM_REFLECTIONS;
+        bool has_hit = geometry_intersect(&w->geometry, &ray, 0, INFINITY, hidden, &hit);
         double t_end = has_hit ? hit.t : INFINITY;
         ActiveMedia am;
         Vec3 mid = v3_add(ray.o, v3_scale(ray.d, has_hit ? 0.5 * t_end : 1.0));

@@ -22,7 +22,8 @@ typedef struct Builder {
     int object; /* top-level object being flattened, for labels */
     int cap_containers, cap_media, cap_lights;
     int *container_at; /* per walk depth: the container its node is in, or -1 */
-    int cap_depth;
+    unsigned *hidden_at; /* per walk depth: the HIDDEN_FROM_* bits of it and its ancestors */
+    int cap_depth, cap_hidden;
     /* containers' condition offsets while the array may still move (pointers set at the end) */
     int *container_conditions;
     int cap_container_conditions;
@@ -108,6 +109,12 @@ static void visit_node(void *ctx, const CsgVisit *v)
     if (has_media(o))
         container = add_container(b, v);
     b->container_at[v->depth] = container;
+    b->hidden_at = grow(b->hidden_at, &b->cap_hidden, v->depth + 1, sizeof(unsigned));
+    unsigned hidden = (v->depth > 0 ? b->hidden_at[v->depth - 1] : 0) |
+                      (o->no_shadow ? HIDDEN_FROM_SHADOWS : 0) |
+                      (o->no_image ? HIDDEN_FROM_CAMERA : 0) |
+                      (o->no_reflection ? HIDDEN_FROM_REFLECTIONS : 0);
+    b->hidden_at[v->depth] = hidden; /* a CSG's flags are its members' (POV-Ray's) */
     if (object_is_csg(o->kind))
         return;
     int index = prim_list_add(&w->leaves, v);
@@ -116,6 +123,7 @@ static void visit_node(void *ctx, const CsgVisit *v)
     Prim *p = &w->leaves.prims[index];
     p->texture = &o->texture;
     p->container = container;
+    p->hidden = hidden;
     p->emissive = !is_black(o->texture.finish.emission);
     p->light = -1;
     double scale;
@@ -209,6 +217,7 @@ World *world_build(const Scene *s, int grid_cells)
         w->containers[i].conditions = w->leaves.conditions + b.container_conditions[i];
     free(b.container_conditions);
     free(b.container_at);
+    free(b.hidden_at);
     if (!built || !geometry_build(&w->geometry, w->prims, w->n_prims) || !build_container_bvh(w)) {
         world_free(w);
         return NULL;

@@ -75,7 +75,7 @@ static double silhouette(const Solid *pr, Vec3 centre, Vec3 dir, double size, bo
                                                         v3_scale(w, (j + 0.5) * cell - size / 2))));
             Ray ray = {o, v3_scale(d, -1)};
             Hit hit;
-            if (!geometry_intersect(&pr->g, &ray, 0, INFINITY, &hit))
+            if (!geometry_intersect(&pr->g, &ray, 0, INFINITY, 0, &hit))
                 continue;
             area += cell * cell;
             /* just outside along the normal is outside, just inside is inside */

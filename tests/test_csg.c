@@ -50,13 +50,13 @@ static void shell_is_a_difference(void **state)
     double t = 0;
     for (int i = 0; i < 4; i++) {
         Hit hit;
-        assert_true(geometry_intersect(&sh.g, &ray, t, INFINITY, &hit));
+        assert_true(geometry_intersect(&sh.g, &ray, t, INFINITY, 0, &hit));
         assert_true(fabs(hit.t - want[i]) < 1e-12);
         assert_true(fabs(hit.n.z - facing[i]) < 1e-12);
         t = hit.t;
     }
     Hit hit;
-    assert_false(geometry_intersect(&sh.g, &ray, t, INFINITY, &hit));
+    assert_false(geometry_intersect(&sh.g, &ray, t, INFINITY, 0, &hit));
     solid_free(&sh);
     scene_free(s);
 }
@@ -85,7 +85,7 @@ static int hits_along_x(const Solid *sh, double *x, int max)
     double t = 0;
     int n = 0;
     Hit hit;
-    while (n < max && geometry_intersect(&sh->g, &ray, t, INFINITY, &hit)) {
+    while (n < max && geometry_intersect(&sh->g, &ray, t, INFINITY, 0, &hit)) {
         x[n++] = hit.p.x;
         t = hit.t;
     }
@@ -140,7 +140,7 @@ static void clipped_by_cuts_without_closing(void **state)
     Solid sh = solid_of(&s->objects[0]);
     Ray ray = {v3(5, 1, 0), v3(-1, 0, 0)};
     Hit hit;
-    assert_true(geometry_intersect(&sh.g, &ray, 0, INFINITY, &hit));
+    assert_true(geometry_intersect(&sh.g, &ray, 0, INFINITY, 0, &hit));
     assert_true(fabs(hit.p.x + 1) < 1e-12);
     solid_free(&sh);
     scene_free(s);
@@ -236,12 +236,12 @@ static void bvh_agrees_with_brute_force(void **state)
             v3(next_uniform(&rng) - 0.5, next_uniform(&rng) - 0.5, next_uniform(&rng) - 0.5));
         Ray ray = {o, d};
         Hit fast, one, slow = {.t = INFINITY, .prim = -1};
-        bool found = geometry_intersect(&g, &ray, 0, INFINITY, &fast);
+        bool found = geometry_intersect(&g, &ray, 0, INFINITY, 0, &fast);
         for (int i = 0; i < l.n; i++) {
             Geometry single = {.prims = &l.prims[i], .n_prims = 1};
             int only = 0;
             single.unbounded = &only, single.n_unbounded = 1;
-            if (geometry_intersect(&single, &ray, 0, slow.t, &one))
+            if (geometry_intersect(&single, &ray, 0, slow.t, 0, &one))
                 slow = one, slow.prim = i;
         }
         hits += found;

@@ -66,7 +66,7 @@ static void pointed_cone_and_open_cone(void **state)
         for (int j = 0; j < GRID; j++) {
             Ray ray = {v3((i + 0.5) * cell - 1.2, -10, (j + 0.5) * cell - 1.2), v3(0, 1, 0)};
             Hit hit;
-            if (geometry_intersect(&open.g, &ray, 0, INFINITY, &hit)) {
+            if (geometry_intersect(&open.g, &ray, 0, INFINITY, 0, &hit)) {
                 area += cell * cell;
                 assert_true(hit.p.y > 0 && hit.p.y <= 2 + 1e-9); /* the side, not a cap */
             }
@@ -92,11 +92,11 @@ static void disc_with_a_hole(void **state)
     Vec3 on_ring = v3(0.1, 0, 0.7); /* 0.7 from the centre, within the plane */
     Ray ray = {v3_add(on_ring, v3_scale(n, 5)), v3_scale(n, -1)};
     Hit hit;
-    assert_true(geometry_intersect(&pr.g, &ray, 0, INFINITY, &hit));
+    assert_true(geometry_intersect(&pr.g, &ray, 0, INFINITY, 0, &hit));
     assert_true(fabs(hit.t - 5) < 1e-12);
     assert_true(v3_length(v3_sub(hit.n, n)) < 1e-12); /* its own normal, as POV-Ray's trace() */
     ray.o = v3_add(v3(0.1, 0, 0), v3_scale(n, 5));
-    assert_false(geometry_intersect(&pr.g, &ray, 0, INFINITY, &hit)); /* the hole */
+    assert_false(geometry_intersect(&pr.g, &ray, 0, INFINITY, 0, &hit)); /* the hole */
     solid_free(&pr);
     scene_free(s);
 }
@@ -122,10 +122,10 @@ static void triangles(void **state)
     Solid smooth = solid_of(&s->objects[1]);
     Hit hit;
     Ray at_corner = {v3(0.999, 0.0005, -5), v3(0, 0, 1)};
-    assert_true(geometry_intersect(&smooth.g, &at_corner, 0, INFINITY, &hit));
+    assert_true(geometry_intersect(&smooth.g, &at_corner, 0, INFINITY, 0, &hit));
     assert_true(v3_length(v3_sub(hit.n, v3(0, 0, -1))) < 1e-2);
     Ray near_top = {v3(0.0005, 0.999, -5), v3(0, 0, 1)};
-    assert_true(geometry_intersect(&smooth.g, &near_top, 0, INFINITY, &hit));
+    assert_true(geometry_intersect(&smooth.g, &near_top, 0, INFINITY, 0, &hit));
     assert_true(v3_length(v3_sub(hit.n, v3(0.6, 0, -0.8))) < 1e-2);
     solid_free(&flat);
     solid_free(&smooth);

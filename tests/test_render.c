@@ -245,6 +245,44 @@ static void fog_is_an_absorbing_emitting_atmosphere(void **state)
     closed_and_tracked_match(f, want);
 }
 
+/* POV-Ray's no_shadow, no_image and no_reflection, exactly: a box that is both no_image and
+ * no_shadow leaves the image of a lit floor bit for bit as it is without the box (it draws
+ * no random number and stops no ray); no_image alone still shades the floor (its shadow
+ * darkens the floor's middle); a no_image black sphere in front of a white background is
+ * not seen (every pixel 1) but a no_reflection one is. */
+static void objects_hidden_from_some_rays(void **state)
+{
+    (void)state;
+    const char *floor_scene = "camera { location <0, 3, -3> look_at 0 angle 50 }\n"
+                              "light_source { <0, 4, 0> rgb 4 }\n"
+                              "plane { y, 0 pigment { rgb 0.8 } }\n";
+    char text[1024];
+    Frame bare = render_text(floor_scene, 16, 16, 4, INTEGRATOR_MIS, 2, 40);
+    snprintf(text, sizeof text, "%sbox { <-0.5, 1, -0.5>, <0.5, 1.2, 0.5> no_image no_shadow }\n",
+             floor_scene);
+    Frame hidden = render_text(text, 16, 16, 4, INTEGRATOR_MIS, 2, 40);
+    snprintf(text, sizeof text, "%sbox { <-0.5, 1, -0.5>, <0.5, 1.2, 0.5> no_image }\n",
+             floor_scene);
+    Frame shadowing = render_text(text, 16, 16, 4, INTEGRATOR_MIS, 2, 40);
+    assert_memory_equal(bare.rgb, hidden.rgb, 16 * 16 * 3 * sizeof(float));
+    Mean lit = region_est(&bare, 6, 6, 10, 10, 1), dark = region_est(&shadowing, 6, 6, 10, 10, 1);
+    assert_true(dark.value < 0.5 * lit.value); /* the box's shadow on the middle of the floor */
+    frame_free(&bare);
+    frame_free(&hidden);
+    frame_free(&shadowing);
+    const char *sky = "camera { location <0, 0, -3> look_at 0 angle 40 }\n"
+                      "background { rgb 1 }\n";
+    snprintf(text, sizeof text, "%ssphere { 0, 1 pigment { rgb 0 } no_image }\n", sky);
+    Frame unseen = render_text(text, 8, 8, 2, INTEGRATOR_MIS, 2, 41);
+    for (int i = 0; i < 8 * 8 * 3; i++)
+        assert_true(fabs(unseen.rgb[i] - 1) < 1e-6);
+    snprintf(text, sizeof text, "%ssphere { 0, 1 pigment { rgb 0 } no_reflection }\n", sky);
+    Frame seen = render_text(text, 8, 8, 2, INTEGRATOR_MIS, 2, 41);
+    assert_true(seen.rgb[(4 * 8 + 4) * 3] < 1e-6); /* the middle pixel: the black sphere */
+    frame_free(&unseen);
+    frame_free(&seen);
+}
+
 /* A camera inside an absorbing sphere of radius 1 sees exp(-sigma) in every direction: the
  * medium the camera starts in is found without any ray having entered it. */
 static void camera_inside_a_medium(void **state)
@@ -880,6 +918,7 @@ int main(void)
         cmocka_unit_test(emission_closed_forms),
         cmocka_unit_test(fog_is_an_absorbing_emitting_atmosphere),
         cmocka_unit_test(camera_inside_a_medium),
+        cmocka_unit_test(objects_hidden_from_some_rays),
         cmocka_unit_test(white_furnace_isotropic),
         cmocka_unit_test(white_furnace_henyey_greenstein),
         cmocka_unit_test(white_furnace_other_phase_functions),

@@ -32,6 +32,7 @@ NR_CORE_SOURCES = \
 	src/parse_expr.c \
 	src/parse_object.c \
 	src/parse_implicit.c \
+	src/parse_expand.c \
 	src/parse_texture.c \
 	src/parse_media.c \
 	src/parse_camera.c \

@@ -197,18 +197,24 @@ void bvh_free(Bvh *b)
     memset(b, 0, sizeof *b);
 }
 
-/* The slab test: the entry distance into the box within (t_min, t_max), or INFINITY. A
- * direction component of 0 gives an infinite inverse, and 0 * inf = NaN is avoided by the
- * fmin/fmax order (they drop a NaN operand). */
+/* The slab test: the entry distance into the box within (t_min, t_max), or INFINITY. An axis
+ * the ray runs parallel to (an infinite inverse) is tested by the origin alone: the product
+ * 0 * inf would be NaN exactly when the origin lies on the box's face. */
 static double box_entry(const BvhNode *n, Vec3 o, Vec3 inv, double t_min, double t_max)
 {
+    const double lo[3] = {n->lo.x, n->lo.y, n->lo.z}, hi[3] = {n->hi.x, n->hi.y, n->hi.z};
+    const double org[3] = {o.x, o.y, o.z}, iv[3] = {inv.x, inv.y, inv.z};
     double t0 = t_min, t1 = t_max;
-    double a = (n->lo.x - o.x) * inv.x, c = (n->hi.x - o.x) * inv.x;
-    t0 = fmax(t0, fmin(a, c)), t1 = fmin(t1, fmax(a, c));
-    a = (n->lo.y - o.y) * inv.y, c = (n->hi.y - o.y) * inv.y;
-    t0 = fmax(t0, fmin(a, c)), t1 = fmin(t1, fmax(a, c));
-    a = (n->lo.z - o.z) * inv.z, c = (n->hi.z - o.z) * inv.z;
-    t0 = fmax(t0, fmin(a, c)), t1 = fmin(t1, fmax(a, c));
+    for (int k = 0; k < 3; k++) {
+        if (isinf(iv[k])) {
+            if (org[k] < lo[k] || org[k] > hi[k])
+                return INFINITY;
+            continue;
+        }
+        double a = (lo[k] - org[k]) * iv[k], c = (hi[k] - org[k]) * iv[k];
+        t0 = fmax(t0, fmin(a, c));
+        t1 = fmin(t1, fmax(a, c));
+    }
     return t0 <= t1 ? t0 : INFINITY;
 }
 

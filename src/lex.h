@@ -31,8 +31,10 @@
     ROW(ATAN, "atan")                                                                              \
     ROW(ATAN2, "atan2")                                                                            \
     ROW(ATANH, "atanh")                                                                            \
+    ROW(B_SPLINE, "b_spline")                                                                      \
     ROW(BACKGROUND, "background")                                                                  \
     ROW(BEZIER_SPLINE, "bezier_spline")                                                            \
+    ROW(BICUBIC_PATCH, "bicubic_patch")                                                            \
     ROW(BITWISE_AND, "bitwise_and")                                                                \
     ROW(BITWISE_OR, "bitwise_or")                                                                  \
     ROW(BITWISE_XOR, "bitwise_xor")                                                                \
@@ -104,6 +106,7 @@
     ROW(FILE_EXISTS, "file_exists")                                                                \
     ROW(FILTER, "filter")                                                                          \
     ROW(FINISH, "finish")                                                                          \
+    ROW(FLATNESS, "flatness")                                                                      \
     ROW(FLOOR, "floor")                                                                            \
     ROW(FOG, "fog")                                                                                \
     ROW(FOG_TYPE, "fog_type")                                                                      \
@@ -228,6 +231,7 @@
     ROW(SMOOTH_TRIANGLE, "smooth_triangle")                                                        \
     ROW(SOR, "sor")                                                                                \
     ROW(SPHERE, "sphere")                                                                          \
+    ROW(SPHERE_SWEEP, "sphere_sweep")                                                              \
     ROW(SPHERICAL, "spherical")                                                                    \
     ROW(SPLINE, "spline")                                                                          \
     ROW(SPOTLIGHT, "spotlight")                                                                    \
@@ -254,6 +258,7 @@
     ROW(THRESHOLD, "threshold")                                                                    \
     ROW(TIFF, "tiff")                                                                              \
     ROW(TIGHTNESS, "tightness")                                                                    \
+    ROW(TOLERANCE, "tolerance")                                                                    \
     ROW(TORUS, "torus")                                                                            \
     ROW(TRACE, "trace")                                                                            \
     ROW(TRANSFORM, "transform")                                                                    \
@@ -263,14 +268,18 @@
     ROW(TRUE, "true")                                                                              \
     ROW(TTF, "ttf")                                                                                \
     ROW(TURBULENCE, "turbulence")                                                                  \
+    ROW(TYPE, "type")                                                                              \
     ROW(U, "u")                                                                                    \
+    ROW(U_STEPS, "u_steps")                                                                        \
     ROW(UINT16BE, "uint16be")                                                                      \
     ROW(UINT16LE, "uint16le")                                                                      \
     ROW(UINT8, "uint8")                                                                            \
     ROW(UNDEF, "undef")                                                                            \
     ROW(UNION, "union")                                                                            \
     ROW(UP, "up")                                                                                  \
+    ROW(UV_VECTORS, "uv_vectors")                                                                  \
     ROW(V, "v")                                                                                    \
+    ROW(V_STEPS, "v_steps")                                                                        \
     ROW(VAL, "val")                                                                                \
     ROW(VARIANCE, "variance")                                                                      \
     ROW(VAXIS_ROTATE, "vaxis_rotate")                                                              \

@@ -432,6 +432,10 @@ double positive(Parser *p, const char *what);
 /* parse_implicit.c: POV-Ray's implicit primitives as isosurface functions */
 void parse_superellipsoid(Parser *p, Object *o, const Token *open);
 void parse_blob(Parser *p, Object *o, const Token *open);
+
+/* parse_expand.c: POV-Ray objects built of others (sphere_sweep, bicubic_patch) */
+void parse_sphere_sweep(Parser *p, Object *o, const Token *open);
+void parse_bicubic_patch(Parser *p, Object *o, const Token *open);
 void object_init(Object *o, ObjectKind kind);
 void fill_texture(Object *o, const Texture *tex);
 void inherit_hollow(Object *o, bool given, bool hollow);

@@ -1437,7 +1437,8 @@ static void parse_csg(Parser *p, Object *o, const Token *open, ObjectKind kind, 
 
 /* object -> sphere | box | plane | cylinder | cone | disc | triangle | smooth_triangle
  *         | torus | quadric | cubic | quartic | poly | polygon | isosurface | superellipsoid
- *         | blob | prism | text | lathe | sor | height_field | csg
+ *         | blob | prism | text | lathe | sor | height_field | sphere_sweep
+ *         | bicubic_patch | csg
  *         | 'object' '{' (OBJECT_ID | object) object_mods */
 /* Called with the first token current; false if it starts no object. */
 bool starts_object(const Token *t)
@@ -1467,6 +1468,8 @@ bool starts_object(const Token *t)
     case KW_LATHE:
     case KW_SOR:
     case KW_HEIGHT_FIELD:
+    case KW_SPHERE_SWEEP:
+    case KW_BICUBIC_PATCH:
     case KW_UNION:
     case KW_MERGE:
     case KW_INTERSECTION:
@@ -1545,6 +1548,12 @@ bool parse_object(Parser *p, Object *o)
         break;
     case KW_HEIGHT_FIELD:
         parse_height_field(p, o, &open);
+        break;
+    case KW_SPHERE_SWEEP:
+        parse_sphere_sweep(p, o, &open);
+        break;
+    case KW_BICUBIC_PATCH:
+        parse_bicubic_patch(p, o, &open);
         break;
     case KW_UNION:
         parse_csg(p, o, &open, OBJECT_UNION, "union");

@@ -10,6 +10,11 @@
 
 #include "scene.h"
 
+/* How far outside its edges (in barycentric units) a triangle still counts as hit: a ray
+ * through a shared edge or corner of a mesh then meets one of the triangles, never neither
+ * (rounding would otherwise let it slip between them). */
+#define TRIANGLE_SLACK 1e-9
+
 typedef struct ShapeOps {
     /* The smallest t in (t_min, t_max) where ro + t rd meets the surface, and the normal there
      * (object space, any length, pointing out of the shape; for flat shapes, which have no

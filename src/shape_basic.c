@@ -203,11 +203,11 @@ static bool basic_hit(const Object *o, Vec3 ro, Vec3 rd, double t_min, double t_
             return false;
         Vec3 tv = v3_sub(ro, v[0]);
         double u = v3_dot(tv, pv) / det;
-        if (u < 0 || u > 1)
+        if (u < -TRIANGLE_SLACK || u > 1 + TRIANGLE_SLACK)
             return false;
         Vec3 qv = v3_cross(tv, e1);
         double w = v3_dot(rd, qv) / det;
-        if (w < 0 || u + w > 1)
+        if (w < -TRIANGLE_SLACK || u + w > 1 + TRIANGLE_SLACK)
             return false;
         double t = v3_dot(e2, qv) / det;
         if (!(t > t_min && t < best))

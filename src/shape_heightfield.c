@@ -34,11 +34,11 @@ static bool triangle(Vec3 ro, Vec3 rd, Vec3 a, Vec3 b, Vec3 c, double t_min, dou
         return false;
     Vec3 tv = v3_sub(ro, a);
     double u = v3_dot(tv, pv) / det;
-    if (u < 0 || u > 1)
+    if (u < -TRIANGLE_SLACK || u > 1 + TRIANGLE_SLACK)
         return false;
     Vec3 qv = v3_cross(tv, e1);
     double w = v3_dot(rd, qv) / det;
-    if (w < 0 || u + w > 1)
+    if (w < -TRIANGLE_SLACK || u + w > 1 + TRIANGLE_SLACK)
         return false;
     double th = v3_dot(e2, qv) / det;
     if (!(th > t_min && th < best))

@@ -9,7 +9,8 @@
  *   - the surfaces a ray meets, in order: a merge has none inside it, a union all of them, a
  *     difference's hole faces into the hole;
  *   - a medium in a shell: transmittance exp(-sigma (chord_R - chord_r)), quadrant by quadrant;
- *   - the BVH: nearest hits on 3000 random spheres equal a brute-force loop's. */
+ *   - the BVH: nearest hits on 3000 random spheres equal a brute-force loop's; rays along an
+ *     axis through boxes' faces and edges hit. */
 #include "config.h"
 
 #include <math.h>
@@ -255,6 +256,29 @@ static void bvh_agrees_with_brute_force(void **state)
     scene_free(s);
 }
 
+/* A ray parallel to an axis whose origin lies exactly on a box's face (there 0 * inf is NaN
+ * in the slab test): ten unit boxes in a row, rays along z on their shared faces, all hit. */
+static void bvh_rays_along_box_faces(void **state)
+{
+    (void)state;
+    Scene *s = parse_ok("#for (I, 0, 9) box { <I, 0, 0>, <I + 1, 1, 1> } #end\n");
+    PrimList l;
+    Geometry g;
+    assert_true(prim_list_of_objects(&l, s->objects, s->n_objects));
+    assert_true(geometry_build(&g, l.prims, l.n));
+    for (int i = 0; i <= 10; i++) {
+        Ray ray = {v3(i, 0.5, -5), v3(0, 0, 1)};
+        Hit hit;
+        assert_true(geometry_intersect(&g, &ray, 0, INFINITY, 0, &hit));
+        assert_true(fabs(hit.t - 5) < 1e-12);
+        Ray down = {v3(i, 5, 0), v3(0, -1, 0)}; /* on the boxes' edges */
+        assert_true(geometry_intersect(&g, &down, 0, INFINITY, 0, &hit));
+    }
+    geometry_free(&g);
+    prim_list_free(&l);
+    scene_free(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -265,6 +289,7 @@ int main(void)
         cmocka_unit_test(clipped_by_cuts_without_closing),
         cmocka_unit_test(medium_fills_a_shell),
         cmocka_unit_test(bvh_agrees_with_brute_force),
+        cmocka_unit_test(bvh_rays_along_box_faces),
     };
     return run_test_group("csg", tests);
 }

@@ -10,6 +10,9 @@
 
 #include "parse_int.h"
 
+/* A component compiles to 54 operations at most (a cylinder): what fits in a program. */
+enum { MAX_BLOB_COMPONENTS = PROGRAM_MAX_OPS / 60 };
+
 /* The fine search these primitives get: POV-Ray solves them to machine precision. */
 #define IMPLICIT_ACCURACY 1e-6
 
@@ -58,10 +61,9 @@ void parse_superellipsoid(Parser *p, Object *o, const Token *open)
     init_implicit(o);
     Token at = *peek(p);
     Val v = parse_value(p);
-    if (v.dim < 2)
-        perr(p, &at, "a superellipsoid needs <e, n>, found %s",
-             v.dim == 1 ? "a float" : "a string");
-    double e = v.v[0], n = v.v[1];
+    if (v.dim < 1)
+        perr(p, &at, "a superellipsoid needs <e, n>, found a string");
+    double e = v.v[0], n = v.dim >= 2 ? v.v[1] : v.v[0]; /* a float is <f, f>, as in POV-Ray */
     if (!(e > 0) || !(n > 0))
         perr(p, &at, "a superellipsoid's exponents must be positive (found <%.6g, %.6g>)", e, n);
     ProgramBuilder b;
@@ -275,6 +277,18 @@ void parse_blob(Parser *p, Object *o, const Token *open)
     }
     if (parts.n == 0)
         perr(p, open, "a blob needs at least one component");
+    if (parts.n > MAX_BLOB_COMPONENTS) { /* its field would not compile: read, left out */
+        feature_warning(p, open, "blobs of many components",
+                        "a blob of %d components is more than nullray renders (%d): it is left "
+                        "out",
+                        parts.n, MAX_BLOB_COMPONENTS);
+        parse_object_mods(p, o, open, "blob");
+        Xform keep = o->xform;
+        object_init(o, OBJECT_UNION);
+        o->xform = keep;
+        o->left_out = true;
+        return;
+    }
     const BlobComponent *c = list_keep(p, &parts);
     /* the function is minus the fields' sum, the threshold minus the blob's: inside where
      * the fields add up to more than the blob's threshold */

@@ -999,7 +999,7 @@ static void parse_prism(Parser *p, Object *o, const Token *open)
     parse_object_mods(p, o, open, "prism");
 }
 
-/* text -> 'text' '{' 'ttf' string string float [','] vector object_mods
+/* text -> 'text' '{' 'ttf' string [','] string [','] float [','] vector object_mods
  * (the font file, the string, the depth, the offset added after each character) */
 static void parse_text(Parser *p, Object *o, const Token *open)
 {
@@ -1009,12 +1009,19 @@ static void parse_text(Parser *p, Object *o, const Token *open)
         perr(p, k, "'ttf' and a font file expected in a text, found %s", describe(p, k));
     Token at = *peek(p);
     const char *font = parse_string_expr(p, "the font file");
+    accept(p, TK_COMMA); /* POV-Ray's commas here are optional */
     const char *text = parse_string_expr(p, "the text");
+    accept(p, TK_COMMA);
     Token dt = *peek(p);
     double depth = parse_float(p);
     accept(p, TK_COMMA);
     Vec3 offset = parse_vector(p);
     const char *path = find_include(p, font);
+    if (!path && !strchr(font, '.')) { /* "cyrvetic": POV-Ray tries the .ttf it means */
+        char *with = tmp_alloc(p, strlen(font) + 5);
+        sprintf(with, "%s.ttf", font);
+        path = find_include(p, with);
+    }
     if (!path)
         perr(p, &at, "cannot find the font file '%s' (searched beside the scene, the -L folders "
                      "and POV-Ray's include folder)",
@@ -1259,8 +1266,10 @@ static float *height_field_normals(Parser *p, const Object *o)
 /* height_field -> 'height_field' '{' (picture_kind string
  *                 | 'function' float [','] float '{' expr '}') {'smooth' | 'water_level' float
  *                 | 'hierarchy' [bool]} object_mods
- * picture_kind -> 'png' | 'pgm' | 'ppm' | 'tga' | 'gif' | 'jpeg' | 'tiff' | 'sys' | 'iff' | 'pot'
- * (nullray reads the first three; a field from the others is left out, with a warning) */
+ * picture_kind -> ['png' | 'pgm' | 'ppm' | 'tga' | 'gif' | 'jpeg' | 'tiff' | 'sys' | 'iff'
+ *                 | 'pot']
+ * (nullray reads PNG, PGM and PPM, named or not; a field from the others is left out, with a
+ * warning) */
 static void parse_height_field(Parser *p, Object *o, const Token *open)
 {
     object_init(o, OBJECT_HEIGHT_FIELD);
@@ -1277,24 +1286,41 @@ static void parse_height_field(Parser *p, Object *o, const Token *open)
         const char *saved_missing = p->fn_missing;
         p->fn_soft = true;
         p->fn_missing = NULL;
-        const Program *f = parse_function_pattern(p);
-        missing = p->fn_missing;
-        missing_at = p->fn_missing_at;
+        FuncDef *fd = parse_function_def(p); /* a float function, or a pigment's */
+        missing = p->fn_missing ? p->fn_missing : fd->missing;
+        missing_at = p->fn_missing ? p->fn_missing_at : k;
         p->fn_soft = saved_soft;
         p->fn_missing = saved_missing;
+        if (!missing && !fd->pigment && (!fd->prog || fd->n_params != 3))
+            missing = "a function that is not a float or pigment function of x, y, z";
         float *v = keep_alloc(p, (size_t)w * h * sizeof *v);
         for (int z = 0; z < h && !missing; z++)
             for (int x = 0; x < w; x++) {
-                /* POV-Ray: a 16-bit grey picture of f, then row z from its bottom */
+                /* POV-Ray: a 16-bit picture of f (grey, or a pigment's colour), then row z
+                 * from its bottom; each channel truncated to 16 bits, read back as floats */
                 double args[3] = {(double)x / (w - 1), (double)(h - 1 - z) / (h - 1), 0};
-                double g = program_eval(f, args);
-                g = g > 0 ? (g < 1 ? g : 1) : 0; /* NaN to 0 too */
-                /* stored as 16 bits (truncated), read back as a float grey times 65535 */
-                float q = (float)floor(g * 65535.0);
-                v[(size_t)z * w + x] = (float)(int)((q / 65535.0f) * 65535.0f);
+                float height;
+                if (fd->pigment) {
+                    Colour c = pigment_colour(fd->pigment, v3(args[0], args[1], args[2]));
+                    const double ch[3] = {c.r, c.g, c.b};
+                    float q[3];
+                    for (int i = 0; i < 3; i++)
+                        q[i] = (float)floor((ch[i] > 0 ? (ch[i] < 1 ? ch[i] : 1) : 0) * 65535.0) /
+                               65535.0f;
+                    height = (0.297f * q[0] + 0.589f * q[1] + 0.114f * q[2]) * 65535.0f;
+                } else {
+                    double g = program_eval(fd->prog, args);
+                    g = g > 0 ? (g < 1 ? g : 1) : 0; /* NaN to 0 too */
+                    float q = (float)floor(g * 65535.0);
+                    height = (q / 65535.0f) * 65535.0f;
+                }
+                v[(size_t)z * w + x] = (float)(int)height; /* POV-Ray's HF_VAL truncates */
             }
         o->shape.hf.w = w, o->shape.hf.h = h, o->shape.hf.height = v;
-    } else if (k.kind == TK_KEYWORD && (k.kw == KW_PNG || k.kw == KW_PGM || k.kw == KW_PPM)) {
+    } else if ((k.kind == TK_KEYWORD && (k.kw == KW_PNG || k.kw == KW_PGM || k.kw == KW_PPM)) ||
+               k.kind == TK_STRING || (k.kind == TK_IDENT && lookahead(p)->kind != TK_LBRACE)) {
+        if (k.kind != TK_KEYWORD) /* no type given: the file says what it is */
+            push_token(p, &k);
         Token at = *peek(p);
         const char *name = parse_string_expr(p, "the picture");
         const char *path = find_include(p, name);

@@ -1,5 +1,6 @@
 // height_field as POV-Ray 3.7 traces it: from a PNG (plasma3.png comes with
-// povray-includes), from a function, smooth, with a water level, transformed and in CSG:
+// povray-includes), from a float or a pigment function, smooth, with a water level,
+// transformed:
 // hits, normals, inside(), extents.
 #version 3.7;
 #debug "@@begin\n"
@@ -10,6 +11,7 @@
 #declare Hill = height_field { function 33, 17 { 0.5 + 0.4 * sin(6 * x) * cos(5 * y) } }
 #declare Smooth = height_field { function 33, 17 { 0.5 + 0.4 * sin(6 * x) * cos(5 * y) } smooth }
 #declare Lake = height_field { function 21, 21 { x * y } water_level 0.3 scale <4, 1, 4> translate <-2, 0, -2> }
+#declare Checks = height_field { function 17, 17 { pigment { checker rgb <0.2, 0.3, 0.1>, rgb 0.8 scale 0.25 } } }
 #declare Pic = height_field { png "plasma3.png" smooth scale <10, 2, 10> rotate 30*y }
 V("hill", trace(Hill, <0.3, 5, 0.4>, -y, N)) V("n", N)
 V("hill2", trace(Hill, <0.71, 5, 0.13>, -y, N)) V("n", N)
@@ -21,6 +23,8 @@ V("lake_deep", trace(Lake, <1.5, 5, 1.5>, -y, N)) V("n", N)
 V("lake_shallow", trace(Lake, <-1.5, 5, -1.5>, -y, N)) V("n", N)
 V("pic", trace(Pic, <2, 10, 3>, -y, N)) V("n", N)
 V("pic2", trace(Pic, <-1, 10, 6>, -y, N)) V("n", N)
+V("checks", trace(Checks, <0.1, 5, 0.1>, -y, N)) V("n", N)
+V("checks2", trace(Checks, <0.37, 5, 0.1>, -y, N)) V("n", N)
 I("in_hill", Hill, <0.3, 0.1, 0.4>) I("out_hill", Hill, <0.3, 0.95, 0.4>) I("in_lake", Lake, <-1.5, 0.2, -1.5>)
 V("min_hill", min_extent(Hill)) V("max_hill", max_extent(Hill))
 #debug "@@end\n"

@@ -232,6 +232,12 @@ static void object(FILE *out, int depth, const char *prefix, int index, const Ob
         fputs(" hole ", out);
         num(out, o->shape.disc.hole);
         break;
+    case OBJECT_OVUS:
+        fputs("bottom ", out);
+        num(out, o->shape.ovus.bottom);
+        fputs(" top ", out);
+        num(out, o->shape.ovus.top);
+        break;
     case OBJECT_TORUS:
         fputs("major ", out);
         num(out, o->shape.torus.major);

@@ -280,6 +280,9 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
         vec(out, o->shape.disc.normal);
         fprintf(out, ", %.17g, %.17g\n", o->shape.disc.radius, o->shape.disc.hole);
         break;
+    case OBJECT_OVUS:
+        fprintf(out, "%sovus { %.17g, %.17g\n", pad, o->shape.ovus.bottom, o->shape.ovus.top);
+        break;
     case OBJECT_TORUS:
         fprintf(out, "%storus { %.17g, %.17g\n", pad, o->shape.torus.major, o->shape.torus.minor);
         break;

@@ -28,6 +28,8 @@ const ShapeOps *shape_ops(ObjectKind kind)
         return &shape_basic_ops;
     case OBJECT_TORUS:
         return &shape_torus_ops;
+    case OBJECT_OVUS:
+        return &shape_ovus_ops;
     case OBJECT_QUADRIC:
     case OBJECT_POLY:
         return &shape_poly_ops;

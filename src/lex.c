@@ -152,7 +152,6 @@ static const char *const pov_only_words[] = {
     "orient",
     "orientation",
     "orthographic",
-    "ovus",
     "panoramic",
     "parametric",
     "pass_through",

@@ -180,6 +180,7 @@
     ROW(ON, "on")                                                                                  \
     ROW(ONCE, "once")                                                                              \
     ROW(OPEN, "open")                                                                              \
+    ROW(OVUS, "ovus")                                                                              \
     ROW(PARALLEL, "parallel")                                                                      \
     ROW(PATTERN, "pattern")                                                                        \
     ROW(PERSPECTIVE, "perspective")                                                                \

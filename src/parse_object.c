@@ -599,6 +599,46 @@ static void parse_torus(Parser *p, Object *o, const Token *open)
     parse_object_mods(p, o, open, "torus");
 }
 
+/* ovus -> 'ovus' '{' float [','] float object_mods   (POV-Ray's bottom and top radii; a top
+ * of twice the bottom or more makes it the top sphere, as POV-Ray substitutes) */
+static void parse_ovus(Parser *p, Object *o, const Token *open)
+{
+    Token at = *peek(p);
+    double rb = parse_float(p);
+    accept(p, TK_COMMA);
+    double rt = parse_float(p);
+    if (!(rb > 0) || !(rt > 0))
+        perr(p, &at, "an ovus needs positive radii (found %.6g and %.6g)", rb, rt);
+    if (rt >= 2 * rb) {
+        pwarn(p, &at, "an ovus whose top radius is twice its bottom one or more is that sphere "
+                      "(as POV-Ray substitutes it)");
+        object_init(o, OBJECT_SPHERE);
+        o->shape.sphere.center = v3(0, rb, 0);
+        o->shape.sphere.radius = rt;
+        parse_object_mods(p, o, open, "ovus");
+        return;
+    }
+    object_init(o, OBJECT_OVUS);
+    o->shape.ovus.bottom = rb, o->shape.ovus.top = rt;
+    double ring, v, h, bottom_y, top_y;
+    if (rb > rt) { /* POV-Ray's Parse_Ovus */
+        ring = 2 * rb;
+        v = 2 * rt - rb - rt * rt / (2 * rb);
+        h = sqrt(rb * rb - v * v);
+        bottom_y = -v;
+        top_y = (rb - v) * rt / (ring - rt) + rb;
+    } else {
+        ring = 2 * rt;
+        v = -2 * rt + rb + 1.5 * rt * rt / rb;
+        h = sqrt(rt * rt - (v - rb) * (v - rb));
+        top_y = 2 * rb - v;
+        bottom_y = -v * rb / (ring - rb);
+    }
+    o->shape.ovus.ring = ring, o->shape.ovus.v = v, o->shape.ovus.h = h;
+    o->shape.ovus.bottom_y = bottom_y, o->shape.ovus.top_y = top_y;
+    parse_object_mods(p, o, open, "ovus");
+}
+
 enum { MAX_POLY_ORDER = 7 };
 
 static void init_poly(Parser *p, Object *o, ObjectKind kind, int order, int written)
@@ -1331,8 +1371,15 @@ static void parse_height_field(Parser *p, Object *o, const Token *open)
         int w, h;
         float *rows;
         const char *err = picture_heights(path, &p->scene->arena, &w, &h, &rows);
-        if (err)
+        if (err && !strcmp(err, PICTURE_UNSUPPORTED) && k.kind != TK_KEYWORD) {
+            /* named without a type, in a format nullray lacks: left out, as the typed ones */
+            missing = "a picture format nullray does not read (only png, pgm and ppm)";
+            missing_at = at;
+            w = h = 2;
+            rows = keep_alloc(p, 4 * sizeof *rows);
+        } else if (err) {
             perr(p, &at, "%s: %s", path, err);
+        }
         if (w < 2 || h < 2)
             perr(p, &at, "%s: a height field needs a picture at least 2 x 2, found %d x %d", path, w, h);
         float *v = keep_alloc(p, (size_t)w * h * sizeof *v);
@@ -1464,7 +1511,7 @@ static void parse_csg(Parser *p, Object *o, const Token *open, ObjectKind kind, 
 /* object -> sphere | box | plane | cylinder | cone | disc | triangle | smooth_triangle
  *         | torus | quadric | cubic | quartic | poly | polygon | isosurface | superellipsoid
  *         | blob | prism | text | lathe | sor | height_field | sphere_sweep
- *         | bicubic_patch | csg
+ *         | bicubic_patch | ovus | csg
  *         | 'object' '{' (OBJECT_ID | object) object_mods */
 /* Called with the first token current; false if it starts no object. */
 bool starts_object(const Token *t)
@@ -1496,6 +1543,7 @@ bool starts_object(const Token *t)
     case KW_HEIGHT_FIELD:
     case KW_SPHERE_SWEEP:
     case KW_BICUBIC_PATCH:
+    case KW_OVUS:
     case KW_UNION:
     case KW_MERGE:
     case KW_INTERSECTION:
@@ -1580,6 +1628,9 @@ bool parse_object(Parser *p, Object *o)
         break;
     case KW_BICUBIC_PATCH:
         parse_bicubic_patch(p, o, &open);
+        break;
+    case KW_OVUS:
+        parse_ovus(p, o, &open);
         break;
     case KW_UNION:
         parse_csg(p, o, &open, OBJECT_UNION, "union");

@@ -139,7 +139,7 @@ const char *picture_heights(const char *path, Arena *arena, int *width, int *hei
         fseek(f, 2, SEEK_SET);
         err = pnm_heights(f, magic[1], arena, width, height, heights);
     } else {
-        err = "not a PNG, PGM or PPM picture (nullray reads those for height fields)";
+        err = PICTURE_UNSUPPORTED;
     }
     fclose(f);
     return err;

@@ -9,8 +9,11 @@
 
 #include "arena.h"
 
+/* What picture_heights says of a file in a format it does not read (JPEG, TGA ...). */
+#define PICTURE_UNSUPPORTED "not a PNG, PGM or PPM picture (nullray reads those for height fields)"
+
 /* Reads path's heights, row 0 the picture's top, x fastest. Returns NULL, or what went wrong
- * (in a static string). */
+ * (in a static string; PICTURE_UNSUPPORTED for another format). */
 const char *picture_heights(const char *path, Arena *arena, int *width, int *height,
                             float **heights);
 

@@ -179,6 +179,7 @@ typedef enum ObjectKind {
     OBJECT_LATHE,
     OBJECT_SOR,
     OBJECT_HEIGHT_FIELD,
+    OBJECT_OVUS,
     /* CSG: children in `children` */
     OBJECT_UNION,
     OBJECT_MERGE,        /* a union without the surfaces inside it */
@@ -228,6 +229,12 @@ typedef struct Object {
         struct {
             double major, minor; /* in the xz plane about y, as POV-Ray's */
         } torus;
+        struct {
+            /* POV-Ray's ovus: a sphere of radius bottom at the origin, one of radius top at
+             * y = bottom, joined where bottom_y < y < top_y by the lemon of a spindle torus
+             * (its circle of radius ring centred at r = -h, y = v) */
+            double bottom, top, ring, h, v, bottom_y, top_y;
+        } ovus;
         struct {
             int order;
             /* (order+1)(order+2)(order+3)/6 coefficients in POV-Ray's poly order: x^i y^j z^k

@@ -30,11 +30,12 @@ typedef struct ShapeOps {
 const ShapeOps *shape_ops(ObjectKind kind);
 
 /* The families: shape_basic.c (sphere, box, plane, cylinder, cone, disc, triangle),
- * shape_poly.c (torus; poly, cubic, quartic and quadric), shape_polygon.c,
+ * shape_poly.c (torus, ovus; poly, cubic, quartic and quadric), shape_polygon.c,
  * shape_isosurface.c, shape_sweep.c (prism, text), shape_revolve.c (lathe, sor),
  * shape_heightfield.c. */
 extern const ShapeOps shape_basic_ops;
 extern const ShapeOps shape_torus_ops;
+extern const ShapeOps shape_ovus_ops;
 extern const ShapeOps shape_poly_ops;
 extern const ShapeOps shape_polygon_ops;
 extern const ShapeOps shape_isosurface_ops;

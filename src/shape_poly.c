@@ -178,6 +178,84 @@ static bool torus_inside(const Object *o, Vec3 p)
     return ring * ring + p.y * p.y < r * r;
 }
 
+/* ---- ovus: two spheres joined by a spindle torus's lemon (POV-Ray's ovus.cpp) ---- */
+
+static bool ovus_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
+{
+    double rb = o->shape.ovus.bottom, rt = o->shape.ovus.top, r = fmax(rb, rt);
+    *lo = v3(-r, -rb, -r);
+    *hi = v3(r, rb + rt, r);
+    return true;
+}
+
+static bool ovus_hit(const Object *o, Vec3 ro, Vec3 rd, double t_min, double t_max, double *t,
+                     Vec3 *n)
+{
+    double best = t_max;
+    bool found = false;
+    /* the spheres, each where the other parts do not take over */
+    for (int s = 0; s < 2; s++) {
+        Vec3 c = v3(0, s ? o->shape.ovus.bottom : 0, 0);
+        double r = s ? o->shape.ovus.top : o->shape.ovus.bottom, t0, t1;
+        Vec3 oc = v3_sub(ro, c);
+        if (!solve_quadratic(v3_dot(rd, rd), v3_dot(oc, rd), v3_dot(oc, oc) - r * r, &t0, &t1))
+            continue;
+        const double ts[2] = {t0, t1};
+        for (int k = 0; k < 2; k++) {
+            double y = ro.y + ts[k] * rd.y;
+            bool keep = s ? y > o->shape.ovus.top_y : y < o->shape.ovus.bottom_y;
+            if (keep && ts[k] > t_min && ts[k] < best) {
+                best = ts[k];
+                *n = v3_sub(v3_add(ro, v3_scale(rd, ts[k])), c);
+                found = true;
+            }
+        }
+    }
+    /* the lemon: roots of the spindle torus's quartic on its far circle */
+    double R = o->shape.ovus.h, rr = o->shape.ovus.ring, V = o->shape.ovus.v;
+    Vec3 p = v3(ro.x, ro.y - V, ro.z);
+    double R2 = R * R, r2 = rr * rr;
+    double s2 = v3_dot(rd, rd), s1 = 2 * v3_dot(p, rd), s0 = v3_dot(p, p) + R2 - r2;
+    double q2 = rd.x * rd.x + rd.z * rd.z, q1 = 2 * (p.x * rd.x + p.z * rd.z),
+           q0 = p.x * p.x + p.z * p.z;
+    double c[5] = {s0 * s0 - 4 * R2 * q0, 2 * s0 * s1 - 4 * R2 * q1,
+                   s1 * s1 + 2 * s0 * s2 - 4 * R2 * q2, 2 * s1 * s2, s2 * s2};
+    double roots[4], lo_t, hi_t;
+    Vec3 blo, bhi;
+    ovus_bounds(o, &blo, &bhi);
+    int k = 0;
+    if (box_span(blo, bhi, ro, rd, &lo_t, &hi_t)) /* a finite span for the root search */
+        k = shape_real_roots(c, 4, fmax(t_min, lo_t - 1e-9), fmin(best, hi_t + 1e-9), roots);
+    for (int i = 0; i < k; i++) {
+        Vec3 q = v3_add(ro, v3_scale(rd, roots[i]));
+        double hz = sqrt(q.x * q.x + q.z * q.z), dy = q.y - V;
+        /* the far circle (centre at r = -h), not the near one: the lemon, not the apple */
+        if (q.y <= o->shape.ovus.bottom_y || q.y >= o->shape.ovus.top_y ||
+            fabs((hz + R) * (hz + R) + dy * dy - r2) > fabs((hz - R) * (hz - R) + dy * dy - r2))
+            continue;
+        best = roots[i];
+        double f = hz > 0 ? 1 + R / hz : 1;
+        *n = v3(q.x * f, dy, q.z * f);
+        found = true;
+        break;
+    }
+    if (found)
+        *t = best;
+    return found;
+}
+
+static bool ovus_inside(const Object *o, Vec3 p)
+{
+    if (p.y < o->shape.ovus.bottom_y)
+        return v3_dot(p, p) < o->shape.ovus.bottom * o->shape.ovus.bottom;
+    if (p.y > o->shape.ovus.top_y) {
+        Vec3 d = v3(p.x, p.y - o->shape.ovus.bottom, p.z);
+        return v3_dot(d, d) < o->shape.ovus.top * o->shape.ovus.top;
+    }
+    double hz = sqrt(p.x * p.x + p.z * p.z) + o->shape.ovus.h, dy = p.y - o->shape.ovus.v;
+    return hz * hz + dy * dy < o->shape.ovus.ring * o->shape.ovus.ring;
+}
+
 /* ---- polynomials of order 2 to 7 (poly, cubic, quartic, quadric) ---- */
 
 int shape_poly_terms(int order)
@@ -276,4 +354,5 @@ static bool no_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
 }
 
 const ShapeOps shape_torus_ops = {torus_hit, torus_inside, torus_bounds};
+const ShapeOps shape_ovus_ops = {ovus_hit, ovus_inside, ovus_bounds};
 const ShapeOps shape_poly_ops = {poly_hit, poly_inside, no_bounds};

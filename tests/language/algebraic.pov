@@ -1,4 +1,4 @@
-// torus, quadric, cubic, quartic, poly and polygon as POV-Ray 3.7 traces them: hits,
+// torus, quadric, cubic, quartic, poly, polygon and ovus as POV-Ray 3.7 traces them: hits,
 // normals, inside(), min/max_extent(); the quartics of shapesq.inc and quadrics of
 // shapes.inc among them, alone and in CSG. (A tilted polygon's extent is left out: POV-Ray
 // bounds it in its own plane's frame, nullray by its points.)
@@ -54,4 +54,11 @@ V("min_square", min_extent(Square)) V("max_square", max_extent(Square))
 #declare Donut = difference { torus { 1, 0.4 } box { <0, -1, -2>, <2, 1, 2> } }
 V("cut_torus", trace(Donut, <0.5, 5, 0.95>, -y, N)) V("n", N)
 V("cut_torus_face", trace(Donut, <5, 0, 0.95>, -x, N)) V("n", N)
+#declare Egg = ovus { 1, 0.6 }
+#declare Egg2 = ovus { 0.6, 1 rotate 20*z }
+#for (Y, -0.8, 1.6, 0.6)
+V(concat("egg_", str(Y, 0, 1)), trace(Egg, <-5, Y, 0.1>, x, N)) V("n", N)
+V(concat("egg2_", str(Y, 0, 1)), trace(Egg2, <-5, Y, 0.1>, x, N)) V("n", N)
+#end
+I("in_egg", Egg, <0, 1.2, 0>) I("out_egg", Egg, <0.9, 1.2, 0>)
 #debug "@@end\n"

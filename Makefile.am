@@ -160,6 +160,7 @@ NR_SH_TESTS = \
 	tests/includes.sh \
 	tests/language.sh \
 	tests/isosurface.sh \
+	tests/roundtrip.sh \
 	tests/render.sh \
 	tests/povray.sh \
 	tests/no-povray.sh
@@ -212,6 +213,7 @@ EXTRA_DIST = \
 	$(srcdir)/tests/povray/*.nsc \
 	tests/language \
 	tests/isosurface \
+	tests/roundtrip \
 	doc/povray-differences.md \
 	bench/homogeneous_cloud.nsc \
 	bench/homogeneous_cloud.sh \

@@ -359,10 +359,15 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
             fprintf(out, "%sheight_field { %s \"%s\"", pad,
                     dot && !strcmp(dot, ".pgm") ? "pgm" : dot && !strcmp(dot, ".ppm") ? "ppm" : "png",
                     o->shape.hf.source);
-        } else { /* the function is not kept: a flat field the same size */
+        } else if (o->shape.hf.function) {
+            char *body = decompile(o->shape.hf.function);
+            fprintf(out, "%sheight_field { function %d, %d { %s }", pad, o->shape.hf.w,
+                    o->shape.hf.h, body ? body : "0");
+            free(body);
+        } else { /* a pigment function's is not kept: a flat field the same size */
             if (warn)
-                fputs("nullray: warning: --to-pov: a height field made by a function is written "
-                      "flat (its function is not kept)\n",
+                fputs("nullray: warning: --to-pov: a height field made by a pigment function is "
+                      "written flat (its pigment is not kept)\n",
                       warn);
             dropped++;
             fprintf(out, "%sheight_field { function %d, %d { 0 }", pad, o->shape.hf.w, o->shape.hf.h);

@@ -1357,6 +1357,7 @@ static void parse_height_field(Parser *p, Object *o, const Token *open)
                 v[(size_t)z * w + x] = (float)(int)height; /* POV-Ray's HF_VAL truncates */
             }
         o->shape.hf.w = w, o->shape.hf.h = h, o->shape.hf.height = v;
+        o->shape.hf.function = fd->pigment ? NULL : fd->prog;
     } else if ((k.kind == TK_KEYWORD && (k.kw == KW_PNG || k.kw == KW_PGM || k.kw == KW_PPM)) ||
                k.kind == TK_STRING || (k.kind == TK_IDENT && lookahead(p)->kind != TK_LBRACE)) {
         if (k.kind != TK_KEYWORD) /* no type given: the file says what it is */

@@ -313,6 +313,7 @@ typedef struct Object {
             float water;         /* water_level times 65536: cells below it are not drawn */
             float min_h, max_h;
             const char *source;  /* the picture it came from, or NULL for a function */
+            const Program *function; /* the float function it came from, for --to-pov */
         } hf;
     } shape;     /* in object space */
     Xform xform; /* object space to world */

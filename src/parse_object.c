@@ -788,6 +788,16 @@ static void parse_contained_by(Parser *p, Object *o)
     }
 }
 
+/* A float that should be positive; otherwise POV-Ray's default, with its warning. */
+static double positive_or(Parser *p, const Token *at, const char *what, double fallback)
+{
+    double v = parse_float(p);
+    if (v > 0)
+        return v;
+    pwarn(p, at, "the isosurface's %s is not positive: %g is used", what, fallback);
+    return fallback;
+}
+
 /* isosurface -> 'isosurface' '{' 'function' '{' expr '}' {iso_item} object_mods
  * iso_item -> contained_by | 'threshold' float | 'accuracy' float | 'max_gradient' float
  *           | 'max_trace' int | 'all_intersections' | 'evaluate' float [','] float [','] float
@@ -826,18 +836,10 @@ static void parse_isosurface(Parser *p, Object *o, const Token *open)
             o->shape.iso.threshold = parse_float(p);
             continue;
         case KW_ACCURACY:
-            o->shape.iso.accuracy = parse_float(p);
-            if (!(o->shape.iso.accuracy > 0)) {
-                pwarn(p, &kt, "the isosurface's accuracy is not positive: 0.001 is used");
-                o->shape.iso.accuracy = 0.001;
-            }
+            o->shape.iso.accuracy = positive_or(p, &kt, "accuracy", 0.001);
             continue;
         case KW_MAX_GRADIENT:
-            o->shape.iso.max_gradient = parse_float(p);
-            if (!(o->shape.iso.max_gradient > 0)) {
-                pwarn(p, &kt, "the isosurface's max_gradient is not positive: 1.1 is used");
-                o->shape.iso.max_gradient = 1.1;
-            }
+            o->shape.iso.max_gradient = positive_or(p, &kt, "max_gradient", 1.1);
             continue;
         case KW_MAX_TRACE:
             o->shape.iso.max_trace = parse_int(p, "max_trace");

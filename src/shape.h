@@ -44,6 +44,11 @@ extern const ShapeOps shape_lathe_ops;
 extern const ShapeOps shape_sor_ops;
 extern const ShapeOps shape_heightfield_ops;
 
+/* A ray against the triangle a b c (Moller-Trumbore, with TRIANGLE_SLACK): its t in (t_min,
+ * t_max) and the barycentric u (towards b) and w (towards c); false when it misses. */
+bool shape_ray_triangle(Vec3 ro, Vec3 rd, Vec3 a, Vec3 b, Vec3 c, double t_min, double t_max,
+                        double *t, double *u, double *w);
+
 /* The real roots of c[0] + c[1] t + ... + c[n] t^n (n <= 7) in (a, b), ascending, each
  * isolated between critical points and polished (shape_poly.c); returns how many. */
 int shape_real_roots(const double *c, int n, double a, double b, double *out);

@@ -81,6 +81,26 @@ static bool cone_hit(const Object *o, Vec3 ro, Vec3 rd, double t_min, double *be
     return found;
 }
 
+bool shape_ray_triangle(Vec3 ro, Vec3 rd, Vec3 a, Vec3 b, Vec3 c, double t_min, double t_max,
+                        double *t, double *u, double *w)
+{
+    /* Moller-Trumbore */
+    Vec3 e1 = v3_sub(b, a), e2 = v3_sub(c, a), pv = v3_cross(rd, e2);
+    double det = v3_dot(e1, pv);
+    if (det == 0 || !isfinite(det))
+        return false;
+    Vec3 tv = v3_sub(ro, a);
+    *u = v3_dot(tv, pv) / det;
+    if (*u < -TRIANGLE_SLACK || *u > 1 + TRIANGLE_SLACK)
+        return false;
+    Vec3 qv = v3_cross(tv, e1);
+    *w = v3_dot(rd, qv) / det;
+    if (*w < -TRIANGLE_SLACK || *u + *w > 1 + TRIANGLE_SLACK)
+        return false;
+    *t = v3_dot(e2, qv) / det;
+    return *t > t_min && *t < t_max;
+}
+
 static bool basic_hit(const Object *o, Vec3 ro, Vec3 rd, double t_min, double t_max, double *t_out,
                       Vec3 *n_out)
 {
@@ -194,23 +214,11 @@ static bool basic_hit(const Object *o, Vec3 ro, Vec3 rd, double t_min, double t_
         if (!cone_hit(o, ro, rd, t_min, &best, &n))
             return false;
         break;
-    case OBJECT_TRIANGLE: { /* Moller-Trumbore, barycentric u, v */
+    case OBJECT_TRIANGLE: {
         const Vec3 *v = o->shape.triangle.v;
         Vec3 e1 = v3_sub(v[1], v[0]), e2 = v3_sub(v[2], v[0]);
-        Vec3 pv = v3_cross(rd, e2);
-        double det = v3_dot(e1, pv);
-        if (det == 0 || !isfinite(det))
-            return false;
-        Vec3 tv = v3_sub(ro, v[0]);
-        double u = v3_dot(tv, pv) / det;
-        if (u < -TRIANGLE_SLACK || u > 1 + TRIANGLE_SLACK)
-            return false;
-        Vec3 qv = v3_cross(tv, e1);
-        double w = v3_dot(rd, qv) / det;
-        if (w < -TRIANGLE_SLACK || u + w > 1 + TRIANGLE_SLACK)
-            return false;
-        double t = v3_dot(e2, qv) / det;
-        if (!(t > t_min && t < best))
+        double t, u, w;
+        if (!shape_ray_triangle(ro, rd, v[0], v[1], v[2], t_min, best, &t, &u, &w))
             return false;
         best = t;
         n = v3_cross(e2, e1);           /* POV-Ray's side: fixed, whichever way the ray comes */

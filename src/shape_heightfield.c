@@ -25,26 +25,11 @@ static Vec3 grid_scale(const Object *o)
     return v3(o->shape.hf.w - 1, 65536.0, o->shape.hf.h - 1);
 }
 
-/* Moller-Trumbore: t in (t_min, best) of the ray with triangle a b c. */
+/* The ray against triangle a b c: t in (t_min, best). */
 static bool triangle(Vec3 ro, Vec3 rd, Vec3 a, Vec3 b, Vec3 c, double t_min, double best, double *t)
 {
-    Vec3 e1 = v3_sub(b, a), e2 = v3_sub(c, a), pv = v3_cross(rd, e2);
-    double det = v3_dot(e1, pv);
-    if (det == 0 || !isfinite(det))
-        return false;
-    Vec3 tv = v3_sub(ro, a);
-    double u = v3_dot(tv, pv) / det;
-    if (u < -TRIANGLE_SLACK || u > 1 + TRIANGLE_SLACK)
-        return false;
-    Vec3 qv = v3_cross(tv, e1);
-    double w = v3_dot(rd, qv) / det;
-    if (w < -TRIANGLE_SLACK || u + w > 1 + TRIANGLE_SLACK)
-        return false;
-    double th = v3_dot(e2, qv) / det;
-    if (!(th > t_min && th < best))
-        return false;
-    *t = th;
-    return true;
+    double u, w;
+    return shape_ray_triangle(ro, rd, a, b, c, t_min, best, t, &u, &w);
 }
 
 /* The normal at grid point (gx, gz) of cell (i, j), in object space. */

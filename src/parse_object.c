@@ -464,13 +464,41 @@ double positive(Parser *p, const char *what)
     return v;
 }
 
+/* A radius as POV-Ray uses it: squared, so a negative one draws as its size (a warning says
+ * so). */
+static double radius_of(Parser *p, const char *what)
+{
+    Token at = *peek(p);
+    double r = parse_float(p);
+    if (r < 0) {
+        pwarn(p, &at, "%s %.6g is negative: it is read as %.6g, as POV-Ray draws it", what, r, -r);
+        r = -r;
+    }
+    return r;
+}
+
+/* POV-Ray draws a degenerate object (a zero radius, its two end points the same) as nothing
+ * and reads on: so does nullray, with a warning, after its modifiers. */
+static void left_out_degenerate(Parser *p, Object *o, const Token *open, const char *what,
+                                const Token *at, const char *why)
+{
+    pwarn(p, at, "a degenerate %s (%s): it is left out, as POV-Ray draws nothing of it", what, why);
+    parse_object_mods(p, o, open, what);
+    object_init(o, OBJECT_UNION);
+}
+
 /* sphere -> 'sphere' '{' vector [','] float object_mods */
 static void parse_sphere(Parser *p, Object *o, const Token *open)
 {
     object_init(o, OBJECT_SPHERE);
     o->shape.sphere.center = parse_vector(p);
     accept(p, TK_COMMA); /* optional, as everywhere in POV-Ray's lists */
-    o->shape.sphere.radius = positive(p, "the sphere's radius");
+    Token rt = *peek(p);
+    o->shape.sphere.radius = radius_of(p, "the sphere's radius");
+    if (!(o->shape.sphere.radius > 0)) {
+        left_out_degenerate(p, o, open, "sphere", &rt, "its radius is 0");
+        return;
+    }
     parse_object_mods(p, o, open, "sphere");
 }
 
@@ -511,9 +539,16 @@ static void parse_cylinder(Parser *p, Object *o, const Token *open)
     accept(p, TK_COMMA);
     o->shape.cylinder.cap = parse_vector(p);
     accept(p, TK_COMMA);
-    o->shape.cylinder.radius = positive(p, "the cylinder's radius");
-    if (v3_length(v3_sub(o->shape.cylinder.cap, o->shape.cylinder.base)) < 1e-12)
-        perr(p, &bt, "the cylinder's base and cap points are the same");
+    Token rt = *peek(p);
+    o->shape.cylinder.radius = radius_of(p, "the cylinder's radius");
+    if (v3_length(v3_sub(o->shape.cylinder.cap, o->shape.cylinder.base)) < 1e-12) {
+        left_out_degenerate(p, o, open, "cylinder", &bt, "its base and cap points are the same");
+        return;
+    }
+    if (!(o->shape.cylinder.radius > 0)) {
+        left_out_degenerate(p, o, open, "cylinder", &rt, "its radius is 0");
+        return;
+    }
     parse_object_mods(p, o, open, "cylinder");
 }
 
@@ -525,16 +560,19 @@ static void parse_cone(Parser *p, Object *o, const Token *open)
     o->shape.cone.base = parse_vector(p);
     accept(p, TK_COMMA);
     Token rt = *peek(p);
-    o->shape.cone.base_radius = parse_float(p);
+    o->shape.cone.base_radius = radius_of(p, "the cone's base radius");
     accept(p, TK_COMMA);
     o->shape.cone.cap = parse_vector(p);
     accept(p, TK_COMMA);
-    o->shape.cone.cap_radius = parse_float(p);
-    if (o->shape.cone.base_radius < 0 || o->shape.cone.cap_radius < 0 ||
-        !(o->shape.cone.base_radius + o->shape.cone.cap_radius > 0))
-        perr(p, &rt, "a cone's radii must not be negative, nor both zero");
-    if (v3_length(v3_sub(o->shape.cone.cap, o->shape.cone.base)) < 1e-12)
-        perr(p, &bt, "the cone's base and cap points are the same");
+    o->shape.cone.cap_radius = radius_of(p, "the cone's cap radius");
+    if (v3_length(v3_sub(o->shape.cone.cap, o->shape.cone.base)) < 1e-12) {
+        left_out_degenerate(p, o, open, "cone", &bt, "its base and cap points are the same");
+        return;
+    }
+    if (!(o->shape.cone.base_radius + o->shape.cone.cap_radius > 0)) {
+        left_out_degenerate(p, o, open, "cone", &rt, "both its radii are 0");
+        return;
+    }
     parse_object_mods(p, o, open, "cone");
 }
 
@@ -551,13 +589,13 @@ static void parse_disc(Parser *p, Object *o, const Token *open)
         perr(p, &nt, "the disc's normal must not be zero");
     o->shape.disc.normal = v3_normalize(n);
     Token rt = *peek(p);
-    o->shape.disc.radius = parse_float(p);
+    o->shape.disc.radius = radius_of(p, "the disc's radius");
     if (accept(p, TK_COMMA) || starts_expression(p, lookahead(p)))
-        o->shape.disc.hole = parse_float(p);
-    if (!(o->shape.disc.radius > 0) || o->shape.disc.hole < 0 ||
-        o->shape.disc.hole >= o->shape.disc.radius)
-        perr(p, &rt, "a disc needs 0 <= hole < radius (found radius %.6g, hole %.6g)",
-             o->shape.disc.radius, o->shape.disc.hole);
+        o->shape.disc.hole = radius_of(p, "the disc's hole radius");
+    if (!(o->shape.disc.radius > o->shape.disc.hole)) {
+        left_out_degenerate(p, o, open, "disc", &rt, "its hole is as wide as it is, or wider");
+        return;
+    }
     parse_object_mods(p, o, open, "disc");
 }
 
@@ -590,12 +628,18 @@ static void parse_torus(Parser *p, Object *o, const Token *open)
 {
     object_init(o, OBJECT_TORUS);
     Token at = *peek(p);
-    o->shape.torus.major = parse_float(p);
+    o->shape.torus.major = radius_of(p, "the torus's major radius");
     accept(p, TK_COMMA);
-    o->shape.torus.minor = parse_float(p);
-    if (!(o->shape.torus.major > 0) || !(o->shape.torus.minor > 0))
-        perr(p, &at, "a torus needs positive radii (found %.6g and %.6g)", o->shape.torus.major,
-             o->shape.torus.minor);
+    o->shape.torus.minor = radius_of(p, "the torus's minor radius");
+    if (!(o->shape.torus.minor > 0)) {
+        left_out_degenerate(p, o, open, "torus", &at, "its minor radius is 0");
+        return;
+    }
+    if (!(o->shape.torus.major > 0)) { /* its tube closed about the axis: a sphere */
+        double r = o->shape.torus.minor;
+        object_init(o, OBJECT_SPHERE);
+        o->shape.sphere.radius = r;
+    }
     parse_object_mods(p, o, open, "torus");
 }
 

@@ -354,9 +354,9 @@ static void object(FILE *out, int depth, const char *prefix, int index, const Ob
     fputc('\n', out);
     xform(out, depth + 1, "transform", &o->xform);
     indent(out, depth + 1);
-    fprintf(out, "hollow %s no_shadow %s%s%s%s\n", yes(o->hollow), yes(o->no_shadow),
+    fprintf(out, "hollow %s no_shadow %s%s%s%s%s\n", yes(o->hollow), yes(o->no_shadow),
             o->no_image ? " no_image" : "", o->no_reflection ? " no_reflection" : "",
-            o->inverse ? " inverse" : "");
+            o->double_illuminate ? " double_illuminate" : "", o->inverse ? " inverse" : "");
     if (o->has_texture) {
         const Texture *t = &o->texture;
         indent(out, depth + 1);

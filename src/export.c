@@ -464,6 +464,8 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
         fprintf(out, "%s  no_image\n", pad);
     if (o->no_reflection)
         fprintf(out, "%s  no_reflection\n", pad);
+    if (o->double_illuminate)
+        fprintf(out, "%s  double_illuminate\n", pad);
     if (o->inverse)
         fprintf(out, "%s  inverse\n", pad);
     if (o->n_clip > 0) { /* after the matrix: the clip objects have their own, whole */

@@ -26,6 +26,7 @@ typedef struct Prim {
     int light;                   /* its index among the lights when it is sampled as one, else -1 */
     bool flip;                   /* inverted (or subtracted): its normals point the other way */
     unsigned hidden;             /* HIDDEN_FROM_* bits: the rays that pass through it */
+    bool double_illuminate;      /* POV-Ray's lights light it from behind too */
     const Condition *conditions; /* CSG: what a hit must pass to be on the whole's surface */
     int n_conditions;
     bool bounded; /* lo, hi: a world box holding every hit that counts */

@@ -74,7 +74,6 @@ static const char *const pov_only_words[] = {
     "dispersion",
     "dispersion_samples",
     "dist_exp",
-    "double_illuminate",
     "dtag",
     "error_bound",
     "expand_thresholds",

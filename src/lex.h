@@ -89,6 +89,7 @@
     ROW(DISC, "disc")                                                                              \
     ROW(DISTANCE, "distance")                                                                      \
     ROW(DIV, "div")                                                                                \
+    ROW(DOUBLE_ILLUMINATE, "double_illuminate")                                                    \
     ROW(ECCENTRICITY, "eccentricity")                                                              \
     ROW(ELSE, "else")                                                                              \
     ROW(ELSEIF, "elseif")                                                                          \

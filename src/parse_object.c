@@ -360,8 +360,8 @@ static void parse_clip_or_bound(Parser *p, Object *o, bool clip)
 }
 
 /* object_mods -> {pigment | finish | texture | interior | material | 'hollow' [bool]
- *                | 'no_shadow' | 'no_image' | 'no_reflection' | 'open' | 'inverse' | 'sturm'
- *                | clipped_by | bounded_by
+ *                | 'no_shadow' | 'no_image' | 'no_reflection' | 'double_illuminate' | 'open'
+ *                | 'inverse' | 'sturm' | clipped_by | bounded_by
  *                | transform | feature} '}' */
 void parse_object_mods(Parser *p, Object *o, const Token *open, const char *what)
 {
@@ -404,6 +404,9 @@ void parse_object_mods(Parser *p, Object *o, const Token *open, const char *what
                 continue;
             case KW_NO_REFLECTION:
                 o->no_reflection = true;
+                continue;
+            case KW_DOUBLE_ILLUMINATE:
+                o->double_illuminate = true;
                 continue;
             case KW_INVERSE:
                 o->inverse = !o->inverse;

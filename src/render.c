@@ -495,6 +495,8 @@ typedef struct Vertex {
     const Flight *fl;      /* medium: the flight that made it, when equiangular ran there */
     Vec3 n;                /* surface: normal on the arriving side */
     Col albedo;            /* surface: rgb * diffuse * opacity */
+    bool double_illuminate; /* surface: POV-Ray's lights behind it light it too */
+    Vec3 x_back;           /* surface: the point just behind it, where such light arrives */
     double choose_surface; /* surface: probability the opaque lobe was chosen (1 - pass) */
 } Vertex;
 
@@ -552,11 +554,23 @@ static void next_event(const Ctx *c, Path *p, const Vertex *v)
         return;
     Col f;
     double p_v = vertex_eval(c, v, ls.wi, &f);
+    Vec3 from = v->x;
+    if (!v->in_medium && v->double_illuminate && ls.delta && v3_dot(ls.wi, v->n) < 0 &&
+        light_sample(l, v->x_back, u1, u2, &ls)) {
+        /* POV-Ray's double_illuminate: its point-like lights behind the surface light it as
+         * if in front (|cos|), seen from just behind it. Only delta lights, which every
+         * technique reaches by NEE alone, so no estimator misses what this adds. */
+        double cos_t = -v3_dot(ls.wi, v->n);
+        for (int j = 0; j < 3; j++)
+            f.v[j] = cos_t > 0 ? v->albedo.v[j] / M_PI * cos_t : 0;
+        p_v = 0;
+        from = v->x_back;
+    }
     if (col_zero(f))
         return;
     ShadowResult sr = {col_all(1), col_all(1), col_all(1)};
     if (l->casts_shadows)
-        shadow(c, v->x, &ls, p->hero, &sr);
+        shadow(c, from, &ls, p->hero, &sr);
     else if (v->in_medium)
         return;
     if (col_zero(sr.tr))
@@ -1012,6 +1026,8 @@ static Col radiance(const Ctx *c, Ray ray)
                     .n = n,
                     .albedo = col(pc.r * diffuse * opacity, pc.g * diffuse * opacity,
                                   pc.b * diffuse * opacity),
+                    .double_illuminate = pr->double_illuminate,
+                    .x_back = offset(hit.p, v3_scale(n, -1)),
                     .choose_surface = 1 - P};
         if (col_zero(v.albedo))
             return p.L;

@@ -323,6 +323,7 @@ typedef struct Object {
     Interior interior;
     bool hollow, no_shadow;
     bool no_image, no_reflection; /* unseen by camera rays; by rays after a bounce */
+    bool double_illuminate; /* POV-Ray's lights reach its surface from behind too */
     bool hollow_set; /* hollow written on this object itself; CSG members inherit otherwise */
     bool inverse;    /* inside and outside swapped */
     int n_children;  /* CSG kinds */

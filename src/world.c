@@ -23,6 +23,8 @@ typedef struct Builder {
     int cap_containers, cap_media, cap_lights;
     int *container_at; /* per walk depth: the container its node is in, or -1 */
     unsigned *hidden_at; /* per walk depth: the HIDDEN_FROM_* bits of it and its ancestors */
+    bool *double_at;     /* per walk depth: double_illuminate on it or an ancestor */
+    int cap_double;
     int cap_depth, cap_hidden;
     /* containers' condition offsets while the array may still move (pointers set at the end) */
     int *container_conditions;
@@ -115,6 +117,9 @@ static void visit_node(void *ctx, const CsgVisit *v)
                       (o->no_image ? HIDDEN_FROM_CAMERA : 0) |
                       (o->no_reflection ? HIDDEN_FROM_REFLECTIONS : 0);
     b->hidden_at[v->depth] = hidden; /* a CSG's flags are its members' (POV-Ray's) */
+    b->double_at = grow(b->double_at, &b->cap_double, v->depth + 1, sizeof(bool));
+    bool twice = (v->depth > 0 && b->double_at[v->depth - 1]) || o->double_illuminate;
+    b->double_at[v->depth] = twice;
     if (object_is_csg(o->kind))
         return;
     int index = prim_list_add(&w->leaves, v);
@@ -124,6 +129,7 @@ static void visit_node(void *ctx, const CsgVisit *v)
     p->texture = &o->texture;
     p->container = container;
     p->hidden = hidden;
+    p->double_illuminate = twice;
     p->emissive = !is_black(o->texture.finish.emission);
     p->light = -1;
     double scale;
@@ -218,6 +224,7 @@ World *world_build(const Scene *s, int grid_cells)
     free(b.container_conditions);
     free(b.container_at);
     free(b.hidden_at);
+    free(b.double_at);
     if (!built || !geometry_build(&w->geometry, w->prims, w->n_prims) || !build_container_bvh(w)) {
         world_free(w);
         return NULL;

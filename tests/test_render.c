@@ -283,6 +283,38 @@ static void objects_hidden_from_some_rays(void **state)
     frame_free(&seen);
 }
 
+/* POV-Ray's double_illuminate: a disc lit by a point light from behind shows, from the front,
+ * what it shows lit from the mirror-image point in front (|cos|, the same distance), to
+ * rounding: direct light only (one vertex), the same seed, so the same pixel samples; and
+ * without it the disc stays black (no ambient, no background). */
+static void double_illuminate_lights_the_back(void **state)
+{
+    (void)state;
+    const char *fmt = "camera { location <0, 0, -3> look_at 0 angle 40 }\n"
+                      "light_source { <0.5, 0.8, %g> rgb 2 }\n"
+                      "disc { 0, z, 1 pigment { rgb 0.8 } finish { ambient 0 } %s }\n";
+    char text[512];
+    int saved = max_depth;
+    max_depth = 1;
+    snprintf(text, sizeof text, fmt, -2.0, "");
+    Frame front = render_text(text, 16, 16, 4, INTEGRATOR_MIS, 2, 42);
+    snprintf(text, sizeof text, fmt, 2.0, "double_illuminate");
+    Frame back = render_text(text, 16, 16, 4, INTEGRATOR_MIS, 2, 42);
+    snprintf(text, sizeof text, fmt, 2.0, "");
+    Frame dark = render_text(text, 16, 16, 4, INTEGRATOR_MIS, 2, 42);
+    max_depth = saved;
+    double lit = 0;
+    for (int i = 0; i < 16 * 16 * 3; i++) {
+        assert_true(fabs(front.rgb[i] - back.rgb[i]) <= 1e-5 * (1 + front.rgb[i]));
+        assert_true(dark.rgb[i] == 0);
+        lit += front.rgb[i];
+    }
+    assert_true(lit > 1); /* the disc is lit at all */
+    frame_free(&front);
+    frame_free(&back);
+    frame_free(&dark);
+}
+
 /* A camera inside an absorbing sphere of radius 1 sees exp(-sigma) in every direction: the
  * medium the camera starts in is found without any ray having entered it. */
 static void camera_inside_a_medium(void **state)
@@ -919,6 +951,7 @@ int main(void)
         cmocka_unit_test(fog_is_an_absorbing_emitting_atmosphere),
         cmocka_unit_test(camera_inside_a_medium),
         cmocka_unit_test(objects_hidden_from_some_rays),
+        cmocka_unit_test(double_illuminate_lights_the_back),
         cmocka_unit_test(white_furnace_isotropic),
         cmocka_unit_test(white_furnace_henyey_greenstein),
         cmocka_unit_test(white_furnace_other_phase_functions),

@@ -48,6 +48,7 @@ NR_CORE_SOURCES = \
 	src/shape_sweep.c \
 	src/shape_revolve.c \
 	src/shape_heightfield.c \
+	src/shape_parametric.c \
 	src/picture.c \
 	src/font.c \
 	src/csg.c \

@@ -232,6 +232,22 @@ static void object(FILE *out, int depth, const char *prefix, int index, const Ob
         fputs(" hole ", out);
         num(out, o->shape.disc.hole);
         break;
+    case OBJECT_PARAMETRIC:
+        fputs("u ", out);
+        num(out, o->shape.param.u0);
+        fputc(' ', out);
+        num(out, o->shape.param.u1);
+        fputs(" v ", out);
+        num(out, o->shape.param.v0);
+        fputc(' ', out);
+        num(out, o->shape.param.v1);
+        fputs(" contained_by box ", out);
+        vec(out, o->shape.param.lo);
+        fputc(' ', out);
+        vec(out, o->shape.param.hi);
+        fputs(" accuracy ", out);
+        num(out, o->shape.param.accuracy);
+        break;
     case OBJECT_OVUS:
         fputs("bottom ", out);
         num(out, o->shape.ovus.bottom);

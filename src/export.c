@@ -280,6 +280,21 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
         vec(out, o->shape.disc.normal);
         fprintf(out, ", %.17g, %.17g\n", o->shape.disc.radius, o->shape.disc.hole);
         break;
+    case OBJECT_PARAMETRIC:
+        fprintf(out, "%sparametric {\n", pad);
+        for (int k = 0; k < 3; k++) {
+            char *body = decompile(o->shape.param.f[k]);
+            fprintf(out, "%s  function { %s }\n", pad, body ? body : "0");
+            free(body);
+        }
+        fprintf(out, "%s  <%.17g, %.17g>, <%.17g, %.17g>\n%s  contained_by { box { ", pad,
+                o->shape.param.u0, o->shape.param.v0, o->shape.param.u1, o->shape.param.v1, pad);
+        vec(out, o->shape.param.lo);
+        fputs(", ", out);
+        vec(out, o->shape.param.hi);
+        fprintf(out, " } }\n%s  max_gradient %.17g accuracy %.17g\n", pad,
+                o->shape.param.max_gradient, o->shape.param.accuracy);
+        break;
     case OBJECT_OVUS:
         fprintf(out, "%sovus { %.17g, %.17g\n", pad, o->shape.ovus.bottom, o->shape.ovus.top);
         break;

@@ -46,6 +46,8 @@ const ShapeOps *shape_ops(ObjectKind kind)
         return &shape_sor_ops;
     case OBJECT_HEIGHT_FIELD:
         return &shape_heightfield_ops;
+    case OBJECT_PARAMETRIC:
+        return &shape_parametric_ops;
     default:
         return NULL;
     }

@@ -183,6 +183,7 @@
     ROW(OPEN, "open")                                                                              \
     ROW(OVUS, "ovus")                                                                              \
     ROW(PARALLEL, "parallel")                                                                      \
+    ROW(PARAMETRIC, "parametric")                                                                  \
     ROW(PATTERN, "pattern")                                                                        \
     ROW(PERSPECTIVE, "perspective")                                                                \
     ROW(PGM, "pgm")                                                                                \
@@ -197,6 +198,7 @@
     ROW(POT, "pot")                                                                                \
     ROW(POW, "pow")                                                                                \
     ROW(PPM, "ppm")                                                                                \
+    ROW(PRECOMPUTE, "precompute")                                                                  \
     ROW(PRISM, "prism")                                                                            \
     ROW(QUADRATIC_SPLINE, "quadratic_spline")                                                      \
     ROW(QUADRIC, "quadric")                                                                        \

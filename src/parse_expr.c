@@ -559,6 +559,13 @@ static Node *parse_primary(Parser *p)
             Val v = val_vec3(v3(axis == 0, axis == 1, axis == 2));
             return const_node(p, &tok, v);
         }
+        if (p->fn && (t->kw == KW_U || t->kw == KW_V)) { /* POV-Ray: x and y by other names */
+            int slot = param_slot(p, t->kw == KW_U ? "x" : "y");
+            if (slot < 0)
+                perr(p, &tok, "'%s' (a function's x or y) is not a parameter of this function",
+                     lex_keyword_name(t->kw));
+            return var_node(p, &tok, slot);
+        }
         if (t->kw == KW_T || t->kw == KW_U || t->kw == KW_V) {
             /* POV-Ray's other built-in vectors: u = <1,0>, v = <0,1>, t = <0,0,0,1> */
             if (p->fn)

@@ -1483,6 +1483,80 @@ static void parse_height_field(Parser *p, Object *o, const Token *open)
     }
 }
 
+/* parametric -> 'parametric' '{' 'function' '{' expr '}' 'function' '{' expr '}'
+ *               'function' '{' expr '}' vector [','] vector {param_item} object_mods
+ * param_item -> contained_by | 'max_gradient' float | 'accuracy' float
+ *             | 'precompute' float [','] ['x'] [','] ['y'] [','] ['z']
+ * (x, y, z of (u, v), u and v the functions' x and y, over <u0, v0> to <u1, v1>) */
+static void parse_parametric(Parser *p, Object *o, const Token *open)
+{
+    object_init(o, OBJECT_PARAMETRIC);
+    bool saved_soft = p->fn_soft;
+    const char *saved_missing = p->fn_missing;
+    p->fn_soft = true;
+    p->fn_missing = NULL;
+    for (int k = 0; k < 3; k++) {
+        Token *f = next(p);
+        if (f->kind != TK_KEYWORD || f->kw != KW_FUNCTION)
+            perr(p, f, "a parametric needs three functions, found %s", describe(p, f));
+        o->shape.param.f[k] = parse_function_pattern(p);
+    }
+    const char *missing = p->fn_missing;
+    Token missing_at = p->fn_missing_at;
+    p->fn_soft = saved_soft;
+    p->fn_missing = saved_missing;
+    Token at = *peek(p);
+    Val a = parse_value(p);
+    accept(p, TK_COMMA);
+    Val b = parse_value(p);
+    if (a.dim < 2 || b.dim < 2)
+        perr(p, &at, "a parametric's (u, v) range is two 2-D vectors <u0, v0>, <u1, v1>");
+    o->shape.param.u0 = fmin(a.v[0], b.v[0]), o->shape.param.u1 = fmax(a.v[0], b.v[0]);
+    o->shape.param.v0 = fmin(a.v[1], b.v[1]), o->shape.param.v1 = fmax(a.v[1], b.v[1]);
+    o->shape.param.lo = v3(-1, -1, -1); /* POV-Ray's default container */
+    o->shape.param.hi = v3(1, 1, 1);
+    o->shape.param.accuracy = 0.001;
+    o->shape.param.max_gradient = 1;
+    for (;;) {
+        Token kt = *next(p);
+        if (kt.kind == TK_KEYWORD && kt.kw == KW_CONTAINED_BY) {
+            Object box;
+            object_init(&box, OBJECT_ISOSURFACE);
+            parse_contained_by(p, &box);
+            if (box.shape.iso.sphere) {
+                double r = box.shape.iso.radius;
+                o->shape.param.lo = v3_sub(box.shape.iso.center, v3(r, r, r));
+                o->shape.param.hi = v3_add(box.shape.iso.center, v3(r, r, r));
+            } else {
+                o->shape.param.lo = box.shape.iso.lo, o->shape.param.hi = box.shape.iso.hi;
+            }
+        } else if (kt.kind == TK_KEYWORD && kt.kw == KW_MAX_GRADIENT) {
+            o->shape.param.max_gradient = parse_float(p);
+        } else if (kt.kind == TK_KEYWORD && kt.kw == KW_ACCURACY) {
+            o->shape.param.accuracy = positive_or(p, &kt, "accuracy", 0.001);
+        } else if (kt.kind == TK_KEYWORD && kt.kw == KW_PRECOMPUTE) {
+            parse_float(p); /* POV-Ray's cache of bounds: nullray bounds each piece afresh */
+            for (int i = 0; i < 3; i++) {
+                accept(p, TK_COMMA);
+                if (!accept_kw(p, KW_X) && !accept_kw(p, KW_Y) && !accept_kw(p, KW_Z))
+                    break;
+            }
+        } else {
+            unget(p);
+            break;
+        }
+    }
+    parse_object_mods(p, o, open, "parametric");
+    if (missing) {
+        feature_warning(p, &missing_at, "parametrics of functions nullray lacks",
+                        "a parametric whose functions call %s is not rendered by nullray: it is "
+                        "left out",
+                        missing);
+        object_init(o, OBJECT_UNION);
+        o->left_out = true;
+    }
+}
+
 /* POV-Ray's box for min_extent, within +-1e10 (its CSG::Compute_BBox): the join of the
  * members' boxes, or for an intersection the meet of those not inverted (a difference's
  * first), with axis-aligned planes as half-spaces. */
@@ -1561,7 +1635,7 @@ static void parse_csg(Parser *p, Object *o, const Token *open, ObjectKind kind, 
 /* object -> sphere | box | plane | cylinder | cone | disc | triangle | smooth_triangle
  *         | torus | quadric | cubic | quartic | poly | polygon | isosurface | superellipsoid
  *         | blob | prism | text | lathe | sor | height_field | sphere_sweep
- *         | bicubic_patch | ovus | csg
+ *         | bicubic_patch | ovus | parametric | csg
  *         | 'object' '{' (OBJECT_ID | object) object_mods */
 /* Called with the first token current; false if it starts no object. */
 bool starts_object(const Token *t)
@@ -1594,6 +1668,7 @@ bool starts_object(const Token *t)
     case KW_SPHERE_SWEEP:
     case KW_BICUBIC_PATCH:
     case KW_OVUS:
+    case KW_PARAMETRIC:
     case KW_UNION:
     case KW_MERGE:
     case KW_INTERSECTION:
@@ -1681,6 +1756,9 @@ bool parse_object(Parser *p, Object *o)
         break;
     case KW_OVUS:
         parse_ovus(p, o, &open);
+        break;
+    case KW_PARAMETRIC:
+        parse_parametric(p, o, &open);
         break;
     case KW_UNION:
         parse_csg(p, o, &open, OBJECT_UNION, "union");

@@ -41,7 +41,7 @@ const char *object_kind_name(ObjectKind kind)
 {
     static const char *const names[] = {
         "sphere", "box",     "plane", "cylinder", "cone",  "disc",         "triangle",
-        "torus",  "quadric", "poly",  "polygon",  "isosurface", "prism", "text", "lathe", "sor", "height_field", "ovus", "union", "merge",
+        "torus",  "quadric", "poly",  "polygon",  "isosurface", "prism", "text", "lathe", "sor", "height_field", "ovus", "parametric", "union", "merge",
         "intersection", "difference"};
     return (unsigned)kind < sizeof names / sizeof *names ? names[kind] : "object";
 }

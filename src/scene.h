@@ -180,6 +180,7 @@ typedef enum ObjectKind {
     OBJECT_SOR,
     OBJECT_HEIGHT_FIELD,
     OBJECT_OVUS,
+    OBJECT_PARAMETRIC,
     /* CSG: children in `children` */
     OBJECT_UNION,
     OBJECT_MERGE,        /* a union without the surfaces inside it */
@@ -235,6 +236,14 @@ typedef struct Object {
              * (its circle of radius ring centred at r = -h, y = v) */
             double bottom, top, ring, h, v, bottom_y, top_y;
         } ovus;
+        struct {
+            /* POV-Ray's parametric surface: x, y, z = f0, f1, f2 of (u, v) (as a function's
+             * x and y) over [u0, u1] x [v0, v1], within its container box; no inside */
+            const Program *f[3];
+            double u0, u1, v0, v1;
+            Vec3 lo, hi; /* contained_by box (a sphere's box) */
+            double accuracy, max_gradient; /* accuracy: the size at which a piece is solved */
+        } param;
         struct {
             int order;
             /* (order+1)(order+2)(order+3)/6 coefficients in POV-Ray's poly order: x^i y^j z^k

@@ -32,7 +32,7 @@ const ShapeOps *shape_ops(ObjectKind kind);
 /* The families: shape_basic.c (sphere, box, plane, cylinder, cone, disc, triangle),
  * shape_poly.c (torus, ovus; poly, cubic, quartic and quadric), shape_polygon.c,
  * shape_isosurface.c, shape_sweep.c (prism, text), shape_revolve.c (lathe, sor),
- * shape_heightfield.c. */
+ * shape_heightfield.c, shape_parametric.c. */
 extern const ShapeOps shape_basic_ops;
 extern const ShapeOps shape_torus_ops;
 extern const ShapeOps shape_ovus_ops;
@@ -43,6 +43,7 @@ extern const ShapeOps shape_sweep_ops;
 extern const ShapeOps shape_lathe_ops;
 extern const ShapeOps shape_sor_ops;
 extern const ShapeOps shape_heightfield_ops;
+extern const ShapeOps shape_parametric_ops;
 
 /* A ray against the triangle a b c (Moller-Trumbore, with TRIANGLE_SLACK): its t in (t_min,
  * t_max) and the barycentric u (towards b) and w (towards c); false when it misses. */

@@ -1,5 +1,6 @@
-// Isosurfaces POV-Ray finds (max_gradient large enough): nullray's hits must agree with its
-// within the accuracy (0.001; tests/isosurface.sh allows 2e-3, normals 2e-2).
+// Isosurfaces and parametric surfaces POV-Ray finds (max_gradient large enough): nullray's
+// hits must agree with its within the accuracy (0.001; tests/isosurface.sh allows 2e-3,
+// normals 2e-2). u and v in a function are its x and y, as in POV-Ray.
 #version 3.7;
 #include "functions.inc"
 #declare N = <9, 9, 9>;
@@ -24,6 +25,16 @@ V("thresh", trace(Thresh, <0.1, 0.2, -5>, z, N)) V("n", N)
 V("moved", trace(Moved, <-5, 0.1, 0>, x, N)) V("n", N)
 V("minus", trace(Minus, <0.1, 0.1, -5>, z, N)) V("n", N)
 V("minus_hole", trace(Minus, <0, 0, 0>, x, N)) V("n", N)
+#declare Tube = parametric { function { cos(u) * 0.5 } function { v } function { sin(u) * 0.5 }
+  <0, -1>, <2*pi, 1> contained_by { box { -1, 1 } } max_gradient 2 accuracy 0.0001 }
+#declare Wave = parametric { function { u } function { 0.3 * sin(3 * u) * cos(2 * v) } function { v }
+  <-1, -1>, <1, 1> contained_by { box { <-1, -1, -1>, <1, 1, 1> } } accuracy 0.0001 }
+V("tube", trace(Tube, <-5, 0.2, 0.1>, x, N)) V("n", N)
+V("tube_in", trace(Tube, <0, 0.3, 0>, z, N)) V("n", N)
+V("wave", trace(Wave, <0.3, 5, 0.2>, -y, N)) V("n", N)
+V("wave_side", trace(Wave, <-5, 0.05, 0.3>, x, N)) V("n", N)
+#declare F = function { u * 10 + v }
+V("uv", <F(1, 2, 3), 0, 0>)
 I("in_ball", Ball, <0.5, 0, 0>) I("out_ball", Ball, <0.9, 0, 0>)
 I("in_ring", Ring, <0.6, 0.1, 0>) I("out_ring", Ring, <0, 0, 0>)
 I("in_cut", Cut, <0.6, 0.6, 0>) I("out_thresh", Thresh, <0.5, 0.5, 0>)

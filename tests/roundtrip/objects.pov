@@ -32,3 +32,5 @@ height_field { function 24, 24 { 0.3 + 0.3 * sin(5 * x) * cos(4 * y) } smooth tr
 sphere_sweep { linear_spline 3, <-1, 0, 0>, 0.3, <0, 0.5, 0>, 0.5, <1, 0, 0>, 0.2 At(4, 3) }
 ovus { 0.8, 0.5 At(5, 3) }
 object { torus { 0.6, 0.2 } inverse clipped_by { box { -2, 2 } } At(0, 4) }
+parametric { function { cos(u) * 0.6 } function { v } function { sin(u) * 0.6 } <0, -0.8>, <2 * pi, 0.8>
+  contained_by { box { -1, 1 } } accuracy 0.0001 At(1, 4) }

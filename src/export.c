@@ -223,6 +223,17 @@ static int media(FILE *out, const Media *m, const ExportOptions *opt, const char
     return dropped;
 }
 
+static const char *const splines[] = {"linear_spline", "quadratic_spline", "cubic_spline",
+                                      "bezier_spline"};
+
+/* A prism's, lathe's or sor's 2-D points, four a line, and "open" where it is. */
+static void points_2d(FILE *out, const double *pt, int n, bool open)
+{
+    for (int i = 0; i < n; i++)
+        fprintf(out, "%s<%.17g, %.17g>", i % 4 ? ", " : ",\n  ", pt[2 * i], pt[2 * i + 1]);
+    fprintf(out, "%s\n", open ? " open" : "");
+}
+
 static int object(FILE *out, const Object *o, const ExportOptions *opt, int depth, FILE *warn)
 {
     char pad[64];
@@ -392,15 +403,10 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
         break;
     case OBJECT_LATHE:
     case OBJECT_SOR: {
-        static const char *const splines[] = {"linear_spline", "quadratic_spline", "cubic_spline",
-                                              "bezier_spline"};
         fprintf(out, "%s%s { %s%s%d", pad, o->kind == OBJECT_LATHE ? "lathe" : "sor",
                 o->kind == OBJECT_LATHE ? splines[o->shape.revolve.spline] : "",
                 o->kind == OBJECT_LATHE ? " " : "", o->shape.revolve.n_points);
-        for (int i = 0; i < o->shape.revolve.n_points; i++)
-            fprintf(out, "%s<%.17g, %.17g>", i % 4 ? ", " : ",\n  ", o->shape.revolve.points[2 * i],
-                    o->shape.revolve.points[2 * i + 1]);
-        fprintf(out, "%s\n", o->shape.revolve.open ? " open" : "");
+        points_2d(out, o->shape.revolve.points, o->shape.revolve.n_points, o->shape.revolve.open);
     } break;
     case OBJECT_TEXT:
         fprintf(out, "%stext { ttf \"%s\" \"%s\" %.17g, ", pad, o->shape.sweep.font,
@@ -409,16 +415,11 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
         fputc('\n', out);
         break;
     case OBJECT_PRISM: {
-        static const char *const splines[] = {"linear_spline", "quadratic_spline", "cubic_spline",
-                                              "bezier_spline"};
         fprintf(out, "%sprism { %s %s %.17g, %.17g, %d", pad,
                 o->shape.sweep.conic ? "conic_sweep" : "linear_sweep",
                 splines[o->shape.sweep.spline], o->shape.sweep.h1, o->shape.sweep.h2,
                 o->shape.sweep.n_points);
-        for (int i = 0; i < o->shape.sweep.n_points; i++)
-            fprintf(out, "%s<%.17g, %.17g>", i % 4 ? ", " : ",\n  ", o->shape.sweep.points[2 * i],
-                    o->shape.sweep.points[2 * i + 1]);
-        fprintf(out, "%s\n", o->shape.sweep.open ? " open" : "");
+        points_2d(out, o->shape.sweep.points, o->shape.sweep.n_points, o->shape.sweep.open);
     } break;
     case OBJECT_UNION:
     case OBJECT_MERGE:

@@ -31,6 +31,7 @@ NR_CORE_SOURCES = \
 	src/parse_spline.c \
 	src/parse_expr.c \
 	src/parse_object.c \
+	src/parse_shape.c \
 	src/parse_implicit.c \
 	src/parse_expand.c \
 	src/parse_texture.c \
@@ -41,6 +42,7 @@ NR_CORE_SOURCES = \
 	src/dump.c \
 	src/image.c \
 	src/geometry.c \
+	src/shape.c \
 	src/shape_basic.c \
 	src/shape_poly.c \
 	src/shape_polygon.c \

@@ -9,7 +9,6 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "geometry.h"
 #include "shape.h"
 
 static bool csg_inside_raw(const Object *o, Vec3 p)
@@ -141,7 +140,7 @@ static bool csg_bounds_raw(const Object *o, Vec3 *lo, Vec3 *hi)
     case OBJECT_DIFFERENCE:
         return o->n_children > 0 && object_bounds(&o->children[0], lo, hi);
     default:
-        return geometry_world_bounds(o, lo, hi);
+        return shape_world_bounds(o, lo, hi);
     }
 }
 

@@ -15,62 +15,6 @@
  * four, a box two; more than this many is a degenerate case, reported as a miss. */
 enum { MAX_MEMBER_HITS = 64 };
 
-const ShapeOps *shape_ops(ObjectKind kind)
-{
-    switch (kind) {
-    case OBJECT_SPHERE:
-    case OBJECT_BOX:
-    case OBJECT_PLANE:
-    case OBJECT_CYLINDER:
-    case OBJECT_CONE:
-    case OBJECT_DISC:
-    case OBJECT_TRIANGLE:
-        return &shape_basic_ops;
-    case OBJECT_TORUS:
-        return &shape_torus_ops;
-    case OBJECT_OVUS:
-        return &shape_ovus_ops;
-    case OBJECT_QUADRIC:
-    case OBJECT_POLY:
-        return &shape_poly_ops;
-    case OBJECT_POLYGON:
-        return &shape_polygon_ops;
-    case OBJECT_ISOSURFACE:
-        return &shape_isosurface_ops;
-    case OBJECT_PRISM:
-    case OBJECT_TEXT:
-        return &shape_sweep_ops;
-    case OBJECT_LATHE:
-        return &shape_lathe_ops;
-    case OBJECT_SOR:
-        return &shape_sor_ops;
-    case OBJECT_HEIGHT_FIELD:
-        return &shape_heightfield_ops;
-    case OBJECT_PARAMETRIC:
-        return &shape_parametric_ops;
-    default:
-        return NULL;
-    }
-}
-
-bool geometry_world_bounds(const Object *o, Vec3 *lo, Vec3 *hi)
-{
-    const ShapeOps *ops = shape_ops(o->kind);
-    Vec3 a, b;
-    if (!ops || !ops->bounds(o, &a, &b))
-        return false;
-    /* the object-space box through the transform: the bounding box of its corners */
-    *lo = v3(INFINITY, INFINITY, INFINITY);
-    *hi = v3(-INFINITY, -INFINITY, -INFINITY);
-    for (int c = 0; c < 8; c++) {
-        Vec3 p = affine_point(&o->xform.fwd,
-                              v3(c & 1 ? b.x : a.x, c & 2 ? b.y : a.y, c & 4 ? b.z : a.z));
-        *lo = v3(fmin(lo->x, p.x), fmin(lo->y, p.y), fmin(lo->z, p.z));
-        *hi = v3(fmax(hi->x, p.x), fmax(hi->y, p.y), fmax(hi->z, p.z));
-    }
-    return true;
-}
-
 static bool reserve(void **p, int *cap, int need, size_t elem)
 {
     if (need <= *cap)

@@ -82,7 +82,5 @@ void geometry_free(Geometry *g);
  * HIDDEN_FROM_* bits that apply to it; 0 sees everything); false if none. */
 bool geometry_intersect(const Geometry *g, const Ray *ray, double t_min, double t_max,
                         unsigned hidden, Hit *hit);
-/* A world box holding a primitive (not CSG) object; false for a plane, which has none. */
-bool geometry_world_bounds(const Object *o, Vec3 *lo, Vec3 *hi);
 
 #endif

@@ -429,6 +429,27 @@ void parse_object_mods(Parser *p, Object *o, const Token *open, const char *what
 /* A float that must be positive ("WHAT must be positive" otherwise). */
 double positive(Parser *p, const char *what);
 
+/* A radius as POV-Ray uses it: a negative one draws as its size (with a warning). */
+double radius_of(Parser *p, const char *what);
+/* A degenerate object POV-Ray draws nothing of: warned, its modifiers read, left out. */
+void left_out_degenerate(Parser *p, Object *o, const Token *open, const char *what,
+                         const Token *at, const char *why);
+
+/* parse_shape.c: the primitives beyond the basic ones; each called with the '{' read */
+void parse_torus(Parser *p, Object *o, const Token *open);
+void parse_ovus(Parser *p, Object *o, const Token *open);
+void parse_quadric(Parser *p, Object *o, const Token *open);
+/* written: 3 cubic, 4 quartic, 0 poly (its order first) */
+void parse_poly(Parser *p, Object *o, const Token *open, int written);
+void parse_polygon(Parser *p, Object *o, const Token *open);
+void parse_isosurface(Parser *p, Object *o, const Token *open);
+void parse_prism(Parser *p, Object *o, const Token *open);
+void parse_text(Parser *p, Object *o, const Token *open);
+void parse_lathe(Parser *p, Object *o, const Token *open);
+void parse_sor(Parser *p, Object *o, const Token *open);
+void parse_height_field(Parser *p, Object *o, const Token *open);
+void parse_parametric(Parser *p, Object *o, const Token *open);
+
 /* parse_implicit.c: POV-Ray's implicit primitives as isosurface functions */
 void parse_superellipsoid(Parser *p, Object *o, const Token *open);
 void parse_blob(Parser *p, Object *o, const Token *open);

@@ -26,8 +26,11 @@ typedef struct ShapeOps {
     bool (*bounds)(const Object *o, Vec3 *lo, Vec3 *hi);
 } ShapeOps;
 
-/* The operations of a primitive kind; NULL for CSG kinds. */
+/* The operations of a primitive kind; NULL for CSG kinds (shape.c). */
 const ShapeOps *shape_ops(ObjectKind kind);
+/* A world box holding a primitive (not CSG) object: its own box through its transform, corner
+ * by corner; false for a plane or anything else unbounded (shape.c). */
+bool shape_world_bounds(const Object *o, Vec3 *lo, Vec3 *hi);
 
 /* The families: shape_basic.c (sphere, box, plane, cylinder, cone, disc, triangle),
  * shape_poly.c (torus, ovus; poly, cubic, quartic and quadric), shape_polygon.c,

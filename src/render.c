@@ -91,10 +91,18 @@ static double finite_or_zero(double v)
     return isfinite(v) ? v : 0.0;
 }
 
-static Vec3 offset(Vec3 p, Vec3 dir)
+/* Off the surface a ray leaves: past the rounding of the hit point (relative to its distance
+ * from the origin), but never past a thousandth of the object's box, so that a small object
+ * far out is not stepped over (its far side, the medium inside it). */
+static Vec3 offset(const World *w, const Hit *h, Vec3 dir)
 {
+    Vec3 p = h->p;
     double scale = 1 + fmax(fabs(p.x), fmax(fabs(p.y), fabs(p.z)));
-    return v3_add(p, v3_scale(dir, RAY_EPSILON * scale));
+    double eps = RAY_EPSILON * scale;
+    const Prim *pr = &w->prims[h->prim];
+    if (pr->bounded)
+        eps = fmax(fmin(eps, 1e-3 * v3_length(v3_sub(pr->hi, pr->lo))), 1e-13 * scale);
+    return v3_add(p, v3_scale(dir, eps));
 }
 
 /* ---- surfaces ---- */
@@ -440,7 +448,7 @@ static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, int hero, Shadow
         }
         /* the offset moves the origin past the hit: count it, or the ray overshoots its end
          * (and hits the light it aims at) after a few crossings */
-        Vec3 next_o = offset(hit.p, ray.d);
+        Vec3 next_o = offset(w, &hit, ray.d);
         remaining -= v3_length(v3_sub(next_o, ray.o));
         ray.o = next_o;
         if (!(remaining > 0))
@@ -1011,7 +1019,7 @@ static Col radiance(const Ctx *c, Ray ray)
             }
             if (col_zero(p.beta))
                 return p.L;
-            ray.o = offset(hit.p, ray.d);
+            ray.o = offset(w, &hit, ray.d);
             continue;
         }
         if (p.depth >= c->max_depth)
@@ -1020,14 +1028,14 @@ static Col radiance(const Ctx *c, Ray ray)
         Vec3 n = front ? hit.n : v3_scale(hit.n, -1);
         double opacity = 1 - fmin(1.0, pc.filter + pc.transmit),
                diffuse = pr->texture->finish.diffuse;
-        Vertex v = {.x = offset(hit.p, n),
+        Vertex v = {.x = offset(w, &hit, n),
                     .d = ray.d,
                     .in_medium = false,
                     .n = n,
                     .albedo = col(pc.r * diffuse * opacity, pc.g * diffuse * opacity,
                                   pc.b * diffuse * opacity),
                     .double_illuminate = pr->double_illuminate,
-                    .x_back = offset(hit.p, v3_scale(n, -1)),
+                    .x_back = offset(w, &hit, v3_scale(n, -1)),
                     .choose_surface = 1 - P};
         if (col_zero(v.albedo))
             return p.L;

@@ -315,6 +315,24 @@ static void double_illuminate_lights_the_back(void **state)
     frame_free(&dark);
 }
 
+/* A small object far from the origin is not stepped over: a medium sphere of radius 5e-5 at
+ * x = 1000, where the hit point's rounding allows an offset of 1e-4 (more than its radius);
+ * the offset is held to a thousandth of the object. Through its middle the transmittance is
+ * exp(-20000 * 1e-4) = exp(-2) = 0.135; the centre pixel's footprint holds shorter chords, so
+ * between 0.1 and 0.2 (stepped over, it was 1). */
+static void small_object_far_out_is_not_stepped_over(void **state)
+{
+    (void)state;
+    Frame f = render_text("camera { location <1000, 0, -0.0002> look_at <1000, 0, 0> angle 20 }\n"
+                          "background { rgb 1 }\n"
+                          "sphere { <1000, 0, 0>, 0.00005 pigment { rgbt 1 } hollow\n"
+                          "  interior { media { absorption 20000 } } }\n",
+                          8, 8, 4, INTEGRATOR_MIS, 2, 43);
+    double centre = f.rgb[(4 * 8 + 4) * 3];
+    assert_true(centre > 0.1 && centre < 0.2);
+    frame_free(&f);
+}
+
 /* A camera inside an absorbing sphere of radius 1 sees exp(-sigma) in every direction: the
  * medium the camera starts in is found without any ray having entered it. */
 static void camera_inside_a_medium(void **state)
@@ -952,6 +970,7 @@ int main(void)
         cmocka_unit_test(camera_inside_a_medium),
         cmocka_unit_test(objects_hidden_from_some_rays),
         cmocka_unit_test(double_illuminate_lights_the_back),
+        cmocka_unit_test(small_object_far_out_is_not_stepped_over),
         cmocka_unit_test(white_furnace_isotropic),
         cmocka_unit_test(white_furnace_henyey_greenstein),
         cmocka_unit_test(white_furnace_other_phase_functions),

@@ -317,6 +317,39 @@ void parse_isosurface(Parser *p, Object *o, const Token *open)
     }
 }
 
+/* The points of a prism, lathe or sor: n 2-D vectors. */
+static double (*parse_outline_points(Parser *p, int n, const char *what))[2]
+{
+    double(*pt)[2] = keep_alloc(p, (size_t)(n + 1) * sizeof *pt);
+    for (int i = 0; i < n; i++) {
+        accept(p, TK_COMMA);
+        Token vt = *peek(p);
+        Val v = parse_value(p);
+        if (v.dim < 2)
+            perr(p, &vt, "%s's points are 2-D vectors, found %s", what,
+                 v.dim == 1 ? "a float" : "a string");
+        pt[i][0] = v.v[0], pt[i][1] = v.v[1];
+    }
+    accept(p, TK_COMMA);
+    return pt;
+}
+
+/* The number of points of a prism or lathe with this spline: at least least[spline], four a
+ * segment for Bezier, at most 1000000. */
+static int spline_points(Parser *p, SweepSpline spline, const int least[4], const char *what)
+{
+    static const char *const names[] = {"linear", "quadratic", "cubic", "Bezier"};
+    Token at = *peek(p);
+    int n = parse_int(p, "the number of points");
+    if (n < least[spline] || n > 1000000)
+        perr(p, &at,
+             "a %s with %s splines needs at least %d points (and at most 1000000), found %d", what,
+             names[spline], least[spline], n);
+    if (spline == SWEEP_BEZIER && n % 4 != 0)
+        perr(p, &at, "a %s with Bezier splines needs four points per segment, found %d", what, n);
+    return n;
+}
+
 /* POV-Ray's segment of the spline kind starting at point i (its Compute_Prism and
  * Compute_Lathe): linear i to i+1; quadratic and cubic through i+1 and i+2, i and i+3 their
  * guides; Bezier i to i+3, i+1 and i+2 its handles. */
@@ -441,27 +474,10 @@ void parse_prism(Parser *p, Object *o, const Token *open)
     o->shape.sweep.h1 = fmin(h1, h2);
     o->shape.sweep.h2 = fmax(h1, h2);
     Token at = *peek(p);
-    int n = parse_int(p, "the number of points");
     SweepSpline spline = o->shape.sweep.spline;
     static const int least[] = {3, 5, 6, 4};
-    static const char *const names[] = {"linear", "quadratic", "cubic", "Bezier"};
-    if (n < least[spline] || n > 1000000)
-        perr(p, &at,
-             "a prism with %s splines needs at least %d points (and at most 1000000), found %d",
-             names[spline], least[spline], n);
-    if (spline == SWEEP_BEZIER && n % 4 != 0)
-        perr(p, &at, "a prism with Bezier splines needs four points per segment, found %d", n);
-    double(*pt)[2] = keep_alloc(p, (size_t)(n + 1) * sizeof *pt);
-    for (int i = 0; i < n; i++) {
-        accept(p, TK_COMMA);
-        Token vt = *peek(p);
-        Val v = parse_value(p);
-        if (v.dim < 2)
-            perr(p, &vt, "a prism's points are 2-D vectors <x, z>, found %s",
-                 v.dim == 1 ? "a float" : "a string");
-        pt[i][0] = v.v[0], pt[i][1] = v.v[1];
-    }
-    accept(p, TK_COMMA);
+    int n = spline_points(p, spline, least, "prism");
+    double(*pt)[2] = parse_outline_points(p, n, "a prism");
     bool closed = prism_closed((const double(*)[2])pt, n, spline);
     if (!closed && spline == SWEEP_LINEAR) {
         pwarn(p, &at, "the linear prism is not closed: closed (as POV-Ray does)");
@@ -557,23 +573,6 @@ static void cubic_range(const double c[4], double *lo, double *hi)
     }
 }
 
-/* The points of a lathe or sor: n 2-D vectors <r, y>. */
-static double (*parse_outline_points(Parser *p, int n, const char *what))[2]
-{
-    double(*pt)[2] = keep_alloc(p, (size_t)(n + 1) * sizeof *pt);
-    for (int i = 0; i < n; i++) {
-        accept(p, TK_COMMA);
-        Token vt = *peek(p);
-        Val v = parse_value(p);
-        if (v.dim < 2)
-            perr(p, &vt, "%s's points are 2-D vectors, found %s", what,
-                 v.dim == 1 ? "a float" : "a string");
-        pt[i][0] = v.v[0], pt[i][1] = v.v[1];
-    }
-    accept(p, TK_COMMA);
-    return pt;
-}
-
 /* lathe -> 'lathe' '{' ['linear_spline' | 'quadratic_spline' | 'cubic_spline'
  *          | 'bezier_spline'] int {[','] vector} object_mods   (points <r, y> about y) */
 void parse_lathe(Parser *p, Object *o, const Token *open)
@@ -591,16 +590,8 @@ void parse_lathe(Parser *p, Object *o, const Token *open)
         spline = SWEEP_BEZIER;
     else
         unget(p);
-    Token at = *peek(p);
-    int n = parse_int(p, "the number of points");
     static const int least[] = {2, 3, 4, 4};
-    static const char *const names[] = {"linear", "quadratic", "cubic", "Bezier"};
-    if (n < least[spline] || n > 1000000)
-        perr(p, &at,
-             "a lathe with %s splines needs at least %d points (and at most 1000000), found %d",
-             names[spline], least[spline], n);
-    if (spline == SWEEP_BEZIER && n % 4 != 0)
-        perr(p, &at, "a lathe with Bezier splines needs four points per segment, found %d", n);
+    int n = spline_points(p, spline, least, "lathe");
     double(*pt)[2] = parse_outline_points(p, n, "a lathe");
     int segments = spline == SWEEP_BEZIER ? n / 4 : n - least[spline] + 1;
     Segment2 *seg = keep_alloc(p, (size_t)segments * sizeof *seg);

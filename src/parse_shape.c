@@ -194,6 +194,32 @@ void parse_polygon(Parser *p, Object *o, const Token *open)
     parse_object_mods(p, o, open, "polygon");
 }
 
+/* Functions read so that calling what nullray lacks leaves their object out instead of
+ * failing (parse_int.h's fn_soft): begin, read them, then end, which says what was missing
+ * (NULL: nothing) and where. */
+typedef struct SoftFunctions {
+    bool soft;
+    const char *missing;
+} SoftFunctions;
+
+static SoftFunctions soft_begin(Parser *p)
+{
+    SoftFunctions saved = {p->fn_soft, p->fn_missing};
+    p->fn_soft = true;
+    p->fn_missing = NULL;
+    return saved;
+}
+
+static const char *soft_end(Parser *p, SoftFunctions saved, Token *at)
+{
+    const char *missing = p->fn_missing;
+    if (missing)
+        *at = p->fn_missing_at;
+    p->fn_soft = saved.soft;
+    p->fn_missing = saved.missing;
+    return missing;
+}
+
 /* contained_by -> 'contained_by' '{' ('box' '{' vector [','] vector '}'
  *                                   | 'sphere' '{' vector [','] float '}') '}' */
 static void parse_contained_by(Parser *p, Object *o)
@@ -250,15 +276,10 @@ void parse_isosurface(Parser *p, Object *o, const Token *open)
     Token *f = next(p);
     if (f->kind != TK_KEYWORD || f->kw != KW_FUNCTION)
         perr(p, f, "an isosurface starts with its function, found %s", describe(p, f));
-    bool saved_soft = p->fn_soft;
-    const char *saved_missing = p->fn_missing;
-    p->fn_soft = true;
-    p->fn_missing = NULL;
+    Token missing_at = *f;
+    SoftFunctions soft = soft_begin(p);
     o->shape.iso.function = parse_function_pattern(p);
-    const char *missing = p->fn_missing;
-    Token missing_at = p->fn_missing_at;
-    p->fn_soft = saved_soft;
-    p->fn_missing = saved_missing;
+    const char *missing = soft_end(p, soft, &missing_at);
     for (;;) {
         Token kt = *next(p);
         if (kt.kind != TK_KEYWORD) {
@@ -761,15 +782,11 @@ void parse_height_field(Parser *p, Object *o, const Token *open)
         if (w < 2 || h < 2 || w > 16384 || h > 16384)
             perr(p, &k, "a height field function needs 2 to 16384 points each way, found %d x %d",
                  w, h);
-        bool saved_soft = p->fn_soft;
-        const char *saved_missing = p->fn_missing;
-        p->fn_soft = true;
-        p->fn_missing = NULL;
+        SoftFunctions soft = soft_begin(p);
         FuncDef *fd = parse_function_def(p); /* a float function, or a pigment's */
-        missing = p->fn_missing ? p->fn_missing : fd->missing;
-        missing_at = p->fn_missing ? p->fn_missing_at : k;
-        p->fn_soft = saved_soft;
-        p->fn_missing = saved_missing;
+        missing = soft_end(p, soft, &missing_at);
+        if (!missing)
+            missing = fd->missing;
         if (!missing && !fd->pigment && (!fd->prog || fd->n_params != 3))
             missing = "a function that is not a float or pigment function of x, y, z";
         float *v = keep_alloc(p, (size_t)w * h * sizeof *v);
@@ -883,20 +900,15 @@ void parse_height_field(Parser *p, Object *o, const Token *open)
 void parse_parametric(Parser *p, Object *o, const Token *open)
 {
     object_init(o, OBJECT_PARAMETRIC);
-    bool saved_soft = p->fn_soft;
-    const char *saved_missing = p->fn_missing;
-    p->fn_soft = true;
-    p->fn_missing = NULL;
+    Token missing_at = *open;
+    SoftFunctions soft = soft_begin(p);
     for (int k = 0; k < 3; k++) {
         Token *f = next(p);
         if (f->kind != TK_KEYWORD || f->kw != KW_FUNCTION)
             perr(p, f, "a parametric needs three functions, found %s", describe(p, f));
         o->shape.param.f[k] = parse_function_pattern(p);
     }
-    const char *missing = p->fn_missing;
-    Token missing_at = p->fn_missing_at;
-    p->fn_soft = saved_soft;
-    p->fn_missing = saved_missing;
+    const char *missing = soft_end(p, soft, &missing_at);
     Token at = *peek(p);
     Val a = parse_value(p);
     accept(p, TK_COMMA);

@@ -446,7 +446,8 @@ void scene_dump(const Scene *s, FILE *out)
     num(out, s->version);
     fputs("\nassumed_gamma ", out);
     num(out, s->assumed_gamma);
-    fprintf(out, "\nmax_trace_level %d\ncamera perspective\n  location ", s->max_trace_level);
+    fprintf(out, "\nmax_trace_level %d\ncamera %s\n  location ", s->max_trace_level,
+            s->camera.orthographic ? "orthographic" : "perspective");
     vec(out, s->camera.location);
     fputs("\n  direction ", out);
     vec(out, s->camera.direction);

@@ -566,7 +566,7 @@ int export_pov(const Scene *s, const ExportOptions *opt, FILE *out, FILE *warn)
         noise = object_uses_noise(&s->objects[i]);
     if (noise) /* POV-Ray declares f_noise3d there */
         fputs("#include \"functions.inc\"\n", out);
-    fputs("camera {\n  perspective\n  location ", out);
+    fprintf(out, "camera {\n  %s\n  location ", s->camera.orthographic ? "orthographic" : "perspective");
     vec(out, s->camera.location);
     fputs("\n  direction ", out);
     vec(out, s->camera.direction);

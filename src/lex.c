@@ -150,7 +150,6 @@ static const char *const pov_only_words[] = {
     "onion",
     "orient",
     "orientation",
-    "orthographic",
     "panoramic",
     "pass_through",
     "pavement",

@@ -181,6 +181,7 @@
     ROW(ON, "on")                                                                                  \
     ROW(ONCE, "once")                                                                              \
     ROW(OPEN, "open")                                                                              \
+    ROW(ORTHOGRAPHIC, "orthographic")                                                              \
     ROW(OVUS, "ovus")                                                                              \
     ROW(PARALLEL, "parallel")                                                                      \
     ROW(PARAMETRIC, "parametric")                                                                  \

@@ -133,7 +133,8 @@ void camera_spec_init(CameraSpec *c)
 }
 
 /* camera -> 'camera' '{' [CAMERA_ID] {camera_item} '}'
- * camera_item -> 'perspective' | 'location' vector | 'look_at' vector | 'up' vector
+ * camera_item -> 'perspective' | 'orthographic' | 'location' vector | 'look_at' vector
+ *              | 'up' vector
  *              | 'right' vector | 'sky' vector | 'direction' vector | 'angle' float | transform
  *              | feature */
 void parse_camera(Parser *p, CameraSpec *c)
@@ -153,6 +154,10 @@ void parse_camera(Parser *p, CameraSpec *c)
         if (k->kind == TK_KEYWORD) {
             switch (k->kw) {
             case KW_PERSPECTIVE:
+                c->orthographic = false;
+                continue;
+            case KW_ORTHOGRAPHIC:
+                c->orthographic = true;
                 continue;
             case KW_SPHERICAL:
             case KW_CYLINDER: /* camera types nullray lacks (cylinder takes its kind, 1-4) */
@@ -168,9 +173,11 @@ void parse_camera(Parser *p, CameraSpec *c)
                 continue;
             case KW_UP:
                 c->up = parse_vector(p);
+                c->has_up = true;
                 continue;
             case KW_RIGHT:
                 c->right = parse_vector(p);
+                c->has_right = true;
                 continue;
             case KW_SKY:
                 c->sky = parse_vector(p);
@@ -200,7 +207,7 @@ void parse_camera(Parser *p, CameraSpec *c)
             continue;
         }
         next(p);
-        if (!unknown_item(p, &kt, "a camera", "ignored (nullray's camera is perspective)"))
+        if (!unknown_item(p, &kt, "a camera", "ignored (nullray's cameras are perspective and orthographic)"))
             unclosed(p, &open, "camera");
         c->other_type = c->other_type || kt.kind == TK_UNSUPPORTED;
     }
@@ -210,7 +217,7 @@ void parse_camera(Parser *p, CameraSpec *c)
  * lengths of direction, right and up, and the handedness of right), then transforms. */
 Camera resolve_camera(Parser *p, const CameraSpec *c, const Token *at)
 {
-    Camera cam = {c->location, c->direction, c->right, c->up};
+    Camera cam = {c->location, c->direction, c->right, c->up, false};
     if (v3_length(cam.direction) == 0 || v3_length(cam.right) == 0 || v3_length(cam.up) == 0)
         perr(p, at, "camera direction, right and up must not be zero");
     if (c->has_angle)
@@ -238,6 +245,16 @@ Camera resolve_camera(Parser *p, const CameraSpec *c, const Token *at)
         cam.up = v3_scale(u, ul);
         cam.right = v3_scale(r, handed >= 0 ? rl : -rl);
     }
+    if (c->orthographic && ((!c->has_right && !c->has_up) || c->has_angle)) {
+        /* POV-Ray's orthographic view: right and up scaled to the distance to look_at, so that
+         * without angle it is 1.33 d by d, with angle A 2 d tan(A / 2) wide */
+        double dist = v3_length(v3_sub(c->look_at, c->location)), dl = v3_length(cam.direction);
+        if (c->has_look_at && dist > 0 && dl > 0) {
+            cam.right = v3_scale(cam.right, dist / dl);
+            cam.up = v3_scale(cam.up, dist / dl);
+        }
+    }
+    cam.orthographic = c->orthographic;
     cam.location = affine_point(&c->xform, cam.location);
     cam.direction = affine_vector(&c->xform, cam.direction);
     cam.right = affine_vector(&c->xform, cam.right);

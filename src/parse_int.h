@@ -91,8 +91,9 @@ const InternalFunction *internal_function(int n); /* NULL past the last, 78 */
 typedef struct CameraSpec {
     Vec3 location, direction, up, right, sky, look_at;
     double angle;
-    bool has_look_at, has_angle;
-    bool other_type; /* orthographic, fisheye, ...: rendered as perspective */
+    bool has_look_at, has_angle, has_right, has_up;
+    bool orthographic;
+    bool other_type; /* fisheye, panoramic ...: rendered as perspective */
     Affine xform, xform_inv;
 } CameraSpec;
 

@@ -1115,8 +1115,10 @@ static void render_pixel(Job *job, Counters *count, int x, int y)
     double x0 = (x + sampler_next(&s)) / opt->width - 0.5;
     double y0 = 0.5 - (y + sampler_next(&s)) / opt->height;
     const Camera *cam = job->cam;
-    Vec3 d = v3_add(cam->direction, v3_add(v3_scale(cam->right, x0), v3_scale(cam->up, y0)));
-    Ray ray = {cam->location, v3_normalize(d)};
+    Vec3 across = v3_add(v3_scale(cam->right, x0), v3_scale(cam->up, y0));
+    Ray ray = cam->orthographic
+                  ? (Ray){v3_add(cam->location, across), v3_normalize(cam->direction)}
+                  : (Ray){cam->location, v3_normalize(v3_add(cam->direction, across))};
     Col L = radiance(&c, ray);
     if (!isfinite(L.v[0]) || !isfinite(L.v[1]) || !isfinite(L.v[2])) {
         count->nan_discarded++;

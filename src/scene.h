@@ -360,10 +360,12 @@ typedef struct Light {
     bool media_interaction, media_attenuation, shadowless;
 } Light;
 
-/* The perspective camera after POV-Ray's modifiers have been applied: a pixel at image
- * coordinates (u, v) in [-1/2, 1/2] looks along direction + u*right + v*up. */
+/* The camera after POV-Ray's modifiers have been applied: a pixel at image coordinates (u, v)
+ * in [-1/2, 1/2] looks along direction + u*right + v*up from location (perspective), or along
+ * direction from location + u*right + v*up (orthographic). */
 typedef struct Camera {
     Vec3 location, direction, right, up;
+    bool orthographic;
 } Camera;
 
 typedef struct Scene {

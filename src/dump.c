@@ -446,8 +446,10 @@ void scene_dump(const Scene *s, FILE *out)
     num(out, s->version);
     fputs("\nassumed_gamma ", out);
     num(out, s->assumed_gamma);
+    static const char *const types[] = {"perspective", "orthographic", "fisheye",
+                                        "ultra_wide_angle"};
     fprintf(out, "\nmax_trace_level %d\ncamera %s\n  location ", s->max_trace_level,
-            s->camera.orthographic ? "orthographic" : "perspective");
+            types[s->camera.type]);
     vec(out, s->camera.location);
     fputs("\n  direction ", out);
     vec(out, s->camera.direction);

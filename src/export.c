@@ -566,7 +566,9 @@ int export_pov(const Scene *s, const ExportOptions *opt, FILE *out, FILE *warn)
         noise = object_uses_noise(&s->objects[i]);
     if (noise) /* POV-Ray declares f_noise3d there */
         fputs("#include \"functions.inc\"\n", out);
-    fprintf(out, "camera {\n  %s\n  location ", s->camera.orthographic ? "orthographic" : "perspective");
+    static const char *const types[] = {"perspective", "orthographic", "fisheye",
+                                        "ultra_wide_angle"};
+    fprintf(out, "camera {\n  %s\n  location ", types[s->camera.type]);
     vec(out, s->camera.location);
     fputs("\n  direction ", out);
     vec(out, s->camera.direction);
@@ -574,6 +576,8 @@ int export_pov(const Scene *s, const ExportOptions *opt, FILE *out, FILE *warn)
     vec(out, s->camera.right);
     fputs("\n  up ", out);
     vec(out, s->camera.up);
+    if (s->camera.type == CAMERA_FISHEYE || s->camera.type == CAMERA_ULTRA_WIDE_ANGLE)
+        fprintf(out, "\n  angle %.17g", s->camera.angle);
     fputs("\n}\nbackground { ", out);
     colour(out, s->background);
     fputs(" }\n", out);

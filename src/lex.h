@@ -107,6 +107,7 @@
     ROW(FILE_EXISTS, "file_exists")                                                                \
     ROW(FILTER, "filter")                                                                          \
     ROW(FINISH, "finish")                                                                          \
+    ROW(FISHEYE, "fisheye")                                                                        \
     ROW(FLATNESS, "flatness")                                                                      \
     ROW(FLOOR, "floor")                                                                            \
     ROW(FOG, "fog")                                                                                \
@@ -183,6 +184,7 @@
     ROW(OPEN, "open")                                                                              \
     ROW(ORTHOGRAPHIC, "orthographic")                                                              \
     ROW(OVUS, "ovus")                                                                              \
+    ROW(PANORAMIC, "panoramic")                                                                    \
     ROW(PARALLEL, "parallel")                                                                      \
     ROW(PARAMETRIC, "parametric")                                                                  \
     ROW(PATTERN, "pattern")                                                                        \
@@ -279,6 +281,7 @@
     ROW(UINT16BE, "uint16be")                                                                      \
     ROW(UINT16LE, "uint16le")                                                                      \
     ROW(UINT8, "uint8")                                                                            \
+    ROW(ULTRA_WIDE_ANGLE, "ultra_wide_angle")                                                      \
     ROW(UNDEF, "undef")                                                                            \
     ROW(UNION, "union")                                                                            \
     ROW(UP, "up")                                                                                  \

@@ -133,8 +133,9 @@ void camera_spec_init(CameraSpec *c)
 }
 
 /* camera -> 'camera' '{' [CAMERA_ID] {camera_item} '}'
- * camera_item -> 'perspective' | 'orthographic' | 'location' vector | 'look_at' vector
- *              | 'up' vector
+ * camera_item -> 'perspective' | 'orthographic' | 'fisheye' | 'ultra_wide_angle'
+ *              | 'panoramic' | 'spherical' | 'cylinder' int   (these three drawn as perspective)
+ *              | 'location' vector | 'look_at' vector | 'up' vector
  *              | 'right' vector | 'sky' vector | 'direction' vector | 'angle' float | transform
  *              | feature */
 void parse_camera(Parser *p, CameraSpec *c)
@@ -154,12 +155,17 @@ void parse_camera(Parser *p, CameraSpec *c)
         if (k->kind == TK_KEYWORD) {
             switch (k->kw) {
             case KW_PERSPECTIVE:
-                c->orthographic = false;
-                continue;
             case KW_ORTHOGRAPHIC:
-                c->orthographic = true;
+            case KW_FISHEYE:
+            case KW_ULTRA_WIDE_ANGLE:
+                c->orthographic = k->kw == KW_ORTHOGRAPHIC;
+                c->type = k->kw == KW_PERSPECTIVE     ? CAMERA_PERSPECTIVE
+                          : k->kw == KW_ORTHOGRAPHIC ? CAMERA_ORTHOGRAPHIC
+                          : k->kw == KW_FISHEYE      ? CAMERA_FISHEYE
+                                                     : CAMERA_ULTRA_WIDE_ANGLE;
                 continue;
             case KW_SPHERICAL:
+            case KW_PANORAMIC:
             case KW_CYLINDER: /* camera types nullray lacks (cylinder takes its kind, 1-4) */
                 skip_feature(p, &kt, "a camera", "it is rendered as a perspective camera");
                 c->other_type = true;
@@ -187,8 +193,16 @@ void parse_camera(Parser *p, CameraSpec *c)
                 continue;
             case KW_ANGLE:
                 c->angle = parse_float(p);
+                if (c->type == CAMERA_FISHEYE || c->type == CAMERA_ULTRA_WIDE_ANGLE) {
+                    if (!(c->angle > 0 && c->angle <= 360))
+                        perr(p, &kt, "the camera's angle must lie between 0 and 360 degrees, "
+                                     "found %.6g",
+                             c->angle);
+                    c->has_angle = true;
+                    continue;
+                }
                 if (c->other_type && c->angle >= 179 && c->angle <= 360)
-                    c->angle = 179; /* a fisheye's 180 or 360: the perspective stand-in's widest */
+                    c->angle = 179; /* a spherical's 360: the perspective stand-in's widest */
                 if (!(c->angle > 0 && c->angle < 180))
                     perr(p, &kt, "camera angle must lie between 0 and 180 degrees, found %.6g",
                          c->angle);
@@ -217,10 +231,11 @@ void parse_camera(Parser *p, CameraSpec *c)
  * lengths of direction, right and up, and the handedness of right), then transforms. */
 Camera resolve_camera(Parser *p, const CameraSpec *c, const Token *at)
 {
-    Camera cam = {c->location, c->direction, c->right, c->up, false};
+    Camera cam = {c->location, c->direction, c->right, c->up, false, CAMERA_PERSPECTIVE, 90};
+    bool wide = c->type == CAMERA_FISHEYE || c->type == CAMERA_ULTRA_WIDE_ANGLE;
     if (v3_length(cam.direction) == 0 || v3_length(cam.right) == 0 || v3_length(cam.up) == 0)
         perr(p, at, "camera direction, right and up must not be zero");
-    if (c->has_angle)
+    if (c->has_angle && !wide) /* a wide camera's angle is its own, not the direction's */
         cam.direction = v3_scale(v3_normalize(cam.direction),
                                  0.5 * v3_length(cam.right) / tan(c->angle * M_PI / 360.0));
     if (c->has_look_at) {
@@ -255,6 +270,9 @@ Camera resolve_camera(Parser *p, const CameraSpec *c, const Token *at)
         }
     }
     cam.orthographic = c->orthographic;
+    cam.type = c->orthographic ? CAMERA_ORTHOGRAPHIC : (CameraType)c->type;
+    if (wide && c->has_angle)
+        cam.angle = c->angle;
     cam.location = affine_point(&c->xform, cam.location);
     cam.direction = affine_vector(&c->xform, cam.direction);
     cam.right = affine_vector(&c->xform, cam.right);

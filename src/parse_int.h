@@ -93,7 +93,8 @@ typedef struct CameraSpec {
     double angle;
     bool has_look_at, has_angle, has_right, has_up;
     bool orthographic;
-    bool other_type; /* fisheye, panoramic ...: rendered as perspective */
+    int type;        /* CameraType */
+    bool other_type; /* spherical, cylinder: rendered as perspective */
     Affine xform, xform_inv;
 } CameraSpec;
 

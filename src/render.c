@@ -1063,6 +1063,45 @@ static Col radiance(const Ctx *c, Ray ray)
     return p.L;
 }
 
+/* The camera's ray through image point (x0, y0) in [-1/2, 1/2]^2, POV-Ray's for each type
+ * (povray-surface-facts 10); false where the type has none (outside a fisheye's circle). */
+static bool camera_ray(const Camera *cam, double x0, double y0, Ray *ray)
+{
+    Vec3 across = v3_add(v3_scale(cam->right, x0), v3_scale(cam->up, y0));
+    Vec3 D = v3_normalize(cam->direction), R = v3_normalize(cam->right),
+         U = v3_normalize(cam->up);
+    double deg = M_PI / 180;
+    switch (cam->type) {
+    case CAMERA_ORTHOGRAPHIC:
+        *ray = (Ray){v3_add(cam->location, across), D};
+        return true;
+    case CAMERA_FISHEYE: {
+        double x = 2 * x0 * v3_length(cam->right), y = 2 * y0 * v3_length(cam->up);
+        double r = sqrt(x * x + y * y);
+        if (r > 1)
+            return false;
+        double theta = r * cam->angle / 2 * deg, phi = atan2(y, x);
+        Vec3 side = v3_add(v3_scale(R, cos(phi)), v3_scale(U, sin(phi)));
+        *ray = (Ray){cam->location, v3_normalize(v3_add(v3_scale(D, cos(theta)),
+                                                        v3_scale(side, sin(theta))))};
+        return true;
+    }
+    case CAMERA_ULTRA_WIDE_ANGLE: {
+        double a = x0 * cam->angle * deg,
+               b = y0 * cam->angle * v3_length(cam->up) / v3_length(cam->right) * deg;
+        Vec3 d = v3_add(v3_add(v3_scale(R, sin(a)), v3_scale(U, sin(b))),
+                        v3_scale(D, cos(a) * cos(b)));
+        if (!(v3_length(d) > 0))
+            return false;
+        *ray = (Ray){cam->location, v3_normalize(d)};
+        return true;
+    }
+    default:
+        *ray = (Ray){cam->location, v3_normalize(v3_add(cam->direction, across))};
+        return true;
+    }
+}
+
 /* ---- the image: passes of one sample per pixel, tiles shared by a thread pool ---- */
 
 /* One pass is one sample in every pixel; the workers share its tiles, then meet at a barrier
@@ -1115,11 +1154,10 @@ static void render_pixel(Job *job, Counters *count, int x, int y)
     double x0 = (x + sampler_next(&s)) / opt->width - 0.5;
     double y0 = 0.5 - (y + sampler_next(&s)) / opt->height;
     const Camera *cam = job->cam;
-    Vec3 across = v3_add(v3_scale(cam->right, x0), v3_scale(cam->up, y0));
-    Ray ray = cam->orthographic
-                  ? (Ray){v3_add(cam->location, across), v3_normalize(cam->direction)}
-                  : (Ray){cam->location, v3_normalize(v3_add(cam->direction, across))};
-    Col L = radiance(&c, ray);
+    Ray ray;
+    Col L = col_all(0);
+    if (camera_ray(cam, x0, y0, &ray))
+        L = radiance(&c, ray);
     if (!isfinite(L.v[0]) || !isfinite(L.v[1]) || !isfinite(L.v[2])) {
         count->nan_discarded++;
         L = col_all(0);

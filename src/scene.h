@@ -363,9 +363,18 @@ typedef struct Light {
 /* The camera after POV-Ray's modifiers have been applied: a pixel at image coordinates (u, v)
  * in [-1/2, 1/2] looks along direction + u*right + v*up from location (perspective), or along
  * direction from location + u*right + v*up (orthographic). */
+typedef enum CameraType {
+    CAMERA_PERSPECTIVE,
+    CAMERA_ORTHOGRAPHIC,
+    CAMERA_FISHEYE,          /* angle (degrees) across the circle inscribed in the image */
+    CAMERA_ULTRA_WIDE_ANGLE  /* angle across, as sines of x and y angles */
+} CameraType;
+
 typedef struct Camera {
     Vec3 location, direction, right, up;
     bool orthographic;
+    CameraType type; /* orthographic is CAMERA_ORTHOGRAPHIC too */
+    double angle;    /* fisheye, ultra_wide_angle: degrees (POV-Ray's default 90) */
 } Camera;
 
 typedef struct Scene {

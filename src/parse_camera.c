@@ -159,7 +159,7 @@ void parse_camera(Parser *p, CameraSpec *c)
             case KW_FISHEYE:
             case KW_ULTRA_WIDE_ANGLE:
                 c->orthographic = k->kw == KW_ORTHOGRAPHIC;
-                c->type = k->kw == KW_PERSPECTIVE     ? CAMERA_PERSPECTIVE
+                c->type = k->kw == KW_PERSPECTIVE    ? CAMERA_PERSPECTIVE
                           : k->kw == KW_ORTHOGRAPHIC ? CAMERA_ORTHOGRAPHIC
                           : k->kw == KW_FISHEYE      ? CAMERA_FISHEYE
                                                      : CAMERA_ULTRA_WIDE_ANGLE;
@@ -195,8 +195,9 @@ void parse_camera(Parser *p, CameraSpec *c)
                 c->angle = parse_float(p);
                 if (c->type == CAMERA_FISHEYE || c->type == CAMERA_ULTRA_WIDE_ANGLE) {
                     if (!(c->angle > 0 && c->angle <= 360))
-                        perr(p, &kt, "the camera's angle must lie between 0 and 360 degrees, "
-                                     "found %.6g",
+                        perr(p, &kt,
+                             "the camera's angle must lie between 0 and 360 degrees, "
+                             "found %.6g",
                              c->angle);
                     c->has_angle = true;
                     continue;
@@ -221,7 +222,8 @@ void parse_camera(Parser *p, CameraSpec *c)
             continue;
         }
         next(p);
-        if (!unknown_item(p, &kt, "a camera", "ignored (nullray's cameras are perspective and orthographic)"))
+        if (!unknown_item(p, &kt, "a camera",
+                          "ignored (nullray's cameras are perspective and orthographic)"))
             unclosed(p, &open, "camera");
         c->other_type = c->other_type || kt.kind == TK_UNSUPPORTED;
     }

@@ -203,7 +203,8 @@ static void copy_object(Parser *p, Object *dst, const Object *src)
 static void transform_pov_box(Object *o, const Affine *t)
 {
     Vec3 a = o->pov_lo, b = o->pov_hi;
-    if (fmax(fmax(fabs(a.x), fabs(a.y)), fmax(fabs(a.z), fmax(fabs(b.x), fmax(fabs(b.y), fabs(b.z))))) >= 1e10)
+    if (fmax(fmax(fabs(a.x), fabs(a.y)),
+             fmax(fabs(a.z), fmax(fabs(b.x), fmax(fabs(b.y), fabs(b.z))))) >= 1e10)
         return;
     o->pov_lo = v3(INFINITY, INFINITY, INFINITY);
     o->pov_hi = v3(-INFINITY, -INFINITY, -INFINITY);
@@ -435,7 +436,10 @@ void parse_object_mods(Parser *p, Object *o, const Token *open, const char *what
                 else if (o->kind == OBJECT_CONE)
                     o->shape.cone.open = true;
                 else
-                    perr(p, &kt, "'open' applies to cylinders, cones, prisms, sors and isosurfaces only, not to a %s", what);
+                    perr(p, &kt,
+                         "'open' applies to cylinders, cones, prisms, sors and isosurfaces only, "
+                         "not to a %s",
+                         what);
                 continue;
             default:
                 break;
@@ -480,8 +484,8 @@ double radius_of(Parser *p, const char *what)
 
 /* POV-Ray draws a degenerate object (a zero radius, its two end points the same) as nothing
  * and reads on: so does nullray, with a warning, after its modifiers. */
-void left_out_degenerate(Parser *p, Object *o, const Token *open, const char *what,
-                         const Token *at, const char *why)
+void left_out_degenerate(Parser *p, Object *o, const Token *open, const char *what, const Token *at,
+                         const char *why)
 {
     pwarn(p, at, "a degenerate %s (%s): it is left out, as POV-Ray draws nothing of it", what, why);
     parse_object_mods(p, o, open, what);

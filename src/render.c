@@ -422,7 +422,8 @@ static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, int hero, Shadow
     double remaining = isinf(ls->dist) ? INFINITY : ls->dist * (1 - 1e-6);
     for (int crossings = 0; crossings < 1024; crossings++) {
         Hit hit;
-        bool has_hit = geometry_intersect(&w->geometry, &ray, 0, remaining, HIDDEN_FROM_SHADOWS, &hit);
+        bool has_hit =
+            geometry_intersect(&w->geometry, &ray, 0, remaining, HIDDEN_FROM_SHADOWS, &hit);
         double t_end = has_hit ? hit.t : remaining;
         ActiveMedia am;
         Vec3 mid = v3_add(ray.o, v3_scale(ray.d, isinf(t_end) ? 1.0 : 0.5 * t_end));
@@ -500,12 +501,12 @@ typedef struct Vertex {
     bool in_medium;
     const ActiveMedia *am; /* in_medium */
     const Coeffs *k;
-    const Flight *fl;      /* medium: the flight that made it, when equiangular ran there */
-    Vec3 n;                /* surface: normal on the arriving side */
-    Col albedo;            /* surface: rgb * diffuse * opacity */
+    const Flight *fl;       /* medium: the flight that made it, when equiangular ran there */
+    Vec3 n;                 /* surface: normal on the arriving side */
+    Col albedo;             /* surface: rgb * diffuse * opacity */
     bool double_illuminate; /* surface: POV-Ray's lights behind it light it too */
-    Vec3 x_back;           /* surface: the point just behind it, where such light arrives */
-    double choose_surface; /* surface: probability the opaque lobe was chosen (1 - pass) */
+    Vec3 x_back;            /* surface: the point just behind it, where such light arrives */
+    double choose_surface;  /* surface: probability the opaque lobe was chosen (1 - pass) */
 } Vertex;
 
 static double vertex_eval(const Ctx *c, const Vertex *v, Vec3 wi, Col *f)
@@ -1068,8 +1069,7 @@ static Col radiance(const Ctx *c, Ray ray)
 static bool camera_ray(const Camera *cam, double x0, double y0, Ray *ray)
 {
     Vec3 across = v3_add(v3_scale(cam->right, x0), v3_scale(cam->up, y0));
-    Vec3 D = v3_normalize(cam->direction), R = v3_normalize(cam->right),
-         U = v3_normalize(cam->up);
+    Vec3 D = v3_normalize(cam->direction), R = v3_normalize(cam->right), U = v3_normalize(cam->up);
     double deg = M_PI / 180;
     switch (cam->type) {
     case CAMERA_ORTHOGRAPHIC:
@@ -1082,15 +1082,15 @@ static bool camera_ray(const Camera *cam, double x0, double y0, Ray *ray)
             return false;
         double theta = r * cam->angle / 2 * deg, phi = atan2(y, x);
         Vec3 side = v3_add(v3_scale(R, cos(phi)), v3_scale(U, sin(phi)));
-        *ray = (Ray){cam->location, v3_normalize(v3_add(v3_scale(D, cos(theta)),
-                                                        v3_scale(side, sin(theta))))};
+        *ray = (Ray){cam->location,
+                     v3_normalize(v3_add(v3_scale(D, cos(theta)), v3_scale(side, sin(theta))))};
         return true;
     }
     case CAMERA_ULTRA_WIDE_ANGLE: {
         double a = x0 * cam->angle * deg,
                b = y0 * cam->angle * v3_length(cam->up) / v3_length(cam->right) * deg;
-        Vec3 d = v3_add(v3_add(v3_scale(R, sin(a)), v3_scale(U, sin(b))),
-                        v3_scale(D, cos(a) * cos(b)));
+        Vec3 d =
+            v3_add(v3_add(v3_scale(R, sin(a)), v3_scale(U, sin(b))), v3_scale(D, cos(a) * cos(b)));
         if (!(v3_length(d) > 0))
             return false;
         *ray = (Ray){cam->location, v3_normalize(d)};

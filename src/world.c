@@ -1,6 +1,6 @@
-/* world.c: building the World (see world.h) from a Scene: flattening object trees (csg.h), assigning
- * primitives to the container whose interior they bound, preparing media and lights.
- * Runs once per render; never traces rays. */
+/* world.c: building the World (see world.h) from a Scene: flattening object trees (csg.h),
+ * assigning primitives to the container whose interior they bound, preparing media and lights. Runs
+ * once per render; never traces rays. */
 #include "config.h"
 
 #include "world.h"
@@ -21,7 +21,7 @@ typedef struct Builder {
     World *w;
     int object; /* top-level object being flattened, for labels */
     int cap_containers, cap_media, cap_lights;
-    int *container_at; /* per walk depth: the container its node is in, or -1 */
+    int *container_at;   /* per walk depth: the container its node is in, or -1 */
     unsigned *hidden_at; /* per walk depth: the HIDDEN_FROM_* bits of it and its ancestors */
     bool *double_at;     /* per walk depth: double_illuminate on it or an ancestor */
     int cap_double;
@@ -112,10 +112,9 @@ static void visit_node(void *ctx, const CsgVisit *v)
         container = add_container(b, v);
     b->container_at[v->depth] = container;
     b->hidden_at = grow(b->hidden_at, &b->cap_hidden, v->depth + 1, sizeof(unsigned));
-    unsigned hidden = (v->depth > 0 ? b->hidden_at[v->depth - 1] : 0) |
-                      (o->no_shadow ? HIDDEN_FROM_SHADOWS : 0) |
-                      (o->no_image ? HIDDEN_FROM_CAMERA : 0) |
-                      (o->no_reflection ? HIDDEN_FROM_REFLECTIONS : 0);
+    unsigned hidden =
+        (v->depth > 0 ? b->hidden_at[v->depth - 1] : 0) | (o->no_shadow ? HIDDEN_FROM_SHADOWS : 0) |
+        (o->no_image ? HIDDEN_FROM_CAMERA : 0) | (o->no_reflection ? HIDDEN_FROM_REFLECTIONS : 0);
     b->hidden_at[v->depth] = hidden; /* a CSG's flags are its members' (POV-Ray's) */
     b->double_at = grow(b->double_at, &b->cap_double, v->depth + 1, sizeof(bool));
     bool twice = (v->depth > 0 && b->double_at[v->depth - 1]) || o->double_illuminate;
@@ -290,7 +289,8 @@ static bool add_if_inside(void *ctx, int c)
 {
     MediaQuery *q = ctx;
     const Container *ct = &q->w->containers[c];
-    if (object_inside(ct->object, q->p) && conditions_hold(ct->conditions, ct->n_conditions, q->p)) {
+    if (object_inside(ct->object, q->p) &&
+        conditions_hold(ct->conditions, ct->n_conditions, q->p)) {
         q->claimed = true;
         for (int i = 0; i < ct->n_media; i++)
             add_medium(q->out, &q->w->media[ct->first_medium + i]);

@@ -71,7 +71,6 @@ static bool in_region(const Object *o, double u, double v)
     return in;
 }
 
-
 /* The region test at height y: for a conic sweep the outline is scaled by y. */
 static bool in_section(const Object *o, double x, double y, double z)
 {

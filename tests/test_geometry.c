@@ -12,7 +12,8 @@
  * V = 8 Gamma(7/6)^3 / Gamma(3/2), its silhouette 4 Gamma(7/6)^2 / Gamma(4/3); an ellipsoid
  * quadric 4/3 pi a b c; a polygon with a square hole its area along its normal; an isosurface
  * octahedron |x| + |y| + |z| < a cut by its box, 4/3 a^3 less the six cut tips; prisms: area
- * times height, a conic sweep's frustum, a Bezier circle's area; a lathe's frustum; the volume under a height field. */
+ * times height, a conic sweep's frustum, a Bezier circle's area; a lathe's frustum; the volume
+ * under a height field. */
 #include "config.h"
 
 #include <math.h>
@@ -171,7 +172,9 @@ static void algebraic_volumes(void **state)
     int len = snprintf(text, sizeof text, "poly { 6, <");
     for (int i = 0; i < 84; i++)
         len += snprintf(text + len, sizeof text - (size_t)len, "%s%d", i ? "," : "",
-                        i == 0 || i == 56 || i == 77 ? 1 : i == 83 ? -1 : 0);
+                        i == 0 || i == 56 || i == 77 ? 1
+                        : i == 83                    ? -1
+                                                     : 0);
     snprintf(text + len, sizeof text - (size_t)len,
              "> }\nquadric { <0.25, 1, 4>, 0, 0, -1 rotate <10, 20, 30> }\n");
     Scene *s = parse_ok(text);
@@ -229,9 +232,11 @@ static void prism_volumes(void **state)
     Scene *s = parse_ok(
         "prism { linear_spline 0, 1.5, 10, <-1, -1>, <1, -1>, <1, 1>, <-1, 1>, <-1, -1>,\n"
         "  <-0.5, -0.5>, <-0.5, 0.5>, <0.5, 0.5>, <0.5, -0.5>, <-0.5, -0.5> }\n"
-        "prism { conic_sweep linear_spline 0.2, 1, 5, <-1, -1>, <1, -1>, <1, 1>, <-1, 1>, <-1, -1> }\n"
+        "prism { conic_sweep linear_spline 0.2, 1, 5, <-1, -1>, <1, -1>, <1, 1>, <-1, 1>, <-1, -1> "
+        "}\n"
         "#declare K = 0.5523;\n"
-        "prism { bezier_spline 0, 1, 16, <1, 0>, <1, K>, <K, 1>, <0, 1>, <0, 1>, <-K, 1>, <-1, K>,\n"
+        "prism { bezier_spline 0, 1, 16, <1, 0>, <1, K>, <K, 1>, <0, 1>, <0, 1>, <-K, 1>, <-1, "
+        "K>,\n"
         "  <-1, 0>, <-1, 0>, <-1, -K>, <-K, -1>, <0, -1>, <0, -1>, <K, -1>, <1, -K>, <1, 0> }\n");
     Solid holed = solid_of(&s->objects[0]), conic = solid_of(&s->objects[1]),
           round = solid_of(&s->objects[2]);
@@ -251,7 +256,8 @@ static void lathe_volume(void **state)
     (void)state;
     /* a linear lathe of a frustum, radii 1 and 0.5, height 1, tilted: pi h (r0^2 + r0 r1 +
      * r1^2) / 3; its silhouette along its axis a disc of radius 1 */
-    Scene *s = parse_ok("lathe { linear_spline 4, <0, 0>, <1, 0>, <0.5, 1>, <0, 1> rotate 20*x }\n");
+    Scene *s =
+        parse_ok("lathe { linear_spline 4, <0, 0>, <1, 0>, <0.5, 1>, <0, 1> rotate 20*x }\n");
     Solid pr = solid_of(&s->objects[0]);
     expect_volume(&pr, v3(-1, -1, -1), v3(1, 1.5, 1.5), M_PI * (1 + 0.5 + 0.25) / 3, 1, 20);
     Vec3 axis = affine_vector(&pr.o->xform.fwd, v3(0, -1, 0));

@@ -30,7 +30,9 @@ for scene in "$L"/*.pov; do
     nr_opts=$(sed -n 's|^// nullray: ||p' "$scene")
     if have_povray; then
         (cd "$tmp/pov" && "$povray" +I"$name.pov" -D -F +W8 +H8 -O/dev/null +GD $pov_opts > "../$name.pov.log" 2>&1)
-        between "$tmp/$name.pov.log" > "$tmp/$name.pov.txt"
+        # POV-Ray prints its status banners on the same stream, at times in the middle of the
+        # #debug text (under load): they are not the scene's output
+        between "$tmp/$name.pov.log" | grep -v '^==== \[[A-Za-z .]*\] ====*$' > "$tmp/$name.pov.txt"
         if [ $record = 1 ]; then
             cp "$tmp/$name.pov.txt" "$L/$name.expected"
             echo "recorded $name.expected"

@@ -283,10 +283,7 @@ void parse_blob(Parser *p, Object *o, const Token *open)
                         "out",
                         parts.n, MAX_BLOB_COMPONENTS);
         parse_object_mods(p, o, open, "blob");
-        Xform keep = o->xform;
-        object_init(o, OBJECT_UNION);
-        o->xform = keep;
-        o->left_out = true;
+        object_left_out(o);
         return;
     }
     const BlobComponent *c = list_keep(p, &parts);

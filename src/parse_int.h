@@ -433,6 +433,9 @@ double positive(Parser *p, const char *what);
 
 /* A radius as POV-Ray uses it: a negative one draws as its size (with a warning). */
 double radius_of(Parser *p, const char *what);
+/* What stands for an object nullray reads but does not render (its warning already given):
+ * an empty union marked left out, so queries of it say so. */
+void object_left_out(Object *o);
 /* A degenerate object POV-Ray draws nothing of: warned, its modifiers read, left out. */
 void left_out_degenerate(Parser *p, Object *o, const Token *open, const char *what,
                          const Token *at, const char *why);

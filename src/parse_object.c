@@ -492,6 +492,12 @@ void left_out_degenerate(Parser *p, Object *o, const Token *open, const char *wh
     object_init(o, OBJECT_UNION);
 }
 
+void object_left_out(Object *o)
+{
+    object_init(o, OBJECT_UNION);
+    o->left_out = true;
+}
+
 /* sphere -> 'sphere' '{' vector [','] float object_mods */
 static void parse_sphere(Parser *p, Object *o, const Token *open)
 {

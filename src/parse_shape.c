@@ -122,8 +122,7 @@ void parse_poly(Parser *p, Object *o, const Token *open, int written)
             feature_warning(p, &at, "poly orders above 7",
                             "a poly of order %d: nullray renders orders 2 to 7; it is left out",
                             order);
-            object_init(o, OBJECT_UNION);
-            o->left_out = true;
+            object_left_out(o);
             parse_object_mods(p, o, open, "poly");
             return;
         }
@@ -331,10 +330,7 @@ void parse_isosurface(Parser *p, Object *o, const Token *open)
                         "an isosurface whose function calls %s is not rendered by nullray: it "
                         "is left out",
                         missing);
-        Xform keep = o->xform;
-        object_init(o, OBJECT_UNION);
-        o->xform = keep;
-        o->left_out = true;
+        object_left_out(o);
     }
 }
 
@@ -353,6 +349,29 @@ static double (*parse_outline_points(Parser *p, int n, const char *what))[2]
     }
     accept(p, TK_COMMA);
     return pt;
+}
+
+/* Whether the token names a spline kind (linear_spline ...), and which. */
+static bool spline_kind(const Token *k, SweepSpline *kind)
+{
+    if (k->kind != TK_KEYWORD)
+        return false;
+    switch (k->kw) {
+    case KW_LINEAR_SPLINE:
+        *kind = SWEEP_LINEAR;
+        return true;
+    case KW_QUADRATIC_SPLINE:
+        *kind = SWEEP_QUADRATIC;
+        return true;
+    case KW_CUBIC_SPLINE:
+        *kind = SWEEP_CUBIC;
+        return true;
+    case KW_BEZIER_SPLINE:
+        *kind = SWEEP_BEZIER;
+        return true;
+    default:
+        return false;
+    }
 }
 
 /* The number of points of a prism or lathe with this spline: at least least[spline], four a
@@ -476,15 +495,7 @@ void parse_prism(Parser *p, Object *o, const Token *open)
             break;
         if (k->kw == KW_LINEAR_SWEEP || k->kw == KW_CONIC_SWEEP)
             o->shape.sweep.conic = k->kw == KW_CONIC_SWEEP;
-        else if (k->kw == KW_LINEAR_SPLINE)
-            o->shape.sweep.spline = SWEEP_LINEAR;
-        else if (k->kw == KW_QUADRATIC_SPLINE)
-            o->shape.sweep.spline = SWEEP_QUADRATIC;
-        else if (k->kw == KW_CUBIC_SPLINE)
-            o->shape.sweep.spline = SWEEP_CUBIC;
-        else if (k->kw == KW_BEZIER_SPLINE)
-            o->shape.sweep.spline = SWEEP_BEZIER;
-        else
+        else if (!spline_kind(k, &o->shape.sweep.spline))
             break;
     }
     unget(p);
@@ -600,16 +611,7 @@ void parse_lathe(Parser *p, Object *o, const Token *open)
 {
     object_init(o, OBJECT_LATHE);
     SweepSpline spline = SWEEP_LINEAR;
-    Token *k = next(p);
-    if (k->kind == TK_KEYWORD && k->kw == KW_LINEAR_SPLINE)
-        spline = SWEEP_LINEAR;
-    else if (k->kind == TK_KEYWORD && k->kw == KW_QUADRATIC_SPLINE)
-        spline = SWEEP_QUADRATIC;
-    else if (k->kind == TK_KEYWORD && k->kw == KW_CUBIC_SPLINE)
-        spline = SWEEP_CUBIC;
-    else if (k->kind == TK_KEYWORD && k->kw == KW_BEZIER_SPLINE)
-        spline = SWEEP_BEZIER;
-    else
+    if (!spline_kind(next(p), &spline))
         unget(p);
     static const int least[] = {2, 3, 4, 4};
     int n = spline_points(p, spline, least, "lathe");
@@ -885,10 +887,7 @@ void parse_height_field(Parser *p, Object *o, const Token *open)
         feature_warning(p, &missing_at, "height fields nullray cannot read",
                         "a height field from %s is not rendered by nullray: it is left out",
                         missing);
-        Xform keep = o->xform;
-        object_init(o, OBJECT_UNION);
-        o->xform = keep;
-        o->left_out = true;
+        object_left_out(o);
     }
 }
 
@@ -956,7 +955,6 @@ void parse_parametric(Parser *p, Object *o, const Token *open)
                         "a parametric whose functions call %s is not rendered by nullray: it is "
                         "left out",
                         missing);
-        object_init(o, OBJECT_UNION);
-        o->left_out = true;
+        object_left_out(o);
     }
 }

@@ -56,6 +56,7 @@ NR_CORE_SOURCES = \
 	src/csg.c \
 	src/bvh.c \
 	src/medium.c \
+	src/material.c \
 	src/light.c \
 	src/world.c \
 	src/render.c \
@@ -81,6 +82,7 @@ NR_CORE_HDRS = \
 	src/csg.h \
 	src/bvh.h \
 	src/medium.h \
+	src/material.h \
 	src/light.h \
 	src/world.h \
 	src/render.h \

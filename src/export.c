@@ -234,6 +234,47 @@ static void points_2d(FILE *out, const double *pt, int n, bool open)
     fprintf(out, "%s\n", open ? " open" : "");
 }
 
+/* A finish as POV-Ray reads it. With nullray's physical lights (povray-media-facts 13.1)
+ * POV-Ray's surfaces are lit 4 times dimmer than its media, and its ambient stands where
+ * nullray computes indirect light: then the diffuse is written 4 times and ambient 0, so that
+ * POV-Ray's direct light equals nullray's. */
+static void finish(FILE *out, const Finish *f, bool physical)
+{
+    fputs("finish { ambient ", out);
+    rgb(out, physical ? (Rgb){0, 0, 0} : f->ambient);
+    fprintf(out, " diffuse %.17g", physical ? 4 * f->diffuse : f->diffuse);
+    if (f->diffuse_back != 0)
+        fprintf(out, ", %.17g", physical ? 4 * f->diffuse_back : f->diffuse_back);
+    fputs(" emission ", out);
+    rgb(out, f->emission);
+    fprintf(out, " brilliance %.17g", f->brilliance);
+    if (f->phong != 0)
+        fprintf(out, " phong %.17g phong_size %.17g", physical ? 4 * f->phong : f->phong,
+                f->phong_size);
+    if (f->specular != 0)
+        fprintf(out, " specular %.17g roughness %.17g",
+                physical ? 4 * f->specular : f->specular, f->roughness);
+    if (f->metallic != 0)
+        fprintf(out, " metallic %.17g", f->metallic);
+    const Reflection *r = &f->reflection;
+    if (r->min.r != 0 || r->min.g != 0 || r->min.b != 0 || r->max.r != 0 || r->max.g != 0 ||
+        r->max.b != 0) {
+        fputs(" reflection { ", out);
+        rgb(out, r->min);
+        fputs(", ", out);
+        rgb(out, r->max);
+        fprintf(out, " fresnel %d falloff %.17g exponent %.17g metallic %.17g }", r->fresnel,
+                r->falloff, r->exponent, r->metallic);
+    }
+    if (f->conserve_energy)
+        fputs(" conserve_energy", out);
+    if (f->crand != 0)
+        fprintf(out, " crand %.17g", f->crand);
+    if (f->refraction != 1)
+        fprintf(out, " refraction %.17g", f->refraction);
+    fputs(" }", out);
+}
+
 static int object(FILE *out, const Object *o, const ExportOptions *opt, int depth, FILE *warn)
 {
     char pad[64];
@@ -455,17 +496,24 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
                 fputc(' ', out);
                 matrix(out, &t->pigment.xform.fwd);
             }
-            /* POV-Ray lights surfaces 4 times dimmer than its media (povray-media-facts 13.1)
-             * and adds ambient where nullray computes indirect light: write what makes
-             * POV-Ray's direct light equal nullray's */
-            fprintf(out, " }\n%s    finish { ambient 0 diffuse %.17g emission ", pad,
-                    4 * t->finish.diffuse);
-            rgb(out, t->finish.emission);
-            fprintf(out, " }\n%s  }\n", pad);
+            fprintf(out, " }\n%s    ", pad);
+            finish(out, &t->finish, opt->physical);
+            fprintf(out, "\n%s  }\n", pad);
         }
     }
     if (o->has_interior) {
-        fprintf(out, "%s  interior {\n%s    ior %.17g\n", pad, pad, o->interior.ior);
+        const Interior *in = &o->interior;
+        fprintf(out, "%s  interior {\n%s    ior %.17g\n", pad, pad, in->ior);
+        if (in->fade_distance != 0 || in->fade_power != 0) {
+            fprintf(out, "%s    fade_distance %.17g fade_power %.17g fade_color ", pad,
+                    in->fade_distance, in->fade_power);
+            rgb(out, in->fade_colour);
+            fputc('\n', out);
+        }
+        if (in->caustics != 0)
+            fprintf(out, "%s    caustics %.17g\n", pad, in->caustics);
+        if (in->dispersion != 1)
+            fprintf(out, "%s    dispersion %.17g\n", pad, in->dispersion);
         char inner[80];
         snprintf(inner, sizeof inner, "%s    ", pad);
         for (int i = 0; i < o->interior.n_media; i++)
@@ -558,9 +606,11 @@ int export_pov(const Scene *s, const ExportOptions *opt, FILE *out, FILE *warn)
     fprintf(out,
             "// Written by nullray --to-pov for POV-Ray 3.7. Render with:\n"
             "//   povray +I<this file> +O<out>.exr +FE +W%d +H%d -A -D -V\n"
-            "#version 3.7;\n"
-            "global_settings { assumed_gamma 1.0 max_trace_level %d }\n",
-            opt->width, opt->height, s->max_trace_level);
+            "#version %.17g;\n"
+            "global_settings { assumed_gamma 1.0 max_trace_level %d ambient_light ",
+            opt->width, opt->height, s->version < 3.7 ? s->version : 3.7, s->max_trace_level);
+    rgb(out, s->ambient_light);
+    fputs(" }\n", out);
     bool noise = media_use_noise(s->atmosphere, s->n_atmosphere);
     for (int i = 0; i < s->n_objects && !noise; i++)
         noise = object_uses_noise(&s->objects[i]);

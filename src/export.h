@@ -3,6 +3,7 @@
 #ifndef NR_EXPORT_H
 #define NR_EXPORT_H
 
+#include <stdbool.h>
 #include <stdio.h>
 
 #include "scene.h"
@@ -10,6 +11,7 @@
 typedef struct ExportOptions {
     int width, height;
     int intervals, samples; /* POV-Ray media sampling: method 2, jitter 0, these */
+    bool physical;          /* nullray_lights physical: write what makes POV-Ray's light nullray's */
 } ExportOptions;
 
 /* Returns the number of things dropped (each named on warn). */

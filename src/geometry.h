@@ -27,6 +27,10 @@ typedef struct Prim {
     bool flip;                   /* inverted (or subtracted): its normals point the other way */
     unsigned hidden;             /* HIDDEN_FROM_* bits: the rays that pass through it */
     bool double_illuminate;      /* POV-Ray's lights light it from behind too */
+    const Interior *interior;    /* of the object (or CSG) whose inside this surface bounds */
+    const void *solid;           /* that object, rays entering and leaving it pair up by it;
+                                  * NULL for flat shapes, which have no inside */
+    double ior;                  /* that inside's index of refraction (1: nothing bends) */
     const Condition *conditions; /* CSG: what a hit must pass to be on the whole's surface */
     int n_conditions;
     bool bounded; /* lo, hi: a world box holding every hit that counts */

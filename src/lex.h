@@ -19,8 +19,10 @@
     ROW(ACCURACY, "accuracy")                                                                      \
     ROW(ACOS, "acos")                                                                              \
     ROW(ACOSH, "acosh")                                                                            \
+    ROW(ALBEDO, "albedo")                                                                          \
     ROW(ALL_INTERSECTIONS, "all_intersections")                                                    \
     ROW(AMBIENT, "ambient")                                                                        \
+    ROW(AMBIENT_LIGHT, "ambient_light")                                                            \
     ROW(ANGLE, "angle")                                                                            \
     ROW(APPEND, "append")                                                                          \
     ROW(ARRAY, "array")                                                                            \
@@ -45,9 +47,11 @@
     ROW(BOXED, "boxed")                                                                            \
     ROW(BOZO, "bozo")                                                                              \
     ROW(BREAK, "break")                                                                            \
+    ROW(BRILLIANCE, "brilliance")                                                                  \
     ROW(BUMPS, "bumps")                                                                            \
     ROW(CAMERA, "camera")                                                                          \
     ROW(CASE, "case")                                                                              \
+    ROW(CAUSTICS, "caustics")                                                                      \
     ROW(CEIL, "ceil")                                                                              \
     ROW(CHECKER, "checker")                                                                        \
     ROW(CHR, "chr")                                                                                \
@@ -63,9 +67,11 @@
     ROW(CONE, "cone")                                                                              \
     ROW(CONFIDENCE, "confidence")                                                                  \
     ROW(CONIC_SWEEP, "conic_sweep")                                                                \
+    ROW(CONSERVE_ENERGY, "conserve_energy")                                                        \
     ROW(CONTAINED_BY, "contained_by")                                                              \
     ROW(COS, "cos")                                                                                \
     ROW(COSH, "cosh")                                                                              \
+    ROW(CRAND, "crand")                                                                            \
     ROW(CUBIC, "cubic")                                                                            \
     ROW(CUBIC_SPLINE, "cubic_spline")                                                              \
     ROW(CYLINDER, "cylinder")                                                                      \
@@ -87,6 +93,7 @@
     ROW(DIMENSIONS, "dimensions")                                                                  \
     ROW(DIRECTION, "direction")                                                                    \
     ROW(DISC, "disc")                                                                              \
+    ROW(DISPERSION, "dispersion")                                                                  \
     ROW(DISTANCE, "distance")                                                                      \
     ROW(DIV, "div")                                                                                \
     ROW(DOUBLE_ILLUMINATE, "double_illuminate")                                                    \
@@ -98,7 +105,10 @@
     ROW(ERROR, "error")                                                                            \
     ROW(EVALUATE, "evaluate")                                                                      \
     ROW(EXP, "exp")                                                                                \
+    ROW(EXPONENT, "exponent")                                                                      \
     ROW(EXTINCTION, "extinction")                                                                  \
+    ROW(FADE_COLOR, "fade_color")                                                                  \
+    ROW(FADE_COLOUR, "fade_colour")                                                                \
     ROW(FADE_DISTANCE, "fade_distance")                                                            \
     ROW(FADE_POWER, "fade_power")                                                                  \
     ROW(FALLOFF, "falloff")                                                                        \
@@ -114,6 +124,7 @@
     ROW(FOG_TYPE, "fog_type")                                                                      \
     ROW(FOPEN, "fopen")                                                                            \
     ROW(FOR, "for")                                                                                \
+    ROW(FRESNEL, "fresnel")                                                                        \
     ROW(FUNCTION, "function")                                                                      \
     ROW(GIF, "gif")                                                                                \
     ROW(GLOBAL_SETTINGS, "global_settings")                                                        \
@@ -139,6 +150,7 @@
     ROW(INTERVALS, "intervals")                                                                    \
     ROW(INVERSE, "inverse")                                                                        \
     ROW(IOR, "ior")                                                                                \
+    ROW(IRID, "irid")                                                                              \
     ROW(ISOSURFACE, "isosurface")                                                                  \
     ROW(JITTER, "jitter")                                                                          \
     ROW(JPEG, "jpeg")                                                                              \
@@ -165,6 +177,7 @@
     ROW(MEDIA_ATTENUATION, "media_attenuation")                                                    \
     ROW(MEDIA_INTERACTION, "media_interaction")                                                    \
     ROW(MERGE, "merge")                                                                            \
+    ROW(METALLIC, "metallic")                                                                      \
     ROW(METHOD, "method")                                                                          \
     ROW(MIN, "min")                                                                                \
     ROW(MIN_EXTENT, "min_extent")                                                                  \
@@ -175,6 +188,7 @@
     ROW(NO_REFLECTION, "no_reflection")                                                            \
     ROW(NO_SHADOW, "no_shadow")                                                                    \
     ROW(NOW, "now")                                                                                \
+    ROW(NULLRAY_LIGHTS, "nullray_lights")                                                          \
     ROW(OBJECT, "object")                                                                          \
     ROW(OCTAVES, "octaves")                                                                        \
     ROW(OFF, "off")                                                                                \
@@ -190,6 +204,8 @@
     ROW(PATTERN, "pattern")                                                                        \
     ROW(PERSPECTIVE, "perspective")                                                                \
     ROW(PGM, "pgm")                                                                                \
+    ROW(PHONG, "phong")                                                                            \
+    ROW(PHONG_SIZE, "phong_size")                                                                  \
     ROW(PI, "pi")                                                                                  \
     ROW(PIGMENT, "pigment")                                                                        \
     ROW(PLANAR, "planar")                                                                          \
@@ -213,6 +229,9 @@
     ROW(RATIO, "ratio")                                                                            \
     ROW(READ, "read")                                                                              \
     ROW(RED, "red")                                                                                \
+    ROW(REFLECTION, "reflection")                                                                  \
+    ROW(REFLECTION_EXPONENT, "reflection_exponent")                                                \
+    ROW(REFRACTION, "refraction")                                                                  \
     ROW(RENDER, "render")                                                                          \
     ROW(RGB, "rgb")                                                                                \
     ROW(RGBF, "rgbf")                                                                              \
@@ -220,6 +239,7 @@
     ROW(RGBT, "rgbt")                                                                              \
     ROW(RIGHT, "right")                                                                            \
     ROW(ROTATE, "rotate")                                                                          \
+    ROW(ROUGHNESS, "roughness")                                                                    \
     ROW(SAMPLES, "samples")                                                                        \
     ROW(SCALE, "scale")                                                                            \
     ROW(SCATTERING, "scattering")                                                                  \
@@ -237,6 +257,7 @@
     ROW(SMOOTH, "smooth")                                                                          \
     ROW(SMOOTH_TRIANGLE, "smooth_triangle")                                                        \
     ROW(SOR, "sor")                                                                                \
+    ROW(SPECULAR, "specular")                                                                      \
     ROW(SPHERE, "sphere")                                                                          \
     ROW(SPHERE_SWEEP, "sphere_sweep")                                                              \
     ROW(SPHERICAL, "spherical")                                                                    \

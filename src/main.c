@@ -37,6 +37,8 @@ static void usage(FILE *out)
           "  --time SECONDS     render for this long: stop after the pass that reaches it\n"
           "                     (with --spp too, whichever comes first)\n"
           "  --integrator I     mis (default), uni, nee, single or dirmis\n"
+          "  --lights L         pov (default: POV-Ray's look on surfaces) or physical\n"
+          "                     (irradiance 4 pi C from POV-Ray's lights everywhere)\n"
           "  --max-depth N      scattering vertices per path at most (default 256)\n"
           "  --majorant M       grid (default: per-cell bounds of heterogeneous media) or\n"
           "                     constant (one bound per medium)\n"
@@ -98,6 +100,7 @@ typedef struct Options {
     RenderOptions render;
     double exposure;
     int strict;
+    int lights; /* --lights: 0 as the scene says, 1 pov, 2 physical */
     long max_loop_iterations;
     /* animation: what was given (a NaN clock or a frame of INT_MIN is "not given") */
     int animation, clock_given;
@@ -199,6 +202,11 @@ static int parse_args(int argc, char **argv, Options *o)
                 return bad_usage("--integrator takes mis, uni, nee, single or dirmis, not '%s'",
                                  value ? value : "");
             o->render.integrator = (Integrator)found;
+            i++;
+        } else if (!strcmp(a, "--lights")) {
+            if (!value || (strcmp(value, "pov") && strcmp(value, "physical")))
+                return bad_usage("--lights takes pov or physical, not '%s'", value ? value : "");
+            o->lights = !strcmp(value, "physical") ? 2 : 1;
             i++;
         } else if (!strcmp(a, "--majorant")) {
             if (!value || (strcmp(value, "grid") && strcmp(value, "constant")))
@@ -438,7 +446,8 @@ static int compare_main(int argc, char **argv)
 /* --to-pov: to stdout, or to a file written in place only when complete. */
 static int write_pov(const Scene *scene, const Options *o)
 {
-    ExportOptions eo = {o->width > 0 ? o->width : 320, o->height > 0 ? o->height : 240, 100, 8};
+    ExportOptions eo = {o->width > 0 ? o->width : 320, o->height > 0 ? o->height : 240, 100, 8,
+                        scene->light_model == LIGHTS_PHYSICAL};
     if (!o->output) {
         export_pov(scene, &eo, stdout, o->quiet ? NULL : stderr);
         return fflush(stdout) == 0 ? 0 : 1;
@@ -560,6 +569,8 @@ int main(int argc, char **argv)
     if (!scene)
         return EXIT_BAD_INPUT;
     double parse_s = seconds_now() - parse_start;
+    if (o.lights)
+        scene->light_model = o.lights == 2 ? LIGHTS_PHYSICAL : LIGHTS_POV;
     if (o.dump)
         scene_dump(scene, stdout);
     if (o.check && !o.quiet && !o.dump)

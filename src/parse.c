@@ -676,6 +676,7 @@ void *list_keep(Parser *p, const List *l)
 /* ---- top level ---- */
 
 /* global_settings -> 'global_settings' '{' {'assumed_gamma' float | 'max_trace_level' int
+ *                    | 'ambient_light' colour | 'nullray_lights' IDENT (* pov or physical *)
  *                    | feature} '}' */
 static void parse_global_settings(Parser *p, Scene *scene)
 {
@@ -693,6 +694,18 @@ static void parse_global_settings(Parser *p, Scene *scene)
             scene->max_trace_level = parse_int(p, "max_trace_level");
             if (scene->max_trace_level < 1 || scene->max_trace_level > 256)
                 perr(p, &kt, "max_trace_level must be 1 to 256");
+        } else if (k->kind == TK_KEYWORD && k->kw == KW_AMBIENT_LIGHT) {
+            scene->ambient_light = parse_rgb(p);
+        } else if (k->kind == TK_KEYWORD && k->kw == KW_NULLRAY_LIGHTS) {
+            /* the two words are not reserved: a POV-Ray scene may use them as names */
+            Token *m = next(p);
+            const char *word = m->kind == TK_IDENT ? token_text(p, m) : "";
+            if (strcmp(word, "pov") == 0)
+                scene->light_model = LIGHTS_POV;
+            else if (strcmp(word, "physical") == 0)
+                scene->light_model = LIGHTS_PHYSICAL;
+            else
+                perr(p, m, "nullray_lights takes pov or physical, found %s", describe(p, m));
         } else if (!unknown_item(p, &kt, "global_settings", "ignored")) {
             unclosed(p, &open, "global_settings");
         }
@@ -879,6 +892,8 @@ static Scene *parse_source(const Source *src, const ParseOptions *opt)
     p->default_texture = default_texture();
     p->scene->assumed_gamma = 1.0;
     p->scene->max_trace_level = 5;
+    p->scene->ambient_light = (Rgb){1, 1, 1};
+    p->scene->light_model = LIGHTS_POV;
     /* an input may copy objects exponentially (unions of unions of declared unions): bound
      * the memory so such a scene gets a message, not the machine's whole memory */
     p->scene->arena.limit = (size_t)MAX_SCENE_MIB << 20;

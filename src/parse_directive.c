@@ -785,6 +785,7 @@ static bool rvalue(Parser *p, Symbol *out)
             out->kind = SYM_INTERIOR;
             out->u.interior = keep_alloc(p, sizeof(Interior));
             out->u.interior->ior = 1.0;
+            out->u.interior->dispersion = 1.0;
             parse_interior(p, out->u.interior);
             return false;
         case KW_MEDIA:

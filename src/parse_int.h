@@ -468,6 +468,7 @@ void inherit_hollow(Object *o, bool given, bool hollow);
 
 /* parse_texture.c */
 Texture default_texture(void);
+Finish default_finish(void);
 /* The next token's symbol if it is an identifier of that kind; else the token is left. */
 Symbol *ident_of_kind(Parser *p, SymKind kind);
 void parse_pigment(Parser *p, Pigment *pig);

@@ -414,7 +414,9 @@ void parse_media(Parser *p, Media *m)
     leave_level(p);
 }
 
-/* interior -> 'interior' '{' [INTERIOR_ID] {media | 'ior' float | feature} '}' */
+/* interior -> 'interior' '{' [INTERIOR_ID] {media | 'ior' float | 'fade_distance' float
+ *             | 'fade_power' float | ('fade_color' | 'fade_colour') colour | 'caustics' float
+ *             | 'dispersion' float | feature} '}' */
 void parse_interior(Parser *p, Interior *in)
 {
     Token open = open_block(p, "interior");
@@ -424,6 +426,11 @@ void parse_interior(Parser *p, Interior *in)
     List media = {.size = sizeof(Media)};
     const Interior *from = s ? s->u.interior : in;
     in->ior = from->ior;
+    in->fade_distance = from->fade_distance;
+    in->fade_power = from->fade_power;
+    in->fade_colour = from->fade_colour;
+    in->caustics = from->caustics;
+    in->dispersion = from->dispersion;
     if (from->n_media) {
         Media *copy = copy_media_array(p, from->media, from->n_media);
         for (int i = 0; i < from->n_media; i++)
@@ -440,6 +447,23 @@ void parse_interior(Parser *p, Interior *in)
             in->ior = parse_float(p);
             if (in->ior <= 0)
                 perr(p, &kt, "ior must be positive");
+        } else if (k->kind == TK_KEYWORD && k->kw == KW_FADE_DISTANCE) {
+            in->fade_distance = parse_float(p);
+        } else if (k->kind == TK_KEYWORD && k->kw == KW_FADE_POWER) {
+            in->fade_power = parse_float(p);
+        } else if (k->kind == TK_KEYWORD && (k->kw == KW_FADE_COLOR || k->kw == KW_FADE_COLOUR)) {
+            in->fade_colour = parse_rgb(p);
+        } else if (k->kind == TK_KEYWORD && k->kw == KW_CAUSTICS) {
+            in->caustics = parse_float(p);
+            if (in->caustics != 0)
+                feature_warning(p, &kt, "caustics",
+                                "caustics (POV-Ray's fake focusing in shadows) is not rendered by "
+                                "nullray: shadows of glass are plain");
+        } else if (k->kind == TK_KEYWORD && k->kw == KW_DISPERSION) {
+            in->dispersion = parse_float(p);
+            if (in->dispersion != 1)
+                feature_warning(p, &kt, "dispersion",
+                                "dispersion is not rendered by nullray: one ior for all colours");
         } else if (!unknown_item(p, &kt, "an interior", "ignored")) {
             unclosed(p, &open, "interior");
         }

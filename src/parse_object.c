@@ -172,6 +172,7 @@ void object_init(Object *o, ObjectKind kind)
     o->kind = kind;
     xform_identity(&o->xform);
     o->interior.ior = 1.0;
+    o->interior.dispersion = 1.0;
 }
 
 /* A deep copy in the scene's arena, so that modifying an instance leaves the declared

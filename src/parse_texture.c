@@ -9,14 +9,29 @@
 #include "parse_int.h"
 /* ---- colour-like things ---- */
 
+/* POV-Ray's defaults (texture.cpp Create_Finish). */
+Finish default_finish(void)
+{
+    Finish f;
+    memset(&f, 0, sizeof f);
+    f.ambient = (Rgb){0.1, 0.1, 0.1};
+    f.diffuse = 0.6;
+    f.brilliance = 1;
+    f.phong_size = 40;
+    f.roughness = 0.05;
+    f.reflection.falloff = 1;
+    f.reflection.exponent = 1;
+    f.refraction = 1;
+    return f;
+}
+
 Texture default_texture(void)
 {
     Texture t;
     memset(&t, 0, sizeof t);
     t.pigment.kind = PIGMENT_SOLID;
     xform_identity(&t.pigment.xform);
-    t.finish.ambient = (Rgb){0.1, 0.1, 0.1};
-    t.finish.diffuse = 0.6;
+    t.finish = default_finish();
     return t;
 }
 
@@ -160,31 +175,158 @@ void parse_pigment(Parser *p, Pigment *pig)
     leave_level(p);
 }
 
-/* finish -> 'finish' '{' [FINISH_ID] {'ambient' colour | 'diffuse' float
- *           | 'emission' colour | feature} '}' */
+/* An optional 'albedo' before a finish's amount: true when it was there. */
+static bool accept_albedo(Parser *p)
+{
+    if (lookahead(p)->kind == TK_KEYWORD && lookahead(p)->kw == KW_ALBEDO) {
+        next(p);
+        return true;
+    }
+    return false;
+}
+
+/* reflection_block -> '{' colour [[','] colour] {'fresnel' [bool] | 'falloff' float
+ *                     | 'exponent' float | 'metallic' [float]} '}' */
+static void parse_reflection_block(Parser *p, Reflection *r)
+{
+    Token open = open_block(p, "reflection");
+    r->min = parse_rgb(p);
+    accept(p, TK_COMMA);
+    bool second = starts_expression(p, peek(p));
+    r->max = second ? parse_rgb(p) : r->min;
+    for (;;) {
+        Token kt = *next(p);
+        if (kt.kind == TK_RBRACE)
+            break;
+        if (kt.kind == TK_KEYWORD && kt.kw == KW_FRESNEL) {
+            r->fresnel = parse_bool_opt(p);
+            if (r->fresnel && !second) /* POV-Ray: one colour is the grazing one */
+                r->min = (Rgb){0, 0, 0};
+        } else if (kt.kind == TK_KEYWORD && kt.kw == KW_FALLOFF) {
+            r->falloff = parse_float(p);
+        } else if (kt.kind == TK_KEYWORD && kt.kw == KW_EXPONENT) {
+            Token at = *peek(p);
+            r->exponent = parse_float(p);
+            if (!(r->exponent > 0))
+                perr(p, &at, "reflection exponent must be positive");
+        } else if (kt.kind == TK_KEYWORD && kt.kw == KW_METALLIC) {
+            r->metallic = starts_expression(p, peek(p)) ? parse_float(p) : 1.0;
+        } else if (!unknown_item(p, &kt, "a reflection", "ignored")) {
+            unclosed(p, &open, "reflection");
+        }
+    }
+}
+
+/* finish -> 'finish' '{' [FINISH_ID] {finish_item} '}'
+ * finish_item -> 'ambient' colour | 'emission' colour | 'diffuse' ['albedo'] float [',' float]
+ *   | 'brilliance' float | 'phong' ['albedo'] float | 'phong_size' float
+ *   | 'specular' ['albedo'] float | 'roughness' float | 'metallic' [float]
+ *   | 'reflection' (colour | reflection_block) | 'reflection_exponent' float
+ *   | 'conserve_energy' [bool] | 'crand' float | 'ior' float | 'refraction' float
+ *   | 'irid' '{' ... '}' | 'caustics' float | feature */
 void parse_finish(Parser *p, Finish *fin)
 {
     Token open = open_block(p, "finish");
     Symbol *s = ident_of_kind(p, SYM_FINISH);
     if (s)
         *fin = *s->u.finish;
+    bool diffuse_albedo = false, phong_albedo = false, specular_albedo = false;
     for (;;) {
         Token *k = next(p);
         Token kt = *k;
         if (k->kind == TK_RBRACE)
             break;
-        if (k->kind == TK_KEYWORD && k->kw == KW_AMBIENT) {
+        Keyword kw = k->kind == TK_KEYWORD ? k->kw : KW_COUNT;
+        Token at = *peek(p);
+        switch (kw) {
+        case KW_AMBIENT:
             fin->ambient = parse_rgb(p);
-        } else if (k->kind == TK_KEYWORD && k->kw == KW_DIFFUSE) {
-            fin->diffuse = parse_float(p);
-            if (accept(p, TK_COMMA)) /* POV-Ray's backside diffuse */
-                skip_feature(p, &kt, "a finish (its second value, the back side)", "ignored");
-        } else if (k->kind == TK_KEYWORD && k->kw == KW_EMISSION) {
+            break;
+        case KW_EMISSION:
             fin->emission = parse_rgb(p);
-        } else if (!unknown_item(p, &kt, "a finish", "ignored")) {
-            unclosed(p, &open, "finish");
+            break;
+        case KW_DIFFUSE:
+            diffuse_albedo = accept_albedo(p);
+            fin->diffuse = parse_float(p);
+            fin->diffuse_back = accept(p, TK_COMMA) ? parse_float(p) : 0.0;
+            break;
+        case KW_BRILLIANCE:
+            fin->brilliance = parse_float(p);
+            break;
+        case KW_PHONG:
+            phong_albedo = accept_albedo(p);
+            fin->phong = parse_float(p);
+            break;
+        case KW_PHONG_SIZE:
+            fin->phong_size = parse_float(p);
+            break;
+        case KW_SPECULAR:
+            specular_albedo = accept_albedo(p);
+            fin->specular = parse_float(p);
+            break;
+        case KW_ROUGHNESS:
+            fin->roughness = parse_float(p);
+            if (!(fin->roughness > 0))
+                perr(p, &at, "roughness must be positive");
+            break;
+        case KW_METALLIC:
+            fin->metallic = starts_expression(p, peek(p)) ? parse_float(p) : 1.0;
+            break;
+        case KW_REFLECTION:
+            fin->reflection.fresnel = false;
+            fin->reflection.falloff = 1;
+            if (peek(p)->kind == TK_LBRACE) {
+                parse_reflection_block(p, &fin->reflection);
+            } else {
+                fin->reflection.max = fin->reflection.min = parse_rgb(p);
+            }
+            break;
+        case KW_REFLECTION_EXPONENT:
+            fin->reflection.exponent = parse_float(p);
+            if (!(fin->reflection.exponent > 0))
+                perr(p, &at, "reflection_exponent must be positive");
+            break;
+        case KW_CONSERVE_ENERGY:
+            fin->conserve_energy = parse_bool_opt(p);
+            break;
+        case KW_CRAND:
+            fin->crand = parse_float(p);
+            if (fin->crand > 0)
+                feature_warning(p, &kt, "crand",
+                                "crand (random speckles) is not rendered by nullray: the "
+                                "surface is smooth");
+            break;
+        case KW_IOR: /* POV-Ray moves it to the interior */
+            fin->ior = parse_float(p);
+            if (!(fin->ior > 0))
+                perr(p, &at, "ior must be positive");
+            break;
+        case KW_REFRACTION:
+            fin->refraction = parse_float(p);
+            break;
+        case KW_IRID:
+            skip_feature(p, &kt, "a finish", "the surface has no iridescence");
+            break;
+        default:
+            if (!unknown_item(p, &kt, "a finish", "ignored"))
+                unclosed(p, &open, "finish");
         }
     }
+    /* POV-Ray's albedo: 1 means all the light is reflected, whatever the exponent */
+    if (diffuse_albedo) {
+        fin->diffuse *= (fin->brilliance + 1) / 2;
+        fin->diffuse_back *= (fin->brilliance + 1) / 2;
+    }
+    if (phong_albedo)
+        fin->phong *= (fin->phong_size + 1) / 2;
+    if (specular_albedo) {
+        double e = 1 / fin->roughness;
+        fin->specular *= (e + 2) / (4 * (2 - pow(2, -e / 2)));
+    }
+    if (fin->reflection.exponent != 1)
+        feature_warning(p, &open, "reflection exponent",
+                        "reflection exponent is not rendered by nullray (no unbiased estimate of "
+                        "a power of light exists): reflections are linear");
 }
 
 /* texture -> 'texture' '{' [TEXTURE_ID] {pigment | finish | transform | feature} '}' */

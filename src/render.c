@@ -25,6 +25,7 @@
 #include "geometry.h"
 #include "light.h"
 #include "majorant.h"
+#include "material.h"
 #include "medium.h"
 #include "sampler.h"
 #include "world.h"
@@ -107,17 +108,108 @@ static Vec3 offset(const World *w, const Hit *h, Vec3 dir)
 
 /* ---- surfaces ---- */
 
-/* The chance a ray goes straight through the surface (POV-Ray's filter + transmit), and the
- * colour it takes through: rgb * filter + transmit. */
-static double pass_probability(const Colour *c)
+enum { MAX_NESTED = 8 }; /* solids a path can be inside at once, for their iors */
+
+/* The solids a ray is inside, innermost last, with their iors (POV-Ray's interior list: a
+ * solid entered inside another counts as outside it, so entering B in A goes from A's ior
+ * to B's). */
+typedef struct Inside {
+    int n;
+    const void *solid[MAX_NESTED];
+    double ior[MAX_NESTED];
+} Inside;
+
+static double ior_here(const Inside *in)
 {
-    return fmin(1.0, fmax(0.0, c->filter + c->transmit));
+    return in->n > 0 ? in->ior[in->n - 1] : 1.0;
 }
 
-static Col pass_colour(const Colour *c)
+/* The ior beyond the surface of solid when leaving it: of the solid entered before it. */
+static double ior_beyond(const Inside *in, const void *solid)
 {
-    return col(c->r * c->filter + c->transmit, c->g * c->filter + c->transmit,
-               c->b * c->filter + c->transmit);
+    for (int i = in->n - 1; i >= 0; i--)
+        if (in->solid[i] != solid)
+            return in->ior[i];
+    return 1.0;
+}
+
+static bool is_inside(const Inside *in, const void *solid)
+{
+    for (int i = 0; i < in->n; i++)
+        if (in->solid[i] == solid)
+            return true;
+    return false;
+}
+
+static void cross_surface(Inside *in, const Prim *pr, bool entering)
+{
+    if (!pr->solid)
+        return;
+    if (entering) {
+        if (in->n == MAX_NESTED) /* deeper nesting forgets the outermost */
+            memmove(in->solid, in->solid + 1, sizeof in->solid[0] * (MAX_NESTED - 1)),
+                memmove(in->ior, in->ior + 1, sizeof in->ior[0] * (MAX_NESTED - 1)), in->n--;
+        in->solid[in->n] = pr->solid;
+        in->ior[in->n++] = pr->ior;
+        return;
+    }
+    for (int i = in->n - 1; i >= 0; i--)
+        if (in->solid[i] == pr->solid) {
+            for (int k = i + 1; k < in->n; k++)
+                in->solid[k - 1] = in->solid[k], in->ior[k - 1] = in->ior[k];
+            in->n--;
+            return;
+        }
+}
+
+/* What a ray arriving at a surface does next, POV-Ray's three additive terms as branches
+ * chosen at random (povray-surface-facts 2): pass through (straight, refracted, or totally
+ * reflected) with weight `pass`, mirror reflection with weight `mirror`, or the lobes of the
+ * surface's own shading; each with probability in proportion to its mean weight. */
+typedef struct Branches {
+    Col pass, mirror;
+    double q_pass, q_mirror, q_lobe;
+    bool bends;    /* the pass changes direction: refraction or total internal reflection */
+    bool tir;      /* total internal reflection */
+    Vec3 pass_dir; /* the direction after passing */
+} Branches;
+
+static void branches(const Surface *s, const Finish *fin, Col fade, Vec3 d, Vec3 n, double n_from,
+                     double n_to, bool can_bounce, bool lobes, Branches *b)
+{
+    double cos_i = -v3_dot(d, n);
+    Col R = col_all(0);
+    if (s->mirrors)
+        R = surface_reflectivity(s, cos_i, n_to / n_from);
+    Col pass;
+    for (int j = 0; j < 3; j++) {
+        pass.v[j] = s->pass.v[j] * fin->refraction;
+        if (s->conserve_energy) /* reflection takes its share of what lies behind */
+            pass.v[j] *= fmax(0.0, 1 - R.v[j]);
+    }
+    b->tir = false;
+    b->pass_dir = d;
+    b->bends = fabs(n_from - n_to) > 1e-12 * n_to;
+    if (b->bends && avg(pass) > 0 && !refract_dir(d, n, n_from / n_to, &b->pass_dir)) {
+        b->tir = true; /* POV-Ray: reflected, unfiltered, instead of the mirror term */
+        b->pass_dir = reflect_dir(d, n);
+        pass = col_all(1);
+        R = col_all(0);
+    }
+    for (int j = 0; j < 3; j++)
+        pass.v[j] *= fade.v[j];
+    if (!can_bounce) { /* max_trace_level reached: POV-Ray's exhausted rays are black */
+        R = col_all(0);
+        if (b->bends)
+            pass = col_all(0);
+    }
+    b->pass = pass;
+    b->mirror = R;
+    double wp = avg(pass), wr = avg(R), wl = lobes ? surface_lobe_weight(s) : 0;
+    double total = wp + wr + wl;
+    b->q_pass = total > 0 ? wp / total : 0;
+    b->q_mirror = total > 0 ? wr / total : 0;
+    b->q_lobe = total > 0 ? wl / total : 0;
 }
 
 /* ---- media at a point ---- */
@@ -413,11 +505,16 @@ static void ratio_track(const Ctx *c, const ActiveMedia *am, Ray ray, double t_e
     }
 }
 
-/* Transmittance from x towards a light sample, through interfaces and media. */
+/* Transmittance from x towards a light sample, through interfaces and media. Transparent
+ * surfaces pass the light straight through as POV-Ray's shadow rays do (povray-surface-facts
+ * 3): for POV-Ray's lights, by filter and transmit even where the surface refracts; for
+ * emitters and the sky, only where it does not bend rays (through glass they are reached by
+ * refracted paths alone), by the weight and with the chance of the pass branch. */
 static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, int hero, ShadowResult *sr)
 {
     sr->tr = sr->a = sr->b = col_all(1);
     const World *w = c->w;
+    const Scene *sc = w->scene;
     Ray ray = {x, ls->wi};
     double remaining = isinf(ls->dist) ? INFINITY : ls->dist * (1 - 1e-6);
     for (int crossings = 0; crossings < 1024; crossings++) {
@@ -436,16 +533,31 @@ static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, int hero, Shadow
         if (!has_hit)
             return;
         const Prim *pr = &w->prims[hit.prim];
-        Colour pc = pigment_colour(&pr->texture->pigment, hit.p);
-        double P = pass_probability(&pc);
-        if (P <= 0) {
+        Surface s;
+        surface_at(pr->texture, sc->ambient_light, sc->version, hit.p, &s);
+        bool front = v3_dot(hit.n, ray.d) < 0;
+        Col pass = s.pass;
+        double q_pass = 1;
+        if (!ls->delta) {
+            if (pr->ior != 1.0) {
+                sr->tr = col_all(0);
+                return;
+            }
+            Branches br;
+            branches(&s, &pr->texture->finish, col_all(1), ray.d,
+                     front ? hit.n : v3_scale(hit.n, -1), 1, 1, true, true, &br);
+            pass = br.pass;
+            q_pass = br.q_pass;
+        }
+        if (!(avg(pass) > 0) || !(q_pass > 0)) {
             sr->tr = col_all(0);
             return;
         }
-        Col pass = pass_colour(&pc);
+        /* POV-Ray's fade of the chord inside (shadow rays: only with a fade_power) */
+        Col fade = !front && pr->interior ? interior_fade(pr->interior, hit.t, true) : col_all(1);
         for (int j = 0; j < 3; j++) {
-            sr->tr.v[j] *= pass.v[j];
-            sr->b.v[j] *= P; /* the unidirectional path would have chosen to pass */
+            sr->tr.v[j] *= pass.v[j] * fade.v[j];
+            sr->b.v[j] *= q_pass; /* the unidirectional path would have chosen to pass */
         }
         /* the offset moves the origin past the hit: count it, or the ray overshoots its end
          * (and hits the light it aims at) after a few crossings */
@@ -465,6 +577,9 @@ typedef struct Path {
     int depth, hero;
     bool camera_or_specular; /* the next emitter hit uses (D11) */
     Vec3 last_vertex;        /* the last real vertex, where light pdfs are evaluated (D12) */
+    bool reflected;  /* a mirror, lobe or phase function turned it: no longer a camera ray */
+    int trace_level; /* mirror reflections and refractions so far (max_trace_level) */
+    Inside inside;
 } Path;
 
 /* Which lights NEE picks from, uniformly: all of them for mis and nee; only POV-Ray's
@@ -501,26 +616,30 @@ typedef struct Vertex {
     bool in_medium;
     const ActiveMedia *am; /* in_medium */
     const Coeffs *k;
-    const Flight *fl;       /* medium: the flight that made it, when equiangular ran there */
-    Vec3 n;                 /* surface: normal on the arriving side */
-    Col albedo;             /* surface: rgb * diffuse * opacity */
+    const Flight *fl; /* medium: the flight that made it, when equiangular ran there */
+    Vec3 n;           /* surface: normal on the arriving side */
+    const Surface *surf;
     bool double_illuminate; /* surface: POV-Ray's lights behind it light it too */
     Vec3 x_back;            /* surface: the point just behind it, where such light arrives */
-    double choose_surface;  /* surface: probability the opaque lobe was chosen (1 - pass) */
+    double choose_surface;  /* surface: probability the lobes were chosen */
+    bool lobe_chosen;       /* surface: they were (NEE to emitters runs only then) */
 } Vertex;
 
 static double vertex_eval(const Ctx *c, const Vertex *v, Vec3 wi, Col *f)
 {
     if (v->in_medium)
         return phase_at(v->am, v->x, v->d, wi, v->k, c, f);
-    double cos_t = v3_dot(wi, v->n);
-    if (cos_t <= 0) {
-        *f = col_all(0);
-        return 0;
-    }
+    return v->choose_surface * surface_eval(v->surf, v->n, v->d, wi, f);
+}
+
+/* POV-Ray's local model for its light l from direction wi at a surface vertex, as f for a
+ * light sample of irradiance 4 pi C: (POV-Ray's term per unit C) / 4 pi. */
+static Col pov_local(const Vertex *v, const RenderLight *l, Vec3 wi)
+{
+    Col loc = surface_pov_light(v->surf, v->n, v->d, wi, l->casts_shadows, v->double_illuminate);
     for (int j = 0; j < 3; j++)
-        f->v[j] = v->albedo.v[j] / M_PI * cos_t;
-    return v->choose_surface * cos_t / M_PI;
+        loc.v[j] /= 4 * M_PI;
+    return loc;
 }
 
 /* POV-Ray lights that shadowless or media_interaction off keep out of media (next_event). */
@@ -561,17 +680,27 @@ static void next_event(const Ctx *c, Path *p, const Vertex *v)
     LightSample ls;
     if (!light_sample(l, v->x, u1, u2, &ls))
         return;
+    bool surface = !v->in_medium;
+    if (surface && !ls.delta && !v->lobe_chosen)
+        return; /* emitters are sampled from the lobes' vertex only (their MIS partner) */
+    bool pov = surface && ls.delta && c->w->scene->light_model == LIGHTS_POV;
     Col f;
-    double p_v = vertex_eval(c, v, ls.wi, &f);
+    double p_v = pov ? 0 : vertex_eval(c, v, ls.wi, &f);
+    if (pov)
+        f = pov_local(v, l, ls.wi);
     Vec3 from = v->x;
-    if (!v->in_medium && v->double_illuminate && ls.delta && v3_dot(ls.wi, v->n) < 0 &&
-        light_sample(l, v->x_back, u1, u2, &ls)) {
-        /* POV-Ray's double_illuminate: its point-like lights behind the surface light it as
-         * if in front (|cos|), seen from just behind it. Only delta lights, which every
+    if (surface && ls.delta && v3_dot(ls.wi, v->n) < 1e-10 &&
+        (pov ? !col_zero(f) : v->double_illuminate) && light_sample(l, v->x_back, u1, u2, &ls)) {
+        /* POV-Ray's double_illuminate and back diffuse: its point-like lights behind the
+         * surface light it (|cos|), seen from just behind it. Only delta lights, which every
          * technique reaches by NEE alone, so no estimator misses what this adds. */
-        double cos_t = -v3_dot(ls.wi, v->n);
-        for (int j = 0; j < 3; j++)
-            f.v[j] = cos_t > 0 ? v->albedo.v[j] / M_PI * cos_t : 0;
+        if (pov) {
+            f = pov_local(v, l, ls.wi);
+        } else {
+            double cos_t = -v3_dot(ls.wi, v->n);
+            for (int j = 0; j < 3; j++)
+                f.v[j] = cos_t > 0 ? v->surf->albedo.v[j] * v->surf->lobe_scale / M_PI * cos_t : 0;
+        }
         p_v = 0;
         from = v->x_back;
     }
@@ -585,9 +714,10 @@ static void next_event(const Ctx *c, Path *p, const Vertex *v)
     if (col_zero(sr.tr))
         return;
     double P_L = 1.0 / n;
-    /* at a partly transparent surface NEE runs only when the opaque lobe was chosen: that
-     * choice is part of the NEE path's pdf as much as of the unidirectional one's */
-    double chosen = v->in_medium ? 1.0 : v->choose_surface;
+    /* at a surface NEE to emitters runs only when the lobes were chosen: that choice is part
+     * of the NEE path's pdf as much as of the unidirectional one's; NEE to delta lights runs
+     * at every surface vertex */
+    double chosen = v->in_medium || ls.delta ? 1.0 : v->choose_surface;
     bool uni_partner = !ls.delta && c->integrator != INTEGRATOR_NEE;
     Col denom;
     bool directional = c->integrator == INTEGRATOR_DIRMIS; /* Kutz 2017: direction pdfs only */
@@ -975,7 +1105,7 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
 static Col radiance(const Ctx *c, Ray ray)
 {
     const World *w = c->w;
-    Path p = {col_all(1), col_all(1), col_all(1), col_all(0), 0, 0, true, ray.o};
+    Path p = {col_all(1), col_all(1), col_all(1), col_all(0), 0, 0, true, ray.o, false, 0, {0}};
     p.hero = (int)(sampler_next(c->s) * 3);
     if (p.hero > 2)
         p.hero = 2;
@@ -983,7 +1113,8 @@ static Col radiance(const Ctx *c, Ray ray)
         Hit hit;
         /* POV-Ray's no_image and no_reflection: before the path's first vertex it is a camera
          * ray (passing through transparent surfaces), after it a reflection */
-        unsigned hidden = p.depth == 0 ? HIDDEN_FROM_CAMERA : HIDDEN_FROM_REFLECTIONS;
+        unsigned hidden =
+            p.depth == 0 && !p.reflected ? HIDDEN_FROM_CAMERA : HIDDEN_FROM_REFLECTIONS;
         bool has_hit = geometry_intersect(&w->geometry, &ray, 0, INFINITY, hidden, &hit);
         double t_end = has_hit ? hit.t : INFINITY;
         ActiveMedia am;
@@ -1003,59 +1134,92 @@ static Col radiance(const Ctx *c, Ray ray)
             return p.L;
         }
         const Prim *pr = &w->prims[hit.prim];
+        const Scene *sc = w->scene;
         bool front = v3_dot(hit.n, ray.d) < 0;
-        Colour pc = pigment_colour(&pr->texture->pigment, hit.p);
-        if (pr->emissive) { /* both sides glow, as POV-Ray's finish emission does */
-            const Rgb *e = &pr->texture->finish.emission;
-            emitter_hit(c, &p, col(pc.r * e->r, pc.g * e->g, pc.b * e->b), pr->light, ray.d);
+        Vec3 n = front ? hit.n : v3_scale(hit.n, -1); /* on the arriving side */
+        /* POV-Ray's fade of the stretch inside, which dims only what passes out through the
+         * surface (trace.cpp), not the surface's shading or its reflection */
+        Col fade = !front && pr->interior && is_inside(&p.inside, pr->solid)
+                       ? interior_fade(pr->interior, hit.t, false)
+                       : col_all(1);
+        Surface s;
+        surface_at(pr->texture, sc->ambient_light, sc->version, hit.p, &s);
+        if (pr->emissive) /* both sides glow, as POV-Ray's finish emission does */
+            emitter_hit(c, &p, s.emission, pr->light, ray.d);
+        if (sc->light_model == LIGHTS_POV && p.camera_or_specular && !col_zero(s.ambient)) {
+            /* POV-Ray's ambient: seen by camera, mirror and refraction rays, lighting nothing */
+            double d = avg(p.r_u);
+            for (int j = 0; d > 0 && j < 3; j++)
+                p.L.v[j] += p.beta.v[j] * s.ambient.v[j] / d;
         }
-        double P = pass_probability(&pc);
-        if (P > 0 && (P >= 1 || sampler_next(c->s) < P)) {
-            /* through the surface: a transparent container only bounds media */
-            Col pass = pass_colour(&pc);
-            for (int j = 0; j < 3; j++) {
-                p.beta.v[j] *= pass.v[j] / P;
-                if (c->integrator != INTEGRATOR_DIRMIS)
-                    p.r_l.v[j] /= P; /* NEE passes without choosing */
-            }
-            if (col_zero(p.beta))
-                return p.L;
-            ray.o = offset(w, &hit, ray.d);
-            continue;
-        }
-        if (p.depth >= c->max_depth)
-            return p.L;
-        p.depth++;
-        Vec3 n = front ? hit.n : v3_scale(hit.n, -1);
-        double opacity = 1 - fmin(1.0, pc.filter + pc.transmit),
-               diffuse = pr->texture->finish.diffuse;
+        double n_from = front ? ior_here(&p.inside) : pr->ior;
+        double n_to = !pr->solid ? n_from : front ? pr->ior : ior_beyond(&p.inside, pr->solid);
+        Branches br;
+        bool lobes = c->integrator != INTEGRATOR_SINGLE && p.depth < c->max_depth;
+        branches(&s, &pr->texture->finish, fade, ray.d, n, n_from, n_to,
+                 p.trace_level < sc->max_trace_level, lobes, &br);
+        /* a number only where there is a choice: the low Sobol dimensions stay with the
+         * decisions that vary (a clear container's wall takes none) */
+        int n_branches = (br.q_pass > 0) + (br.q_mirror > 0) + (br.q_lobe > 0);
+        double u = n_branches > 1 ? sampler_next(c->s) : 0.5;
+        bool pass = br.q_pass > 0 && u < br.q_pass;
+        bool mirror = !pass && br.q_mirror > 0 && u < br.q_pass + br.q_mirror;
+        bool lobe = !pass && !mirror && br.q_lobe > 0;
         Vertex v = {.x = offset(w, &hit, n),
                     .d = ray.d,
                     .in_medium = false,
                     .n = n,
-                    .albedo = col(pc.r * diffuse * opacity, pc.g * diffuse * opacity,
-                                  pc.b * diffuse * opacity),
+                    .surf = &s,
                     .double_illuminate = pr->double_illuminate,
                     .x_back = offset(w, &hit, v3_scale(n, -1)),
-                    .choose_surface = 1 - P};
-        if (col_zero(v.albedo))
+                    .choose_surface = br.q_lobe,
+                    .lobe_chosen = lobe};
+        /* NEE from every surface vertex to POV-Ray's lights, to emitters from the lobes' */
+        if (p.depth < c->max_depth && (lobe || (c->w->n_pov_lights > 0 && surface_shades(&s))))
+            next_event(c, &p, &v);
+        if (pass) {
+            for (int j = 0; j < 3; j++) {
+                p.beta.v[j] *= br.pass.v[j] / br.q_pass;
+                if (c->integrator != INTEGRATOR_DIRMIS)
+                    p.r_l.v[j] /= br.q_pass; /* NEE passes without choosing */
+            }
+            if (col_zero(p.beta))
+                return p.L;
+            if (br.bends) { /* a specular vertex: what it sees next is weighed by (D11) */
+                p.trace_level++;
+                p.camera_or_specular = true;
+            }
+            if (!br.tir)
+                cross_surface(&p.inside, pr, front);
+            ray.d = br.pass_dir;
+            ray.o = offset(w, &hit, ray.d);
+            continue;
+        }
+        if (mirror) {
+            for (int j = 0; j < 3; j++)
+                p.beta.v[j] *= br.mirror.v[j] / br.q_mirror;
+            if (col_zero(p.beta))
+                return p.L;
+            p.trace_level++;
+            p.camera_or_specular = true;
+            p.reflected = true;
+            ray.d = reflect_dir(ray.d, n);
+            ray.o = offset(w, &hit, ray.d);
+            continue;
+        }
+        if (!lobe)
             return p.L;
-        next_event(c, &p, &v);
-        if (c->integrator == INTEGRATOR_SINGLE)
+        p.depth++;
+        Vec3 wo;
+        if (!surface_sample(&s, n, ray.d, sampler_next(c->s), sampler_next(c->s),
+                            sampler_next(c->s), &wo))
             return p.L;
-        /* cosine-weighted hemisphere about n */
-        double u1 = sampler_next(c->s), u2 = sampler_next(c->s);
-        double r = sqrt(u1), phi = 2 * M_PI * u2;
-        Vec3 t = fabs(n.x) > 0.5 ? v3(0, 1, 0) : v3(1, 0, 0);
-        Vec3 a = v3_normalize(v3_cross(n, t)), b = v3_cross(n, a);
-        Vec3 wo =
-            v3_normalize(v3_add(v3_scale(n, sqrt(fmax(0.0, 1 - u1))),
-                                v3_add(v3_scale(a, r * cos(phi)), v3_scale(b, r * sin(phi)))));
         Col f;
         double p_dir = vertex_eval(c, &v, wo, &f);
         if (!new_direction(&p, f, p_dir, v.choose_surface))
             return p.L;
         p.last_vertex = v.x;
+        p.reflected = true;
         if (!survive(c, &p))
             return p.L;
         ray.o = v.x;

@@ -108,6 +108,10 @@ typedef struct Media {
 
 typedef struct Interior {
     double ior;
+    /* POV-Ray's fade of light travelling inside: off while fade_distance is 0 */
+    double fade_distance, fade_power;
+    Rgb fade_colour;
+    double caustics, dispersion; /* read and kept for --to-pov; not rendered */
     int n_media;
     Media *media;
 } Interior;
@@ -120,10 +124,30 @@ typedef struct Pigment {
     Xform xform;      /* pattern space to world */
 } Pigment;
 
+/* POV-Ray's reflection block: reflectivity between min (head on) and max (grazing), by
+ * (1 - cos)^falloff or by the dielectric Fresnel curve of the interior's ior. */
+typedef struct Reflection {
+    Rgb min, max;
+    bool fresnel;
+    double falloff;  /* 1 */
+    double exponent; /* 1; others are read, kept for --to-pov and not rendered */
+    double metallic; /* 0: the reflection is tinted by the pigment towards head-on */
+} Reflection;
+
+/* POV-Ray's finish with its defaults (texture.cpp Create_Finish; povray-surface-facts 1). */
 typedef struct Finish {
-    Rgb ambient;
-    double diffuse;
+    Rgb ambient; /* 0.1: seen by camera, mirror and refraction rays only */
+    double diffuse, diffuse_back; /* 0.6 and 0: POV-Ray's `diffuse A, B` */
+    double brilliance;            /* 1 */
+    double phong, phong_size;     /* 0 and 40 */
+    double specular, roughness;   /* 0 and 0.05 */
+    double metallic;              /* 0: highlights tinted by the pigment */
+    double crand, irid;           /* read and kept for --to-pov; not rendered */
     Rgb emission;
+    Reflection reflection;
+    bool conserve_energy; /* reflection takes its share from what passes through */
+    double ior;           /* POV-Ray's old finish ior, used by the interior: 0 when not given */
+    double refraction;    /* POV-Ray's old refraction: scales what passes through (1) */
 } Finish;
 
 typedef struct Texture {
@@ -377,11 +401,19 @@ typedef struct Camera {
     double angle;    /* fisheye, ultra_wide_angle: degrees (POV-Ray's default 90) */
 } Camera;
 
+/* How POV-Ray's own lights (point, spot, cylinder, parallel) light surfaces. */
+typedef enum LightModel {
+    LIGHTS_POV,     /* POV-Ray's local model on surfaces, its media units in media (the look) */
+    LIGHTS_PHYSICAL /* one physical light: irradiance 4 pi C everywhere, physical lobes */
+} LightModel;
+
 typedef struct Scene {
     Arena arena;
     double version;       /* #version in force at the end of the scene */
     double assumed_gamma; /* 1.0 unless the scene says otherwise */
-    int max_trace_level;
+    int max_trace_level;  /* reflections and refractions a camera ray takes at most */
+    Rgb ambient_light;    /* global_settings: scales every finish's ambient (1) */
+    LightModel light_model;
     Camera camera;
     Colour background;
     int n_lights;

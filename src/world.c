@@ -21,9 +21,11 @@ typedef struct Builder {
     World *w;
     int object; /* top-level object being flattened, for labels */
     int cap_containers, cap_media, cap_lights;
-    int *container_at;   /* per walk depth: the container its node is in, or -1 */
-    unsigned *hidden_at; /* per walk depth: the HIDDEN_FROM_* bits of it and its ancestors */
-    bool *double_at;     /* per walk depth: double_illuminate on it or an ancestor */
+    int *container_at;          /* per walk depth: the container its node is in, or -1 */
+    unsigned *hidden_at;        /* per walk depth: the HIDDEN_FROM_* bits of it and its ancestors */
+    bool *double_at;            /* per walk depth: double_illuminate on it or an ancestor */
+    const Object **interior_at; /* per walk depth: the nearest node with an interior, or NULL */
+    int cap_interior;
     int cap_double;
     int cap_depth, cap_hidden;
     /* containers' condition offsets while the array may still move (pointers set at the end) */
@@ -119,6 +121,9 @@ static void visit_node(void *ctx, const CsgVisit *v)
     b->double_at = grow(b->double_at, &b->cap_double, v->depth + 1, sizeof(bool));
     bool twice = (v->depth > 0 && b->double_at[v->depth - 1]) || o->double_illuminate;
     b->double_at[v->depth] = twice;
+    b->interior_at = grow(b->interior_at, &b->cap_interior, v->depth + 1, sizeof(const Object *));
+    const Object *inside = o->has_interior ? o : v->depth > 0 ? b->interior_at[v->depth - 1] : NULL;
+    b->interior_at[v->depth] = inside;
     if (object_is_csg(o->kind))
         return;
     int index = prim_list_add(&w->leaves, v);
@@ -129,6 +134,14 @@ static void visit_node(void *ctx, const CsgVisit *v)
     p->container = container;
     p->hidden = hidden;
     p->double_illuminate = twice;
+    /* flat shapes have no inside (POV-Ray's rule): rays cross them without entering */
+    bool flat = o->kind == OBJECT_DISC || o->kind == OBJECT_TRIANGLE || o->kind == OBJECT_POLYGON ||
+                o->kind == OBJECT_PARAMETRIC;
+    p->interior = inside && !flat ? &inside->interior : NULL;
+    p->solid = flat ? NULL : inside ? (const void *)inside : (const void *)o;
+    p->ior = inside && !flat ? inside->interior.ior : 1.0;
+    if (!flat && p->ior == 1.0 && o->texture.finish.ior > 0) /* POV-Ray's old finish ior */
+        p->ior = o->texture.finish.ior;
     p->emissive = !is_black(o->texture.finish.emission);
     p->light = -1;
     double scale;
@@ -144,7 +157,9 @@ static void visit_node(void *ctx, const CsgVisit *v)
         /* visible radiance: pigment times emission (povray-media-facts 13.2) */
         const Colour *pc = &o->texture.pigment.colour[0];
         const Rgb *e = &o->texture.finish.emission;
-        l->radiance = (Col){{pc->r * e->r, pc->g * e->g, pc->b * e->b}};
+        double opacity = fmin(1.0, fmax(0.0, 1 - pc->filter - pc->transmit));
+        l->radiance =
+            (Col){{pc->r * e->r * opacity, pc->g * e->g * opacity, pc->b * e->b * opacity}};
         l->prim = index;
         l->lights_media = l->casts_shadows = true;
         p->light = w->n_lights++;
@@ -210,6 +225,7 @@ World *world_build(const Scene *s, int grid_cells)
         l->lights_media = s->lights[i].media_interaction && !s->lights[i].shadowless;
         l->casts_shadows = !s->lights[i].shadowless;
     }
+    w->n_pov_lights = w->n_lights;
     for (int i = 0; i < s->n_objects; i++) {
         b.object = i;
         if (!csg_walk(&s->objects[i], visit_node, &b))
@@ -224,6 +240,7 @@ World *world_build(const Scene *s, int grid_cells)
     free(b.container_at);
     free(b.hidden_at);
     free(b.double_at);
+    free(b.interior_at);
     if (!built || !geometry_build(&w->geometry, w->prims, w->n_prims) || !build_container_bvh(w)) {
         world_free(w);
         return NULL;

@@ -46,8 +46,9 @@ typedef struct World {
     MediumModel *media;
     int n_media;
     int first_atmosphere, n_atmosphere;
-    RenderLight *lights;
+    RenderLight *lights; /* POV-Ray's lights first */
     int n_lights;
+    int n_pov_lights;
     Col background;
     int background_light; /* index in lights, or -1 when the background is black */
 } World;

@@ -141,11 +141,11 @@ printf '#declare I = 0;\n#while (I < 100) #declare I = I + 1; #end\n' > loop.pov
 t "a loop within the iteration limit" 0 "$NULLRAY" --check --max-loop-iterations 100 loop.pov
 t "a loop past the iteration limit" 2 "$NULLRAY" --check --max-loop-iterations 99 loop.pov
 has cli.err "loop.pov:2:1: this '#while' loop has run past the limit of 99 loop iterations"
-printf 'sphere { 0, 1 finish { phong 1 } }\n' > phong.pov
-t "a feature nullray does not render is a warning" 0 "$NULLRAY" --check phong.pov
-has cli.err "phong.pov:1:24: warning: 'phong' in a finish is not rendered by nullray: ignored"
-t "--strict makes it an error" 2 "$NULLRAY" --check --strict phong.pov
-has cli.err "phong.pov:1:24: 'phong' in a finish is not rendered by nullray: ignored (--strict)"
+printf 'sphere { 0, 1 finish { subsurface { translucency 1 } } }\n' > subsurface.pov
+t "a feature nullray does not render is a warning" 0 "$NULLRAY" --check subsurface.pov
+has cli.err "subsurface.pov:1:24: warning: 'subsurface' in a finish is not rendered by nullray: ignored"
+t "--strict makes it an error" 2 "$NULLRAY" --check --strict subsurface.pov
+has cli.err "subsurface.pov:1:24: 'subsurface' in a finish is not rendered by nullray: ignored (--strict)"
 
 cd / && rm -rf "$tmp"
 exit $fail

@@ -605,8 +605,9 @@ static void white_furnace_partly_transparent_surface(void **state)
     /* NEE at a surface chosen with probability 1 - (filter + transmit) */
     furnace_scene(
         "camera { location <0, 0, -4> look_at 0 angle 40 }\nbackground { rgb 1 }\n"
-        "sphere { 0, 1 pigment { rgbt <1, 1, 1, 0.5> } finish { diffuse 1 } }\n"
-        "sphere { <0.3, 0.2, -0.2>, 0.4 pigment { rgbf <1, 1, 1, 0.3> } finish { diffuse 1 } }\n",
+        "sphere { 0, 1 pigment { rgbt <1, 1, 1, 0.5> } finish { diffuse 1 ambient 0 } }\n"
+        "sphere { <0.3, 0.2, -0.2>, 0.4 pigment { rgbf <1, 1, 1, 0.3> } finish { diffuse 1 ambient 0 "
+        "} }\n",
         9);
 }
 

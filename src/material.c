@@ -1,0 +1,265 @@
+/* material.c: POV-Ray's finishes at a point, as the local model its lights use and as the
+ * physical lobes other light uses (see material.h). The formulas are POV-Ray 3.7's
+ * (trace.cpp ComputeDiffuseColour, ComputePhongColour, ComputeSpecularColour,
+ * ComputeReflectivity; povray-surface-facts 1 and 2). Never traces rays. */
+#include "config.h"
+
+#include "material.h"
+
+#include <math.h>
+
+static Col col3(double a, double b, double c)
+{
+    return (Col){{a, b, c}};
+}
+
+static double mean3(Col c)
+{
+    return (c.v[0] + c.v[1] + c.v[2]) / 3.0;
+}
+
+void surface_at(const Texture *t, Rgb ambient_light, double version, Vec3 p, Surface *s)
+{
+    const Finish *f = &t->finish;
+    Colour c = pigment_colour(&t->pigment, p);
+    s->pigment = col3(c.r, c.g, c.b);
+    /* povray-surface-facts 0: before 3.7 filter counts with the pigment's largest channel */
+    double opaque = version < 3.7 ? 1 - (c.filter * fmax(c.r, fmax(c.g, c.b)) + c.transmit)
+                                  : 1 - c.filter - c.transmit;
+    s->opacity = fmin(1.0, fmax(0.0, opaque));
+    for (int j = 0; j < 3; j++) {
+        double pig = s->pigment.v[j];
+        s->pass.v[j] = fmax(0.0, pig * c.filter + c.transmit);
+        s->albedo.v[j] = fmax(0.0, pig * f->diffuse * s->opacity);
+        s->albedo_back.v[j] = fmax(0.0, pig * f->diffuse_back * s->opacity);
+        s->ambient.v[j] = fmax(0.0, pig * (&f->ambient.r)[j] * (&ambient_light.r)[j] * s->opacity);
+        s->emission.v[j] = fmax(0.0, pig * (&f->emission.r)[j] * s->opacity);
+    }
+    s->brilliance = f->brilliance;
+    s->phong = fmax(0.0, f->phong);
+    s->phong_size = fmax(0.0, f->phong_size);
+    s->specular = fmax(0.0, f->specular);
+    s->spec_exp = f->roughness > 0 ? 1 / f->roughness : 1e6;
+    s->metallic = f->metallic;
+    /* a normalised Phong lobe k (n + 2) / 2 pi cos^n and Blinn lobe k (e + 8) / 8 pi cos^e:
+     * their peaks are phong / pi and specular / pi, which under POV-Ray's surface irradiance
+     * pi C are its highlights' peaks; capped so the lobes never reflect more than arrives */
+    s->k_phong = fmin(1.0, 2 * s->phong / (s->phong_size + 2));
+    s->k_spec = fmin(1.0, 8 * s->specular / (s->spec_exp + 8));
+    double total = mean3(s->albedo) + s->k_phong + s->k_spec;
+    s->lobe_scale = total > 1 ? 1 / total : 1;
+    s->reflection = &f->reflection;
+    const Reflection *r = &f->reflection;
+    s->mirrors = r->min.r > 0 || r->min.g > 0 || r->min.b > 0 || r->max.r > 0 || r->max.g > 0 ||
+                 r->max.b > 0;
+    s->conserve_energy = f->conserve_energy;
+}
+
+/* POV-Ray's metallic tint of a highlight: from the pigment at normal incidence to the light's
+ * colour at grazing, by its empirical Fresnel-like curve of the angle. */
+static Col metallic_tint(const Surface *s, double cos_t)
+{
+    if (!(s->metallic > 0))
+        return col3(1, 1, 1);
+    double x = fabs(acos(fmax(-1.0, fmin(1.0, cos_t)))) / (M_PI / 2);
+    double F = 0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903;
+    F = fmin(1.0, fmax(0.0, F));
+    Col c;
+    for (int j = 0; j < 3; j++)
+        c.v[j] = 1 + s->metallic * (1 - F) * (s->pigment.v[j] - 1);
+    return c;
+}
+
+Vec3 reflect_dir(Vec3 v, Vec3 n)
+{
+    return v3_sub(v, v3_scale(n, 2 * v3_dot(v, n)));
+}
+
+Col surface_pov_light(const Surface *s, Vec3 n, Vec3 v, Vec3 l, bool highlights,
+                      bool double_illuminate)
+{
+    Col out = col3(0, 0, 0);
+    double cos_l = v3_dot(n, l);
+    Col albedo = s->albedo;
+    if (cos_l < 1e-10) { /* POV-Ray's EPSILON: the light is behind */
+        if (double_illuminate)
+            albedo = s->albedo;
+        else if (mean3(s->albedo_back) > 0)
+            albedo = s->albedo_back;
+        else
+            return out;
+        highlights = false;
+    }
+    double a = fabs(cos_l);
+    double intensity = s->brilliance != 1 ? pow(a, s->brilliance) : a;
+    for (int j = 0; j < 3; j++)
+        out.v[j] = albedo.v[j] * intensity;
+    if (!highlights || cos_l < 1e-10)
+        return out;
+    double h = 0;
+    if (s->phong > 0) {
+        double rl = v3_dot(reflect_dir(v, n), l);
+        if (rl > 0 && (s->phong_size < 60 || rl > 0.0008))
+            h += s->phong * pow(rl, s->phong_size);
+    }
+    if (s->specular > 0) {
+        Vec3 half = v3_sub(l, v);
+        double len = v3_length(half);
+        double nh = len > 0 ? v3_dot(half, n) / len : 0;
+        if (nh > 0)
+            h += s->specular * pow(nh, s->spec_exp);
+    }
+    if (h > 0) {
+        Col tint = metallic_tint(s, cos_l);
+        for (int j = 0; j < 3; j++)
+            out.v[j] += h * tint.v[j];
+    }
+    return out;
+}
+
+/* ---- the physical lobes ---- */
+
+static void frame(Vec3 n, Vec3 *a, Vec3 *b)
+{
+    Vec3 t = fabs(n.x) > 0.5 ? v3(0, 1, 0) : v3(1, 0, 0);
+    *a = v3_normalize(v3_cross(n, t));
+    *b = v3_cross(n, *a);
+}
+
+/* A direction about axis with density (e + 1) / 2 pi cos^e of the angle to it. */
+static Vec3 power_cosine(Vec3 axis, double e, double u1, double u2)
+{
+    double c = pow(u1, 1 / (e + 1)), s = sqrt(fmax(0.0, 1 - c * c)), phi = 2 * M_PI * u2;
+    Vec3 a, b;
+    frame(axis, &a, &b);
+    return v3_normalize(
+        v3_add(v3_scale(axis, c), v3_add(v3_scale(a, s * cos(phi)), v3_scale(b, s * sin(phi)))));
+}
+
+double surface_lobe_weight(const Surface *s)
+{
+    return s->lobe_scale * (mean3(s->albedo) + s->k_phong + s->k_spec);
+}
+
+bool surface_shades(const Surface *s)
+{
+    return mean3(s->albedo) > 0 || mean3(s->albedo_back) > 0 || s->phong > 0 || s->specular > 0;
+}
+
+double surface_eval(const Surface *s, Vec3 n, Vec3 v, Vec3 wi, Col *f)
+{
+    double cos_i = v3_dot(n, wi);
+    *f = col3(0, 0, 0);
+    double total = mean3(s->albedo) + s->k_phong + s->k_spec;
+    if (cos_i <= 0 || !(total > 0))
+        return 0;
+    double w_d = mean3(s->albedo) / total;
+    double pdf = w_d * cos_i / M_PI;
+    for (int j = 0; j < 3; j++)
+        f->v[j] = s->albedo.v[j] / M_PI * cos_i;
+    Col tint = metallic_tint(s, cos_i);
+    if (s->k_phong > 0) {
+        double c = v3_dot(reflect_dir(v, n), wi), n_ = s->phong_size;
+        if (c > 0) {
+            double lobe = pow(c, n_);
+            double value = s->k_phong * (n_ + 2) / (2 * M_PI) * lobe * cos_i;
+            for (int j = 0; j < 3; j++)
+                f->v[j] += value * tint.v[j];
+            pdf += s->k_phong / total * (n_ + 1) / (2 * M_PI) * lobe;
+        }
+    }
+    if (s->k_spec > 0) {
+        Vec3 half = v3_sub(wi, v);
+        double len = v3_length(half);
+        if (len > 0) {
+            half = v3_scale(half, 1 / len);
+            double nh = v3_dot(half, n), e = s->spec_exp, hv = v3_dot(half, wi);
+            if (nh > 0 && hv > 0) {
+                double lobe = pow(nh, e);
+                double value = s->k_spec * (e + 8) / (8 * M_PI) * lobe * cos_i;
+                for (int j = 0; j < 3; j++)
+                    f->v[j] += value * tint.v[j];
+                pdf += s->k_spec / total * (e + 1) / (2 * M_PI) * lobe / (4 * hv);
+            }
+        }
+    }
+    for (int j = 0; j < 3; j++)
+        f->v[j] *= s->lobe_scale;
+    return pdf;
+}
+
+bool surface_sample(const Surface *s, Vec3 n, Vec3 v, double u0, double u1, double u2, Vec3 *wi)
+{
+    double total = mean3(s->albedo) + s->k_phong + s->k_spec;
+    if (!(total > 0))
+        return false;
+    double w_d = mean3(s->albedo) / total, w_p = s->k_phong / total;
+    if (u0 < w_d) {
+        double r = sqrt(u1), phi = 2 * M_PI * u2;
+        Vec3 a, b;
+        frame(n, &a, &b);
+        *wi = v3_normalize(v3_add(v3_scale(n, sqrt(fmax(0.0, 1 - u1))),
+                                  v3_add(v3_scale(a, r * cos(phi)), v3_scale(b, r * sin(phi)))));
+    } else if (u0 < w_d + w_p) {
+        *wi = power_cosine(reflect_dir(v, n), s->phong_size, u1, u2);
+    } else {
+        Vec3 half = power_cosine(n, s->spec_exp, u1, u2);
+        *wi = reflect_dir(v, half);
+    }
+    return v3_dot(*wi, n) > 0;
+}
+
+/* ---- reflection and refraction ---- */
+
+double fresnel_dielectric(double cos_i, double eta)
+{
+    double g2 = eta * eta + cos_i * cos_i - 1;
+    if (g2 <= 0)
+        return 1;
+    double g = sqrt(g2), c = cos_i;
+    double a = (g - c) / (g + c), b = (c * (g + c) - 1) / (c * (g - c) + 1);
+    return fmin(1.0, 0.5 * a * a * (1 + b * b));
+}
+
+Col surface_reflectivity(const Surface *s, double cos_i, double eta)
+{
+    const Reflection *r = s->reflection;
+    Col out;
+    cos_i = fmin(1.0, fmax(0.0, cos_i));
+    double frac = r->fresnel ? fresnel_dielectric(cos_i, eta) : pow(1 - cos_i, r->falloff);
+    for (int j = 0; j < 3; j++)
+        out.v[j] = fmax(0.0, frac * (&r->max.r)[j] + (1 - frac) * (&r->min.r)[j]);
+    if (r->metallic > 0) {
+        Surface m = *s;
+        m.metallic = r->metallic;
+        Col tint = metallic_tint(&m, cos_i);
+        for (int j = 0; j < 3; j++)
+            out.v[j] *= tint.v[j];
+    }
+    return out;
+}
+
+bool refract_dir(Vec3 v, Vec3 n, double eta, Vec3 *t)
+{
+    double c = -v3_dot(v, n);
+    double k = 1 - eta * eta * (1 - c * c);
+    if (k < 0)
+        return false;
+    *t = v3_normalize(v3_add(v3_scale(v, eta), v3_scale(n, eta * c - sqrt(k))));
+    return true;
+}
+
+Col interior_fade(const Interior *in, double d, bool shadow_ray)
+{
+    Col out = col3(1, 1, 1);
+    if (!(in->fade_distance > 0) || (shadow_ray && !(in->fade_power > 0)))
+        return out;
+    for (int j = 0; j < 3; j++) {
+        double fc = (&in->fade_colour.r)[j];
+        if (in->fade_power >= 1000)
+            out.v[j] = exp(-(1 - fc) * d / in->fade_distance);
+        else /* fade_power 0 gives POV-Ray's constant (1 + fade_colour) / 2 */
+            out.v[j] = fc + (1 - fc) / (1 + pow(d / in->fade_distance, in->fade_power));
+    }
+    return out;
+}

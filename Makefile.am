@@ -166,6 +166,7 @@ NR_SH_TESTS = \
 	tests/language.sh \
 	tests/isosurface.sh \
 	tests/roundtrip.sh \
+	tests/surfaces.sh \
 	tests/render.sh \
 	tests/povray.sh \
 	tests/no-povray.sh
@@ -219,6 +220,7 @@ EXTRA_DIST = \
 	tests/language \
 	tests/isosurface \
 	tests/roundtrip \
+	tests/surfaces \
 	doc/povray-differences.md \
 	bench/homogeneous_cloud.nsc \
 	bench/homogeneous_cloud.sh \

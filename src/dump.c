@@ -165,6 +165,42 @@ static void media(FILE *out, int depth, const char *label, int index, const Medi
         density(out, depth + 1, i + 1, &m->density[i]);
 }
 
+/* What a finish sets beyond ambient, diffuse and emission, where it differs from
+ * POV-Ray's defaults (so that dumps of scenes without them stay as they were). */
+static void finish_extras(FILE *out, const Finish *f)
+{
+    const Finish d = {.brilliance = 1, .phong_size = 40, .roughness = 0.05, .refraction = 1};
+    if (f->diffuse_back != 0)
+        fputs(" diffuse_back ", out), num(out, f->diffuse_back);
+    if (f->brilliance != d.brilliance)
+        fputs(" brilliance ", out), num(out, f->brilliance);
+    if (f->phong != 0) {
+        fputs(" phong ", out), num(out, f->phong);
+        fputs(" phong_size ", out), num(out, f->phong_size);
+    }
+    if (f->specular != 0) {
+        fputs(" specular ", out), num(out, f->specular);
+        fputs(" roughness ", out), num(out, f->roughness);
+    }
+    if (f->metallic != 0)
+        fputs(" metallic ", out), num(out, f->metallic);
+    const Reflection *r = &f->reflection;
+    if (r->min.r != 0 || r->min.g != 0 || r->min.b != 0 || r->max.r != 0 || r->max.g != 0 ||
+        r->max.b != 0) {
+        fputs(" reflection ", out), rgb(out, r->min);
+        fputc(' ', out), rgb(out, r->max);
+        fprintf(out, " fresnel %s falloff ", r->fresnel ? "yes" : "no"), num(out, r->falloff);
+        fputs(" exponent ", out), num(out, r->exponent);
+        fputs(" metallic ", out), num(out, r->metallic);
+    }
+    if (f->conserve_energy)
+        fputs(" conserve_energy", out);
+    if (f->ior != 0)
+        fputs(" ior ", out), num(out, f->ior);
+    if (f->refraction != d.refraction)
+        fputs(" refraction ", out), num(out, f->refraction);
+}
+
 static void object(FILE *out, int depth, const char *prefix, int index, const Object *o)
 {
     char path[256];
@@ -394,12 +430,22 @@ static void object(FILE *out, int depth, const char *prefix, int index, const Ob
         num(out, t->finish.diffuse);
         fputs(" emission ", out);
         rgb(out, t->finish.emission);
+        finish_extras(out, &t->finish);
         fputc('\n', out);
     }
     if (o->has_interior) {
+        const Interior *in = &o->interior;
         indent(out, depth + 1);
         fputs("interior ior ", out);
-        num(out, o->interior.ior);
+        num(out, in->ior);
+        if (in->fade_distance != 0 || in->fade_power != 0) {
+            fputs(" fade_distance ", out);
+            num(out, in->fade_distance);
+            fputs(" fade_power ", out);
+            num(out, in->fade_power);
+            fputs(" fade_colour ", out);
+            rgb(out, in->fade_colour);
+        }
         fputc('\n', out);
         for (int i = 0; i < o->interior.n_media; i++)
             media(out, depth + 2, "media", i + 1, &o->interior.media[i]);
@@ -448,8 +494,15 @@ void scene_dump(const Scene *s, FILE *out)
     num(out, s->assumed_gamma);
     static const char *const types[] = {"perspective", "orthographic", "fisheye",
                                         "ultra_wide_angle"};
-    fprintf(out, "\nmax_trace_level %d\ncamera %s\n  location ", s->max_trace_level,
-            types[s->camera.type]);
+    fprintf(out, "\nmax_trace_level %d\n", s->max_trace_level);
+    if (s->ambient_light.r != 1 || s->ambient_light.g != 1 || s->ambient_light.b != 1) {
+        fputs("ambient_light ", out);
+        rgb(out, s->ambient_light);
+        fputc('\n', out);
+    }
+    if (s->light_model == LIGHTS_PHYSICAL)
+        fputs("lights physical\n", out);
+    fprintf(out, "camera %s\n  location ", types[s->camera.type]);
     vec(out, s->camera.location);
     fputs("\n  direction ", out);
     vec(out, s->camera.direction);

@@ -910,6 +910,12 @@ static int find_non_finite(const Image *img, const char *name, char *err, size_t
     return 0;
 }
 
+static int compare_doubles(const void *x, const void *y)
+{
+    double a = *(const double *)x, b = *(const double *)y;
+    return (a > b) - (a < b);
+}
+
 int image_compare_named(const Image *a, const char *a_name, const Image *b, const char *b_name,
                         ImageDiff *out, char *err, size_t err_size)
 {
@@ -948,6 +954,7 @@ int image_compare_named(const Image *a, const char *a_name, const Image *b, cons
     out->maxabs = maxabs;
     /* the largest relative difference of 8 x 8 block means, where b's block is not black */
     out->max_block_rel = 0;
+    out->max_block_abs = 0;
     for (int by = 0; by < a->height; by += 8)
         for (int bx = 0; bx < a->width; bx += 8)
             for (int k = 0; k < 3; k++) {
@@ -958,9 +965,28 @@ int image_compare_named(const Image *a, const char *a_name, const Image *b, cons
                         da += a->rgb[i];
                         db += b->rgb[i];
                     }
+                int m = (fmin(by + 8, a->height) - by) * (fmin(bx + 8, a->width) - bx);
+                out->max_block_abs = fmax(out->max_block_abs, fabs(da - db) / m);
                 if (db > 1e-3 * 64 * fmax(out->mean_b, 1e-12))
                     out->max_block_rel = fmax(out->max_block_rel, fabs(da - db) / db);
             }
+    /* the per-pixel difference most pixels keep to (edges and noise make the rest) */
+    size_t n_px = (size_t)a->width * a->height;
+    double *px = malloc((n_px ? n_px : 1) * sizeof *px);
+    if (!px) {
+        set_err(err, err_size, "image_compare: out of memory");
+        return -1;
+    }
+    for (size_t i = 0; i < n_px; i++) {
+        double m = 0;
+        for (int k = 0; k < 3; k++)
+            m = fmax(m, fabs((double)a->rgb[i * 3 + k] - b->rgb[i * 3 + k]));
+        px[i] = m;
+    }
+    qsort(px, n_px, sizeof *px, compare_doubles);
+    out->p95_abs = n_px ? px[(size_t)(0.95 * (double)(n_px - 1))] : 0;
+    out->p99_abs = n_px ? px[(size_t)(0.99 * (double)(n_px - 1))] : 0;
+    free(px);
     out->z_rms = -1;
     if (a->variance) {
         /* over blocks of 8 x 8 pixels: a pixel's own variance estimate is 0 whenever all its

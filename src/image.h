@@ -52,6 +52,9 @@ typedef struct ImageDiff {
     double mean_a, mean_b;
     double maxabs;        /* max |a-b| */
     double max_block_rel; /* largest |a-b|/b of 8 x 8 block means (b's bright blocks) */
+    double max_block_abs; /* largest |a-b| of 8 x 8 block means */
+    double p95_abs, p99_abs; /* 95 % and 99 % of the pixels differ by at most these in every
+                              * channel (the rest: edges, noise) */
     /* When a has a variance layer: over blocks of 8 x 8 pixels and the channels, the root mean
      * square of the block mean difference over a's standard error, widened by 1e-3 |b| + 1e-4
      * for b's own precision (half floats, quadrature); near 1 when a and b differ by a's noise

@@ -424,8 +424,9 @@ static int compare_main(int argc, char **argv)
     int rc = image_compare_named(a, paths[0], b, paths[1], &d, err, sizeof err);
     if (rc == 0)
         printf("rmse=%.9g relmse=%.9g mean_a=%.9g mean_b=%.9g maxabs=%.9g max_block_rel=%.6g "
-               "z_rms=%.6g\n",
-               d.rmse, d.relmse, d.mean_a, d.mean_b, d.maxabs, d.max_block_rel, d.z_rms);
+               "z_rms=%.6g max_block_abs=%.6g p95_abs=%.6g p99_abs=%.6g\n",
+               d.rmse, d.relmse, d.mean_a, d.mean_b, d.maxabs, d.max_block_rel, d.z_rms,
+               d.max_block_abs, d.p95_abs, d.p99_abs);
     else
         fprintf(stderr, "nullray: %s\n", err);
     int status = rc == 0 ? 0 : EXIT_BAD_INPUT;

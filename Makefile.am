@@ -57,6 +57,7 @@ NR_CORE_SOURCES = \
 	src/bvh.c \
 	src/medium.c \
 	src/material.c \
+	src/pattern.c \
 	src/light.c \
 	src/world.c \
 	src/render.c \
@@ -83,6 +84,7 @@ NR_CORE_HDRS = \
 	src/bvh.h \
 	src/medium.h \
 	src/material.h \
+	src/pattern.h \
 	src/light.h \
 	src/world.h \
 	src/render.h \

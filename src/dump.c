@@ -165,6 +165,83 @@ static void media(FILE *out, int depth, const char *label, int index, const Medi
         density(out, depth + 1, i + 1, &m->density[i]);
 }
 
+/* A pattern's settings where they differ from a fresh one's. */
+static void pattern_settings(FILE *out, const Pattern *pat)
+{
+    Pattern d;
+    pattern_init(&d, pat->kind);
+    if (pat->kind == PAT_GRADIENT || pat->kind == PAT_BRICK)
+        fputs(pat->kind == PAT_BRICK ? " size " : " ", out), vec(out, pat->vector);
+    if (pat->a != d.a)
+        fputs(" a ", out), num(out, pat->a);
+    if (pat->b != d.b)
+        fputs(" b ", out), num(out, pat->b);
+    if (pat->kind == PAT_CRACKLE)
+        fputs(" form ", out), vec(out, pat->form), fputs(pat->solid ? " solid" : "", out);
+    if (pat->frequency != 1)
+        fputs(" frequency ", out), num(out, pat->frequency);
+    if (pat->phase != 0)
+        fputs(" phase ", out), num(out, pat->phase);
+    static const char *const waves[] = {"ramp", "sine", "triangle", "scallop", "cubic", "poly"};
+    if (pat->wave_given) {
+        fprintf(out, " wave %s", waves[pat->wave]);
+        if (pat->wave == WAVE_POLY)
+            fputc(' ', out), num(out, pat->wave_exponent);
+    }
+    if (pat->turbulence.x != 0 || pat->turbulence.y != 0 || pat->turbulence.z != 0) {
+        fputs(" turbulence ", out), vec(out, pat->turbulence);
+        fprintf(out, " octaves %d omega ", pat->octaves), num(out, pat->omega);
+        fputs(" lambda ", out), num(out, pat->lambda);
+    }
+    if (pat->n_warps)
+        fprintf(out, " warps %d", pat->n_warps);
+}
+
+static void pigment(FILE *out, int depth, const Pigment *pig, int level)
+{
+    indent(out, depth);
+    switch (pig->kind) {
+    case PIGMENT_SOLID:
+        fputs("pigment solid ", out);
+        colour(out, pig->colour[0]);
+        break;
+    case PIGMENT_LIST:
+        fprintf(out, "pigment %s ", pattern_name(pig->pattern.kind));
+        colour(out, pig->colour[0]);
+        fputc(' ', out);
+        colour(out, pig->colour[1]);
+        if (pig->pattern.kind == PAT_HEXAGON)
+            fputc(' ', out), colour(out, pig->colour[2]);
+        pattern_settings(out, &pig->pattern);
+        break;
+    case PIGMENT_MAP:
+        fprintf(out, "pigment %s", pattern_name(pig->pattern.kind));
+        pattern_settings(out, &pig->pattern);
+        fprintf(out, " colour_map %d%s", pig->n_map, pig->n_map ? "" : " (POV-Ray's default)");
+        for (int i = 0; i < pig->n_map; i++) {
+            fputc('\n', out);
+            indent(out, depth + 1);
+            fputs("entry ", out), num(out, pig->map[i].value);
+            fputc(' ', out), colour(out, pig->map[i].colour);
+        }
+        break;
+    case PIGMENT_PIGMENT_MAP:
+        fprintf(out, "pigment %s", pattern_name(pig->pattern.kind));
+        pattern_settings(out, &pig->pattern);
+        fprintf(out, " pigment_map %d", pig->n_pigments);
+        for (int i = 0; i < pig->n_pigments && level < 16; i++) {
+            fputc('\n', out);
+            indent(out, depth + 1);
+            fputs("entry ", out), num(out, pig->values[i]);
+            fputc('\n', out);
+            pigment(out, depth + 2, &pig->pigments[i], level + 1);
+        }
+        break;
+    }
+    fputc('\n', out);
+    xform(out, depth + 1, "transform", &pig->xform);
+}
+
 /* What a finish sets beyond ambient, diffuse and emission, where it differs from
  * POV-Ray's defaults (so that dumps of scenes without them stay as they were). */
 static void finish_extras(FILE *out, const Finish *f)
@@ -411,18 +488,7 @@ static void object(FILE *out, int depth, const char *prefix, int index, const Ob
             o->double_illuminate ? " double_illuminate" : "", o->inverse ? " inverse" : "");
     if (o->has_texture) {
         const Texture *t = &o->texture;
-        indent(out, depth + 1);
-        if (t->pigment.kind == PIGMENT_SOLID) {
-            fputs("pigment solid ", out);
-            colour(out, t->pigment.colour[0]);
-        } else {
-            fputs("pigment checker ", out);
-            colour(out, t->pigment.colour[0]);
-            fputc(' ', out);
-            colour(out, t->pigment.colour[1]);
-        }
-        fputc('\n', out);
-        xform(out, depth + 2, "transform", &t->pigment.xform);
+        pigment(out, depth + 1, &t->pigment, 0);
         indent(out, depth + 1);
         fputs("finish ambient ", out);
         rgb(out, t->finish.ambient);

@@ -234,6 +234,115 @@ static void points_2d(FILE *out, const double *pt, int n, bool open)
     fprintf(out, "%s\n", open ? " open" : "");
 }
 
+static const char *const wave_names[] = {"ramp_wave", "sine_wave", "triangle_wave",
+                                          "scallop_wave", "cubic_wave", "poly_wave"};
+
+/* A pattern with its arguments and modifiers, the transforms between its warps included;
+ * a list pattern's entries (list, if any) right after its name, where POV-Ray wants them. */
+static void pattern(FILE *out, const Pattern *pat, const Colour *list)
+{
+    fputs(pattern_name(pat->kind), out);
+    for (int i = 0; list && i < (pat->kind == PAT_HEXAGON ? 3 : 2); i++) {
+        fputs(i ? ", " : " ", out);
+        colour(out, list[i]);
+    }
+    switch (pat->kind) {
+    case PAT_GRADIENT:
+        fputc(' ', out), vec(out, pat->vector);
+        break;
+    case PAT_SPIRAL1:
+    case PAT_SPIRAL2:
+    case PAT_MANDEL:
+        fprintf(out, " %.17g", pat->a);
+        break;
+    case PAT_FUNCTION: {
+        char *body = decompile(pat->function);
+        fprintf(out, " { %s }", body ? body : "0");
+        free(body);
+    } break;
+    case PAT_BRICK:
+        fputs(" brick_size ", out), vec(out, pat->vector);
+        fprintf(out, " mortar %.17g", pat->a);
+        break;
+    case PAT_QUILTED:
+        fprintf(out, " control0 %.17g control1 %.17g", pat->a, pat->b);
+        break;
+    case PAT_CRACKLE:
+        fprintf(out, " metric %.17g offset %.17g form ", pat->a, pat->b);
+        vec(out, pat->form);
+        if (pat->solid)
+            fputs(" solid", out);
+        break;
+    case PAT_AGATE:
+        fprintf(out, " agate_turb %.17g", pat->a);
+        break;
+    default:
+        break;
+    }
+    if (!pattern_is_list(pat->kind)) {
+        fprintf(out, " frequency %.17g phase %.17g", pat->frequency, pat->phase);
+        if (pat->wave_given) {
+            fprintf(out, " %s", wave_names[pat->wave]);
+            if (pat->wave == WAVE_POLY)
+                fprintf(out, " %.17g", pat->wave_exponent);
+        }
+    }
+    if (pat->turbulence.x != 0 || pat->turbulence.y != 0 || pat->turbulence.z != 0) {
+        fputs(" turbulence ", out), vec(out, pat->turbulence);
+        fprintf(out, " octaves %d omega %.17g lambda %.17g", pat->octaves, pat->omega,
+                pat->lambda);
+    }
+    for (int i = 0; i < pat->n_warps; i++) {
+        const Warp *w = &pat->warps[i];
+        Affine fwd;
+        if (affine_inverse(&w->before, &fwd)) {
+            fputc(' ', out);
+            matrix(out, &fwd);
+        }
+        fputs(" warp { turbulence ", out), vec(out, w->turbulence);
+        fprintf(out, " octaves %d omega %.17g lambda %.17g }", w->octaves, w->omega, w->lambda);
+    }
+}
+
+/* A pigment's body as POV-Ray reads it (inside `pigment { }` or a pigment_map entry). */
+static void pigment_body(FILE *out, const Pigment *pig, int depth)
+{
+    switch (pig->kind) {
+    case PIGMENT_SOLID:
+        colour(out, pig->colour[0]);
+        break;
+    case PIGMENT_LIST:
+        pattern(out, &pig->pattern, pig->colour);
+        break;
+    case PIGMENT_MAP: {
+        pattern(out, &pig->pattern, NULL);
+        int n = pig->n_map;
+        const ColourEntry *m = n > 0 ? pig->map : pigment_default_map(pig->pattern.kind, &n);
+        fputs(" color_map {", out);
+        for (int i = 0; i < n; i++) {
+            fprintf(out, " [%.17g ", m[i].value);
+            colour(out, m[i].colour);
+            fputc(']', out);
+        }
+        fputs(" }", out);
+    } break;
+    case PIGMENT_PIGMENT_MAP:
+        pattern(out, &pig->pattern, NULL);
+        fputs(" pigment_map {", out);
+        for (int i = 0; i < pig->n_pigments && depth < 16; i++) {
+            fprintf(out, " [%.17g ", pig->values[i]);
+            pigment_body(out, &pig->pigments[i], depth + 1);
+            fputc(']', out);
+        }
+        fputs(" }", out);
+        break;
+    }
+    if (pig->kind != PIGMENT_SOLID) {
+        fputc(' ', out);
+        matrix(out, &pig->xform.fwd);
+    }
+}
+
 /* A finish as POV-Ray reads it. With nullray's physical lights (povray-media-facts 13.1)
  * POV-Ray's surfaces are lit 4 times dimmer than its media, and its ambient stands where
  * nullray computes indirect light: then the diffuse is written 4 times and ambient 0, so that
@@ -486,16 +595,7 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
         if (o->has_texture) {
             const Texture *t = &o->texture;
             fprintf(out, "%s  texture {\n%s    pigment { ", pad, pad);
-            if (t->pigment.kind == PIGMENT_SOLID) {
-                colour(out, t->pigment.colour[0]);
-            } else {
-                fputs("checker ", out);
-                colour(out, t->pigment.colour[0]);
-                fputs(", ", out);
-                colour(out, t->pigment.colour[1]);
-                fputc(' ', out);
-                matrix(out, &t->pigment.xform.fwd);
-            }
+            pigment_body(out, &t->pigment, 0);
             fprintf(out, " }\n%s    ", pad);
             finish(out, &t->finish, opt->physical);
             fprintf(out, "\n%s  }\n", pad);

@@ -19,6 +19,8 @@
     ROW(ACCURACY, "accuracy")                                                                      \
     ROW(ACOS, "acos")                                                                              \
     ROW(ACOSH, "acosh")                                                                            \
+    ROW(AGATE, "agate")                                                                            \
+    ROW(AGATE_TURB, "agate_turb")                                                                  \
     ROW(ALBEDO, "albedo")                                                                          \
     ROW(ALL_INTERSECTIONS, "all_intersections")                                                    \
     ROW(AMBIENT, "ambient")                                                                        \
@@ -47,12 +49,15 @@
     ROW(BOXED, "boxed")                                                                            \
     ROW(BOZO, "bozo")                                                                              \
     ROW(BREAK, "break")                                                                            \
+    ROW(BRICK, "brick")                                                                            \
+    ROW(BRICK_SIZE, "brick_size")                                                                  \
     ROW(BRILLIANCE, "brilliance")                                                                  \
     ROW(BUMPS, "bumps")                                                                            \
     ROW(CAMERA, "camera")                                                                          \
     ROW(CASE, "case")                                                                              \
     ROW(CAUSTICS, "caustics")                                                                      \
     ROW(CEIL, "ceil")                                                                              \
+    ROW(CELLS, "cells")                                                                            \
     ROW(CHECKER, "checker")                                                                        \
     ROW(CHR, "chr")                                                                                \
     ROW(CLIPPED_BY, "clipped_by")                                                                  \
@@ -69,11 +74,15 @@
     ROW(CONIC_SWEEP, "conic_sweep")                                                                \
     ROW(CONSERVE_ENERGY, "conserve_energy")                                                        \
     ROW(CONTAINED_BY, "contained_by")                                                              \
+    ROW(CONTROL0, "control0")                                                                      \
+    ROW(CONTROL1, "control1")                                                                      \
     ROW(COS, "cos")                                                                                \
     ROW(COSH, "cosh")                                                                              \
+    ROW(CRACKLE, "crackle")                                                                        \
     ROW(CRAND, "crand")                                                                            \
     ROW(CUBIC, "cubic")                                                                            \
     ROW(CUBIC_SPLINE, "cubic_spline")                                                              \
+    ROW(CUBIC_WAVE, "cubic_wave")                                                                  \
     ROW(CYLINDER, "cylinder")                                                                      \
     ROW(CYLINDRICAL, "cylindrical")                                                                \
     ROW(DATETIME, "datetime")                                                                      \
@@ -85,6 +94,7 @@
     ROW(DENSITY, "density")                                                                        \
     ROW(DENSITY_FILE, "density_file")                                                              \
     ROW(DENSITY_MAP, "density_map")                                                                \
+    ROW(DENTS, "dents")                                                                            \
     ROW(DEPRECATED, "deprecated")                                                                  \
     ROW(DF3, "df3")                                                                                \
     ROW(DIFFERENCE, "difference")                                                                  \
@@ -124,14 +134,18 @@
     ROW(FOG_TYPE, "fog_type")                                                                      \
     ROW(FOPEN, "fopen")                                                                            \
     ROW(FOR, "for")                                                                                \
+    ROW(FORM, "form")                                                                              \
+    ROW(FREQUENCY, "frequency")                                                                    \
     ROW(FRESNEL, "fresnel")                                                                        \
     ROW(FUNCTION, "function")                                                                      \
     ROW(GIF, "gif")                                                                                \
     ROW(GLOBAL_SETTINGS, "global_settings")                                                        \
     ROW(GRADIENT, "gradient")                                                                      \
+    ROW(GRANITE, "granite")                                                                        \
     ROW(GRAY, "gray")                                                                              \
     ROW(GREEN, "green")                                                                            \
     ROW(HEIGHT_FIELD, "height_field")                                                              \
+    ROW(HEXAGON, "hexagon")                                                                        \
     ROW(HIERARCHY, "hierarchy")                                                                    \
     ROW(HOLLOW, "hollow")                                                                          \
     ROW(IF, "if")                                                                                  \
@@ -156,6 +170,7 @@
     ROW(JPEG, "jpeg")                                                                              \
     ROW(LAMBDA, "lambda")                                                                          \
     ROW(LATHE, "lathe")                                                                            \
+    ROW(LEOPARD, "leopard")                                                                        \
     ROW(LIGHT_SOURCE, "light_source")                                                              \
     ROW(LINEAR_SPLINE, "linear_spline")                                                            \
     ROW(LINEAR_SWEEP, "linear_sweep")                                                              \
@@ -166,6 +181,8 @@
     ROW(LOOK_AT, "look_at")                                                                        \
     ROW(MACRO, "macro")                                                                            \
     ROW(MAJORANT, "majorant")                                                                      \
+    ROW(MANDEL, "mandel")                                                                          \
+    ROW(MARBLE, "marble")                                                                          \
     ROW(MATERIAL, "material")                                                                      \
     ROW(MATRIX, "matrix")                                                                          \
     ROW(MAX, "max")                                                                                \
@@ -179,22 +196,27 @@
     ROW(MERGE, "merge")                                                                            \
     ROW(METALLIC, "metallic")                                                                      \
     ROW(METHOD, "method")                                                                          \
+    ROW(METRIC, "metric")                                                                          \
     ROW(MIN, "min")                                                                                \
     ROW(MIN_EXTENT, "min_extent")                                                                  \
     ROW(MOD, "mod")                                                                                \
+    ROW(MORTAR, "mortar")                                                                          \
     ROW(NATURAL_SPLINE, "natural_spline")                                                          \
     ROW(NO, "no")                                                                                  \
     ROW(NO_IMAGE, "no_image")                                                                      \
     ROW(NO_REFLECTION, "no_reflection")                                                            \
     ROW(NO_SHADOW, "no_shadow")                                                                    \
+    ROW(NOISE_GENERATOR, "noise_generator")                                                        \
     ROW(NOW, "now")                                                                                \
     ROW(NULLRAY_LIGHTS, "nullray_lights")                                                          \
     ROW(OBJECT, "object")                                                                          \
     ROW(OCTAVES, "octaves")                                                                        \
     ROW(OFF, "off")                                                                                \
+    ROW(OFFSET, "offset")                                                                          \
     ROW(OMEGA, "omega")                                                                            \
     ROW(ON, "on")                                                                                  \
     ROW(ONCE, "once")                                                                              \
+    ROW(ONION, "onion")                                                                            \
     ROW(OPEN, "open")                                                                              \
     ROW(ORTHOGRAPHIC, "orthographic")                                                              \
     ROW(OVUS, "ovus")                                                                              \
@@ -204,15 +226,18 @@
     ROW(PATTERN, "pattern")                                                                        \
     ROW(PERSPECTIVE, "perspective")                                                                \
     ROW(PGM, "pgm")                                                                                \
+    ROW(PHASE, "phase")                                                                            \
     ROW(PHONG, "phong")                                                                            \
     ROW(PHONG_SIZE, "phong_size")                                                                  \
     ROW(PI, "pi")                                                                                  \
     ROW(PIGMENT, "pigment")                                                                        \
+    ROW(PIGMENT_MAP, "pigment_map")                                                                \
     ROW(PLANAR, "planar")                                                                          \
     ROW(PLANE, "plane")                                                                            \
     ROW(PNG, "png")                                                                                \
     ROW(POINT_AT, "point_at")                                                                      \
     ROW(POLY, "poly")                                                                              \
+    ROW(POLY_WAVE, "poly_wave")                                                                    \
     ROW(POLYGON, "polygon")                                                                        \
     ROW(POT, "pot")                                                                                \
     ROW(POW, "pow")                                                                                \
@@ -222,8 +247,11 @@
     ROW(QUADRATIC_SPLINE, "quadratic_spline")                                                      \
     ROW(QUADRIC, "quadric")                                                                        \
     ROW(QUARTIC, "quartic")                                                                        \
+    ROW(QUILTED, "quilted")                                                                        \
+    ROW(RADIAL, "radial")                                                                          \
     ROW(RADIANS, "radians")                                                                        \
     ROW(RADIUS, "radius")                                                                          \
+    ROW(RAMP_WAVE, "ramp_wave")                                                                    \
     ROW(RAND, "rand")                                                                              \
     ROW(RANGE, "range")                                                                            \
     ROW(RATIO, "ratio")                                                                            \
@@ -238,15 +266,18 @@
     ROW(RGBFT, "rgbft")                                                                            \
     ROW(RGBT, "rgbt")                                                                              \
     ROW(RIGHT, "right")                                                                            \
+    ROW(RIPPLES, "ripples")                                                                        \
     ROW(ROTATE, "rotate")                                                                          \
     ROW(ROUGHNESS, "roughness")                                                                    \
     ROW(SAMPLES, "samples")                                                                        \
     ROW(SCALE, "scale")                                                                            \
+    ROW(SCALLOP_WAVE, "scallop_wave")                                                              \
     ROW(SCATTERING, "scattering")                                                                  \
     ROW(SEED, "seed")                                                                              \
     ROW(SELECT, "select")                                                                          \
     ROW(SHADOWLESS, "shadowless")                                                                  \
     ROW(SIN, "sin")                                                                                \
+    ROW(SINE_WAVE, "sine_wave")                                                                    \
     ROW(SINH, "sinh")                                                                              \
     ROW(SINT16BE, "sint16be")                                                                      \
     ROW(SINT16LE, "sint16le")                                                                      \
@@ -256,11 +287,14 @@
     ROW(SKY, "sky")                                                                                \
     ROW(SMOOTH, "smooth")                                                                          \
     ROW(SMOOTH_TRIANGLE, "smooth_triangle")                                                        \
+    ROW(SOLID, "solid")                                                                            \
     ROW(SOR, "sor")                                                                                \
     ROW(SPECULAR, "specular")                                                                      \
     ROW(SPHERE, "sphere")                                                                          \
     ROW(SPHERE_SWEEP, "sphere_sweep")                                                              \
     ROW(SPHERICAL, "spherical")                                                                    \
+    ROW(SPIRAL1, "spiral1")                                                                        \
+    ROW(SPIRAL2, "spiral2")                                                                        \
     ROW(SPLINE, "spline")                                                                          \
     ROW(SPOTLIGHT, "spotlight")                                                                    \
     ROW(SPOTTED, "spotted")                                                                        \
@@ -293,6 +327,7 @@
     ROW(TRANSLATE, "translate")                                                                    \
     ROW(TRANSMIT, "transmit")                                                                      \
     ROW(TRIANGLE, "triangle")                                                                      \
+    ROW(TRIANGLE_WAVE, "triangle_wave")                                                            \
     ROW(TRUE, "true")                                                                              \
     ROW(TTF, "ttf")                                                                                \
     ROW(TURBULENCE, "turbulence")                                                                  \
@@ -321,8 +356,12 @@
     ROW(VSTR, "vstr")                                                                              \
     ROW(VTURBULENCE, "vturbulence")                                                                \
     ROW(WARNING, "warning")                                                                        \
+    ROW(WARP, "warp")                                                                              \
     ROW(WATER_LEVEL, "water_level")                                                                \
+    ROW(WAVES, "waves")                                                                            \
     ROW(WHILE, "while")                                                                            \
+    ROW(WOOD, "wood")                                                                              \
+    ROW(WRINKLES, "wrinkles")                                                                      \
     ROW(WRITE, "write")                                                                            \
     ROW(X, "x")                                                                                    \
     ROW(Y, "y")                                                                                    \

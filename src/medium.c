@@ -6,6 +6,7 @@
 #include "medium.h"
 
 #include "noise.h"
+#include "pattern.h"
 
 #include <math.h>
 
@@ -183,31 +184,25 @@ static double voxel_bound(const Density *d, Vec3 lo, Vec3 hi)
     return m * overshoot * (1 + 1e-12);
 }
 
-static double pattern_value(const Density *d, Vec3 p)
+static double density_pattern_value(const Density *d, Vec3 p)
 {
     switch (d->pattern) {
-    case DENSITY_SPHERICAL: {
-        double r = v3_length(p);
-        return r <= 1 ? 1 - r : 0;
-    }
-    case DENSITY_BOXED: {
-        double m = fmax(fabs(p.x), fmax(fabs(p.y), fabs(p.z)));
-        return m <= 1 ? 1 - m : 0;
-    }
-    case DENSITY_CYLINDRICAL: {
-        double r = sqrt(p.x * p.x + p.z * p.z);
-        return r <= 1 ? 1 - r : 0;
-    }
+    case DENSITY_SPHERICAL:
+        return pattern_shape(PAT_SPHERICAL, d->gradient, p);
+    case DENSITY_BOXED:
+        return pattern_shape(PAT_BOXED, d->gradient, p);
+    case DENSITY_CYLINDRICAL:
+        return pattern_shape(PAT_CYLINDRICAL, d->gradient, p);
     case DENSITY_PLANAR:
-        return fabs(p.y) <= 1 ? 1 - fabs(p.y) : 0;
+        return pattern_shape(PAT_PLANAR, d->gradient, p);
     case DENSITY_GRADIENT:
-        return v3_dot(p, d->gradient);
+        return pattern_shape(PAT_GRADIENT, d->gradient, p);
     case DENSITY_FUNCTION: {
         double args[3] = {p.x, p.y, p.z};
         return program_eval(d->function, args);
     }
     case DENSITY_BOZO:
-        return noise3(p.x, p.y, p.z);
+        return pattern_shape(PAT_BOZO, d->gradient, p);
     case DENSITY_DF3:
         return voxel_value(d, p);
     case DENSITY_CONSTANT:
@@ -227,7 +222,7 @@ static Col density_colour(const Density *d, Vec3 world)
         p = v3(p.x + d->turbulence.x * t[0], p.y + d->turbulence.y * t[1],
                p.z + d->turbulence.z * t[2]);
     }
-    double v = pattern_value(d, p);
+    double v = density_pattern_value(d, p);
     if (!isfinite(v))
         v = 0; /* a function that is undefined here gives no medium, never NaN */
     v = wrap(v, d->pattern == DENSITY_FUNCTION || d->pattern == DENSITY_GRADIENT);

@@ -233,7 +233,7 @@ static void parse_component(Parser *p, BlobComponent *c, const Token *kw)
                             "a blob component's own %s is not rendered by nullray: the blob's "
                             "texture is used",
                             lex_keyword_name(kt.kw));
-            Pigment scratch_pigment;
+            Pigment scratch_pigment = p->default_texture.pigment;
             Texture scratch_texture = p->default_texture;
             Finish scratch_finish = p->default_texture.finish;
             if (kt.kw == KW_PIGMENT)

@@ -142,6 +142,7 @@ typedef struct PendingWarning PendingWarning;
 typedef struct ColourMap {
     int n;
     Colour *colour;
+    double *value; /* each entry's pattern value, ascending */
 } ColourMap;
 
 typedef struct Symbol {
@@ -472,6 +473,9 @@ Finish default_finish(void);
 /* The next token's symbol if it is an identifier of that kind; else the token is left. */
 Symbol *ident_of_kind(Parser *p, SymKind kind);
 void parse_pigment(Parser *p, Pigment *pig);
+/* A pattern modifier (turbulence, frequency, wave, warp, ...) given keyword k, already read:
+ * false when k is none. xf is the pattern's transform so far (a warp splits it). */
+bool parse_pattern_mod(Parser *p, const Token *k, Pattern *pat, Xform *xf);
 void parse_finish(Parser *p, Finish *fin);
 void parse_texture(Parser *p, Texture *tex);
 ColourMap *parse_colour_map(Parser *p, const char *what);

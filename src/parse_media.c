@@ -139,9 +139,9 @@ static void parse_map(Parser *p, Density *d, const char *what)
     d->map = list_keep(p, &entries);
 }
 
-/* density -> 'density' '{' [DENSITY_ID] [pattern | colour] [map] {density_mod | transform
+/* density -> 'density' '{' [DENSITY_ID] [density_pattern | colour] [map] {density_mod | transform
  *            | feature} '}'
- * pattern -> 'spherical' | 'boxed' | 'cylindrical' | 'planar' | 'gradient' vector
+ * density_pattern -> 'spherical' | 'boxed' | 'cylindrical' | 'planar' | 'gradient' vector
  *          | 'function' body | 'bozo' | 'spotted' | 'bumps' | density_file
  * density_mod -> 'turbulence' vector | 'octaves' int | 'omega' float | 'lambda' float */
 void parse_density(Parser *p, Density *d)
@@ -177,6 +177,7 @@ void parse_density(Parser *p, Density *d)
                 d->gradient = parse_vector(p);
                 if (v3_length(d->gradient) == 0.0)
                     perr(p, &kt, "gradient vector must not be zero");
+                d->gradient = v3_normalize(d->gradient); /* POV-Ray's: only the direction counts */
             }
                 continue;
             case KW_FUNCTION:

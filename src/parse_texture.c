@@ -30,6 +30,7 @@ Texture default_texture(void)
     Texture t;
     memset(&t, 0, sizeof t);
     t.pigment.kind = PIGMENT_SOLID;
+    pattern_init(&t.pigment.pattern, PAT_NONE);
     xform_identity(&t.pigment.xform);
     t.finish = default_finish();
     return t;
@@ -57,9 +58,11 @@ ColourMap *parse_colour_map(Parser *p, const char *what)
     Symbol *s = ident_of_kind(p, SYM_COLOUR_MAP);
     if (s)
         *m = *s->u.colour_map;
-    List entries = {.size = sizeof(Colour)};
-    for (int i = 0; s && i < m->n; i++)
+    List entries = {.size = sizeof(Colour)}, values = {.size = sizeof(double)};
+    for (int i = 0; s && i < m->n; i++) {
         *(Colour *)list_push(p, &entries, &open) = m->colour[i];
+        *(double *)list_push(p, &values, &open) = m->value[i];
+    }
     for (;;) {
         Token t = *next(p);
         if (t.kind == TK_RBRACE)
@@ -69,13 +72,18 @@ ColourMap *parse_colour_map(Parser *p, const char *what)
                 unclosed(p, &open, what);
             perr(p, &t, "'[' (a map entry) or '}' expected in %s, found %s", what, describe(p, &t));
         }
-        (void)parse_float(p);
+        Token vt = *peek(p);
+        double v[2];
+        v[0] = v[1] = parse_float(p);
         accept(p, TK_COMMA);
         Val first = parse_value(p);
         accept(p, TK_COMMA);
         Colour c[2];
         int n = 1;
         if (lookahead(p)->kind != TK_RBRACKET) { /* [v1, v2 colour1 colour2] */
+            if (first.dim != 1)
+                perr(p, &vt, "a colour map entry [v1, v2 colour1 colour2] needs a second value");
+            v[1] = first.v[0];
             c[0] = parse_colour(p);
             accept(p, TK_COMMA);
             c[1] = lookahead(p)->kind != TK_RBRACKET ? parse_colour(p) : c[0];
@@ -93,11 +101,18 @@ ColourMap *parse_colour_map(Parser *p, const char *what)
         if (close->kind != TK_RBRACKET)
             perr(p, close, "']' expected (to close '[' at line %d), found %s", t.line,
                  describe(p, close));
-        for (int i = 0; i < n; i++)
+        /* POV-Ray takes entries out of order as they come (its lookup is a linear search,
+         * as nullray's is): woods.inc has such a map */
+        for (int i = 0; i < n; i++) {
             *(Colour *)list_push(p, &entries, &t) = c[i];
+            *(double *)list_push(p, &values, &t) = v[i];
+        }
+        if (entries.n > 256)
+            perr(p, &t, "a map has at most 256 entries");
     }
     m->n = entries.n;
     m->colour = entries.items;
+    m->value = values.items;
     return m;
 }
 
@@ -110,32 +125,316 @@ static Colour mean_colour(const ColourMap *m)
     return c;
 }
 
-/* pigment -> 'pigment' '{' [PIGMENT_ID] [colour | 'checker' [colour [','] colour]]
- *            {colour_map | transform | feature} '}' */
-void parse_pigment(Parser *p, Pigment *pig)
+/* The kind a pattern keyword names, with POV-Ray's defaults for its values; PAT_NONE when the
+ * word is not a pattern nullray renders. */
+static PatternKind pattern_keyword(Keyword kw)
 {
-    Token open = open_block(p, "pigment");
+    switch (kw) {
+    case KW_CHECKER:
+        return PAT_CHECKER;
+    case KW_HEXAGON:
+        return PAT_HEXAGON;
+    case KW_BRICK:
+        return PAT_BRICK;
+    case KW_GRADIENT:
+        return PAT_GRADIENT;
+    case KW_BOZO:
+    case KW_SPOTTED:
+    case KW_BUMPS:
+        return PAT_BOZO;
+    case KW_DENTS:
+        return PAT_DENTS;
+    case KW_GRANITE:
+        return PAT_GRANITE;
+    case KW_WRINKLES:
+        return PAT_WRINKLES;
+    case KW_MARBLE:
+        return PAT_MARBLE;
+    case KW_WOOD:
+        return PAT_WOOD;
+    case KW_AGATE:
+        return PAT_AGATE;
+    case KW_LEOPARD:
+        return PAT_LEOPARD;
+    case KW_ONION:
+        return PAT_ONION;
+    case KW_RADIAL:
+        return PAT_RADIAL;
+    case KW_SPHERICAL:
+        return PAT_SPHERICAL;
+    case KW_BOXED:
+        return PAT_BOXED;
+    case KW_CYLINDRICAL:
+        return PAT_CYLINDRICAL;
+    case KW_PLANAR:
+        return PAT_PLANAR;
+    case KW_SPIRAL1:
+        return PAT_SPIRAL1;
+    case KW_SPIRAL2:
+        return PAT_SPIRAL2;
+    case KW_RIPPLES:
+        return PAT_RIPPLES;
+    case KW_WAVES:
+        return PAT_WAVES;
+    case KW_QUILTED:
+        return PAT_QUILTED;
+    case KW_CELLS:
+        return PAT_CELLS;
+    case KW_CRACKLE:
+        return PAT_CRACKLE;
+    case KW_MANDEL:
+        return PAT_MANDEL;
+    case KW_FUNCTION:
+        return PAT_FUNCTION;
+    default:
+        return PAT_NONE;
+    }
+}
+
+/* pattern -> 'checker' | 'hexagon' | 'brick' | 'gradient' vector | 'bozo' | 'spotted' | 'bumps'
+ *   | 'dents' | 'granite' | 'wrinkles' | 'marble' | 'wood' | 'agate' | 'leopard' | 'onion'
+ *   | 'radial' | 'spherical' | 'boxed' | 'cylindrical' | 'planar' | 'spiral1' float
+ *   | 'spiral2' float | 'ripples' | 'waves' | 'quilted' | 'cells' | 'crackle'
+ *   | 'mandel' float | 'function' '{' expr '}' */
+/* (a pattern keyword's own arguments, after the keyword) */
+static void parse_pattern_arguments(Parser *p, const Token *at, Pattern *pat, PatternKind kind)
+{
+    Pattern fresh;
+    pattern_init(&fresh, kind);
+    /* the modifiers already given stay; the kind's own values start at POV-Ray's defaults */
+    pat->kind = kind;
+    pat->vector = fresh.vector;
+    pat->a = fresh.a;
+    pat->b = fresh.b;
+    pat->form = fresh.form;
+    pat->solid = false;
+    switch (kind) {
+    case PAT_GRADIENT:
+        pat->vector = parse_vector(p);
+        if (v3_length(pat->vector) == 0)
+            perr(p, at, "gradient vector must not be zero");
+        pat->vector = v3_normalize(pat->vector); /* POV-Ray's: only the direction counts */
+        break;
+    case PAT_SPIRAL1:
+    case PAT_SPIRAL2:
+        pat->a = parse_float(p);
+        break;
+    case PAT_MANDEL:
+        pat->a = parse_float(p);
+        if (!(pat->a >= 1 && pat->a <= 1e6))
+            perr(p, at, "mandel needs 1 to 10^6 iterations");
+        break;
+    case PAT_FUNCTION:
+        pat->function = parse_function_pattern(p);
+        break;
+    default:
+        break;
+    }
+}
+
+/* warp -> 'warp' '{' ('turbulence' vector {'octaves' int | 'omega' float | 'lambda' float}
+ *         | feature) '}' */
+static void parse_warp(Parser *p, Pattern *pat, Xform *xf)
+{
+    Token open = open_block(p, "warp");
+    Warp w = {.before = xf->inv, .octaves = 6, .omega = 0.5, .lambda = 2};
+    bool turbulence = false;
+    for (;;) {
+        Token kt = *next(p);
+        if (kt.kind == TK_RBRACE)
+            break;
+        if (kt.kind == TK_KEYWORD && kt.kw == KW_TURBULENCE) {
+            w.turbulence = parse_vector(p);
+            turbulence = true;
+        } else if (kt.kind == TK_KEYWORD && kt.kw == KW_OCTAVES) {
+            w.octaves = parse_int(p, "octaves");
+            if (w.octaves < 1 || w.octaves > 10)
+                perr(p, &kt, "octaves must be 1 to 10");
+        } else if (kt.kind == TK_KEYWORD && kt.kw == KW_OMEGA) {
+            w.omega = parse_float(p);
+        } else if (kt.kind == TK_KEYWORD && kt.kw == KW_LAMBDA) {
+            w.lambda = parse_float(p);
+        } else if (!unknown_item(p, &kt, "a warp", "the warp does nothing")) {
+            unclosed(p, &open, "warp");
+        }
+    }
+    if (!turbulence)
+        return;
+    Warp *list = tmp_alloc(p, sizeof(Warp) * (size_t)(pat->n_warps + 1));
+    for (int i = 0; i < pat->n_warps; i++)
+        list[i] = pat->warps[i];
+    list[pat->n_warps] = w;
+    pat->warps = keep_dup(p, list, sizeof(Warp) * (size_t)(pat->n_warps + 1));
+    pat->n_warps++;
+    xform_identity(xf); /* what follows is written after the warp */
+}
+
+/* pattern_mod -> 'turbulence' vector | 'octaves' int | 'omega' float | 'lambda' float
+ *   | 'frequency' float | 'phase' float | 'ramp_wave' | 'sine_wave' | 'triangle_wave'
+ *   | 'scallop_wave' | 'cubic_wave' | 'poly_wave' [float] | warp | 'noise_generator' int
+ *   | 'agate_turb' float | 'brick_size' vector | 'mortar' float | 'control0' float
+ *   | 'control1' float | 'metric' float | 'form' vector | 'offset' float | 'solid' */
+/* (the keyword k already read); false when k is none of these. */
+bool parse_pattern_mod(Parser *p, const Token *k, Pattern *pat, Xform *xf)
+{
+    if (k->kind != TK_KEYWORD)
+        return false;
+    switch (k->kw) {
+    case KW_TURBULENCE:
+        pat->turbulence = parse_vector(p);
+        return true;
+    case KW_OCTAVES:
+        pat->octaves = parse_int(p, "octaves");
+        if (pat->octaves < 1 || pat->octaves > 10)
+            perr(p, k, "octaves must be 1 to 10");
+        return true;
+    case KW_OMEGA:
+        pat->omega = parse_float(p);
+        return true;
+    case KW_LAMBDA:
+        pat->lambda = parse_float(p);
+        return true;
+    case KW_FREQUENCY:
+        pat->frequency = parse_float(p);
+        return true;
+    case KW_PHASE:
+        pat->phase = parse_float(p);
+        return true;
+    case KW_RAMP_WAVE:
+    case KW_SINE_WAVE:
+    case KW_TRIANGLE_WAVE:
+    case KW_SCALLOP_WAVE:
+    case KW_CUBIC_WAVE:
+    case KW_POLY_WAVE:
+        pat->wave = k->kw == KW_RAMP_WAVE       ? WAVE_RAMP
+                    : k->kw == KW_SINE_WAVE     ? WAVE_SINE
+                    : k->kw == KW_TRIANGLE_WAVE ? WAVE_TRIANGLE
+                    : k->kw == KW_SCALLOP_WAVE  ? WAVE_SCALLOP
+                    : k->kw == KW_CUBIC_WAVE    ? WAVE_CUBIC
+                                                : WAVE_POLY;
+        pat->wave_given = true;
+        pat->wave_exponent = 1;
+        if (k->kw == KW_POLY_WAVE && starts_expression(p, peek(p)))
+            pat->wave_exponent = parse_float(p);
+        return true;
+    case KW_WARP:
+        parse_warp(p, pat, xf);
+        return true;
+    case KW_NOISE_GENERATOR: {
+        int g = parse_int(p, "noise_generator");
+        if (g < 1 || g > 3)
+            perr(p, k, "noise_generator must be 1, 2 or 3");
+        return true; /* nullray has one noise (pattern.h) */
+    }
+    case KW_AGATE_TURB:
+        if (pat->kind == PAT_AGATE)
+            pat->a = parse_float(p);
+        else
+            (void)parse_float(p);
+        return true;
+    case KW_BRICK_SIZE:
+        pat->vector = parse_vector(p);
+        if (!(pat->vector.x > 0 && pat->vector.y > 0 && pat->vector.z > 0))
+            perr(p, k, "brick_size must be positive");
+        return true;
+    case KW_MORTAR:
+        pat->a = parse_float(p);
+        return true;
+    case KW_CONTROL0:
+        pat->a = parse_float(p);
+        return true;
+    case KW_CONTROL1:
+        pat->b = parse_float(p);
+        return true;
+    case KW_METRIC:
+        pat->a = parse_float(p);
+        if (!(pat->a > 0))
+            perr(p, k, "metric must be positive");
+        return true;
+    case KW_FORM:
+        pat->form = parse_vector(p);
+        return true;
+    case KW_OFFSET:
+        pat->b = parse_float(p);
+        return true;
+    case KW_SOLID:
+        pat->solid = true;
+        return true;
+    default:
+        return false;
+    }
+}
+
+static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKind close,
+                               const char *what);
+
+/* pigment_map -> 'pigment_map' '{' {'[' float [','] pigment_body ']'} '}' */
+static void parse_pigment_map(Parser *p, Pigment *pig)
+{
+    Token open = open_block(p, "pigment_map");
+    List pigments = {.size = sizeof(Pigment)}, values = {.size = sizeof(double)};
+    for (;;) {
+        Token t = *next(p);
+        if (t.kind == TK_RBRACE)
+            break;
+        if (t.kind != TK_LBRACKET) {
+            if (t.kind == TK_EOF)
+                unclosed(p, &open, "pigment_map");
+            perr(p, &t, "'[' (a map entry) or '}' expected in pigment_map, found %s",
+                 describe(p, &t));
+        }
+        double v = parse_float(p);
+        accept(p, TK_COMMA);
+        Pigment *e = list_push(p, &pigments, &t);
+        *e = default_texture().pigment;
+        parse_pigment_body(p, e, &t, TK_RBRACKET, "a pigment_map entry");
+        *(double *)list_push(p, &values, &t) = v;
+        if (pigments.n > 256)
+            perr(p, &t, "a map has at most 256 entries");
+    }
+    pig->n_pigments = pigments.n;
+    pig->pigments = list_keep(p, &pigments);
+    pig->values = list_keep(p, &values);
+}
+
+/* pigment -> 'pigment' '{' pigment_body '}'
+ * pigment_body -> [PIGMENT_ID] [colour | pattern [list_entries]] {colour_map | pigment_map
+ *                 | pattern_mod | transform | feature}
+ * list_entries -> colour [[','] colour [[','] colour]] (* checker, hexagon, brick *) */
+static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKind close,
+                               const char *what)
+{
     enter_level(p);
     Symbol *s = ident_of_kind(p, SYM_PIGMENT);
     if (s)
         *pig = *s->u.pigment;
     Token pattern = {0}; /* a pattern nullray does not render, if one was given */
     const ColourMap *map = NULL;
+    bool pigment_map = false;
     for (;;) {
         Affine t, ti;
         Token *k = next(p);
         Token kt = *k;
-        if (k->kind == TK_RBRACE)
+        if (k->kind == close)
             break;
-        if (k->kind == TK_KEYWORD && k->kw == KW_CHECKER) {
-            pig->kind = PIGMENT_CHECKER;
-            pig->colour[0] = (Colour){0, 0, 1, 0, 0}; /* POV-Ray's defaults: blue, green */
-            pig->colour[1] = (Colour){0, 1, 0, 0, 0};
-            if (starts_expression(p, peek(p))) {
-                pig->colour[0] = parse_colour(p);
-                accept(p, TK_COMMA);
-                if (starts_expression(p, peek(p)))
-                    pig->colour[1] = parse_colour(p);
+        if (k->kind == TK_EOF || (close == TK_RBRACKET && k->kind == TK_RBRACE))
+            unclosed(p, open, what);
+        PatternKind kind = k->kind == TK_KEYWORD ? pattern_keyword(k->kw) : PAT_NONE;
+        if (kind != PAT_NONE) {
+            parse_pattern_arguments(p, &kt, &pig->pattern, kind);
+            if (pattern_is_list(kind)) {
+                static const Colour defaults[3][3] = {
+                    {{0, 0, 1, 0, 0}, {0, 1, 0, 0, 0}, {0, 0, 0, 0, 0}}, /* checker */
+                    {{0, 0, 1, 0, 0}, {0, 1, 0, 0, 0}, {1, 0, 0, 0, 0}}, /* hexagon */
+                    {{0.5, 0.5, 0.5, 0, 0}, {0.6, 0.15, 0.15, 0, 0}, {0, 0, 0, 0, 0}}}; /* brick */
+                int which = kind == PAT_CHECKER ? 0 : kind == PAT_HEXAGON ? 1 : 2;
+                int n = kind == PAT_HEXAGON ? 3 : 2;
+                for (int i = 0; i < 3; i++)
+                    pig->colour[i] = defaults[which][i];
+                for (int i = 0; i < n && starts_expression(p, peek(p)); i++) {
+                    pig->colour[i] = parse_colour(p);
+                    accept(p, TK_COMMA);
+                }
             }
             continue;
         }
@@ -143,13 +442,20 @@ void parse_pigment(Parser *p, Pigment *pig)
             map = parse_colour_map(p, lex_keyword_name(k->kw));
             continue;
         }
+        if (k->kind == TK_KEYWORD && k->kw == KW_PIGMENT_MAP) {
+            parse_pigment_map(p, pig);
+            pigment_map = true;
+            continue;
+        }
+        if (parse_pattern_mod(p, &kt, &pig->pattern, &pig->xform))
+            continue;
         unget(p);
         if (parse_transform(p, &t, &ti)) {
             xform_apply(&pig->xform, &t, &ti);
             continue;
         }
         if (starts_expression(p, k)) {
-            pig->kind = PIGMENT_SOLID;
+            pig->pattern.kind = PAT_NONE;
             pig->colour[0] = parse_colour(p);
             continue;
         }
@@ -157,7 +463,7 @@ void parse_pigment(Parser *p, Pigment *pig)
         if (kt.kind == TK_IDENT && lookup(p, &kt) && lookup(p, &kt)->kind == SYM_OPAQUE)
             continue; /* lookup() said what it holds */
         if (!is_feature_word(&kt))
-            unclosed(p, &open, "pigment");
+            unclosed(p, open, what);
         /* the first such word is the pattern; what follows modifies it */
         if (pattern.kind == TK_EOF)
             pattern = kt;
@@ -165,14 +471,38 @@ void parse_pigment(Parser *p, Pigment *pig)
     }
     if (pattern.kind != TK_EOF) {
         pig->kind = PIGMENT_SOLID;
+        pig->pattern.kind = PAT_NONE;
         if (map)
             pig->colour[0] = mean_colour(map);
         feature_warning(p, &pattern, token_text(p, &pattern),
                         "'%s' in a pigment is not rendered by nullray: the pigment is %s",
                         token_text(p, &pattern),
                         map ? "the mean colour of its colour_map" : "its plain colour");
+    } else if (pig->pattern.kind == PAT_NONE) {
+        pig->kind = PIGMENT_SOLID;
+        if (map && !s) /* a map without a pattern: POV-Ray's plain pigment, the map's start */
+            pig->colour[0] = map->n > 0 ? map->colour[0] : pig->colour[0];
+    } else if (pattern_is_list(pig->pattern.kind)) {
+        pig->kind = PIGMENT_LIST;
+    } else if (pigment_map || pig->n_pigments > 0) {
+        pig->kind = PIGMENT_PIGMENT_MAP;
+    } else {
+        pig->kind = PIGMENT_MAP;
+        if (map) {
+            ColourEntry *e = keep_alloc(p, sizeof(ColourEntry) * (size_t)(map->n ? map->n : 1));
+            for (int i = 0; i < map->n; i++)
+                e[i] = (ColourEntry){map->value[i], map->colour[i]};
+            pig->map = e;
+            pig->n_map = map->n;
+        }
     }
     leave_level(p);
+}
+
+void parse_pigment(Parser *p, Pigment *pig)
+{
+    Token open = open_block(p, "pigment");
+    parse_pigment_body(p, pig, &open, TK_RBRACE, "pigment");
 }
 
 /* An optional 'albedo' before a finish's amount: true when it was there. */

@@ -28,20 +28,128 @@ int scene_count_primitives(const Scene *scene)
     return count_primitives(scene->objects, scene->n_objects);
 }
 
+/* POV-Ray's colour maps for patterns written without one (pigment.cpp): grey from black to
+ * white unless the pattern has its own. */
+#define C(v, r, g, b)                                                                              \
+    {                                                                                              \
+        v,                                                                                         \
+        {                                                                                          \
+            r, g, b, 0, 0                                                                          \
+        }                                                                                          \
+    }
+static const ColourEntry grey_map[] = {C(0, 0, 0, 0), C(1, 1, 1, 1)};
+static const ColourEntry bozo_map[] = {C(0.4, 1, 1, 1), C(0.4, 0, 1, 0), C(0.6, 0, 1, 0),
+                                       C(0.6, 0, 0, 1), C(0.8, 0, 0, 1), C(0.8, 1, 0, 0)};
+static const ColourEntry wood_map[] = {C(0.6, 0.666, 0.312, 0.2), C(0.6, 0.4, 0.1333, 0.066)};
+static const ColourEntry mandel_map[] = {C(0.001, 0, 0, 0), C(0.001, 0, 1, 1), C(0.012, 1, 1, 0),
+                                         C(0.015, 1, 0, 1), C(0.1, 0, 1, 1)};
+static const ColourEntry agate_map[] = {C(0, 1, 1, 1),         C(0.5, 0.95, 0.75, 0.5),
+                                        C(0.5, 0.9, 0.7, 0.5), C(0.6, 0.9, 0.7, 0.4),
+                                        C(0.6, 1, 0.7, 0.4),   C(1, 0.6, 0.3, 0)};
+static const ColourEntry radial_map[] = {C(0, 0, 1, 1), C(0.333, 1, 1, 0), C(0.666, 1, 0, 1),
+                                         C(1, 0, 1, 1)};
+static const ColourEntry marble_map[] = {C(0, 0.9, 0.8, 0.8), C(0.9, 0.9, 0.08, 0.08),
+                                         C(0.9, 0, 0, 0)};
+#undef C
+
+const ColourEntry *pigment_default_map(PatternKind kind, int *n)
+{
+#define MAP(m) (*n = (int)(sizeof m / sizeof m[0]), m)
+    switch (kind) {
+    case PAT_BOZO:
+        return MAP(bozo_map);
+    case PAT_WOOD:
+        return MAP(wood_map);
+    case PAT_MANDEL:
+        return MAP(mandel_map);
+    case PAT_AGATE:
+        return MAP(agate_map);
+    case PAT_RADIAL:
+        return MAP(radial_map);
+    case PAT_MARBLE:
+        return MAP(marble_map);
+    default:
+        return MAP(grey_map);
+    }
+#undef MAP
+}
+
+/* POV-Ray's map lookup: the first entry below, the last above, linear between (all five
+ * channels); equal values make a hard edge. */
+Colour colour_map_lookup(const ColourEntry *e, int n, double v)
+{
+    if (n <= 0)
+        return (Colour){0, 0, 0, 0, 0};
+    if (v <= e[0].value)
+        return e[0].colour;
+    for (int i = 1; i < n; i++)
+        if (v <= e[i].value) {
+            double span = e[i].value - e[i - 1].value;
+            double f = span > 0 ? (v - e[i - 1].value) / span : 1.0;
+            Colour c;
+            for (int k = 0; k < 5; k++)
+                (&c.r)[k] =
+                    (&e[i - 1].colour.r)[k] + f * ((&e[i].colour.r)[k] - (&e[i - 1].colour.r)[k]);
+            return c;
+        }
+    return e[n - 1].colour;
+}
+
+static Colour pigment_at(const Pigment *pig, Vec3 p, int depth)
+{
+    switch (pig->kind) {
+    case PIGMENT_SOLID:
+        return pig->colour[0];
+    case PIGMENT_LIST: {
+        int i = (int)pattern_value(&pig->pattern, p);
+        return pig->colour[i < 0 ? 0 : i > 2 ? 2 : i];
+    }
+    case PIGMENT_MAP: {
+        double v = pattern_value(&pig->pattern, p);
+        int n = pig->n_map;
+        const ColourEntry *m = n > 0 ? pig->map : pigment_default_map(pig->pattern.kind, &n);
+        return colour_map_lookup(m, n, v);
+    }
+    case PIGMENT_PIGMENT_MAP: {
+        int n = pig->n_pigments;
+        if (n == 0 || depth > 16)
+            return (Colour){0, 0, 0, 0, 0};
+        double v = pattern_value(&pig->pattern, p);
+        /* entries are evaluated at the same point, in this pigment's space */
+        int hi = 0;
+        while (hi < n && v > pig->values[hi])
+            hi++;
+        if (hi == 0 || hi == n) {
+            const Pigment *e = &pig->pigments[hi == 0 ? 0 : n - 1];
+            return pigment_at(e, affine_point(&e->xform.inv, p), depth + 1);
+        }
+        const Pigment *a = &pig->pigments[hi - 1], *b = &pig->pigments[hi];
+        double span = pig->values[hi] - pig->values[hi - 1];
+        double f = span > 0 ? (v - pig->values[hi - 1]) / span : 1.0;
+        Colour ca = pigment_at(a, affine_point(&a->xform.inv, p), depth + 1);
+        Colour cb = pigment_at(b, affine_point(&b->xform.inv, p), depth + 1);
+        Colour c;
+        for (int k = 0; k < 5; k++)
+            (&c.r)[k] = (&ca.r)[k] + f * ((&cb.r)[k] - (&ca.r)[k]);
+        return c;
+    }
+    }
+    return pig->colour[0];
+}
+
 Colour pigment_colour(const Pigment *pig, Vec3 world)
 {
     if (pig->kind == PIGMENT_SOLID)
         return pig->colour[0];
-    Vec3 p = affine_point(&pig->xform.inv, world);
-    long parity = (long)(floor(p.x + 1e-9) + floor(p.y + 1e-9) + floor(p.z + 1e-9));
-    return pig->colour[parity & 1];
+    return pigment_at(pig, affine_point(&pig->xform.inv, world), 0);
 }
 
 const char *object_kind_name(ObjectKind kind)
 {
     static const char *const names[] = {
-        "sphere", "box",     "plane", "cylinder", "cone",  "disc",         "triangle",
-        "torus",  "quadric", "poly",  "polygon",  "isosurface", "prism", "text", "lathe", "sor", "height_field", "ovus", "parametric", "union", "merge",
-        "intersection", "difference"};
+        "sphere",     "box",   "plane",   "cylinder",     "cone",         "disc",
+        "triangle",   "torus", "quadric", "poly",         "polygon",      "isosurface",
+        "prism",      "text",  "lathe",   "sor",          "height_field", "ovus",
+        "parametric", "union", "merge",   "intersection", "difference"};
     return (unsigned)kind < sizeof names / sizeof *names ? names[kind] : "object";
 }

@@ -14,6 +14,7 @@
 
 #include "arena.h"
 #include "expr.h"
+#include "pattern.h"
 #include "vecmath.h"
 
 /* A colour as POV-Ray writes it: rgb plus filter and transmit. */
@@ -116,12 +117,29 @@ typedef struct Interior {
     Media *media;
 } Interior;
 
-typedef enum PigmentKind { PIGMENT_SOLID, PIGMENT_CHECKER } PigmentKind;
+/* One entry of a colour map: at pattern value `value`, this colour. */
+typedef struct ColourEntry {
+    double value;
+    Colour colour;
+} ColourEntry;
+
+typedef enum PigmentKind {
+    PIGMENT_SOLID,      /* colour[0] */
+    PIGMENT_LIST,       /* a list pattern (checker, hexagon, brick) picking colour[value] */
+    PIGMENT_MAP,        /* a pattern through its colour map (or POV-Ray's default one) */
+    PIGMENT_PIGMENT_MAP /* a pattern blending the pigments of its pigment_map */
+} PigmentKind;
 
 typedef struct Pigment {
     PigmentKind kind;
-    Colour colour[2]; /* solid uses [0] */
-    Xform xform;      /* pattern space to world */
+    Colour colour[3];
+    Pattern pattern;
+    int n_map; /* PIGMENT_MAP; values ascending */
+    const ColourEntry *map;
+    int n_pigments; /* PIGMENT_PIGMENT_MAP: at values[i], pigments[i] (in this one's space) */
+    const struct Pigment *pigments;
+    const double *values;
+    Xform xform; /* pattern space to world */
 } Pigment;
 
 /* POV-Ray's reflection block: reflectivity between min (head on) and max (grazing), by
@@ -427,6 +445,10 @@ typedef struct Scene {
 void scene_free(Scene *scene);
 /* The pigment's colour at a world point (the renderer's, and POV-Ray's pigment functions'). */
 Colour pigment_colour(const Pigment *pig, Vec3 world);
+/* POV-Ray's colour map for a pattern written without one. */
+const ColourEntry *pigment_default_map(PatternKind kind, int *n);
+/* A colour map at value v: clamped to its ends, linear between entries. */
+Colour colour_map_lookup(const ColourEntry *e, int n, double v);
 /* A stable, readable dump (the golden tests compare it): one item per line, numbers with
  * %.6g, transforms as matrices. */
 void scene_dump(const Scene *scene, FILE *out);

@@ -147,6 +147,7 @@ static void visit_node(void *ctx, const CsgVisit *v)
     double scale;
     /* a whole sphere only: a CSG member's light is not all of its surface */
     if (p->emissive && o->kind == OBJECT_SPHERE && v->n_conditions == 0 && !o->inverse &&
+        o->texture.pigment.kind == PIGMENT_SOLID && /* its radiance is one colour */
         similarity_radius(&o->xform.fwd, &scale)) {
         w->lights = grow(w->lights, &b->cap_lights, w->n_lights + 1, sizeof(RenderLight));
         RenderLight *l = &w->lights[w->n_lights];

@@ -43,7 +43,7 @@ static void keyword_table_is_sorted_and_round_trips(void **state)
 static void pov_only_words_are_recognised(void **state)
 {
     (void)state;
-    const char *pov[] = {"granite", "radiosity", "xyz", "sky_sphere", "noise_generator", "fog_alt", "photons"};
+    const char *pov[] = {"julia", "radiosity", "xyz", "sky_sphere", "magnet", "fog_alt", "photons"};
     for (size_t i = 0; i < sizeof pov / sizeof *pov; i++)
         assert_true(lex_is_pov_only_word(pov[i], strlen(pov[i])));
     assert_false(lex_is_pov_only_word("Cloud", 5));
@@ -53,7 +53,7 @@ static void pov_only_words_are_recognised(void **state)
 static void kinds_values_and_positions(void **state)
 {
     (void)state;
-    Source src = make_source("sphere {\n  <1, .5,2.5e-1>\t Foo_2 } \"a\\\"b\" wood");
+    Source src = make_source("sphere {\n  <1, .5,2.5e-1>\t Foo_2 } \"a\\\"b\" facets");
     Lexer lx;
     lex_init(&lx, &src);
     struct {
@@ -65,7 +65,7 @@ static void kinds_values_and_positions(void **state)
         {TK_NUMBER, 2, 4, 1},       {TK_COMMA, 2, 5, 0},      {TK_NUMBER, 2, 7, 0.5},
         {TK_COMMA, 2, 9, 0},        {TK_NUMBER, 2, 10, 0.25}, {TK_GT, 2, 16, 0},
         {TK_IDENT, 2, 19, 0},       {TK_RBRACE, 2, 25, 0},    {TK_STRING, 2, 27, 0},
-        {TK_UNSUPPORTED, 2, 34, 0}, {TK_EOF, 2, 38, 0},
+        {TK_UNSUPPORTED, 2, 34, 0}, {TK_EOF, 2, 40, 0},
     };
     for (size_t i = 0; i < sizeof want / sizeof *want; i++) {
         Token t = lex_next(&lx);

@@ -188,7 +188,8 @@ static void declared_objects_are_copied(void **state)
     assert_vec(affine_point(&s->objects[0].xform.fwd, v3(0, 0, 0)), 1, 0, 0);
     assert_vec(affine_point(&s->objects[0].texture.pigment.xform.fwd, v3(0, 0, 0)), 1, 0, 0);
     assert_vec(affine_point(&s->objects[1].xform.fwd, v3(0, 0, 0)), 0, 0, 0);
-    assert_int_equal(s->objects[1].texture.pigment.kind, PIGMENT_CHECKER);
+    assert_int_equal(s->objects[1].texture.pigment.kind, PIGMENT_LIST);
+    assert_int_equal(s->objects[1].texture.pigment.pattern.kind, PAT_CHECKER);
     assert_vec(affine_point(&s->objects[2].children[1].xform.fwd, v3(1, 0, 0)), 2, 0, 1);
     scene_free(s);
 }

@@ -1,0 +1,454 @@
+/* pattern.c: POV-Ray's patterns (see pattern.h). The formulas follow POV-Ray 3.7's
+ * descriptions in povray-surface-facts 4 (pattern.cpp there); the lattice noise is
+ * nullray's own (noise.h), and so are the random feature points of cells and crackle (a hash
+ * of the cell, where POV-Ray draws from its own tables), so those patterns match POV-Ray
+ * statistically. Never allocates. */
+#include "config.h"
+
+#include "pattern.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+
+#include "expr.h"
+#include "noise.h"
+
+static const char *const names[PAT_COUNT] = {
+    [PAT_NONE] = "plain",          [PAT_CHECKER] = "checker",   [PAT_HEXAGON] = "hexagon",
+    [PAT_BRICK] = "brick",         [PAT_GRADIENT] = "gradient", [PAT_BOZO] = "bozo",
+    [PAT_DENTS] = "dents",         [PAT_GRANITE] = "granite",   [PAT_WRINKLES] = "wrinkles",
+    [PAT_MARBLE] = "marble",       [PAT_WOOD] = "wood",         [PAT_AGATE] = "agate",
+    [PAT_LEOPARD] = "leopard",     [PAT_ONION] = "onion",       [PAT_RADIAL] = "radial",
+    [PAT_SPHERICAL] = "spherical", [PAT_BOXED] = "boxed",       [PAT_CYLINDRICAL] = "cylindrical",
+    [PAT_PLANAR] = "planar",       [PAT_SPIRAL1] = "spiral1",   [PAT_SPIRAL2] = "spiral2",
+    [PAT_RIPPLES] = "ripples",     [PAT_WAVES] = "waves",       [PAT_QUILTED] = "quilted",
+    [PAT_CELLS] = "cells",         [PAT_CRACKLE] = "crackle",   [PAT_MANDEL] = "mandel",
+    [PAT_FUNCTION] = "function"};
+
+const char *pattern_name(PatternKind kind)
+{
+    return kind >= 0 && kind < PAT_COUNT ? names[kind] : "?";
+}
+
+void pattern_init(Pattern *pat, PatternKind kind)
+{
+    *pat = (Pattern){.kind = kind, .frequency = 1, .octaves = 6, .omega = 0.5, .lambda = 2};
+    if (kind == PAT_BRICK) {
+        pat->vector = v3(8, 3, 4.5);
+        pat->a = 0.5;
+    } else if (kind == PAT_QUILTED) {
+        pat->a = pat->b = 1;
+    } else if (kind == PAT_CRACKLE) {
+        pat->a = 2; /* metric */
+        pat->form = v3(-1, 1, 0);
+    } else if (kind == PAT_AGATE) {
+        pat->a = 1; /* agate_turb */
+    } else if (kind == PAT_GRADIENT) {
+        pat->vector = v3(1, 0, 0);
+    }
+}
+
+bool pattern_is_list(PatternKind kind)
+{
+    return kind == PAT_CHECKER || kind == PAT_HEXAGON || kind == PAT_BRICK;
+}
+
+/* ---- noise ---- */
+
+/* POV-Ray's DNoise stands here as three offset copies of the scalar noise, each in [-1, 1]. */
+static Vec3 dnoise(Vec3 p)
+{
+    return v3(2 * noise3(p.x + 31.416, p.y - 17.3, p.z + 5.1) - 1,
+              2 * noise3(p.x - 11.7, p.y + 43.2, p.z - 29.9) - 1,
+              2 * noise3(p.x + 71.1, p.y + 3.3, p.z + 59.7) - 1);
+}
+
+/* POV-Ray's scalar Turbulence: octaves of 2 noise - 0.5 (the first clamped to [0, 1]). */
+static double turbulence(const Pattern *pat, Vec3 p)
+{
+    double sum = 0, amp = 1, f = 1;
+    for (int i = 0; i < pat->octaves; i++) {
+        double t = 2 * noise3(p.x * f, p.y * f, p.z * f) - 0.5;
+        if (i == 0)
+            t = fmin(1.0, fmax(0.0, t));
+        sum += amp * t;
+        amp *= pat->omega;
+        f *= pat->lambda;
+    }
+    return sum;
+}
+
+static Vec3 dturbulence(const Pattern *pat, Vec3 p)
+{
+    double t[3];
+    turbulence3(p.x, p.y, p.z, pat->octaves, pat->omega, pat->lambda, t);
+    return v3(t[0], t[1], t[2]);
+}
+
+static bool has_turbulence(const Pattern *pat)
+{
+    return pat->turbulence.x != 0 || pat->turbulence.y != 0 || pat->turbulence.z != 0;
+}
+
+/* A well-mixed 32-bit hash of a lattice cell (splitmix64's finaliser). */
+static uint64_t cell_hash(int64_t i, int64_t j, int64_t k, uint64_t salt)
+{
+    uint64_t h = (uint64_t)i * 0x9E3779B97F4A7C15u ^ (uint64_t)j * 0xC2B2AE3D27D4EB4Fu ^
+                 (uint64_t)k * 0x165667B19E3779F9u ^ salt;
+    h ^= h >> 30;
+    h *= 0xBF58476D1CE4E5B9u;
+    h ^= h >> 27;
+    h *= 0x94D049BB133111EBu;
+    h ^= h >> 31;
+    return h;
+}
+
+static double hash01(uint64_t h)
+{
+    return (double)(h >> 11) * (1.0 / 9007199254740992.0);
+}
+
+static double tri(double v)
+{
+    double f = v - floor(v);
+    return f < 0.5 ? 2 * f : 2 * (1 - f);
+}
+
+/* ---- the formulas ---- */
+
+static double hexagon(double x, double z)
+{
+    /* hexagons of side 1 with corners on +-x: columns m at x = 1.5 m, rows k at
+     * z = sqrt(3) (k + m / 2); the nearest centre owns the point; (k - m) mod 3 colours it so
+     * that neighbours differ and the pattern is mirror symmetric in x, as POV-Ray's is */
+    const double s3 = sqrt(3.0);
+    double fm = x / 1.5;
+    int64_t m0 = (int64_t)floor(fm);
+    double best = INFINITY;
+    int64_t bm = 0, bk = 0;
+    for (int64_t m = m0 - 1; m <= m0 + 2; m++) {
+        double kz = z / s3 - 0.5 * (double)m;
+        int64_t k0 = (int64_t)floor(kz);
+        for (int64_t k = k0 - 1; k <= k0 + 2; k++) {
+            double cx = 1.5 * (double)m, cz = s3 * ((double)k + 0.5 * (double)m);
+            double d = (x - cx) * (x - cx) + (z - cz) * (z - cz);
+            if (d < best)
+                best = d, bm = m, bk = k;
+        }
+    }
+    int64_t c = (bk - bm) % 3;
+    return (double)(c < 0 ? c + 3 : c);
+}
+
+static double frac01(double v)
+{
+    return v - floor(v);
+}
+
+/* POV-Ray's brick: mortar layers every size.y, head joints every size.x (offset by half a
+ * brick on alternate courses) and every size.z (offset the other way), mortar in world units. */
+static double brick(const Pattern *pat, Vec3 p)
+{
+    double m = pat->a, fudge = 1e-10 + m;
+    Vec3 s = pat->vector;
+    double x = p.x + fudge, y = p.y + fudge, z = p.z + fudge;
+    if (frac01(y / s.y) <= m / s.y)
+        return 0;
+    bool even = frac01(y / s.y * 0.5) <= 0.5;
+    double bx = frac01(x / s.x + (even ? 0 : 0.5)), bz = frac01(z / s.z + (even ? 0.5 : 0));
+    if (bx <= m / s.x || bz <= m / s.z)
+        return 0;
+    return 1;
+}
+
+static double quilted(const Pattern *pat, Vec3 p)
+{
+    double q[3] = {p.x - floor(p.x) - 0.5, p.y - floor(p.y) - 0.5, p.z - floor(p.z) - 0.5};
+    double t = sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+    double c0 = pat->a, c1 = pat->b;
+    double c = (t * t * t + 3 * t * (1 - t) * (1 - t) * c0 + 3 * t * t * (1 - t) * c1) / sqrt(0.75);
+    return (fabs(q[0]) + fabs(q[1]) + fabs(q[2])) * c / 3;
+}
+
+/* The wave sources of ripples and waves: POV-Ray's ten, from its random number generator
+ * (its LCG for the frequencies; the directions here from nullray's noise). */
+enum { N_WAVES = 10 };
+
+static void wave_source(int i, Vec3 *centre, double *freq)
+{
+    uint32_t r = (uint32_t)-560851967;
+    double f = 1;
+    for (int k = 0; k <= i; k++) {
+        r = r * 1812433253u + 12345u;
+        f = ((r >> 16) & 0x7FFF) * 0.000030518509476 + 0.01;
+    }
+    Vec3 d = dnoise(v3(i, 0, 0));
+    double len = v3_length(d);
+    *centre = len > 0 ? v3_scale(d, 1 / len) : v3(1, 0, 0);
+    *freq = f;
+}
+
+static double ripples_or_waves(const Pattern *pat, Vec3 p, bool waves)
+{
+    double sum = 0;
+    for (int i = 0; i < N_WAVES; i++) {
+        Vec3 c;
+        double f;
+        wave_source(i, &c, &f);
+        double d = v3_length(v3_sub(p, c));
+        if (waves)
+            sum += sin(2 * M_PI * (d * pat->frequency * f + pat->phase)) / f;
+        else
+            sum += sin(2 * M_PI * (d * pat->frequency + pat->phase));
+    }
+    sum /= N_WAVES;
+    return waves ? 0.2 * (2.5 + sum) : 0.5 * (1 + sum);
+}
+
+/* A random point in each unit cell; distances to those of the 81 cells within a 3-D knight's
+ * move (POV-Ray's neighbourhood), the nearest three kept. */
+static double crackle(const Pattern *pat, Vec3 p)
+{
+    int64_t ci = (int64_t)floor(p.x), cj = (int64_t)floor(p.y), ck = (int64_t)floor(p.z);
+    double d[3] = {INFINITY, INFINITY, INFINITY};
+    Vec3 nearest = p;
+    double metric = pat->a;
+    for (int dx = -2; dx <= 2; dx++)
+        for (int dy = -2; dy <= 2; dy++)
+            for (int dz = -2; dz <= 2; dz++) {
+                int twos = (abs(dx) == 2) + (abs(dy) == 2) + (abs(dz) == 2);
+                if (twos > 1)
+                    continue;
+                int64_t i = ci + dx, j = cj + dy, k = ck + dz;
+                uint64_t h = cell_hash(i, j, k, 0x5EEDu);
+                Vec3 f = v3((double)i + hash01(h), (double)j + hash01(cell_hash(i, j, k, h)),
+                            (double)k + hash01(cell_hash(i, j, k, h ^ 0xABCDu)));
+                Vec3 v = v3_sub(f, p);
+                double dist;
+                if (metric == 2)
+                    dist = v3_length(v);
+                else if (metric == 1)
+                    dist = fabs(v.x) + fabs(v.y) + fabs(v.z);
+                else
+                    dist = pow(pow(fabs(v.x), metric) + pow(fabs(v.y), metric) +
+                                   pow(fabs(v.z), metric),
+                               1 / metric);
+                if (dist < d[0]) {
+                    d[2] = d[1], d[1] = d[0], d[0] = dist;
+                    nearest = f;
+                } else if (dist < d[1]) {
+                    d[2] = d[1], d[1] = dist;
+                } else if (dist < d[2]) {
+                    d[2] = dist;
+                }
+            }
+    if (pat->solid)
+        return noise3(nearest.x, nearest.y, nearest.z);
+    if (pat->b != 0) { /* offset */
+        double o = pow(pat->b, metric);
+        for (int i = 0; i < 3; i++)
+            d[i] += o;
+    }
+    double v = pat->form.x * d[0] + pat->form.y * d[1] + pat->form.z * d[2];
+    return fmin(1.0, fmax(0.0, v));
+}
+
+static double mandel(const Pattern *pat, Vec3 p)
+{
+    int it_max = (int)pat->a;
+    double a = p.x, b = p.y;
+    for (int i = 0; i < it_max; i++) {
+        double na = a * a - b * b + p.x;
+        b = 2 * a * b + p.y;
+        a = na;
+        if (a * a + b * b > 4)
+            return (double)i / it_max;
+    }
+    return 1;
+}
+
+double pattern_shape(PatternKind kind, Vec3 direction, Vec3 q)
+{
+    switch (kind) {
+    case PAT_GRADIENT: {
+        double v = v3_dot(q, direction);
+        return v > 1 ? fmod(v, 1.0) : v;
+    }
+    case PAT_BOZO:
+        return noise3(q.x, q.y, q.z);
+    case PAT_SPHERICAL: {
+        double r = v3_length(q);
+        return r <= 1 ? 1 - r : 0;
+    }
+    case PAT_BOXED: {
+        double m = fmax(fabs(q.x), fmax(fabs(q.y), fabs(q.z)));
+        return m <= 1 ? 1 - m : 0;
+    }
+    case PAT_CYLINDRICAL: {
+        double r = sqrt(q.x * q.x + q.z * q.z);
+        return r <= 1 ? 1 - r : 0;
+    }
+    case PAT_PLANAR:
+        return fabs(q.y) <= 1 ? 1 - fabs(q.y) : 0;
+    default:
+        return 0;
+    }
+}
+
+double pattern_formula(const Pattern *pat, Vec3 q)
+{
+    double x = q.x, y = q.y, z = q.z;
+    switch (pat->kind) {
+    case PAT_NONE:
+        return 0;
+    case PAT_CHECKER: {
+        long parity = (long)(floor(x + 1e-9) + floor(y + 1e-9) + floor(z + 1e-9));
+        return (double)(parity & 1);
+    }
+    case PAT_HEXAGON:
+        return hexagon(x, z);
+    case PAT_BRICK:
+        return brick(pat, q);
+    case PAT_GRADIENT:
+    case PAT_BOZO:
+    case PAT_SPHERICAL:
+    case PAT_BOXED:
+    case PAT_CYLINDRICAL:
+    case PAT_PLANAR:
+        return pattern_shape(pat->kind, pat->vector, q);
+    case PAT_DENTS: {
+        double n = noise3(x, y, z);
+        return n * n * n;
+    }
+    case PAT_GRANITE: {
+        double sum = 0, f = 4;
+        for (int i = 0; i < 6; i++, f *= 2)
+            sum += fmin(0.5, fabs(1 - 2 * noise3(x * f, y * f, z * f))) / (1 << i);
+        return sum;
+    }
+    case PAT_WRINKLES: {
+        double sum = 0, f = 1, amp = 1;
+        for (int i = 0; i < 10; i++, f *= 2, amp *= 0.5)
+            sum += amp * fmin(1.0, fmax(0.0, 2 * noise3(x * f, y * f, z * f) - 0.5));
+        return sum / 2;
+    }
+    case PAT_MARBLE:
+        return x + (has_turbulence(pat) ? pat->turbulence.x * turbulence(pat, q) : 0);
+    case PAT_WOOD: {
+        double px = x, py = y;
+        if (has_turbulence(pat)) {
+            Vec3 t = dturbulence(pat, q);
+            px += sin(2 * M_PI * (x + t.x) * pat->turbulence.x);
+            py += sin(2 * M_PI * (y + t.y) * pat->turbulence.y);
+        }
+        return sqrt(px * px + py * py);
+    }
+    case PAT_AGATE: {
+        double t = pat->a * turbulence(pat, q);
+        double v = 0.5 * (sin(2 * M_PI * (1.3 * t + 1.1 * z)) + 1);
+        return v < 0 ? 0 : pow(fmin(1.0, v), 0.77);
+    }
+    case PAT_LEOPARD: {
+        double v = (sin(x) + sin(y) + sin(z)) / 3;
+        return v * v;
+    }
+    case PAT_ONION:
+        return fmod(v3_length(q), 1.0);
+    case PAT_RADIAL:
+        if (x == 0 && z == 0)
+            return 0.25;
+        return 0.25 + (atan2(x, z) + M_PI) / (2 * M_PI);
+    case PAT_SPIRAL1:
+    case PAT_SPIRAL2: {
+        double r = sqrt(x * x + y * y), phi = 0;
+        if (r > 0)
+            phi = x < 0 ? 1.5 * M_PI - asin(y / r) : 0.5 * M_PI + asin(y / r);
+        double t = has_turbulence(pat) ? pat->turbulence.x * turbulence(pat, q) : 0;
+        double v = z + r + pat->a * phi / (2 * M_PI) + t;
+        return pat->kind == PAT_SPIRAL1 ? v : tri(r) + tri(v);
+    }
+    case PAT_RIPPLES:
+        return ripples_or_waves(pat, q, false);
+    case PAT_WAVES:
+        return ripples_or_waves(pat, q, true);
+    case PAT_QUILTED:
+        return quilted(pat, q);
+    case PAT_CELLS:
+        return hash01(cell_hash((int64_t)floor(x + 1e-9), (int64_t)floor(y + 1e-9),
+                                (int64_t)floor(z + 1e-9), 0xCE11u));
+    case PAT_CRACKLE:
+        return crackle(pat, q);
+    case PAT_MANDEL:
+        return mandel(pat, q);
+    case PAT_FUNCTION: {
+        double args[3] = {x, y, z};
+        return pat->function ? program_eval(pat->function, args) : 0;
+    }
+    case PAT_COUNT:
+        break;
+    }
+    return 0;
+}
+
+double pattern_wave(WaveType wave, double exponent, double v)
+{
+    switch (wave) {
+    case WAVE_RAMP:
+        return v;
+    case WAVE_SINE:
+        return 0.5 * (1 + sin(2 * M_PI * v));
+    case WAVE_TRIANGLE:
+        return tri(v);
+    case WAVE_SCALLOP:
+        return fabs(sin(M_PI * v));
+    case WAVE_CUBIC:
+        return v * v * (3 - 2 * v);
+    case WAVE_POLY:
+        return pow(v, exponent);
+    }
+    return v;
+}
+
+/* Patterns that use the classic turbulence inside their formula rather than being displaced
+ * by it (POV-Ray's marble and wood). */
+static bool turbulence_inside(PatternKind k)
+{
+    return k == PAT_MARBLE || k == PAT_WOOD;
+}
+
+double pattern_value(const Pattern *pat, Vec3 p)
+{
+    for (int i = pat->n_warps - 1; i >= 0; i--) { /* the last written acts first */
+        const Warp *w = &pat->warps[i];
+        Pattern t = *pat;
+        t.octaves = w->octaves, t.omega = w->omega, t.lambda = w->lambda;
+        Vec3 d = dturbulence(&t, p);
+        p = v3(p.x + w->turbulence.x * d.x, p.y + w->turbulence.y * d.y,
+               p.z + w->turbulence.z * d.z);
+        p = affine_point(&w->before, p);
+    }
+    if (has_turbulence(pat) && !turbulence_inside(pat->kind)) {
+        Vec3 d = dturbulence(pat, p);
+        p = v3(p.x + pat->turbulence.x * d.x, p.y + pat->turbulence.y * d.y,
+               p.z + pat->turbulence.z * d.z);
+    }
+    p = v3(fmax(-1e17, fmin(1e17, p.x)), fmax(-1e17, fmin(1e17, p.y)),
+           fmax(-1e17, fmin(1e17, p.z)));
+    double v = pattern_formula(pat, p);
+    if (!isfinite(v))
+        v = 0;
+    if (pattern_is_list(pat->kind))
+        return v;
+    if (pat->frequency != 0) {
+        /* POV-Ray: fmod(v * frequency + phase, 1.00001), negatives wrapped up */
+        v = fmod(v * pat->frequency + pat->phase, 1.00001);
+        if (v < 0)
+            v -= floor(v);
+    }
+    WaveType wave = pat->wave;
+    if (!pat->wave_given && (pat->kind == PAT_MARBLE || pat->kind == PAT_WOOD ||
+                             pat->kind == PAT_SPIRAL1 || pat->kind == PAT_SPIRAL2))
+        wave = WAVE_TRIANGLE;
+    return pattern_wave(wave, pat->wave_exponent, v);
+}

@@ -1,0 +1,104 @@
+/* pattern.h: POV-Ray's patterns, one implementation for pigments, normals and densities: a
+ * pattern maps a point of its own space to a value (povray-surface-facts 4), after POV-Ray's
+ * warps, turbulence, frequency, phase and wave. Formulas are POV-Ray 3.7's; the noise under
+ * bozo, granite, agate, wrinkles, marble and wood turbulence is nullray's own (noise.h), so
+ * those match POV-Ray statistically, not point by point. Pure functions; no state. */
+#ifndef NR_PATTERN_H
+#define NR_PATTERN_H
+
+#include <stdbool.h>
+
+#include "vecmath.h"
+
+typedef struct Program Program;
+
+typedef enum PatternKind {
+    PAT_NONE, /* a plain colour */
+    /* list patterns: their value picks an entry (0, 1, 2), no frequency or wave */
+    PAT_CHECKER,
+    PAT_HEXAGON,
+    PAT_BRICK,
+    /* continuous patterns: a value in [0, 1] before the wave */
+    PAT_GRADIENT,
+    PAT_BOZO, /* spotted, and bumps in a pigment */
+    PAT_DENTS,
+    PAT_GRANITE,
+    PAT_WRINKLES,
+    PAT_MARBLE,
+    PAT_WOOD,
+    PAT_AGATE,
+    PAT_LEOPARD,
+    PAT_ONION,
+    PAT_RADIAL,
+    PAT_SPHERICAL,
+    PAT_BOXED,
+    PAT_CYLINDRICAL,
+    PAT_PLANAR,
+    PAT_SPIRAL1,
+    PAT_SPIRAL2,
+    PAT_RIPPLES,
+    PAT_WAVES,
+    PAT_QUILTED,
+    PAT_CELLS,
+    PAT_CRACKLE,
+    PAT_MANDEL,
+    PAT_FUNCTION,
+    PAT_COUNT
+} PatternKind;
+
+typedef enum WaveType {
+    WAVE_RAMP,
+    WAVE_SINE,
+    WAVE_TRIANGLE,
+    WAVE_SCALLOP,
+    WAVE_CUBIC,
+    WAVE_POLY
+} WaveType;
+
+/* POV-Ray's warp { turbulence } (the other warps are read with a warning). */
+typedef struct Warp {
+    Affine before; /* the pattern's transforms written before the warp, as world-to-pattern */
+    Vec3 turbulence;
+    int octaves;
+    double omega, lambda;
+} Warp;
+
+typedef struct Pattern {
+    PatternKind kind;
+    Vec3 vector;             /* gradient's direction (unit); brick's size */
+    double a, b;             /* spiral: arms; brick: mortar; mandel: iterations; quilted: control0,
+                              * control1; crackle: metric, offset; agate: agate_turb */
+    Vec3 form;               /* crackle's form */
+    bool solid;              /* crackle's solid */
+    const Program *function; /* PAT_FUNCTION: of x, y, z */
+    double frequency, phase;
+    WaveType wave;
+    double wave_exponent; /* poly_wave */
+    bool wave_given;      /* marble, wood and spirals default to the triangle wave */
+    /* the classic turbulence, applied after every warp and transform (POV-Ray's order) */
+    Vec3 turbulence;
+    int octaves;
+    double omega, lambda;
+    int n_warps;
+    const Warp *warps;
+} Pattern;
+
+void pattern_init(Pattern *pat, PatternKind kind);
+/* Whether the kind's value picks a list entry (checker, hexagon, brick). */
+bool pattern_is_list(PatternKind kind);
+/* The pattern's value at point p of its space (after the transforms written after its last
+ * warp): list patterns give 0, 1 or 2; the others a value in [0, 1] after frequency, phase
+ * and wave. */
+double pattern_value(const Pattern *pat, Vec3 p);
+/* The raw formula at a point of the pattern's own space, before frequency and wave (the
+ * density code bounds these itself). */
+double pattern_formula(const Pattern *pat, Vec3 q);
+/* The shapes the density code shares: gradient (along the unit direction), bozo,
+ * spherical, boxed, cylindrical, planar; 0 for other kinds. */
+double pattern_shape(PatternKind kind, Vec3 direction, Vec3 q);
+/* POV-Ray's wave shapes applied to a wrapped value. */
+double pattern_wave(WaveType wave, double exponent, double v);
+/* The name of a kind as POV-Ray writes it. */
+const char *pattern_name(PatternKind kind);
+
+#endif

@@ -579,6 +579,14 @@ void scene_dump(const Scene *s, FILE *out)
     fputs("\nbackground ", out);
     colour(out, s->background);
     fputc('\n', out);
+    if (s->sky.n_pigments > 0) {
+        fprintf(out, "sky_sphere emission ");
+        rgb(out, s->sky.emission);
+        fputc('\n', out);
+        xform(out, 1, "transform", &s->sky.xform);
+        for (int i = 0; i < s->sky.n_pigments; i++)
+            pigment(out, 1, &s->sky.pigments[i], 0);
+    }
     for (int i = 0; i < s->n_lights; i++)
         light(out, i + 1, &s->lights[i]);
     for (int i = 0; i < s->n_atmosphere; i++)

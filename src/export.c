@@ -731,6 +731,19 @@ int export_pov(const Scene *s, const ExportOptions *opt, FILE *out, FILE *warn)
     fputs("\n}\nbackground { ", out);
     colour(out, s->background);
     fputs(" }\n", out);
+    if (s->sky.n_pigments > 0) {
+        fputs("sky_sphere {\n", out);
+        for (int i = 0; i < s->sky.n_pigments; i++) {
+            fputs("  pigment { ", out);
+            pigment_body(out, &s->sky.pigments[i], 0);
+            fputs(" }\n", out);
+        }
+        fputs("  emission ", out);
+        rgb(out, s->sky.emission);
+        fputs("\n  ", out);
+        matrix(out, &s->sky.xform.fwd);
+        fputs("\n}\n", out);
+    }
     for (int i = 0; i < s->n_lights; i++)
         light(out, &s->lights[i]);
     for (int i = 0; i < s->n_atmosphere; i++)

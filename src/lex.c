@@ -136,7 +136,6 @@ static const char *const pov_only_words[] = {
     "repeat",
     "save_file",
     "size",
-    "sky_sphere",
     "slice",
     "slope",
     "slope_map",

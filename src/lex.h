@@ -285,6 +285,7 @@
     ROW(SINT32LE, "sint32le")                                                                      \
     ROW(SINT8, "sint8")                                                                            \
     ROW(SKY, "sky")                                                                                \
+    ROW(SKY_SPHERE, "sky_sphere")                                                                  \
     ROW(SMOOTH, "smooth")                                                                          \
     ROW(SMOOTH_TRIANGLE, "smooth_triangle")                                                        \
     ROW(SOLID, "solid")                                                                            \

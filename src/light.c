@@ -6,6 +6,7 @@
 #include "light.h"
 
 #include <math.h>
+#include <stdlib.h>
 
 static double smoothstep01(double t)
 {
@@ -41,6 +42,85 @@ static double pov_attenuation(const Light *l, Vec3 x, double d)
             a *= smoothstep01(f / (1 - l->radius / l->falloff));
     }
     return a;
+}
+
+/* ---- the sky ---- */
+
+static Vec3 sky_direction(double phi, double z)
+{
+    double r = sqrt(fmax(0.0, 1 - z * z));
+    return v3(r * cos(phi), z, r * sin(phi));
+}
+
+static int sky_cell(Vec3 d)
+{
+    double phi = atan2(d.z, d.x);
+    if (phi < 0)
+        phi += 2 * M_PI;
+    int i = (int)(phi / (2 * M_PI) * SKY_PHI), j = (int)((d.y + 1) / 2 * SKY_Z);
+    i = i < 0 ? 0 : i >= SKY_PHI ? SKY_PHI - 1 : i;
+    j = j < 0 ? 0 : j >= SKY_Z ? SKY_Z - 1 : j;
+    return j * SKY_PHI + i;
+}
+
+bool sky_light_build(RenderLight *l, const Scene *scene)
+{
+    SkyTable *t = malloc(sizeof *t);
+    if (!t)
+        return false;
+    l->type = LIGHTTYPE_SKY;
+    l->scene = scene;
+    l->sky = t;
+    t->cdf[0] = 0;
+    /* each cell's brightest channel from a 3 x 3 grid of directions in it */
+    for (int j = 0; j < SKY_Z; j++)
+        for (int i = 0; i < SKY_PHI; i++) {
+            double w = 0;
+            for (int a = 0; a < 3; a++)
+                for (int b = 0; b < 3; b++) {
+                    double phi = (i + (a + 0.5) / 3) * 2 * M_PI / SKY_PHI;
+                    double z = -1 + (j + (b + 0.5) / 3) * 2.0 / SKY_Z;
+                    Rgb c = sky_radiance(scene, sky_direction(phi, z));
+                    w += fmax(c.r, fmax(c.g, c.b)) / 9;
+                }
+            int k = j * SKY_PHI + i;
+            t->cdf[k + 1] = t->cdf[k] + (isfinite(w) ? w : 0);
+        }
+    double total = t->cdf[SKY_PHI * SKY_Z];
+    t->uniform = total > 0 ? 0.1 : 1.0;
+    for (int k = 0; k <= SKY_PHI * SKY_Z && total > 0; k++)
+        t->cdf[k] /= total;
+    return true;
+}
+
+static double sky_pdf(const SkyTable *t, Vec3 d)
+{
+    int k = sky_cell(d);
+    double cell_sa = 4 * M_PI / (SKY_PHI * SKY_Z);
+    double table = t->uniform < 1 ? (t->cdf[k + 1] - t->cdf[k]) / cell_sa : 0;
+    return (1 - t->uniform) * table + t->uniform / (4 * M_PI);
+}
+
+static Vec3 sky_sample(const SkyTable *t, double u1, double u2)
+{
+    if (u1 < t->uniform) { /* the uniform share, u1 reused within it */
+        double z = 1 - 2 * (u1 / t->uniform), r = sqrt(fmax(0.0, 1 - z * z));
+        return v3(r * cos(2 * M_PI * u2), z, r * sin(2 * M_PI * u2));
+    }
+    double u = (u1 - t->uniform) / (1 - t->uniform);
+    int lo = 0, hi = SKY_PHI * SKY_Z; /* the cell k with cdf[k] <= u < cdf[k + 1] */
+    while (hi - lo > 1) {
+        int mid = (lo + hi) / 2;
+        if (t->cdf[mid] <= u)
+            lo = mid;
+        else
+            hi = mid;
+    }
+    double span = t->cdf[lo + 1] - t->cdf[lo];
+    double fu = span > 0 ? fmin(1.0, fmax(0.0, (u - t->cdf[lo]) / span)) : 0.5;
+    int i = lo % SKY_PHI, j = lo / SKY_PHI;
+    double phi = (i + fu) * 2 * M_PI / SKY_PHI, z = -1 + (j + u2) * 2.0 / SKY_Z;
+    return sky_direction(phi, z);
 }
 
 bool light_sample(const RenderLight *l, Vec3 x, double u1, double u2, LightSample *s)
@@ -98,6 +178,15 @@ bool light_sample(const RenderLight *l, Vec3 x, double u1, double u2, LightSampl
         s->delta = false;
         return s->dist > 0;
     }
+    case LIGHTTYPE_SKY: {
+        s->wi = sky_sample(l->sky, u1, u2);
+        s->dist = INFINITY;
+        s->pdf = sky_pdf(l->sky, s->wi);
+        Rgb c = sky_radiance(l->scene, s->wi);
+        s->radiance = (Col){{c.r, c.g, c.b}};
+        s->delta = false;
+        return s->pdf > 0;
+    }
     case LIGHTTYPE_BACKGROUND: {
         double z = 1 - 2 * u1, r = sqrt(fmax(0.0, 1 - z * z)), phi = 2 * M_PI * u2;
         s->wi = v3(r * cos(phi), r * sin(phi), z);
@@ -130,6 +219,8 @@ double light_pdf(const RenderLight *l, Vec3 x, Vec3 wi)
     }
     case LIGHTTYPE_BACKGROUND:
         return 1.0 / (4 * M_PI);
+    case LIGHTTYPE_SKY:
+        return sky_pdf(l->sky, wi);
     }
     return 0;
 }

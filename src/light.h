@@ -13,7 +13,21 @@
 #include "medium.h"
 #include "scene.h"
 
-typedef enum LightType { LIGHTTYPE_POV, LIGHTTYPE_SPHERE, LIGHTTYPE_BACKGROUND } LightType;
+typedef enum LightType {
+    LIGHTTYPE_POV,
+    LIGHTTYPE_SPHERE,
+    LIGHTTYPE_BACKGROUND,
+    LIGHTTYPE_SKY /* a sky_sphere: sampled by a table of its brightness over directions */
+} LightType;
+
+/* A sky's sampling table: SKY_PHI x SKY_Z cells of equal solid angle (longitude, and z
+ * uniform in [-1, 1]), each with its share of the sky's brightness, mixed with a uniform
+ * share so that every direction has a positive pdf. */
+enum { SKY_PHI = 64, SKY_Z = 32 };
+typedef struct SkyTable {
+    double cdf[SKY_PHI * SKY_Z + 1];
+    double uniform; /* the uniform share of the mixture */
+} SkyTable;
 
 typedef struct RenderLight {
     LightType type;
@@ -21,6 +35,8 @@ typedef struct RenderLight {
     Vec3 center;      /* LIGHTTYPE_SPHERE, world space */
     double radius;
     Col radiance;       /* sphere and background */
+    const Scene *scene; /* sky: its radiance */
+    SkyTable *sky;      /* sky: owned by the world */
     int prim;           /* the sphere's primitive, to recognise hits */
     bool lights_media;  /* POV-Ray: shadowless and media_interaction off lights skip media */
     bool casts_shadows; /* POV-Ray: shadowless lights are never occluded */
@@ -35,6 +51,8 @@ typedef struct LightSample {
     bool delta;
 } LightSample;
 
+/* Fills a sky light's table from the scene's sky (false: out of memory). */
+bool sky_light_build(RenderLight *l, const Scene *scene);
 /* false when the light cannot reach x at all (behind a spotlight, inside the sphere...). */
 bool light_sample(const RenderLight *l, Vec3 x, double u1, double u2, LightSample *s);
 /* Solid-angle pdf with which light_sample from x would pick direction wi (0 for delta lights

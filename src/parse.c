@@ -713,6 +713,48 @@ static void parse_global_settings(Parser *p, Scene *scene)
 }
 
 
+/* sky_sphere -> 'sky_sphere' '{' {pigment | 'emission' colour | transform | feature} '}' */
+static void parse_sky_sphere(Parser *p, Sky *sky)
+{
+    Token open = open_block(p, "sky_sphere");
+    enter_level(p);
+    List pigments = {.size = sizeof(Pigment)};
+    for (int i = 0; i < sky->n_pigments; i++) /* a second sky_sphere adds layers */
+        *(Pigment *)list_push(p, &pigments, &open) = sky->pigments[i];
+    if (sky->n_pigments == 0) {
+        sky->emission = (Rgb){1, 1, 1};
+        xform_identity(&sky->xform);
+    }
+    for (;;) {
+        Affine t, ti;
+        Token kt = *next(p);
+        if (kt.kind == TK_RBRACE)
+            break;
+        if (kt.kind == TK_KEYWORD && kt.kw == KW_PIGMENT) {
+            Pigment *pig = list_push(p, &pigments, &kt);
+            *pig = default_texture().pigment;
+            pig->colour[0] = (Colour){0, 0, 0, 0, 0};
+            parse_pigment(p, pig);
+            continue;
+        }
+        if (kt.kind == TK_KEYWORD && kt.kw == KW_EMISSION) {
+            sky->emission = parse_rgb(p);
+            continue;
+        }
+        unget(p);
+        if (parse_transform(p, &t, &ti)) {
+            xform_apply(&sky->xform, &t, &ti);
+            continue;
+        }
+        next(p);
+        if (!unknown_item(p, &kt, "a sky_sphere", "ignored"))
+            unclosed(p, &open, "sky_sphere");
+    }
+    sky->n_pigments = pigments.n;
+    sky->pigments = list_keep(p, &pigments);
+    leave_level(p);
+}
+
 static void warn_hidden_media(Parser *p, const Object *o, const Token *at)
 {
     if (o->has_interior && o->interior.n_media > 0 && !o->hollow)
@@ -730,7 +772,7 @@ typedef struct TopLevel {
     Token camera_at;
 } TopLevel;
 
-/* statement -> object | light_source | camera | background | global_settings | media | fog
+/* statement -> object | light_source | camera | background | sky_sphere | global_settings | media | fog
  *            | 'default' default_body | feature | ';'
  * scene -> {statement} EOF */
 static void parse_statements(Parser *p, TopLevel *top)
@@ -759,6 +801,9 @@ static void parse_statements(Parser *p, TopLevel *top)
                     unclosed(p, &open, "background");
                 }
             }
+                continue;
+            case KW_SKY_SPHERE:
+                parse_sky_sphere(p, &p->scene->sky);
                 continue;
             case KW_GLOBAL_SETTINGS:
                 parse_global_settings(p, p->scene);

@@ -1130,7 +1130,8 @@ static Col radiance(const Ctx *c, Ray ray)
         if (!has_hit) {
             /* beta already holds the flight's transmittance to infinity: an absorbing
              * atmosphere hides the background, as in POV-Ray */
-            emitter_hit(c, &p, w->background, w->background_light, ray.d);
+            Rgb sky = sky_radiance(w->scene, ray.d);
+            emitter_hit(c, &p, col(sky.r, sky.g, sky.b), w->background_light, ray.d);
             return p.L;
         }
         const Prim *pr = &w->prims[hit.prim];

@@ -153,3 +153,26 @@ const char *object_kind_name(ObjectKind kind)
         "parametric", "union", "merge",   "intersection", "difference"};
     return (unsigned)kind < sizeof names / sizeof *names ? names[kind] : "object";
 }
+
+Rgb sky_radiance(const Scene *scene, Vec3 d)
+{
+    const Sky *sky = &scene->sky;
+    const Colour *bg = &scene->background;
+    if (sky->n_pigments == 0)
+        return (Rgb){bg->r, bg->g, bg->b};
+    Vec3 q = affine_point(&sky->xform.inv, d);
+    double out[3] = {0, 0, 0}, through[3] = {1, 1, 1};
+    for (int i = sky->n_pigments - 1; i >= 0; i--) { /* the last written is on top */
+        Colour c = pigment_colour(&sky->pigments[i], q);
+        double opacity = fmin(1.0, fmax(0.0, 1 - c.filter - c.transmit));
+        double rgb[3] = {c.r, c.g, c.b}, e[3] = {sky->emission.r, sky->emission.g, sky->emission.b};
+        for (int k = 0; k < 3; k++) {
+            out[k] += rgb[k] * opacity * through[k] * e[k];
+            through[k] *= rgb[k] * c.filter + c.transmit;
+        }
+    }
+    double b[3] = {bg->r, bg->g, bg->b};
+    for (int k = 0; k < 3; k++)
+        out[k] += through[k] * b[k];
+    return (Rgb){fmax(0.0, out[0]), fmax(0.0, out[1]), fmax(0.0, out[2])};
+}

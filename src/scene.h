@@ -425,6 +425,16 @@ typedef enum LightModel {
     LIGHTS_PHYSICAL /* one physical light: irradiance 4 pi C everywhere, physical lobes */
 } LightModel;
 
+/* POV-Ray's sky_sphere: pigments layered last on top, each evaluated at the unit direction
+ * of an escaping ray (taken as a point through the sky's inverse transform), over the
+ * background. */
+typedef struct Sky {
+    int n_pigments; /* 0: no sky_sphere */
+    const Pigment *pigments;
+    Rgb emission; /* 1 */
+    Xform xform;
+} Sky;
+
 typedef struct Scene {
     Arena arena;
     double version;       /* #version in force at the end of the scene */
@@ -434,6 +444,7 @@ typedef struct Scene {
     LightModel light_model;
     Camera camera;
     Colour background;
+    Sky sky;
     int n_lights;
     Light *lights;
     int n_objects;
@@ -445,6 +456,9 @@ typedef struct Scene {
 void scene_free(Scene *scene);
 /* The pigment's colour at a world point (the renderer's, and POV-Ray's pigment functions'). */
 Colour pigment_colour(const Pigment *pig, Vec3 world);
+/* The radiance of the sky (or the background alone) in unit direction d (povray-surface-facts
+ * 7, POV-Ray 3.7's layering). */
+Rgb sky_radiance(const Scene *scene, Vec3 d);
 /* POV-Ray's colour map for a pattern written without one. */
 const ColourEntry *pigment_default_map(PatternKind kind, int *n);
 /* A colour map at value v: clamped to its ends, linear between entries. */

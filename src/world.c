@@ -258,7 +258,18 @@ World *world_build(const Scene *s, int grid_cells)
         build_grids(w, grid_cells);
     w->background = (Col){{s->background.r, s->background.g, s->background.b}};
     w->background_light = -1;
-    if (!is_black((Rgb){s->background.r, s->background.g, s->background.b})) {
+    if (s->sky.n_pigments > 0) {
+        w->lights = grow(w->lights, &b.cap_lights, w->n_lights + 1, sizeof(RenderLight));
+        RenderLight *l = &w->lights[w->n_lights];
+        memset(l, 0, sizeof *l);
+        l->prim = -1;
+        l->lights_media = l->casts_shadows = true;
+        if (!sky_light_build(l, s)) {
+            world_free(w);
+            return NULL;
+        }
+        w->background_light = w->n_lights++;
+    } else if (!is_black((Rgb){s->background.r, s->background.g, s->background.b})) {
         w->lights = grow(w->lights, &b.cap_lights, w->n_lights + 1, sizeof(RenderLight));
         RenderLight *l = &w->lights[w->n_lights];
         memset(l, 0, sizeof *l);
@@ -283,6 +294,8 @@ void world_free(World *w)
     for (int i = 0; i < w->n_media; i++)
         majorant_grid_free(w->media[i].grid);
     free(w->media);
+    for (int i = 0; i < w->n_lights; i++)
+        free(w->lights[i].sky);
     free(w->lights);
     free(w);
 }

@@ -611,6 +611,28 @@ static void white_furnace_partly_transparent_surface(void **state)
         9);
 }
 
+/* A sky_sphere is an environment light sampled by its brightness: a white Lambertian plane
+ * under the sky gradient y (radiance d.y above the horizon) receives irradiance
+ * int cos^2 dw = 2 pi / 3 and returns 2/3, by every estimator (the uniform part of the sky's
+ * sampling mixture and the lobe's samples below the horizon, where it wraps to 1 + d.y, must
+ * not bias it; the plane hides that half). Also with a mirror between: pure specular paths
+ * see the sky too. */
+static void sky_sphere_lights_a_diffuse_plane(void **state)
+{
+    (void)state;
+    const char *scene =
+        "camera { location <0, 1, 0> look_at <0, 0, 0.01> angle 30 }\n"
+        "sky_sphere { pigment { gradient y color_map { [0 rgb 0] [1 rgb 1] } } }\n"
+        "plane { y, 0 pigment { rgb 1 } finish { diffuse 1 ambient 0 } }\n";
+    for (int integ = INTEGRATOR_MIS; integ <= INTEGRATOR_NEE; integ++) {
+        Frame f = render_text(scene, 16, 16, 256, (Integrator)integ, 2, 70 + (uint64_t)integ);
+        for (int k = 0; k < 3; k++)
+            expect_mean(frame_est(&f, k), 2.0 / 3.0, 9, 0, "%s, channel %d",
+                        integrator_name((Integrator)integ), k);
+        frame_free(&f);
+    }
+}
+
 /* Far from the origin, a shadow ray that crosses container walls must still stop before the
  * light it aims at (the origin offsets once made it overshoot and hit the light itself). */
 static void shadow_rays_end_before_their_light(void **state)
@@ -978,6 +1000,7 @@ int main(void)
         cmocka_unit_test(white_furnace_tracked_media),
         cmocka_unit_test(white_furnace_partly_transparent_surface),
         cmocka_unit_test(shadow_rays_end_before_their_light),
+        cmocka_unit_test(sky_sphere_lights_a_diffuse_plane),
         cmocka_unit_test(extinction_factor),
         cmocka_unit_test(estimators_agree),
         cmocka_unit_test(grid_and_constant_majorants_agree),

@@ -87,7 +87,7 @@ static void xform(FILE *out, int depth, const char *label, const Xform *x)
 static void density(FILE *out, int depth, int index, const Density *d)
 {
     static const char *const names[] = {"constant", "spherical", "boxed", "cylindrical",
-                                        "planar",   "gradient",  "function", "bozo", "df3"};
+                                        "planar",   "gradient",  "function", "bozo", "df3", "ground_fog"};
     indent(out, depth);
     fprintf(out, "density %d %s", index, names[d->pattern]);
     if (d->pattern == DENSITY_CONSTANT) {
@@ -550,6 +550,15 @@ static void light(FILE *out, int index, const Light *l)
     num(out, l->fade_power);
     fprintf(out, "\n  media_interaction %s media_attenuation %s shadowless %s\n",
             yes(l->media_interaction), yes(l->media_attenuation), yes(l->shadowless));
+    if (l->area) {
+        fputs("  area_light ", out);
+        vec(out, l->area1);
+        fputc(' ', out);
+        vec(out, l->area2);
+        fprintf(out, " %d x %d adaptive %d jitter %s circular %s orient %s area_illumination %s\n",
+                l->n1, l->n2, l->adaptive, yes(l->jitter), yes(l->circular), yes(l->orient),
+                yes(l->area_illumination));
+    }
 }
 
 void scene_dump(const Scene *s, FILE *out)

@@ -162,6 +162,9 @@ static void density(FILE *out, const Density *d, const char *pad)
     } break;
     case DENSITY_BOZO: fputs("bozo /* POV-Ray's own noise: the same statistics, not the same values */", out); break;
     case DENSITY_DF3: fputs("rgb 0 /* df3 data cannot be embedded: see the warning */", out); break;
+    case DENSITY_GROUND_FOG: /* exported as the fog it came from, never as a density */
+        fputs("rgb 1", out);
+        break;
     }
     fputc('\n', out);
     if (d->n_map) {
@@ -189,6 +192,17 @@ static void density(FILE *out, const Density *d, const char *pad)
 static int media(FILE *out, const Media *m, const ExportOptions *opt, const char *pad, FILE *warn)
 {
     int dropped = 0;
+    if (m->n_density == 1 && m->density[0].pattern == DENSITY_GROUND_FOG) {
+        const Density *d = &m->density[0];
+        double dist = 1 / m->absorption.r;
+        fprintf(out, "%sfog {\n%s  fog_type 2 distance %.17g fog_offset %.17g fog_alt %.17g up ",
+                pad, pad, dist, d->fog_offset, d->fog_alt);
+        vec(out, d->gradient);
+        fprintf(out, "\n%s  color ", pad);
+        rgb(out, (Rgb){m->emission.r * dist, m->emission.g * dist, m->emission.b * dist});
+        fprintf(out, "\n%s}\n", pad);
+        return 0;
+    }
     fprintf(out, "%smedia {\n%s  absorption ", pad, pad);
     rgb(out, m->absorption);
     fprintf(out, "\n%s  emission ", pad);
@@ -667,6 +681,15 @@ static void light(FILE *out, const Light *l)
     /* nullray always attenuates shadow rays in every medium: ask POV-Ray to do the same */
     fprintf(out, "  media_interaction %s media_attenuation on%s\n",
             l->media_interaction ? "on" : "off", l->shadowless ? " shadowless" : "");
+    if (l->area) {
+        fputs("  area_light ", out);
+        vec(out, l->area1);
+        fputs(", ", out);
+        vec(out, l->area2);
+        fprintf(out, ", %d, %d adaptive %d%s%s%s%s\n", l->n1, l->n2, l->adaptive,
+                l->jitter ? " jitter" : "", l->circular ? " circular" : "",
+                l->orient ? " orient" : "", l->area_illumination ? " area_illumination on" : "");
+    }
     fputs("}\n", out);
 }
 

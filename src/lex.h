@@ -19,6 +19,7 @@
     ROW(ACCURACY, "accuracy")                                                                      \
     ROW(ACOS, "acos")                                                                              \
     ROW(ACOSH, "acosh")                                                                            \
+    ROW(ADAPTIVE, "adaptive")                                                                      \
     ROW(AGATE, "agate")                                                                            \
     ROW(AGATE_TURB, "agate_turb")                                                                  \
     ROW(ALBEDO, "albedo")                                                                          \
@@ -27,6 +28,8 @@
     ROW(AMBIENT_LIGHT, "ambient_light")                                                            \
     ROW(ANGLE, "angle")                                                                            \
     ROW(APPEND, "append")                                                                          \
+    ROW(AREA_ILLUMINATION, "area_illumination")                                                    \
+    ROW(AREA_LIGHT, "area_light")                                                                  \
     ROW(ARRAY, "array")                                                                            \
     ROW(ASC, "asc")                                                                                \
     ROW(ASIN, "asin")                                                                              \
@@ -60,6 +63,7 @@
     ROW(CELLS, "cells")                                                                            \
     ROW(CHECKER, "checker")                                                                        \
     ROW(CHR, "chr")                                                                                \
+    ROW(CIRCULAR, "circular")                                                                      \
     ROW(CLIPPED_BY, "clipped_by")                                                                  \
     ROW(CLOCK, "clock")                                                                            \
     ROW(CLOCK_ON, "clock_on")                                                                      \
@@ -131,6 +135,8 @@
     ROW(FLATNESS, "flatness")                                                                      \
     ROW(FLOOR, "floor")                                                                            \
     ROW(FOG, "fog")                                                                                \
+    ROW(FOG_ALT, "fog_alt")                                                                        \
+    ROW(FOG_OFFSET, "fog_offset")                                                                  \
     ROW(FOG_TYPE, "fog_type")                                                                      \
     ROW(FOPEN, "fopen")                                                                            \
     ROW(FOR, "for")                                                                                \
@@ -218,6 +224,7 @@
     ROW(ONCE, "once")                                                                              \
     ROW(ONION, "onion")                                                                            \
     ROW(OPEN, "open")                                                                              \
+    ROW(ORIENT, "orient")                                                                          \
     ROW(ORTHOGRAPHIC, "orthographic")                                                              \
     ROW(OVUS, "ovus")                                                                              \
     ROW(PANORAMIC, "panoramic")                                                                    \
@@ -331,6 +338,7 @@
     ROW(TRIANGLE_WAVE, "triangle_wave")                                                            \
     ROW(TRUE, "true")                                                                              \
     ROW(TTF, "ttf")                                                                                \
+    ROW(TURB_DEPTH, "turb_depth")                                                                  \
     ROW(TURBULENCE, "turbulence")                                                                  \
     ROW(TYPE, "type")                                                                              \
     ROW(U, "u")                                                                                    \

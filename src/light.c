@@ -149,6 +149,38 @@ bool light_sample(const RenderLight *l, Vec3 x, double u1, double u2, LightSampl
         double a = pov_attenuation(p, x, d);
         if (!(a > 0))
             return false;
+        s->wi_shade = s->wi;
+        if (p->area && !(p->parallel || p->kind == LIGHT_CYLINDER)) {
+            /* a point of the rectangle or ellipse the area light spans, uniformly (POV-Ray's
+             * grid, refined to its continuous limit); POV-Ray shades from the centre */
+            Vec3 a1 = p->area1, a2 = p->area2;
+            if (p->orient) { /* two axes across the direction to the light, of |a1| */
+                Vec3 t = fabs(s->wi.x) > 0.5 ? v3(0, 1, 0) : v3(1, 0, 0);
+                double len = v3_length(p->area1);
+                a1 = v3_scale(v3_normalize(v3_cross(s->wi, t)), len);
+                a2 = v3_scale(v3_normalize(v3_cross(s->wi, a1)), len);
+            }
+            double su, sv;
+            if (p->circular) {
+                double r = 0.5 * sqrt(u1), phi = 2 * M_PI * u2;
+                su = r * cos(phi), sv = r * sin(phi);
+            } else {
+                su = u1 - 0.5, sv = u2 - 0.5;
+            }
+            Vec3 at = v3_add(p->position, v3_add(v3_scale(a1, su), v3_scale(a2, sv)));
+            Vec3 to = v3_sub(at, x);
+            double dist = v3_length(to);
+            if (!(dist > 0))
+                return false;
+            s->wi = v3_scale(to, 1 / dist);
+            s->dist = dist;
+            if (p->area_illumination) {
+                s->wi_shade = s->wi;
+                a = pov_attenuation(p, x, dist);
+                if (!(a > 0))
+                    return false;
+            }
+        }
         double scale = 4 * M_PI * a; /* povray-media-facts 13.1 */
         s->radiance = (Col){{p->colour.r * scale, p->colour.g * scale, p->colour.b * scale}};
         return true;
@@ -176,6 +208,7 @@ bool light_sample(const RenderLight *l, Vec3 x, double u1, double u2, LightSampl
         s->pdf = 1.0 / (2 * M_PI * one_minus);
         s->radiance = l->radiance;
         s->delta = false;
+        s->wi_shade = s->wi;
         return s->dist > 0;
     }
     case LIGHTTYPE_SKY: {
@@ -185,6 +218,7 @@ bool light_sample(const RenderLight *l, Vec3 x, double u1, double u2, LightSampl
         Rgb c = sky_radiance(l->scene, s->wi);
         s->radiance = (Col){{c.r, c.g, c.b}};
         s->delta = false;
+        s->wi_shade = s->wi;
         return s->pdf > 0;
     }
     case LIGHTTYPE_BACKGROUND: {
@@ -194,6 +228,7 @@ bool light_sample(const RenderLight *l, Vec3 x, double u1, double u2, LightSampl
         s->pdf = 1.0 / (4 * M_PI);
         s->radiance = l->radiance;
         s->delta = false;
+        s->wi_shade = s->wi;
         return true;
     }
     }

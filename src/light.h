@@ -44,7 +44,9 @@ typedef struct RenderLight {
 
 /* A sampled connection from point x towards a light. */
 typedef struct LightSample {
-    Vec3 wi;      /* unit direction from x to the light */
+    Vec3 wi;      /* unit direction from x to the light (the shadow ray's) */
+    Vec3 wi_shade; /* the direction POV-Ray shades with: an area light's centre (unless
+                    * area_illumination), else wi */
     double dist;  /* distance to the light (INFINITY for background and parallel lights) */
     Col radiance; /* incident radiance, or for delta lights the irradiance 4 pi C A */
     double pdf;   /* solid-angle pdf; 1 for delta lights */

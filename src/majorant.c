@@ -56,9 +56,51 @@ void majorant_grid_free(MajorantGrid *g)
     free(g);
 }
 
+void majorant_walk_start_segments(MajorantWalk *w, const MediumModel *const *media, int n,
+                                  Col constant, const Ray *ray, double t_end)
+{
+    majorant_walk_start(w, NULL, constant, ray, t_end);
+    w->n_segmented = n < 16 ? n : 16;
+    for (int i = 0; i < w->n_segmented; i++)
+        w->segmented[i] = media[i];
+    w->o = ray->o;
+    w->d = ray->d;
+    /* the first segment: a hundredth of the scene scale around the origin */
+    w->seg_len = 0.01 * (1 + fmax(fabs(ray->o.x), fmax(fabs(ray->o.y), fabs(ray->o.z))));
+    if (isinf(t_end)) /* POV-Ray's sky rays end at 2e10; so do these, further off */
+        w->t_end = 1e7 * (1 + fmax(fabs(ray->o.x), fmax(fabs(ray->o.y), fabs(ray->o.z))));
+}
+
+/* The next of the segments doubling in length, bounded over its box. */
+static bool segment_next(MajorantWalk *w, double *t0, double *t1, Col *maj, Col *control)
+{
+    *t0 = w->t;
+    *t1 = fmin(w->t + fmax(w->seg_len, w->t), w->t_end);
+    Vec3 a = v3_add(w->o, v3_scale(w->d, *t0)), b = v3_add(w->o, v3_scale(w->d, *t1));
+    Vec3 lo = v3(fmin(a.x, b.x), fmin(a.y, b.y), fmin(a.z, b.z));
+    Vec3 hi = v3(fmax(a.x, b.x), fmax(a.y, b.y), fmax(a.z, b.z));
+    *maj = w->constant;
+    *control = (Col){{0, 0, 0}};
+    for (int i = 0; i < w->n_segmented; i++) {
+        const MediumModel *m = w->segmented[i];
+        Col rho_lo, rho;
+        medium_density_range(m, lo, hi, &rho_lo, &rho);
+        for (int k = 0; k < 3; k++) {
+            double bound = m->sigma_bound.v[k] * rho.v[k];
+            if (m->emits && rho.v[k] > 0)
+                bound = fmax(bound, m->emission_floor);
+            maj->v[k] += fmin(bound, m->majorant.v[k]);
+        }
+    }
+    w->t = *t1;
+    w->done = !(w->t < w->t_end);
+    return true;
+}
+
 void majorant_walk_start(MajorantWalk *w, const MajorantGrid *g, Col constant, const Ray *ray,
                          double t_end)
 {
+    w->n_segmented = 0;
     w->constant = constant;
     w->g = g;
     w->t = 0;
@@ -118,6 +160,8 @@ bool majorant_walk_next(MajorantWalk *w, double *t0, double *t1, Col *maj, Col *
 {
     if (w->done)
         return false;
+    if (w->n_segmented > 0)
+        return segment_next(w, t0, t1, maj, control);
     if (!w->g) {
         *t0 = 0;
         *t1 = w->t_end;

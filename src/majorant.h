@@ -28,7 +28,14 @@ void majorant_grid_free(MajorantGrid *g);
 
 typedef struct MajorantWalk {
     Col constant;
-    const MajorantGrid *g; /* NULL: one segment of `constant` */
+    const MajorantGrid *g; /* NULL: one segment of `constant`, unless segments are bounded */
+    /* unbounded media whose density varies (ground fog): segments doubling in length along
+     * the ray, each bounded over its own box, so that a ray rising out of the fog takes few
+     * null collisions and ends */
+    int n_segmented;
+    const MediumModel *segmented[16];
+    Vec3 o, d;
+    double seg_len;
     double t, t_end;
     int cell[3], step[3];
     double t_next[3], t_delta[3];
@@ -38,6 +45,12 @@ typedef struct MajorantWalk {
 /* Over [0, t_end) of the ray (t_end may be INFINITY). A grid is used when `g` is not NULL. */
 void majorant_walk_start(MajorantWalk *w, const MajorantGrid *g, Col constant, const Ray *ray,
                          double t_end);
+/* The same over segments bounded box by box, for the n media (constant: the rest's majorant
+ * sum). An infinite interval ends where the media's remaining optical depth is below 1e-7 of
+ * what a unit of the densest medium holds (MAJORANT_FAR along the ray), as POV-Ray's sky
+ * rays end at 2e10. */
+void majorant_walk_start_segments(MajorantWalk *w, const MediumModel *const *media, int n,
+                                  Col constant, const Ray *ray, double t_end);
 /* The next segment [t0, t1), its majorant and its control (0 without a grid); false when the
  * ray's interval is done. */
 bool majorant_walk_next(MajorantWalk *w, double *t0, double *t1, Col *maj, Col *control);

@@ -33,6 +33,8 @@ static Col density_max(const Density *d)
 
 void medium_prepare(const Media *m, MediumModel *out)
 {
+    out->fog = m->fog;
+    out->segmented = false; /* world_build decides for atmospheres */
     out->media = m;
     out->sigma_a = col_rgb(m->absorption);
     out->sigma_s = col_rgb(m->scattering);
@@ -205,6 +207,10 @@ static double density_pattern_value(const Density *d, Vec3 p)
         return pattern_shape(PAT_BOZO, d->gradient, p);
     case DENSITY_DF3:
         return voxel_value(d, p);
+    case DENSITY_GROUND_FOG: {
+        double h = (v3_dot(p, d->gradient) - d->fog_offset) / d->fog_alt;
+        return h <= 0 ? 1 : 1 / (1 + h * h);
+    }
     case DENSITY_CONSTANT:
         break;
     }
@@ -323,6 +329,16 @@ static Interval pattern_range(const Density *d, Vec3 lo, Vec3 hi)
          * near 1: |value| <= the bound is all that is known then */
         double b = voxel_bound(d, lo, hi);
         return (Interval){d->interpolate == 2 ? -b : 0, b, false};
+    }
+    case DENSITY_GROUND_FOG: { /* decreasing in the height: its least and largest over the box */
+        Vec3 g = d->gradient;
+        double a = (g.x > 0 ? g.x * lo.x : g.x * hi.x) + (g.y > 0 ? g.y * lo.y : g.y * hi.y) +
+                   (g.z > 0 ? g.z * lo.z : g.z * hi.z);
+        double b = (g.x > 0 ? g.x * hi.x : g.x * lo.x) + (g.y > 0 ? g.y * hi.y : g.y * lo.y) +
+                   (g.z > 0 ? g.z * hi.z : g.z * lo.z);
+        double ha = (a - d->fog_offset) / d->fog_alt, hb = (b - d->fog_offset) / d->fog_alt;
+        double top = ha <= 0 ? 1 : 1 / (1 + ha * ha), bottom = hb <= 0 ? 1 : 1 / (1 + hb * hb);
+        return (Interval){fmax(0.0, bottom * (1 - 1e-12)), top * (1 + 1e-12), false};
     }
     case DENSITY_CONSTANT:
         return (Interval){1, 1, false};

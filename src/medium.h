@@ -29,6 +29,8 @@ typedef struct MediumModel {
     bool emits;
     double emission_floor;     /* least majorant where it emits (medium_emission_floor) */
     struct MajorantGrid *grid; /* per-cell majorants, or NULL: the constant one */
+    bool segmented;            /* unbounded and varying (ground fog): bounded per ray segment */
+    bool fog;                  /* a POV-Ray fog (Media.fog) */
     char label[64];            /* for messages: "media 1 of object 3" */
 } MediumModel;
 

@@ -13,7 +13,8 @@
  * light_mod -> 'spotlight' | 'cylinder' | 'parallel' | 'point_at' vector | 'radius' float
  *            | 'falloff' float | 'tightness' float | 'fade_distance' float | 'fade_power' float
  *            | 'media_interaction' [bool] | 'media_attenuation' [bool] | 'shadowless'
- *            | transform | feature */
+ *            | 'area_light' vector ',' vector ',' int ',' int | 'adaptive' int | 'jitter'
+ *            | 'circular' | 'orient' | 'area_illumination' [bool] | transform | feature */
 void parse_light(Parser *p, Light *l)
 {
     Token open = open_block(p, "light_source");
@@ -26,6 +27,7 @@ void parse_light(Parser *p, Light *l)
         l->kind = LIGHT_POINT;
         l->point_at = v3(0, 0, 1);
         l->media_interaction = true;
+        l->adaptive = 100; /* POV-Ray 3.7: full subdivision */
         l->position = parse_vector(p);
         accept(p, TK_COMMA);
         l->colour = parse_rgb(p);
@@ -92,6 +94,33 @@ void parse_light(Parser *p, Light *l)
             case KW_SHADOWLESS:
                 l->shadowless = true;
                 continue;
+            case KW_AREA_LIGHT:
+                l->area = true;
+                l->area1 = parse_vector(p);
+                accept(p, TK_COMMA);
+                l->area2 = parse_vector(p);
+                accept(p, TK_COMMA);
+                l->n1 = parse_int(p, "area_light size");
+                accept(p, TK_COMMA);
+                l->n2 = parse_int(p, "area_light size");
+                if (l->n1 < 1 || l->n2 < 1)
+                    perr(p, &kt, "an area_light needs at least 1 x 1 lights");
+                continue;
+            case KW_ADAPTIVE:
+                l->adaptive = parse_int(p, "adaptive");
+                continue;
+            case KW_JITTER:
+                l->jitter = true;
+                continue;
+            case KW_CIRCULAR:
+                l->circular = true;
+                continue;
+            case KW_ORIENT:
+                l->orient = l->circular = true; /* POV-Ray: orient makes it circular */
+                continue;
+            case KW_AREA_ILLUMINATION:
+                l->area_illumination = parse_bool_opt(p);
+                continue;
             default:
                 break;
             }
@@ -100,6 +129,8 @@ void parse_light(Parser *p, Light *l)
         if (parse_transform(p, &t, &ti)) {
             l->position = affine_point(&t, l->position);
             l->point_at = affine_point(&t, l->point_at);
+            l->area1 = affine_vector(&t, l->area1);
+            l->area2 = affine_vector(&t, l->area2);
             continue;
         }
         next(p);

@@ -474,50 +474,92 @@ void parse_interior(Parser *p, Interior *in)
     leave_level(p);
 }
 
-/* fog -> 'fog' '{' {'fog_type' int | 'distance' float | colour | feature} '}' */
+/* fog -> 'fog' '{' [FOG_ID] {'fog_type' int | 'distance' float | colour | 'fog_offset' float
+ *        | 'fog_alt' float | 'up' vector | transform | 'turbulence' vector | 'turb_depth' float
+ *        | 'octaves' int | 'omega' float | 'lambda' float | feature} '}' */
 /* POV-Ray's constant fog blends towards its colour as 1 - exp(-d / distance): exactly an
  * atmosphere that absorbs 1/distance and emits colour/distance, which is what it becomes.
- * Ground fog (fog_type 2) is not rendered: false leaves the fog out. */
+ * Ground fog (fog_type 2) is the same with the density 1 below fog_offset (along up) and
+ * 1 / (1 + h^2) above, h the height in units of fog_alt: POV-Ray integrates that exactly, and
+ * so does tracking it. Its turbulence and the colour's filter and transmit are read and warned. */
 bool parse_fog(Parser *p, Media *m)
 {
-    bool rendered = true;
     Token open = open_block(p, "fog");
     media_init(m);
-    double distance = 0;
-    Rgb colour = {0, 0, 0};
+    double distance = 0, offset = 0, alt = 0;
+    int type = 1;
+    Vec3 up = v3(0, 1, 0);
+    Colour colour = {0, 0, 0, 0, 0};
+    Token type_at = open, turbulence_at = {0};
     for (;;) {
+        Affine t, ti;
         Token *k = next(p);
         Token kt = *k;
         if (k->kind == TK_RBRACE)
             break;
-        if (k->kind == TK_KEYWORD && k->kw == KW_FOG_TYPE) {
-            Token vt = *peek(p);
-            int type = parse_int(p, "fog_type");
-            if (type != 1) {
-                feature_warning(p, &vt, "fog_type 2",
-                                "ground fog (fog_type %d) is not rendered by nullray: this fog "
-                                "is left out",
-                                type);
-                rendered = false;
-            }
-        } else if (k->kind == TK_KEYWORD && k->kw == KW_DISTANCE) {
+        Keyword kw = k->kind == TK_KEYWORD ? k->kw : KW_COUNT;
+        if (kw == KW_FOG_TYPE) {
+            type_at = *peek(p);
+            type = parse_int(p, "fog_type");
+            if (type != 1 && type != 2)
+                perr(p, &type_at, "fog_type must be 1 or 2");
+        } else if (kw == KW_DISTANCE) {
             distance = parse_float(p);
             if (!(distance > 0))
                 perr(p, &kt, "fog distance must be positive");
+        } else if (kw == KW_FOG_OFFSET) {
+            offset = parse_float(p);
+        } else if (kw == KW_FOG_ALT) {
+            alt = parse_float(p);
+        } else if (kw == KW_UP) {
+            up = parse_vector(p);
+            if (v3_length(up) == 0)
+                perr(p, &kt, "the fog's up vector must not be zero");
+        } else if (kw == KW_TURBULENCE || kw == KW_TURB_DEPTH || kw == KW_OCTAVES ||
+                   kw == KW_OMEGA || kw == KW_LAMBDA) {
+            if (turbulence_at.kind == TK_EOF)
+                turbulence_at = kt;
+            if (kw == KW_TURBULENCE)
+                (void)parse_vector(p);
+            else
+                (void)parse_float(p);
         } else if (starts_expression(p, k)) {
             unget(p);
-            colour = parse_rgb(p);
-        } else if (!rendered && is_feature_word(&kt)) {
-            skip_arguments(p, &kt); /* ground fog's own settings: the fog is left out */
-        } else if (!unknown_item(p, &kt, "a fog", "ignored")) {
-            unclosed(p, &open, "fog");
+            colour = parse_colour(p);
+        } else {
+            unget(p);
+            if (parse_transform(p, &t, &ti)) { /* POV-Ray: rotate and scale turn up */
+                up = affine_vector(&t, up);
+                continue;
+            }
+            next(p);
+            if (!unknown_item(p, &kt, "a fog", "ignored"))
+                unclosed(p, &open, "fog");
         }
     }
-    if (!rendered)
-        return false;
     if (!(distance > 0))
         perr(p, &open, "fog needs a distance");
+    if (type == 2 && !(alt > 0))
+        perr(p, &type_at, "ground fog (fog_type 2) needs a positive fog_alt");
+    if (turbulence_at.kind != TK_EOF)
+        feature_warning(p, &turbulence_at, "fog turbulence",
+                        "fog turbulence is not rendered by nullray: the fog is smooth");
+    if (colour.filter != 0 || colour.transmit != 0)
+        feature_warning(p, &open, "fog filter and transmit",
+                        "a fog colour's filter and transmit are not rendered by nullray: the "
+                        "fog is its rgb");
     m->absorption = (Rgb){1 / distance, 1 / distance, 1 / distance};
     m->emission = (Rgb){colour.r / distance, colour.g / distance, colour.b / distance};
+    m->fog = true;
+    if (type == 2) {
+        Density *d = keep_alloc(p, sizeof *d);
+        density_init(d);
+        d->pattern = DENSITY_GROUND_FOG;
+        d->gradient = v3_normalize(up);
+        d->fog_offset = offset;
+        d->fog_alt = alt;
+        m->n_density = 1;
+        m->density = d;
+    }
     return true;
 }

@@ -370,6 +370,20 @@ static double extinction_of(const Coeffs *k, int j)
 static void walk_start(const Ctx *c, MajorantWalk *w, const ActiveMedia *am, const Ray *ray,
                        double t_end)
 {
+    const MediumModel *seg[MAX_ACTIVE_MEDIA];
+    int n_seg = 0;
+    Col rest = col_all(0);
+    for (int i = 0; i < am->n; i++) {
+        if (am->m[i]->segmented)
+            seg[n_seg++] = am->m[i];
+        else
+            for (int j = 0; j < 3; j++)
+                rest.v[j] += am->m[i]->majorant.v[j];
+    }
+    if (n_seg > 0) {
+        majorant_walk_start_segments(w, seg, n_seg, rest, ray, t_end);
+        return;
+    }
     const MajorantGrid *g = (am->n == 1 && c->use_grids) ? am->m[0]->grid : NULL;
     majorant_walk_start(w, g, am->majorant, ray, t_end);
 }
@@ -505,12 +519,36 @@ static void ratio_track(const Ctx *c, const ActiveMedia *am, Ray ray, double t_e
     }
 }
 
+/* The media but POV-Ray's fogs, their majorant sum recomputed. */
+static void without_fog(ActiveMedia *am)
+{
+    int n = 0;
+    Col maj = col_all(0);
+    for (int i = 0; i < am->n; i++)
+        if (!am->m[i]->fog) {
+            am->m[n++] = am->m[i];
+            for (int j = 0; j < 3; j++)
+                maj.v[j] += am->m[i]->majorant.v[j];
+        }
+    if (n == am->n)
+        return;
+    am->n = n;
+    am->majorant = maj;
+}
+
+/* POV-Ray's lights without media_attenuation shine through fog unattenuated. */
+static bool fog_free(const RenderLight *l)
+{
+    return l->type == LIGHTTYPE_POV && !l->pov->media_attenuation;
+}
+
 /* Transmittance from x towards a light sample, through interfaces and media. Transparent
  * surfaces pass the light straight through as POV-Ray's shadow rays do (povray-surface-facts
  * 3): for POV-Ray's lights, by filter and transmit even where the surface refracts; for
  * emitters and the sky, only where it does not bend rays (through glass they are reached by
  * refracted paths alone), by the weight and with the chance of the pass branch. */
-static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, int hero, ShadowResult *sr)
+static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, bool through_fog, int hero,
+                   ShadowResult *sr)
 {
     sr->tr = sr->a = sr->b = col_all(1);
     const World *w = c->w;
@@ -525,6 +563,8 @@ static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, int hero, Shadow
         ActiveMedia am;
         Vec3 mid = v3_add(ray.o, v3_scale(ray.d, isinf(t_end) ? 1.0 : 0.5 * t_end));
         world_media_at(w, mid, &am);
+        if (through_fog) /* POV-Ray: fog dims a light only with media_attenuation */
+            without_fog(&am);
         if (am.n > 0) {
             ratio_track(c, &am, ray, t_end, hero, sr);
             if (col_zero(sr->tr))
@@ -687,15 +727,15 @@ static void next_event(const Ctx *c, Path *p, const Vertex *v)
     Col f;
     double p_v = pov ? 0 : vertex_eval(c, v, ls.wi, &f);
     if (pov)
-        f = pov_local(v, l, ls.wi);
+        f = pov_local(v, l, ls.wi_shade);
     Vec3 from = v->x;
-    if (surface && ls.delta && v3_dot(ls.wi, v->n) < 1e-10 &&
+    if (surface && ls.delta && v3_dot(ls.wi_shade, v->n) < 1e-10 &&
         (pov ? !col_zero(f) : v->double_illuminate) && light_sample(l, v->x_back, u1, u2, &ls)) {
         /* POV-Ray's double_illuminate and back diffuse: its point-like lights behind the
          * surface light it (|cos|), seen from just behind it. Only delta lights, which every
          * technique reaches by NEE alone, so no estimator misses what this adds. */
         if (pov) {
-            f = pov_local(v, l, ls.wi);
+            f = pov_local(v, l, ls.wi_shade);
         } else {
             double cos_t = -v3_dot(ls.wi, v->n);
             for (int j = 0; j < 3; j++)
@@ -708,7 +748,7 @@ static void next_event(const Ctx *c, Path *p, const Vertex *v)
         return;
     ShadowResult sr = {col_all(1), col_all(1), col_all(1)};
     if (l->casts_shadows)
-        shadow(c, from, &ls, p->hero, &sr);
+        shadow(c, from, &ls, fog_free(l), p->hero, &sr);
     else if (v->in_medium)
         return;
     if (col_zero(sr.tr))
@@ -843,7 +883,7 @@ static void equiangular_connect(const Ctx *c, Path *p, const ActiveMedia *am, co
     if (col_zero(f))
         return;
     ShadowResult sr = {col_all(1), col_all(1), col_all(1)};
-    shadow(c, x, &ls, p->hero, &sr);
+    shadow(c, x, &ls, fog_free(l), p->hero, &sr);
     if (col_zero(sr.tr))
         return;
     double P_L = 1.0 / light_candidates(c);

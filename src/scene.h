@@ -36,7 +36,9 @@ typedef enum DensityPattern {
     DENSITY_GRADIENT,
     DENSITY_FUNCTION,
     DENSITY_BOZO, /* smooth noise (noise.h), POV-Ray's bozo / spotted / bumps */
-    DENSITY_DF3   /* a voxel grid read from a POV-Ray df3 file */
+    DENSITY_DF3,  /* a voxel grid read from a POV-Ray df3 file */
+    DENSITY_GROUND_FOG /* POV-Ray's fog_type 2: 1 below fog_offset along up, 1 / (1 + h^2) above,
+                        * h the height over it in units of fog_alt */
 } DensityPattern;
 
 /* A df3 voxel grid, values normalised to [0, 1], x fastest; it occupies [0, 1)^3. */
@@ -63,6 +65,7 @@ typedef struct Density {
     int interpolate;         /* DENSITY_DF3: 0 nearest voxel, 1 trilinear (POV-Ray's) */
     Vec3 turbulence;         /* displacement amplitude per axis; zero: none */
     int octaves;             /* turbulence: 6, 0.5, 2 unless the scene says */
+    double fog_offset, fog_alt; /* DENSITY_GROUND_FOG, whose up is `gradient` (unit) */
     double omega, lambda;
 } Density;
 
@@ -104,6 +107,8 @@ typedef struct Media {
     int n_density;       /* several densities multiply */
     Density *density;
     double majorant;     /* nullray's `majorant F`: a constant bound forced by the user; 0 = none */
+    bool fog;            /* a POV-Ray fog: shadow rays of lights without media_attenuation
+                          * pass it, as in POV-Ray */
     MediaSampling sampling;
 } Media;
 
@@ -400,6 +405,14 @@ typedef struct Light {
     double radius, falloff, tightness; /* spot: degrees; cylinder: world units */
     double fade_distance, fade_power;  /* fade applies when both are > 0 */
     bool media_interaction, media_attenuation, shadowless;
+    /* area_light: the parallelogram (or with circular the ellipse) of axes area1, area2
+     * centred at position, POV-Ray's total colour; sampled continuously (n1, n2, jitter and
+     * adaptive, POV-Ray's grid, are kept for --to-pov) */
+    bool area;
+    Vec3 area1, area2;
+    int n1, n2, adaptive;
+    bool jitter, circular, orient;
+    bool area_illumination; /* shading from the sampled point too (POV-Ray: only shadows) */
 } Light;
 
 /* The camera after POV-Ray's modifiers have been applied: a pixel at image coordinates (u, v)

@@ -253,6 +253,8 @@ World *world_build(const Scene *s, int grid_cells)
         MediumModel *m = &w->media[w->n_media++];
         medium_prepare(&s->atmosphere[i], m);
         snprintf(m->label, sizeof m->label, "atmospheric media %d", i + 1);
+        /* no box holds it: a varying atmosphere is bounded segment by segment along rays */
+        m->segmented = !m->homogeneous;
     }
     if (grid_cells > 0)
         build_grids(w, grid_cells);

@@ -87,7 +87,7 @@ static void xform(FILE *out, int depth, const char *label, const Xform *x)
 static void density(FILE *out, int depth, int index, const Density *d)
 {
     static const char *const names[] = {"constant", "spherical", "boxed", "cylindrical",
-                                        "planar",   "gradient",  "function", "bozo", "df3", "ground_fog"};
+                                        "planar",   "gradient",  "function", "bozo", "df3", "pattern", "ground_fog"};
     indent(out, depth);
     fprintf(out, "density %d %s", index, names[d->pattern]);
     if (d->pattern == DENSITY_CONSTANT) {

@@ -142,6 +142,9 @@ static char *decompile(const Program *p)
 
 /* ---- scene parts ---- */
 
+/* A pattern with its arguments and modifiers (below, with the pigments). */
+static void pattern(FILE *out, const Pattern *pat, const Colour *list);
+
 static void density(FILE *out, const Density *d, const char *pad)
 {
     fprintf(out, "%sdensity {\n%s  ", pad, pad);
@@ -162,6 +165,9 @@ static void density(FILE *out, const Density *d, const char *pad)
     } break;
     case DENSITY_BOZO: fputs("bozo /* POV-Ray's own noise: the same statistics, not the same values */", out); break;
     case DENSITY_DF3: fputs("rgb 0 /* df3 data cannot be embedded: see the warning */", out); break;
+    case DENSITY_PATTERN:
+        pattern(out, &d->pat, NULL);
+        break;
     case DENSITY_GROUND_FOG: /* exported as the fog it came from, never as a density */
         fputs("rgb 1", out);
         break;

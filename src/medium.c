@@ -207,6 +207,8 @@ static double density_pattern_value(const Density *d, Vec3 p)
         return pattern_shape(PAT_BOZO, d->gradient, p);
     case DENSITY_DF3:
         return voxel_value(d, p);
+    case DENSITY_PATTERN:
+        return pattern_value(&d->pat, p);
     case DENSITY_GROUND_FOG: {
         double h = (v3_dot(p, d->gradient) - d->fog_offset) / d->fog_alt;
         return h <= 0 ? 1 : 1 / (1 + h * h);
@@ -330,6 +332,8 @@ static Interval pattern_range(const Density *d, Vec3 lo, Vec3 hi)
         double b = voxel_bound(d, lo, hi);
         return (Interval){d->interpolate == 2 ? -b : 0, b, false};
     }
+    case DENSITY_PATTERN: /* after frequency and wave every pattern lies in [0, 1] */
+        return (Interval){0, 1.00001, false};
     case DENSITY_GROUND_FOG: { /* decreasing in the height: its least and largest over the box */
         Vec3 g = d->gradient;
         double a = (g.x > 0 ? g.x * lo.x : g.x * hi.x) + (g.y > 0 ? g.y * lo.y : g.y * hi.y) +

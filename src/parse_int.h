@@ -476,6 +476,9 @@ void parse_pigment(Parser *p, Pigment *pig);
 /* A pattern modifier (turbulence, frequency, wave, warp, ...) given keyword k, already read:
  * false when k is none. xf is the pattern's transform so far (a warp splits it). */
 bool parse_pattern_mod(Parser *p, const Token *k, Pattern *pat, Xform *xf);
+/* The pattern a keyword names (PAT_NONE: none), and its own arguments after it. */
+PatternKind pattern_keyword(Keyword kw);
+void parse_pattern_arguments(Parser *p, const Token *at, Pattern *pat, PatternKind kind);
 void parse_finish(Parser *p, Finish *fin);
 void parse_texture(Parser *p, Texture *tex);
 ColourMap *parse_colour_map(Parser *p, const char *what);

@@ -142,7 +142,7 @@ static void parse_map(Parser *p, Density *d, const char *what)
 /* density -> 'density' '{' [DENSITY_ID] [density_pattern | colour] [map] {density_mod | transform
  *            | feature} '}'
  * density_pattern -> 'spherical' | 'boxed' | 'cylindrical' | 'planar' | 'gradient' vector
- *          | 'function' body | 'bozo' | 'spotted' | 'bumps' | density_file
+ *          | 'function' body | 'bozo' | 'spotted' | 'bumps' | density_file | pattern {pattern_mod}
  * density_mod -> 'turbulence' vector | 'octaves' int | 'omega' float | 'lambda' float */
 void parse_density(Parser *p, Density *d)
 {
@@ -196,17 +196,25 @@ void parse_density(Parser *p, Density *d)
                 parse_df3(p, d);
                 continue;
             case KW_TURBULENCE:
+                if (d->pattern == DENSITY_PATTERN) /* the pattern's own, in POV-Ray's order */
+                    break;
                 d->turbulence = parse_vector(p);
                 continue;
             case KW_OCTAVES:
+                if (d->pattern == DENSITY_PATTERN)
+                    break;
                 d->octaves = parse_int(p, "octaves");
                 if (d->octaves < 1 || d->octaves > 10)
                     perr(p, &kt, "octaves must be 1 to 10");
                 continue;
             case KW_OMEGA:
+                if (d->pattern == DENSITY_PATTERN)
+                    break;
                 d->omega = parse_float(p);
                 continue;
             case KW_LAMBDA:
+                if (d->pattern == DENSITY_PATTERN)
+                    break;
                 d->lambda = parse_float(p);
                 continue;
             case KW_COLOR_MAP:
@@ -216,6 +224,17 @@ void parse_density(Parser *p, Density *d)
             default:
                 break;
             }
+            /* every other pattern POV-Ray has, through pattern.c, with its modifiers */
+            PatternKind kind = pattern_keyword(k->kw);
+            if (kind != PAT_NONE) {
+                if (d->pattern != DENSITY_PATTERN)
+                    pattern_init(&d->pat, kind);
+                parse_pattern_arguments(p, &kt, &d->pat, kind);
+                d->pattern = DENSITY_PATTERN;
+                continue;
+            }
+            if (d->pattern == DENSITY_PATTERN && parse_pattern_mod(p, &kt, &d->pat, &d->xform))
+                continue;
         }
         unget(p);
         if (parse_transform(p, &t, &ti)) {

@@ -127,7 +127,7 @@ static Colour mean_colour(const ColourMap *m)
 
 /* The kind a pattern keyword names, with POV-Ray's defaults for its values; PAT_NONE when the
  * word is not a pattern nullray renders. */
-static PatternKind pattern_keyword(Keyword kw)
+PatternKind pattern_keyword(Keyword kw)
 {
     switch (kw) {
     case KW_CHECKER:
@@ -197,7 +197,7 @@ static PatternKind pattern_keyword(Keyword kw)
  *   | 'spiral2' float | 'ripples' | 'waves' | 'quilted' | 'cells' | 'crackle'
  *   | 'mandel' float | 'function' '{' expr '}' */
 /* (a pattern keyword's own arguments, after the keyword) */
-static void parse_pattern_arguments(Parser *p, const Token *at, Pattern *pat, PatternKind kind)
+void parse_pattern_arguments(Parser *p, const Token *at, Pattern *pat, PatternKind kind)
 {
     Pattern fresh;
     pattern_init(&fresh, kind);

@@ -37,6 +37,7 @@ typedef enum DensityPattern {
     DENSITY_FUNCTION,
     DENSITY_BOZO, /* smooth noise (noise.h), POV-Ray's bozo / spotted / bumps */
     DENSITY_DF3,  /* a voxel grid read from a POV-Ray df3 file */
+    DENSITY_PATTERN, /* any other of POV-Ray's patterns (pattern.h), in `pattern` */
     DENSITY_GROUND_FOG /* POV-Ray's fog_type 2: 1 below fog_offset along up, 1 / (1 + h^2) above,
                         * h the height over it in units of fog_alt */
 } DensityPattern;
@@ -66,6 +67,7 @@ typedef struct Density {
     Vec3 turbulence;         /* displacement amplitude per axis; zero: none */
     int octaves;             /* turbulence: 6, 0.5, 2 unless the scene says */
     double fog_offset, fog_alt; /* DENSITY_GROUND_FOG, whose up is `gradient` (unit) */
+    Pattern pat;                /* DENSITY_PATTERN: with its own turbulence and warps */
     double omega, lambda;
 } Density;
 

@@ -489,6 +489,17 @@ static void object(FILE *out, int depth, const char *prefix, int index, const Ob
     if (o->has_texture) {
         const Texture *t = &o->texture;
         pigment(out, depth + 1, &t->pigment, 0);
+        if (t->normal.pattern.kind != PAT_NONE) {
+            indent(out, depth + 1);
+            fprintf(out, "normal %s%s amount ", pattern_name(t->normal.pattern.kind),
+                    t->normal.bumps ? " (bumps)" : "");
+            num(out, t->normal.amount);
+            fputs(" accuracy ", out);
+            num(out, t->normal.accuracy);
+            pattern_settings(out, &t->normal.pattern);
+            fputc('\n', out);
+            xform(out, depth + 2, "transform", &t->normal.xform);
+        }
         indent(out, depth + 1);
         fputs("finish ambient ", out);
         rgb(out, t->finish.ambient);

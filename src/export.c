@@ -143,7 +143,7 @@ static char *decompile(const Program *p)
 /* ---- scene parts ---- */
 
 /* A pattern with its arguments and modifiers (below, with the pigments). */
-static void pattern(FILE *out, const Pattern *pat, const Colour *list);
+static void pattern(FILE *out, const Pattern *pat, const Colour *list, const char *name);
 
 static void density(FILE *out, const Density *d, const char *pad)
 {
@@ -166,7 +166,7 @@ static void density(FILE *out, const Density *d, const char *pad)
     case DENSITY_BOZO: fputs("bozo /* POV-Ray's own noise: the same statistics, not the same values */", out); break;
     case DENSITY_DF3: fputs("rgb 0 /* df3 data cannot be embedded: see the warning */", out); break;
     case DENSITY_PATTERN:
-        pattern(out, &d->pat, NULL);
+        pattern(out, &d->pat, NULL, NULL);
         break;
     case DENSITY_GROUND_FOG: /* exported as the fog it came from, never as a density */
         fputs("rgb 1", out);
@@ -259,9 +259,9 @@ static const char *const wave_names[] = {"ramp_wave", "sine_wave", "triangle_wav
 
 /* A pattern with its arguments and modifiers, the transforms between its warps included;
  * a list pattern's entries (list, if any) right after its name, where POV-Ray wants them. */
-static void pattern(FILE *out, const Pattern *pat, const Colour *list)
+static void pattern(FILE *out, const Pattern *pat, const Colour *list, const char *name)
 {
-    fputs(pattern_name(pat->kind), out);
+    fputs(name ? name : pattern_name(pat->kind), out);
     for (int i = 0; list && i < (pat->kind == PAT_HEXAGON ? 3 : 2); i++) {
         fputs(i ? ", " : " ", out);
         colour(out, list[i]);
@@ -332,10 +332,10 @@ static void pigment_body(FILE *out, const Pigment *pig, int depth)
         colour(out, pig->colour[0]);
         break;
     case PIGMENT_LIST:
-        pattern(out, &pig->pattern, pig->colour);
+        pattern(out, &pig->pattern, pig->colour, NULL);
         break;
     case PIGMENT_MAP: {
-        pattern(out, &pig->pattern, NULL);
+        pattern(out, &pig->pattern, NULL, NULL);
         int n = pig->n_map;
         const ColourEntry *m = n > 0 ? pig->map : pigment_default_map(pig->pattern.kind, &n);
         fputs(" color_map {", out);
@@ -347,7 +347,7 @@ static void pigment_body(FILE *out, const Pigment *pig, int depth)
         fputs(" }", out);
     } break;
     case PIGMENT_PIGMENT_MAP:
-        pattern(out, &pig->pattern, NULL);
+        pattern(out, &pig->pattern, NULL, NULL);
         fputs(" pigment_map {", out);
         for (int i = 0; i < pig->n_pigments && depth < 16; i++) {
             fprintf(out, " [%.17g ", pig->values[i]);
@@ -617,6 +617,14 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
             fprintf(out, "%s  texture {\n%s    pigment { ", pad, pad);
             pigment_body(out, &t->pigment, 0);
             fprintf(out, " }\n%s    ", pad);
+            if (t->normal.pattern.kind != PAT_NONE) {
+                fputs("normal { ", out);
+                pattern(out, &t->normal.pattern, NULL, t->normal.bumps ? "bumps" : NULL);
+                fprintf(out, " bump_size %.17g accuracy %.17g ", t->normal.amount,
+                        t->normal.accuracy);
+                matrix(out, &t->normal.xform.fwd);
+                fprintf(out, " }\n%s    ", pad);
+            }
             finish(out, &t->finish, opt->physical);
             fprintf(out, "\n%s  }\n", pad);
         }

@@ -55,6 +55,7 @@
     ROW(BRICK, "brick")                                                                            \
     ROW(BRICK_SIZE, "brick_size")                                                                  \
     ROW(BRILLIANCE, "brilliance")                                                                  \
+    ROW(BUMP_SIZE, "bump_size")                                                                    \
     ROW(BUMPS, "bumps")                                                                            \
     ROW(CAMERA, "camera")                                                                          \
     ROW(CASE, "case")                                                                              \
@@ -213,6 +214,7 @@
     ROW(NO_REFLECTION, "no_reflection")                                                            \
     ROW(NO_SHADOW, "no_shadow")                                                                    \
     ROW(NOISE_GENERATOR, "noise_generator")                                                        \
+    ROW(NORMAL, "normal")                                                                          \
     ROW(NOW, "now")                                                                                \
     ROW(NULLRAY_LIGHTS, "nullray_lights")                                                          \
     ROW(OBJECT, "object")                                                                          \

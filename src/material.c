@@ -8,6 +8,8 @@
 
 #include <math.h>
 
+#include "pattern.h"
+
 static Col col3(double a, double b, double c)
 {
     return (Col){{a, b, c}};
@@ -16,6 +18,57 @@ static Col col3(double a, double b, double c)
 static double mean3(Col c)
 {
     return (c.v[0] + c.v[1] + c.v[2]) / 3.0;
+}
+
+static double opacity_of(Colour c, double version)
+{
+    /* povray-surface-facts 0: before 3.7 filter counts with the pigment's largest channel */
+    double opaque = version < 3.7 ? 1 - (c.filter * fmax(c.r, fmax(c.g, c.b)) + c.transmit)
+                                  : 1 - c.filter - c.transmit;
+    return fmin(1.0, fmax(0.0, opaque));
+}
+
+/* POV-Ray's layered texture (povray-surface-facts 2's per-layer loop): each layer under the
+ * top one adds its pigment's diffuse, ambient and emission as far as the layers above let it
+ * through (their pigment * filter + transmit); what passes the surface is what passes them
+ * all. The highlights and the reflection stay the top layer's, unless it has no highlights:
+ * then the first lower layer's count, dimmed by what lies above it. */
+static void add_lower_layers(const Texture *top, Rgb ambient_light, double version, Vec3 p,
+                             Surface *s)
+{
+    Col through = s->pass;
+    const Texture *t = top;
+    Vec3 q = p;
+    bool highlights = s->phong > 0 || s->specular > 0;
+    for (int depth = 0; t->below && depth < 16; depth++) {
+        q = affine_point(&t->below_xform.inv, q);
+        t = t->below;
+        if (!(mean3(through) > 1.0 / 255)) /* POV-Ray's adc_bailout */
+            break;
+        const Finish *f = &t->finish;
+        Colour c = pigment_colour(&t->pigment, q);
+        double att = opacity_of(c, version), pig[3] = {c.r, c.g, c.b};
+        double above = mean3(through);
+        for (int j = 0; j < 3; j++) {
+            double w = through.v[j] * pig[j] * att;
+            s->albedo.v[j] += w * f->diffuse;
+            s->albedo_back.v[j] += w * f->diffuse_back;
+            s->ambient.v[j] += w * (&f->ambient.r)[j] * (&ambient_light.r)[j];
+            s->emission.v[j] += w * (&f->emission.r)[j];
+            through.v[j] *= fmax(0.0, pig[j] * c.filter + c.transmit);
+        }
+        if (!highlights && (f->phong > 0 || f->specular > 0)) {
+            s->phong = f->phong * above;
+            s->phong_size = f->phong_size;
+            s->specular = f->specular * above;
+            s->spec_exp = f->roughness > 0 ? 1 / f->roughness : 1e6;
+            s->metallic = f->metallic;
+            highlights = true;
+        }
+        if (att >= 1)
+            break; /* POV-Ray evaluates no layer under an opaque one */
+    }
+    s->pass = through;
 }
 
 void surface_at(const Texture *t, Rgb ambient_light, double version, Vec3 p, Surface *s)
@@ -41,6 +94,8 @@ void surface_at(const Texture *t, Rgb ambient_light, double version, Vec3 p, Sur
     s->specular = fmax(0.0, f->specular);
     s->spec_exp = f->roughness > 0 ? 1 / f->roughness : 1e6;
     s->metallic = f->metallic;
+    if (t->below)
+        add_lower_layers(t, ambient_light, version, p, s);
     /* a normalised Phong lobe k (n + 2) / 2 pi cos^n and Blinn lobe k (e + 8) / 8 pi cos^e:
      * their peaks are phong / pi and specular / pi, which under POV-Ray's surface irradiance
      * pi C are its highlights' peaks; capped so the lobes never reflect more than arrives */
@@ -114,6 +169,38 @@ Col surface_pov_light(const Surface *s, Vec3 n, Vec3 v, Vec3 l, bool highlights,
         for (int j = 0; j < 3; j++)
             out.v[j] += h * tint.v[j];
     }
+    return out;
+}
+
+/* ---- normals ---- */
+
+/* The transpose of an affine map's linear part applied to v: how normals move. */
+static Vec3 transpose_vector(const Affine *a, Vec3 v)
+{
+    return v3(a->m[0][0] * v.x + a->m[1][0] * v.y + a->m[2][0] * v.z,
+              a->m[0][1] * v.x + a->m[1][1] * v.y + a->m[2][1] * v.z,
+              a->m[0][2] * v.x + a->m[1][2] * v.y + a->m[2][2] * v.z);
+}
+
+Vec3 surface_normal(const Texture *t, Vec3 p, Vec3 n, Vec3 v)
+{
+    const Normal *nm = &t->normal;
+    if (nm->pattern.kind == PAT_NONE || nm->amount == 0)
+        return n;
+    /* into the pattern's space (normals by the transpose of the forward map), perturbed
+     * there, back by the transpose of the inverse (POV-Ray's Perturb_Normal) */
+    Vec3 q = affine_point(&nm->xform.inv, p);
+    Vec3 np = v3_normalize(transpose_vector(&nm->xform.fwd, n));
+    Vec3 slope = pattern_slope(&nm->pattern, nm->bumps, nm->accuracy, q);
+    np = v3_add(np, v3_scale(slope, nm->amount));
+    Vec3 out = v3_normalize(transpose_vector(&nm->xform.inv, np));
+    if (!(v3_dot(out, out) > 0) || !isfinite(out.x + out.y + out.z))
+        return n;
+    /* a normal turned away from the viewer would shade the surface from behind: keep it on
+     * the viewer's side (POV-Ray leaves it; the lobes need a hemisphere) */
+    double facing = -v3_dot(out, v);
+    if (facing <= 1e-4)
+        out = v3_normalize(v3_add(out, v3_scale(v, facing - 1e-4)));
     return out;
 }
 

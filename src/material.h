@@ -36,6 +36,10 @@ typedef struct Surface {
  * the scene's #version (its opacity rule). */
 void surface_at(const Texture *t, Rgb ambient_light, double version, Vec3 p, Surface *s);
 
+/* The shading normal at p: n (on the viewer's side of v) perturbed by the texture's normal
+ * pattern, kept on the viewer's side. */
+Vec3 surface_normal(const Texture *t, Vec3 p, Vec3 n, Vec3 v);
+
 /* POV-Ray's local model for one of its lights of unit colour seen at direction l: diffuse
  * with brilliance, and with highlights (not for shadowless lights) phong, specular and
  * metallic. A light behind the surface gives the back diffuse, or with double_illuminate the

@@ -639,7 +639,7 @@ static const char *kind_name(SymKind kind, int dim)
         [SYM_MEDIA] = "media",         [SYM_DENSITY] = "density", [SYM_FUNCTION] = "function",
         [SYM_MACRO] = "macro",         [SYM_ARRAY] = "array",     [SYM_REF] = "reference",
         [SYM_FILE] = "file",           [SYM_OPAQUE] = "feature",  [SYM_COLOUR_MAP] = "colour_map",
-        [SYM_TRANSFORM] = "transform", [SYM_SPLINE] = "spline"};
+        [SYM_TRANSFORM] = "transform", [SYM_SPLINE] = "spline",   [SYM_NORMAL] = "normal"};
     if (kind == SYM_VALUE)
         return values[dim >= 1 && dim <= 6 ? dim : 0];
     return kinds[kind] ? kinds[kind] : "?";
@@ -760,6 +760,12 @@ static bool rvalue(Parser *p, Symbol *out)
             *out->u.pigment = p->default_texture.pigment;
             parse_pigment(p, out->u.pigment);
             return false;
+        case KW_NORMAL:
+            out->kind = SYM_NORMAL;
+            out->u.normal = tmp_alloc(p, sizeof(Normal));
+            *out->u.normal = p->default_texture.normal;
+            parse_normal(p, out->u.normal);
+            return false;
         case KW_FINISH:
             out->kind = SYM_FINISH;
             out->u.finish = tmp_alloc(p, sizeof(Finish));
@@ -772,13 +778,10 @@ static bool rvalue(Parser *p, Symbol *out)
             *out->u.texture = p->default_texture;
             parse_texture(p, out->u.texture);
             while (lookahead(p)->kind == TK_KEYWORD && lookahead(p)->kw == KW_TEXTURE) {
-                /* texture {...} texture {...}: POV-Ray's layered texture */
-                Token layer = *next(p);
-                Texture upper = p->default_texture;
-                parse_texture(p, &upper);
-                feature_warning(p, &layer, "layered texture",
-                                "a layered texture (one texture after another) is not "
-                                "rendered by nullray: the first layer is used");
+                /* texture {...} texture {...}: POV-Ray's layered texture, the last on top */
+                next(p);
+                push_texture_layer(p, out->u.texture);
+                parse_texture(p, out->u.texture);
             }
             return false;
         case KW_INTERIOR:
@@ -977,7 +980,7 @@ void parse_declare(Parser *p, const Token *at, bool local)
 }
 
 /* default -> '#default' default_body
- * default_body -> '{' {texture | pigment | finish | feature} '}' */
+ * default_body -> '{' {texture | pigment | finish | normal | feature} '}' */
 void parse_default(Parser *p)
 {
     Token open = open_block(p, "#default");
@@ -992,6 +995,8 @@ void parse_default(Parser *p)
             parse_pigment(p, &p->default_texture.pigment);
         else if (k->kind == TK_KEYWORD && k->kw == KW_FINISH)
             parse_finish(p, &p->default_texture.finish);
+        else if (k->kind == TK_KEYWORD && k->kw == KW_NORMAL)
+            parse_normal(p, &p->default_texture.normal);
         else if (!unknown_item(p, &kt, "#default", "ignored"))
             unclosed(p, &open, "#default");
     }

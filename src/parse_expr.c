@@ -542,6 +542,7 @@ static Node *parse_primary(Parser *p)
             [SYM_COLOUR_MAP] = "a colour_map",
             [SYM_TRANSFORM] = "a transform",
             [SYM_SPLINE] = "a spline",
+            [SYM_NORMAL] = "a normal",
         };
         perr(p, &tok, "'%s' is %s; a number, vector or colour is expected here", name,
              kinds[s->kind] ? kinds[s->kind] : "not a value");

@@ -120,6 +120,7 @@ typedef enum SymKind {
     SYM_COLOUR_MAP,
     SYM_TRANSFORM,
     SYM_SPLINE,
+    SYM_NORMAL,
     SYM_KIND_COUNT
 } SymKind;
 
@@ -173,6 +174,7 @@ typedef struct Symbol {
         ColourMap *colour_map;
         Affine *transform; /* [0] forward, [1] inverse */
         struct Spline *spline;
+        Normal *normal;
     } u;
 } Symbol;
 
@@ -473,6 +475,9 @@ Finish default_finish(void);
 /* The next token's symbol if it is an identifier of that kind; else the token is left. */
 Symbol *ident_of_kind(Parser *p, SymKind kind);
 void parse_pigment(Parser *p, Pigment *pig);
+void parse_normal(Parser *p, Normal *n);
+/* Moves the texture under a fresh default one: POV-Ray's texture { } texture { } layering. */
+void push_texture_layer(Parser *p, Texture *top);
 /* A pattern modifier (turbulence, frequency, wave, warp, ...) given keyword k, already read:
  * false when k is none. xf is the pattern's transform so far (a warp splits it). */
 bool parse_pattern_mod(Parser *p, const Token *k, Pattern *pat, Xform *xf);

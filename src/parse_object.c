@@ -221,8 +221,11 @@ static void transform_object(Object *o, const Affine *t, const Affine *ti)
     xform_apply(&o->xform, t, ti);
     if (o->has_pov_box)
         transform_pov_box(o, t);
-    if (o->has_texture)
+    if (o->has_texture) {
         xform_apply(&o->texture.pigment.xform, t, ti);
+        xform_apply(&o->texture.normal.xform, t, ti);
+        xform_apply(&o->texture.below_xform, t, ti);
+    }
     if (o->has_interior)
         for (int i = 0; i < o->interior.n_media; i++)
             for (int j = 0; j < o->interior.media[i].n_density; j++)
@@ -290,8 +293,10 @@ static void parse_material(Parser *p, Object *o)
         }
         unget(p);
         if (parse_transform(p, &t, &ti)) { /* moves the material, not the object */
-            if (o->has_texture)
+            if (o->has_texture) {
                 xform_apply(&o->texture.pigment.xform, &t, &ti);
+                xform_apply(&o->texture.normal.xform, &t, &ti);
+            }
             continue;
         }
         next(p);
@@ -359,7 +364,7 @@ static void parse_clip_or_bound(Parser *p, Object *o, bool clip)
     }
 }
 
-/* object_mods -> {pigment | finish | texture | interior | material | 'hollow' [bool]
+/* object_mods -> {pigment | finish | normal | texture | interior | material | 'hollow' [bool]
  *                | 'no_shadow' | 'no_image' | 'no_reflection' | 'double_illuminate' | 'open'
  *                | 'inverse' | 'sturm' | clipped_by | bounded_by
  *                | transform | feature} '}' */
@@ -381,7 +386,13 @@ void parse_object_mods(Parser *p, Object *o, const Token *open, const char *what
                 ensure_texture(p, o);
                 parse_finish(p, &o->texture.finish);
                 continue;
+            case KW_NORMAL:
+                ensure_texture(p, o);
+                parse_normal(p, &o->texture.normal);
+                continue;
             case KW_TEXTURE:
+                if (o->has_texture) /* POV-Ray's layers: the new one on top */
+                    push_texture_layer(p, &o->texture);
                 ensure_texture(p, o);
                 parse_texture(p, &o->texture);
                 continue;

@@ -33,6 +33,11 @@ Texture default_texture(void)
     pattern_init(&t.pigment.pattern, PAT_NONE);
     xform_identity(&t.pigment.xform);
     t.finish = default_finish();
+    pattern_init(&t.normal.pattern, PAT_NONE);
+    t.normal.amount = 0.5;
+    t.normal.accuracy = 0.02;
+    xform_identity(&t.normal.xform);
+    xform_identity(&t.below_xform);
     return t;
 }
 
@@ -505,6 +510,54 @@ void parse_pigment(Parser *p, Pigment *pig)
     parse_pigment_body(p, pig, &open, TK_RBRACE, "pigment");
 }
 
+/* normal -> 'normal' '{' [NORMAL_ID] [pattern [[','] float]] {pattern_mod | 'bump_size' float
+ *           | 'accuracy' float | transform | feature} '}' */
+void parse_normal(Parser *p, Normal *n)
+{
+    Token open = open_block(p, "normal");
+    enter_level(p);
+    Symbol *s = ident_of_kind(p, SYM_NORMAL);
+    if (s)
+        *n = *s->u.normal;
+    for (;;) {
+        Affine t, ti;
+        Token *k = next(p);
+        Token kt = *k;
+        if (k->kind == TK_RBRACE)
+            break;
+        PatternKind kind = k->kind == TK_KEYWORD ? pattern_keyword(k->kw) : PAT_NONE;
+        if (kind != PAT_NONE) { /* list patterns too: the slope of their 0, 1 (2) */
+            parse_pattern_arguments(p, &kt, &n->pattern, kind);
+            n->bumps = k->kw == KW_BUMPS; /* bozo and spotted are slopes of the value */
+            accept(p, TK_COMMA);
+            if (starts_expression(p, peek(p)))
+                n->amount = parse_float(p);
+            continue;
+        }
+        if (k->kind == TK_KEYWORD && k->kw == KW_BUMP_SIZE) {
+            n->amount = parse_float(p);
+            continue;
+        }
+        if (k->kind == TK_KEYWORD && k->kw == KW_ACCURACY) {
+            n->accuracy = parse_float(p);
+            if (!(n->accuracy > 0))
+                perr(p, &kt, "accuracy must be positive");
+            continue;
+        }
+        if (parse_pattern_mod(p, &kt, &n->pattern, &n->xform))
+            continue;
+        unget(p);
+        if (parse_transform(p, &t, &ti)) {
+            xform_apply(&n->xform, &t, &ti);
+            continue;
+        }
+        next(p);
+        if (!unknown_item(p, &kt, "a normal", "ignored"))
+            unclosed(p, &open, "normal");
+    }
+    leave_level(p);
+}
+
 /* An optional 'albedo' before a finish's amount: true when it was there. */
 static bool accept_albedo(Parser *p)
 {
@@ -659,7 +712,16 @@ void parse_finish(Parser *p, Finish *fin)
                         "a power of light exists): reflections are linear");
 }
 
-/* texture -> 'texture' '{' [TEXTURE_ID] {pigment | finish | transform | feature} '}' */
+void push_texture_layer(Parser *p, Texture *top)
+{
+    Texture *below = keep_alloc(p, sizeof *below);
+    *below = *top;
+    *top = p->default_texture;
+    top->below = below;
+    xform_identity(&top->below_xform);
+}
+
+/* texture -> 'texture' '{' [TEXTURE_ID] {pigment | normal | finish | transform | feature} '}' */
 void parse_texture(Parser *p, Texture *tex)
 {
     Token open = open_block(p, "texture");
@@ -681,9 +743,15 @@ void parse_texture(Parser *p, Texture *tex)
             parse_finish(p, &tex->finish);
             continue;
         }
+        if (k->kind == TK_KEYWORD && k->kw == KW_NORMAL) {
+            parse_normal(p, &tex->normal);
+            continue;
+        }
         unget(p);
-        if (parse_transform(p, &t, &ti)) {
+        if (parse_transform(p, &t, &ti)) { /* a texture's transforms move all of it */
             xform_apply(&tex->pigment.xform, &t, &ti);
+            xform_apply(&tex->normal.xform, &t, &ti);
+            xform_apply(&tex->below_xform, &t, &ti);
             continue;
         }
         next(p);

@@ -417,7 +417,8 @@ static bool turbulence_inside(PatternKind k)
     return k == PAT_MARBLE || k == PAT_WOOD;
 }
 
-double pattern_value(const Pattern *pat, Vec3 p)
+/* The point the formula sees: warps (the last written first), then the classic turbulence. */
+static Vec3 warped(const Pattern *pat, Vec3 p)
 {
     for (int i = pat->n_warps - 1; i >= 0; i--) { /* the last written acts first */
         const Warp *w = &pat->warps[i];
@@ -433,8 +434,13 @@ double pattern_value(const Pattern *pat, Vec3 p)
         p = v3(p.x + pat->turbulence.x * d.x, p.y + pat->turbulence.y * d.y,
                p.z + pat->turbulence.z * d.z);
     }
-    p = v3(fmax(-1e17, fmin(1e17, p.x)), fmax(-1e17, fmin(1e17, p.y)),
-           fmax(-1e17, fmin(1e17, p.z)));
+    return v3(fmax(-1e17, fmin(1e17, p.x)), fmax(-1e17, fmin(1e17, p.y)),
+              fmax(-1e17, fmin(1e17, p.z)));
+}
+
+/* The value after frequency, phase and wave, of the formula at the warped point. */
+static double shaped(const Pattern *pat, Vec3 p)
+{
     double v = pattern_formula(pat, p);
     if (!isfinite(v))
         v = 0;
@@ -451,4 +457,75 @@ double pattern_value(const Pattern *pat, Vec3 p)
                              pat->kind == PAT_SPIRAL1 || pat->kind == PAT_SPIRAL2))
         wave = WAVE_TRIANGLE;
     return pattern_wave(wave, pat->wave_exponent, v);
+}
+
+double pattern_value(const Pattern *pat, Vec3 p)
+{
+    return shaped(pat, warped(pat, p));
+}
+
+Vec3 pattern_slope(const Pattern *pat, bool bumps, double accuracy, Vec3 p)
+{
+    Vec3 q = warped(pat, p);
+    switch (pat->kind) {
+    case PAT_BOZO:
+        if (bumps)
+            return dnoise(q);
+        break;
+    case PAT_DENTS: {
+        double n = noise3(q.x, q.y, q.z);
+        return v3_scale(dnoise(q), n * n * n);
+    }
+    case PAT_WRINKLES: {
+        Vec3 s = v3(0, 0, 0);
+        double f = 1;
+        for (int i = 0; i < 10; i++, f *= 2) {
+            Vec3 d = dnoise(v3_scale(q, f));
+            s = v3_add(s, v3(fabs(d.x) / f, fabs(d.y) / f, fabs(d.z) / f));
+        }
+        return s;
+    }
+    case PAT_RIPPLES:
+    case PAT_WAVES: {
+        Vec3 s = v3(0, 0, 0);
+        for (int i = 0; i < N_WAVES; i++) {
+            Vec3 c;
+            double f;
+            wave_source(i, &c, &f);
+            Vec3 d = v3_sub(q, c);
+            double len = v3_length(d);
+            if (!(len > 0))
+                continue;
+            double index = pat->kind == PAT_WAVES ? len * pat->frequency * f + pat->phase
+                                                  : len * pat->frequency + pat->phase;
+            double k = sin(2 * M_PI * index) / (len * N_WAVES);
+            if (pat->kind == PAT_WAVES)
+                k /= f;
+            s = v3_add(s, v3_scale(d, k));
+        }
+        return s;
+    }
+    case PAT_QUILTED: {
+        Vec3 f = v3(q.x - floor(q.x) - 0.5, q.y - floor(q.y) - 0.5, q.z - floor(q.z) - 0.5);
+        double t = v3_length(f), c0 = pat->a, c1 = pat->b;
+        double c =
+            (t * t * t + 3 * t * (1 - t) * (1 - t) * c0 + 3 * t * t * (1 - t) * c1) / sqrt(0.75);
+        return v3_scale(f, c);
+    }
+    default:
+        break;
+    }
+    /* POV-Ray's slope of any other pattern: its values at the corners of a tetrahedron */
+    static const double v[4][3] = {{0.9428, -1.0 / 3, 0},
+                                   {-0.4714, -1.0 / 3, 0.8165},
+                                   {-0.4714, -1.0 / 3, -0.8165},
+                                   {0, 1, 0}};
+    Vec3 s = v3(0, 0, 0);
+    double scale = -5 * 0.02 / accuracy;
+    for (int k = 0; k < 4; k++) {
+        Vec3 vk = v3(v[k][0], v[k][1], v[k][2]);
+        double value = shaped(pat, v3_add(q, v3_scale(vk, accuracy)));
+        s = v3_add(s, v3_scale(vk, value * scale));
+    }
+    return s;
 }

@@ -90,6 +90,11 @@ bool pattern_is_list(PatternKind kind);
  * warp): list patterns give 0, 1 or 2; the others a value in [0, 1] after frequency, phase
  * and wave. */
 double pattern_value(const Pattern *pat, Vec3 p);
+/* POV-Ray's normal perturbation of the pattern at p (before its amount), in the pattern's
+ * space: the noise's gradient for bumps (bumps true), dents, wrinkles, ripples, waves and
+ * quilted their own, any other pattern the slope of its value over a tetrahedron of size
+ * accuracy (povray-surface-facts 5). */
+Vec3 pattern_slope(const Pattern *pat, bool bumps, double accuracy, Vec3 p);
 /* The raw formula at a point of the pattern's own space, before frequency and wave (the
  * density code bounds these itself). */
 double pattern_formula(const Pattern *pat, Vec3 q);

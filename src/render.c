@@ -1185,6 +1185,9 @@ static Col radiance(const Ctx *c, Ray ray)
                        : col_all(1);
         Surface s;
         surface_at(pr->texture, sc->ambient_light, sc->version, hit.p, &s);
+        /* the shading normal: POV-Ray's normal pattern on top of the surface's own (offsets
+         * keep to the geometric one) */
+        Vec3 ns = surface_normal(pr->texture, hit.p, n, ray.d);
         if (pr->emissive) /* both sides glow, as POV-Ray's finish emission does */
             emitter_hit(c, &p, s.emission, pr->light, ray.d);
         if (sc->light_model == LIGHTS_POV && p.camera_or_specular && !col_zero(s.ambient)) {
@@ -1197,7 +1200,7 @@ static Col radiance(const Ctx *c, Ray ray)
         double n_to = !pr->solid ? n_from : front ? pr->ior : ior_beyond(&p.inside, pr->solid);
         Branches br;
         bool lobes = c->integrator != INTEGRATOR_SINGLE && p.depth < c->max_depth;
-        branches(&s, &pr->texture->finish, fade, ray.d, n, n_from, n_to,
+        branches(&s, &pr->texture->finish, fade, ray.d, ns, n_from, n_to,
                  p.trace_level < sc->max_trace_level, lobes, &br);
         /* a number only where there is a choice: the low Sobol dimensions stay with the
          * decisions that vary (a clear container's wall takes none) */
@@ -1209,7 +1212,7 @@ static Col radiance(const Ctx *c, Ray ray)
         Vertex v = {.x = offset(w, &hit, n),
                     .d = ray.d,
                     .in_medium = false,
-                    .n = n,
+                    .n = ns,
                     .surf = &s,
                     .double_illuminate = pr->double_illuminate,
                     .x_back = offset(w, &hit, v3_scale(n, -1)),
@@ -1244,7 +1247,9 @@ static Col radiance(const Ctx *c, Ray ray)
             p.trace_level++;
             p.camera_or_specular = true;
             p.reflected = true;
-            ray.d = reflect_dir(ray.d, n);
+            ray.d = reflect_dir(ray.d, ns);
+            if (v3_dot(ray.d, n) <= 0) /* a bump turned it into the surface */
+                ray.d = reflect_dir(ray.d, n);
             ray.o = offset(w, &hit, ray.d);
             continue;
         }
@@ -1252,8 +1257,9 @@ static Col radiance(const Ctx *c, Ray ray)
             return p.L;
         p.depth++;
         Vec3 wo;
-        if (!surface_sample(&s, n, ray.d, sampler_next(c->s), sampler_next(c->s),
-                            sampler_next(c->s), &wo))
+        if (!surface_sample(&s, ns, ray.d, sampler_next(c->s), sampler_next(c->s),
+                            sampler_next(c->s), &wo) ||
+            v3_dot(wo, n) <= 0) /* below the geometric surface: the path ends there */
             return p.L;
         Col f;
         double p_dir = vertex_eval(c, &v, wo, &f);

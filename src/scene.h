@@ -175,9 +175,24 @@ typedef struct Finish {
     double refraction;    /* POV-Ray's old refraction: scales what passes through (1) */
 } Finish;
 
+/* POV-Ray's normal: the shading normal perturbed by a pattern (povray-surface-facts 5). */
+typedef struct Normal {
+    Pattern pattern; /* PAT_NONE: no normal */
+    double amount;   /* bump_size, 0.5 */
+    double accuracy; /* the finite differences' step for patterns without their own slope */
+    bool bumps;      /* bozo as POV-Ray's bumps: the noise's own gradient */
+    Xform xform;     /* pattern space to world */
+} Normal;
+
 typedef struct Texture {
     Pigment pigment;
     Finish finish;
+    Normal normal;
+    /* POV-Ray's layered texture: the layers under this one (NULL: none), seen through it by
+     * its filter and transmit, in the space below_xform maps to the world (the transforms
+     * written after the layering) */
+    const struct Texture *below;
+    Xform below_xform;
 } Texture;
 
 /* A blob's component: a sphere (centre a) or a cylinder (axis a to b, round ends) of field

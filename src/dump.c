@@ -579,7 +579,8 @@ void scene_dump(const Scene *s, FILE *out)
     fputs("\nassumed_gamma ", out);
     num(out, s->assumed_gamma);
     static const char *const types[] = {"perspective", "orthographic", "fisheye",
-                                        "ultra_wide_angle"};
+                                        "ultra_wide_angle", "panoramic", "cylinder",
+                                        "spherical"};
     fprintf(out, "\nmax_trace_level %d\n", s->max_trace_level);
     if (s->ambient_light.r != 1 || s->ambient_light.g != 1 || s->ambient_light.b != 1) {
         fputs("ambient_light ", out);

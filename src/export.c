@@ -754,8 +754,12 @@ int export_pov(const Scene *s, const ExportOptions *opt, FILE *out, FILE *warn)
     if (noise) /* POV-Ray declares f_noise3d there */
         fputs("#include \"functions.inc\"\n", out);
     static const char *const types[] = {"perspective", "orthographic", "fisheye",
-                                        "ultra_wide_angle"};
-    fprintf(out, "camera {\n  %s\n  location ", types[s->camera.type]);
+                                        "ultra_wide_angle", "panoramic", "cylinder",
+                                        "spherical"};
+    fprintf(out, "camera {\n  %s", types[s->camera.type]);
+    if (s->camera.type == CAMERA_CYLINDER)
+        fprintf(out, " %d", s->camera.cylinder_type);
+    fputs("\n  location ", out);
     vec(out, s->camera.location);
     fputs("\n  direction ", out);
     vec(out, s->camera.direction);
@@ -763,8 +767,10 @@ int export_pov(const Scene *s, const ExportOptions *opt, FILE *out, FILE *warn)
     vec(out, s->camera.right);
     fputs("\n  up ", out);
     vec(out, s->camera.up);
-    if (s->camera.type == CAMERA_FISHEYE || s->camera.type == CAMERA_ULTRA_WIDE_ANGLE)
+    if (s->camera.type >= CAMERA_FISHEYE)
         fprintf(out, "\n  angle %.17g", s->camera.angle);
+    if (s->camera.type == CAMERA_SPHERICAL)
+        fprintf(out, ", %.17g", s->camera.v_angle);
     fputs("\n}\nbackground { ", out);
     colour(out, s->background);
     fputs(" }\n", out);

@@ -165,9 +165,10 @@ void camera_spec_init(CameraSpec *c)
 
 /* camera -> 'camera' '{' [CAMERA_ID] {camera_item} '}'
  * camera_item -> 'perspective' | 'orthographic' | 'fisheye' | 'ultra_wide_angle'
- *              | 'panoramic' | 'spherical' | 'cylinder' int   (these three drawn as perspective)
+ *              | 'panoramic' | 'spherical' | 'cylinder' int
  *              | 'location' vector | 'look_at' vector | 'up' vector
- *              | 'right' vector | 'sky' vector | 'direction' vector | 'angle' float | transform
+ *              | 'right' vector | 'sky' vector | 'direction' vector | 'angle' float [',' float]
+ *              | transform
  *              | feature */
 void parse_camera(Parser *p, CameraSpec *c)
 {
@@ -196,10 +197,21 @@ void parse_camera(Parser *p, CameraSpec *c)
                                                      : CAMERA_ULTRA_WIDE_ANGLE;
                 continue;
             case KW_SPHERICAL:
+                c->orthographic = false;
+                c->type = CAMERA_SPHERICAL;
+                continue;
             case KW_PANORAMIC:
-            case KW_CYLINDER: /* camera types nullray lacks (cylinder takes its kind, 1-4) */
-                skip_feature(p, &kt, "a camera", "it is rendered as a perspective camera");
-                c->other_type = true;
+                c->orthographic = false;
+                c->type = CAMERA_PANORAMIC;
+                continue;
+            case KW_CYLINDER: {
+                Token at = *peek(p);
+                c->orthographic = false;
+                c->type = CAMERA_CYLINDER;
+                c->cylinder_type = parse_int(p, "cylinder camera type");
+                if (c->cylinder_type < 1 || c->cylinder_type > 4)
+                    perr(p, &at, "a cylinder camera's type is 1, 2, 3 or 4");
+            }
                 continue;
             case KW_LOCATION:
                 c->location = parse_vector(p);
@@ -224,7 +236,15 @@ void parse_camera(Parser *p, CameraSpec *c)
                 continue;
             case KW_ANGLE:
                 c->angle = parse_float(p);
-                if (c->type == CAMERA_FISHEYE || c->type == CAMERA_ULTRA_WIDE_ANGLE) {
+                if (c->type == CAMERA_SPHERICAL && accept(p, TK_COMMA)) {
+                    Token vt = *peek(p);
+                    c->v_angle = parse_float(p);
+                    if (!(c->v_angle > 0 && c->v_angle <= 360))
+                        perr(p, &vt,
+                             "a spherical camera's vertical angle must lie between 0 "
+                             "and 360 degrees");
+                }
+                if (c->type >= CAMERA_FISHEYE) {
                     if (!(c->angle > 0 && c->angle <= 360))
                         perr(p, &kt,
                              "the camera's angle must lie between 0 and 360 degrees, "
@@ -233,13 +253,9 @@ void parse_camera(Parser *p, CameraSpec *c)
                     c->has_angle = true;
                     continue;
                 }
-                if (c->other_type && c->angle >= 179 && c->angle <= 360)
-                    c->angle = 179; /* a spherical's 360: the perspective stand-in's widest */
                 if (!(c->angle > 0 && c->angle < 180))
                     perr(p, &kt, "camera angle must lie between 0 and 180 degrees, found %.6g",
                          c->angle);
-                if (c->other_type && accept(p, TK_COMMA)) /* a spherical camera's height */
-                    (void)parse_float(p);
                 c->has_angle = true;
                 continue;
             default:
@@ -264,8 +280,8 @@ void parse_camera(Parser *p, CameraSpec *c)
  * lengths of direction, right and up, and the handedness of right), then transforms. */
 Camera resolve_camera(Parser *p, const CameraSpec *c, const Token *at)
 {
-    Camera cam = {c->location, c->direction, c->right, c->up, false, CAMERA_PERSPECTIVE, 90};
-    bool wide = c->type == CAMERA_FISHEYE || c->type == CAMERA_ULTRA_WIDE_ANGLE;
+    Camera cam = {c->location, c->direction, c->right, c->up, false, CAMERA_PERSPECTIVE, 90, 45, 1};
+    bool wide = c->type >= CAMERA_FISHEYE;
     if (v3_length(cam.direction) == 0 || v3_length(cam.right) == 0 || v3_length(cam.up) == 0)
         perr(p, at, "camera direction, right and up must not be zero");
     if (c->has_angle && !wide) /* a wide camera's angle is its own, not the direction's */
@@ -304,8 +320,12 @@ Camera resolve_camera(Parser *p, const CameraSpec *c, const Token *at)
     }
     cam.orthographic = c->orthographic;
     cam.type = c->orthographic ? CAMERA_ORTHOGRAPHIC : (CameraType)c->type;
+    if (c->type == CAMERA_SPHERICAL) /* POV-Ray's defaults: 360 across, half of it up */
+        cam.angle = 360;
     if (wide && c->has_angle)
         cam.angle = c->angle;
+    cam.v_angle = c->v_angle > 0 ? c->v_angle : cam.angle / 2;
+    cam.cylinder_type = c->cylinder_type;
     cam.location = affine_point(&c->xform, cam.location);
     cam.direction = affine_vector(&c->xform, cam.direction);
     cam.right = affine_vector(&c->xform, cam.right);

@@ -94,7 +94,9 @@ typedef struct CameraSpec {
     bool has_look_at, has_angle, has_right, has_up;
     bool orthographic;
     int type;        /* CameraType */
-    bool other_type; /* spherical, cylinder: rendered as perspective */
+    bool other_type; /* a camera word nullray lacks */
+    double v_angle;  /* spherical's second angle; 0: not given */
+    int cylinder_type;
     Affine xform, xform_inv;
 } CameraSpec;
 
@@ -481,6 +483,15 @@ void push_texture_layer(Parser *p, Texture *top);
 /* A pattern modifier (turbulence, frequency, wave, warp, ...) given keyword k, already read:
  * false when k is none. xf is the pattern's transform so far (a warp splits it). */
 bool parse_pattern_mod(Parser *p, const Token *k, Pattern *pat, Xform *xf);
+/* Functions read so that calling what nullray lacks leaves their user out instead of failing
+ * (fn_soft): begin, read them, then end, which says what was missing (NULL: nothing) and
+ * where (parse_shape.c). */
+typedef struct SoftFunctions {
+    bool soft;
+    const char *missing;
+} SoftFunctions;
+SoftFunctions soft_begin(Parser *p);
+const char *soft_end(Parser *p, SoftFunctions saved, Token *at);
 /* The pattern a keyword names (PAT_NONE: none), and its own arguments after it. */
 PatternKind pattern_keyword(Keyword kw);
 void parse_pattern_arguments(Parser *p, const Token *at, Pattern *pat, PatternKind kind);

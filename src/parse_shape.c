@@ -196,12 +196,7 @@ void parse_polygon(Parser *p, Object *o, const Token *open)
 /* Functions read so that calling what nullray lacks leaves their object out instead of
  * failing (parse_int.h's fn_soft): begin, read them, then end, which says what was missing
  * (NULL: nothing) and where. */
-typedef struct SoftFunctions {
-    bool soft;
-    const char *missing;
-} SoftFunctions;
-
-static SoftFunctions soft_begin(Parser *p)
+SoftFunctions soft_begin(Parser *p)
 {
     SoftFunctions saved = {p->fn_soft, p->fn_missing};
     p->fn_soft = true;
@@ -209,7 +204,7 @@ static SoftFunctions soft_begin(Parser *p)
     return saved;
 }
 
-static const char *soft_end(Parser *p, SoftFunctions saved, Token *at)
+const char *soft_end(Parser *p, SoftFunctions saved, Token *at)
 {
     const char *missing = p->fn_missing;
     if (missing)

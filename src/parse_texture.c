@@ -229,9 +229,22 @@ void parse_pattern_arguments(Parser *p, const Token *at, Pattern *pat, PatternKi
         if (!(pat->a >= 1 && pat->a <= 1e6))
             perr(p, at, "mandel needs 1 to 10^6 iterations");
         break;
-    case PAT_FUNCTION:
+    case PAT_FUNCTION: {
+        /* a function calling what nullray lacks (a colour function's components) leaves the
+         * pattern out, with a warning, as objects are */
+        SoftFunctions soft = soft_begin(p);
         pat->function = parse_function_pattern(p);
-        break;
+        Token missing_at;
+        const char *missing = soft_end(p, soft, &missing_at);
+        if (missing) {
+            feature_warning(p, &missing_at, missing,
+                            "a function pattern calling %s is not rendered by nullray: the "
+                            "pattern is left out",
+                            missing);
+            pat->kind = PAT_NONE;
+            pat->function = NULL;
+        }
+    } break;
     default:
         break;
     }
@@ -388,7 +401,8 @@ static void parse_pigment_map(Parser *p, Pigment *pig)
             perr(p, &t, "'[' (a map entry) or '}' expected in pigment_map, found %s",
                  describe(p, &t));
         }
-        double v = parse_float(p);
+        /* POV-Ray's average takes entries without a value: weight 1 */
+        double v = starts_expression(p, peek(p)) ? parse_float(p) : 1.0;
         accept(p, TK_COMMA);
         Pigment *e = list_push(p, &pigments, &t);
         *e = default_texture().pigment;
@@ -554,6 +568,11 @@ void parse_normal(Parser *p, Normal *n)
         next(p);
         if (!unknown_item(p, &kt, "a normal", "ignored"))
             unclosed(p, &open, "normal");
+        if (kt.kind == TK_UNSUPPORTED) { /* a pattern nullray lacks: its amount may follow */
+            accept(p, TK_COMMA);
+            if (starts_expression(p, peek(p)))
+                (void)parse_float(p);
+        }
     }
     leave_level(p);
 }

@@ -1307,6 +1307,47 @@ static bool camera_ray(const Camera *cam, double x0, double y0, Ray *ray)
         *ray = (Ray){cam->location, v3_normalize(d)};
         return true;
     }
+    case CAMERA_PANORAMIC: { /* 180 degrees across, tan of the height up */
+        double az = (0.5 - x0) * M_PI, el = M_PI * y0;
+        double ty = fabs(M_PI / 2 - fabs(el)) < 1e-10 ? copysign(1e10, el) : tan(el);
+        /* POV-Ray's panoramic camera keeps the vectors' lengths */
+        Vec3 d = v3_add(v3_add(v3_scale(cam->right, cos(az)), v3_scale(cam->up, ty)),
+                        v3_scale(cam->direction, sin(az)));
+        *ray = (Ray){cam->location, v3_normalize(d)};
+        return true;
+    }
+    case CAMERA_CYLINDER: {
+        /* POV-Ray's stretch along the straight axis: |up| for types 1 and 3, |right| else */
+        double aspect = cam->cylinder_type == 1 || cam->cylinder_type == 3 ? v3_length(cam->up)
+                                                                           : v3_length(cam->right);
+        double a = x0 * cam->angle * deg, b = y0 * cam->angle * deg;
+        Vec3 o = cam->location, d;
+        switch (cam->cylinder_type) {
+        case 1: /* around up, a fixed viewpoint */
+            d = v3_add(v3_add(v3_scale(R, sin(a)), v3_scale(U, y0 * aspect)), v3_scale(D, cos(a)));
+            break;
+        case 2: /* around right */
+            d = v3_add(v3_add(v3_scale(R, x0 * aspect), v3_scale(U, sin(b))), v3_scale(D, cos(b)));
+            break;
+        case 3: /* around up, the viewpoint moving along it */
+            d = v3_add(v3_scale(R, sin(a)), v3_scale(D, cos(a)));
+            o = v3_add(o, v3_scale(U, y0 * aspect));
+            break;
+        default: /* 4: around right, the viewpoint moving along it */
+            d = v3_add(v3_scale(U, sin(b)), v3_scale(D, cos(b)));
+            o = v3_add(o, v3_scale(R, x0 * aspect));
+            break;
+        }
+        *ray = (Ray){o, v3_normalize(d)};
+        return true;
+    }
+    case CAMERA_SPHERICAL: { /* longitude about up, latitude about right */
+        double lon = x0 * cam->angle * deg, lat = y0 * cam->v_angle * deg;
+        Vec3 d = v3_add(v3_scale(v3_add(v3_scale(D, cos(lon)), v3_scale(R, sin(lon))), cos(lat)),
+                        v3_scale(U, sin(lat)));
+        *ray = (Ray){cam->location, v3_normalize(d)};
+        return true;
+    }
     default:
         *ray = (Ray){cam->location, v3_normalize(v3_add(cam->direction, across))};
         return true;

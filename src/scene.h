@@ -439,14 +439,19 @@ typedef enum CameraType {
     CAMERA_PERSPECTIVE,
     CAMERA_ORTHOGRAPHIC,
     CAMERA_FISHEYE,          /* angle (degrees) across the circle inscribed in the image */
-    CAMERA_ULTRA_WIDE_ANGLE  /* angle across, as sines of x and y angles */
+    CAMERA_ULTRA_WIDE_ANGLE, /* angle across, as sines of x and y angles */
+    CAMERA_PANORAMIC,        /* 180 degrees across, tan of the height */
+    CAMERA_CYLINDER,         /* cylinder 1 to 4 (cylinder_type): angle around up or right */
+    CAMERA_SPHERICAL         /* angle across and v_angle up, as longitude and latitude */
 } CameraType;
 
 typedef struct Camera {
     Vec3 location, direction, right, up;
     bool orthographic;
     CameraType type; /* orthographic is CAMERA_ORTHOGRAPHIC too */
-    double angle;    /* fisheye, ultra_wide_angle: degrees (POV-Ray's default 90) */
+    double angle;    /* the wide types: degrees (POV-Ray's default 90; spherical 360) */
+    double v_angle;  /* spherical: degrees up (angle / 2 unless given) */
+    int cylinder_type;
 } Camera;
 
 /* How POV-Ray's own lights (point, spot, cylinder, parallel) light surfaces. */

@@ -1,8 +1,8 @@
 #!/bin/sh
 # roundtrip.sh: --to-pov round trip through POV-Ray, and nullray's silhouettes against POV-Ray's,
-# for each scene of tests/roundtrip (objects.pov: every object kind; orthographic.pov,
-# fisheye.pov, ultra_wide_angle.pov: those cameras), flat white emission on black, no light, so
-# the picture is geometry alone.
+# for each scene of tests/roundtrip (objects.pov: every object kind; the others each one of
+# POV-Ray's cameras: orthographic, fisheye, ultra_wide_angle, panoramic, spherical and the four
+# cylinders), flat white emission on black, no light, so the picture is geometry alone.
 #   - POV-Ray renders the scene and nullray's --to-pov export of it (192x128, no anti-aliasing):
 #     the two pictures must agree but for at most 0.2 % of the pixels (numbers written with 17
 #     digits; what differs is rounding on silhouette edges).

@@ -224,6 +224,7 @@ EXTRA_DIST = \
 	tests/roundtrip \
 	tests/surfaces \
 	doc/povray-differences.md \
+	doc/media-pair.png \
 	bench/homogeneous_cloud.nsc \
 	bench/homogeneous_cloud.sh \
 	bench/procedural_cloud.nsc \
@@ -237,6 +238,7 @@ EXTRA_DIST = \
 	bench/scaling \
 	bench/vs-povray \
 	bench/corpus \
+	bench/media-sheet \
 	bench/RESULTS.md \
 	bootstrap \
 	.ci/run \

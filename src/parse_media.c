@@ -139,6 +139,46 @@ static void parse_map(Parser *p, Density *d, const char *what)
     d->map = list_keep(p, &entries);
 }
 
+/* A density of the kinds this file bounds itself (spherical, boxed, cylindrical, planar,
+ * gradient, bozo) given a modifier only pattern.c has (a wave, frequency, phase, warp):
+ * it becomes that pattern, its turbulence the pattern's classic one. */
+static bool density_becomes_pattern(Density *d, const Token *k)
+{
+    static const struct {
+        DensityPattern from;
+        PatternKind to;
+    } kinds[] = {{DENSITY_SPHERICAL, PAT_SPHERICAL},     {DENSITY_BOXED, PAT_BOXED},
+                 {DENSITY_CYLINDRICAL, PAT_CYLINDRICAL}, {DENSITY_PLANAR, PAT_PLANAR},
+                 {DENSITY_GRADIENT, PAT_GRADIENT},       {DENSITY_BOZO, PAT_BOZO}};
+    if (k->kind != TK_KEYWORD)
+        return false;
+    switch (k->kw) {
+    case KW_FREQUENCY:
+    case KW_PHASE:
+    case KW_RAMP_WAVE:
+    case KW_SINE_WAVE:
+    case KW_TRIANGLE_WAVE:
+    case KW_SCALLOP_WAVE:
+    case KW_CUBIC_WAVE:
+    case KW_POLY_WAVE:
+    case KW_WARP:
+        break;
+    default:
+        return false;
+    }
+    for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++)
+        if (kinds[i].from == d->pattern) {
+            pattern_init(&d->pat, kinds[i].to);
+            d->pat.vector = d->gradient;
+            d->pat.turbulence = d->turbulence;
+            d->pat.octaves = d->octaves, d->pat.omega = d->omega, d->pat.lambda = d->lambda;
+            d->turbulence = v3(0, 0, 0);
+            d->pattern = DENSITY_PATTERN;
+            return true;
+        }
+    return false;
+}
+
 /* density -> 'density' '{' [DENSITY_ID] [density_pattern | colour] [map] {density_mod | transform
  *            | feature} '}'
  * density_pattern -> 'spherical' | 'boxed' | 'cylindrical' | 'planar' | 'gradient' vector
@@ -233,6 +273,9 @@ void parse_density(Parser *p, Density *d)
                 d->pattern = DENSITY_PATTERN;
                 continue;
             }
+            if (d->pattern !=
+                DENSITY_PATTERN) /* a wave or warp on spherical, bozo ...: pattern.c's */
+                (void)density_becomes_pattern(d, &kt);
             if (d->pattern == DENSITY_PATTERN && parse_pattern_mod(p, &kt, &d->pat, &d->xform))
                 continue;
         }

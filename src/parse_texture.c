@@ -542,7 +542,7 @@ void parse_normal(Parser *p, Normal *n)
         PatternKind kind = k->kind == TK_KEYWORD ? pattern_keyword(k->kw) : PAT_NONE;
         if (kind != PAT_NONE) { /* list patterns too: the slope of their 0, 1 (2) */
             parse_pattern_arguments(p, &kt, &n->pattern, kind);
-            n->bumps = k->kw == KW_BUMPS; /* bozo and spotted are slopes of the value */
+            n->bumps = kt.kw == KW_BUMPS; /* bozo and spotted are slopes of the value */
             accept(p, TK_COMMA);
             if (starts_expression(p, peek(p)))
                 n->amount = parse_float(p);

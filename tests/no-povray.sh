@@ -6,8 +6,9 @@
 #   - the C tests that need them, through tests/tap-run and build-aux/tap-driver.sh as make
 #     check runs them: each result SKIP, none FAIL;
 #   - scenes.sh, render.sh and dump.sh pass and say they skipped the scene that includes
-#     colors.inc; povray.sh and includes.sh exit 77 (skip); language.sh passes on its
-#     recordings and says it skipped the scenes that include POV-Ray's files.
+#     colors.inc; povray.sh, includes.sh, surfaces.sh and roundtrip.sh exit 77 (skip);
+#     language.sh passes on its recordings and says it skipped the scenes that include
+#     POV-Ray's files.
 set -u
 POVRAY=/nonexistent/povray
 NULLRAY_POVRAY_INCLUDE=/nonexistent/include
@@ -40,7 +41,7 @@ for t in scenes render dump; do
         echo "ok: $t.sh passes and skips spotlight_haze"
     fi
 done
-for t in povray includes; do
+for t in povray includes surfaces roundtrip; do
     mkdir "$t" && (cd "$t" && "${SHELL:-/bin/sh}" "$top_srcdir/tests/$t.sh" > /dev/null 2>&1)
     st=$?
     [ $st -eq 77 ] && echo "ok: $t.sh skips" || { echo "FAIL: $t.sh without POV-Ray exits $st, not 77"; fail=1; }

@@ -487,7 +487,7 @@ static void object(FILE *out, int depth, const char *prefix, int index, const Ob
             o->no_image ? " no_image" : "", o->no_reflection ? " no_reflection" : "",
             o->double_illuminate ? " double_illuminate" : "", o->inverse ? " inverse" : "");
     if (o->has_texture) {
-        const Texture *t = &o->texture;
+        const Texture *t = o->texture;
         pigment(out, depth + 1, &t->pigment, 0);
         if (t->normal.pattern.kind != PAT_NONE) {
             indent(out, depth + 1);

@@ -613,7 +613,7 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
         matrix(out, &placed);
         fputc('\n', out);
         if (o->has_texture) {
-            const Texture *t = &o->texture;
+            const Texture *t = o->texture;
             fprintf(out, "%s  texture {\n%s    pigment { ", pad, pad);
             pigment_body(out, &t->pigment, 0);
             fprintf(out, " }\n%s    ", pad);

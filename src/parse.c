@@ -822,7 +822,7 @@ static void parse_statements(Parser *p, TopLevel *top)
                 Object *o = list_push(p, &top->objects, &at);
                 if (parse_object(p, o)) {
                     /* textures and hollow flow down the finished tree, as in POV-Ray */
-                    fill_texture(o, &p->default_texture);
+                    fill_texture(p, o, NULL);
                     inherit_hollow(o, false, false);
                     warn_hidden_media(p, o, &at);
                     continue;

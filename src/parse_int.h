@@ -468,7 +468,9 @@ void parse_blob(Parser *p, Object *o, const Token *open);
 void parse_sphere_sweep(Parser *p, Object *o, const Token *open);
 void parse_bicubic_patch(Parser *p, Object *o, const Token *open);
 void object_init(Object *o, ObjectKind kind);
-void fill_texture(Object *o, const Texture *tex);
+/* A finished top-level object's members without a texture wear their union's (POV-Ray's
+ * rule), the outermost the default texture (tex NULL). */
+void fill_texture(Parser *p, Object *o, Texture *tex);
 void inherit_hollow(Object *o, bool given, bool hollow);
 
 /* parse_texture.c */

@@ -180,6 +180,8 @@ void object_init(Object *o, ObjectKind kind)
 static void copy_object(Parser *p, Object *dst, const Object *src)
 {
     *dst = *src;
+    if (src->has_texture) /* each object owns its texture while transforms may come */
+        dst->texture = keep_dup(p, src->texture, sizeof *src->texture);
     if (src->has_interior && src->interior.n_media)
         dst->interior.media = copy_media_array(p, src->interior.media, src->interior.n_media);
     if (src->n_children) {
@@ -222,9 +224,9 @@ static void transform_object(Object *o, const Affine *t, const Affine *ti)
     if (o->has_pov_box)
         transform_pov_box(o, t);
     if (o->has_texture) {
-        xform_apply(&o->texture.pigment.xform, t, ti);
-        xform_apply(&o->texture.normal.xform, t, ti);
-        xform_apply(&o->texture.below_xform, t, ti);
+        xform_apply(&o->texture->pigment.xform, t, ti);
+        xform_apply(&o->texture->normal.xform, t, ti);
+        xform_apply(&o->texture->below_xform, t, ti);
     }
     if (o->has_interior)
         for (int i = 0; i < o->interior.n_media; i++)
@@ -239,14 +241,18 @@ static void transform_object(Object *o, const Affine *t, const Affine *ti)
 }
 
 /* CSG members without a texture of their own wear the union's (POV-Ray's rule). */
-void fill_texture(Object *o, const Texture *tex)
+void fill_texture(Parser *p, Object *o, Texture *tex)
 {
+    /* done once the top-level object is whole: no transform follows, so members share; the
+     * default texture is copied only when some member needs it */
     if (!o->has_texture) {
+        if (!tex)
+            tex = keep_dup(p, &p->default_texture, sizeof *tex);
         o->has_texture = true;
-        o->texture = *tex;
+        o->texture = tex;
     }
     for (int i = 0; i < o->n_children; i++)
-        fill_texture(&o->children[i], &o->texture);
+        fill_texture(p, &o->children[i], o->texture);
 }
 
 /* CSG members that do not say hollow themselves follow the nearest union that does. Done
@@ -267,7 +273,8 @@ static void ensure_texture(Parser *p, Object *o)
 {
     if (!o->has_texture) {
         o->has_texture = true;
-        o->texture = p->default_texture;
+        o->texture = keep_alloc(p, sizeof *o->texture);
+        *o->texture = p->default_texture;
     }
 }
 
@@ -283,7 +290,7 @@ static void parse_material(Parser *p, Object *o)
             break;
         if (kt.kind == TK_KEYWORD && kt.kw == KW_TEXTURE) {
             ensure_texture(p, o);
-            parse_texture(p, &o->texture);
+            parse_texture(p, o->texture);
             continue;
         }
         if (kt.kind == TK_KEYWORD && kt.kw == KW_INTERIOR) {
@@ -294,8 +301,8 @@ static void parse_material(Parser *p, Object *o)
         unget(p);
         if (parse_transform(p, &t, &ti)) { /* moves the material, not the object */
             if (o->has_texture) {
-                xform_apply(&o->texture.pigment.xform, &t, &ti);
-                xform_apply(&o->texture.normal.xform, &t, &ti);
+                xform_apply(&o->texture->pigment.xform, &t, &ti);
+                xform_apply(&o->texture->normal.xform, &t, &ti);
             }
             continue;
         }
@@ -380,21 +387,21 @@ void parse_object_mods(Parser *p, Object *o, const Token *open, const char *what
             switch (k->kw) {
             case KW_PIGMENT:
                 ensure_texture(p, o);
-                parse_pigment(p, &o->texture.pigment);
+                parse_pigment(p, &o->texture->pigment);
                 continue;
             case KW_FINISH:
                 ensure_texture(p, o);
-                parse_finish(p, &o->texture.finish);
+                parse_finish(p, &o->texture->finish);
                 continue;
             case KW_NORMAL:
                 ensure_texture(p, o);
-                parse_normal(p, &o->texture.normal);
+                parse_normal(p, &o->texture->normal);
                 continue;
             case KW_TEXTURE:
                 if (o->has_texture) /* POV-Ray's layers: the new one on top */
-                    push_texture_layer(p, &o->texture);
+                    push_texture_layer(p, o->texture);
                 ensure_texture(p, o);
-                parse_texture(p, &o->texture);
+                parse_texture(p, o->texture);
                 continue;
             case KW_INTERIOR:
                 o->has_interior = true;

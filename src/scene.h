@@ -391,7 +391,7 @@ typedef struct Object {
     } shape;     /* in object space */
     Xform xform; /* object space to world */
     bool has_texture;
-    Texture texture;
+    Texture *texture; /* the object's own (CSG members may share their union's once parsed) */
     bool has_interior;
     Interior interior;
     bool hollow, no_shadow;

@@ -130,7 +130,7 @@ static void visit_node(void *ctx, const CsgVisit *v)
     if (index < 0)
         return; /* world_build reports it */
     Prim *p = &w->leaves.prims[index];
-    p->texture = &o->texture;
+    p->texture = o->texture;
     p->container = container;
     p->hidden = hidden;
     p->double_illuminate = twice;
@@ -140,14 +140,14 @@ static void visit_node(void *ctx, const CsgVisit *v)
     p->interior = inside && !flat ? &inside->interior : NULL;
     p->solid = flat ? NULL : inside ? (const void *)inside : (const void *)o;
     p->ior = inside && !flat ? inside->interior.ior : 1.0;
-    if (!flat && p->ior == 1.0 && o->texture.finish.ior > 0) /* POV-Ray's old finish ior */
-        p->ior = o->texture.finish.ior;
-    p->emissive = !is_black(o->texture.finish.emission);
+    if (!flat && p->ior == 1.0 && o->texture->finish.ior > 0) /* POV-Ray's old finish ior */
+        p->ior = o->texture->finish.ior;
+    p->emissive = !is_black(o->texture->finish.emission);
     p->light = -1;
     double scale;
     /* a whole sphere only: a CSG member's light is not all of its surface */
     if (p->emissive && o->kind == OBJECT_SPHERE && v->n_conditions == 0 && !o->inverse &&
-        o->texture.pigment.kind == PIGMENT_SOLID && /* its radiance is one colour */
+        o->texture->pigment.kind == PIGMENT_SOLID && /* its radiance is one colour */
         similarity_radius(&o->xform.fwd, &scale)) {
         w->lights = grow(w->lights, &b->cap_lights, w->n_lights + 1, sizeof(RenderLight));
         RenderLight *l = &w->lights[w->n_lights];
@@ -156,8 +156,8 @@ static void visit_node(void *ctx, const CsgVisit *v)
         l->center = affine_point(&o->xform.fwd, o->shape.sphere.center);
         l->radius = o->shape.sphere.radius * scale;
         /* visible radiance: pigment times emission (povray-media-facts 13.2) */
-        const Colour *pc = &o->texture.pigment.colour[0];
-        const Rgb *e = &o->texture.finish.emission;
+        const Colour *pc = &o->texture->pigment.colour[0];
+        const Rgb *e = &o->texture->finish.emission;
         double opacity = fmin(1.0, fmax(0.0, 1 - pc->filter - pc->transmit));
         l->radiance =
             (Col){{pc->r * e->r * opacity, pc->g * e->g * opacity, pc->b * e->b * opacity}};

@@ -166,7 +166,7 @@ static void declared_values(void **state)
                         "sphere { V, B + A pigment { C } }\n");
     assert_vec(s->objects[0].shape.sphere.center, 1, 2, 3);
     assert_close(s->objects[0].shape.sphere.radius, 7);
-    assert_close(s->objects[0].texture.pigment.colour[0].g, 0.5);
+    assert_close(s->objects[0].texture->pigment.colour[0].g, 0.5);
     scene_free(s);
     assert_close(eval_float("nullray"), 1); /* predefined, for #ifdef (nullray) */
 }

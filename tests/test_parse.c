@@ -159,9 +159,9 @@ static void csg_members_inherit_texture_and_hollow(void **state)
     Object *u = &s->objects[0];
     assert_int_equal(u->n_children, 3);
     assert_int_equal(scene_count_primitives(s), 3);
-    assert_close(u->children[0].texture.pigment.colour[0].g, 1);
-    assert_close(u->children[1].texture.pigment.colour[0].r, 1);
-    assert_close(u->children[2].children[0].texture.pigment.colour[0].g, 1);
+    assert_close(u->children[0].texture->pigment.colour[0].g, 1);
+    assert_close(u->children[1].texture->pigment.colour[0].r, 1);
+    assert_close(u->children[2].children[0].texture->pigment.colour[0].g, 1);
     assert_true(u->children[0].hollow);
     assert_false(u->children[1].hollow);
     assert_true(u->children[2].children[0].hollow);
@@ -170,10 +170,10 @@ static void csg_members_inherit_texture_and_hollow(void **state)
     scene_free(s);
     s = parse_ok("sphere { 0, 1 }\n#default { finish { ambient 0 diffuse 0.9 } }\n"
                  "sphere { 0, 1 }\n");
-    assert_close(s->objects[0].texture.finish.diffuse, 0.6);
-    assert_close(s->objects[0].texture.finish.ambient.r, 0.1);
-    assert_close(s->objects[1].texture.finish.diffuse, 0.9);
-    assert_close(s->objects[1].texture.pigment.colour[0].r, 0);
+    assert_close(s->objects[0].texture->finish.diffuse, 0.6);
+    assert_close(s->objects[0].texture->finish.ambient.r, 0.1);
+    assert_close(s->objects[1].texture->finish.diffuse, 0.9);
+    assert_close(s->objects[1].texture->pigment.colour[0].r, 0);
     scene_free(s);
 }
 
@@ -186,10 +186,10 @@ static void declared_objects_are_copied(void **state)
                         "#declare Pair = union { object { Ball } object { Ball scale 2 } }\n"
                         "object { Pair translate z }\n");
     assert_vec(affine_point(&s->objects[0].xform.fwd, v3(0, 0, 0)), 1, 0, 0);
-    assert_vec(affine_point(&s->objects[0].texture.pigment.xform.fwd, v3(0, 0, 0)), 1, 0, 0);
+    assert_vec(affine_point(&s->objects[0].texture->pigment.xform.fwd, v3(0, 0, 0)), 1, 0, 0);
     assert_vec(affine_point(&s->objects[1].xform.fwd, v3(0, 0, 0)), 0, 0, 0);
-    assert_int_equal(s->objects[1].texture.pigment.kind, PIGMENT_LIST);
-    assert_int_equal(s->objects[1].texture.pigment.pattern.kind, PAT_CHECKER);
+    assert_int_equal(s->objects[1].texture->pigment.kind, PIGMENT_LIST);
+    assert_int_equal(s->objects[1].texture->pigment.pattern.kind, PAT_CHECKER);
     assert_vec(affine_point(&s->objects[2].children[1].xform.fwd, v3(1, 0, 0)), 2, 0, 1);
     scene_free(s);
 }
@@ -316,7 +316,7 @@ static void standard_colors_inc_loads(void **state)
     Scene *s = parse_ok("#include \"colors.inc\"\nbackground { Gray20 }\n"
                         "sphere { 0, 1 pigment { DarkBrown } }\n");
     assert_close(s->background.r, 0.2);
-    assert_close(s->objects[0].texture.pigment.colour[0].r, 0.36);
+    assert_close(s->objects[0].texture->pigment.colour[0].r, 0.36);
     assert_close(s->version, 3.7); /* colors.inc restores the version it changed */
     scene_free(s);
 }
@@ -337,8 +337,8 @@ static void pov_ray_semantics_of_reuse(void **state)
         "light_source { <0, 0, -10> <1, 0.5, 0.25> }\n"
         "#version 3.1\n#declare A = 1\n#declare A = 2;\n"
         "sphere { 0, A }\n");
-    assert_close(s->objects[0].children[0].texture.pigment.colour[0].g, 1);
-    assert_close(s->objects[0].children[1].texture.pigment.colour[0].r, 0);
+    assert_close(s->objects[0].children[0].texture->pigment.colour[0].g, 1);
+    assert_close(s->objects[0].children[1].texture->pigment.colour[0].r, 0);
     assert_true(s->objects[1].children[0].hollow);
     assert_int_equal(s->objects[2].interior.n_media, 2);
     assert_close(s->objects[2].interior.ior, 1.5);

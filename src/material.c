@@ -76,10 +76,7 @@ void surface_at(const Texture *t, Rgb ambient_light, double version, Vec3 p, Sur
     const Finish *f = &t->finish;
     Colour c = pigment_colour(&t->pigment, p);
     s->pigment = col3(c.r, c.g, c.b);
-    /* povray-surface-facts 0: before 3.7 filter counts with the pigment's largest channel */
-    double opaque = version < 3.7 ? 1 - (c.filter * fmax(c.r, fmax(c.g, c.b)) + c.transmit)
-                                  : 1 - c.filter - c.transmit;
-    s->opacity = fmin(1.0, fmax(0.0, opaque));
+    s->opacity = opacity_of(c, version);
     for (int j = 0; j < 3; j++) {
         double pig = s->pigment.v[j];
         s->pass.v[j] = fmax(0.0, pig * c.filter + c.transmit);

@@ -713,18 +713,20 @@ static void parse_global_settings(Parser *p, Scene *scene)
 }
 
 
-/* sky_sphere -> 'sky_sphere' '{' {pigment | 'emission' colour | transform | feature} '}' */
-static void parse_sky_sphere(Parser *p, Sky *sky)
+/* sky_sphere -> 'sky_sphere' '{' [SKY_SPHERE_ID] {pigment | 'emission' colour | transform
+ *               | feature} '}' */
+void parse_sky_sphere(Parser *p, Sky *sky)
 {
     Token open = open_block(p, "sky_sphere");
     enter_level(p);
+    *sky = (Sky){.emission = {1, 1, 1}};
+    xform_identity(&sky->xform);
+    Symbol *s = ident_of_kind(p, SYM_SKY);
+    if (s)
+        *sky = *s->u.sky;
     List pigments = {.size = sizeof(Pigment)};
-    for (int i = 0; i < sky->n_pigments; i++) /* a second sky_sphere adds layers */
+    for (int i = 0; i < sky->n_pigments; i++) /* a declared sky's layers, then more */
         *(Pigment *)list_push(p, &pigments, &open) = sky->pigments[i];
-    if (sky->n_pigments == 0) {
-        sky->emission = (Rgb){1, 1, 1};
-        xform_identity(&sky->xform);
-    }
     for (;;) {
         Affine t, ti;
         Token kt = *next(p);
@@ -803,6 +805,8 @@ static void parse_statements(Parser *p, TopLevel *top)
             }
                 continue;
             case KW_SKY_SPHERE:
+                if (p->scene->sky.n_pigments > 0) /* POV-Ray keeps the last one */
+                    pwarn(p, &at, "only one sky_sphere is allowed: this one replaces the first");
                 parse_sky_sphere(p, &p->scene->sky);
                 continue;
             case KW_GLOBAL_SETTINGS:

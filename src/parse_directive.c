@@ -639,7 +639,8 @@ static const char *kind_name(SymKind kind, int dim)
         [SYM_MEDIA] = "media",         [SYM_DENSITY] = "density", [SYM_FUNCTION] = "function",
         [SYM_MACRO] = "macro",         [SYM_ARRAY] = "array",     [SYM_REF] = "reference",
         [SYM_FILE] = "file",           [SYM_OPAQUE] = "feature",  [SYM_COLOUR_MAP] = "colour_map",
-        [SYM_TRANSFORM] = "transform", [SYM_SPLINE] = "spline",   [SYM_NORMAL] = "normal"};
+        [SYM_TRANSFORM] = "transform", [SYM_SPLINE] = "spline",   [SYM_NORMAL] = "normal",
+        [SYM_SKY] = "sky_sphere",     [SYM_MATERIAL] = "material"};
     if (kind == SYM_VALUE)
         return values[dim >= 1 && dim <= 6 ? dim : 0];
     return kinds[kind] ? kinds[kind] : "?";
@@ -765,6 +766,11 @@ static bool rvalue(Parser *p, Symbol *out)
             out->u.normal = tmp_alloc(p, sizeof(Normal));
             *out->u.normal = p->default_texture.normal;
             parse_normal(p, out->u.normal);
+            return false;
+        case KW_SKY_SPHERE:
+            out->kind = SYM_SKY;
+            out->u.sky = keep_alloc(p, sizeof(Sky));
+            parse_sky_sphere(p, out->u.sky);
             return false;
         case KW_FINISH:
             out->kind = SYM_FINISH;

@@ -543,6 +543,8 @@ static Node *parse_primary(Parser *p)
             [SYM_TRANSFORM] = "a transform",
             [SYM_SPLINE] = "a spline",
             [SYM_NORMAL] = "a normal",
+            [SYM_SKY] = "a sky_sphere",
+            [SYM_MATERIAL] = "a material",
         };
         perr(p, &tok, "'%s' is %s; a number, vector or colour is expected here", name,
              kinds[s->kind] ? kinds[s->kind] : "not a value");

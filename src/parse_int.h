@@ -123,6 +123,8 @@ typedef enum SymKind {
     SYM_TRANSFORM,
     SYM_SPLINE,
     SYM_NORMAL,
+    SYM_SKY,      /* a sky_sphere */
+    SYM_MATERIAL, /* a material: texture and interior */
     SYM_KIND_COUNT
 } SymKind;
 
@@ -177,6 +179,8 @@ typedef struct Symbol {
         Affine *transform; /* [0] forward, [1] inverse */
         struct Spline *spline;
         Normal *normal;
+        Sky *sky;
+        struct Material *material;
     } u;
 } Symbol;
 
@@ -480,6 +484,8 @@ Finish default_finish(void);
 Symbol *ident_of_kind(Parser *p, SymKind kind);
 void parse_pigment(Parser *p, Pigment *pig);
 void parse_normal(Parser *p, Normal *n);
+/* parse.c: a sky_sphere's block, after its keyword (sky starts afresh) */
+void parse_sky_sphere(Parser *p, Sky *sky);
 /* Moves the texture under a fresh default one: POV-Ray's texture { } texture { } layering. */
 void push_texture_layer(Parser *p, Texture *top);
 /* A pattern modifier (turbulence, frequency, wave, warp, ...) given keyword k, already read:

@@ -58,6 +58,7 @@ NR_CORE_SOURCES = \
 	src/medium.c \
 	src/material.c \
 	src/pattern.c \
+	src/imagemap.c \
 	src/light.c \
 	src/world.c \
 	src/render.c \
@@ -85,6 +86,7 @@ NR_CORE_HDRS = \
 	src/medium.h \
 	src/material.h \
 	src/pattern.h \
+	src/imagemap.h \
 	src/light.h \
 	src/world.h \
 	src/render.h \

@@ -5,6 +5,7 @@
 
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include "scene.h"
 #include "shape.h"
@@ -225,6 +226,16 @@ static void pigment(FILE *out, int depth, const Pigment *pig, int level)
             fputc(' ', out), colour(out, pig->map[i].colour);
         }
         break;
+    case PIGMENT_IMAGE: {
+        const ImageMap *im = pig->image;
+        fprintf(out, "pigment image_map %dx%d map_type %d interpolate %d%s filter ", im->width,
+                im->height, im->map_type, im->interpolate, im->once ? " once" : "");
+        num(out, im->filter_all);
+        fputs(" transmit ", out);
+        num(out, im->transmit_all);
+        const char *base = strrchr(im->path, '/');
+        fprintf(out, " file %s", base ? base + 1 : im->path);
+    } break;
     case PIGMENT_PIGMENT_MAP:
         fprintf(out, "pigment %s", pattern_name(pig->pattern.kind));
         pattern_settings(out, &pig->pattern);
@@ -276,6 +287,58 @@ static void finish_extras(FILE *out, const Finish *f)
         fputs(" ior ", out), num(out, f->ior);
     if (f->refraction != d.refraction)
         fputs(" refraction ", out), num(out, f->refraction);
+}
+
+/* A texture: its layers under it, then its pigment, normal and finish, or its pattern and
+ * entries. */
+static void texture(FILE *out, int depth, const Texture *t, int level)
+{
+    if (level > 16)
+        return;
+    if (t->below) {
+        indent(out, depth);
+        fputs("layer under\n", out);
+        texture(out, depth + 1, t->below, level + 1);
+        xform(out, depth + 1, "transform", &t->below_xform);
+    }
+    if (t->map) {
+        const TextureMap *m = t->map;
+        indent(out, depth);
+        fprintf(out, "texture_map %s%s", pattern_name(m->pattern.kind), m->list ? " (list)" : "");
+        pattern_settings(out, &m->pattern);
+        fprintf(out, " entries %d\n", m->n);
+        xform(out, depth + 1, "transform", &t->map_xform);
+        for (int i = 0; i < m->n; i++) {
+            indent(out, depth + 1);
+            fputs("entry", out);
+            if (!m->list)
+                fputc(' ', out), num(out, m->values[i]);
+            fputc('\n', out);
+            texture(out, depth + 2, &m->textures[i], level + 1);
+        }
+        return;
+    }
+    pigment(out, depth, &t->pigment, 0);
+    if (t->normal.pattern.kind != PAT_NONE) {
+        indent(out, depth);
+        fprintf(out, "normal %s%s amount ", pattern_name(t->normal.pattern.kind),
+                t->normal.bumps ? " (bumps)" : "");
+        num(out, t->normal.amount);
+        fputs(" accuracy ", out);
+        num(out, t->normal.accuracy);
+        pattern_settings(out, &t->normal.pattern);
+        fputc('\n', out);
+        xform(out, depth + 1, "transform", &t->normal.xform);
+    }
+    indent(out, depth);
+    fputs("finish ambient ", out);
+    rgb(out, t->finish.ambient);
+    fputs(" diffuse ", out);
+    num(out, t->finish.diffuse);
+    fputs(" emission ", out);
+    rgb(out, t->finish.emission);
+    finish_extras(out, &t->finish);
+    fputc('\n', out);
 }
 
 static void object(FILE *out, int depth, const char *prefix, int index, const Object *o)
@@ -486,30 +549,8 @@ static void object(FILE *out, int depth, const char *prefix, int index, const Ob
     fprintf(out, "hollow %s no_shadow %s%s%s%s%s\n", yes(o->hollow), yes(o->no_shadow),
             o->no_image ? " no_image" : "", o->no_reflection ? " no_reflection" : "",
             o->double_illuminate ? " double_illuminate" : "", o->inverse ? " inverse" : "");
-    if (o->has_texture) {
-        const Texture *t = o->texture;
-        pigment(out, depth + 1, &t->pigment, 0);
-        if (t->normal.pattern.kind != PAT_NONE) {
-            indent(out, depth + 1);
-            fprintf(out, "normal %s%s amount ", pattern_name(t->normal.pattern.kind),
-                    t->normal.bumps ? " (bumps)" : "");
-            num(out, t->normal.amount);
-            fputs(" accuracy ", out);
-            num(out, t->normal.accuracy);
-            pattern_settings(out, &t->normal.pattern);
-            fputc('\n', out);
-            xform(out, depth + 2, "transform", &t->normal.xform);
-        }
-        indent(out, depth + 1);
-        fputs("finish ambient ", out);
-        rgb(out, t->finish.ambient);
-        fputs(" diffuse ", out);
-        num(out, t->finish.diffuse);
-        fputs(" emission ", out);
-        rgb(out, t->finish.emission);
-        finish_extras(out, &t->finish);
-        fputc('\n', out);
-    }
+    if (o->has_texture)
+        texture(out, depth + 1, o->texture, 0);
     if (o->has_interior) {
         const Interior *in = &o->interior;
         indent(out, depth + 1);

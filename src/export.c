@@ -346,6 +346,22 @@ static void pigment_body(FILE *out, const Pigment *pig, int depth)
         }
         fputs(" }", out);
     } break;
+    case PIGMENT_IMAGE: {
+        const ImageMap *im = pig->image;
+        fputs("image_map { \"", out);
+        for (const char *c = im->path; *c; c++) /* POV-Ray strings take \\ and \" escaped */
+            fprintf(out, *c == '"' || *c == '\\' ? "\\%c" : "%c", *c);
+        fputc('"', out);
+        if (im->gamma_used < 0)
+            fputs(" gamma srgb", out);
+        else if (im->gamma_used > 0)
+            fprintf(out, " gamma %.17g", im->gamma_used);
+        fprintf(out, " map_type %d", im->map_type);
+        if (im->interpolate)
+            fprintf(out, " interpolate %d", im->interpolate);
+        fprintf(out, "%s filter all %.17g transmit all %.17g }", im->once ? " once" : "",
+                im->filter_all, im->transmit_all);
+    } break;
     case PIGMENT_PIGMENT_MAP:
         pattern(out, &pig->pattern, NULL, NULL);
         fputs(" pigment_map {", out);
@@ -402,6 +418,72 @@ static void finish(FILE *out, const Finish *f, bool physical)
     if (f->refraction != 1)
         fprintf(out, " refraction %.17g", f->refraction);
     fputs(" }", out);
+}
+
+static void texture_body(FILE *out, const Texture *t, bool physical, const char *pad, int depth);
+
+/* texture { ... } with its layers under it first (POV-Ray's order), each moved by outer
+ * (NULL: none), the transforms the layering had after it. */
+static void texture(FILE *out, const Texture *t, const Affine *outer, bool physical,
+                    const char *pad, int depth)
+{
+    if (t->below && depth < 16) {
+        Affine below = outer ? affine_mul(outer, &t->below_xform.fwd) : t->below_xform.fwd;
+        texture(out, t->below, &below, physical, pad, depth + 1);
+    }
+    fprintf(out, "%stexture {\n", pad);
+    texture_body(out, t, physical, pad, depth);
+    if (outer) { /* after the body: POV-Ray moves the pigment and the normal by it */
+        fprintf(out, "%s  ", pad);
+        matrix(out, outer);
+        fputc('\n', out);
+    }
+    fprintf(out, "%s}\n", pad);
+}
+
+/* A texture's body: pigment, normal and finish, or a pattern and its textures, the map's
+ * transforms after them (POV-Ray's map entries are evaluated in the pattern's space). */
+static void texture_body(FILE *out, const Texture *t, bool physical, const char *pad, int depth)
+{
+    char inner[80];
+    snprintf(inner, sizeof inner, "%s  ", pad);
+    const TextureMap *m = t->map;
+    if (m && depth < 16) {
+        fputs(inner, out);
+        pattern(out, &m->pattern, NULL, NULL);
+        fputc('\n', out);
+        if (!m->list)
+            fprintf(out, "%stexture_map {\n", inner);
+        for (int i = 0; i < m->n; i++) {
+            if (m->list) {
+                fprintf(out, "%stexture {\n", inner);
+            } else {
+                fprintf(out, "%s  [%.17g\n", inner, m->values[i]);
+            }
+            char deeper[96];
+            snprintf(deeper, sizeof deeper, "%s%s", inner, m->list ? "" : "  ");
+            texture_body(out, &m->textures[i], physical, deeper, depth + 1);
+            fprintf(out, "%s%s\n", inner, m->list ? "}" : "  ]");
+        }
+        if (!m->list)
+            fprintf(out, "%s}\n", inner);
+        fputs(inner, out);
+        matrix(out, &t->map_xform.fwd);
+        fputc('\n', out);
+        return;
+    }
+    fprintf(out, "%spigment { ", inner);
+    pigment_body(out, &t->pigment, 0);
+    fprintf(out, " }\n%s", inner);
+    if (t->normal.pattern.kind != PAT_NONE) {
+        fputs("normal { ", out);
+        pattern(out, &t->normal.pattern, NULL, t->normal.bumps ? "bumps" : NULL);
+        fprintf(out, " bump_size %.17g accuracy %.17g ", t->normal.amount, t->normal.accuracy);
+        matrix(out, &t->normal.xform.fwd);
+        fprintf(out, " }\n%s", inner);
+    }
+    finish(out, &t->finish, physical);
+    fputc('\n', out);
 }
 
 static int object(FILE *out, const Object *o, const ExportOptions *opt, int depth, FILE *warn)
@@ -613,20 +695,9 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
         matrix(out, &placed);
         fputc('\n', out);
         if (o->has_texture) {
-            const Texture *t = o->texture;
-            fprintf(out, "%s  texture {\n%s    pigment { ", pad, pad);
-            pigment_body(out, &t->pigment, 0);
-            fprintf(out, " }\n%s    ", pad);
-            if (t->normal.pattern.kind != PAT_NONE) {
-                fputs("normal { ", out);
-                pattern(out, &t->normal.pattern, NULL, t->normal.bumps ? "bumps" : NULL);
-                fprintf(out, " bump_size %.17g accuracy %.17g ", t->normal.amount,
-                        t->normal.accuracy);
-                matrix(out, &t->normal.xform.fwd);
-                fprintf(out, " }\n%s    ", pad);
-            }
-            finish(out, &t->finish, opt->physical);
-            fprintf(out, "\n%s  }\n", pad);
+            char inner[80];
+            snprintf(inner, sizeof inner, "%s  ", pad);
+            texture(out, o->texture, NULL, opt->physical, inner, 0);
         }
     }
     if (o->has_interior) {
@@ -670,7 +741,17 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
     return dropped;
 }
 
-static void light(FILE *out, const Light *l)
+static bool holds_media(const Object *o, int depth)
+{
+    if (o->has_interior && o->interior.n_media > 0)
+        return true;
+    for (int i = 0; i < o->n_children && depth < 64; i++)
+        if (holds_media(&o->children[i], depth + 1))
+            return true;
+    return false;
+}
+
+static void light(FILE *out, const Light *l, bool fog_only)
 {
     fputs("light_source {\n  ", out);
     vec(out, l->position);
@@ -692,9 +773,11 @@ static void light(FILE *out, const Light *l)
     }
     if (l->fade_distance > 0 && l->fade_power > 0)
         fprintf(out, "  fade_distance %.17g fade_power %.17g\n", l->fade_distance, l->fade_power);
-    /* nullray always attenuates shadow rays in every medium: ask POV-Ray to do the same */
-    fprintf(out, "  media_interaction %s media_attenuation on%s\n",
-            l->media_interaction ? "on" : "off", l->shadowless ? " shadowless" : "");
+    /* nullray attenuates shadow rays in every medium, in fog only with media_attenuation (as
+     * POV-Ray does): POV-Ray's one flag says so but where fog and media meet */
+    fprintf(out, "  media_interaction %s media_attenuation %s%s\n",
+            l->media_interaction ? "on" : "off",
+            l->media_attenuation || !fog_only ? "on" : "off", l->shadowless ? " shadowless" : "");
     if (l->area) {
         fputs("  area_light ", out);
         vec(out, l->area1);
@@ -787,8 +870,16 @@ int export_pov(const Scene *s, const ExportOptions *opt, FILE *out, FILE *warn)
         matrix(out, &s->sky.xform.fwd);
         fputs("\n}\n", out);
     }
+    bool fog = false, other_media = false;
+    for (int i = 0; i < s->n_atmosphere; i++) {
+        fog = fog || s->atmosphere[i].fog;
+        other_media = other_media || !s->atmosphere[i].fog;
+    }
+    for (int i = 0; i < s->n_objects && !other_media; i++)
+        other_media = holds_media(&s->objects[i], 0);
+    bool fog_only = fog && !other_media;
     for (int i = 0; i < s->n_lights; i++)
-        light(out, &s->lights[i]);
+        light(out, &s->lights[i], fog_only);
     for (int i = 0; i < s->n_atmosphere; i++)
         dropped += media(out, &s->atmosphere[i], opt, "", warn);
     for (int i = 0; i < s->n_objects; i++)

@@ -23,6 +23,7 @@
     ROW(AGATE, "agate")                                                                            \
     ROW(AGATE_TURB, "agate_turb")                                                                  \
     ROW(ALBEDO, "albedo")                                                                          \
+    ROW(ALL, "all")                                                                                \
     ROW(ALL_INTERSECTIONS, "all_intersections")                                                    \
     ROW(AMBIENT, "ambient")                                                                        \
     ROW(AMBIENT_LIGHT, "ambient_light")                                                            \
@@ -47,6 +48,7 @@
     ROW(BITWISE_XOR, "bitwise_xor")                                                                \
     ROW(BLOB, "blob")                                                                              \
     ROW(BLUE, "blue")                                                                              \
+    ROW(BMP, "bmp")                                                                                \
     ROW(BOUNDED_BY, "bounded_by")                                                                  \
     ROW(BOX, "box")                                                                                \
     ROW(BOXED, "boxed")                                                                            \
@@ -121,6 +123,7 @@
     ROW(EVALUATE, "evaluate")                                                                      \
     ROW(EXP, "exp")                                                                                \
     ROW(EXPONENT, "exponent")                                                                      \
+    ROW(EXR, "exr")                                                                                \
     ROW(EXTINCTION, "extinction")                                                                  \
     ROW(FADE_COLOR, "fade_color")                                                                  \
     ROW(FADE_COLOUR, "fade_colour")                                                                \
@@ -145,12 +148,14 @@
     ROW(FREQUENCY, "frequency")                                                                    \
     ROW(FRESNEL, "fresnel")                                                                        \
     ROW(FUNCTION, "function")                                                                      \
+    ROW(GAMMA, "gamma")                                                                            \
     ROW(GIF, "gif")                                                                                \
     ROW(GLOBAL_SETTINGS, "global_settings")                                                        \
     ROW(GRADIENT, "gradient")                                                                      \
     ROW(GRANITE, "granite")                                                                        \
     ROW(GRAY, "gray")                                                                              \
     ROW(GREEN, "green")                                                                            \
+    ROW(HDR, "hdr")                                                                                \
     ROW(HEIGHT_FIELD, "height_field")                                                              \
     ROW(HEXAGON, "hexagon")                                                                        \
     ROW(HIERARCHY, "hierarchy")                                                                    \
@@ -160,6 +165,7 @@
     ROW(IFF, "iff")                                                                                \
     ROW(IFNDEF, "ifndef")                                                                          \
     ROW(IMAGE_HEIGHT, "image_height")                                                              \
+    ROW(IMAGE_MAP, "image_map")                                                                    \
     ROW(IMAGE_WIDTH, "image_width")                                                                \
     ROW(INCLUDE, "include")                                                                        \
     ROW(INSIDE, "inside")                                                                          \
@@ -189,6 +195,7 @@
     ROW(MACRO, "macro")                                                                            \
     ROW(MAJORANT, "majorant")                                                                      \
     ROW(MANDEL, "mandel")                                                                          \
+    ROW(MAP_TYPE, "map_type")                                                                      \
     ROW(MARBLE, "marble")                                                                          \
     ROW(MATERIAL, "material")                                                                      \
     ROW(MATRIX, "matrix")                                                                          \
@@ -252,6 +259,7 @@
     ROW(POW, "pow")                                                                                \
     ROW(PPM, "ppm")                                                                                \
     ROW(PRECOMPUTE, "precompute")                                                                  \
+    ROW(PREMULTIPLIED, "premultiplied")                                                            \
     ROW(PRISM, "prism")                                                                            \
     ROW(QUADRATIC_SPLINE, "quadratic_spline")                                                      \
     ROW(QUADRIC, "quadric")                                                                        \
@@ -326,10 +334,13 @@
     ROW(TANH, "tanh")                                                                              \
     ROW(TEXT, "text")                                                                              \
     ROW(TEXTURE, "texture")                                                                        \
+    ROW(TEXTURE_MAP, "texture_map")                                                                \
     ROW(TGA, "tga")                                                                                \
     ROW(THRESHOLD, "threshold")                                                                    \
     ROW(TIFF, "tiff")                                                                              \
     ROW(TIGHTNESS, "tightness")                                                                    \
+    ROW(TILE2, "tile2")                                                                            \
+    ROW(TILES, "tiles")                                                                            \
     ROW(TOLERANCE, "tolerance")                                                                    \
     ROW(TORUS, "torus")                                                                            \
     ROW(TRACE, "trace")                                                                            \
@@ -352,6 +363,10 @@
     ROW(UNDEF, "undef")                                                                            \
     ROW(UNION, "union")                                                                            \
     ROW(UP, "up")                                                                                  \
+    ROW(USE_ALPHA, "use_alpha")                                                                    \
+    ROW(USE_COLOR, "use_color")                                                                    \
+    ROW(USE_COLOUR, "use_colour")                                                                  \
+    ROW(USE_INDEX, "use_index")                                                                    \
     ROW(UV_VECTORS, "uv_vectors")                                                                  \
     ROW(V, "v")                                                                                    \
     ROW(V_STEPS, "v_steps")                                                                        \

@@ -179,18 +179,64 @@ static Vec3 transpose_vector(const Affine *a, Vec3 v)
               a->m[0][2] * v.x + a->m[1][2] * v.y + a->m[2][2] * v.z);
 }
 
-Vec3 surface_normal(const Texture *t, Vec3 p, Vec3 n, Vec3 v)
+const Texture *texture_pick(const Texture *t, Vec3 p, double u, Vec3 *q, Xform *to_world)
 {
-    const Normal *nm = &t->normal;
-    if (nm->pattern.kind == PAT_NONE || nm->amount == 0)
-        return n;
+    xform_identity(to_world);
+    for (int depth = 0; t->map && depth < 16; depth++) {
+        const TextureMap *m = t->map;
+        if (m->n == 0)
+            break;
+        p = affine_point(&t->map_xform.inv, p);
+        to_world->fwd = affine_mul(&to_world->fwd, &t->map_xform.fwd);
+        to_world->inv = affine_mul(&t->map_xform.inv, &to_world->inv);
+        double v = pattern_value(&m->pattern, p);
+        int pick;
+        if (m->list) {
+            pick = (int)fmin(fmax(v, 0.0), (double)(m->n - 1));
+        } else { /* POV-Ray's Search_Blend_Map: the first entry below, the last above */
+            int hi = 0;
+            while (hi < m->n && v > m->values[hi])
+                hi++;
+            pick = hi == 0 ? 0 : hi == m->n ? m->n - 1 : hi;
+            if (hi > 0 && hi < m->n) {
+                double span = m->values[hi] - m->values[hi - 1];
+                double f = span > 0 ? (v - m->values[hi - 1]) / span : 1.0;
+                if (u < f) { /* u stays uniform for a blend further down */
+                    u = u / f;
+                } else {
+                    pick = hi - 1;
+                    u = f < 1 ? (u - f) / (1 - f) : 0;
+                }
+            }
+        }
+        t = &m->textures[pick];
+    }
+    *q = p;
+    return t;
+}
+
+static Vec3 perturbed(const Normal *nm, Vec3 p, Vec3 n)
+{
     /* into the pattern's space (normals by the transpose of the forward map), perturbed
      * there, back by the transpose of the inverse (POV-Ray's Perturb_Normal) */
     Vec3 q = affine_point(&nm->xform.inv, p);
     Vec3 np = v3_normalize(transpose_vector(&nm->xform.fwd, n));
     Vec3 slope = pattern_slope(&nm->pattern, nm->bumps, nm->accuracy, q);
     np = v3_add(np, v3_scale(slope, nm->amount));
-    Vec3 out = v3_normalize(transpose_vector(&nm->xform.inv, np));
+    return v3_normalize(transpose_vector(&nm->xform.inv, np));
+}
+
+Vec3 surface_normal(const Texture *t, Vec3 p, Vec3 n, Vec3 v, const Xform *to_world)
+{
+    const Normal *nm = &t->normal;
+    if (nm->pattern.kind == PAT_NONE || nm->amount == 0)
+        return n;
+    Vec3 out;
+    if (to_world) /* through the entry's space, as POV-Ray unwarps a map's normals */
+        out = v3_normalize(transpose_vector(
+            &to_world->inv, perturbed(nm, p, v3_normalize(transpose_vector(&to_world->fwd, n)))));
+    else
+        out = perturbed(nm, p, n);
     if (!(v3_dot(out, out) > 0) || !isfinite(out.x + out.y + out.z))
         return n;
     /* a normal turned away from the viewer would shade the surface from behind: keep it on

@@ -633,14 +633,14 @@ static const char *kind_name(SymKind kind, int dim)
                                          "5-component vector",
                                          "colour"};
     static const char *const kinds[SYM_KIND_COUNT] = {
-        [SYM_UNSET] = "nothing",       [SYM_STRING] = "string",   [SYM_OBJECT] = "object",
-        [SYM_LIGHT] = "light_source",  [SYM_CAMERA] = "camera",   [SYM_PIGMENT] = "pigment",
-        [SYM_FINISH] = "finish",       [SYM_TEXTURE] = "texture", [SYM_INTERIOR] = "interior",
-        [SYM_MEDIA] = "media",         [SYM_DENSITY] = "density", [SYM_FUNCTION] = "function",
-        [SYM_MACRO] = "macro",         [SYM_ARRAY] = "array",     [SYM_REF] = "reference",
-        [SYM_FILE] = "file",           [SYM_OPAQUE] = "feature",  [SYM_COLOUR_MAP] = "colour_map",
-        [SYM_TRANSFORM] = "transform", [SYM_SPLINE] = "spline",   [SYM_NORMAL] = "normal",
-        [SYM_SKY] = "sky_sphere",     [SYM_MATERIAL] = "material"};
+        [SYM_UNSET] = "nothing",       [SYM_STRING] = "string",    [SYM_OBJECT] = "object",
+        [SYM_LIGHT] = "light_source",  [SYM_CAMERA] = "camera",    [SYM_PIGMENT] = "pigment",
+        [SYM_FINISH] = "finish",       [SYM_TEXTURE] = "texture",  [SYM_INTERIOR] = "interior",
+        [SYM_MEDIA] = "media",         [SYM_DENSITY] = "density",  [SYM_FUNCTION] = "function",
+        [SYM_MACRO] = "macro",         [SYM_ARRAY] = "array",      [SYM_REF] = "reference",
+        [SYM_FILE] = "file",           [SYM_OPAQUE] = "feature",   [SYM_COLOUR_MAP] = "colour_map",
+        [SYM_TRANSFORM] = "transform", [SYM_SPLINE] = "spline",    [SYM_NORMAL] = "normal",
+        [SYM_SKY] = "sky_sphere",      [SYM_MATERIAL] = "material"};
     if (kind == SYM_VALUE)
         return values[dim >= 1 && dim <= 6 ? dim : 0];
     return kinds[kind] ? kinds[kind] : "?";
@@ -766,6 +766,11 @@ static bool rvalue(Parser *p, Symbol *out)
             out->u.normal = tmp_alloc(p, sizeof(Normal));
             *out->u.normal = p->default_texture.normal;
             parse_normal(p, out->u.normal);
+            return false;
+        case KW_MATERIAL:
+            out->kind = SYM_MATERIAL;
+            out->u.material = keep_alloc(p, sizeof(Material));
+            parse_material(p, out->u.material);
             return false;
         case KW_SKY_SPHERE:
             out->kind = SYM_SKY;

@@ -424,8 +424,14 @@ void directive_file(Parser *p, const Token *at);
 void close_data_files(Parser *p, bool keep);
 
 /* parse_object.c */
-void xform_identity(Xform *x);
-void xform_apply(Xform *x, const Affine *t, const Affine *t_inv);
+/* POV-Ray's material: a texture and an interior, declared or in an object. */
+typedef struct Material {
+    bool has_texture, has_interior;
+    Texture texture;
+    Interior interior;
+} Material;
+/* The block after 'material': over what m holds (the object's texture and interior). */
+void parse_material(Parser *p, Material *m);
 /* False (and the token left) when the next token starts no transform. */
 bool parse_transform(Parser *p, Affine *t, Affine *t_inv);
 /* The '{' ... '}' of a transform block (the 'transform' keyword already read). */

@@ -12,17 +12,6 @@
 #include "parse_int.h"
 /* ---- transforms ---- */
 
-void xform_identity(Xform *x)
-{
-    x->fwd = x->inv = affine_identity();
-}
-
-void xform_apply(Xform *x, const Affine *t, const Affine *t_inv)
-{
-    x->fwd = affine_mul(t, &x->fwd);
-    x->inv = affine_mul(&x->inv, t_inv);
-}
-
 static Affine rotation_axis(int axis, double degrees)
 {
     double r = degrees * (M_PI / 180.0), c = cos(r), s = sin(r);
@@ -224,9 +213,7 @@ static void transform_object(Object *o, const Affine *t, const Affine *ti)
     if (o->has_pov_box)
         transform_pov_box(o, t);
     if (o->has_texture) {
-        xform_apply(&o->texture->pigment.xform, t, ti);
-        xform_apply(&o->texture->normal.xform, t, ti);
-        xform_apply(&o->texture->below_xform, t, ti);
+        texture_transform(o->texture, t, ti);
     }
     if (o->has_interior)
         for (int i = 0; i < o->interior.n_media; i++)
@@ -278,32 +265,45 @@ static void ensure_texture(Parser *p, Object *o)
     }
 }
 
-/* material -> 'material' '{' {texture | interior | transform} '}' */
-static void parse_material(Parser *p, Object *o)
+/* material -> 'material' '{' [MATERIAL_ID] {texture | interior | transform | feature} '}' */
+void parse_material(Parser *p, Material *m)
 {
     Token open = open_block(p, "material");
     enter_level(p);
+    Symbol *s = ident_of_kind(p, SYM_MATERIAL);
+    if (s && s->u.material->has_texture) { /* POV-Ray: the declared one's, on top */
+        m->has_texture = true;
+        m->texture = s->u.material->texture;
+    }
+    if (s && s->u.material->has_interior) {
+        m->has_interior = true;
+        m->interior = s->u.material->interior;
+    }
     for (;;) {
         Affine t, ti;
         Token kt = *next(p);
         if (kt.kind == TK_RBRACE)
             break;
         if (kt.kind == TK_KEYWORD && kt.kw == KW_TEXTURE) {
-            ensure_texture(p, o);
-            parse_texture(p, o->texture);
+            if (m->has_texture) /* POV-Ray's layers: the new one on top */
+                push_texture_layer(p, &m->texture);
+            else
+                m->texture = p->default_texture;
+            m->has_texture = true;
+            parse_texture(p, &m->texture);
             continue;
         }
         if (kt.kind == TK_KEYWORD && kt.kw == KW_INTERIOR) {
-            o->has_interior = true;
-            parse_interior(p, &o->interior);
+            if (!m->has_interior)
+                m->interior = (Interior){.ior = 1.0, .dispersion = 1.0};
+            m->has_interior = true;
+            parse_interior(p, &m->interior);
             continue;
         }
         unget(p);
         if (parse_transform(p, &t, &ti)) { /* moves the material, not the object */
-            if (o->has_texture) {
-                xform_apply(&o->texture->pigment.xform, &t, &ti);
-                xform_apply(&o->texture->normal.xform, &t, &ti);
-            }
+            if (m->has_texture)
+                texture_transform(&m->texture, &t, &ti);
             continue;
         }
         next(p);
@@ -311,6 +311,22 @@ static void parse_material(Parser *p, Object *o)
             unclosed(p, &open, "material");
     }
     leave_level(p);
+}
+
+/* An object's material: what it has, with the material's texture and interior over it. */
+static void object_material(Parser *p, Object *o)
+{
+    Material m = {.has_texture = o->has_texture, .has_interior = o->has_interior};
+    if (o->has_texture)
+        m.texture = *o->texture;
+    m.interior = o->interior;
+    parse_material(p, &m);
+    if (m.has_texture) {
+        ensure_texture(p, o);
+        *o->texture = m.texture;
+    }
+    o->has_interior = m.has_interior;
+    o->interior = m.interior;
 }
 
 /* object_list -> '{' {object} '}'   (the objects of clipped_by, bounded_by) */
@@ -408,7 +424,7 @@ void parse_object_mods(Parser *p, Object *o, const Token *open, const char *what
                 parse_interior(p, &o->interior);
                 continue;
             case KW_MATERIAL:
-                parse_material(p, o);
+                object_material(p, o);
                 continue;
             case KW_HOLLOW:
                 o->hollow = parse_bool_opt(p);

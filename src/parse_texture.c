@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "parse_int.h"
+#include "picture.h"
 /* ---- colour-like things ---- */
 
 /* POV-Ray's defaults (texture.cpp Create_Finish). */
@@ -38,6 +39,7 @@ Texture default_texture(void)
     t.normal.accuracy = 0.02;
     xform_identity(&t.normal.xform);
     xform_identity(&t.below_xform);
+    xform_identity(&t.map_xform);
     return t;
 }
 
@@ -386,6 +388,177 @@ bool parse_pattern_mod(Parser *p, const Token *k, Pattern *pat, Xform *xf)
 static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKind close,
                                const char *what);
 
+/* The linear value of a picture's number c: POV-Ray 3.7 decodes by the file's encoding, or
+ * by the scene's `gamma` (gamma > 0; 0: the file's); scenes before #version 3.7 not at all. */
+static double decode_texel(double c, const Picture *pic, double gamma, bool srgb, double version)
+{
+    if (version < 3.7 && gamma == 0 && !srgb)
+        return c;
+    if (srgb || (gamma == 0 && pic->encoding == PICTURE_SRGB))
+        return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
+    if (gamma > 0)
+        return pow(c, gamma);
+    return pic->encoding == PICTURE_GAMMA ? pow(c, 1 / pic->file_gamma) : c;
+}
+
+/* An image_map's filter or transmit: 'all' F, or a palette index's (not rendered). */
+static double parse_image_amount(Parser *p, const Token *kt, double current)
+{
+    if (accept_kw(p, KW_ALL))
+        return parse_float(p);
+    (void)parse_float(p);
+    accept(p, TK_COMMA);
+    (void)parse_float(p);
+    feature_warning(p, kt, "image_map palette filter",
+                    "an image_map's filter or transmit of one palette index is not rendered by "
+                    "nullray: the picture is read as colours");
+    return current;
+}
+
+/* image_map -> 'image_map' '{' [picture_type] string {'gamma' (float | IDENT (* srgb *))
+ *              | 'premultiplied' [bool] | 'map_type' int | 'interpolate' int | 'once'
+ *              | 'filter' ('all' float | int [','] float) | 'transmit' ('all' float
+ *              | int [','] float) | 'use_colour' | 'use_color' | 'use_index' | 'use_alpha'
+ *              | feature} '}'
+ * picture_type -> 'png' | 'pgm' | 'ppm' | 'gif' | 'tga' | 'iff' | 'jpeg' | 'tiff' | 'bmp'
+ *              | 'exr' | 'hdr' | 'sys' */
+/* False (and a warning) for a picture nullray cannot read: the pigment stays plain. */
+static bool parse_image_map(Parser *p, Pigment *pig, const Token *at)
+{
+    Token open = open_block(p, "image_map");
+    Token type = *peek(p);
+    bool typed =
+        type.kind == TK_KEYWORD &&
+        (type.kw == KW_PNG || type.kw == KW_PGM || type.kw == KW_PPM || type.kw == KW_GIF ||
+         type.kw == KW_TGA || type.kw == KW_IFF || type.kw == KW_JPEG || type.kw == KW_TIFF ||
+         type.kw == KW_BMP || type.kw == KW_EXR || type.kw == KW_HDR || type.kw == KW_SYS);
+    if (typed)
+        next(p);
+    if (peek(p)->kind == TK_KEYWORD && peek(p)->kw == KW_FUNCTION) {
+        skip_feature(p, next(p), "an image_map", "the pigment is its plain colour");
+        skip_arguments(p, &open);
+        return false;
+    }
+    Token name_at = *peek(p);
+    const char *name = parse_string_expr(p, "the picture");
+    ImageMap *im = keep_alloc(p, sizeof *im);
+    double gamma = 0;
+    bool srgb = false;
+    for (;;) {
+        Token kt = *next(p);
+        if (kt.kind == TK_RBRACE)
+            break;
+        if (kt.kind != TK_KEYWORD) {
+            if (!unknown_item(p, &kt, "an image_map", "ignored"))
+                unclosed(p, &open, "image_map");
+            continue;
+        }
+        switch (kt.kw) {
+        case KW_GAMMA:
+            if (peek(p)->kind == TK_IDENT && strcmp(token_text(p, peek(p)), "srgb") == 0) {
+                next(p);
+                srgb = true;
+            } else {
+                Token g = *peek(p);
+                gamma = parse_float(p);
+                if (!(gamma > 0))
+                    perr(p, &g, "an image_map's gamma must be positive");
+            }
+            break;
+        case KW_PREMULTIPLIED:
+            if (parse_bool_opt(p))
+                feature_warning(p, &kt, "premultiplied",
+                                "'premultiplied' in an image_map is not rendered by nullray: "
+                                "the alpha is read as not premultiplied");
+            break;
+        case KW_MAP_TYPE: {
+            Token m = *peek(p);
+            im->map_type = (int)parse_float(p);
+            if (im->map_type != 0 && im->map_type != 1 && im->map_type != 2 && im->map_type != 5)
+                perr(p, &m,
+                     "map_type is 0 (planar), 1 (spherical), 2 (cylindrical) or 5 "
+                     "(torus), found %d",
+                     im->map_type);
+        } break;
+        case KW_INTERPOLATE: {
+            Token m = *peek(p);
+            im->interpolate = (int)parse_float(p);
+            if (im->interpolate == 4) {
+                feature_warning(p, &m, "interpolate 4",
+                                "interpolate 4 (normalised distance) is not rendered by "
+                                "nullray: the picture is interpolated bilinearly");
+                im->interpolate = 2;
+            } else if (im->interpolate != 2 && im->interpolate != 3) {
+                perr(p, &m, "interpolate is 2 (bilinear), 3 (bicubic) or 4, found %d",
+                     im->interpolate);
+            }
+        } break;
+        case KW_ONCE:
+            im->once = true;
+            break;
+        case KW_FILTER:
+            im->filter_all = parse_image_amount(p, &kt, im->filter_all);
+            break;
+        case KW_TRANSMIT:
+            im->transmit_all = parse_image_amount(p, &kt, im->transmit_all);
+            break;
+        case KW_USE_COLOUR:
+        case KW_USE_COLOR:
+            break;
+        case KW_USE_INDEX:
+        case KW_USE_ALPHA:
+            feature_warning(p, &kt, token_text(p, &kt),
+                            "'%s' in an image_map is not rendered by nullray: the picture is "
+                            "read as colours",
+                            token_text(p, &kt));
+            break;
+        default:
+            if (!unknown_item(p, &kt, "an image_map", "ignored"))
+                unclosed(p, &open, "image_map");
+            break;
+        }
+    }
+    const char *path = find_include(p, name);
+    if (!path)
+        perr(p, &name_at,
+             "cannot find the picture '%s' (searched beside the scene, the -L folders and "
+             "POV-Ray's include folder)",
+             name);
+    Picture pic;
+    const char *err = typed && type.kw != KW_PNG && type.kw != KW_PGM && type.kw != KW_PPM
+                          ? PICTURE_UNSUPPORTED
+                          : picture_texels(path, &p->scene->arena, &pic);
+    if (err && !strcmp(err, PICTURE_UNSUPPORTED)) {
+        feature_warning(p, at, "image_map format",
+                        "an image_map from a picture format nullray does not read (only png, "
+                        "pgm and ppm) is not rendered by nullray: the pigment is its plain "
+                        "colour");
+        return false;
+    }
+    if (err)
+        perr(p, &name_at, "%s: %s", path, err);
+    /* decoded once here: the render reads linear numbers */
+    double lut[256];
+    bool eight = true;
+    for (int i = 0; i < 256; i++)
+        lut[i] = decode_texel(i / 255.0, &pic, gamma, srgb, p->version);
+    for (size_t i = 0; i < (size_t)pic.width * pic.height; i++)
+        for (int k = 0; k < 3; k++) {
+            float c = pic.texels[4 * i + k];
+            int q = (int)lrint(c * 255.0);
+            eight = fabs(c - q / 255.0) < 1e-7;
+            pic.texels[4 * i + k] =
+                (float)(eight ? lut[q] : decode_texel(c, &pic, gamma, srgb, p->version));
+        }
+    im->width = pic.width;
+    im->height = pic.height;
+    im->texels = pic.texels;
+    im->path = keep_dup(p, path, strlen(path) + 1);
+    im->gamma_used = srgb ? -1 : gamma != 0 ? gamma : p->version < 3.7 ? 1.0 : 0;
+    pig->image = im;
+    return true;
+}
+
 /* pigment_map -> 'pigment_map' '{' {'[' float [','] pigment_body ']'} '}' */
 static void parse_pigment_map(Parser *p, Pigment *pig)
 {
@@ -418,7 +591,7 @@ static void parse_pigment_map(Parser *p, Pigment *pig)
 
 /* pigment -> 'pigment' '{' pigment_body '}'
  * pigment_body -> [PIGMENT_ID] [colour | pattern [list_entries]] {colour_map | pigment_map
- *                 | pattern_mod | transform | feature}
+ *                 | image_map | pattern_mod | transform | feature}
  * list_entries -> colour [[','] colour [[','] colour]] (* checker, hexagon, brick *) */
 static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKind close,
                                const char *what)
@@ -466,6 +639,11 @@ static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKi
             pigment_map = true;
             continue;
         }
+        if (k->kind == TK_KEYWORD && k->kw == KW_IMAGE_MAP) {
+            if (parse_image_map(p, pig, &kt))
+                pig->pattern.kind = PAT_NONE;
+            continue;
+        }
         if (parse_pattern_mod(p, &kt, &pig->pattern, &pig->xform))
             continue;
         unget(p);
@@ -497,6 +675,8 @@ static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKi
                         "'%s' in a pigment is not rendered by nullray: the pigment is %s",
                         token_text(p, &pattern),
                         map ? "the mean colour of its colour_map" : "its plain colour");
+    } else if (pig->image && pig->pattern.kind == PAT_NONE) {
+        pig->kind = PIGMENT_IMAGE;
     } else if (pig->pattern.kind == PAT_NONE) {
         pig->kind = PIGMENT_SOLID;
         if (map && !s) /* a map without a pattern: POV-Ray's plain pigment, the map's start */
@@ -740,42 +920,188 @@ void push_texture_layer(Parser *p, Texture *top)
     xform_identity(&top->below_xform);
 }
 
-/* texture -> 'texture' '{' [TEXTURE_ID] {pigment | normal | finish | transform | feature} '}' */
-void parse_texture(Parser *p, Texture *tex)
+static void parse_texture_body(Parser *p, Texture *tex, const Token *open, TokKind close,
+                               const char *what);
+
+/* texture_map -> 'texture_map' '{' {'[' float [','] texture_body ']'} '}' */
+static void parse_texture_map(Parser *p, List *textures, List *values)
 {
+    Token open = open_block(p, "texture_map");
+    for (;;) {
+        Token t = *next(p);
+        if (t.kind == TK_RBRACE)
+            break;
+        if (t.kind != TK_LBRACKET) {
+            if (t.kind == TK_EOF)
+                unclosed(p, &open, "texture_map");
+            perr(p, &t, "'[' (a map entry) or '}' expected in texture_map, found %s",
+                 describe(p, &t));
+        }
+        double v = parse_float(p);
+        accept(p, TK_COMMA);
+        Texture *e = list_push(p, textures, &t);
+        *e = p->default_texture;
+        parse_texture_body(p, e, &t, TK_RBRACKET, "a texture_map entry");
+        *(double *)list_push(p, values, &t) = v;
+        if (textures->n > 256)
+            perr(p, &t, "a map has at most 256 entries");
+        if (values->n > 1 && v < ((double *)values->items)[values->n - 2])
+            perr(p, &t, "texture_map values must not decrease (%.6g after %.6g)", v,
+                 ((double *)values->items)[values->n - 2]);
+    }
+}
+
+/* One texture of a list pattern, or a tile: 'texture' '{' texture_body '}'. */
+static void parse_list_texture(Parser *p, Texture *e)
+{
+    *e = p->default_texture;
     Token open = open_block(p, "texture");
-    enter_level(p);
-    Symbol *s = ident_of_kind(p, SYM_TEXTURE);
-    if (s)
-        *tex = *s->u.texture;
+    parse_texture_body(p, e, &open, TK_RBRACE, "texture");
+}
+
+/* tiles -> 'tiles' '{' ['texture' '{' texture_body '}'] 'tile2' ['texture' '{' texture_body '}']
+ *          '}'   (* POV-Ray's old checker of textures: the first tile where checker gives 1 *) */
+static void parse_tiles(Parser *p, Texture *entries)
+{
+    Token open = open_block(p, "tiles");
+    entries[0] = entries[1] = p->default_texture;
+    if (accept_kw(p, KW_TEXTURE))
+        parse_list_texture(p, &entries[1]);
+    Token *t = next(p);
+    if (t->kind != TK_KEYWORD || t->kw != KW_TILE2)
+        perr(p, t, "'tile2' expected in tiles, found %s", describe(p, t));
+    if (accept_kw(p, KW_TEXTURE))
+        parse_list_texture(p, &entries[0]);
+    t = next(p);
+    if (t->kind != TK_RBRACE)
+        unclosed(p, &open, "tiles");
+}
+
+/* patterned_texture -> (pattern [texture_list] | tiles) {texture_map | pattern_mod | transform
+ *                      | feature}
+ * texture_list -> 'texture' '{' texture_body '}' [[','] 'texture' '{' texture_body '}'
+ *                 [[','] 'texture' '{' texture_body '}']]   (* checker, hexagon, brick *) */
+static void parse_patterned_texture(Parser *p, Texture *tex, const Token *at, PatternKind kind,
+                                    const Token *open, TokKind close, const char *what)
+{
+    TextureMap *map = keep_alloc(p, sizeof *map);
+    pattern_init(&map->pattern, PAT_NONE);
+    List textures = {.size = sizeof(Texture)}, values = {.size = sizeof(double)};
+    Xform xf; /* the pattern's transforms; with the map's after it, the whole texture's */
+    xform_identity(&xf);
+    if (kind == PAT_NONE) { /* tiles */
+        map->pattern.kind = PAT_CHECKER;
+        Texture *entries = keep_alloc(p, 2 * sizeof(Texture));
+        parse_tiles(p, entries);
+        map->list = true;
+        map->n = 2;
+        map->textures = entries;
+    } else {
+        parse_pattern_arguments(p, at, &map->pattern, kind);
+        map->list = pattern_is_list(kind);
+        for (int i = 0; map->list && i < (kind == PAT_HEXAGON ? 3 : 2); i++) {
+            accept(p, TK_COMMA);
+            Texture *e = list_push(p, &textures, at);
+            if (accept_kw(p, KW_TEXTURE))
+                parse_list_texture(p, e);
+            else /* POV-Ray's missing entries: the default texture */
+                *e = p->default_texture;
+        }
+    }
+    bool mapped = map->list;
     for (;;) {
         Affine t, ti;
         Token *k = next(p);
         Token kt = *k;
-        if (k->kind == TK_RBRACE)
+        if (k->kind == close)
             break;
-        if (k->kind == TK_KEYWORD && k->kw == KW_PIGMENT) {
-            parse_pigment(p, &tex->pigment);
+        if (k->kind == TK_EOF || (close == TK_RBRACKET && k->kind == TK_RBRACE))
+            unclosed(p, open, what);
+        if (k->kind == TK_KEYWORD && k->kw == KW_TEXTURE_MAP) {
+            if (map->list)
+                perr(p, &kt, "a %s pattern takes its textures in a list, not a texture_map",
+                     pattern_name(map->pattern.kind));
+            textures.n = values.n = 0;
+            parse_texture_map(p, &textures, &values);
+            mapped = true;
             continue;
         }
-        if (k->kind == TK_KEYWORD && k->kw == KW_FINISH) {
-            parse_finish(p, &tex->finish);
+        if (parse_pattern_mod(p, &kt, &map->pattern, &xf))
             continue;
-        }
-        if (k->kind == TK_KEYWORD && k->kw == KW_NORMAL) {
-            parse_normal(p, &tex->normal);
-            continue;
-        }
         unget(p);
-        if (parse_transform(p, &t, &ti)) { /* a texture's transforms move all of it */
-            xform_apply(&tex->pigment.xform, &t, &ti);
-            xform_apply(&tex->normal.xform, &t, &ti);
-            xform_apply(&tex->below_xform, &t, &ti);
+        if (parse_transform(p, &t, &ti)) {
+            xform_apply(&xf, &t, &ti);
             continue;
         }
         next(p);
         if (!unknown_item(p, &kt, "a texture", "ignored"))
-            unclosed(p, &open, "texture");
+            unclosed(p, open, what);
+    }
+    if (!mapped)
+        perr(p, at, "a patterned texture needs a texture_map (POV-Ray's rule)");
+    if (kind != PAT_NONE) {
+        map->n = textures.n;
+        map->textures = list_keep(p, &textures);
+        map->values = list_keep(p, &values);
+    }
+    *tex = p->default_texture;
+    tex->map = map;
+    tex->map_xform = xf;
+}
+
+/* texture -> 'texture' '{' texture_body '}'
+ * texture_body -> [TEXTURE_ID] (patterned_texture | {pigment | normal | finish | transform
+ *                 | feature}) */
+static void parse_texture_body(Parser *p, Texture *tex, const Token *open, TokKind close,
+                               const char *what)
+{
+    enter_level(p);
+    Symbol *s = ident_of_kind(p, SYM_TEXTURE);
+    if (s)
+        *tex = *s->u.texture;
+    for (bool first = !s;; first = false) {
+        Affine t, ti;
+        Token *k = next(p);
+        Token kt = *k;
+        if (k->kind == close)
+            break;
+        if (k->kind == TK_EOF || (close == TK_RBRACKET && k->kind == TK_RBRACE))
+            unclosed(p, open, what);
+        PatternKind kind = k->kind == TK_KEYWORD ? pattern_keyword(k->kw) : PAT_NONE;
+        if (first && (kind != PAT_NONE || (k->kind == TK_KEYWORD && k->kw == KW_TILES))) {
+            parse_patterned_texture(p, tex, &kt, kind, open, close, what);
+            break;
+        }
+        if (k->kind == TK_KEYWORD && k->kw == KW_PIGMENT && !tex->map) {
+            parse_pigment(p, &tex->pigment);
+            continue;
+        }
+        if (k->kind == TK_KEYWORD && k->kw == KW_FINISH && !tex->map) {
+            parse_finish(p, &tex->finish);
+            continue;
+        }
+        if (k->kind == TK_KEYWORD && k->kw == KW_NORMAL && !tex->map) {
+            parse_normal(p, &tex->normal);
+            continue;
+        }
+        if (k->kind == TK_KEYWORD && tex->map &&
+            (k->kw == KW_PIGMENT || k->kw == KW_FINISH || k->kw == KW_NORMAL))
+            perr(p, &kt, "a patterned texture has no %s of its own (its entries have)",
+                 token_text(p, &kt));
+        unget(p);
+        if (parse_transform(p, &t, &ti)) { /* a texture's transforms move all of it */
+            texture_transform(tex, &t, &ti);
+            continue;
+        }
+        next(p);
+        if (!unknown_item(p, &kt, "a texture", "ignored"))
+            unclosed(p, open, what);
     }
     leave_level(p);
+}
+
+void parse_texture(Parser *p, Texture *tex)
+{
+    Token open = open_block(p, "texture");
+    parse_texture_body(p, tex, &open, TK_RBRACE, "texture");
 }

@@ -1,10 +1,11 @@
 /* picture.c: reading pictures for the scene (see picture.h): PNG through libpng's classic
- * interface (so that a palette stays indices and 16 bits stay 16 bits, as POV-Ray reads them),
- * PGM and PPM by hand. Never renders. */
+ * interface (so that a palette stays indices and 16 bits stay 16 bits, as POV-Ray reads them,
+ * and the file's numbers come undecoded), PGM and PPM by hand. Never renders. */
 #include "config.h"
 
 #include "picture.h"
 
+#include <math.h>
 #include <png.h>
 #include <stdbool.h>
 #include <setjmp.h>
@@ -13,6 +14,8 @@
 #include <string.h>
 
 enum { MAX_SIDE = 1 << 15 };
+
+static int picture_kind(FILE *f);
 
 /* POV-Ray's RGBColour::Greyscale weights */
 static double grey(double r, double g, double b)
@@ -129,18 +132,128 @@ const char *picture_heights(const char *path, Arena *arena, int *width, int *hei
     FILE *f = fopen(path, "rb");
     if (!f)
         return "cannot open the picture";
+    int kind = picture_kind(f);
+    const char *err = kind == 'P' ? png_heights(f, arena, width, height, heights)
+                      : kind      ? pnm_heights(f, kind, arena, width, height, heights)
+                                  : PICTURE_UNSUPPORTED;
+    fclose(f);
+    return err;
+}
+
+static const char *png_texels(FILE *f, Arena *arena, Picture *pic)
+{
+    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, NULL, NULL, NULL);
+    png_infop info = png ? png_create_info_struct(png) : NULL;
+    if (!png || !info) {
+        png_destroy_read_struct(&png, &info, NULL);
+        return "out of memory reading the PNG";
+    }
+    if (setjmp(png_jmpbuf(png))) {
+        png_destroy_read_struct(&png, &info, NULL);
+        return "the PNG file is damaged";
+    }
+    png_init_io(png, f);
+    png_set_user_limits(png, MAX_SIDE, MAX_SIDE);
+    /* palettes become colours (their transparency alpha), small greys 8 bits, 16 stays 16 */
+    png_read_png(png, info, PNG_TRANSFORM_EXPAND | PNG_TRANSFORM_PACKING, NULL);
+    int width = (int)png_get_image_width(png, info), height = (int)png_get_image_height(png, info);
+    int depth = png_get_bit_depth(png, info), type = png_get_color_type(png, info);
+    int channels = png_get_channels(png, info);
+    int intent;
+    double g = 0;
+    if (png_get_sRGB(png, info, &intent)) {
+        pic->encoding = PICTURE_SRGB;
+    } else if (png_get_gAMA(png, info, &g) && g > 0) {
+        pic->encoding = fabs(g - 1) < 1e-4 ? PICTURE_LINEAR : PICTURE_GAMMA;
+        pic->file_gamma = g;
+    } else {
+        pic->encoding = PICTURE_SRGB;
+    }
+    pic->alpha = (type & PNG_COLOR_MASK_ALPHA) != 0;
+    png_bytepp rows = png_get_rows(png, info);
+    float *t = arena_alloc_raw(arena, (size_t)width * (size_t)height * 4 * sizeof *t);
+    if (!t) {
+        png_destroy_read_struct(&png, &info, NULL);
+        return "out of memory reading the PNG";
+    }
+    double top = depth == 16 ? 65535.0 : 255.0;
+    bool colour = (type & PNG_COLOR_MASK_COLOR) != 0;
+    for (int y = 0; y < height; y++)
+        for (int x = 0; x < width; x++) {
+            const png_byte *px = rows[y] + (size_t)x * channels * (depth == 16 ? 2 : 1);
+            double c[4];
+            for (int k = 0; k < channels && k < 4; k++)
+                c[k] = (depth == 16 ? px[2 * k] * 256 + px[2 * k + 1] : px[k]) / top;
+            float *out = t + 4 * ((size_t)y * width + x);
+            out[0] = (float)c[0];
+            out[1] = (float)(colour ? c[1] : c[0]);
+            out[2] = (float)(colour ? c[2] : c[0]);
+            out[3] = pic->alpha ? (float)(1 - c[colour ? 3 : 1]) : 0.0f;
+        }
+    png_destroy_read_struct(&png, &info, NULL);
+    pic->width = width, pic->height = height, pic->texels = t;
+    return NULL;
+}
+
+static const char *pnm_texels(FILE *f, int kind, Arena *arena, Picture *pic)
+{
+    int width = pnm_number(f), height = pnm_number(f), maxval = pnm_number(f);
+    if (width < 1 || height < 1 || width > MAX_SIDE || height > MAX_SIDE || maxval < 1 ||
+        maxval > 65535)
+        return "the PGM/PPM header is not valid";
+    bool colour = kind == '3' || kind == '6', binary = kind == '5' || kind == '6';
+    float *t = arena_alloc_raw(arena, (size_t)width * (size_t)height * 4 * sizeof *t);
+    if (!t)
+        return "out of memory reading the picture";
+    for (long i = 0; i < (long)width * height; i++) {
+        for (int k = 0; k < (colour ? 3 : 1); k++) {
+            int n;
+            if (binary && maxval < 256)
+                n = fgetc(f);
+            else if (binary)
+                n = fgetc(f) << 8, n |= fgetc(f);
+            else
+                n = pnm_number(f);
+            if (n < 0)
+                return "the PGM/PPM file ends early";
+            t[4 * i + k] = (float)((double)n / maxval);
+        }
+        if (!colour)
+            t[4 * i + 1] = t[4 * i + 2] = t[4 * i];
+        t[4 * i + 3] = 0.0f;
+    }
+    pic->width = width, pic->height = height, pic->texels = t;
+    pic->encoding = PICTURE_LINEAR;
+    pic->alpha = false;
+    return NULL;
+}
+
+/* The picture's kind by its first bytes: 'P' for PNG, '2' ... '6' for PNM, 0 for another. */
+static int picture_kind(FILE *f)
+{
     unsigned char magic[8] = {0};
     size_t n = fread(magic, 1, sizeof magic, f);
-    const char *err;
     if (n == 8 && !png_sig_cmp(magic, 0, 8)) {
         rewind(f);
-        err = png_heights(f, arena, width, height, heights);
-    } else if (n >= 2 && magic[0] == 'P' && magic[1] >= '2' && magic[1] <= '6' && magic[1] != '4') {
-        fseek(f, 2, SEEK_SET);
-        err = pnm_heights(f, magic[1], arena, width, height, heights);
-    } else {
-        err = PICTURE_UNSUPPORTED;
+        return 'P';
     }
+    if (n >= 2 && magic[0] == 'P' && magic[1] >= '2' && magic[1] <= '6' && magic[1] != '4') {
+        fseek(f, 2, SEEK_SET);
+        return magic[1];
+    }
+    return 0;
+}
+
+const char *picture_texels(const char *path, Arena *arena, Picture *pic)
+{
+    memset(pic, 0, sizeof *pic);
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return "cannot open the picture";
+    int kind = picture_kind(f);
+    const char *err = kind == 'P' ? png_texels(f, arena, pic)
+                      : kind      ? pnm_texels(f, kind, arena, pic)
+                                  : PICTURE_UNSUPPORTED;
     fclose(f);
     return err;
 }

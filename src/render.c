@@ -574,7 +574,12 @@ static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, bool through_fog
             return;
         const Prim *pr = &w->prims[hit.prim];
         Surface s;
-        surface_at(pr->texture, sc->ambient_light, sc->version, hit.p, &s);
+        Vec3 tp = hit.p;
+        Xform to_world;
+        const Texture *tx =
+            pr->texture->map ? texture_pick(pr->texture, hit.p, sampler_next(c->s), &tp, &to_world)
+                             : pr->texture;
+        surface_at(tx, sc->ambient_light, sc->version, tp, &s);
         bool front = v3_dot(hit.n, ray.d) < 0;
         Col pass = s.pass;
         double q_pass = 1;
@@ -584,8 +589,8 @@ static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, bool through_fog
                 return;
             }
             Branches br;
-            branches(&s, &pr->texture->finish, col_all(1), ray.d,
-                     front ? hit.n : v3_scale(hit.n, -1), 1, 1, true, true, &br);
+            branches(&s, &tx->finish, col_all(1), ray.d, front ? hit.n : v3_scale(hit.n, -1), 1, 1,
+                     true, true, &br);
             pass = br.pass;
             q_pass = br.q_pass;
         }
@@ -1184,10 +1189,17 @@ static Col radiance(const Ctx *c, Ray ray)
                        ? interior_fade(pr->interior, hit.t, false)
                        : col_all(1);
         Surface s;
-        surface_at(pr->texture, sc->ambient_light, sc->version, hit.p, &s);
+        /* a patterned texture: one of its entries, two blended ones chosen at random */
+        Vec3 tp = hit.p;
+        Xform to_world;
+        bool mapped = pr->texture->map != NULL;
+        const Texture *tx =
+            mapped ? texture_pick(pr->texture, hit.p, sampler_next(c->s), &tp, &to_world)
+                   : pr->texture;
+        surface_at(tx, sc->ambient_light, sc->version, tp, &s);
         /* the shading normal: POV-Ray's normal pattern on top of the surface's own (offsets
          * keep to the geometric one) */
-        Vec3 ns = surface_normal(pr->texture, hit.p, n, ray.d);
+        Vec3 ns = surface_normal(tx, tp, n, ray.d, mapped ? &to_world : NULL);
         if (pr->emissive) /* both sides glow, as POV-Ray's finish emission does */
             emitter_hit(c, &p, s.emission, pr->light, ray.d);
         if (sc->light_model == LIGHTS_POV && p.camera_or_specular && !col_zero(s.ambient)) {
@@ -1200,7 +1212,7 @@ static Col radiance(const Ctx *c, Ray ray)
         double n_to = !pr->solid ? n_from : front ? pr->ior : ior_beyond(&p.inside, pr->solid);
         Branches br;
         bool lobes = c->integrator != INTEGRATOR_SINGLE && p.depth < c->max_depth;
-        branches(&s, &pr->texture->finish, fade, ray.d, ns, n_from, n_to,
+        branches(&s, &tx->finish, fade, ray.d, ns, n_from, n_to,
                  p.trace_level < sc->max_trace_level, lobes, &br);
         /* a number only where there is a choice: the low Sobol dimensions stay with the
          * decisions that vary (a clear container's wall takes none) */

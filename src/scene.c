@@ -5,6 +5,8 @@
 
 #include "scene.h"
 
+#include "imagemap.h"
+
 #include <stdlib.h>
 
 void scene_free(Scene *scene)
@@ -110,6 +112,8 @@ static Colour pigment_at(const Pigment *pig, Vec3 p, int depth)
         const ColourEntry *m = n > 0 ? pig->map : pigment_default_map(pig->pattern.kind, &n);
         return colour_map_lookup(m, n, v);
     }
+    case PIGMENT_IMAGE:
+        return image_map_colour(pig->image, p);
     case PIGMENT_PIGMENT_MAP: {
         int n = pig->n_pigments;
         if (n == 0 || depth > 16)
@@ -142,6 +146,43 @@ Colour pigment_colour(const Pigment *pig, Vec3 world)
     if (pig->kind == PIGMENT_SOLID)
         return pig->colour[0];
     return pigment_at(pig, affine_point(&pig->xform.inv, world), 0);
+}
+
+void xform_identity(Xform *x)
+{
+    x->fwd = x->inv = affine_identity();
+}
+
+void xform_apply(Xform *x, const Affine *t, const Affine *t_inv)
+{
+    x->fwd = affine_mul(t, &x->fwd);
+    x->inv = affine_mul(&x->inv, t_inv);
+}
+
+void texture_transform(Texture *tex, const Affine *t, const Affine *t_inv)
+{
+    xform_apply(&tex->pigment.xform, t, t_inv);
+    xform_apply(&tex->normal.xform, t, t_inv);
+    xform_apply(&tex->below_xform, t, t_inv);
+    xform_apply(&tex->map_xform, t, t_inv);
+}
+
+static bool emits(const Texture *tex, int depth)
+{
+    if (depth > 16)
+        return false;
+    if (!tex->map)
+        return tex->finish.emission.r > 0 || tex->finish.emission.g > 0 ||
+               tex->finish.emission.b > 0;
+    for (int i = 0; i < tex->map->n; i++)
+        if (emits(&tex->map->textures[i], depth + 1))
+            return true;
+    return false;
+}
+
+bool texture_emits(const Texture *tex)
+{
+    return emits(tex, 0);
 }
 
 const char *object_kind_name(ObjectKind kind)

@@ -134,8 +134,22 @@ typedef enum PigmentKind {
     PIGMENT_SOLID,      /* colour[0] */
     PIGMENT_LIST,       /* a list pattern (checker, hexagon, brick) picking colour[value] */
     PIGMENT_MAP,        /* a pattern through its colour map (or POV-Ray's default one) */
-    PIGMENT_PIGMENT_MAP /* a pattern blending the pigments of its pigment_map */
+    PIGMENT_PIGMENT_MAP, /* a pattern blending the pigments of its pigment_map */
+    PIGMENT_IMAGE        /* an image_map */
 } PigmentKind;
+
+/* POV-Ray's image_map: a picture on the pattern space (povray-surface-facts 4), planar on the
+ * unit square of the x-y plane, or spherical, cylindrical or toroidal about y. */
+typedef struct ImageMap {
+    int width, height;
+    const float *texels; /* r, g, b (decoded: linear) and transmit each; row 0 the top */
+    int map_type;        /* 0 planar, 1 spherical, 2 cylindrical, 5 torus */
+    int interpolate;     /* 0 none (the nearest texel), 2 bilinear, 3 bicubic */
+    bool once;           /* no repeats: outside, clear (transmit 1) */
+    double filter_all, transmit_all;
+    const char *path;  /* the file read, for --to-pov */
+    double gamma_used; /* for --to-pov: the decoding gamma the scene gave (0: the file's) */
+} ImageMap;
 
 typedef struct Pigment {
     PigmentKind kind;
@@ -146,7 +160,8 @@ typedef struct Pigment {
     int n_pigments; /* PIGMENT_PIGMENT_MAP: at values[i], pigments[i] (in this one's space) */
     const struct Pigment *pigments;
     const double *values;
-    Xform xform; /* pattern space to world */
+    const ImageMap *image; /* PIGMENT_IMAGE */
+    Xform xform;           /* pattern space to world */
 } Pigment;
 
 /* POV-Ray's reflection block: reflectivity between min (head on) and max (grazing), by
@@ -184,6 +199,18 @@ typedef struct Normal {
     Xform xform;     /* pattern space to world */
 } Normal;
 
+/* POV-Ray's patterned texture (texture_map, or checker, hexagon and brick with textures,
+ * tiles): at a point of the map's space the pattern's value picks a texture, or blends the
+ * two entries it lies between; the entries are evaluated at that point (POV-Ray's Warp_EPoint
+ * without the pattern's turbulence and warps, as nullray's pigment maps do). */
+typedef struct TextureMap {
+    Pattern pattern;
+    bool list; /* the value (0, 1, 2) is the entry's index */
+    int n;
+    const struct Texture *textures;
+    const double *values; /* ascending; unused for a list */
+} TextureMap;
+
 typedef struct Texture {
     Pigment pigment;
     Finish finish;
@@ -193,6 +220,10 @@ typedef struct Texture {
      * written after the layering) */
     const struct Texture *below;
     Xform below_xform;
+    /* a patterned texture (NULL: a plain one, its pigment, finish and normal), in the space
+     * map_xform maps to the world */
+    const TextureMap *map;
+    Xform map_xform;
 } Texture;
 
 /* A blob's component: a sphere (centre a) or a cylinder (axis a to b, round ends) of field
@@ -491,6 +522,14 @@ typedef struct Scene {
 void scene_free(Scene *scene);
 /* The pigment's colour at a world point (the renderer's, and POV-Ray's pigment functions'). */
 Colour pigment_colour(const Pigment *pig, Vec3 world);
+void xform_identity(Xform *x);
+/* x then t: t (inverse t_inv) applied after x. */
+void xform_apply(Xform *x, const Affine *t, const Affine *t_inv);
+/* Applies t (inverse t_inv) after the texture's transforms: its pigment, normal, layers and
+ * map move together (POV-Ray's Transform_Textures). */
+void texture_transform(Texture *tex, const Affine *t, const Affine *t_inv);
+/* Whether any texture the texture may show (its map's, recursively) has an emission. */
+bool texture_emits(const Texture *tex);
 /* The radiance of the sky (or the background alone) in unit direction d (povray-surface-facts
  * 7, POV-Ray 3.7's layering). */
 Rgb sky_radiance(const Scene *scene, Vec3 d);

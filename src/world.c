@@ -142,12 +142,12 @@ static void visit_node(void *ctx, const CsgVisit *v)
     p->ior = inside && !flat ? inside->interior.ior : 1.0;
     if (!flat && p->ior == 1.0 && o->texture->finish.ior > 0) /* POV-Ray's old finish ior */
         p->ior = o->texture->finish.ior;
-    p->emissive = !is_black(o->texture->finish.emission);
+    p->emissive = texture_emits(o->texture);
     p->light = -1;
     double scale;
     /* a whole sphere only: a CSG member's light is not all of its surface */
     if (p->emissive && o->kind == OBJECT_SPHERE && v->n_conditions == 0 && !o->inverse &&
-        o->texture->pigment.kind == PIGMENT_SOLID && /* its radiance is one colour */
+        !o->texture->map && o->texture->pigment.kind == PIGMENT_SOLID && /* one colour */
         similarity_radius(&o->xform.fwd, &scale)) {
         w->lights = grow(w->lights, &b->cap_lights, w->n_lights + 1, sizeof(RenderLight));
         RenderLight *l = &w->lights[w->n_lights];

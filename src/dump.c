@@ -237,8 +237,13 @@ static void pigment(FILE *out, int depth, const Pigment *pig, int level)
         fprintf(out, " file %s", base ? base + 1 : im->path);
     } break;
     case PIGMENT_PIGMENT_MAP:
-        fprintf(out, "pigment %s", pattern_name(pig->pattern.kind));
-        pattern_settings(out, &pig->pattern);
+    case PIGMENT_AVERAGE:
+        if (pig->kind == PIGMENT_AVERAGE) {
+            fputs("pigment average", out);
+        } else {
+            fprintf(out, "pigment %s", pattern_name(pig->pattern.kind));
+            pattern_settings(out, &pig->pattern);
+        }
         fprintf(out, " pigment_map %d", pig->n_pigments);
         for (int i = 0; i < pig->n_pigments && level < 16; i++) {
             fputc('\n', out);
@@ -304,7 +309,8 @@ static void texture(FILE *out, int depth, const Texture *t, int level)
     if (t->map) {
         const TextureMap *m = t->map;
         indent(out, depth);
-        fprintf(out, "texture_map %s%s", pattern_name(m->pattern.kind), m->list ? " (list)" : "");
+        fprintf(out, "texture_map %s%s", m->average ? "average" : pattern_name(m->pattern.kind),
+                m->list ? " (list)" : "");
         pattern_settings(out, &m->pattern);
         fprintf(out, " entries %d\n", m->n);
         xform(out, depth + 1, "transform", &t->map_xform);

@@ -363,7 +363,11 @@ static void pigment_body(FILE *out, const Pigment *pig, int depth)
                 im->filter_all, im->transmit_all);
     } break;
     case PIGMENT_PIGMENT_MAP:
-        pattern(out, &pig->pattern, NULL, NULL);
+    case PIGMENT_AVERAGE:
+        if (pig->kind == PIGMENT_AVERAGE)
+            fputs("average", out);
+        else
+            pattern(out, &pig->pattern, NULL, NULL);
         fputs(" pigment_map {", out);
         for (int i = 0; i < pig->n_pigments && depth < 16; i++) {
             fprintf(out, " [%.17g ", pig->values[i]);
@@ -450,7 +454,10 @@ static void texture_body(FILE *out, const Texture *t, bool physical, const char 
     const TextureMap *m = t->map;
     if (m && depth < 16) {
         fputs(inner, out);
-        pattern(out, &m->pattern, NULL, NULL);
+        if (m->average)
+            fputs("average", out);
+        else
+            pattern(out, &m->pattern, NULL, NULL);
         fputc('\n', out);
         if (!m->list)
             fprintf(out, "%stexture_map {\n", inner);

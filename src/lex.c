@@ -33,7 +33,6 @@ static const char *const pov_only_words[] = {
     "arc_angle",
     "ascii",
     "autostop",
-    "average",
     "black_hole",
     "blend_gamma",
     "blend_mode",

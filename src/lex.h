@@ -39,6 +39,7 @@
     ROW(ATAN, "atan")                                                                              \
     ROW(ATAN2, "atan2")                                                                            \
     ROW(ATANH, "atanh")                                                                            \
+    ROW(AVERAGE, "average")                                                                        \
     ROW(B_SPLINE, "b_spline")                                                                      \
     ROW(BACKGROUND, "background")                                                                  \
     ROW(BEZIER_SPLINE, "bezier_spline")                                                            \

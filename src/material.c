@@ -189,9 +189,25 @@ const Texture *texture_pick(const Texture *t, Vec3 p, double u, Vec3 *q, Xform *
         p = affine_point(&t->map_xform.inv, p);
         to_world->fwd = affine_mul(&to_world->fwd, &t->map_xform.fwd);
         to_world->inv = affine_mul(&t->map_xform.inv, &to_world->inv);
-        double v = pattern_value(&m->pattern, p);
+        double v = m->average ? 0 : pattern_value(&m->pattern, p);
         int pick;
-        if (m->list) {
+        if (m->average) { /* POV-Ray averages the shadings: one, by its weight */
+            double total = 0;
+            for (int i = 0; i < m->n; i++)
+                total += fmax(0.0, m->values[i]);
+            double x = u * total, f = 0;
+            for (pick = 0; pick < m->n - 1; pick++) {
+                double wi = fmax(0.0, m->values[pick]);
+                if (x < wi) {
+                    f = wi;
+                    break;
+                }
+                x -= wi;
+            }
+            if (pick == m->n - 1)
+                f = fmax(0.0, m->values[pick]);
+            u = f > 0 ? fmin(x / f, 1 - 1e-12) : 0;
+        } else if (m->list) {
             pick = (int)fmin(fmax(v, 0.0), (double)(m->n - 1));
         } else { /* POV-Ray's Search_Blend_Map: the first entry below, the last above */
             int hi = 0;

@@ -590,8 +590,8 @@ static void parse_pigment_map(Parser *p, Pigment *pig)
 }
 
 /* pigment -> 'pigment' '{' pigment_body '}'
- * pigment_body -> [PIGMENT_ID] [colour | pattern [list_entries]] {colour_map | pigment_map
- *                 | image_map | pattern_mod | transform | feature}
+ * pigment_body -> [PIGMENT_ID] [colour | pattern [list_entries] | 'average'] {colour_map
+ *                 | pigment_map | image_map | pattern_mod | transform | feature}
  * list_entries -> colour [[','] colour [[','] colour]] (* checker, hexagon, brick *) */
 static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKind close,
                                const char *what)
@@ -602,7 +602,7 @@ static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKi
         *pig = *s->u.pigment;
     Token pattern = {0}; /* a pattern nullray does not render, if one was given */
     const ColourMap *map = NULL;
-    bool pigment_map = false;
+    bool pigment_map = false, average = false;
     for (;;) {
         Affine t, ti;
         Token *k = next(p);
@@ -637,6 +637,11 @@ static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKi
         if (k->kind == TK_KEYWORD && k->kw == KW_PIGMENT_MAP) {
             parse_pigment_map(p, pig);
             pigment_map = true;
+            continue;
+        }
+        if (k->kind == TK_KEYWORD && k->kw == KW_AVERAGE) {
+            average = true;
+            pig->pattern.kind = PAT_NONE;
             continue;
         }
         if (k->kind == TK_KEYWORD && k->kw == KW_IMAGE_MAP) {
@@ -675,6 +680,10 @@ static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKi
                         "'%s' in a pigment is not rendered by nullray: the pigment is %s",
                         token_text(p, &pattern),
                         map ? "the mean colour of its colour_map" : "its plain colour");
+    } else if (average && pig->pattern.kind == PAT_NONE) {
+        if (!pigment_map)
+            perr(p, open, "an average pigment needs a pigment_map (POV-Ray's rule)");
+        pig->kind = PIGMENT_AVERAGE;
     } else if (pig->image && pig->pattern.kind == PAT_NONE) {
         pig->kind = PIGMENT_IMAGE;
     } else if (pig->pattern.kind == PAT_NONE) {
@@ -924,7 +933,7 @@ static void parse_texture_body(Parser *p, Texture *tex, const Token *open, TokKi
                                const char *what);
 
 /* texture_map -> 'texture_map' '{' {'[' float [','] texture_body ']'} '}' */
-static void parse_texture_map(Parser *p, List *textures, List *values)
+static void parse_texture_map(Parser *p, List *textures, List *values, bool average)
 {
     Token open = open_block(p, "texture_map");
     for (;;) {
@@ -937,7 +946,8 @@ static void parse_texture_map(Parser *p, List *textures, List *values)
             perr(p, &t, "'[' (a map entry) or '}' expected in texture_map, found %s",
                  describe(p, &t));
         }
-        double v = parse_float(p);
+        /* average's entries may go without a value: weight 1 */
+        double v = average && !starts_expression(p, peek(p)) ? 1.0 : parse_float(p);
         accept(p, TK_COMMA);
         Texture *e = list_push(p, textures, &t);
         *e = p->default_texture;
@@ -945,7 +955,7 @@ static void parse_texture_map(Parser *p, List *textures, List *values)
         *(double *)list_push(p, values, &t) = v;
         if (textures->n > 256)
             perr(p, &t, "a map has at most 256 entries");
-        if (values->n > 1 && v < ((double *)values->items)[values->n - 2])
+        if (!average && values->n > 1 && v < ((double *)values->items)[values->n - 2])
             perr(p, &t, "texture_map values must not decrease (%.6g after %.6g)", v,
                  ((double *)values->items)[values->n - 2]);
     }
@@ -977,8 +987,8 @@ static void parse_tiles(Parser *p, Texture *entries)
         unclosed(p, &open, "tiles");
 }
 
-/* patterned_texture -> (pattern [texture_list] | tiles) {texture_map | pattern_mod | transform
- *                      | feature}
+/* patterned_texture -> (pattern [texture_list] | tiles | 'average') {texture_map | pattern_mod
+ *                      | transform | feature}
  * texture_list -> 'texture' '{' texture_body '}' [[','] 'texture' '{' texture_body '}'
  *                 [[','] 'texture' '{' texture_body '}']]   (* checker, hexagon, brick *) */
 static void parse_patterned_texture(Parser *p, Texture *tex, const Token *at, PatternKind kind,
@@ -989,7 +999,10 @@ static void parse_patterned_texture(Parser *p, Texture *tex, const Token *at, Pa
     List textures = {.size = sizeof(Texture)}, values = {.size = sizeof(double)};
     Xform xf; /* the pattern's transforms; with the map's after it, the whole texture's */
     xform_identity(&xf);
-    if (kind == PAT_NONE) { /* tiles */
+    map->average = at->kind == TK_KEYWORD && at->kw == KW_AVERAGE;
+    if (map->average) {
+        /* no pattern: the entries' weights */
+    } else if (kind == PAT_NONE) { /* tiles */
         map->pattern.kind = PAT_CHECKER;
         Texture *entries = keep_alloc(p, 2 * sizeof(Texture));
         parse_tiles(p, entries);
@@ -1022,7 +1035,7 @@ static void parse_patterned_texture(Parser *p, Texture *tex, const Token *at, Pa
                 perr(p, &kt, "a %s pattern takes its textures in a list, not a texture_map",
                      pattern_name(map->pattern.kind));
             textures.n = values.n = 0;
-            parse_texture_map(p, &textures, &values);
+            parse_texture_map(p, &textures, &values, map->average);
             mapped = true;
             continue;
         }
@@ -1039,7 +1052,7 @@ static void parse_patterned_texture(Parser *p, Texture *tex, const Token *at, Pa
     }
     if (!mapped)
         perr(p, at, "a patterned texture needs a texture_map (POV-Ray's rule)");
-    if (kind != PAT_NONE) {
+    if (kind != PAT_NONE || map->average) {
         map->n = textures.n;
         map->textures = list_keep(p, &textures);
         map->values = list_keep(p, &values);
@@ -1068,7 +1081,8 @@ static void parse_texture_body(Parser *p, Texture *tex, const Token *open, TokKi
         if (k->kind == TK_EOF || (close == TK_RBRACKET && k->kind == TK_RBRACE))
             unclosed(p, open, what);
         PatternKind kind = k->kind == TK_KEYWORD ? pattern_keyword(k->kw) : PAT_NONE;
-        if (first && (kind != PAT_NONE || (k->kind == TK_KEYWORD && k->kw == KW_TILES))) {
+        if (first && (kind != PAT_NONE ||
+                      (k->kind == TK_KEYWORD && (k->kw == KW_TILES || k->kw == KW_AVERAGE)))) {
             parse_patterned_texture(p, tex, &kt, kind, open, close, what);
             break;
         }

@@ -114,6 +114,21 @@ static Colour pigment_at(const Pigment *pig, Vec3 p, int depth)
     }
     case PIGMENT_IMAGE:
         return image_map_colour(pig->image, p);
+    case PIGMENT_AVERAGE: {
+        Colour c = {0, 0, 0, 0, 0};
+        double total = 0;
+        for (int i = 0; i < pig->n_pigments && depth <= 16; i++) {
+            const Pigment *e = &pig->pigments[i];
+            Colour ce = pigment_at(e, affine_point(&e->xform.inv, p), depth + 1);
+            for (int k = 0; k < 5; k++)
+                (&c.r)[k] += pig->values[i] * (&ce.r)[k];
+            total += pig->values[i];
+        }
+        if (total != 0)
+            for (int k = 0; k < 5; k++)
+                (&c.r)[k] /= total;
+        return c;
+    }
     case PIGMENT_PIGMENT_MAP: {
         int n = pig->n_pigments;
         if (n == 0 || depth > 16)

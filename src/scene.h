@@ -135,7 +135,8 @@ typedef enum PigmentKind {
     PIGMENT_LIST,       /* a list pattern (checker, hexagon, brick) picking colour[value] */
     PIGMENT_MAP,        /* a pattern through its colour map (or POV-Ray's default one) */
     PIGMENT_PIGMENT_MAP, /* a pattern blending the pigments of its pigment_map */
-    PIGMENT_IMAGE        /* an image_map */
+    PIGMENT_IMAGE,       /* an image_map */
+    PIGMENT_AVERAGE      /* the weighted mean of its pigment_map's pigments (values: weights) */
 } PigmentKind;
 
 /* POV-Ray's image_map: a picture on the pattern space (povray-surface-facts 4), planar on the
@@ -205,7 +206,8 @@ typedef struct Normal {
  * without the pattern's turbulence and warps, as nullray's pigment maps do). */
 typedef struct TextureMap {
     Pattern pattern;
-    bool list; /* the value (0, 1, 2) is the entry's index */
+    bool list;    /* the value (0, 1, 2) is the entry's index */
+    bool average; /* POV-Ray's average: an entry chosen by its weight (values) alone */
     int n;
     const struct Texture *textures;
     const double *values; /* ascending; unused for a list */

@@ -72,7 +72,6 @@ static const char *const pov_only_words[] = {
     "julia_fractal",
     "light_group",
     "load_file",
-    "looks_like",
     "low_error_factor",
     "magnet",
     "major_radius",

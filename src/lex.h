@@ -193,6 +193,7 @@
     ROW(LOCATION, "location")                                                                      \
     ROW(LOG, "log")                                                                                \
     ROW(LOOK_AT, "look_at")                                                                        \
+    ROW(LOOKS_LIKE, "looks_like")                                                                  \
     ROW(MACRO, "macro")                                                                            \
     ROW(MAJORANT, "majorant")                                                                      \
     ROW(MANDEL, "mandel")                                                                          \

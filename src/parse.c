@@ -792,8 +792,17 @@ static void parse_statements(Parser *p, TopLevel *top)
                 top->camera_at = at;
                 parse_camera(p, &top->camera);
                 continue;
-            case KW_LIGHT_SOURCE:
-                parse_light(p, list_push(p, &top->lights, &at));
+            case KW_LIGHT_SOURCE: {
+                Light *l = list_push(p, &top->lights, &at);
+                parse_light(p, l);
+                if (l->looks_like) { /* its object joins the scene's */
+                    Object *o = list_push(p, &top->objects, &at);
+                    copy_object(p, o, l->looks_like);
+                    fill_texture(p, o, NULL);
+                    inherit_hollow(o, false, false);
+                    l->looks_like = NULL; /* the scene's objects hold it */
+                }
+            }
                 continue;
             case KW_BACKGROUND: {
                 Token open = open_block(p, "background");

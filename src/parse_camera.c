@@ -14,7 +14,8 @@
  *            | 'falloff' float | 'tightness' float | 'fade_distance' float | 'fade_power' float
  *            | 'media_interaction' [bool] | 'media_attenuation' [bool] | 'shadowless'
  *            | 'area_light' vector ',' vector ',' int ',' int | 'adaptive' int | 'jitter'
- *            | 'circular' | 'orient' | 'area_illumination' [bool] | transform | feature */
+ *            | 'circular' | 'orient' | 'area_illumination' [bool] | 'looks_like' object_list
+ *            | transform | feature */
 void parse_light(Parser *p, Light *l)
 {
     Token open = open_block(p, "light_source");
@@ -121,12 +122,34 @@ void parse_light(Parser *p, Light *l)
             case KW_AREA_ILLUMINATION:
                 l->area_illumination = parse_bool_opt(p);
                 continue;
+            case KW_LOOKS_LIKE: {
+                int n;
+                Object *list = parse_object_list(p, "looks_like", &n);
+                if (n != 1)
+                    perr(p, &kt, "looks_like takes one object, found %d", n);
+                /* at the light, as POV-Ray puts it; the light's transforms move it after */
+                Affine at = affine_identity(), at_inv = affine_identity();
+                for (int i = 0; i < 3; i++) {
+                    at.m[i][3] = (&l->position.x)[i];
+                    at_inv.m[i][3] = -(&l->position.x)[i];
+                }
+                transform_object(&list[0], &at, &at_inv);
+                list[0].no_shadow = true;
+                l->looks_like = list;
+                continue;
+            }
             default:
                 break;
             }
         }
         unget(p);
         if (parse_transform(p, &t, &ti)) {
+            if (l->looks_like) { /* a declared light's object stays as it was */
+                Object *moved = keep_alloc(p, sizeof *moved);
+                copy_object(p, moved, l->looks_like);
+                transform_object(moved, &t, &ti);
+                l->looks_like = moved;
+            }
             l->position = affine_point(&t, l->position);
             l->point_at = affine_point(&t, l->point_at);
             l->area1 = affine_vector(&t, l->area1);

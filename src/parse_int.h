@@ -440,6 +440,12 @@ void parse_transform_block(Parser *p, Affine *t, Affine *t_inv);
 void parse_number_list(Parser *p, double *out, int n, const char *what);
 /* Called with the first token current; false if it starts no object. */
 bool parse_object(Parser *p, Object *o);
+/* A deep copy (its texture and members its own). */
+void copy_object(Parser *p, Object *dst, const Object *src);
+/* Moves the object and what moves with it (texture, media, members, clipping). */
+void transform_object(Object *o, const Affine *t, const Affine *ti);
+/* object_list: '{' {object} '}' after what ("clipped_by"), its objects (n of them). */
+Object *parse_object_list(Parser *p, const char *what, int *n);
 bool starts_object(const Token *t); /* one of the objects nullray renders */
 /* The modifiers after an object's own items, up to and with its '}'. */
 void parse_object_mods(Parser *p, Object *o, const Token *open, const char *what);

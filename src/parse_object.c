@@ -166,7 +166,7 @@ void object_init(Object *o, ObjectKind kind)
 
 /* A deep copy in the scene's arena, so that modifying an instance leaves the declared
  * original alone. */
-static void copy_object(Parser *p, Object *dst, const Object *src)
+void copy_object(Parser *p, Object *dst, const Object *src)
 {
     *dst = *src;
     if (src->has_texture) /* each object owns its texture while transforms may come */
@@ -207,7 +207,7 @@ static void transform_pov_box(Object *o, const Affine *t)
     }
 }
 
-static void transform_object(Object *o, const Affine *t, const Affine *ti)
+void transform_object(Object *o, const Affine *t, const Affine *ti)
 {
     xform_apply(&o->xform, t, ti);
     if (o->has_pov_box)
@@ -330,7 +330,7 @@ static void object_material(Parser *p, Object *o)
 }
 
 /* object_list -> '{' {object} '}'   (the objects of clipped_by, bounded_by) */
-static Object *parse_object_list(Parser *p, const char *what, int *n)
+Object *parse_object_list(Parser *p, const char *what, int *n)
 {
     Token open = open_block(p, what);
     List items = {.size = sizeof(Object)};

@@ -449,6 +449,9 @@ typedef enum LightKind { LIGHT_POINT, LIGHT_SPOT, LIGHT_CYLINDER } LightKind;
 
 typedef struct Light {
     LightKind kind;
+    /* POV-Ray's looks_like: an object at the light, casting no shadow (NULL: none); the
+     * parser adds it to the scene's objects */
+    struct Object *looks_like;
     bool parallel;
     Vec3 position, point_at;
     Rgb colour;

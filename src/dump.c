@@ -644,6 +644,12 @@ void scene_dump(const Scene *s, FILE *out)
     vec(out, s->camera.right);
     fputs("\n  up ", out);
     vec(out, s->camera.up);
+    if (s->camera.aperture > 0) {
+        fputs("\n  focal_blur aperture ", out);
+        num(out, s->camera.aperture);
+        fputs(" focal_distance ", out);
+        num(out, s->camera.focal_distance);
+    }
     fputs("\nbackground ", out);
     colour(out, s->background);
     fputc('\n', out);

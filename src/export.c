@@ -861,6 +861,16 @@ int export_pov(const Scene *s, const ExportOptions *opt, FILE *out, FILE *warn)
         fprintf(out, "\n  angle %.17g", s->camera.angle);
     if (s->camera.type == CAMERA_SPHERICAL)
         fprintf(out, ", %.17g", s->camera.v_angle);
+    if (s->camera.aperture > 0) { /* the focal plane's point straight ahead */
+        const Camera *c = &s->camera;
+        fprintf(out, "\n  aperture %.17g focal_point ", c->aperture);
+        vec(out, v3_add(c->location, v3_scale(v3_normalize(c->direction), c->focal_distance)));
+        fprintf(out, "\n  blur_samples ");
+        if (c->blur_samples_min > 0)
+            fprintf(out, "%d, ", c->blur_samples_min);
+        fprintf(out, "%d confidence %.17g variance %.17g", c->blur_samples, c->confidence,
+                c->variance);
+    }
     fputs("\n}\nbackground { ", out);
     colour(out, s->background);
     fputs(" }\n", out);

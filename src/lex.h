@@ -28,6 +28,7 @@
     ROW(AMBIENT, "ambient")                                                                        \
     ROW(AMBIENT_LIGHT, "ambient_light")                                                            \
     ROW(ANGLE, "angle")                                                                            \
+    ROW(APERTURE, "aperture")                                                                      \
     ROW(APPEND, "append")                                                                          \
     ROW(AREA_ILLUMINATION, "area_illumination")                                                    \
     ROW(AREA_LIGHT, "area_light")                                                                  \
@@ -49,7 +50,9 @@
     ROW(BITWISE_XOR, "bitwise_xor")                                                                \
     ROW(BLOB, "blob")                                                                              \
     ROW(BLUE, "blue")                                                                              \
+    ROW(BLUR_SAMPLES, "blur_samples")                                                              \
     ROW(BMP, "bmp")                                                                                \
+    ROW(BOKEH, "bokeh")                                                                            \
     ROW(BOUNDED_BY, "bounded_by")                                                                  \
     ROW(BOX, "box")                                                                                \
     ROW(BOXED, "boxed")                                                                            \
@@ -139,6 +142,7 @@
     ROW(FISHEYE, "fisheye")                                                                        \
     ROW(FLATNESS, "flatness")                                                                      \
     ROW(FLOOR, "floor")                                                                            \
+    ROW(FOCAL_POINT, "focal_point")                                                                \
     ROW(FOG, "fog")                                                                                \
     ROW(FOG_ALT, "fog_alt")                                                                        \
     ROW(FOG_OFFSET, "fog_offset")                                                                  \

@@ -184,6 +184,8 @@ void camera_spec_init(CameraSpec *c)
     c->sky = v3(0, 1, 0);
     c->look_at = v3(0, 0, 1);
     c->xform = c->xform_inv = affine_identity();
+    c->confidence = 0.9; /* POV-Ray's */
+    c->variance = 1.0 / 128;
 }
 
 /* camera -> 'camera' '{' [CAMERA_ID] {camera_item} '}'
@@ -191,7 +193,9 @@ void camera_spec_init(CameraSpec *c)
  *              | 'panoramic' | 'spherical' | 'cylinder' int
  *              | 'location' vector | 'look_at' vector | 'up' vector
  *              | 'right' vector | 'sky' vector | 'direction' vector | 'angle' float [',' float]
- *              | transform
+ *              | 'aperture' float | 'focal_point' vector | 'blur_samples' int [[','] int]
+ *              | 'confidence' float | 'variance' float
+ *              | 'bokeh' '{' pigment '}' (* read with a warning *) | transform
  *              | feature */
 void parse_camera(Parser *p, CameraSpec *c)
 {
@@ -257,6 +261,37 @@ void parse_camera(Parser *p, CameraSpec *c)
             case KW_DIRECTION:
                 c->direction = parse_vector(p);
                 continue;
+            case KW_APERTURE: {
+                Token at = *peek(p);
+                c->aperture = parse_float(p);
+                if (!(c->aperture >= 0))
+                    perr(p, &at, "a camera's aperture must not be negative");
+            }
+                continue;
+            case KW_FOCAL_POINT:
+                c->focal_point = parse_vector(p);
+                c->has_focal_point = true;
+                continue;
+            case KW_BLUR_SAMPLES: { /* a hint only: nullray integrates the lens */
+                Token at = *peek(p);
+                double n = parse_float(p), m = 0;
+                if (accept(p, TK_COMMA) || starts_expression(p, peek(p)))
+                    m = parse_float(p);
+                if (!(n >= 1 && n <= 1e6) || !(m >= 0 && m <= 1e6) || (m > 0 && n > m))
+                    perr(p, &at, "blur_samples takes [minimum,] samples, from 1 up");
+                c->blur_samples = m > 0 ? (int)m : (int)n;
+                c->blur_samples_min = m > 0 ? (int)n : 0;
+            }
+                continue;
+            case KW_CONFIDENCE: /* POV-Ray's adaptive blur sampling: nothing to adapt */
+            case KW_VARIANCE: {
+                double v = parse_float(p);
+                if (kt.kw == KW_VARIANCE)
+                    c->variance = v;
+                else if (v > 0 && v < 1) /* POV-Ray ignores others */
+                    c->confidence = v;
+            }
+                continue;
             case KW_ANGLE:
                 c->angle = parse_float(p);
                 if (c->type == CAMERA_SPHERICAL && accept(p, TK_COMMA)) {
@@ -303,7 +338,14 @@ void parse_camera(Parser *p, CameraSpec *c)
  * lengths of direction, right and up, and the handedness of right), then transforms. */
 Camera resolve_camera(Parser *p, const CameraSpec *c, const Token *at)
 {
-    Camera cam = {c->location, c->direction, c->right, c->up, false, CAMERA_PERSPECTIVE, 90, 45, 1};
+    Camera cam = {.location = c->location,
+                  .direction = c->direction,
+                  .right = c->right,
+                  .up = c->up,
+                  .type = CAMERA_PERSPECTIVE,
+                  .angle = 90,
+                  .v_angle = 45,
+                  .cylinder_type = 1};
     bool wide = c->type >= CAMERA_FISHEYE;
     if (v3_length(cam.direction) == 0 || v3_length(cam.right) == 0 || v3_length(cam.up) == 0)
         perr(p, at, "camera direction, right and up must not be zero");
@@ -353,5 +395,23 @@ Camera resolve_camera(Parser *p, const CameraSpec *c, const Token *at)
     cam.direction = affine_vector(&c->xform, cam.direction);
     cam.right = affine_vector(&c->xform, cam.right);
     cam.up = affine_vector(&c->xform, cam.up);
+    cam.blur_samples = c->blur_samples;
+    cam.blur_samples_min = c->blur_samples_min;
+    cam.confidence = c->confidence;
+    cam.variance = c->variance;
+    if (c->aperture > 0 && c->blur_samples > 0) { /* POV-Ray blurs only with both */
+        if (cam.type != CAMERA_PERSPECTIVE && cam.type != CAMERA_ORTHOGRAPHIC) {
+            feature_warning(p, at, "focal_blur",
+                            "focal blur of a camera other than perspective and orthographic "
+                            "is not rendered by nullray: the view is sharp");
+        } else { /* POV-Ray's: in world units, the transforms' results */
+            cam.aperture = c->aperture;
+            cam.focal_distance = c->has_focal_point
+                                     ? v3_length(v3_sub(c->focal_point, cam.location))
+                                     : v3_length(cam.direction);
+            if (!(cam.focal_distance > 0))
+                cam.focal_distance = 1;
+        }
+    }
     return cam;
 }

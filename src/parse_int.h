@@ -97,6 +97,11 @@ typedef struct CameraSpec {
     bool other_type; /* a camera word nullray lacks */
     double v_angle;  /* spherical's second angle; 0: not given */
     int cylinder_type;
+    double aperture; /* focal_blur: 0 off, as without blur_samples */
+    int blur_samples, blur_samples_min;
+    double confidence, variance;
+    Vec3 focal_point;
+    bool has_focal_point;
     Affine xform, xform_inv;
 } CameraSpec;
 

@@ -1366,6 +1366,23 @@ static bool camera_ray(const Camera *cam, double x0, double y0, Ray *ray)
     }
 }
 
+/* POV-Ray's focal blur (tracepixel.cpp JitterCameraRay): the eye moved across the view by a
+ * uniform point of the disc of radius aperture / 4, the ray turned to meet the pinhole ray
+ * on the focal plane, focal_distance along the direction. */
+static void focal_blur(const Camera *cam, Vec3 raw_dir, double u1, double u2, Ray *ray)
+{
+    double r = 0.25 * cam->aperture * sqrt(u1), phi = 2 * M_PI * u2;
+    Vec3 xp = v3_normalize(v3_cross(cam->up, cam->direction));
+    Vec3 yp = v3_normalize(v3_cross(cam->direction, xp));
+    Vec3 shift = v3_sub(v3_scale(xp, r * cos(phi)), v3_scale(yp, r * sin(phi)));
+    Vec3 d = v3_scale(raw_dir, cam->focal_distance / v3_length(cam->direction));
+    d = v3_sub(d, shift);
+    if (!(v3_length(d) > 0))
+        return;
+    ray->o = v3_add(ray->o, shift);
+    ray->d = v3_normalize(d);
+}
+
 /* ---- the image: passes of one sample per pixel, tiles shared by a thread pool ---- */
 
 /* One pass is one sample in every pixel; the workers share its tiles, then meet at a barrier
@@ -1420,7 +1437,16 @@ static void render_pixel(Job *job, Counters *count, int x, int y)
     const Camera *cam = job->cam;
     Ray ray;
     Col L = col_all(0);
-    if (camera_ray(cam, x0, y0, &ray))
+    bool has_ray = camera_ray(cam, x0, y0, &ray);
+    if (has_ray && cam->aperture > 0) {
+        Vec3 raw =
+            cam->type == CAMERA_ORTHOGRAPHIC
+                ? cam->direction
+                : v3_add(cam->direction, v3_add(v3_scale(cam->right, x0), v3_scale(cam->up, y0)));
+        double u1 = sampler_next(&s), u2 = sampler_next(&s);
+        focal_blur(cam, raw, u1, u2, &ray);
+    }
+    if (has_ray)
         L = radiance(&c, ray);
     if (!isfinite(L.v[0]) || !isfinite(L.v[1]) || !isfinite(L.v[2])) {
         count->nan_discarded++;

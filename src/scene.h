@@ -488,6 +488,12 @@ typedef struct Camera {
     double angle;    /* the wide types: degrees (POV-Ray's default 90; spherical 360) */
     double v_angle;  /* spherical: degrees up (angle / 2 unless given) */
     int cylinder_type;
+    /* POV-Ray's focal_blur (perspective and orthographic): the eye spread over a disc of
+     * radius aperture / 4 across the view (POV-Ray's sample grid spans half its radius),
+     * sharp on the plane focal_distance along the direction; aperture 0: a pinhole */
+    double aperture, focal_distance;
+    int blur_samples, blur_samples_min; /* POV-Ray's: blur only with blur_samples (kept for */
+    double confidence, variance;        /* --to-pov; nullray integrates the lens) */
 } Camera;
 
 /* How POV-Ray's own lights (point, spot, cylinder, parallel) light surfaces. */

@@ -198,14 +198,24 @@ static void density(FILE *out, const Density *d, const char *pad)
 static int media(FILE *out, const Media *m, const ExportOptions *opt, const char *pad, FILE *warn)
 {
     int dropped = 0;
-    if (m->n_density == 1 && m->density[0].pattern == DENSITY_GROUND_FOG) {
-        const Density *d = &m->density[0];
-        double dist = 1 / m->absorption.r;
-        fprintf(out, "%sfog {\n%s  fog_type 2 distance %.17g fog_offset %.17g fog_alt %.17g up ",
-                pad, pad, dist, d->fog_offset, d->fog_alt);
-        vec(out, d->gradient);
+    if (m->fog_look) { /* a fog, as the fog it came from */
+        const FogLook *fl = m->fog_look;
+        bool ground = m->n_density == 1 && m->density[0].pattern == DENSITY_GROUND_FOG;
+        fprintf(out, "%sfog {\n%s  fog_type %d distance %.17g", pad, pad, ground ? 2 : 1,
+                fl->distance);
+        if (ground) {
+            const Density *d = &m->density[0];
+            fprintf(out, " fog_offset %.17g fog_alt %.17g up ", d->fog_offset, d->fog_alt);
+            vec(out, d->gradient);
+        }
         fprintf(out, "\n%s  color ", pad);
-        rgb(out, (Rgb){m->emission.r * dist, m->emission.g * dist, m->emission.b * dist});
+        colour(out, fl->colour);
+        if (fl->turbulence.x != 0 || fl->turbulence.y != 0 || fl->turbulence.z != 0) {
+            fprintf(out, "\n%s  turbulence ", pad);
+            vec(out, fl->turbulence);
+            fprintf(out, " turb_depth %.17g octaves %d omega %.17g lambda %.17g", fl->turb_depth,
+                    fl->octaves, fl->omega, fl->lambda);
+        }
         fprintf(out, "\n%s}\n", pad);
         return 0;
     }

@@ -147,6 +147,20 @@ void noise3_bound(double xlo, double xhi, double ylo, double yhi, double zlo, do
     *hi = fmin(1.0, 0.5 + 0.5 * nhi + 1e-12);
 }
 
+double turbulence1(double x, double y, double z, int octaves, double omega, double lambda)
+{
+    double sum = 0, amp = 1, f = 1;
+    for (int i = 0; i < octaves; i++) {
+        double t = 2 * noise3(x * f, y * f, z * f) - 0.5;
+        if (i == 0)
+            t = t < 0 ? 0 : t > 1 ? 1 : t;
+        sum += amp * t;
+        amp *= omega;
+        f *= lambda;
+    }
+    return sum;
+}
+
 void turbulence3(double x, double y, double z, int octaves, double omega, double lambda,
                  double out[3])
 {

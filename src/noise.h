@@ -20,6 +20,9 @@ void noise3_bound(double xlo, double xhi, double ylo, double yhi, double zlo, do
  * offset point). */
 void turbulence3(double x, double y, double z, int octaves, double omega, double lambda,
                  double out[3]);
+/* POV-Ray's scalar Turbulence: octaves of 2 noise3 - 0.5 at frequencies lambda^i and
+ * amplitudes omega^i, the first clamped to [0, 1]. */
+double turbulence1(double x, double y, double z, int octaves, double omega, double lambda);
 /* The bound of every |component| of turbulence3. */
 double turbulence_bound(int octaves, double omega);
 

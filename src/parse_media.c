@@ -539,11 +539,13 @@ void parse_interior(Parser *p, Interior *in)
 /* fog -> 'fog' '{' [FOG_ID] {'fog_type' int | 'distance' float | colour | 'fog_offset' float
  *        | 'fog_alt' float | 'up' vector | transform | 'turbulence' vector | 'turb_depth' float
  *        | 'octaves' int | 'omega' float | 'lambda' float | feature} '}' */
-/* POV-Ray's constant fog blends towards its colour as 1 - exp(-d / distance): exactly an
- * atmosphere that absorbs 1/distance and emits colour/distance, which is what it becomes.
- * Ground fog (fog_type 2) is the same with the density 1 below fog_offset (along up) and
- * 1 / (1 + h^2) above, h the height in units of fog_alt: POV-Ray integrates that exactly, and
- * so does tracking it. Its turbulence and the colour's filter and transmit are read and warned. */
+/* POV-Ray's constant fog blends towards its colour as 1 - exp(-d / distance): an atmosphere
+ * that absorbs 1/distance and emits colour/distance, which is what it becomes for --to-pov,
+ * --dump-scene and the atmosphere's bookkeeping. Ground fog (fog_type 2) has the density 1
+ * below fog_offset (along up) and 1 / (1 + h^2) above, h the height in units of fog_alt.
+ * POV-Ray computes fogs per ray in closed form (several fogs add their colours, each dimmed
+ * only by itself; turbulence thins a fog per ray; transmit bounds it; filter tints what is
+ * behind): the renderer does the same from the fog's FogLook, exactly, instead of tracking. */
 bool parse_fog(Parser *p, Media *m)
 {
     Token open = open_block(p, "fog");
@@ -552,7 +554,8 @@ bool parse_fog(Parser *p, Media *m)
     int type = 1;
     Vec3 up = v3(0, 1, 0);
     Colour colour = {0, 0, 0, 0, 0};
-    Token type_at = open, turbulence_at = {0};
+    Token type_at = open;
+    FogLook look = {.turb_depth = 0.5, .octaves = 6, .omega = 0.5, .lambda = 2}; /* POV-Ray's */
     for (;;) {
         Affine t, ti;
         Token *k = next(p);
@@ -577,14 +580,19 @@ bool parse_fog(Parser *p, Media *m)
             up = parse_vector(p);
             if (v3_length(up) == 0)
                 perr(p, &kt, "the fog's up vector must not be zero");
-        } else if (kw == KW_TURBULENCE || kw == KW_TURB_DEPTH || kw == KW_OCTAVES ||
-                   kw == KW_OMEGA || kw == KW_LAMBDA) {
-            if (turbulence_at.kind == TK_EOF)
-                turbulence_at = kt;
-            if (kw == KW_TURBULENCE)
-                (void)parse_vector(p);
-            else
-                (void)parse_float(p);
+        } else if (kw == KW_TURBULENCE) {
+            look.turbulence = parse_vector(p);
+        } else if (kw == KW_TURB_DEPTH) {
+            look.turb_depth = parse_float(p);
+        } else if (kw == KW_OCTAVES) {
+            Token at = *peek(p);
+            look.octaves = parse_int(p, "octaves");
+            if (look.octaves < 1 || look.octaves > 10)
+                perr(p, &at, "octaves must be 1 to 10 (POV-Ray's range)");
+        } else if (kw == KW_OMEGA) {
+            look.omega = parse_float(p);
+        } else if (kw == KW_LAMBDA) {
+            look.lambda = parse_float(p);
         } else if (starts_expression(p, k)) {
             unget(p);
             colour = parse_colour(p);
@@ -603,13 +611,9 @@ bool parse_fog(Parser *p, Media *m)
         perr(p, &open, "fog needs a distance");
     if (type == 2 && !(alt > 0))
         perr(p, &type_at, "ground fog (fog_type 2) needs a positive fog_alt");
-    if (turbulence_at.kind != TK_EOF)
-        feature_warning(p, &turbulence_at, "fog turbulence",
-                        "fog turbulence is not rendered by nullray: the fog is smooth");
-    if (colour.filter != 0 || colour.transmit != 0)
-        feature_warning(p, &open, "fog filter and transmit",
-                        "a fog colour's filter and transmit are not rendered by nullray: the "
-                        "fog is its rgb");
+    look.distance = distance;
+    look.colour = colour;
+    m->fog_look = keep_dup(p, &look, sizeof look);
     m->absorption = (Rgb){1 / distance, 1 / distance, 1 / distance};
     m->emission = (Rgb){colour.r / distance, colour.g / distance, colour.b / distance};
     m->fog = true;

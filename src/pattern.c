@@ -64,19 +64,9 @@ static Vec3 dnoise(Vec3 p)
               2 * noise3(p.x + 71.1, p.y + 3.3, p.z + 59.7) - 1);
 }
 
-/* POV-Ray's scalar Turbulence: octaves of 2 noise - 0.5 (the first clamped to [0, 1]). */
 static double turbulence(const Pattern *pat, Vec3 p)
 {
-    double sum = 0, amp = 1, f = 1;
-    for (int i = 0; i < pat->octaves; i++) {
-        double t = 2 * noise3(p.x * f, p.y * f, p.z * f) - 0.5;
-        if (i == 0)
-            t = fmin(1.0, fmax(0.0, t));
-        sum += amp * t;
-        amp *= pat->omega;
-        f *= pat->lambda;
-    }
-    return sum;
+    return turbulence1(p.x, p.y, p.z, pat->octaves, pat->omega, pat->lambda);
 }
 
 static Vec3 dturbulence(const Pattern *pat, Vec3 p)

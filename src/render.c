@@ -26,6 +26,7 @@
 #include "light.h"
 #include "majorant.h"
 #include "material.h"
+#include "noise.h"
 #include "medium.h"
 #include "sampler.h"
 #include "world.h"
@@ -536,6 +537,70 @@ static void without_fog(ActiveMedia *am)
     am->majorant = maj;
 }
 
+/* A fog's optical depth over [0, width] of the ray as POV-Ray integrates it: width /
+ * distance, for ground fog times the mean of its density 1 / (1 + h^2) (h over fog_offset in
+ * units of fog_alt, 1 below) between the ends' heights (trace.cpp ComputeGroundFogColour). */
+static double fog_depth(const MediumModel *m, Ray ray, double width, double distance)
+{
+    const Media *md = m->media;
+    if (md->n_density != 1 || md->density[0].pattern != DENSITY_GROUND_FOG)
+        return width / distance;
+    const Density *d = &md->density[0];
+    double y1 = v3_dot(ray.o, d->gradient), y2 = y1 + width * v3_dot(ray.d, d->gradient);
+    double a = (y1 - d->fog_offset) / d->fog_alt, b = (y2 - d->fog_offset) / d->fog_alt;
+    double mean;
+    if (a <= 0 && b <= 0)
+        mean = 1;
+    else if (a <= 0)
+        mean = (atan(b) - a) / (b - a);
+    else if (b <= 0)
+        mean = (atan(a) - b) / (a - b);
+    else
+        mean = fabs(a - b) > 1e-10 ? (atan(a) - atan(b)) / (a - b) : 1 / (a * a + 1);
+    return width * mean / distance;
+}
+
+/* POV-Ray's fogs over [0, t_end] of the ray in closed form, as POV-Ray computes them
+ * (trace.cpp ComputeFog): each fog's transmittance att_i (its turbulence, evaluated once at
+ * the segment's middle, thinning it near the eye; its transmit bounding att_i below), the
+ * colour they add, sum (1 - att_i) C_i, and the factor on what lies behind them,
+ * prod att_i ((1 - f_i) + f_i C_i) with f_i the colour's filter. The fogs leave am (the media
+ * left are tracked behind them: POV-Ray applies fog after media). False without fogs. */
+static bool pov_fogs(ActiveMedia *am, Ray ray, double t_end, Col *add, Col *behind)
+{
+    *add = col_all(0);
+    *behind = col_all(1);
+    bool any = false;
+    double width = isfinite(t_end)
+                       ? t_end /* an escaping ray: as majorant.c bounds it */
+                       : 1e7 * (1 + fmax(fabs(ray.o.x), fmax(fabs(ray.o.y), fabs(ray.o.z))));
+    for (int i = 0; i < am->n; i++) {
+        const MediumModel *m = am->m[i];
+        const FogLook *fl = m->fog ? m->media->fog_look : NULL;
+        if (!fl)
+            continue;
+        any = true;
+        double tau = fog_depth(m, ray, width, fl->distance);
+        Vec3 tv = fl->turbulence;
+        if ((tv.x != 0 || tv.y != 0 || tv.z != 0) && isfinite(t_end)) {
+            Vec3 q = v3_add(ray.o, v3_scale(ray.d, t_end / 2));
+            double k = exp(-t_end / fl->distance); /* the farther, the less */
+            double turb =
+                turbulence1(q.x * tv.x, q.y * tv.y, q.z * tv.z, fl->octaves, fl->omega, fl->lambda);
+            tau *= 1 - k * fmin(1.0, turb * fl->turb_depth);
+        }
+        double att = fmax(exp(-tau), fl->colour.transmit);
+        for (int j = 0; j < 3; j++) {
+            double c = (&fl->colour.r)[j];
+            add->v[j] += (1 - att) * c;
+            behind->v[j] *= att * (1 - fl->colour.filter + fl->colour.filter * c);
+        }
+    }
+    if (any)
+        without_fog(am);
+    return any;
+}
+
 /* POV-Ray's lights without media_attenuation shine through fog unattenuated. */
 static bool fog_free(const RenderLight *l)
 {
@@ -563,8 +628,12 @@ static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, bool through_fog
         ActiveMedia am;
         Vec3 mid = v3_add(ray.o, v3_scale(ray.d, isinf(t_end) ? 1.0 : 0.5 * t_end));
         world_media_at(w, mid, &am);
+        Col fog_add, fog_behind;
         if (through_fog) /* POV-Ray: fog dims a light only with media_attenuation */
             without_fog(&am);
+        else if (pov_fogs(&am, ray, t_end, &fog_add, &fog_behind))
+            for (int j = 0; j < 3; j++)
+                sr->tr.v[j] *= fog_behind.v[j];
         if (am.n > 0) {
             ratio_track(c, &am, ray, t_end, hero, sr);
             if (col_zero(sr->tr))
@@ -1165,6 +1234,17 @@ static Col radiance(const Ctx *c, Ray ray)
         ActiveMedia am;
         Vec3 mid = v3_add(ray.o, v3_scale(ray.d, has_hit ? 0.5 * t_end : 1.0));
         world_media_at(w, mid, &am);
+        Col fog_add, fog_behind;
+        if (pov_fogs(&am, ray, t_end, &fog_add, &fog_behind)) {
+            /* the fogs in front of the segment's media, as POV-Ray layers them */
+            double ru = avg(p.r_u);
+            for (int j = 0; j < 3 && ru > 0 && p.depth < c->max_depth; j++)
+                p.L.v[j] += finite_or_zero(p.beta.v[j] * fog_add.v[j] / ru);
+            for (int j = 0; j < 3; j++)
+                p.beta.v[j] *= fog_behind.v[j];
+            if (col_zero(p.beta))
+                return p.L;
+        }
         if (am.n > 0) {
             FlightEnd e = flight(c, &p, &am, &ray, t_end);
             if (e == FLIGHT_PATH_ENDS)

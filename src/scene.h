@@ -99,6 +99,18 @@ typedef enum PhaseType {
     PHASE_HENYEY_GREENSTEIN = 5
 } PhaseType;
 
+/* A POV-Ray fog as POV-Ray computes it per ray (trace.cpp ComputeFog): its colour, its
+ * distance; its turbulence thins it near the eye, its transmit bounds its transmittance
+ * below, its filter tints what lies behind it. */
+typedef struct FogLook {
+    double distance;
+    Colour colour;
+    Vec3 turbulence; /* 0: none */
+    double turb_depth;
+    int octaves;
+    double omega, lambda;
+} FogLook;
+
 typedef struct Media {
     Rgb absorption; /* 1/length */
     Rgb emission;   /* radiance per unit length, POV-Ray's meaning */
@@ -111,6 +123,7 @@ typedef struct Media {
     double majorant;     /* nullray's `majorant F`: a constant bound forced by the user; 0 = none */
     bool fog;            /* a POV-Ray fog: shadow rays of lights without media_attenuation
                           * pass it, as in POV-Ray */
+    const FogLook *fog_look; /* a fog: what the renderer computes it from (NULL: media) */
     MediaSampling sampling;
 } Media;
 

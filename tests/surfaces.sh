@@ -5,7 +5,7 @@
 #
 # POV-Ray renders each scene at 96x72 to linear half-float EXR with 6x6 samples a pixel
 # (+AM1 +R6), nullray with --integrator single (POV-Ray's transport: no light bounces off
-# its diffuse surfaces) at 256 samples a pixel (1024 for the ground fog, which is tracked).
+# its diffuse surfaces) at 256 samples a pixel.
 # A case passes when
 #   - the image means agree within 1 % (0.02 % on 2026-12-18: both sides are all but exact),
 #   - no 8x8-pixel block mean differs by more than 0.01 in any channel (edges inside a block),
@@ -30,7 +30,6 @@ for f in "$S"/*.pov; do
     "$povray" +I"$f" +L"$S" +O"$name-pov.exr" +FE +W96 +H72 +A0.0 +AM1 +R6 -D -V > "$name-pov.log" 2>&1 ||
         { echo "FAIL: $name: POV-Ray:"; tail -5 "$name-pov.log"; fail=1; continue; }
     spp=256
-    case $name in ground_fog) spp=1024 ;; esac # a tracked atmosphere: its noise, not edges
     "$NULLRAY" "$f" --integrator single -W 96 -H 72 -s $spp -q -o "$name-nr.exr" ||
         { echo "FAIL: $name: nullray cannot render it"; fail=1; continue; }
     "$NULLRAY" compare "$name-nr.exr" "$name-pov.exr" | awk -v name="$name" '{

@@ -1,7 +1,7 @@
 // ground_fog.pov: POV-Ray's ground fog (fog_type 2) over a floor and in front of the sky:
 // densest below fog_offset, thinning as 1 / (1 + h^2) above it in units of fog_alt, with
 // the sky seen through it (POV-Ray integrates a sky ray to 2e10, nullray to 1e7: both are
-// converged); nullray tracks it as an atmosphere
+// converged); both compute it per ray in closed form
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 1.2, -6> look_at <0, 1, 0> angle 60 }

@@ -325,6 +325,17 @@ static void texture(FILE *out, int depth, const Texture *t, int level)
         return;
     }
     pigment(out, depth, &t->pigment, 0);
+    if (t->normal.bump_image) {
+        const ImageMap *im = t->normal.bump_image;
+        const char *base = strrchr(im->path, '/');
+        indent(out, depth);
+        fprintf(out, "normal bump_map %dx%d map_type %d interpolate %d%s file %s amount ",
+                im->width, im->height, im->map_type, im->interpolate, im->once ? " once" : "",
+                base ? base + 1 : im->path);
+        num(out, t->normal.amount);
+        fputc('\n', out);
+        xform(out, depth + 1, "transform", &t->normal.xform);
+    }
     if (t->normal.pattern.kind != PAT_NONE) {
         indent(out, depth);
         fprintf(out, "normal %s%s amount ", pattern_name(t->normal.pattern.kind),

@@ -335,6 +335,28 @@ static void pattern(FILE *out, const Pattern *pat, const Colour *list, const cha
 }
 
 /* A pigment's body as POV-Ray reads it (inside `pigment { }` or a pigment_map entry). */
+/* image_map { ... } or bump_map { ... } as POV-Ray reads them. */
+static void picture_map(FILE *out, const char *block, const ImageMap *im)
+{
+    fprintf(out, "%s { \"", block);
+    for (const char *c = im->path; *c; c++) /* POV-Ray strings take \\ and \" escaped */
+        fprintf(out, *c == '"' || *c == '\\' ? "\\%c" : "%c", *c);
+    fputc('"', out);
+    bool bump = block[0] == 'b';
+    if (!bump && im->gamma_used < 0)
+        fputs(" gamma srgb", out);
+    else if (!bump && im->gamma_used > 0)
+        fprintf(out, " gamma %.17g", im->gamma_used);
+    fprintf(out, " map_type %d", im->map_type);
+    if (im->interpolate)
+        fprintf(out, " interpolate %d", im->interpolate);
+    if (im->once)
+        fputs(" once", out);
+    if (!bump)
+        fprintf(out, " filter all %.17g transmit all %.17g", im->filter_all, im->transmit_all);
+    fputs(" }", out);
+}
+
 static void pigment_body(FILE *out, const Pigment *pig, int depth)
 {
     switch (pig->kind) {
@@ -356,22 +378,9 @@ static void pigment_body(FILE *out, const Pigment *pig, int depth)
         }
         fputs(" }", out);
     } break;
-    case PIGMENT_IMAGE: {
-        const ImageMap *im = pig->image;
-        fputs("image_map { \"", out);
-        for (const char *c = im->path; *c; c++) /* POV-Ray strings take \\ and \" escaped */
-            fprintf(out, *c == '"' || *c == '\\' ? "\\%c" : "%c", *c);
-        fputc('"', out);
-        if (im->gamma_used < 0)
-            fputs(" gamma srgb", out);
-        else if (im->gamma_used > 0)
-            fprintf(out, " gamma %.17g", im->gamma_used);
-        fprintf(out, " map_type %d", im->map_type);
-        if (im->interpolate)
-            fprintf(out, " interpolate %d", im->interpolate);
-        fprintf(out, "%s filter all %.17g transmit all %.17g }", im->once ? " once" : "",
-                im->filter_all, im->transmit_all);
-    } break;
+    case PIGMENT_IMAGE:
+        picture_map(out, "image_map", pig->image);
+        break;
     case PIGMENT_PIGMENT_MAP:
     case PIGMENT_AVERAGE:
         if (pig->kind == PIGMENT_AVERAGE)
@@ -492,7 +501,13 @@ static void texture_body(FILE *out, const Texture *t, bool physical, const char 
     fprintf(out, "%spigment { ", inner);
     pigment_body(out, &t->pigment, 0);
     fprintf(out, " }\n%s", inner);
-    if (t->normal.pattern.kind != PAT_NONE) {
+    if (t->normal.bump_image) {
+        fputs("normal { ", out);
+        picture_map(out, "bump_map", t->normal.bump_image);
+        fprintf(out, " bump_size %.17g ", t->normal.amount);
+        matrix(out, &t->normal.xform.fwd);
+        fprintf(out, " }\n%s", inner);
+    } else if (t->normal.pattern.kind != PAT_NONE) {
         fputs("normal { ", out);
         pattern(out, &t->normal.pattern, NULL, t->normal.bumps ? "bumps" : NULL);
         fprintf(out, " bump_size %.17g accuracy %.17g ", t->normal.amount, t->normal.accuracy);

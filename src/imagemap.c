@@ -106,11 +106,9 @@ static void cubic(double f[4], double x)
     f[3] = -0.5 * q * p * p;
 }
 
-Colour image_map_colour(const ImageMap *im, Vec3 p)
+/* The picture at texel coordinates (u, v), interpolated as it asks. */
+static Colour lookup(const ImageMap *im, double u, double v)
 {
-    double u, v;
-    if (im->width < 1 || im->height < 1 || !map_position(im, p, &u, &v))
-        return (Colour){1, 1, 1, 0, 1};
     if (im->interpolate == 0)
         return texel(im, u, v);
     u += 0.5, v += 0.5; /* texel centres */
@@ -131,4 +129,44 @@ Colour image_map_colour(const ImageMap *im, Vec3 p)
     add_scaled(&c, texel(im, iu, iv - 1), a * (1 - b));
     add_scaled(&c, texel(im, iu - 1, iv - 1), (1 - a) * (1 - b));
     return c;
+}
+
+Colour image_map_colour(const ImageMap *im, Vec3 p)
+{
+    double u, v;
+    if (im->width < 1 || im->height < 1 || !map_position(im, p, &u, &v))
+        return (Colour){1, 1, 1, 0, 1};
+    return lookup(im, u, v);
+}
+
+static double grey(Colour c)
+{
+    return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b; /* POV-Ray's GREY_SCALE */
+}
+
+Vec3 image_bump_normal(const ImageMap *im, double amount, Vec3 p, Vec3 n)
+{
+    double u, v;
+    if (im->width < 1 || im->height < 1 || !map_position(im, p, &u, &v))
+        return n;
+    double w = im->width, h = im->height;
+    double g1 = grey(lookup(im, u, v));
+    double u2 = u - 1 < 0 ? u - 1 + w : u - 1, v2 = v + 1 >= h ? v + 1 - h : v + 1;
+    double g2 = grey(lookup(im, u2, v2));
+    double u3 = u2 + 2 >= w ? u2 + 2 - w : u2 + 2;
+    double g3 = grey(lookup(im, u3, v2));
+    /* the triangle (0, a g1, 0), (-1, a g2, 1), (1, a g3, 1) */
+    Vec3 xp = v3(1, amount * (g1 - g2), -1), yp = v3(2, amount * (g3 - g2), 0);
+    Vec3 bump = v3_normalize(v3_cross(yp, xp));
+    /* into n's frame: n up, the horizontal n x y across (POV-Ray's choice) */
+    Vec3 up = n, across = v3_cross(n, v3(0, 1, 0));
+    double len = v3_length(across);
+    if (len < 1e-10) {
+        up = fabs(n.y - 1) < 1e-10 ? v3(0, 1, 0) : v3(0, -1, 0);
+        across = v3(1, 0, 0);
+        len = 1;
+    }
+    across = v3_scale(across, 1 / len);
+    Vec3 depth = v3_normalize(v3_cross(across, up));
+    return v3_add(v3_add(v3_scale(across, bump.x), v3_scale(up, bump.y)), v3_scale(depth, -bump.z));
 }

@@ -36,7 +36,6 @@ static const char *const pov_only_words[] = {
     "blend_gamma",
     "blend_mode",
     "brightness",
-    "bump_map",
     "charset",
     "collect",
     "composite",

@@ -61,6 +61,7 @@
     ROW(BRICK, "brick")                                                                            \
     ROW(BRICK_SIZE, "brick_size")                                                                  \
     ROW(BRILLIANCE, "brilliance")                                                                  \
+    ROW(BUMP_MAP, "bump_map")                                                                      \
     ROW(BUMP_SIZE, "bump_size")                                                                    \
     ROW(BUMPS, "bumps")                                                                            \
     ROW(CAMERA, "camera")                                                                          \

@@ -8,6 +8,7 @@
 
 #include <math.h>
 
+#include "imagemap.h"
 #include "pattern.h"
 
 static Col col3(double a, double b, double c)
@@ -237,15 +238,19 @@ static Vec3 perturbed(const Normal *nm, Vec3 p, Vec3 n)
      * there, back by the transpose of the inverse (POV-Ray's Perturb_Normal) */
     Vec3 q = affine_point(&nm->xform.inv, p);
     Vec3 np = v3_normalize(transpose_vector(&nm->xform.fwd, n));
-    Vec3 slope = pattern_slope(&nm->pattern, nm->bumps, nm->accuracy, q);
-    np = v3_add(np, v3_scale(slope, nm->amount));
+    if (nm->bump_image) { /* POV-Ray's bump_map replaces the normal */
+        np = image_bump_normal(nm->bump_image, nm->amount, q, np);
+    } else {
+        Vec3 slope = pattern_slope(&nm->pattern, nm->bumps, nm->accuracy, q);
+        np = v3_add(np, v3_scale(slope, nm->amount));
+    }
     return v3_normalize(transpose_vector(&nm->xform.inv, np));
 }
 
 Vec3 surface_normal(const Texture *t, Vec3 p, Vec3 n, Vec3 v, const Xform *to_world)
 {
     const Normal *nm = &t->normal;
-    if (nm->pattern.kind == PAT_NONE || nm->amount == 0)
+    if ((nm->pattern.kind == PAT_NONE && !nm->bump_image) || nm->amount == 0)
         return n;
     Vec3 out;
     if (to_world) /* through the entry's space, as POV-Ray unwarps a map's normals */

@@ -422,10 +422,15 @@ static double parse_image_amount(Parser *p, const Token *kt, double current)
  *              | feature} '}'
  * picture_type -> 'png' | 'pgm' | 'ppm' | 'gif' | 'tga' | 'iff' | 'jpeg' | 'tiff' | 'bmp'
  *              | 'exr' | 'hdr' | 'sys' */
-/* False (and a warning) for a picture nullray cannot read: the pigment stays plain. */
-static bool parse_image_map(Parser *p, Pigment *pig, const Token *at)
+/* bump_map -> 'bump_map' '{' [picture_type] string {'map_type' int | 'interpolate' int
+ *             | 'once' | 'bump_size' float | 'use_colour' | 'use_color' | 'use_index'
+ *             | feature} '}' */
+/* The picture of either (at: its keyword), decoded for an image_map, raw for a bump_map (as
+ * POV-Ray reads them); NULL (and a warning) for one nullray cannot read. */
+static const ImageMap *parse_picture_map(Parser *p, const Token *at, bool bump, double *bump_size)
 {
-    Token open = open_block(p, "image_map");
+    const char *block = bump ? "bump_map" : "image_map";
+    Token open = open_block(p, block);
     Token type = *peek(p);
     bool typed =
         type.kind == TK_KEYWORD &&
@@ -435,9 +440,10 @@ static bool parse_image_map(Parser *p, Pigment *pig, const Token *at)
     if (typed)
         next(p);
     if (peek(p)->kind == TK_KEYWORD && peek(p)->kw == KW_FUNCTION) {
-        skip_feature(p, next(p), "an image_map", "the pigment is its plain colour");
+        skip_feature(p, next(p), bump ? "a bump_map" : "an image_map",
+                     bump ? "the normal is smooth" : "the pigment is its plain colour");
         skip_arguments(p, &open);
-        return false;
+        return NULL;
     }
     Token name_at = *peek(p);
     const char *name = parse_string_expr(p, "the picture");
@@ -449,8 +455,18 @@ static bool parse_image_map(Parser *p, Pigment *pig, const Token *at)
         if (kt.kind == TK_RBRACE)
             break;
         if (kt.kind != TK_KEYWORD) {
-            if (!unknown_item(p, &kt, "an image_map", "ignored"))
-                unclosed(p, &open, "image_map");
+            if (!unknown_item(p, &kt, block, "ignored"))
+                unclosed(p, &open, block);
+            continue;
+        }
+        if (bump && kt.kw == KW_BUMP_SIZE) {
+            *bump_size = parse_float(p);
+            continue;
+        }
+        if (bump && (kt.kw == KW_GAMMA || kt.kw == KW_PREMULTIPLIED || kt.kw == KW_FILTER ||
+                     kt.kw == KW_TRANSMIT || kt.kw == KW_USE_ALPHA)) {
+            if (!unknown_item(p, &kt, block, "ignored"))
+                unclosed(p, &open, block);
             continue;
         }
         switch (kt.kw) {
@@ -513,8 +529,8 @@ static bool parse_image_map(Parser *p, Pigment *pig, const Token *at)
                             token_text(p, &kt));
             break;
         default:
-            if (!unknown_item(p, &kt, "an image_map", "ignored"))
-                unclosed(p, &open, "image_map");
+            if (!unknown_item(p, &kt, block, "ignored"))
+                unclosed(p, &open, block);
             break;
         }
     }
@@ -529,20 +545,21 @@ static bool parse_image_map(Parser *p, Pigment *pig, const Token *at)
                           ? PICTURE_UNSUPPORTED
                           : picture_texels(path, &p->scene->arena, &pic);
     if (err && !strcmp(err, PICTURE_UNSUPPORTED)) {
-        feature_warning(p, at, "image_map format",
-                        "an image_map from a picture format nullray does not read (only png, "
-                        "pgm and ppm) is not rendered by nullray: the pigment is its plain "
-                        "colour");
-        return false;
+        feature_warning(p, at, bump ? "bump_map format" : "image_map format",
+                        "a %s from a picture format nullray does not read (only png, pgm and "
+                        "ppm) is not rendered by nullray: %s",
+                        block, bump ? "the normal is smooth" : "the pigment is its plain colour");
+        return NULL;
     }
     if (err)
         perr(p, &name_at, "%s: %s", path, err);
-    /* decoded once here: the render reads linear numbers */
+    /* an image_map decoded once here (the render reads linear numbers); a bump_map's heights
+     * are the file's numbers */
     double lut[256];
     bool eight = true;
     for (int i = 0; i < 256; i++)
         lut[i] = decode_texel(i / 255.0, &pic, gamma, srgb, p->version);
-    for (size_t i = 0; i < (size_t)pic.width * pic.height; i++)
+    for (size_t i = 0; !bump && i < (size_t)pic.width * pic.height; i++)
         for (int k = 0; k < 3; k++) {
             float c = pic.texels[4 * i + k];
             int q = (int)lrint(c * 255.0);
@@ -555,8 +572,7 @@ static bool parse_image_map(Parser *p, Pigment *pig, const Token *at)
     im->texels = pic.texels;
     im->path = keep_dup(p, path, strlen(path) + 1);
     im->gamma_used = srgb ? -1 : gamma != 0 ? gamma : p->version < 3.7 ? 1.0 : 0;
-    pig->image = im;
-    return true;
+    return im;
 }
 
 /* pigment_map -> 'pigment_map' '{' {'[' float [','] pigment_body ']'} '}' */
@@ -645,8 +661,11 @@ static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKi
             continue;
         }
         if (k->kind == TK_KEYWORD && k->kw == KW_IMAGE_MAP) {
-            if (parse_image_map(p, pig, &kt))
+            const ImageMap *im = parse_picture_map(p, &kt, false, NULL);
+            if (im) {
+                pig->image = im;
                 pig->pattern.kind = PAT_NONE;
+            }
             continue;
         }
         if (parse_pattern_mod(p, &kt, &pig->pattern, &pig->xform))
@@ -714,7 +733,7 @@ void parse_pigment(Parser *p, Pigment *pig)
 }
 
 /* normal -> 'normal' '{' [NORMAL_ID] [pattern [[','] float]] {pattern_mod | 'bump_size' float
- *           | 'accuracy' float | transform | feature} '}' */
+ *           | 'accuracy' float | bump_map | transform | feature} '}' */
 void parse_normal(Parser *p, Normal *n)
 {
     Token open = open_block(p, "normal");
@@ -739,6 +758,14 @@ void parse_normal(Parser *p, Normal *n)
         }
         if (k->kind == TK_KEYWORD && k->kw == KW_BUMP_SIZE) {
             n->amount = parse_float(p);
+            continue;
+        }
+        if (k->kind == TK_KEYWORD && k->kw == KW_BUMP_MAP) {
+            const ImageMap *im = parse_picture_map(p, &kt, true, &n->amount);
+            if (im) {
+                n->bump_image = im;
+                n->pattern.kind = PAT_NONE;
+            }
             continue;
         }
         if (k->kind == TK_KEYWORD && k->kw == KW_ACCURACY) {

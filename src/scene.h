@@ -210,7 +210,8 @@ typedef struct Normal {
     double amount;   /* bump_size, 0.5 */
     double accuracy; /* the finite differences' step for patterns without their own slope */
     bool bumps;      /* bozo as POV-Ray's bumps: the noise's own gradient */
-    Xform xform;     /* pattern space to world */
+    const struct ImageMap *bump_image; /* a bump_map's picture (undecoded), or NULL */
+    Xform xform;                       /* pattern space to world */
 } Normal;
 
 /* POV-Ray's patterned texture (texture_map, or checker, hexagon and brick with textures,

@@ -354,6 +354,9 @@ static void picture_map(FILE *out, const char *block, const ImageMap *im)
         fputs(" once", out);
     if (!bump)
         fprintf(out, " filter all %.17g transmit all %.17g", im->filter_all, im->transmit_all);
+    for (int i = 0; !bump && i < im->n_index_amounts; i++)
+        fprintf(out, " %s %d, %.17g", im->index_amounts[i].transmit ? "transmit" : "filter",
+                im->index_amounts[i].index, im->index_amounts[i].amount);
     fputs(" }", out);
 }
 

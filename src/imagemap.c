@@ -86,8 +86,8 @@ static Colour texel(const ImageMap *im, double x, double y)
         ix = (int)wrap(x, im->width);
         iy = (int)wrap(y, im->height);
     }
-    const float *t = im->texels + 4 * ((size_t)iy * (size_t)im->width + (size_t)ix);
-    return (Colour){t[0], t[1], t[2], im->filter_all, t[3] + im->transmit_all};
+    const float *t = im->texels + 5 * ((size_t)iy * (size_t)im->width + (size_t)ix);
+    return (Colour){t[0], t[1], t[2], t[3], t[4]};
 }
 
 static void add_scaled(Colour *sum, Colour c, double k)

@@ -401,18 +401,20 @@ static double decode_texel(double c, const Picture *pic, double gamma, bool srgb
     return pic->encoding == PICTURE_GAMMA ? pow(c, 1 / pic->file_gamma) : c;
 }
 
-/* An image_map's filter or transmit: 'all' F, or a palette index's (not rendered). */
-static double parse_image_amount(Parser *p, const Token *kt, double current)
+/* An image_map's filter or transmit: 'all' F into *all, or a palette index's onto the list. */
+static void parse_image_amount(Parser *p, bool transmit, double *all, List *per_index)
 {
-    if (accept_kw(p, KW_ALL))
-        return parse_float(p);
-    (void)parse_float(p);
+    if (accept_kw(p, KW_ALL)) {
+        *all = parse_float(p);
+        return;
+    }
+    Token at = *peek(p);
+    double index = parse_float(p);
     accept(p, TK_COMMA);
-    (void)parse_float(p);
-    feature_warning(p, kt, "image_map palette filter",
-                    "an image_map's filter or transmit of one palette index is not rendered by "
-                    "nullray: the picture is read as colours");
-    return current;
+    double amount = parse_float(p);
+    if (!(index >= 0 && index < 256))
+        perr(p, &at, "a palette index is 0 to 255, found %.6g", index);
+    *(IndexAmount *)list_push(p, per_index, &at) = (IndexAmount){(int)index, transmit, amount};
 }
 
 /* image_map -> 'image_map' '{' [picture_type] string {'gamma' (float | IDENT (* srgb *))
@@ -448,6 +450,8 @@ static const ImageMap *parse_picture_map(Parser *p, const Token *at, bool bump, 
     Token name_at = *peek(p);
     const char *name = parse_string_expr(p, "the picture");
     ImageMap *im = keep_alloc(p, sizeof *im);
+    List per_index = {.size = sizeof(IndexAmount)};
+    Token first_index = open;
     double gamma = 0;
     bool srgb = false;
     for (;;) {
@@ -513,10 +517,12 @@ static const ImageMap *parse_picture_map(Parser *p, const Token *at, bool bump, 
             im->once = true;
             break;
         case KW_FILTER:
-            im->filter_all = parse_image_amount(p, &kt, im->filter_all);
-            break;
         case KW_TRANSMIT:
-            im->transmit_all = parse_image_amount(p, &kt, im->transmit_all);
+            if (per_index.n == 0)
+                first_index = kt;
+            parse_image_amount(p, kt.kw == KW_TRANSMIT,
+                               kt.kw == KW_TRANSMIT ? &im->transmit_all : &im->filter_all,
+                               &per_index);
             break;
         case KW_USE_COLOUR:
         case KW_USE_COLOR:
@@ -561,12 +567,29 @@ static const ImageMap *parse_picture_map(Parser *p, const Token *at, bool bump, 
         lut[i] = decode_texel(i / 255.0, &pic, gamma, srgb, p->version);
     for (size_t i = 0; !bump && i < (size_t)pic.width * pic.height; i++)
         for (int k = 0; k < 3; k++) {
-            float c = pic.texels[4 * i + k];
+            float c = pic.texels[PICTURE_TEXEL * i + k];
             int q = (int)lrint(c * 255.0);
             eight = fabs(c - q / 255.0) < 1e-7;
-            pic.texels[4 * i + k] =
+            pic.texels[PICTURE_TEXEL * i + k] =
                 (float)(eight ? lut[q] : decode_texel(c, &pic, gamma, srgb, p->version));
         }
+    /* POV-Ray's filter and transmit: all of them added to every texel (an alpha's transmit
+     * too), a palette index's set on its texels */
+    if (per_index.n > 0 && !pic.index)
+        feature_warning(p, &first_index, "image_map index amounts",
+                        "an image_map's filter or transmit of a palette index, on a picture "
+                        "without a palette, is not rendered by nullray: ignored");
+    const IndexAmount *amounts = per_index.items;
+    for (size_t i = 0; i < (size_t)pic.width * pic.height; i++) {
+        float *t = pic.texels + PICTURE_TEXEL * i;
+        t[3] += (float)im->filter_all;
+        t[4] += (float)im->transmit_all;
+        for (int j = 0; pic.index && j < per_index.n; j++)
+            if (amounts[j].index == pic.index[i])
+                t[amounts[j].transmit ? 4 : 3] = (float)amounts[j].amount;
+    }
+    im->n_index_amounts = per_index.n;
+    im->index_amounts = list_keep(p, &per_index);
     im->width = pic.width;
     im->height = pic.height;
     im->texels = pic.texels;

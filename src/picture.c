@@ -154,11 +154,32 @@ static const char *png_texels(FILE *f, Arena *arena, Picture *pic)
     }
     png_init_io(png, f);
     png_set_user_limits(png, MAX_SIDE, MAX_SIDE);
-    /* palettes become colours (their transparency alpha), small greys 8 bits, 16 stays 16 */
-    png_read_png(png, info, PNG_TRANSFORM_EXPAND | PNG_TRANSFORM_PACKING, NULL);
+    png_read_info(png, info);
+    bool palette = png_get_color_type(png, info) == PNG_COLOR_TYPE_PALETTE;
+    /* a palette stays indices (POV-Ray's per-index filter and transmit need them), small
+     * greys become 8 bits, transparency alpha, 16 bits stay 16 */
+    if (palette) {
+        png_set_packing(png);
+    } else {
+        png_set_expand(png);
+        png_set_packing(png);
+    }
+    png_read_update_info(png, info);
     int width = (int)png_get_image_width(png, info), height = (int)png_get_image_height(png, info);
     int depth = png_get_bit_depth(png, info), type = png_get_color_type(png, info);
     int channels = png_get_channels(png, info);
+    size_t row_bytes = png_get_rowbytes(png, info);
+    png_bytep data = arena_alloc_raw(arena, row_bytes * (size_t)height);
+    png_bytepp rows = arena_alloc_raw(arena, (size_t)height * sizeof *rows);
+    float *t = arena_alloc_raw(arena, (size_t)width * height * PICTURE_TEXEL * sizeof *t);
+    unsigned char *index = palette ? arena_alloc_raw(arena, (size_t)width * height) : NULL;
+    if (!data || !rows || !t || (palette && !index)) {
+        png_destroy_read_struct(&png, &info, NULL);
+        return "out of memory reading the PNG";
+    }
+    for (int y = 0; y < height; y++)
+        rows[y] = data + (size_t)y * row_bytes;
+    png_read_image(png, rows);
     int intent;
     double g = 0;
     if (png_get_sRGB(png, info, &intent)) {
@@ -169,29 +190,41 @@ static const char *png_texels(FILE *f, Arena *arena, Picture *pic)
     } else {
         pic->encoding = PICTURE_SRGB;
     }
-    pic->alpha = (type & PNG_COLOR_MASK_ALPHA) != 0;
-    png_bytepp rows = png_get_rows(png, info);
-    float *t = arena_alloc_raw(arena, (size_t)width * (size_t)height * 4 * sizeof *t);
-    if (!t) {
-        png_destroy_read_struct(&png, &info, NULL);
-        return "out of memory reading the PNG";
+    png_colorp plte = NULL;
+    int n_plte = 0, n_trns = 0;
+    png_bytep trns = NULL;
+    if (palette) {
+        png_get_PLTE(png, info, &plte, &n_plte);
+        png_get_tRNS(png, info, &trns, &n_trns, NULL);
     }
+    pic->alpha = palette ? n_trns > 0 : (type & PNG_COLOR_MASK_ALPHA) != 0;
     double top = depth == 16 ? 65535.0 : 255.0;
     bool colour = (type & PNG_COLOR_MASK_COLOR) != 0;
     for (int y = 0; y < height; y++)
         for (int x = 0; x < width; x++) {
+            float *out = t + PICTURE_TEXEL * ((size_t)y * width + x);
+            out[3] = out[4] = 0.0f;
+            if (palette) {
+                int i = rows[y][x];
+                index[(size_t)y * width + x] = (unsigned char)i;
+                png_color c = i < n_plte ? plte[i] : (png_color){0, 0, 0};
+                out[0] = c.red / 255.0f, out[1] = c.green / 255.0f, out[2] = c.blue / 255.0f;
+                if (i < n_trns)
+                    out[4] = 1 - trns[i] / 255.0f;
+                continue;
+            }
             const png_byte *px = rows[y] + (size_t)x * channels * (depth == 16 ? 2 : 1);
             double c[4];
             for (int k = 0; k < channels && k < 4; k++)
                 c[k] = (depth == 16 ? px[2 * k] * 256 + px[2 * k + 1] : px[k]) / top;
-            float *out = t + 4 * ((size_t)y * width + x);
             out[0] = (float)c[0];
             out[1] = (float)(colour ? c[1] : c[0]);
             out[2] = (float)(colour ? c[2] : c[0]);
-            out[3] = pic->alpha ? (float)(1 - c[colour ? 3 : 1]) : 0.0f;
+            if (pic->alpha)
+                out[4] = (float)(1 - c[colour ? 3 : 1]);
         }
     png_destroy_read_struct(&png, &info, NULL);
-    pic->width = width, pic->height = height, pic->texels = t;
+    pic->width = width, pic->height = height, pic->texels = t, pic->index = index;
     return NULL;
 }
 
@@ -202,7 +235,7 @@ static const char *pnm_texels(FILE *f, int kind, Arena *arena, Picture *pic)
         maxval > 65535)
         return "the PGM/PPM header is not valid";
     bool colour = kind == '3' || kind == '6', binary = kind == '5' || kind == '6';
-    float *t = arena_alloc_raw(arena, (size_t)width * (size_t)height * 4 * sizeof *t);
+    float *t = arena_alloc_raw(arena, (size_t)width * height * PICTURE_TEXEL * sizeof *t);
     if (!t)
         return "out of memory reading the picture";
     for (long i = 0; i < (long)width * height; i++) {
@@ -216,11 +249,12 @@ static const char *pnm_texels(FILE *f, int kind, Arena *arena, Picture *pic)
                 n = pnm_number(f);
             if (n < 0)
                 return "the PGM/PPM file ends early";
-            t[4 * i + k] = (float)((double)n / maxval);
+            t[PICTURE_TEXEL * i + k] = (float)((double)n / maxval);
         }
+        float *out = t + PICTURE_TEXEL * i;
         if (!colour)
-            t[4 * i + 1] = t[4 * i + 2] = t[4 * i];
-        t[4 * i + 3] = 0.0f;
+            out[1] = out[2] = out[0];
+        out[3] = out[4] = 0.0f;
     }
     pic->width = width, pic->height = height, pic->texels = t;
     pic->encoding = PICTURE_LINEAR;

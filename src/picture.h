@@ -26,12 +26,14 @@ typedef enum PictureEncoding {
     PICTURE_GAMMA   /* a PNG's gAMA g other than 1: the number to the power 1 / g is linear */
 } PictureEncoding;
 
-/* An image map's texels: four floats each, red, green, blue (the file's numbers over their
- * maximum, not decoded) and transmit (1 - alpha; 0 without alpha), row 0 the picture's top,
- * x fastest. */
+/* An image map's texels: PICTURE_TEXEL floats each, red, green, blue (the file's numbers
+ * over their maximum, not decoded), filter (0) and transmit (1 - alpha; 0 without alpha),
+ * row 0 the picture's top, x fastest; a palette picture's indices beside them. */
+enum { PICTURE_TEXEL = 5 };
 typedef struct Picture {
     int width, height;
     float *texels;
+    unsigned char *index; /* each texel's palette index, or NULL: not a palette picture */
     PictureEncoding encoding;
     double file_gamma; /* PICTURE_GAMMA's g */
     bool alpha;        /* the picture has an alpha channel (or a palette's transparency) */

@@ -154,14 +154,23 @@ typedef enum PigmentKind {
 
 /* POV-Ray's image_map: a picture on the pattern space (povray-surface-facts 4), planar on the
  * unit square of the x-y plane, or spherical, cylindrical or toroidal about y. */
+/* An image_map's filter or transmit for one palette index (kept for --to-pov). */
+typedef struct IndexAmount {
+    int index;
+    bool transmit; /* else filter */
+    double amount;
+} IndexAmount;
+
 typedef struct ImageMap {
     int width, height;
-    const float *texels; /* r, g, b (decoded: linear) and transmit each; row 0 the top */
+    const float *texels; /* r, g, b (decoded, linear), filter, transmit each; row 0 the top */
     int map_type;        /* 0 planar, 1 spherical, 2 cylindrical, 5 torus */
     int interpolate;     /* 0 none (the nearest texel), 2 bilinear, 3 bicubic */
     bool once;           /* no repeats: outside, clear (transmit 1) */
-    double filter_all, transmit_all;
-    const char *path;  /* the file read, for --to-pov */
+    double filter_all, transmit_all; /* in the texels already; kept for --to-pov */
+    int n_index_amounts;
+    const IndexAmount *index_amounts; /* likewise */
+    const char *path;                 /* the file read, for --to-pov */
     double gamma_used; /* for --to-pov: the decoding gamma the scene gave (0: the file's) */
 } ImageMap;
 

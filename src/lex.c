@@ -103,8 +103,6 @@ static const char *const pov_only_words[] = {
     "projected_through",
     "pwr",
     "quaternion",
-    "quick_color",
-    "quick_colour",
     "radiosity",
     "rainbow",
     "reciprocal",

@@ -271,6 +271,8 @@
     ROW(QUADRATIC_SPLINE, "quadratic_spline")                                                      \
     ROW(QUADRIC, "quadric")                                                                        \
     ROW(QUARTIC, "quartic")                                                                        \
+    ROW(QUICK_COLOR, "quick_color")                                                                \
+    ROW(QUICK_COLOUR, "quick_colour")                                                              \
     ROW(QUILTED, "quilted")                                                                        \
     ROW(RADIAL, "radial")                                                                          \
     ROW(RADIANS, "radians")                                                                        \

@@ -630,7 +630,8 @@ static void parse_pigment_map(Parser *p, Pigment *pig)
 
 /* pigment -> 'pigment' '{' pigment_body '}'
  * pigment_body -> [PIGMENT_ID] [colour | pattern [list_entries] | 'average'] {colour_map
- *                 | pigment_map | image_map | pattern_mod | transform | feature}
+ *                 | pigment_map | image_map | ('quick_color' | 'quick_colour') colour
+ *                 | pattern_mod | transform | feature}
  * list_entries -> colour [[','] colour [[','] colour]] (* checker, hexagon, brick *) */
 static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKind close,
                                const char *what)
@@ -676,6 +677,10 @@ static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKi
         if (k->kind == TK_KEYWORD && k->kw == KW_PIGMENT_MAP) {
             parse_pigment_map(p, pig);
             pigment_map = true;
+            continue;
+        }
+        if (k->kind == TK_KEYWORD && (k->kw == KW_QUICK_COLOR || k->kw == KW_QUICK_COLOUR)) {
+            (void)parse_colour(p); /* POV-Ray's preview colour (below +Q6): no meaning here */
             continue;
         }
         if (k->kind == TK_KEYWORD && k->kw == KW_AVERAGE) {

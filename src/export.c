@@ -352,8 +352,10 @@ static void picture_map(FILE *out, const char *block, const ImageMap *im)
         fprintf(out, " interpolate %d", im->interpolate);
     if (im->once)
         fputs(" once", out);
-    if (!bump)
-        fprintf(out, " filter all %.17g transmit all %.17g", im->filter_all, im->transmit_all);
+    if (!bump && im->filter_all != 0) /* 0 written would clear a palette's tRNS */
+        fprintf(out, " filter all %.17g", im->filter_all);
+    if (!bump && im->transmit_all != 0)
+        fprintf(out, " transmit all %.17g", im->transmit_all);
     for (int i = 0; !bump && i < im->n_index_amounts; i++)
         fprintf(out, " %s %d, %.17g", im->index_amounts[i].transmit ? "transmit" : "filter",
                 im->index_amounts[i].index, im->index_amounts[i].amount);

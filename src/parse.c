@@ -834,6 +834,9 @@ static void parse_statements(Parser *p, TopLevel *top)
             default: {
                 Object *o = list_push(p, &top->objects, &at);
                 if (parse_object(p, o)) {
+                    for (int i = 0; i < o->n_lights; i++) /* lights in it are the scene's */
+                        *(Light *)list_push(p, &top->lights, &at) = o->lights[i];
+                    o->n_lights = 0;
                     /* textures and hollow flow down the finished tree, as in POV-Ray */
                     fill_texture(p, o, NULL);
                     inherit_hollow(o, false, false);

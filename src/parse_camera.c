@@ -9,6 +9,20 @@
 #include "parse_int.h"
 /* ---- lights ---- */
 
+void light_transform(Parser *p, Light *l, const Affine *t, const Affine *ti)
+{
+    if (l->looks_like && p) { /* a declared light's object stays as it was */
+        Object *moved = keep_alloc(p, sizeof *moved);
+        copy_object(p, moved, l->looks_like);
+        transform_object(moved, t, ti);
+        l->looks_like = moved;
+    }
+    l->position = affine_point(t, l->position);
+    l->point_at = affine_point(t, l->point_at);
+    l->area1 = affine_vector(t, l->area1);
+    l->area2 = affine_vector(t, l->area2);
+}
+
 /* light_source -> 'light_source' '{' (LIGHT_ID | vector [','] colour) {light_mod} '}'
  * light_mod -> 'spotlight' | 'cylinder' | 'parallel' | 'point_at' vector | 'radius' float
  *            | 'falloff' float | 'tightness' float | 'fade_distance' float | 'fade_power' float
@@ -144,16 +158,7 @@ void parse_light(Parser *p, Light *l)
         }
         unget(p);
         if (parse_transform(p, &t, &ti)) {
-            if (l->looks_like) { /* a declared light's object stays as it was */
-                Object *moved = keep_alloc(p, sizeof *moved);
-                copy_object(p, moved, l->looks_like);
-                transform_object(moved, &t, &ti);
-                l->looks_like = moved;
-            }
-            l->position = affine_point(&t, l->position);
-            l->point_at = affine_point(&t, l->point_at);
-            l->area1 = affine_vector(&t, l->area1);
-            l->area2 = affine_vector(&t, l->area2);
+            light_transform(p, l, &t, &ti);
             continue;
         }
         next(p);

@@ -534,6 +534,8 @@ bool parse_fog(Parser *p, Media *m);
 
 /* parse_camera.c */
 void parse_light(Parser *p, Light *l);
+/* Moves a light (and its looks_like object, copied: p may be NULL only without one) by t. */
+void light_transform(Parser *p, Light *l, const Affine *t, const Affine *ti);
 void camera_spec_init(CameraSpec *c);
 void parse_camera(Parser *p, CameraSpec *c);
 Camera resolve_camera(Parser *p, const CameraSpec *c, const Token *at);

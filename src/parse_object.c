@@ -183,6 +183,8 @@ void copy_object(Parser *p, Object *dst, const Object *src)
         for (int i = 0; i < src->n_clip; i++)
             copy_object(p, &dst->clip[i], &src->clip[i]);
     }
+    if (src->n_lights) /* moved with the copy */
+        dst->lights = keep_dup(p, src->lights, (size_t)src->n_lights * sizeof *src->lights);
     if (src->n_bound) {
         dst->bound = keep_alloc(p, (size_t)src->n_bound * sizeof *dst->bound);
         for (int i = 0; i < src->n_bound; i++)
@@ -221,6 +223,8 @@ void transform_object(Object *o, const Affine *t, const Affine *ti)
                 xform_apply(&o->interior.media[i].density[j].xform, t, ti);
     for (int i = 0; i < o->n_children; i++)
         transform_object(&o->children[i], t, ti);
+    for (int i = 0; i < o->n_lights; i++) /* a light in an object has no looks_like */
+        light_transform(NULL, &o->lights[i], t, ti);
     for (int i = 0; i < o->n_clip; i++) /* clipping and bounding objects move with it */
         transform_object(&o->clip[i], t, ti);
     for (int i = 0; i < o->n_bound; i++)
@@ -712,15 +716,33 @@ static void set_pov_box(Object *o)
 }
 
 /* csg -> ('union' | 'merge' | 'intersection' | 'difference') '{' {object} object_mods */
+/* Moves o's lights (and its members', recursively) onto the list. */
+static void lights_from(Parser *p, const Token *at, List *lights, Object *o)
+{
+    for (int i = 0; i < o->n_lights; i++)
+        *(Light *)list_push(p, lights, at) = o->lights[i];
+    o->n_lights = 0;
+    for (int i = 0; i < o->n_children; i++)
+        lights_from(p, at, lights, &o->children[i]);
+}
+
 static void parse_csg(Parser *p, Object *o, const Token *open, ObjectKind kind, const char *what)
 {
     object_init(o, kind);
-    List kids = {.size = sizeof(Object)};
+    List kids = {.size = sizeof(Object)}, lights = {.size = sizeof(Light)};
     int left_out = 0;
     for (;;) {
         Token at = *next(p); /* after directives: an #include may bring the members */
         Object child;
-        if (is_object_word(&at) || (at.kind == TK_KEYWORD && at.kw == KW_LIGHT_SOURCE)) {
+        if (at.kind == TK_KEYWORD && at.kw == KW_LIGHT_SOURCE) { /* POV-Ray: still a light */
+            Light *l = list_push(p, &lights, &at);
+            parse_light(p, l);
+            if (l->looks_like)
+                pwarn(p, &at, "a light in a %s keeps no looks_like object (nullray)", what);
+            l->looks_like = NULL;
+            continue;
+        }
+        if (is_object_word(&at)) {
             char where[40];
             snprintf(where, sizeof where, "a%s %s", kind == OBJECT_INTERSECTION ? "n" : "", what);
             skip_feature(p, &at, where, "it is left out of the render");
@@ -733,7 +755,11 @@ static void parse_csg(Parser *p, Object *o, const Token *open, ObjectKind kind, 
         }
         *(Object *)list_push(p, &kids, &at) = child;
     }
-    if (kids.n == 0 && left_out == 0)
+    for (int i = 0; i < kids.n; i++) /* the members' lights are the CSG's */
+        lights_from(p, open, &lights, &((Object *)kids.items)[i]);
+    o->n_lights = lights.n;
+    o->lights = list_keep(p, &lights);
+    if (kids.n == 0 && left_out == 0 && lights.n == 0)
         pwarn(p, open, "empty %s", what);
     else if (kids.n + left_out == 1 && kind != OBJECT_UNION)
         pwarn(p, open, "a %s of one object is that object (POV-Ray wants at least two)", what);
@@ -893,12 +919,13 @@ bool parse_object(Parser *p, Object *o)
         } else if (s && s->kind == SYM_OPAQUE) {
             object_init(o, OBJECT_UNION); /* lookup() reported it; an empty union is nothing */
             o->left_out = true;
-        } else if (s && s->kind == SYM_LIGHT) {
+        } else if (s && s->kind == SYM_LIGHT) { /* POV-Ray: a light, moved by the object */
             object_init(o, OBJECT_UNION);
-            o->left_out = true;
-            feature_warning(p, &tt, "light in an object",
-                            "a light_source inside an object is not rendered by nullray: this "
-                            "light is left out");
+            o->n_lights = 1;
+            o->lights = keep_dup(p, s->u.light, sizeof(Light));
+            if (o->lights->looks_like)
+                pwarn(p, &tt, "a light in an object keeps no looks_like object (nullray)");
+            o->lights->looks_like = NULL;
         } else if (is_object_word(&tt)) {
             object_init(o, OBJECT_UNION);
             o->left_out = true;

@@ -573,8 +573,8 @@ static const ImageMap *parse_picture_map(Parser *p, const Token *at, bool bump, 
             pic.texels[PICTURE_TEXEL * i + k] =
                 (float)(eight ? lut[q] : decode_texel(c, &pic, gamma, srgb, p->version));
         }
-    /* POV-Ray's filter and transmit: all of them added to every texel (an alpha's transmit
-     * too), a palette index's set on its texels */
+    /* POV-Ray's filter and transmit: 'all' added to every texel (to an alpha's transmit
+     * too), or set on every palette entry; a palette index's set on its texels */
     if (per_index.n > 0 && !pic.index)
         feature_warning(p, &first_index, "image_map index amounts",
                         "an image_map's filter or transmit of a palette index, on a picture "
@@ -582,8 +582,15 @@ static const ImageMap *parse_picture_map(Parser *p, const Token *at, bool bump, 
     const IndexAmount *amounts = per_index.items;
     for (size_t i = 0; i < (size_t)pic.width * pic.height; i++) {
         float *t = pic.texels + PICTURE_TEXEL * i;
-        t[3] += (float)im->filter_all;
-        t[4] += (float)im->transmit_all;
+        if (pic.index) { /* POV-Ray: 'all' sets every palette entry's (over tRNS) */
+            if (im->filter_all != 0)
+                t[3] = (float)im->filter_all;
+            if (im->transmit_all != 0)
+                t[4] = (float)im->transmit_all;
+        } else {
+            t[3] += (float)im->filter_all;
+            t[4] += (float)im->transmit_all;
+        }
         for (int j = 0; pic.index && j < per_index.n; j++)
             if (amounts[j].index == pic.index[i])
                 t[amounts[j].transmit ? 4 : 3] = (float)amounts[j].amount;

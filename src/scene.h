@@ -466,6 +466,10 @@ typedef struct Object {
     bool has_pov_box;
     Vec3 pov_lo, pov_hi;
     bool left_out; /* POV-Ray parts here that nullray does not render (for messages only) */
+    /* light_sources inside it (a union's members, `object { LIGHT_ID }`), in world space,
+     * moving with it; the parser hands them to the scene's lights when the object is done */
+    int n_lights;
+    struct Light *lights;
 } Object;
 
 typedef enum LightKind { LIGHT_POINT, LIGHT_SPOT, LIGHT_CYLINDER } LightKind;

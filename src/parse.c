@@ -378,6 +378,17 @@ static const char *join_path(Parser *p, const char *dir, const char *name)
 }
 
 /* Search order: the including file's folder, then -L folders, then POV-Ray's includes. */
+const char *find_picture(Parser *p, const Token *at, const char *name)
+{
+    const char *path = find_include(p, name);
+    if (!path)
+        perr(p, at,
+             "cannot find the picture '%s' (searched beside the scene, the -L folders and "
+             "POV-Ray's include folder)",
+             name);
+    return path;
+}
+
 const char *find_include(Parser *p, const char *name)
 {
     if (name[0] == '/')

@@ -384,6 +384,8 @@ void undeclare(Parser *p, const char *name);
 char *read_stream(Parser *p, FILE *f, size_t *len);
 /* Search order: the including file's folder, then -L folders, then POV-Ray's includes. */
 const char *find_include(Parser *p, const char *name);
+/* A picture's path by find_include, or the error at `at`. */
+const char *find_picture(Parser *p, const Token *at, const char *name);
 bool is_file(const char *path);
 void directive_include(Parser *p, const Token *at);
 void check_conds_closed(Parser *p);

@@ -817,12 +817,7 @@ void parse_height_field(Parser *p, Object *o, const Token *open)
             push_token(p, &k);
         Token at = *peek(p);
         const char *name = parse_string_expr(p, "the picture");
-        const char *path = find_include(p, name);
-        if (!path)
-            perr(p, &at,
-                 "cannot find the picture '%s' (searched beside the scene, the -L folders "
-                 "and POV-Ray's include folder)",
-                 name);
+        const char *path = find_picture(p, &at, name);
         int w, h;
         float *rows;
         const char *err = picture_heights(path, &p->scene->arena, &w, &h, &rows);

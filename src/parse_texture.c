@@ -540,12 +540,7 @@ static const ImageMap *parse_picture_map(Parser *p, const Token *at, bool bump, 
             break;
         }
     }
-    const char *path = find_include(p, name);
-    if (!path)
-        perr(p, &name_at,
-             "cannot find the picture '%s' (searched beside the scene, the -L folders and "
-             "POV-Ray's include folder)",
-             name);
+    const char *path = find_picture(p, &name_at, name);
     Picture pic;
     const char *err = typed && type.kw != KW_PNG && type.kw != KW_PGM && type.kw != KW_PPM
                           ? PICTURE_UNSUPPORTED
@@ -605,21 +600,27 @@ static const ImageMap *parse_picture_map(Parser *p, const Token *at, bool bump, 
     return im;
 }
 
+/* A map's next entry: true after its '[', false at the map's closing '}'. */
+static bool map_entry(Parser *p, const Token *open, const char *what, Token *entry)
+{
+    *entry = *next(p);
+    if (entry->kind == TK_RBRACE)
+        return false;
+    if (entry->kind != TK_LBRACKET) {
+        if (entry->kind == TK_EOF)
+            unclosed(p, open, what);
+        perr(p, entry, "'[' (a map entry) or '}' expected in %s, found %s", what,
+             describe(p, entry));
+    }
+    return true;
+}
+
 /* pigment_map -> 'pigment_map' '{' {'[' float [','] pigment_body ']'} '}' */
 static void parse_pigment_map(Parser *p, Pigment *pig)
 {
-    Token open = open_block(p, "pigment_map");
+    Token open = open_block(p, "pigment_map"), t;
     List pigments = {.size = sizeof(Pigment)}, values = {.size = sizeof(double)};
-    for (;;) {
-        Token t = *next(p);
-        if (t.kind == TK_RBRACE)
-            break;
-        if (t.kind != TK_LBRACKET) {
-            if (t.kind == TK_EOF)
-                unclosed(p, &open, "pigment_map");
-            perr(p, &t, "'[' (a map entry) or '}' expected in pigment_map, found %s",
-                 describe(p, &t));
-        }
+    while (map_entry(p, &open, "pigment_map", &t)) {
         /* POV-Ray's average takes entries without a value: weight 1 */
         double v = starts_expression(p, peek(p)) ? parse_float(p) : 1.0;
         accept(p, TK_COMMA);
@@ -997,17 +998,8 @@ static void parse_texture_body(Parser *p, Texture *tex, const Token *open, TokKi
 /* texture_map -> 'texture_map' '{' {'[' float [','] texture_body ']'} '}' */
 static void parse_texture_map(Parser *p, List *textures, List *values, bool average)
 {
-    Token open = open_block(p, "texture_map");
-    for (;;) {
-        Token t = *next(p);
-        if (t.kind == TK_RBRACE)
-            break;
-        if (t.kind != TK_LBRACKET) {
-            if (t.kind == TK_EOF)
-                unclosed(p, &open, "texture_map");
-            perr(p, &t, "'[' (a map entry) or '}' expected in texture_map, found %s",
-                 describe(p, &t));
-        }
+    Token open = open_block(p, "texture_map"), t;
+    while (map_entry(p, &open, "texture_map", &t)) {
         /* average's entries may go without a value: weight 1 */
         double v = average && !starts_expression(p, peek(p)) ? 1.0 : parse_float(p);
         accept(p, TK_COMMA);

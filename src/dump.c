@@ -336,6 +336,13 @@ static void texture(FILE *out, int depth, const Texture *t, int level)
         fputc('\n', out);
         xform(out, depth + 1, "transform", &t->normal.xform);
     }
+    if (t->normal.n_map > 0) {
+        indent(out, depth);
+        fprintf(out, "normal_map of %d entries at", t->normal.n_map);
+        for (int i = 0; i < t->normal.n_map; i++)
+            fputc(' ', out), num(out, t->normal.map_values[i]);
+        fputc('\n', out);
+    }
     if (t->normal.pattern.kind != PAT_NONE) {
         indent(out, depth);
         fprintf(out, "normal %s%s amount ", pattern_name(t->normal.pattern.kind),

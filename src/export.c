@@ -448,6 +448,28 @@ static void finish(FILE *out, const Finish *f, bool physical)
     fputs(" }", out);
 }
 
+/* A normal's body: its bump_map, or its pattern (with its normal_map), amount, transforms. */
+static void normal_body(FILE *out, const Normal *nm, int depth)
+{
+    if (nm->bump_image) {
+        picture_map(out, "bump_map", nm->bump_image);
+        fprintf(out, " bump_size %.17g ", nm->amount);
+    } else if (nm->pattern.kind != PAT_NONE) {
+        pattern(out, &nm->pattern, NULL, nm->bumps ? "bumps" : NULL);
+        fprintf(out, " bump_size %.17g accuracy %.17g ", nm->amount, nm->accuracy);
+        if (nm->n_map > 0 && depth < 16) {
+            fputs("normal_map {", out);
+            for (int i = 0; i < nm->n_map; i++) {
+                fprintf(out, " [%.17g ", nm->map_values[i]);
+                normal_body(out, &nm->map[i], depth + 1);
+                fputc(']', out);
+            }
+            fputs(" } ", out);
+        }
+    }
+    matrix(out, &nm->xform.fwd);
+}
+
 static void texture_body(FILE *out, const Texture *t, bool physical, const char *pad, int depth);
 
 /* texture { ... } with its layers under it first (POV-Ray's order), each moved by outer
@@ -506,17 +528,10 @@ static void texture_body(FILE *out, const Texture *t, bool physical, const char 
     fprintf(out, "%spigment { ", inner);
     pigment_body(out, &t->pigment, 0);
     fprintf(out, " }\n%s", inner);
-    if (t->normal.bump_image) {
+    const Normal *nm = &t->normal;
+    if (nm->bump_image || nm->n_map > 0 || nm->pattern.kind != PAT_NONE) {
         fputs("normal { ", out);
-        picture_map(out, "bump_map", t->normal.bump_image);
-        fprintf(out, " bump_size %.17g ", t->normal.amount);
-        matrix(out, &t->normal.xform.fwd);
-        fprintf(out, " }\n%s", inner);
-    } else if (t->normal.pattern.kind != PAT_NONE) {
-        fputs("normal { ", out);
-        pattern(out, &t->normal.pattern, NULL, t->normal.bumps ? "bumps" : NULL);
-        fprintf(out, " bump_size %.17g accuracy %.17g ", t->normal.amount, t->normal.accuracy);
-        matrix(out, &t->normal.xform.fwd);
+        normal_body(out, nm, 0);
         fprintf(out, " }\n%s", inner);
     }
     finish(out, &t->finish, physical);

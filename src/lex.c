@@ -84,7 +84,6 @@ static const char *const pov_only_words[] = {
     "no_bump_scale",
     "no_radiosity",
     "normal_indices",
-    "normal_map",
     "normal_vectors",
     "number_of_sides",
     "number_of_tiles",

@@ -229,6 +229,7 @@
     ROW(NO_SHADOW, "no_shadow")                                                                    \
     ROW(NOISE_GENERATOR, "noise_generator")                                                        \
     ROW(NORMAL, "normal")                                                                          \
+    ROW(NORMAL_MAP, "normal_map")                                                                  \
     ROW(NOW, "now")                                                                                \
     ROW(NULLRAY_LIGHTS, "nullray_lights")                                                          \
     ROW(OBJECT, "object")                                                                          \

@@ -232,32 +232,49 @@ const Texture *texture_pick(const Texture *t, Vec3 p, double u, Vec3 *q, Xform *
     return t;
 }
 
-static Vec3 perturbed(const Normal *nm, Vec3 p, Vec3 n)
+/* n perturbed by the normal at p, both in the space the normal's transforms map to: into the
+ * pattern's space (normals by the transpose of the forward map), perturbed there, back by the
+ * transpose of the inverse (POV-Ray's Perturb_Normal); a normal_map blends its entries'
+ * normals there, as POV-Ray does. Not normalised. */
+static Vec3 perturbed(const Normal *nm, Vec3 p, Vec3 n, int depth)
 {
-    /* into the pattern's space (normals by the transpose of the forward map), perturbed
-     * there, back by the transpose of the inverse (POV-Ray's Perturb_Normal) */
     Vec3 q = affine_point(&nm->xform.inv, p);
     Vec3 np = v3_normalize(transpose_vector(&nm->xform.fwd, n));
-    if (nm->bump_image) { /* POV-Ray's bump_map replaces the normal */
+    if (nm->n_map > 0 && depth < 16) {
+        double v = pattern_value(&nm->pattern, q);
+        int hi = 0;
+        while (hi < nm->n_map && v > nm->map_values[hi])
+            hi++;
+        if (hi == 0 || hi == nm->n_map) {
+            np = perturbed(&nm->map[hi == 0 ? 0 : nm->n_map - 1], q, np, depth + 1);
+        } else {
+            double span = nm->map_values[hi] - nm->map_values[hi - 1];
+            double f = span > 0 ? (v - nm->map_values[hi - 1]) / span : 1.0;
+            Vec3 a = v3_normalize(perturbed(&nm->map[hi - 1], q, np, depth + 1));
+            Vec3 b = v3_normalize(perturbed(&nm->map[hi], q, np, depth + 1));
+            np = v3_add(v3_scale(a, 1 - f), v3_scale(b, f));
+        }
+    } else if (nm->bump_image) { /* POV-Ray's bump_map replaces the normal */
         np = image_bump_normal(nm->bump_image, nm->amount, q, np);
-    } else {
+    } else if (nm->pattern.kind != PAT_NONE) {
         Vec3 slope = pattern_slope(&nm->pattern, nm->bumps, nm->accuracy, q);
         np = v3_add(np, v3_scale(slope, nm->amount));
     }
-    return v3_normalize(transpose_vector(&nm->xform.inv, np));
+    return transpose_vector(&nm->xform.inv, np);
 }
 
 Vec3 surface_normal(const Texture *t, Vec3 p, Vec3 n, Vec3 v, const Xform *to_world)
 {
     const Normal *nm = &t->normal;
-    if ((nm->pattern.kind == PAT_NONE && !nm->bump_image) || nm->amount == 0)
+    if (nm->n_map == 0 && ((nm->pattern.kind == PAT_NONE && !nm->bump_image) || nm->amount == 0))
         return n;
     Vec3 out;
     if (to_world) /* through the entry's space, as POV-Ray unwarps a map's normals */
         out = v3_normalize(transpose_vector(
-            &to_world->inv, perturbed(nm, p, v3_normalize(transpose_vector(&to_world->fwd, n)))));
+            &to_world->inv,
+            perturbed(nm, p, v3_normalize(transpose_vector(&to_world->fwd, n)), 0)));
     else
-        out = perturbed(nm, p, n);
+        out = v3_normalize(perturbed(nm, p, n, 0));
     if (!(v3_dot(out, out) > 0) || !isfinite(out.x + out.y + out.z))
         return n;
     /* a normal turned away from the viewer would shade the surface from behind: keep it on

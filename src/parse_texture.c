@@ -768,11 +768,41 @@ void parse_pigment(Parser *p, Pigment *pig)
     parse_pigment_body(p, pig, &open, TK_RBRACE, "pigment");
 }
 
-/* normal -> 'normal' '{' [NORMAL_ID] [pattern [[','] float]] {pattern_mod | 'bump_size' float
- *           | 'accuracy' float | bump_map | transform | feature} '}' */
-void parse_normal(Parser *p, Normal *n)
+static void parse_normal_body(Parser *p, Normal *n, const Token *open, TokKind close,
+                              const char *what);
+
+/* normal_map -> 'normal_map' '{' {'[' float [','] normal_body ']'} '}' */
+static void parse_normal_map(Parser *p, Normal *n)
 {
-    Token open = open_block(p, "normal");
+    if (pattern_is_list(n->pattern.kind) || n->pattern.kind == PAT_NONE)
+        perr(p, peek(p), "a normal_map needs a pattern that is not a list (%s): POV-Ray's rule",
+             n->pattern.kind == PAT_NONE ? "none given" : pattern_name(n->pattern.kind));
+    Token open = open_block(p, "normal_map"), t;
+    List normals = {.size = sizeof(Normal)}, values = {.size = sizeof(double)};
+    while (map_entry(p, &open, "normal_map", &t)) {
+        double v = parse_float(p);
+        accept(p, TK_COMMA);
+        Normal *e = list_push(p, &normals, &t);
+        *e = default_texture().normal;
+        parse_normal_body(p, e, &t, TK_RBRACKET, "a normal_map entry");
+        *(double *)list_push(p, &values, &t) = v;
+        if (normals.n > 256)
+            perr(p, &t, "a map has at most 256 entries");
+        if (values.n > 1 && v < ((double *)values.items)[values.n - 2])
+            perr(p, &t, "normal_map values must not decrease (%.6g after %.6g)", v,
+                 ((double *)values.items)[values.n - 2]);
+    }
+    n->n_map = normals.n;
+    n->map = list_keep(p, &normals);
+    n->map_values = list_keep(p, &values);
+}
+
+/* normal -> 'normal' '{' normal_body '}'
+ * normal_body -> [NORMAL_ID] [pattern [[','] float]] {pattern_mod | 'bump_size' float
+ *                | 'accuracy' float | bump_map | normal_map | transform | feature} */
+static void parse_normal_body(Parser *p, Normal *n, const Token *open, TokKind close,
+                              const char *what)
+{
     enter_level(p);
     Symbol *s = ident_of_kind(p, SYM_NORMAL);
     if (s)
@@ -781,8 +811,10 @@ void parse_normal(Parser *p, Normal *n)
         Affine t, ti;
         Token *k = next(p);
         Token kt = *k;
-        if (k->kind == TK_RBRACE)
+        if (k->kind == close)
             break;
+        if (k->kind == TK_EOF || (close == TK_RBRACKET && k->kind == TK_RBRACE))
+            unclosed(p, open, what);
         PatternKind kind = k->kind == TK_KEYWORD ? pattern_keyword(k->kw) : PAT_NONE;
         if (kind != PAT_NONE) { /* list patterns too: the slope of their 0, 1 (2) */
             parse_pattern_arguments(p, &kt, &n->pattern, kind);
@@ -804,6 +836,10 @@ void parse_normal(Parser *p, Normal *n)
             }
             continue;
         }
+        if (k->kind == TK_KEYWORD && k->kw == KW_NORMAL_MAP) {
+            parse_normal_map(p, n);
+            continue;
+        }
         if (k->kind == TK_KEYWORD && k->kw == KW_ACCURACY) {
             n->accuracy = parse_float(p);
             if (!(n->accuracy > 0))
@@ -819,7 +855,7 @@ void parse_normal(Parser *p, Normal *n)
         }
         next(p);
         if (!unknown_item(p, &kt, "a normal", "ignored"))
-            unclosed(p, &open, "normal");
+            unclosed(p, open, what);
         if (kt.kind == TK_UNSUPPORTED) { /* a pattern nullray lacks: its amount may follow */
             accept(p, TK_COMMA);
             if (starts_expression(p, peek(p)))
@@ -827,6 +863,12 @@ void parse_normal(Parser *p, Normal *n)
         }
     }
     leave_level(p);
+}
+
+void parse_normal(Parser *p, Normal *n)
+{
+    Token open = open_block(p, "normal");
+    parse_normal_body(p, n, &open, TK_RBRACE, "normal");
 }
 
 /* An optional 'albedo' before a finish's amount: true when it was there. */

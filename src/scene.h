@@ -220,6 +220,11 @@ typedef struct Normal {
     double accuracy; /* the finite differences' step for patterns without their own slope */
     bool bumps;      /* bozo as POV-Ray's bumps: the noise's own gradient */
     const struct ImageMap *bump_image; /* a bump_map's picture (undecoded), or NULL */
+    /* a normal_map: its entries' perturbed normals blended by the pattern's value (entries
+     * in this normal's pattern space; values ascending) */
+    int n_map;
+    const struct Normal *map;
+    const double *map_values;
     Xform xform;                       /* pattern space to world */
 } Normal;
 

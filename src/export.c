@@ -52,7 +52,13 @@ static char *str_printf(const char *fmt, const char *a, const char *b, const cha
     return s;
 }
 
-static char *decompile(const Program *p)
+static void pigment_body(FILE *out, const Pigment *pig, int depth);
+
+/* A program in POV-Ray's function syntax. The pigment functions it calls are declared on out
+ * first (#declare nr_pigment_K = function { pigment { ... } }, after an #undef: POV-Ray
+ * refuses to redeclare a function): POV-Ray reads directives anywhere, and binds a function's
+ * calls when it reads the function. */
+static char *decompile(FILE *out, const Program *p)
 {
     enum { MAX = PROGRAM_MAX_STACK };
     char *stack[MAX] = {0}, *slot[PROGRAM_MAX_SLOTS] = {0};
@@ -64,6 +70,20 @@ static char *decompile(const Program *p)
         const Op *op = &p->ops[i];
         char buf[64], *r = NULL;
         switch ((OpCode)op->code) {
+        case OP_HOST: { /* a pigment function's component */
+            const PigmentCall *pc = p->hosts[op->arg].data;
+            static const char *const comp[] = {"red", "green", "blue", "filter", "transmit",
+                                               "gray"};
+            fprintf(out, "\n#ifdef (nr_pigment_%d) #undef nr_pigment_%d #end\n", op->arg, op->arg);
+            fprintf(out, "#declare nr_pigment_%d = function { pigment { ", op->arg);
+            pigment_body(out, pc->pigment, 0);
+            fputs(" } }\n", out);
+            char *abc = str_printf("%s, %s, %s", stack[sp - 3], stack[sp - 2], stack[sp - 1]);
+            snprintf(buf, sizeof buf, "nr_pigment_%d(%%s).%s", op->arg,
+                     comp[pc->component >= 0 && pc->component <= 5 ? pc->component : 5]);
+            r = str_printf(buf, abc, NULL, NULL);
+            free(abc);
+        } break;
         case OP_CONST:
             snprintf(buf, sizeof buf, "(%.17g)", p->consts[op->arg]);
             r = str_printf("%s", buf, NULL, NULL);
@@ -127,6 +147,7 @@ static char *decompile(const Program *p)
                    : op->code == OP_COND || op->code == OP_SELECT3 ? 3
                    : op->code == OP_SELECT4 ? 4
                    : op->code == OP_CALL ? builtin_arity((BuiltinId)op->arg)
+                   : op->code == OP_HOST ? p->hosts[op->arg].n_args
                    : 2;
         for (int k = 0; k < pops; k++)
             free(stack[--sp]);
@@ -159,7 +180,7 @@ static void density(FILE *out, const Density *d, const char *pad)
         vec(out, d->gradient);
         break;
     case DENSITY_FUNCTION: {
-        char *body = decompile(d->function);
+        char *body = decompile(out, d->function);
         fprintf(out, "function { %s }", body ? body : "0");
         free(body);
     } break;
@@ -271,6 +292,8 @@ static const char *const wave_names[] = {"ramp_wave", "sine_wave", "triangle_wav
  * a list pattern's entries (list, if any) right after its name, where POV-Ray wants them. */
 static void pattern(FILE *out, const Pattern *pat, const Colour *list, const char *name)
 {
+    /* a function's declarations (pigment functions it calls) come before its word */
+    char *function_body = pat->kind == PAT_FUNCTION ? decompile(out, pat->function) : NULL;
     fputs(name ? name : pattern_name(pat->kind), out);
     for (int i = 0; list && i < (pat->kind == PAT_HEXAGON ? 3 : 2); i++) {
         fputs(i ? ", " : " ", out);
@@ -285,11 +308,9 @@ static void pattern(FILE *out, const Pattern *pat, const Colour *list, const cha
     case PAT_MANDEL:
         fprintf(out, " %.17g", pat->a);
         break;
-    case PAT_FUNCTION: {
-        char *body = decompile(pat->function);
-        fprintf(out, " { %s }", body ? body : "0");
-        free(body);
-    } break;
+    case PAT_FUNCTION:
+        fprintf(out, " { %s }", function_body ? function_body : "0");
+        break;
     case PAT_BRICK:
         fputs(" brick_size ", out), vec(out, pat->vector);
         fprintf(out, " mortar %.17g", pat->a);
@@ -332,6 +353,7 @@ static void pattern(FILE *out, const Pattern *pat, const Colour *list, const cha
         fputs(" warp { turbulence ", out), vec(out, w->turbulence);
         fprintf(out, " octaves %d omega %.17g lambda %.17g }", w->octaves, w->omega, w->lambda);
     }
+    free(function_body);
 }
 
 /* A pigment's body as POV-Ray reads it (inside `pigment { }` or a pigment_map entry). */
@@ -598,7 +620,7 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
     case OBJECT_PARAMETRIC:
         fprintf(out, "%sparametric {\n", pad);
         for (int k = 0; k < 3; k++) {
-            char *body = decompile(o->shape.param.f[k]);
+            char *body = decompile(out, o->shape.param.f[k]);
             fprintf(out, "%s  function { %s }\n", pad, body ? body : "0");
             free(body);
         }
@@ -660,7 +682,7 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
             break;
         }
         {
-        char *body = decompile(o->shape.iso.function);
+        char *body = decompile(out, o->shape.iso.function);
         fprintf(out, "%sisosurface { function { %s }\n%s  contained_by { ", pad, body ? body : "0",
                 pad);
         free(body);
@@ -690,7 +712,7 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
                     dot && !strcmp(dot, ".pgm") ? "pgm" : dot && !strcmp(dot, ".ppm") ? "ppm" : "png",
                     o->shape.hf.source);
         } else if (o->shape.hf.function) {
-            char *body = decompile(o->shape.hf.function);
+            char *body = decompile(out, o->shape.hf.function);
             fprintf(out, "%sheight_field { function %d, %d { %s }", pad, o->shape.hf.w,
                     o->shape.hf.h, body ? body : "0");
             free(body);

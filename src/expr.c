@@ -159,6 +159,12 @@ double program_eval(const Program *p, const double *args)
             stack[sp] = builtin_apply((BuiltinId)op->arg, stack + sp);
             sp++;
         } break;
+        case OP_HOST: {
+            const HostCall *h = &p->hosts[op->arg];
+            sp -= h->n_args;
+            stack[sp] = h->eval(h->data, stack + sp);
+            sp++;
+        } break;
         case OP_COUNT:
             break;
         }
@@ -168,7 +174,10 @@ double program_eval(const Program *p, const double *args)
 
 /* ---- interval arithmetic (ns-mis-design 2.2) ---- */
 
-static Interval iv(double lo, double hi) { return (Interval){lo, hi, false}; }
+static Interval iv(double lo, double hi)
+{
+    return (Interval){lo, hi, false};
+}
 static const Interval IV_ALL = {-INFINITY, INFINITY, true};
 static const Interval IV_BOOL = {0, 1, false};
 
@@ -185,7 +194,7 @@ static Interval with_nan(Interval a, bool nan)
 static Interval widen(Interval a)
 {
     if (isnan(a.lo) || isnan(a.hi))
-        return IV_ALL; /* an endpoint we could not compute: anything, NaN included */
+        return IV_ALL;               /* an endpoint we could not compute: anything, NaN included */
     if (a.lo != 0 && isfinite(a.lo)) /* (inf - inf would be NaN) */
         a.lo -= fabs(a.lo) * 1e-13 + 1e-300;
     if (a.hi != 0 && isfinite(a.hi))
@@ -193,14 +202,29 @@ static Interval widen(Interval a)
     return a;
 }
 
-static double min4(double a, double b, double c, double d) { return fmin(fmin(a, b), fmin(c, d)); }
-static double max4(double a, double b, double c, double d) { return fmax(fmax(a, b), fmax(c, d)); }
+static double min4(double a, double b, double c, double d)
+{
+    return fmin(fmin(a, b), fmin(c, d));
+}
+static double max4(double a, double b, double c, double d)
+{
+    return fmax(fmax(a, b), fmax(c, d));
+}
 
 /* 0 * inf counts as 0 here: an exact zero factor keeps the product zero. */
-static double mul0(double a, double b) { return (a == 0 || b == 0) ? 0 : a * b; }
+static double mul0(double a, double b)
+{
+    return (a == 0 || b == 0) ? 0 : a * b;
+}
 
-static bool contains(Interval a, double v) { return a.lo <= v && v <= a.hi; }
-static bool unbounded(Interval a) { return isinf(a.lo) || isinf(a.hi); }
+static bool contains(Interval a, double v)
+{
+    return a.lo <= v && v <= a.hi;
+}
+static bool unbounded(Interval a)
+{
+    return isinf(a.lo) || isinf(a.hi);
+}
 
 static Interval iv_mul(Interval a, Interval b)
 {
@@ -278,10 +302,14 @@ static Interval iv_builtin(BuiltinId id, const Interval *a)
         return iv(0, fmax(-x.lo, x.hi));
     case BUILTIN_ACOS:
         return iv(acos(fmin(1, x.hi)), acos(fmax(-1, x.lo)));
-    case BUILTIN_ACOSH: return iv(acosh(fmax(1, x.lo)), acosh(fmax(1, x.hi)));
-    case BUILTIN_ASIN: return iv(asin(fmax(-1, x.lo)), asin(fmin(1, x.hi)));
-    case BUILTIN_ASINH: return iv_monotone(asinh, x);
-    case BUILTIN_ATAN: return iv_monotone(atan, x);
+    case BUILTIN_ACOSH:
+        return iv(acosh(fmax(1, x.lo)), acosh(fmax(1, x.hi)));
+    case BUILTIN_ASIN:
+        return iv(asin(fmax(-1, x.lo)), asin(fmin(1, x.hi)));
+    case BUILTIN_ASINH:
+        return iv_monotone(asinh, x);
+    case BUILTIN_ATAN:
+        return iv_monotone(atan, x);
     case BUILTIN_ATAN2: {
         Interval y = a[0], xx = a[1];
         if (xx.lo > 0) { /* monotone in each argument there: corners */
@@ -293,30 +321,39 @@ static Interval iv_builtin(BuiltinId id, const Interval *a)
     }
     case BUILTIN_ATANH:
         return iv(x.lo <= -1 ? -INFINITY : atanh(x.lo), x.hi >= 1 ? INFINITY : atanh(x.hi));
-    case BUILTIN_CEIL: return iv_monotone(ceil, x);
-    case BUILTIN_COS: return iv_sin(iv(x.lo + M_PI / 2, x.hi + M_PI / 2));
+    case BUILTIN_CEIL:
+        return iv_monotone(ceil, x);
+    case BUILTIN_COS:
+        return iv_sin(iv(x.lo + M_PI / 2, x.hi + M_PI / 2));
     case BUILTIN_COSH: {
         double hi = fmax(cosh(x.lo), cosh(x.hi));
         return iv(contains(x, 0) ? 1 : fmin(cosh(x.lo), cosh(x.hi)), hi);
     }
-    case BUILTIN_DEGREES: return iv(x.lo * (180.0 / M_PI), x.hi * (180.0 / M_PI));
+    case BUILTIN_DEGREES:
+        return iv(x.lo * (180.0 / M_PI), x.hi * (180.0 / M_PI));
     case BUILTIN_DIV: {
         Interval q = iv_div(x, a[1]);
         return iv(trunc(q.lo), trunc(q.hi));
     }
-    case BUILTIN_EXP: return iv_monotone(exp, x);
-    case BUILTIN_FLOOR: return iv_monotone(floor, x);
+    case BUILTIN_EXP:
+        return iv_monotone(exp, x);
+    case BUILTIN_FLOOR:
+        return iv_monotone(floor, x);
     case BUILTIN_F_NOISE3D: {
         Interval r = {0, 1, false};
         noise3_bound(x.lo, x.hi, a[1].lo, a[1].hi, a[2].lo, a[2].hi, &r.lo, &r.hi);
         return r;
     }
-    case BUILTIN_INT: return iv_monotone(trunc, x);
-    case BUILTIN_LN: return iv(x.lo <= 0 ? -INFINITY : log(x.lo), x.hi <= 0 ? -INFINITY : log(x.hi));
+    case BUILTIN_INT:
+        return iv_monotone(trunc, x);
+    case BUILTIN_LN:
+        return iv(x.lo <= 0 ? -INFINITY : log(x.lo), x.hi <= 0 ? -INFINITY : log(x.hi));
     case BUILTIN_LOG:
         return iv(x.lo <= 0 ? -INFINITY : log10(x.lo), x.hi <= 0 ? -INFINITY : log10(x.hi));
-    case BUILTIN_MAX: return iv(fmax(x.lo, a[1].lo), fmax(x.hi, a[1].hi));
-    case BUILTIN_MIN: return iv(fmin(x.lo, a[1].lo), fmin(x.hi, a[1].hi));
+    case BUILTIN_MAX:
+        return iv(fmax(x.lo, a[1].lo), fmax(x.hi, a[1].hi));
+    case BUILTIN_MIN:
+        return iv(fmin(x.lo, a[1].lo), fmin(x.hi, a[1].hi));
     case BUILTIN_MOD: {
         /* fmod(a, b) has the sign of a and |fmod| < |b| and <= |a| */
         Interval b = a[1];
@@ -332,10 +369,14 @@ static Interval iv_builtin(BuiltinId id, const Interval *a)
             return iv(fmax(x.lo, -m), 0);
         return iv(fmax(x.lo, -m), fmin(x.hi, m));
     }
-    case BUILTIN_POW: return iv_pow(x, a[1]);
-    case BUILTIN_RADIANS: return iv(x.lo * (M_PI / 180.0), x.hi * (M_PI / 180.0));
-    case BUILTIN_SIN: return iv_sin(x);
-    case BUILTIN_SINH: return iv_monotone(sinh, x);
+    case BUILTIN_POW:
+        return iv_pow(x, a[1]);
+    case BUILTIN_RADIANS:
+        return iv(x.lo * (M_PI / 180.0), x.hi * (M_PI / 180.0));
+    case BUILTIN_SIN:
+        return iv_sin(x);
+    case BUILTIN_SINH:
+        return iv_monotone(sinh, x);
     case BUILTIN_SQRT:
         if (x.hi < 0)
             return iv(0, 0); /* NaN everywhere: no value to cover */
@@ -349,8 +390,10 @@ static Interval iv_builtin(BuiltinId id, const Interval *a)
             return IV_ALL;
         return iv(tan(x.lo), tan(x.hi));
     }
-    case BUILTIN_TANH: return iv_monotone(tanh, x);
-    case BUILTIN_COUNT: break;
+    case BUILTIN_TANH:
+        return iv_monotone(tanh, x);
+    case BUILTIN_COUNT:
+        break;
     }
     return IV_ALL;
 }
@@ -360,10 +403,18 @@ static Interval iv_compare(OpCode op, Interval a, Interval b)
 {
     bool always, never;
     switch (op) {
-    case OP_LT: always = a.hi < b.lo, never = a.lo >= b.hi; break;
-    case OP_LE: always = a.hi <= b.lo, never = a.lo > b.hi; break;
-    case OP_GT: always = a.lo > b.hi, never = a.hi <= b.lo; break;
-    case OP_GE: always = a.lo >= b.hi, never = a.hi < b.lo; break;
+    case OP_LT:
+        always = a.hi < b.lo, never = a.lo >= b.hi;
+        break;
+    case OP_LE:
+        always = a.hi <= b.lo, never = a.lo > b.hi;
+        break;
+    case OP_GT:
+        always = a.lo > b.hi, never = a.hi <= b.lo;
+        break;
+    case OP_GE:
+        always = a.lo >= b.hi, never = a.hi < b.lo;
+        break;
     case OP_EQ:
         always = a.lo == a.hi && b.lo == b.hi && a.lo == b.lo;
         never = a.hi < b.lo || b.hi < a.lo;
@@ -389,20 +440,27 @@ static bool domain_nan(BuiltinId id, const Interval *a)
     switch (id) {
     case BUILTIN_SQRT:
     case BUILTIN_LN:
-    case BUILTIN_LOG: return a[0].lo < 0;
+    case BUILTIN_LOG:
+        return a[0].lo < 0;
     case BUILTIN_ACOS:
     case BUILTIN_ASIN:
-    case BUILTIN_ATANH: return a[0].lo < -1 || a[0].hi > 1;
-    case BUILTIN_ACOSH: return a[0].lo < 1;
+    case BUILTIN_ATANH:
+        return a[0].lo < -1 || a[0].hi > 1;
+    case BUILTIN_ACOSH:
+        return a[0].lo < 1;
     case BUILTIN_POW:
         return a[0].lo < 0 && !(a[1].lo == a[1].hi && a[1].lo == floor(a[1].lo));
     case BUILTIN_MOD:
-    case BUILTIN_DIV: return contains(a[1], 0) || unbounded(a[0]);
-    case BUILTIN_F_NOISE3D: return unbounded(a[0]) || unbounded(a[1]) || unbounded(a[2]);
+    case BUILTIN_DIV:
+        return contains(a[1], 0) || unbounded(a[0]);
+    case BUILTIN_F_NOISE3D:
+        return unbounded(a[0]) || unbounded(a[1]) || unbounded(a[2]);
     case BUILTIN_SIN:
     case BUILTIN_COS:
-    case BUILTIN_TAN: return unbounded(a[0]);
-    default: return false;
+    case BUILTIN_TAN:
+        return unbounded(a[0]);
+    default:
+        return false;
     }
 }
 
@@ -420,9 +478,15 @@ Interval program_bound(const Program *p, const Interval *args)
     for (const Op *op = p->ops, *end = p->ops + p->n_ops; op < end; op++) {
         Interval r;
         switch ((OpCode)op->code) {
-        case OP_CONST: stack[sp++] = iv(p->consts[op->arg], p->consts[op->arg]); continue;
-        case OP_LOAD: stack[sp++] = slot[op->arg]; continue;
-        case OP_STORE: slot[op->arg] = stack[--sp]; continue;
+        case OP_CONST:
+            stack[sp++] = iv(p->consts[op->arg], p->consts[op->arg]);
+            continue;
+        case OP_LOAD:
+            stack[sp++] = slot[op->arg];
+            continue;
+        case OP_STORE:
+            slot[op->arg] = stack[--sp];
+            continue;
         case OP_NEG:
             r = with_nan(iv(-stack[sp - 1].hi, -stack[sp - 1].lo), stack[sp - 1].nan);
             break;
@@ -462,9 +526,15 @@ Interval program_bound(const Program *p, const Interval *args)
                 r.nan = either_nan || (a.hi == INFINITY && b.hi == INFINITY) ||
                         (a.lo == -INFINITY && b.lo == -INFINITY);
                 break;
-            case OP_MUL: r = with_nan(iv_mul(a, b), either_nan); break;
-            case OP_DIV: r = with_nan(iv_div(a, b), either_nan); break;
-            case OP_POW: r = with_nan(iv_pow(a, b), either_nan || a.lo < 0); break;
+            case OP_MUL:
+                r = with_nan(iv_mul(a, b), either_nan);
+                break;
+            case OP_DIV:
+                r = with_nan(iv_div(a, b), either_nan);
+                break;
+            case OP_POW:
+                r = with_nan(iv_pow(a, b), either_nan || a.lo < 0);
+                break;
             case OP_AND: {
                 Interval ta = iv_truth(a), tb = iv_truth(b);
                 r = iv(fmin(ta.lo, tb.lo), fmin(ta.hi, tb.hi));
@@ -495,7 +565,7 @@ Interval program_bound(const Program *p, const Interval *args)
         case OP_SELECT4: {
             sp -= 3;
             Interval s = stack[sp - 1], a = stack[sp], b = stack[sp + 1], c = stack[sp + 2];
-            bool neg = s.lo < 0, zero = contains(s, 0), pos = s.hi > 0;
+            bool neg = s.lo<0, zero = contains(s, 0), pos = s.hi> 0;
             r = iv(INFINITY, -INFINITY);
             if (neg)
                 r = iv_union(r, a);
@@ -517,7 +587,17 @@ Interval program_bound(const Program *p, const Interval *args)
             r.nan = r.nan || in_nan || domain_nan((BuiltinId)op->arg, args_in);
             sp++;
         } break;
-        default: r = IV_ALL; break;
+        case OP_HOST: {
+            const HostCall *h = &p->hosts[op->arg];
+            sp -= h->n_args;
+            r = h->bound ? h->bound(h->data, stack + sp) : IV_ALL;
+            for (int i = 0; i < h->n_args; i++)
+                r.nan = r.nan || stack[sp + i].nan;
+            sp++;
+        } break;
+        default:
+            r = IV_ALL;
+            break;
         }
         stack[sp - 1] = widen(r);
     }
@@ -525,12 +605,12 @@ Interval program_bound(const Program *p, const Interval *args)
 }
 
 static const char *const op_names[OP_COUNT] = {
-    [OP_CONST] = "const",     [OP_LOAD] = "load", [OP_STORE] = "store", [OP_NEG] = "neg",
-    [OP_NOT] = "not",     [OP_SQR] = "sqr",         [OP_ADD] = "add",   [OP_SUB] = "sub",     [OP_MUL] = "mul",
-    [OP_DIV] = "div",         [OP_POW] = "pow",   [OP_LT] = "lt",       [OP_LE] = "le",
-    [OP_GT] = "gt",           [OP_GE] = "ge",     [OP_EQ] = "eq",       [OP_NE] = "ne",
-    [OP_AND] = "and",         [OP_OR] = "or",     [OP_COND] = "cond",   [OP_SELECT3] = "select3",
-    [OP_SELECT4] = "select4", [OP_CALL] = "call",
+    [OP_CONST] = "const",     [OP_LOAD] = "load",       [OP_STORE] = "store", [OP_NEG] = "neg",
+    [OP_NOT] = "not",         [OP_SQR] = "sqr",         [OP_ADD] = "add",     [OP_SUB] = "sub",
+    [OP_MUL] = "mul",         [OP_DIV] = "div",         [OP_POW] = "pow",     [OP_LT] = "lt",
+    [OP_LE] = "le",           [OP_GT] = "gt",           [OP_GE] = "ge",       [OP_EQ] = "eq",
+    [OP_NE] = "ne",           [OP_AND] = "and",         [OP_OR] = "or",       [OP_COND] = "cond",
+    [OP_SELECT3] = "select3", [OP_SELECT4] = "select4", [OP_CALL] = "call",   [OP_HOST] = "host",
 };
 
 void program_dump(const Program *p, FILE *out, const char *indent)
@@ -544,6 +624,9 @@ void program_dump(const Program *p, FILE *out, const char *indent)
             fprintf(out, " %d", op->arg);
         else if (op->code == OP_CALL)
             fprintf(out, " %s", builtins[op->arg].name);
+        else if (op->code == OP_HOST)
+            fprintf(out, " %d (%s)", op->arg,
+                    p->hosts[op->arg].kind == HOST_PIGMENT ? "pigment" : "?");
         fputc('\n', out);
     }
 }
@@ -602,7 +685,7 @@ int pb_emit(ProgramBuilder *b, OpCode code, int32_t arg)
         return 0;
     if (!grow(b->scratch, (void **)&b->ops, &b->cap_ops, b->n_ops + 1, sizeof *b->ops))
         return 0;
-    b->depth += stack_effect(code, arg);
+    b->depth += code == OP_HOST ? 1 - b->hosts[arg].n_args : stack_effect(code, arg);
     if (b->depth > b->max_depth)
         b->max_depth = b->depth;
     if (b->max_depth > PROGRAM_MAX_STACK)
@@ -639,10 +722,33 @@ void pb_slot_release(ProgramBuilder *b, int mark)
     b->n_slots = mark;
 }
 
+int pb_host(ProgramBuilder *b, HostCall call)
+{
+    if (b->n_hosts == b->cap_hosts) {
+        int cap = b->cap_hosts ? 2 * b->cap_hosts : 8;
+        if (cap > 4096)
+            return -1;
+        HostCall *h = arena_alloc_raw(b->scratch, (size_t)cap * sizeof *h);
+        if (!h)
+            return -1;
+        if (b->n_hosts)
+            memcpy(h, b->hosts, (size_t)b->n_hosts * sizeof *h);
+        b->hosts = h;
+        b->cap_hosts = cap;
+    }
+    b->hosts[b->n_hosts] = call;
+    return b->n_hosts++;
+}
+
 const Program *pb_finish(ProgramBuilder *b, Arena *keep)
 {
     Program *p = arena_alloc(keep, sizeof *p);
     if (!p)
+        return NULL;
+    p->n_hosts = b->n_hosts;
+    p->hosts =
+        b->n_hosts ? arena_memdup(keep, b->hosts, (size_t)b->n_hosts * sizeof *b->hosts) : NULL;
+    if (b->n_hosts && !p->hosts)
         return NULL;
     p->n_ops = b->n_ops;
     p->ops = arena_memdup(keep, b->ops, (size_t)b->n_ops * sizeof *b->ops);

@@ -84,6 +84,7 @@ typedef enum OpCode {
     OP_SELECT3, /* s a b -> s < 0 ? a : b */
     OP_SELECT4, /* s a b c -> s < 0 ? a : s == 0 ? b : c */
     OP_CALL,    /* arg = BuiltinId */
+    OP_HOST,    /* arg = host call index: its n_args popped, its value pushed */
     OP_COUNT
 } OpCode;
 
@@ -94,7 +95,22 @@ typedef struct Op {
 
 enum { PROGRAM_MAX_STACK = 256, PROGRAM_MAX_SLOTS = 256, PROGRAM_MAX_OPS = 1 << 16 };
 
+typedef struct Interval Interval;
+
+/* A function the program's host provides (a pigment's colour component at a point): its value
+ * and a bound over argument intervals; data is the host's. */
+typedef enum HostKind { HOST_PIGMENT } HostKind;
+typedef struct HostCall {
+    HostKind kind;
+    int n_args;
+    double (*eval)(const void *data, const double *args);
+    Interval (*bound)(const void *data, const Interval *args);
+    const void *data;
+} HostCall;
+
 typedef struct Program {
+    int n_hosts;
+    const HostCall *hosts;
     int n_ops;
     const Op *ops;
     int n_consts;
@@ -105,10 +121,10 @@ typedef struct Program {
 } Program;
 
 /* A closed interval of reals; lo = -INFINITY or hi = INFINITY for unbounded sides. */
-typedef struct Interval {
+struct Interval {
     double lo, hi;
     bool nan; /* the value may also be NaN (an argument outside a function's domain) */
-} Interval;
+};
 
 /* An interval that holds every value p takes when each argument ranges over its interval:
  * interval arithmetic over the same program, widened outwards a little at every step so that
@@ -127,6 +143,8 @@ void program_dump(const Program *p, FILE *out, const char *indent);
  * is exceeded or memory runs out; the caller turns that into a message. */
 typedef struct ProgramBuilder {
     Arena *scratch;
+    HostCall *hosts;
+    int n_hosts, cap_hosts;
     Op *ops;
     int n_ops, cap_ops;
     double *consts;
@@ -138,6 +156,8 @@ typedef struct ProgramBuilder {
 void pb_init(ProgramBuilder *b, Arena *scratch, int n_params);
 int pb_emit(ProgramBuilder *b, OpCode code, int32_t arg);
 int pb_const(ProgramBuilder *b, double v);
+/* A host call's index for OP_HOST (-1 when there are too many). */
+int pb_host(ProgramBuilder *b, HostCall call);
 /* A fresh temporary slot, or -1 when there are too many. */
 int pb_new_slot(ProgramBuilder *b);
 /* Temporaries are freed in stack order: mark, allocate, then release back to the mark. */

@@ -498,8 +498,8 @@ static Node *parse_primary(Parser *p)
             NodeList args;
             parse_args(p, &args, name);
             const char *lacks = fd->missing;
-            if (!lacks && p->fn && p->fn_soft && (fd->pigment || fd->transform || fd->spline))
-                lacks = "a colour or vector function";
+            if (!lacks && p->fn && p->fn_soft && (fd->transform || fd->spline))
+                lacks = "a vector function";
             if (lacks) { /* fn_soft: 0 stands in; the caller leaves its object out */
                 if (!p->fn_missing) {
                     p->fn_missing = lacks;
@@ -1322,6 +1322,14 @@ static OpCode binary_opcode(int tok)
 /* slot_map: where the parameters of the function whose body this is live (NULL: the slots
  * are the parameters themselves). Calls to declared functions are inlined: their arguments
  * go to fresh slots and their body is compiled against those. */
+/* A pigment call's bound: the colours it can take, whatever the point. */
+static Interval pigment_call_bound(const void *call, const Interval *xyz)
+{
+    (void)xyz;
+    const PigmentCall *pc = call;
+    return (Interval){pc->lo, pc->hi, false};
+}
+
 static void compile_node(Parser *p, ProgramBuilder *b, Node *n, const int *slot_map)
 {
     enter_tree(p, n);
@@ -1376,6 +1384,25 @@ static void compile_node(Parser *p, ProgramBuilder *b, Node *n, const int *slot_
             compile_node(p, b, n->kids[i], slot_map);
         emit(p, n, pb_emit(b, OP_CALL, n->op));
         break;
+    case N_MEMBER: /* a pigment function's component: a call to the host */
+        if (n->kids[0]->kind == N_USERCALL && n->kids[0]->func->pigment &&
+            n->kids[0]->n == 3) {
+            Node *call = n->kids[0];
+            for (int i = 0; i < 3; i++)
+                compile_node(p, b, call->kids[i], slot_map);
+            PigmentCall *pc = keep_alloc(p, sizeof *pc);
+            /* the function's pigment may be a macro's #local: the program keeps its own */
+            pc->pigment = keep_dup(p, call->func->pigment, sizeof(Pigment));
+            pc->component = n->op;
+            pigment_component_range(pc->pigment, pc->component, &pc->lo, &pc->hi);
+            int h = pb_host(b, (HostCall){HOST_PIGMENT, 3, pigment_call_eval, pigment_call_bound,
+                                          pc});
+            emit(p, n, h >= 0 && pb_emit(b, OP_HOST, h));
+            break;
+        }
+        perr(p, &n->start,
+             "vectors and colours are not allowed in a function (use a "
+             "component such as .x)");
     case N_USERCALL: {
         if (n->func->transform || n->func->spline || n->func->pigment)
             perr(p, &n->tok, "a %s function gives a vector: not allowed in a function",

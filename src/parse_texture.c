@@ -650,7 +650,7 @@ static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKi
         *pig = *s->u.pigment;
     Token pattern = {0}; /* a pattern nullray does not render, if one was given */
     const ColourMap *map = NULL;
-    bool pigment_map = false, average = false;
+    bool pigment_map = false, average = s && s->u.pigment->kind == PIGMENT_AVERAGE;
     for (;;) {
         Affine t, ti;
         Token *k = next(p);
@@ -736,7 +736,7 @@ static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKi
                         token_text(p, &pattern),
                         map ? "the mean colour of its colour_map" : "its plain colour");
     } else if (average && pig->pattern.kind == PAT_NONE) {
-        if (!pigment_map)
+        if (pig->n_pigments == 0)
             perr(p, open, "an average pigment needs a pigment_map (POV-Ray's rule)");
         pig->kind = PIGMENT_AVERAGE;
     } else if (pig->image && pig->pattern.kind == PAT_NONE) {

@@ -163,6 +163,72 @@ Colour pigment_colour(const Pigment *pig, Vec3 world)
     return pigment_at(pig, affine_point(&pig->xform.inv, world), 0);
 }
 
+static double component_of(Colour c, int component)
+{
+    return component == 5 ? 0.297 * c.r + 0.589 * c.g + 0.114 * c.b : (&c.r)[component];
+}
+
+double pigment_call_eval(const void *call, const double *xyz)
+{
+    const PigmentCall *pc = call;
+    return component_of(pigment_colour(pc->pigment, v3(xyz[0], xyz[1], xyz[2])), pc->component);
+}
+
+static void widen(double v, double *lo, double *hi)
+{
+    *lo = fmin(*lo, v);
+    *hi = fmax(*hi, v);
+}
+
+static void range_of(const Pigment *pig, int component, int depth, double *lo, double *hi)
+{
+    if (depth > 16) {
+        *lo = -INFINITY, *hi = INFINITY;
+        return;
+    }
+    switch (pig->kind) {
+    case PIGMENT_SOLID:
+        widen(component_of(pig->colour[0], component), lo, hi);
+        return;
+    case PIGMENT_LIST:
+        for (int i = 0; i < (pig->pattern.kind == PAT_HEXAGON ? 3 : 2); i++)
+            widen(component_of(pig->colour[i], component), lo, hi);
+        return;
+    case PIGMENT_MAP: { /* the map's entries and what lies linearly between them */
+        int n = pig->n_map;
+        const ColourEntry *m = n > 0 ? pig->map : pigment_default_map(pig->pattern.kind, &n);
+        for (int i = 0; i < n; i++)
+            widen(component_of(m[i].colour, component), lo, hi);
+        return;
+    }
+    case PIGMENT_PIGMENT_MAP:
+    case PIGMENT_AVERAGE: /* a mean or a blend lies within its entries' ranges */
+        for (int i = 0; i < pig->n_pigments; i++)
+            range_of(&pig->pigments[i], component, depth + 1, lo, hi);
+        return;
+    case PIGMENT_IMAGE: {
+        const ImageMap *im = pig->image;
+        widen(component_of((Colour){1, 1, 1, 0, 1}, component), lo, hi); /* outside `once` */
+        for (size_t i = 0; i < (size_t)im->width * im->height; i++) {
+            const float *t = im->texels + 5 * i;
+            widen(component_of((Colour){t[0], t[1], t[2], t[3], t[4]}, component), lo, hi);
+        }
+        if (im->interpolate == 3) /* bicubic overshoots */
+            *lo = -INFINITY, *hi = INFINITY;
+        return;
+    }
+    }
+    *lo = -INFINITY, *hi = INFINITY;
+}
+
+void pigment_component_range(const Pigment *pig, int component, double *lo, double *hi)
+{
+    *lo = INFINITY, *hi = -INFINITY;
+    range_of(pig, component, 0, lo, hi);
+    if (!(*lo <= *hi))
+        *lo = -INFINITY, *hi = INFINITY;
+}
+
 void xform_identity(Xform *x)
 {
     x->fwd = x->inv = affine_identity();

@@ -568,6 +568,18 @@ Colour pigment_colour(const Pigment *pig, Vec3 world);
 void xform_identity(Xform *x);
 /* x then t: t (inverse t_inv) applied after x. */
 void xform_apply(Xform *x, const Affine *t, const Affine *t_inv);
+/* A pigment function's component called inside a function (OP_HOST): the colour at
+ * (x, y, z), component 0-4 (red, green, blue, filter, transmit) or 5 (POV-Ray's grey), and
+ * the range every value lies in (lo, hi: from the pigment's colours). */
+typedef struct PigmentCall {
+    const Pigment *pigment;
+    int component;
+    double lo, hi;
+} PigmentCall;
+double pigment_call_eval(const void *call, const double *xyz);
+/* The bounds of the component over all points (for PigmentCall.lo and hi). */
+void pigment_component_range(const Pigment *pig, int component, double *lo, double *hi);
+
 /* Applies t (inverse t_inv) after the texture's transforms: its pigment, normal, layers and
  * map move together (POV-Ray's Transform_Textures). */
 void texture_transform(Texture *tex, const Affine *t, const Affine *t_inv);

@@ -476,8 +476,11 @@ static void normal_body(FILE *out, const Normal *nm, int depth)
     if (nm->bump_image) {
         picture_map(out, "bump_map", nm->bump_image);
         fprintf(out, " bump_size %.17g ", nm->amount);
-    } else if (nm->pattern.kind != PAT_NONE) {
-        pattern(out, &nm->pattern, NULL, nm->bumps ? "bumps" : NULL);
+    } else if (nm->pattern.kind != PAT_NONE || nm->map_average) {
+        if (nm->map_average)
+            fputs("average", out);
+        else
+            pattern(out, &nm->pattern, NULL, nm->bumps ? "bumps" : NULL);
         fprintf(out, " bump_size %.17g accuracy %.17g ", nm->amount, nm->accuracy);
         if (nm->n_map > 0 && depth < 16) {
             fputs("normal_map {", out);

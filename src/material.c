@@ -240,7 +240,14 @@ static Vec3 perturbed(const Normal *nm, Vec3 p, Vec3 n, int depth)
 {
     Vec3 q = affine_point(&nm->xform.inv, p);
     Vec3 np = v3_normalize(transpose_vector(&nm->xform.fwd, n));
-    if (nm->n_map > 0 && depth < 16) {
+    if (nm->n_map > 0 && depth < 16 && nm->map_average) { /* POV-Ray's Do_Average_Normals */
+        Vec3 sum = v3(0, 0, 0);
+        for (int i = 0; i < nm->n_map; i++)
+            sum = v3_add(sum, v3_scale(v3_normalize(perturbed(&nm->map[i], q, np, depth + 1)),
+                                       nm->map_values[i]));
+        if (v3_length(sum) > 0)
+            np = sum;
+    } else if (nm->n_map > 0 && depth < 16) {
         double v = pattern_value(&nm->pattern, q);
         int hi = 0;
         while (hi < nm->n_map && v > nm->map_values[hi])

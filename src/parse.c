@@ -381,6 +381,16 @@ static const char *join_path(Parser *p, const char *dir, const char *name)
 const char *find_picture(Parser *p, const Token *at, const char *name)
 {
     const char *path = find_include(p, name);
+    /* POV-Ray, given a name without its extension, tries its picture types' extensions */
+    static const char *const extensions[] = {".png", ".ppm", ".pgm", ".tga", ".jpg", ".jpeg",
+                                             ".gif", ".tif", ".tiff", ".bmp", ".exr", ".hdr",
+                                             ".iff", ".sys"};
+    for (size_t i = 0; !path && i < sizeof extensions / sizeof *extensions; i++) {
+        char *with = tmp_alloc(p, strlen(name) + 8);
+        strcpy(with, name);
+        strcat(with, extensions[i]);
+        path = find_include(p, with);
+    }
     if (!path)
         perr(p, at,
              "cannot find the picture '%s' (searched beside the scene, the -L folders and "

@@ -333,7 +333,7 @@ static void object_material(Parser *p, Object *o)
     o->interior = m.interior;
 }
 
-/* object_list -> '{' {object} '}'   (the objects of clipped_by, bounded_by) */
+/* object_list -> '{' {object | OBJECT_ID} '}'   (clipped_by, bounded_by, looks_like) */
 Object *parse_object_list(Parser *p, const char *what, int *n)
 {
     Token open = open_block(p, what);
@@ -345,6 +345,12 @@ Object *parse_object_list(Parser *p, const char *what, int *n)
         Object o;
         if (is_object_word(&at)) {
             skip_feature(p, &at, what, "it is left out");
+            continue;
+        }
+        Symbol *id = at.kind == TK_IDENT ? lookup(p, &at) : NULL;
+        if (id && id->kind == SYM_OBJECT) { /* POV-Ray takes a bare object identifier here */
+            copy_object(p, &o, id->u.object);
+            *(Object *)list_push(p, &items, &at) = o;
             continue;
         }
         if (!parse_object(p, &o)) {

@@ -547,9 +547,10 @@ static const ImageMap *parse_picture_map(Parser *p, const Token *at, bool bump, 
                           : picture_texels(path, &p->scene->arena, &pic);
     if (err && !strcmp(err, PICTURE_UNSUPPORTED)) {
         feature_warning(p, at, bump ? "bump_map format" : "image_map format",
-                        "a %s from a picture format nullray does not read (only png, pgm and "
+                        "%s from a picture format nullray does not read (only png, pgm and "
                         "ppm) is not rendered by nullray: %s",
-                        block, bump ? "the normal is smooth" : "the pigment is its plain colour");
+                        bump ? "a bump_map" : "an image_map",
+                        bump ? "the normal is smooth" : "the pigment is its plain colour");
         return NULL;
     }
     if (err)
@@ -774,13 +775,13 @@ static void parse_normal_body(Parser *p, Normal *n, const Token *open, TokKind c
 /* normal_map -> 'normal_map' '{' {'[' float [','] normal_body ']'} '}' */
 static void parse_normal_map(Parser *p, Normal *n)
 {
-    if (pattern_is_list(n->pattern.kind) || n->pattern.kind == PAT_NONE)
+    if (!n->map_average && (pattern_is_list(n->pattern.kind) || n->pattern.kind == PAT_NONE))
         perr(p, peek(p), "a normal_map needs a pattern that is not a list (%s): POV-Ray's rule",
              n->pattern.kind == PAT_NONE ? "none given" : pattern_name(n->pattern.kind));
     Token open = open_block(p, "normal_map"), t;
     List normals = {.size = sizeof(Normal)}, values = {.size = sizeof(double)};
     while (map_entry(p, &open, "normal_map", &t)) {
-        double v = parse_float(p);
+        double v = n->map_average && !starts_expression(p, peek(p)) ? 1.0 : parse_float(p);
         accept(p, TK_COMMA);
         Normal *e = list_push(p, &normals, &t);
         *e = default_texture().normal;
@@ -788,7 +789,7 @@ static void parse_normal_map(Parser *p, Normal *n)
         *(double *)list_push(p, &values, &t) = v;
         if (normals.n > 256)
             perr(p, &t, "a map has at most 256 entries");
-        if (values.n > 1 && v < ((double *)values.items)[values.n - 2])
+        if (!n->map_average && values.n > 1 && v < ((double *)values.items)[values.n - 2])
             perr(p, &t, "normal_map values must not decrease (%.6g after %.6g)", v,
                  ((double *)values.items)[values.n - 2]);
     }
@@ -798,8 +799,9 @@ static void parse_normal_map(Parser *p, Normal *n)
 }
 
 /* normal -> 'normal' '{' normal_body '}'
- * normal_body -> [NORMAL_ID] [pattern [[','] float]] {pattern_mod | 'bump_size' float
- *                | 'accuracy' float | bump_map | normal_map | transform | feature} */
+ * normal_body -> [NORMAL_ID] [pattern [[','] float] | 'average'] {pattern_mod
+ *                | 'bump_size' float | 'accuracy' float | bump_map | normal_map | transform
+ *                | feature} */
 static void parse_normal_body(Parser *p, Normal *n, const Token *open, TokKind close,
                               const char *what)
 {
@@ -838,6 +840,11 @@ static void parse_normal_body(Parser *p, Normal *n, const Token *open, TokKind c
         }
         if (k->kind == TK_KEYWORD && k->kw == KW_NORMAL_MAP) {
             parse_normal_map(p, n);
+            continue;
+        }
+        if (k->kind == TK_KEYWORD && k->kw == KW_AVERAGE) {
+            n->map_average = true;
+            n->pattern.kind = PAT_NONE;
             continue;
         }
         if (k->kind == TK_KEYWORD && k->kw == KW_ACCURACY) {

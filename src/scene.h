@@ -225,6 +225,7 @@ typedef struct Normal {
     int n_map;
     const struct Normal *map;
     const double *map_values;
+    bool map_average; /* POV-Ray's average: the entries' normals weighted by their values */
     Xform xform;                       /* pattern space to world */
 } Normal;
 

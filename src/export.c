@@ -53,6 +53,7 @@ static char *str_printf(const char *fmt, const char *a, const char *b, const cha
 }
 
 static void pigment_body(FILE *out, const Pigment *pig, int depth);
+static void pattern(FILE *out, const Pattern *pat, const Colour *list, const char *name);
 
 /* A program in POV-Ray's function syntax. The pigment functions it calls are declared on out
  * first (#declare nr_pigment_K = function { pigment { ... } }, after an #undef: POV-Ray
@@ -70,7 +71,23 @@ static char *decompile(FILE *out, const Program *p)
         const Op *op = &p->ops[i];
         char buf[64], *r = NULL;
         switch ((OpCode)op->code) {
-        case OP_HOST: { /* a pigment function's component */
+        case OP_HOST:
+            if (p->hosts[op->arg].kind == HOST_PATTERN) { /* a pattern function */
+                const Pigment *pig = p->hosts[op->arg].data;
+                fprintf(out, "\n#ifdef (nr_pattern_%d) #undef nr_pattern_%d #end\n", op->arg,
+                        op->arg);
+                fprintf(out, "#declare nr_pattern_%d = function { pattern { ", op->arg);
+                pattern(out, &pig->pattern, NULL, NULL);
+                fputc(' ', out);
+                matrix(out, &pig->xform.fwd);
+                fputs(" } }\n", out);
+                char *abc = str_printf("%s, %s, %s", stack[sp - 3], stack[sp - 2], stack[sp - 1]);
+                snprintf(buf, sizeof buf, "nr_pattern_%d(%%s)", op->arg);
+                r = str_printf(buf, abc, NULL, NULL);
+                free(abc);
+                break;
+            }
+            { /* a pigment function's component */
             const PigmentCall *pc = p->hosts[op->arg].data;
             static const char *const comp[] = {"red", "green", "blue", "filter", "transmit",
                                                "gray"};
@@ -164,8 +181,6 @@ static char *decompile(FILE *out, const Program *p)
 /* ---- scene parts ---- */
 
 /* A pattern with its arguments and modifiers (below, with the pigments). */
-static void pattern(FILE *out, const Pattern *pat, const Colour *list, const char *name);
-
 static void density(FILE *out, const Density *d, const char *pad)
 {
     fprintf(out, "%sdensity {\n%s  ", pad, pad);

@@ -99,7 +99,7 @@ typedef struct Interval Interval;
 
 /* A function the program's host provides (a pigment's colour component at a point): its value
  * and a bound over argument intervals; data is the host's. */
-typedef enum HostKind { HOST_PIGMENT } HostKind;
+typedef enum HostKind { HOST_PIGMENT, HOST_PATTERN } HostKind;
 typedef struct HostCall {
     HostKind kind;
     int n_args;

@@ -1182,6 +1182,8 @@ Val eval_node(Parser *p, Node *n)
             r = val_vec3(affine_point(&n->func->transform[0], v3(args[0], args[1], args[2])));
         else if (n->func->spline)
             r = spline_value(p, n->func->spline, args[0], SPLINE_NONE);
+        else if (n->func->pattern)
+            r = val_float(pattern_call_eval(n->func->pattern, args));
         else if (n->func->pigment) {
             Colour c = pigment_colour(n->func->pigment, v3(args[0], args[1], args[2]));
             r.dim = 5;
@@ -1322,6 +1324,14 @@ static OpCode binary_opcode(int tok)
 /* slot_map: where the parameters of the function whose body this is live (NULL: the slots
  * are the parameters themselves). Calls to declared functions are inlined: their arguments
  * go to fresh slots and their body is compiled against those. */
+/* A pattern's values: 0 to 1, list patterns' indices 0 to 2. */
+static Interval pattern_call_bound(const void *call, const Interval *xyz)
+{
+    (void)xyz;
+    const Pigment *pig = call;
+    return (Interval){0, pattern_is_list(pig->pattern.kind) ? 2 : 1, false};
+}
+
 /* A pigment call's bound: the colours it can take, whatever the point. */
 static Interval pigment_call_bound(const void *call, const Interval *xyz)
 {
@@ -1404,6 +1414,14 @@ static void compile_node(Parser *p, ProgramBuilder *b, Node *n, const int *slot_
              "vectors and colours are not allowed in a function (use a "
              "component such as .x)");
     case N_USERCALL: {
+        if (n->func->pattern && n->n == 3) { /* a pattern function: a call to the host */
+            for (int i = 0; i < 3; i++)
+                compile_node(p, b, n->kids[i], slot_map);
+            int h = pb_host(b, (HostCall){HOST_PATTERN, 3, pattern_call_eval, pattern_call_bound,
+                                          n->func->pattern});
+            emit(p, n, h >= 0 && pb_emit(b, OP_HOST, h));
+            break;
+        }
         if (n->func->transform || n->func->spline || n->func->pigment)
             perr(p, &n->tok, "a %s function gives a vector: not allowed in a function",
                  n->func->spline ? "spline" : n->func->pigment ? "pigment" : "transform");
@@ -1585,18 +1603,15 @@ FuncDef *parse_function_def(Parser *p)
         expect(p, TK_RBRACE, "the pigment function");
         return f;
     }
-    if (is_kw(&word, KW_PATTERN)) {
-        /* vector and pattern functions: declared, but calling one is the error */
-        for (int depth = 1; depth > 0;) {
-            Token *t = next(p);
-            if (t->kind == TK_EOF)
-                perr(p, &open, "'{' of this function is never closed ('}' expected before the "
-                               "end of the file)");
-            depth += t->kind == TK_LBRACE ? 1 : t->kind == TK_RBRACE ? -1 : 0;
-        }
-        char what[64];
-        snprintf(what, sizeof what, "a %s function", token_text(p, &word));
-        f->missing = intern(p, what, strlen(what));
+    if (is_kw(&word, KW_PATTERN)) { /* a pattern's value at a point (its colours unused) */
+        next(p);
+        Pigment *pig = keep_alloc(p, sizeof *pig);
+        *pig = default_texture().pigment;
+        parse_pigment(p, pig);
+        if (pig->pattern.kind == PAT_NONE)
+            perr(p, &word, "a pattern function needs a pattern");
+        f->pattern = pig;
+        expect(p, TK_RBRACE, "the pattern function");
         return f;
     }
     push_token(p, &open); /* the '{' again, before the word lookahead gave back */

@@ -57,6 +57,7 @@ typedef struct FuncDef {
     const Affine *transform; /* function { transform {...} }: a vector function of x, y, z */
     struct Spline *spline;   /* function { spline {...} }: a vector function of its one argument */
     const Pigment *pigment;  /* function { pigment {...} }: its colour at x, y, z */
+    const Pigment *pattern;  /* function { pattern {...} }: its pattern's value at x, y, z */
 } FuncDef;
 
 typedef enum SplineKind {

@@ -174,6 +174,12 @@ double pigment_call_eval(const void *call, const double *xyz)
     return component_of(pigment_colour(pc->pigment, v3(xyz[0], xyz[1], xyz[2])), pc->component);
 }
 
+double pattern_call_eval(const void *call, const double *xyz)
+{
+    const Pigment *pig = call;
+    return pattern_value(&pig->pattern, affine_point(&pig->xform.inv, v3(xyz[0], xyz[1], xyz[2])));
+}
+
 static void widen(double v, double *lo, double *hi)
 {
     *lo = fmin(*lo, v);

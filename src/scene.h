@@ -578,6 +578,9 @@ typedef struct PigmentCall {
     double lo, hi;
 } PigmentCall;
 double pigment_call_eval(const void *call, const double *xyz);
+/* A pattern function's value at (x, y, z) (call: the Pigment holding the pattern and its
+ * transforms; its colours unused): POV-Ray's function { pattern { ... } }. */
+double pattern_call_eval(const void *call, const double *xyz);
 /* The bounds of the component over all points (for PigmentCall.lo and hi). */
 void pigment_component_range(const Pigment *pig, int component, double *lo, double *hi);
 

@@ -16,3 +16,7 @@ plane { y, 0 pigment { function { 0.5 * P(x, y, z).red + 0.5 * P(z, y, x).blue }
 isosurface { function { y - 0.2 - 0.5 * Q(x, 0, z).gray } contained_by { box { <-1, 0, -1>, <1, 1, 1> } } max_gradient 3
   pigment { rgb <0.8, 0.4, 0.3> } translate <-1.2, 0, 0.5> }
 sphere { <1.3, 0.7, 0.3>, 0.7 Warmer(pigment { radial frequency 6 color_map { [0 rgb <0.2, 0.3, 0.9>] [1 rgb <0.8, 0.1, 0.1>] } }) }
+// a pattern function (POV-Ray's function { pattern { ... } }) raising a box's top
+#declare W = function { pattern { wood frequency 2 scale 0.4 } }
+isosurface { function { y - 0.3 - 0.25 * W(x, 0, z) } contained_by { box { <-0.6, 0, -0.6>, <0.6, 0.7, 0.6> } } max_gradient 4
+  pigment { rgb <0.3, 0.7, 0.5> } translate <0.2, 0, -1.4> }

@@ -1608,9 +1608,10 @@ FuncDef *parse_function_def(Parser *p)
         Pigment *pig = keep_alloc(p, sizeof *pig);
         *pig = default_texture().pigment;
         parse_pigment(p, pig);
-        if (pig->pattern.kind == PAT_NONE)
-            perr(p, &word, "a pattern function needs a pattern");
-        f->pattern = pig;
+        if (pig->pattern.kind == PAT_NONE) /* one nullray lacks (warned): calls say so */
+            f->missing = "a pattern function of a pattern nullray lacks";
+        else
+            f->pattern = pig;
         expect(p, TK_RBRACE, "the pattern function");
         return f;
     }

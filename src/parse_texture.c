@@ -601,6 +601,18 @@ static const ImageMap *parse_picture_map(Parser *p, const Token *at, bool bump, 
     return im;
 }
 
+/* The next item of a body closed by `close` ('}' or a map entry's ']'): NULL at the close;
+ * running into the file's end, or an entry into its map's '}', is an error at its opening. */
+static Token *body_item(Parser *p, const Token *open, TokKind close, const char *what)
+{
+    Token *k = next(p);
+    if (k->kind == close)
+        return NULL;
+    if (k->kind == TK_EOF || (close == TK_RBRACKET && k->kind == TK_RBRACE))
+        unclosed(p, open, what);
+    return k;
+}
+
 /* A map's next entry: true after its '[', false at the map's closing '}'. */
 static bool map_entry(Parser *p, const Token *open, const char *what, Token *entry)
 {
@@ -654,12 +666,10 @@ static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKi
     bool pigment_map = false, average = s && s->u.pigment->kind == PIGMENT_AVERAGE;
     for (;;) {
         Affine t, ti;
-        Token *k = next(p);
-        Token kt = *k;
-        if (k->kind == close)
+        Token *k = body_item(p, open, close, what);
+        if (!k)
             break;
-        if (k->kind == TK_EOF || (close == TK_RBRACKET && k->kind == TK_RBRACE))
-            unclosed(p, open, what);
+        Token kt = *k;
         PatternKind kind = k->kind == TK_KEYWORD ? pattern_keyword(k->kw) : PAT_NONE;
         if (kind != PAT_NONE) {
             parse_pattern_arguments(p, &kt, &pig->pattern, kind);
@@ -811,12 +821,10 @@ static void parse_normal_body(Parser *p, Normal *n, const Token *open, TokKind c
         *n = *s->u.normal;
     for (;;) {
         Affine t, ti;
-        Token *k = next(p);
-        Token kt = *k;
-        if (k->kind == close)
+        Token *k = body_item(p, open, close, what);
+        if (!k)
             break;
-        if (k->kind == TK_EOF || (close == TK_RBRACKET && k->kind == TK_RBRACE))
-            unclosed(p, open, what);
+        Token kt = *k;
         PatternKind kind = k->kind == TK_KEYWORD ? pattern_keyword(k->kw) : PAT_NONE;
         if (kind != PAT_NONE) { /* list patterns too: the slope of their 0, 1 (2) */
             parse_pattern_arguments(p, &kt, &n->pattern, kind);
@@ -1127,12 +1135,10 @@ static void parse_patterned_texture(Parser *p, Texture *tex, const Token *at, Pa
     bool mapped = map->list;
     for (;;) {
         Affine t, ti;
-        Token *k = next(p);
-        Token kt = *k;
-        if (k->kind == close)
+        Token *k = body_item(p, open, close, what);
+        if (!k)
             break;
-        if (k->kind == TK_EOF || (close == TK_RBRACKET && k->kind == TK_RBRACE))
-            unclosed(p, open, what);
+        Token kt = *k;
         if (k->kind == TK_KEYWORD && k->kw == KW_TEXTURE_MAP) {
             if (map->list)
                 perr(p, &kt, "a %s pattern takes its textures in a list, not a texture_map",
@@ -1177,12 +1183,10 @@ static void parse_texture_body(Parser *p, Texture *tex, const Token *open, TokKi
         *tex = *s->u.texture;
     for (bool first = !s;; first = false) {
         Affine t, ti;
-        Token *k = next(p);
-        Token kt = *k;
-        if (k->kind == close)
+        Token *k = body_item(p, open, close, what);
+        if (!k)
             break;
-        if (k->kind == TK_EOF || (close == TK_RBRACKET && k->kind == TK_RBRACE))
-            unclosed(p, open, what);
+        Token kt = *k;
         PatternKind kind = k->kind == TK_KEYWORD ? pattern_keyword(k->kw) : PAT_NONE;
         if (first && (kind != PAT_NONE ||
                       (k->kind == TK_KEYWORD && (k->kw == KW_TILES || k->kw == KW_AVERAGE)))) {

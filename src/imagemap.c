@@ -107,7 +107,7 @@ static void cubic(double f[4], double x)
 }
 
 /* The picture at texel coordinates (u, v), interpolated as it asks. */
-static Colour lookup(const ImageMap *im, double u, double v)
+static Colour texel_lookup(const ImageMap *im, double u, double v)
 {
     if (im->interpolate == 0)
         return texel(im, u, v);
@@ -136,7 +136,7 @@ Colour image_map_colour(const ImageMap *im, Vec3 p)
     double u, v;
     if (im->width < 1 || im->height < 1 || !map_position(im, p, &u, &v))
         return (Colour){1, 1, 1, 0, 1};
-    return lookup(im, u, v);
+    return texel_lookup(im, u, v);
 }
 
 static double grey(Colour c)
@@ -150,11 +150,11 @@ Vec3 image_bump_normal(const ImageMap *im, double amount, Vec3 p, Vec3 n)
     if (im->width < 1 || im->height < 1 || !map_position(im, p, &u, &v))
         return n;
     double w = im->width, h = im->height;
-    double g1 = grey(lookup(im, u, v));
+    double g1 = grey(texel_lookup(im, u, v));
     double u2 = u - 1 < 0 ? u - 1 + w : u - 1, v2 = v + 1 >= h ? v + 1 - h : v + 1;
-    double g2 = grey(lookup(im, u2, v2));
+    double g2 = grey(texel_lookup(im, u2, v2));
     double u3 = u2 + 2 >= w ? u2 + 2 - w : u2 + 2;
-    double g3 = grey(lookup(im, u3, v2));
+    double g3 = grey(texel_lookup(im, u3, v2));
     /* the triangle (0, a g1, 0), (-1, a g2, 1), (1, a g3, 1) */
     Vec3 xp = v3(1, amount * (g1 - g2), -1), yp = v3(2, amount * (g3 - g2), 0);
     Vec3 bump = v3_normalize(v3_cross(yp, xp));

@@ -571,8 +571,9 @@ static bool pov_fogs(ActiveMedia *am, Ray ray, double t_end, Col *add, Col *behi
     *add = col_all(0);
     *behind = col_all(1);
     bool any = false;
+    /* an escaping ray sees fog as far as majorant.c bounds rays */
     double width = isfinite(t_end)
-                       ? t_end /* an escaping ray: as majorant.c bounds it */
+                       ? t_end
                        : 1e7 * (1 + fmax(fabs(ray.o.x), fmax(fabs(ray.o.y), fabs(ray.o.z))));
     for (int i = 0; i < am->n; i++) {
         const MediumModel *m = am->m[i];
@@ -599,6 +600,18 @@ static bool pov_fogs(ActiveMedia *am, Ray ray, double t_end, Col *add, Col *behi
     if (any)
         without_fog(am);
     return any;
+}
+
+/* The plain texture a hit shows: a patterned texture's entry (two blended ones chosen at
+ * random, a number drawn only then), *tp the point in its space, *to_world that space's map
+ * to the world (set only for a patterned texture: a plain one's is the identity). */
+static const Texture *hit_texture(const Ctx *c, const Prim *pr, Vec3 p, Vec3 *tp, Xform *to_world)
+{
+    if (!pr->texture->map) {
+        *tp = p;
+        return pr->texture;
+    }
+    return texture_pick(pr->texture, p, sampler_next(c->s), tp, to_world);
 }
 
 /* POV-Ray's lights without media_attenuation shine through fog unattenuated. */
@@ -643,11 +656,9 @@ static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, bool through_fog
             return;
         const Prim *pr = &w->prims[hit.prim];
         Surface s;
-        Vec3 tp = hit.p;
+        Vec3 tp;
         Xform to_world;
-        const Texture *tx =
-            pr->texture->map ? texture_pick(pr->texture, hit.p, sampler_next(c->s), &tp, &to_world)
-                             : pr->texture;
+        const Texture *tx = hit_texture(c, pr, hit.p, &tp, &to_world);
         surface_at(tx, sc->ambient_light, sc->version, tp, &s);
         bool front = v3_dot(hit.n, ray.d) < 0;
         Col pass = s.pass;
@@ -1269,13 +1280,10 @@ static Col radiance(const Ctx *c, Ray ray)
                        ? interior_fade(pr->interior, hit.t, false)
                        : col_all(1);
         Surface s;
-        /* a patterned texture: one of its entries, two blended ones chosen at random */
-        Vec3 tp = hit.p;
+        Vec3 tp;
         Xform to_world;
         bool mapped = pr->texture->map != NULL;
-        const Texture *tx =
-            mapped ? texture_pick(pr->texture, hit.p, sampler_next(c->s), &tp, &to_world)
-                   : pr->texture;
+        const Texture *tx = hit_texture(c, pr, hit.p, &tp, &to_world);
         surface_at(tx, sc->ambient_light, sc->version, tp, &s);
         /* the shading normal: POV-Ray's normal pattern on top of the surface's own (offsets
          * keep to the geometric one) */

@@ -19,6 +19,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "csg.h"
 #include "parse_int.h"
 
 enum { MAX_FILE_BYTES = 64 << 20, MAX_LIST = 1 << 20, MAX_SCENE_MIB = 1024 };
@@ -791,6 +792,7 @@ static void warn_hidden_media(Parser *p, const Object *o, const Token *at)
 
 typedef struct TopLevel {
     List objects, lights, atmosphere;
+    List object_at; /* where each object starts */
     CameraSpec camera;
     Token camera_at;
 } TopLevel;
@@ -818,6 +820,7 @@ static void parse_statements(Parser *p, TopLevel *top)
                 parse_light(p, l);
                 if (l->looks_like) { /* its object joins the scene's */
                     Object *o = list_push(p, &top->objects, &at);
+                    *(Token *)list_push(p, &top->object_at, &at) = at;
                     copy_object(p, o, l->looks_like);
                     fill_texture(p, o, NULL);
                     inherit_hollow(o, false, false);
@@ -862,6 +865,7 @@ static void parse_statements(Parser *p, TopLevel *top)
                     fill_texture(p, o, NULL);
                     inherit_hollow(o, false, false);
                     warn_hidden_media(p, o, &at);
+                    *(Token *)list_push(p, &top->object_at, &at) = at;
                     continue;
                 }
                 top->objects.n--;
@@ -923,6 +927,34 @@ static void predeclare(Parser *p, const Source *main_src)
     in->u.str = main_src->name ? main_src->name : "";
 }
 
+static bool shows_media(const Object *o)
+{
+    if (o->has_interior && o->interior.n_media > 0 && o->hollow)
+        return true;
+    for (int i = 0; i < o->n_children; i++)
+        if (shows_media(&o->children[i]))
+            return true;
+    return false;
+}
+
+/* POV-Ray computes no media or fog inside a non-hollow object, and a ray from an eye inside
+ * one starts there: a classic surprise (a plane whose inside holds the camera), said once. */
+static void warn_eye_inside(Parser *p, const TopLevel *top, const Camera *cam)
+{
+    const Object *objects = top->objects.items;
+    bool media = top->atmosphere.n > 0;
+    for (int i = 0; i < top->objects.n && !media; i++)
+        media = shows_media(&objects[i]);
+    for (int i = 0; media && i < top->objects.n; i++)
+        if (!objects[i].hollow && object_inside(&objects[i], cam->location)) {
+            pwarn(p, &((const Token *)top->object_at.items)[i],
+                  "the camera is inside this non-hollow %s: as in POV-Ray, its rays see no "
+                  "media or fog until they leave it (add 'hollow')",
+                  object_kind_name(objects[i].kind));
+            return;
+        }
+}
+
 /* Everything after setup, so that parse_source keeps no locals live across setjmp. */
 static void parse_all(Parser *p, const Source *src)
 {
@@ -942,13 +974,15 @@ static void parse_all(Parser *p, const Source *src)
 
     TopLevel top = {.objects = {.size = sizeof(Object)},
                     .lights = {.size = sizeof(Light)},
-                    .atmosphere = {.size = sizeof(Media)}};
+                    .atmosphere = {.size = sizeof(Media)},
+                    .object_at = {.size = sizeof(Token)}};
     camera_spec_init(&top.camera);
     top.camera_at = (Token){.src = main_src, .line = 1, .col = 1};
     parse_statements(p, &top);
 
     scene->version = p->version;
     scene->camera = resolve_camera(p, &top.camera, &top.camera_at);
+    warn_eye_inside(p, &top, &scene->camera);
     scene->n_objects = top.objects.n;
     scene->objects = list_keep(p, &top.objects);
     scene->n_lights = top.lights.n;

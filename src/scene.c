@@ -272,6 +272,29 @@ bool texture_emits(const Texture *tex)
     return emits(tex, 0);
 }
 
+static bool passes_light(const Texture *tex, int depth)
+{
+    if (depth > 16)
+        return true;
+    if (tex->map) {
+        for (int i = 0; i < tex->map->n; i++)
+            if (passes_light(&tex->map->textures[i], depth + 1))
+                return true;
+        return false;
+    }
+    double lo, hi; /* the top layer decides: an opaque one hides the layers under it */
+    pigment_component_range(&tex->pigment, 3, &lo, &hi);
+    if (hi > 0)
+        return true;
+    pigment_component_range(&tex->pigment, 4, &lo, &hi);
+    return hi > 0;
+}
+
+bool texture_passes_light(const Texture *tex)
+{
+    return passes_light(tex, 0);
+}
+
 const char *object_kind_name(ObjectKind kind)
 {
     static const char *const names[] = {

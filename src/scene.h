@@ -589,6 +589,9 @@ void pigment_component_range(const Pigment *pig, int component, double *lo, doub
 void texture_transform(Texture *tex, const Affine *t, const Affine *t_inv);
 /* Whether any texture the texture may show (its map's, recursively) has an emission. */
 bool texture_emits(const Texture *tex);
+/* Whether light may pass through the texture anywhere (some filter or transmit): rays can
+ * enter an object only through such a surface. */
+bool texture_passes_light(const Texture *tex);
 /* The radiance of the sky (or the background alone) in unit direction d (povray-surface-facts
  * 7, POV-Ray 3.7's layering). */
 Rgb sky_radiance(const Scene *scene, Vec3 d);

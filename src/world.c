@@ -28,6 +28,13 @@ typedef struct Builder {
     int cap_interior;
     int cap_double;
     int cap_depth, cap_hidden;
+    /* POV-Ray computes no media inside a non-hollow object: where the scene has media, such
+     * objects that rays can enter (light passes their surface, or the eye is inside) become
+     * containers that block */
+    bool find_blockers;
+    Vec3 eye;
+    bool *blocker_at; /* per walk depth: it or an ancestor blocks */
+    int cap_blocker;
     /* containers' condition offsets while the array may still move (pointers set at the end) */
     int *container_conditions;
     int cap_container_conditions;
@@ -52,7 +59,39 @@ static bool has_media(const Object *o)
     return o->has_interior && o->interior.n_media > 0 && o->hollow;
 }
 
-static int add_container(Builder *b, const CsgVisit *v)
+static bool tree_has_media(const Object *o)
+{
+    if (has_media(o))
+        return true;
+    for (int i = 0; i < o->n_children; i++)
+        if (tree_has_media(&o->children[i]))
+            return true;
+    return false;
+}
+
+static bool tree_passes_light(const Object *o)
+{
+    if (!object_is_csg(o->kind))
+        return o->texture && texture_passes_light(o->texture);
+    for (int i = 0; i < o->n_children; i++)
+        if (tree_passes_light(&o->children[i]))
+            return true;
+    return false;
+}
+
+/* A node that may hold a stretch of a path: one with an inside (flat shapes have none, POV-Ray's
+ * rule) that light enters, or that holds the eye. */
+static bool may_be_entered(const Builder *b, const CsgVisit *v)
+{
+    const Object *o = v->object;
+    if (o->kind == OBJECT_DISC || o->kind == OBJECT_TRIANGLE || o->kind == OBJECT_POLYGON ||
+        o->kind == OBJECT_PARAMETRIC)
+        return false;
+    return tree_passes_light(o) ||
+           (object_inside(o, b->eye) && conditions_hold(v->conditions, v->n_conditions, b->eye));
+}
+
+static int add_container(Builder *b, const CsgVisit *v, bool blocks)
 {
     World *w = b->w;
     const Object *o = v->object;
@@ -67,8 +106,9 @@ static int add_container(Builder *b, const CsgVisit *v)
     c->bounded = v->bounded;
     c->lo = v->lo;
     c->hi = v->hi;
+    c->blocks = blocks;
     c->first_medium = w->n_media;
-    c->n_media = o->interior.n_media;
+    c->n_media = blocks ? 0 : o->interior.n_media;
     w->media = grow(w->media, &b->cap_media, w->n_media + c->n_media, sizeof(MediumModel));
     for (int i = 0; i < c->n_media; i++) {
         MediumModel *m = &w->media[w->n_media++];
@@ -111,8 +151,15 @@ static void visit_node(void *ctx, const CsgVisit *v)
     b->container_at = grow(b->container_at, &b->cap_depth, v->depth + 1, sizeof(int));
     int container = v->depth > 0 ? b->container_at[v->depth - 1] : -1;
     if (has_media(o))
-        container = add_container(b, v);
+        container = add_container(b, v, false);
     b->container_at[v->depth] = container;
+    b->blocker_at = grow(b->blocker_at, &b->cap_blocker, v->depth + 1, sizeof(bool));
+    bool blocked = v->depth > 0 && b->blocker_at[v->depth - 1];
+    if (b->find_blockers && !blocked && !o->hollow && may_be_entered(b, v)) {
+        add_container(b, v, true);
+        blocked = true;
+    }
+    b->blocker_at[v->depth] = blocked;
     b->hidden_at = grow(b->hidden_at, &b->cap_hidden, v->depth + 1, sizeof(unsigned));
     unsigned hidden =
         (v->depth > 0 ? b->hidden_at[v->depth - 1] : 0) | (o->no_shadow ? HIDDEN_FROM_SHADOWS : 0) |
@@ -227,6 +274,10 @@ World *world_build(const Scene *s, int grid_cells)
         l->casts_shadows = !s->lights[i].shadowless;
     }
     w->n_pov_lights = w->n_lights;
+    b.find_blockers = s->n_atmosphere > 0;
+    for (int i = 0; i < s->n_objects && !b.find_blockers; i++)
+        b.find_blockers = tree_has_media(&s->objects[i]);
+    b.eye = s->camera.location;
     for (int i = 0; i < s->n_objects; i++) {
         b.object = i;
         if (!csg_walk(&s->objects[i], visit_node, &b))
@@ -242,6 +293,7 @@ World *world_build(const Scene *s, int grid_cells)
     free(b.hidden_at);
     free(b.double_at);
     free(b.interior_at);
+    free(b.blocker_at);
     if (!built || !geometry_build(&w->geometry, w->prims, w->n_prims) || !build_container_bvh(w)) {
         world_free(w);
         return NULL;
@@ -315,7 +367,7 @@ typedef struct MediaQuery {
     const World *w;
     Vec3 p;
     ActiveMedia *out;
-    bool claimed;
+    bool blocked;
 } MediaQuery;
 
 static bool add_if_inside(void *ctx, int c)
@@ -324,11 +376,11 @@ static bool add_if_inside(void *ctx, int c)
     const Container *ct = &q->w->containers[c];
     if (object_inside(ct->object, q->p) &&
         conditions_hold(ct->conditions, ct->n_conditions, q->p)) {
-        q->claimed = true;
+        q->blocked |= ct->blocks;
         for (int i = 0; i < ct->n_media; i++)
             add_medium(q->out, &q->w->media[ct->first_medium + i]);
     }
-    return false; /* every container that holds p adds its media */
+    return q->blocked; /* every container that holds p adds its media, unless one blocks */
 }
 
 void world_media_at(const World *w, Vec3 p, ActiveMedia *out)
@@ -336,10 +388,15 @@ void world_media_at(const World *w, Vec3 p, ActiveMedia *out)
     out->n = 0;
     out->majorant = (Col){{0, 0, 0}};
     MediaQuery q = {w, p, out, false};
-    for (int i = 0; i < w->n_unbounded_containers; i++)
+    for (int i = 0; i < w->n_unbounded_containers && !q.blocked; i++)
         add_if_inside(&q, w->unbounded_containers[i]);
-    bvh_point(&w->container_bvh, p, add_if_inside, &q);
-    if (!q.claimed)
-        for (int i = 0; i < w->n_atmosphere; i++)
-            add_medium(out, &w->media[w->first_atmosphere + i]);
+    if (!q.blocked)
+        bvh_point(&w->container_bvh, p, add_if_inside, &q);
+    if (q.blocked) {
+        out->n = 0;
+        out->majorant = (Col){{0, 0, 0}};
+        return;
+    }
+    for (int i = 0; i < w->n_atmosphere; i++) /* POV-Ray's atmosphere fills containers too */
+        add_medium(out, &w->media[w->first_atmosphere + i]);
 }

@@ -13,9 +13,12 @@
 #include "scene.h"
 
 /* A hollow object (or CSG) whose interior holds media: they fill its inside, cut by the
- * CSG conditions of the trees it is a member of. */
+ * CSG conditions of the trees it is a member of. Or a non-hollow one that blocks: inside it
+ * there are no media at all, neither its own nor those around it (POV-Ray's rule,
+ * povray-media-facts 6). */
 typedef struct Container {
     const Object *object;
+    bool blocks;
     const Condition *conditions;
     int n_conditions;
     bool bounded; /* lo, hi: a world box around the media */
@@ -55,9 +58,10 @@ typedef struct World {
 
 /* grid_cells: cells along the longest axis of each heterogeneous medium's majorant grid;
  * 0 keeps one constant majorant per medium. */
-World *world_build(const Scene *scene, int grid_cells);  /* NULL: out of memory */
+World *world_build(const Scene *scene, int grid_cells); /* NULL: out of memory */
 void world_free(World *w);
-/* The media at world point p (all containers it is inside; else the atmosphere). */
+/* The media at world point p: those of all containers it is inside and the atmosphere, or
+ * none inside a blocking container. */
 void world_media_at(const World *w, Vec3 p, ActiveMedia *out);
 
 #endif

@@ -231,7 +231,7 @@ static void fog_is_an_absorbing_emitting_atmosphere(void **state)
     for (int t = 0; t < 2; t++) {
         char text[1024];
         snprintf(text, sizeof text,
-                 SLAB_CAMERA "%splane { z, 3 pigment { rgb 1 }\n"
+                 SLAB_CAMERA "%splane { z, 3 pigment { rgb 1 } hollow\n"
                              "  finish { ambient 0 diffuse 0 emission <0, 0.5, 1> } }\n",
                  fog[t]);
         f[t] = render_text(text, t ? 64 : 32, t ? 64 : 32, t ? 512 : 4, INTEGRATOR_MIS, 2,

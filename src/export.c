@@ -919,8 +919,11 @@ int export_pov(const Scene *s, const ExportOptions *opt, FILE *out, FILE *warn)
             "// Written by nullray --to-pov for POV-Ray 3.7. Render with:\n"
             "//   povray +I<this file> +O<out>.exr +FE +W%d +H%d -A -D -V\n"
             "#version %.17g;\n"
-            "global_settings { assumed_gamma 1.0 max_trace_level %d ambient_light ",
-            opt->width, opt->height, s->version < 3.7 ? s->version : 3.7, s->max_trace_level);
+            "global_settings { ",
+            opt->width, opt->height, s->version < 3.7 ? s->version : 3.7);
+    if (s->assumed_gamma > 0) /* 0: gamma handling off, which writing none keeps */
+        fprintf(out, "assumed_gamma %.17g ", s->assumed_gamma);
+    fprintf(out, "max_trace_level %d ambient_light ", s->max_trace_level);
     rgb(out, s->ambient_light);
     fputs(" }\n", out);
     bool noise = media_use_noise(s->atmosphere, s->n_atmosphere);

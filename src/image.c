@@ -75,6 +75,37 @@ static size_t value_count(const Image *img)
     return (size_t)img->width * (size_t)img->height * 3;
 }
 
+/* A working-space value to linear, and the curve's slope there (for the variance). */
+static double working_to_linear(double v, double gamma, double *slope)
+{
+    if (!(v > 0)) { /* 0, negatives and NaN pass unchanged: no curve is defined there */
+        *slope = 1;
+        return v;
+    }
+    if (gamma > 0) {
+        *slope = gamma * pow(v, gamma - 1);
+        return pow(v, gamma);
+    }
+    if (v <= 0.04045) {
+        *slope = 1 / 12.92;
+        return v / 12.92;
+    }
+    *slope = 2.4 / 1.055 * pow((v + 0.055) / 1.055, 1.4);
+    return pow((v + 0.055) / 1.055, 2.4);
+}
+
+void image_working_to_linear(Image *img, double gamma)
+{
+    if (gamma == 1)
+        return;
+    for (size_t i = 0; i < value_count(img); i++) {
+        double slope, v = working_to_linear(img->rgb[i], gamma, &slope);
+        img->rgb[i] = (float)v;
+        if (img->variance && isfinite(slope))
+            img->variance[i] = (float)(img->variance[i] * slope * slope);
+    }
+}
+
 /* ---------------------------------------------------------------- float bytes */
 
 /* PFM stores IEEE floats in either byte order; going through uint32_t with shifts makes the

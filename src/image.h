@@ -25,6 +25,12 @@ typedef struct Image {
 Image *image_new(int width, int height, int with_variance);
 void image_free(Image *img);
 
+/* Turns values of a working colour space into linear ones, as POV-Ray writes its files: each
+ * value to the power gamma (POV-Ray's assumed_gamma; 1 changes nothing), or through the sRGB
+ * curve where gamma is 0 (POV-Ray with its gamma handling off). Values not above 0 stay; the
+ * variance layer follows to first order (times the curve's slope squared). */
+void image_working_to_linear(Image *img, double gamma);
+
 /* Writes by the extension of path (case does not matter):
  *   .exr  OpenEXR, 32-bit float R, G, B, ZIP compression, plus variance.R, variance.G and
  *         variance.B when img->variance is set;

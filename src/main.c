@@ -611,7 +611,10 @@ int main(int argc, char **argv)
         o.render.on_pass_ctx = &rep;
     }
     RenderStats st;
+    rep.working_gamma = scene->assumed_gamma;
     status = render(scene, &o.render, img->rgb, img->variance, &st) == 0 ? 0 : 1;
+    /* the render is in the scene's working space; files hold linear values (POV-Ray's) */
+    image_working_to_linear(img, scene->assumed_gamma);
     scene_free(scene);
     if (o.render.on_pass && end_report(&o, &rep, report_tmp) != 0)
         status = 1;

@@ -709,9 +709,14 @@ static void parse_global_settings(Parser *p, Scene *scene)
         if (k->kind == TK_RBRACE)
             break;
         if (k->kind == TK_KEYWORD && k->kw == KW_ASSUMED_GAMMA) {
-            scene->assumed_gamma = parse_float(p);
-            if (!(scene->assumed_gamma > 0))
+            double gamma = parse_float(p);
+            if (!(gamma > 0))
                 perr(p, &kt, "assumed_gamma must be positive");
+            if (p->gamma_given) /* POV-Ray keeps the first */
+                pwarn(p, &kt, "a second assumed_gamma is ignored, as in POV-Ray");
+            else
+                scene->assumed_gamma = gamma;
+            p->gamma_given = true;
         } else if (k->kind == TK_KEYWORD && k->kw == KW_MAX_TRACE_LEVEL) {
             scene->max_trace_level = parse_int(p, "max_trace_level");
             if (scene->max_trace_level < 1 || scene->max_trace_level > 256)
@@ -981,6 +986,8 @@ static void parse_all(Parser *p, const Source *src)
     parse_statements(p, &top);
 
     scene->version = p->version;
+    if (!p->gamma_given && p->version < 3.7) /* POV-Ray: gamma handling off, sRGB numbers */
+        scene->assumed_gamma = 0;
     scene->camera = resolve_camera(p, &top.camera, &top.camera_at);
     warn_eye_inside(p, &top, &scene->camera);
     scene->n_objects = top.objects.n;

@@ -301,6 +301,7 @@ typedef struct Parser {
     bool no_gt;     /* inside '<...>': '>' closes the vector instead of comparing */
     bool in_parens; /* comparisons, logic and ?: are read only inside parentheses */
     double version;
+    bool gamma_given; /* an assumed_gamma was read (POV-Ray keeps the first) */
     Texture default_texture;
 } Parser;
 

@@ -390,15 +390,24 @@ static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKi
 
 /* The linear value of a picture's number c: POV-Ray 3.7 decodes by the file's encoding, or
  * by the scene's `gamma` (gamma > 0; 0: the file's); scenes before #version 3.7 not at all. */
-static double decode_texel(double c, const Picture *pic, double gamma, bool srgb, double version)
+static double linear_texel(double c, const Picture *pic, double gamma, bool srgb)
 {
-    if (version < 3.7 && gamma == 0 && !srgb)
-        return c;
     if (srgb || (gamma == 0 && pic->encoding == PICTURE_SRGB))
         return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
     if (gamma > 0)
         return pow(c, gamma);
     return pic->encoding == PICTURE_GAMMA ? pow(c, 1 / pic->file_gamma) : c;
+}
+
+/* A picture's number c in the scene's working space: decoded to linear (linear_texel), then
+ * encoded by the assumed_gamma, as POV-Ray does; scenes before #version 3.7 take it as it is
+ * unless the image_map gives its gamma. */
+static double decode_texel(double c, const Picture *pic, double gamma, bool srgb, const Parser *p)
+{
+    if (p->version < 3.7 && gamma == 0 && !srgb)
+        return c;
+    double linear = linear_texel(c, pic, gamma, srgb), working = p->scene->assumed_gamma;
+    return working == 1 || !(linear > 0) ? linear : pow(linear, 1 / working);
 }
 
 /* An image_map's filter or transmit: 'all' F into *all, or a palette index's onto the list. */
@@ -560,14 +569,14 @@ static const ImageMap *parse_picture_map(Parser *p, const Token *at, bool bump, 
     double lut[256];
     bool eight = true;
     for (int i = 0; i < 256; i++)
-        lut[i] = decode_texel(i / 255.0, &pic, gamma, srgb, p->version);
+        lut[i] = decode_texel(i / 255.0, &pic, gamma, srgb, p);
     for (size_t i = 0; !bump && i < (size_t)pic.width * pic.height; i++)
         for (int k = 0; k < 3; k++) {
             float c = pic.texels[PICTURE_TEXEL * i + k];
             int q = (int)lrint(c * 255.0);
             eight = fabs(c - q / 255.0) < 1e-7;
             pic.texels[PICTURE_TEXEL * i + k] =
-                (float)(eight ? lut[q] : decode_texel(c, &pic, gamma, srgb, p->version));
+                (float)(eight ? lut[q] : decode_texel(c, &pic, gamma, srgb, p));
         }
     /* POV-Ray's filter and transmit: 'all' added to every texel (to an alpha's transmit
      * too), or set on every palette entry; a palette index's set on its texels */

@@ -34,6 +34,7 @@ void reporter_pass(void *reporter, const PassReport *pass)
         size_t n = (size_t)r->current->width * (size_t)r->current->height * 3;
         for (size_t i = 0; i < n; i++)
             r->current->rgb[i] = (float)(pass->sum[i] / pass->spp);
+        image_working_to_linear(r->current, r->working_gamma);
         ImageDiff d;
         char err[512];
         if (image_compare_named(r->current, "the render", r->reference, "the reference", &d, err,

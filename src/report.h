@@ -18,6 +18,7 @@ typedef struct Reporter {
     FILE *lines;            /* NULL or where the lines go */
     FILE *table;            /* NULL or the open table file */
     Image *current;         /* scratch: the image so far */
+    double working_gamma;   /* the render's colour space (image_working_to_linear): 1 linear */
     double next_s;
     int failed; /* a comparison could not be made (message already printed) */
 } Reporter;

@@ -548,7 +548,11 @@ typedef struct Sky {
 typedef struct Scene {
     Arena arena;
     double version;       /* #version in force at the end of the scene */
-    double assumed_gamma; /* 1.0 unless the scene says otherwise */
+    /* POV-Ray's working gamma: the scene's colour numbers are linear values to the power
+     * 1 / assumed_gamma, and output files get them back to linear (image_working_to_linear).
+     * 1.0 unless the scene says otherwise; 0 for a scene before 3.7 without it (POV-Ray's
+     * gamma handling off: the numbers are sRGB-encoded, as its display's) */
+    double assumed_gamma;
     int max_trace_level;  /* reflections and refractions a camera ray takes at most */
     Rgb ambient_light;    /* global_settings: scales every finish's ambient (1) */
     LightModel light_model;

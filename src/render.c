@@ -707,15 +707,25 @@ typedef struct Path {
     Inside inside;
 } Path;
 
-/* Which lights NEE picks from, uniformly: all of them for mis and nee; only POV-Ray's
- * point-like lights for uni (which cannot hit them, so NEE is their only technique) and for
- * single (POV-Ray scatters light from its lights only). POV lights come first in the list. */
+/* Which lights NEE samples: all of them for mis and nee; only POV-Ray's point-like lights for
+ * uni (which cannot hit them, so NEE is their only technique) and for single (POV-Ray
+ * scatters light from its lights only). POV lights come first in the list. */
 static int light_candidates(const Ctx *c)
 {
     if (c->integrator == INTEGRATOR_MIS || c->integrator == INTEGRATOR_NEE ||
         c->integrator == INTEGRATOR_DIRMIS)
         return c->w->n_lights;
     return c->w->scene->n_lights;
+}
+
+/* The probability that NEE samples light l from a vertex. Every POV-Ray light is sampled at
+ * every vertex, as POV-Ray shades with all of them (a scene of many spotlights would
+ * otherwise mostly pick one that does not reach the point); of the other candidates
+ * (emitters, the sky) one is picked uniformly. */
+static double nee_light_prob(const Ctx *c, const RenderLight *l)
+{
+    int n_pov = c->w->n_pov_lights, others = light_candidates(c) - n_pov;
+    return l - c->w->lights < n_pov ? 1.0 : others > 0 ? 1.0 / others : 0;
 }
 
 /* The interval of one free flight, with what the equiangular technique needs to weigh the
@@ -779,27 +789,19 @@ static bool equiangular_light(const RenderLight *l)
     return light_has_position(l) && lights_media(l);
 }
 
-/* p_E of distance t on the interval for light l, over the choice of the light. */
-static double equiangular_density(const Ctx *c, const RenderLight *l, const Flight *fl)
+/* p_E of distance t on the interval for light l (every such light is aimed at). */
+static double equiangular_density(const RenderLight *l, const Flight *fl)
 {
     Equiangular eq;
     if (!equiangular_light(l) || !equiangular_setup(l, fl->o, fl->d, fl->t_end, &eq))
         return 0;
-    return fl->strata * equiangular_pdf(&eq, fl->t) / c->n_equi;
+    return fl->strata * equiangular_pdf(&eq, fl->t);
 }
 
-/* (D13): light sampled from the vertex, weighted against the unidirectional technique. */
-static void next_event(const Ctx *c, Path *p, const Vertex *v)
+/* (D13): light l sampled from the vertex, weighted against the unidirectional technique. */
+static void connect_light(const Ctx *c, Path *p, const Vertex *v, const RenderLight *l)
 {
-    int n = light_candidates(c);
-    if (n == 0)
-        return;
-    const World *w = c->w;
-    int li = (int)(sampler_next(c->s) * n);
-    if (li >= n)
-        li = n - 1;
     double u1 = sampler_next(c->s), u2 = sampler_next(c->s);
-    const RenderLight *l = &w->lights[li];
     if (v->in_medium && !l->lights_media)
         return;
     LightSample ls;
@@ -838,7 +840,7 @@ static void next_event(const Ctx *c, Path *p, const Vertex *v)
         return;
     if (col_zero(sr.tr))
         return;
-    double P_L = 1.0 / n;
+    double P_L = nee_light_prob(c, l);
     /* at a surface NEE to emitters runs only when the lobes were chosen: that choice is part
      * of the NEE path's pdf as much as of the unidirectional one's; NEE to delta lights runs
      * at every surface vertex */
@@ -847,7 +849,7 @@ static void next_event(const Ctx *c, Path *p, const Vertex *v)
     Col denom;
     bool directional = c->integrator == INTEGRATOR_DIRMIS; /* Kutz 2017: direction pdfs only */
     /* the same path with this vertex placed by the equiangular technique (ns-mis-design 1.5) */
-    double p_e = v->fl ? equiangular_density(c, l, v->fl) : 0;
+    double p_e = v->fl ? equiangular_density(l, v->fl) : 0;
     for (int j = 0; j < 3; j++) {
         double A = (directional ? 1 : sr.a.v[j]) * p->r_u.v[j] * chosen * P_L * ls.pdf;
         double B = uni_partner ? (directional ? 1 : sr.b.v[j]) * p->r_u.v[j] * p_v : 0;
@@ -861,6 +863,19 @@ static void next_event(const Ctx *c, Path *p, const Vertex *v)
     }
     for (int j = 0; j < 3; j++)
         p->L.v[j] += p->beta.v[j] * f.v[j] * sr.tr.v[j] * ls.radiance.v[j] / d;
+}
+
+/* NEE from the vertex: every POV-Ray light, and one of the other candidates (nee_light_prob). */
+static void next_event(const Ctx *c, Path *p, const Vertex *v)
+{
+    const World *w = c->w;
+    int n = light_candidates(c), n_pov = w->n_pov_lights < n ? w->n_pov_lights : n;
+    for (int i = 0; i < n_pov; i++)
+        connect_light(c, p, v, &w->lights[i]);
+    if (n > n_pov) {
+        int li = n_pov + (int)(sampler_next(c->s) * (n - n_pov));
+        connect_light(c, p, v, &w->lights[li < n ? li : n - 1]);
+    }
 }
 
 /* An emitter found by the path: (D11) after the camera or a specular vertex, else (D12). */
@@ -877,7 +892,8 @@ static void emitter_hit(const Ctx *c, Path *p, Col Le, int light, Vec3 dir)
     if (p->camera_or_specular || !nee_samples_it || c->integrator == INTEGRATOR_UNI) {
         d = avg(p->r_u);
     } else {
-        double pl = light_pdf(&c->w->lights[light], p->last_vertex, dir) / light_candidates(c);
+        const RenderLight *l = &c->w->lights[light];
+        double pl = light_pdf(l, p->last_vertex, dir) * nee_light_prob(c, l);
         Col s;
         for (int j = 0; j < 3; j++)
             s.v[j] = p->r_u.v[j] + p->r_l.v[j] * pl; /* r_l itself is not changed */
@@ -971,7 +987,7 @@ static void equiangular_connect(const Ctx *c, Path *p, const ActiveMedia *am, co
     shadow(c, x, &ls, fog_free(l), p->hero, &sr);
     if (col_zero(sr.tr))
         return;
-    double P_L = 1.0 / light_candidates(c);
+    double P_L = nee_light_prob(c, l);
     Col denom;
     for (int j = 0; j < 3; j++) {
         /* free flight's density of scattering at t, given that it scatters when split */
@@ -991,18 +1007,17 @@ static void equiangular_connect(const Ctx *c, Path *p, const ActiveMedia *am, co
 }
 
 /* The equiangular technique on one interval (Kulla and Fajardo 2012): scattering vertices at
- * distances drawn toward one point-like light, reached by ratio tracking (or in closed form)
+ * distances drawn toward each point-like light, reached by ratio tracking (or in closed form)
  * and connected to that light; weighed against free flight then NEE to the same light, with
  * both pdfs of the same null-scattering path: p_E = p_eq(t) T_maj sigma_maj per null vertex,
  * p_U = T_maj sigma_n per null vertex times sigma_s P_L at t. fl->strata vertices split the
  * light's distance cdf into equal strata, one shifted number placing all of them, so each has
  * density strata x p_eq on its own stratum; one tracking pass, resumed from vertex to vertex,
  * gives every chain (the tracker is memoryless). Adds to L; the path goes on. */
-static void equiangular_vertices(const Ctx *c, Path *p, const ActiveMedia *am, const Flight *fl)
+static void equiangular_toward(const Ctx *c, Path *p, const ActiveMedia *am, const Flight *fl,
+                               const RenderLight *l)
 {
-    int pick = (int)(sampler_next(c->s) * c->n_equi);
     double u = sampler_next(c->s);
-    const RenderLight *l = &c->w->lights[c->equi_lights[pick < c->n_equi ? pick : c->n_equi - 1]];
     Equiangular eq;
     if (!equiangular_setup(l, fl->o, fl->d, fl->t_end, &eq))
         return;
@@ -1017,8 +1032,14 @@ static void equiangular_vertices(const Ctx *c, Path *p, const ActiveMedia *am, c
         tracked_to = t;
         if (col_zero(chain.tr))
             return; /* every later vertex would carry this zero */
-        equiangular_connect(c, p, am, fl, l, t, fl->strata * pdf_t / c->n_equi, &chain);
+        equiangular_connect(c, p, am, fl, l, t, fl->strata * pdf_t, &chain);
     }
+}
+
+static void equiangular_vertices(const Ctx *c, Path *p, const ActiveMedia *am, const Flight *fl)
+{
+    for (int i = 0; i < c->n_equi; i++)
+        equiangular_toward(c, p, am, fl, &c->w->lights[c->equi_lights[i]]);
 }
 
 /* The split flight of single scattering: a vertex forced onto the interval, t drawn from

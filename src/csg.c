@@ -47,6 +47,11 @@ bool object_inside(const Object *o, Vec3 p)
     return csg_inside_raw(o, p) != o->inverse;
 }
 
+double object_pattern_value(const void *object, Vec3 q)
+{
+    return object_inside(object, q) ? 1.0 : 0.0;
+}
+
 bool conditions_hold(const Condition *c, int n, Vec3 p)
 {
     for (int k = 0; k < n; k++) {

@@ -47,6 +47,9 @@ bool csg_walk(const Object *o, void (*visit)(void *ctx, const CsgVisit *v), void
 
 /* Whether world point p is inside o (CSG, inverse and clipped_by included). */
 bool object_inside(const Object *o, Vec3 p);
+/* POV-Ray's object pattern (Pattern.host): 1 where q of the pattern's space is inside the
+ * object, else 0. */
+double object_pattern_value(const void *object, Vec3 q);
 /* Whether world point p, on a member's surface, passes the conditions. */
 bool conditions_hold(const Condition *c, int n, Vec3 p);
 /* A world box holding o's inside and surface; false when there is none to give (a plane, an

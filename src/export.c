@@ -54,6 +54,7 @@ static char *str_printf(const char *fmt, const char *a, const char *b, const cha
 
 static void pigment_body(FILE *out, const Pigment *pig, int depth);
 static void pattern(FILE *out, const Pattern *pat, const Colour *list, const char *name);
+static int object(FILE *out, const Object *o, const ExportOptions *opt, int depth, FILE *warn);
 
 /* A program in POV-Ray's function syntax. The pigment functions it calls are declared on out
  * first (#declare nr_pigment_K = function { pigment { ... } }, after an #undef: POV-Ray
@@ -303,6 +304,42 @@ static void points_2d(FILE *out, const double *pt, int n, bool open)
 static const char *const wave_names[] = {"ramp_wave", "sine_wave", "triangle_wave",
                                           "scallop_wave", "cubic_wave", "poly_wave"};
 
+/* warp { ... } as POV-Ray reads it. */
+static void warp(FILE *out, const Warp *w)
+{
+    static const char *const mapping[] = {[WARP_CYLINDRICAL] = "cylindrical",
+                                          [WARP_SPHERICAL] = "spherical",
+                                          [WARP_TOROIDAL] = "toroidal"};
+    fputs(" warp { ", out);
+    switch (w->kind) {
+    case WARP_TURBULENCE:
+        fputs("turbulence ", out), vec(out, w->turbulence);
+        fprintf(out, " octaves %d omega %.17g lambda %.17g", w->octaves, w->omega, w->lambda);
+        break;
+    case WARP_REPEAT:
+        fputs("repeat ", out);
+        vec(out, v3(w->axis == 0 ? w->width : 0, w->axis == 1 ? w->width : 0,
+                    w->axis == 2 ? w->width : 0));
+        fputs(" offset ", out), vec(out, w->offset);
+        fputs(" flip ", out);
+        vec(out, v3(w->flip.x < 0, w->flip.y < 0, w->flip.z < 0));
+        break;
+    case WARP_PLANAR:
+        fputs("planar ", out), vec(out, w->orientation);
+        fprintf(out, ", %.17g", w->plane_offset);
+        break;
+    case WARP_CYLINDRICAL:
+    case WARP_SPHERICAL:
+    case WARP_TOROIDAL:
+        fprintf(out, "%s orientation ", mapping[w->kind]), vec(out, w->orientation);
+        fprintf(out, " dist_exp %.17g", w->dist_exp);
+        if (w->kind == WARP_TOROIDAL)
+            fprintf(out, " major_radius %.17g", w->major_radius);
+        break;
+    }
+    fputs(" }", out);
+}
+
 /* A pattern with its arguments and modifiers, the transforms between its warps included;
  * a list pattern's entries (list, if any) right after its name, where POV-Ray wants them. */
 static void pattern(FILE *out, const Pattern *pat, const Colour *list, const char *name)
@@ -310,10 +347,17 @@ static void pattern(FILE *out, const Pattern *pat, const Colour *list, const cha
     /* a function's declarations (pigment functions it calls) come before its word */
     char *function_body = pat->kind == PAT_FUNCTION ? decompile(out, pat->function) : NULL;
     fputs(name ? name : pattern_name(pat->kind), out);
+    if (pat->kind == PAT_OBJECT) { /* its entries go inside: close_entries ends it */
+        fputs(" {\n", out);
+        const ExportOptions shape_only = {0};
+        object(out, pat->host_ctx, &shape_only, 1, stderr);
+    }
     for (int i = 0; list && i < (pat->kind == PAT_HEXAGON ? 3 : 2); i++) {
         fputs(i ? ", " : " ", out);
         colour(out, list[i]);
     }
+    if (list && pat->kind == PAT_OBJECT)
+        fputs(" }", out);
     switch (pat->kind) {
     case PAT_GRADIENT:
         fputc(' ', out), vec(out, pat->vector);
@@ -342,6 +386,11 @@ static void pattern(FILE *out, const Pattern *pat, const Colour *list, const cha
     case PAT_AGATE:
         fprintf(out, " agate_turb %.17g", pat->a);
         break;
+    case PAT_PIGMENT_PATTERN:
+        fputs(" { ", out);
+        pigment_body(out, pat->host_ctx, 1);
+        fputs(" }", out);
+        break;
     default:
         break;
     }
@@ -365,10 +414,17 @@ static void pattern(FILE *out, const Pattern *pat, const Colour *list, const cha
             fputc(' ', out);
             matrix(out, &fwd);
         }
-        fputs(" warp { turbulence ", out), vec(out, w->turbulence);
-        fprintf(out, " octaves %d omega %.17g lambda %.17g }", w->octaves, w->omega, w->lambda);
+        warp(out, w);
     }
     free(function_body);
+}
+
+/* The end of a list pattern's entries written after pattern() without colours: the object
+ * pattern holds them inside its braces. */
+static void close_entries(FILE *out, const Pattern *pat)
+{
+    if (pat->kind == PAT_OBJECT)
+        fputs(" }", out);
 }
 
 /* A pigment's body as POV-Ray reads it (inside `pigment { }` or a pigment_map entry). */
@@ -425,6 +481,16 @@ static void pigment_body(FILE *out, const Pigment *pig, int depth)
         break;
     case PIGMENT_PIGMENT_MAP:
     case PIGMENT_AVERAGE:
+        if (pig->kind == PIGMENT_PIGMENT_MAP && pattern_is_list(pig->pattern.kind)) {
+            pattern(out, &pig->pattern, NULL, NULL); /* its entries as a list */
+            for (int i = 0; i < pig->n_pigments && depth < 16; i++) {
+                fputs(i ? ", pigment { " : " pigment { ", out);
+                pigment_body(out, &pig->pigments[i], depth + 1);
+                fputs(" }", out);
+            }
+            close_entries(out, &pig->pattern);
+            break;
+        }
         if (pig->kind == PIGMENT_AVERAGE)
             fputs("average", out);
         else
@@ -560,6 +626,8 @@ static void texture_body(FILE *out, const Texture *t, bool physical, const char 
         }
         if (!m->list)
             fprintf(out, "%s}\n", inner);
+        else
+            close_entries(out, &m->pattern);
         fputs(inner, out);
         matrix(out, &t->map_xform.fwd);
         fputc('\n', out);

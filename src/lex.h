@@ -116,6 +116,7 @@
     ROW(DIRECTION, "direction")                                                                    \
     ROW(DISC, "disc")                                                                              \
     ROW(DISPERSION, "dispersion")                                                                  \
+    ROW(DIST_EXP, "dist_exp")                                                                      \
     ROW(DISTANCE, "distance")                                                                      \
     ROW(DIV, "div")                                                                                \
     ROW(DOUBLE_ILLUMINATE, "double_illuminate")                                                    \
@@ -142,6 +143,7 @@
     ROW(FINISH, "finish")                                                                          \
     ROW(FISHEYE, "fisheye")                                                                        \
     ROW(FLATNESS, "flatness")                                                                      \
+    ROW(FLIP, "flip")                                                                              \
     ROW(FLOOR, "floor")                                                                            \
     ROW(FOCAL_POINT, "focal_point")                                                                \
     ROW(FOG, "fog")                                                                                \
@@ -200,6 +202,7 @@
     ROW(LOOK_AT, "look_at")                                                                        \
     ROW(LOOKS_LIKE, "looks_like")                                                                  \
     ROW(MACRO, "macro")                                                                            \
+    ROW(MAJOR_RADIUS, "major_radius")                                                              \
     ROW(MAJORANT, "majorant")                                                                      \
     ROW(MANDEL, "mandel")                                                                          \
     ROW(MAP_TYPE, "map_type")                                                                      \
@@ -242,6 +245,7 @@
     ROW(ONION, "onion")                                                                            \
     ROW(OPEN, "open")                                                                              \
     ROW(ORIENT, "orient")                                                                          \
+    ROW(ORIENTATION, "orientation")                                                                \
     ROW(ORTHOGRAPHIC, "orthographic")                                                              \
     ROW(OVUS, "ovus")                                                                              \
     ROW(PANORAMIC, "panoramic")                                                                    \
@@ -256,6 +260,7 @@
     ROW(PI, "pi")                                                                                  \
     ROW(PIGMENT, "pigment")                                                                        \
     ROW(PIGMENT_MAP, "pigment_map")                                                                \
+    ROW(PIGMENT_PATTERN, "pigment_pattern")                                                        \
     ROW(PLANAR, "planar")                                                                          \
     ROW(PLANE, "plane")                                                                            \
     ROW(PNG, "png")                                                                                \
@@ -288,6 +293,7 @@
     ROW(REFLECTION_EXPONENT, "reflection_exponent")                                                \
     ROW(REFRACTION, "refraction")                                                                  \
     ROW(RENDER, "render")                                                                          \
+    ROW(REPEAT, "repeat")                                                                          \
     ROW(RGB, "rgb")                                                                                \
     ROW(RGBF, "rgbf")                                                                              \
     ROW(RGBFT, "rgbft")                                                                            \
@@ -352,6 +358,7 @@
     ROW(TILE2, "tile2")                                                                            \
     ROW(TILES, "tiles")                                                                            \
     ROW(TOLERANCE, "tolerance")                                                                    \
+    ROW(TOROIDAL, "toroidal")                                                                      \
     ROW(TORUS, "torus")                                                                            \
     ROW(TRACE, "trace")                                                                            \
     ROW(TRANSFORM, "transform")                                                                    \

@@ -332,8 +332,10 @@ void parse_camera(Parser *p, CameraSpec *c)
             continue;
         }
         next(p);
-        if (!unknown_item(p, &kt, "a camera",
-                          "ignored (nullray's cameras are perspective and orthographic)"))
+        if (!unknown_item(
+                p, &kt, "a camera",
+                "ignored (nullray's cameras: perspective, orthographic, fisheye, ultra_wide_angle, "
+                "panoramic, spherical, cylinder)"))
             unclosed(p, &open, "camera");
         c->other_type = c->other_type || kt.kind == TK_UNSUPPORTED;
     }

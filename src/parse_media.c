@@ -266,6 +266,10 @@ void parse_density(Parser *p, Density *d)
             }
             /* every other pattern POV-Ray has, through pattern.c, with its modifiers */
             PatternKind kind = pattern_keyword(k->kw);
+            if (kind == PAT_OBJECT) { /* its entries would be densities */
+                skip_feature(p, &kt, "a density", "ignored");
+                continue;
+            }
             if (kind != PAT_NONE) {
                 if (d->pattern != DENSITY_PATTERN)
                     pattern_init(&d->pat, kind);

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "csg.h"
 #include "parse_int.h"
 #include "picture.h"
 /* ---- colour-like things ---- */
@@ -193,16 +194,40 @@ PatternKind pattern_keyword(Keyword kw)
         return PAT_MANDEL;
     case KW_FUNCTION:
         return PAT_FUNCTION;
+    case KW_PIGMENT_PATTERN:
+        return PAT_PIGMENT_PATTERN;
+    case KW_OBJECT:
+        return PAT_OBJECT;
     default:
         return PAT_NONE;
     }
+}
+
+static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKind close,
+                               const char *what);
+
+/* The object pattern's object, after its '{' (its entries and '}' follow, which the caller
+ * reads: colours, pigments or textures by where the pattern stands). */
+/* object_pattern -> 'object' '{' (OBJECT_ID | object) list_entries '}' */
+static void parse_pattern_object(Parser *p, Pattern *pat)
+{
+    Object *o = keep_alloc(p, sizeof *o);
+    Token at = *next(p);
+    Symbol *id = at.kind == TK_IDENT ? lookup(p, &at) : NULL;
+    if (id && id->kind == SYM_OBJECT)
+        copy_object(p, o, id->u.object);
+    else if (!parse_object(p, o))
+        perr(p, &at, "an object expected in the object pattern, found %s", describe(p, &at));
+    pat->host = object_pattern_value;
+    pat->host_ctx = o;
 }
 
 /* pattern -> 'checker' | 'hexagon' | 'brick' | 'gradient' vector | 'bozo' | 'spotted' | 'bumps'
  *   | 'dents' | 'granite' | 'wrinkles' | 'marble' | 'wood' | 'agate' | 'leopard' | 'onion'
  *   | 'radial' | 'spherical' | 'boxed' | 'cylindrical' | 'planar' | 'spiral1' float
  *   | 'spiral2' float | 'ripples' | 'waves' | 'quilted' | 'cells' | 'crackle'
- *   | 'mandel' float | 'function' '{' expr '}' */
+ *   | 'mandel' float | 'function' '{' expr '}' | 'pigment_pattern' '{' pigment_body '}'
+ *   | object_pattern */
 /* (a pattern keyword's own arguments, after the keyword) */
 void parse_pattern_arguments(Parser *p, const Token *at, Pattern *pat, PatternKind kind)
 {
@@ -247,38 +272,130 @@ void parse_pattern_arguments(Parser *p, const Token *at, Pattern *pat, PatternKi
             pat->function = NULL;
         }
     } break;
+    case PAT_PIGMENT_PATTERN: { /* the pigment lives in this pattern's space */
+        Token open = open_block(p, "pigment_pattern");
+        Pigment *inner = keep_alloc(p, sizeof *inner);
+        *inner = default_texture().pigment;
+        parse_pigment_body(p, inner, &open, TK_RBRACE, "pigment_pattern");
+        pat->host = pigment_grey_value;
+        pat->host_ctx = inner;
+    } break;
+    case PAT_OBJECT:
+        open_block(p, "object");
+        parse_pattern_object(p, pat);
+        break;
     default:
         break;
     }
 }
 
+/* The unit orientation of a mapping warp. */
+static Vec3 warp_orientation(Parser *p, const Token *at)
+{
+    Vec3 v = parse_vector(p);
+    if (v3_length(v) == 0)
+        perr(p, at, "orientation must not be zero");
+    return v3_normalize(v);
+}
+
+/* 'repeat' vector {'offset' vector | 'flip' vector} (after 'repeat') */
+static void parse_repeat_warp(Parser *p, const Token *at, Warp *w)
+{
+    Vec3 v = parse_vector(p);
+    double c[3] = {v.x, v.y, v.z};
+    w->axis = -1;
+    for (int k = 0; k < 3; k++)
+        if (c[k] != 0) {
+            if (w->axis >= 0)
+                perr(p, at, "repeat along one axis only (two components given)");
+            w->axis = k;
+        }
+    if (w->axis < 0)
+        perr(p, at, "repeat needs an axis (its vector is zero)");
+    w->width = c[w->axis];
+    for (;;) {
+        if (accept_kw(p, KW_OFFSET)) {
+            w->offset = parse_vector(p);
+        } else if (accept_kw(p, KW_FLIP)) { /* any non-zero component mirrors that axis */
+            Vec3 f = parse_vector(p);
+            w->flip = v3(f.x != 0 ? -1 : 1, f.y != 0 ? -1 : 1, f.z != 0 ? -1 : 1);
+        } else {
+            return;
+        }
+    }
+}
+
 /* warp -> 'warp' '{' ('turbulence' vector {'octaves' int | 'omega' float | 'lambda' float}
+ *         | 'repeat' vector {'offset' vector | 'flip' vector} | 'planar' [vector ',' float]
+ *         | ('cylindrical' | 'spherical' | 'toroidal') {'orientation' vector
+ *           | 'dist_exp' float | 'major_radius' float}
  *         | feature) '}' */
 static void parse_warp(Parser *p, Pattern *pat, Xform *xf)
 {
     Token open = open_block(p, "warp");
-    Warp w = {.before = xf->inv, .octaves = 6, .omega = 0.5, .lambda = 2};
-    bool turbulence = false;
+    Warp w = {.kind = WARP_TURBULENCE,
+              .before = xf->inv,
+              .octaves = 6,
+              .omega = 0.5,
+              .lambda = 2,
+              .flip = v3(1, 1, 1),
+              .orientation = v3(0, 0, 1),
+              .major_radius = 1};
+    bool given = false, foreign = false; /* foreign: a warp nullray lacks holds the block */
     for (;;) {
         Token kt = *next(p);
         if (kt.kind == TK_RBRACE)
             break;
-        if (kt.kind == TK_KEYWORD && kt.kw == KW_TURBULENCE) {
+        if (foreign) { /* its own items, warned with it (black_hole's repeat is its own) */
+            if (kt.kind == TK_EOF || starts_statement(&kt))
+                unclosed(p, &open, "warp");
+            skip_arguments(p, &kt);
+            continue;
+        }
+        bool mapping =
+            w.kind == WARP_CYLINDRICAL || w.kind == WARP_SPHERICAL || w.kind == WARP_TOROIDAL;
+        if (kt.kind == TK_KEYWORD && kt.kw == KW_TURBULENCE && !given) {
             w.turbulence = parse_vector(p);
-            turbulence = true;
-        } else if (kt.kind == TK_KEYWORD && kt.kw == KW_OCTAVES) {
+            given = true;
+        } else if (kt.kind == TK_KEYWORD && kt.kw == KW_OCTAVES && w.kind == WARP_TURBULENCE) {
             w.octaves = parse_int(p, "octaves");
             if (w.octaves < 1 || w.octaves > 10)
                 perr(p, &kt, "octaves must be 1 to 10");
-        } else if (kt.kind == TK_KEYWORD && kt.kw == KW_OMEGA) {
+        } else if (kt.kind == TK_KEYWORD && kt.kw == KW_OMEGA && w.kind == WARP_TURBULENCE) {
             w.omega = parse_float(p);
-        } else if (kt.kind == TK_KEYWORD && kt.kw == KW_LAMBDA) {
+        } else if (kt.kind == TK_KEYWORD && kt.kw == KW_LAMBDA && w.kind == WARP_TURBULENCE) {
             w.lambda = parse_float(p);
-        } else if (!unknown_item(p, &kt, "a warp", "the warp does nothing")) {
-            unclosed(p, &open, "warp");
+        } else if (kt.kind == TK_KEYWORD && kt.kw == KW_REPEAT && !given) {
+            w.kind = WARP_REPEAT;
+            parse_repeat_warp(p, &kt, &w);
+            given = true;
+        } else if (kt.kind == TK_KEYWORD && kt.kw == KW_PLANAR && !given) {
+            w.kind = WARP_PLANAR;
+            if (starts_expression(p, peek(p))) {
+                w.orientation = warp_orientation(p, &kt);
+                expect(p, TK_COMMA, "the planar warp's orientation");
+                w.plane_offset = parse_float(p);
+            }
+            given = true;
+        } else if (kt.kind == TK_KEYWORD && !given &&
+                   (kt.kw == KW_CYLINDRICAL || kt.kw == KW_SPHERICAL || kt.kw == KW_TOROIDAL)) {
+            w.kind = kt.kw == KW_CYLINDRICAL ? WARP_CYLINDRICAL
+                     : kt.kw == KW_SPHERICAL ? WARP_SPHERICAL
+                                             : WARP_TOROIDAL;
+            given = true;
+        } else if (kt.kind == TK_KEYWORD && kt.kw == KW_ORIENTATION && mapping) {
+            w.orientation = warp_orientation(p, &kt);
+        } else if (kt.kind == TK_KEYWORD && kt.kw == KW_DIST_EXP && mapping) {
+            w.dist_exp = parse_float(p);
+        } else if (kt.kind == TK_KEYWORD && kt.kw == KW_MAJOR_RADIUS && w.kind == WARP_TOROIDAL) {
+            w.major_radius = parse_float(p);
+        } else {
+            foreign = !given;
+            if (!unknown_item(p, &kt, "a warp", "the warp does nothing"))
+                unclosed(p, &open, "warp");
         }
     }
-    if (!turbulence)
+    if (!given || foreign)
         return;
     Warp *list = tmp_alloc(p, sizeof(Warp) * (size_t)(pat->n_warps + 1));
     for (int i = 0; i < pat->n_warps; i++)
@@ -384,9 +501,6 @@ bool parse_pattern_mod(Parser *p, const Token *k, Pattern *pat, Xform *xf)
         return false;
     }
 }
-
-static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKind close,
-                               const char *what);
 
 /* The linear value of a picture's number c: POV-Ray 3.7 decodes by the file's encoding, or
  * by the scene's `gamma` (gamma > 0; 0: the file's); scenes before #version 3.7 not at all. */
@@ -658,11 +772,55 @@ static void parse_pigment_map(Parser *p, Pigment *pig)
     pig->values = list_keep(p, &values);
 }
 
+/* A list pattern's entries in a pigment: colours, or pigments (then the pigment becomes a map
+ * of them at the values 0, 1, 2 the pattern gives). True when they are pigments. */
+/* list_entries -> list_entry [[','] list_entry [[','] list_entry]] (* object: in its braces *)
+ * list_entry -> colour | 'pigment' '{' pigment_body '}' */
+static bool parse_pigment_list(Parser *p, Pigment *pig, PatternKind kind)
+{
+    static const Colour defaults[4][3] = {
+        {{0, 0, 1, 0, 0}, {0, 1, 0, 0, 0}, {0, 0, 0, 0, 0}},               /* checker */
+        {{0, 0, 1, 0, 0}, {0, 1, 0, 0, 0}, {1, 0, 0, 0, 0}},               /* hexagon */
+        {{0.5, 0.5, 0.5, 0, 0}, {0.6, 0.15, 0.15, 0, 0}, {0, 0, 0, 0, 0}}, /* brick */
+        {{0, 0, 0, 0, 0}, {1, 1, 1, 0, 0}, {0, 0, 0, 0, 0}}};              /* object */
+    int which = kind == PAT_CHECKER ? 0 : kind == PAT_HEXAGON ? 1 : kind == PAT_BRICK ? 2 : 3;
+    int n = kind == PAT_HEXAGON ? 3 : 2;
+    for (int i = 0; i < 3; i++)
+        pig->colour[i] = defaults[which][i];
+    Pigment *entries = NULL;
+    for (int i = 0; i < n; i++) {
+        if (accept_kw(p, KW_PIGMENT)) {
+            if (!entries) {
+                entries = keep_alloc(p, 3 * sizeof *entries);
+                double *values = keep_alloc(p, 3 * sizeof *values);
+                for (int j = 0; j < 3; j++) {
+                    entries[j] = default_texture().pigment;
+                    entries[j].kind = PIGMENT_SOLID;
+                    entries[j].colour[0] = pig->colour[j];
+                    values[j] = j;
+                }
+                pig->pigments = entries;
+                pig->values = values;
+                pig->n_pigments = n;
+            }
+            Token open = open_block(p, "pigment");
+            parse_pigment_body(p, &entries[i], &open, TK_RBRACE, "pigment");
+        } else if (starts_expression(p, peek(p))) {
+            pig->colour[i] = parse_colour(p);
+            if (entries)
+                entries[i].colour[0] = pig->colour[i];
+        } else {
+            break;
+        }
+        accept(p, TK_COMMA);
+    }
+    return entries != NULL;
+}
+
 /* pigment -> 'pigment' '{' pigment_body '}'
  * pigment_body -> [PIGMENT_ID] [colour | pattern [list_entries] | 'average'] {colour_map
  *                 | pigment_map | image_map | ('quick_color' | 'quick_colour') colour
- *                 | pattern_mod | transform | feature}
- * list_entries -> colour [[','] colour [[','] colour]] (* checker, hexagon, brick *) */
+ *                 | pattern_mod | transform | feature} */
 static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKind close,
                                const char *what)
 {
@@ -673,6 +831,9 @@ static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKi
     Token pattern = {0}; /* a pattern nullray does not render, if one was given */
     const ColourMap *map = NULL;
     bool pigment_map = false, average = s && s->u.pigment->kind == PIGMENT_AVERAGE;
+    /* a list pattern's entries are pigments (a declared pigment's too) */
+    bool list_pigments = s && s->u.pigment->kind == PIGMENT_PIGMENT_MAP &&
+                         pattern_is_list(s->u.pigment->pattern.kind);
     for (;;) {
         Affine t, ti;
         Token *k = body_item(p, open, close, what);
@@ -681,21 +842,11 @@ static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKi
         Token kt = *k;
         PatternKind kind = k->kind == TK_KEYWORD ? pattern_keyword(k->kw) : PAT_NONE;
         if (kind != PAT_NONE) {
+            Token object_open = *peek(p);
             parse_pattern_arguments(p, &kt, &pig->pattern, kind);
-            if (pattern_is_list(kind)) {
-                static const Colour defaults[3][3] = {
-                    {{0, 0, 1, 0, 0}, {0, 1, 0, 0, 0}, {0, 0, 0, 0, 0}}, /* checker */
-                    {{0, 0, 1, 0, 0}, {0, 1, 0, 0, 0}, {1, 0, 0, 0, 0}}, /* hexagon */
-                    {{0.5, 0.5, 0.5, 0, 0}, {0.6, 0.15, 0.15, 0, 0}, {0, 0, 0, 0, 0}}}; /* brick */
-                int which = kind == PAT_CHECKER ? 0 : kind == PAT_HEXAGON ? 1 : 2;
-                int n = kind == PAT_HEXAGON ? 3 : 2;
-                for (int i = 0; i < 3; i++)
-                    pig->colour[i] = defaults[which][i];
-                for (int i = 0; i < n && starts_expression(p, peek(p)); i++) {
-                    pig->colour[i] = parse_colour(p);
-                    accept(p, TK_COMMA);
-                }
-            }
+            list_pigments = pattern_is_list(kind) && parse_pigment_list(p, pig, kind);
+            if (kind == PAT_OBJECT)
+                expect_close(p, TK_RBRACE, &object_open);
             continue;
         }
         if (k->kind == TK_KEYWORD && (k->kw == KW_COLOR_MAP || k->kw == KW_COLOUR_MAP)) {
@@ -765,9 +916,9 @@ static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKi
         pig->kind = PIGMENT_SOLID;
         if (map && !s) /* a map without a pattern: POV-Ray's plain pigment, the map's start */
             pig->colour[0] = map->n > 0 ? map->colour[0] : pig->colour[0];
-    } else if (pattern_is_list(pig->pattern.kind)) {
+    } else if (pattern_is_list(pig->pattern.kind) && !list_pigments) {
         pig->kind = PIGMENT_LIST;
-    } else if (pigment_map || pig->n_pigments > 0) {
+    } else if (pigment_map || list_pigments || pig->n_pigments > 0) {
         pig->kind = PIGMENT_PIGMENT_MAP;
     } else {
         pig->kind = PIGMENT_MAP;
@@ -835,6 +986,10 @@ static void parse_normal_body(Parser *p, Normal *n, const Token *open, TokKind c
             break;
         Token kt = *k;
         PatternKind kind = k->kind == TK_KEYWORD ? pattern_keyword(k->kw) : PAT_NONE;
+        if (kind == PAT_OBJECT) { /* its entries would be normals, which lists lack here */
+            skip_feature(p, &kt, "a normal", "ignored");
+            continue;
+        }
         if (kind != PAT_NONE) { /* list patterns too: the slope of their 0, 1 (2) */
             parse_pattern_arguments(p, &kt, &n->pattern, kind);
             n->bumps = kt.kw == KW_BUMPS; /* bozo and spotted are slopes of the value */
@@ -1130,6 +1285,7 @@ static void parse_patterned_texture(Parser *p, Texture *tex, const Token *at, Pa
         map->n = 2;
         map->textures = entries;
     } else {
+        Token object_open = *peek(p);
         parse_pattern_arguments(p, at, &map->pattern, kind);
         map->list = pattern_is_list(kind);
         for (int i = 0; map->list && i < (kind == PAT_HEXAGON ? 3 : 2); i++) {
@@ -1140,6 +1296,8 @@ static void parse_patterned_texture(Parser *p, Texture *tex, const Token *at, Pa
             else /* POV-Ray's missing entries: the default texture */
                 *e = p->default_texture;
         }
+        if (kind == PAT_OBJECT)
+            expect_close(p, TK_RBRACE, &object_open);
     }
     bool mapped = map->list;
     for (;;) {

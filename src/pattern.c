@@ -14,17 +14,36 @@
 #include "expr.h"
 #include "noise.h"
 
-static const char *const names[PAT_COUNT] = {
-    [PAT_NONE] = "plain",          [PAT_CHECKER] = "checker",   [PAT_HEXAGON] = "hexagon",
-    [PAT_BRICK] = "brick",         [PAT_GRADIENT] = "gradient", [PAT_BOZO] = "bozo",
-    [PAT_DENTS] = "dents",         [PAT_GRANITE] = "granite",   [PAT_WRINKLES] = "wrinkles",
-    [PAT_MARBLE] = "marble",       [PAT_WOOD] = "wood",         [PAT_AGATE] = "agate",
-    [PAT_LEOPARD] = "leopard",     [PAT_ONION] = "onion",       [PAT_RADIAL] = "radial",
-    [PAT_SPHERICAL] = "spherical", [PAT_BOXED] = "boxed",       [PAT_CYLINDRICAL] = "cylindrical",
-    [PAT_PLANAR] = "planar",       [PAT_SPIRAL1] = "spiral1",   [PAT_SPIRAL2] = "spiral2",
-    [PAT_RIPPLES] = "ripples",     [PAT_WAVES] = "waves",       [PAT_QUILTED] = "quilted",
-    [PAT_CELLS] = "cells",         [PAT_CRACKLE] = "crackle",   [PAT_MANDEL] = "mandel",
-    [PAT_FUNCTION] = "function"};
+static const char *const names[PAT_COUNT] = {[PAT_NONE] = "plain",
+                                             [PAT_CHECKER] = "checker",
+                                             [PAT_HEXAGON] = "hexagon",
+                                             [PAT_BRICK] = "brick",
+                                             [PAT_GRADIENT] = "gradient",
+                                             [PAT_BOZO] = "bozo",
+                                             [PAT_DENTS] = "dents",
+                                             [PAT_GRANITE] = "granite",
+                                             [PAT_WRINKLES] = "wrinkles",
+                                             [PAT_MARBLE] = "marble",
+                                             [PAT_WOOD] = "wood",
+                                             [PAT_AGATE] = "agate",
+                                             [PAT_LEOPARD] = "leopard",
+                                             [PAT_ONION] = "onion",
+                                             [PAT_RADIAL] = "radial",
+                                             [PAT_SPHERICAL] = "spherical",
+                                             [PAT_BOXED] = "boxed",
+                                             [PAT_CYLINDRICAL] = "cylindrical",
+                                             [PAT_PLANAR] = "planar",
+                                             [PAT_SPIRAL1] = "spiral1",
+                                             [PAT_SPIRAL2] = "spiral2",
+                                             [PAT_RIPPLES] = "ripples",
+                                             [PAT_WAVES] = "waves",
+                                             [PAT_QUILTED] = "quilted",
+                                             [PAT_CELLS] = "cells",
+                                             [PAT_CRACKLE] = "crackle",
+                                             [PAT_MANDEL] = "mandel",
+                                             [PAT_FUNCTION] = "function",
+                                             [PAT_PIGMENT_PATTERN] = "pigment_pattern",
+                                             [PAT_OBJECT] = "object"};
 
 const char *pattern_name(PatternKind kind)
 {
@@ -51,7 +70,7 @@ void pattern_init(Pattern *pat, PatternKind kind)
 
 bool pattern_is_list(PatternKind kind)
 {
-    return kind == PAT_CHECKER || kind == PAT_HEXAGON || kind == PAT_BRICK;
+    return kind == PAT_CHECKER || kind == PAT_HEXAGON || kind == PAT_BRICK || kind == PAT_OBJECT;
 }
 
 /* ---- noise ---- */
@@ -375,6 +394,9 @@ double pattern_formula(const Pattern *pat, Vec3 q)
         double args[3] = {x, y, z};
         return pat->function ? program_eval(pat->function, args) : 0;
     }
+    case PAT_PIGMENT_PATTERN:
+    case PAT_OBJECT:
+        return pat->host ? pat->host(pat->host_ctx, q) : 0;
     case PAT_COUNT:
         break;
     }
@@ -407,16 +429,104 @@ static bool turbulence_inside(PatternKind k)
     return k == PAT_MARBLE || k == PAT_WOOD;
 }
 
+/* The angle about the y axis from +x towards +z, as a fraction of a turn in [0, 1). */
+static double turn_about_y(double x, double z)
+{
+    double len = sqrt(x * x + z * z);
+    if (z == 0)
+        return x > 0 ? 0.0 : 0.5;
+    double theta = acos(fmax(-1.0, fmin(1.0, x / len)));
+    return (z < 0 ? 2 * M_PI - theta : theta) / (2 * M_PI);
+}
+
+/* A mapping warp's (u, v, distance) placed by its orientation, POV-Ray's way: <0, 0, 1> keeps
+ * them as x, y, z; any other orientation mixes them by its components. */
+static Vec3 oriented(Vec3 o, double x, double y, double z)
+{
+    if (o.x == 0 && o.y == 0 && o.z == 1)
+        return v3(x, y, z);
+    return v3(o.x * z + o.y * x + o.z * x, o.x * y - o.y * z + o.z * y,
+              -o.x * x + o.y * y + o.z * z);
+}
+
+/* One warp applied to the point (warps.cpp's repeat and mapping warps; turbulence aside). */
+static Vec3 warp_point(const Warp *w, Vec3 p)
+{
+    double c[3] = {p.x, p.y, p.z};
+    switch (w->kind) {
+    case WARP_REPEAT: {
+        double f[3] = {w->flip.x, w->flip.y, w->flip.z};
+        double block = floor(c[w->axis] / w->width), r[3] = {c[0], c[1], c[2]};
+        r[w->axis] = c[w->axis] - block * w->width;
+        if (fmod(fabs(block), 2.0) == 1.0) { /* odd slabs are mirrored where flip says */
+            for (int k = 0; k < 3; k++)
+                r[k] *= f[k];
+            if (f[w->axis] < 0)
+                r[w->axis] += w->width;
+        }
+        return v3(r[0] + block * w->offset.x, r[1] + block * w->offset.y,
+                  r[2] + block * w->offset.z);
+    }
+    case WARP_PLANAR:
+        return oriented(w->orientation, p.x, p.y, w->plane_offset);
+    case WARP_CYLINDRICAL: {
+        double len = sqrt(p.x * p.x + p.z * p.z);
+        if (len == 0)
+            return p;
+        double u = turn_about_y(p.x, p.z);
+        if (w->dist_exp != 0)
+            u *= pow(len, w->dist_exp);
+        return oriented(w->orientation, u, p.y, len);
+    }
+    case WARP_SPHERICAL: {
+        double dist = v3_length(p);
+        if (dist == 0)
+            return p;
+        Vec3 d = v3_scale(p, 1 / dist);
+        double v = 0.5 + asin(fmax(-1.0, fmin(1.0, d.y))) / M_PI;
+        double u = d.x == 0 && d.z == 0 ? 0 : turn_about_y(d.x, d.z);
+        if (w->dist_exp != 0) {
+            double s = pow(dist, w->dist_exp);
+            u *= s, v *= s;
+        }
+        return oriented(w->orientation, u, v, dist);
+    }
+    case WARP_TOROIDAL: {
+        double len = sqrt(p.x * p.x + p.z * p.z);
+        if (len == 0)
+            return p;
+        double u = turn_about_y(p.x, p.z), x = len - w->major_radius;
+        double minor = sqrt(x * x + p.y * p.y);
+        double phi = minor > 0 ? acos(fmax(-1.0, fmin(1.0, -x / minor))) : 0;
+        if (p.y > 0)
+            phi = 2 * M_PI - phi;
+        double v = phi / (2 * M_PI);
+        if (w->dist_exp != 0) {
+            double s = pow(minor, w->dist_exp);
+            u *= s, v *= s;
+        }
+        return oriented(w->orientation, u, v, minor);
+    }
+    case WARP_TURBULENCE:
+        break;
+    }
+    return p;
+}
+
 /* The point the formula sees: warps (the last written first), then the classic turbulence. */
 static Vec3 warped(const Pattern *pat, Vec3 p)
 {
     for (int i = pat->n_warps - 1; i >= 0; i--) { /* the last written acts first */
         const Warp *w = &pat->warps[i];
-        Pattern t = *pat;
-        t.octaves = w->octaves, t.omega = w->omega, t.lambda = w->lambda;
-        Vec3 d = dturbulence(&t, p);
-        p = v3(p.x + w->turbulence.x * d.x, p.y + w->turbulence.y * d.y,
-               p.z + w->turbulence.z * d.z);
+        if (w->kind == WARP_TURBULENCE) {
+            Pattern t = *pat;
+            t.octaves = w->octaves, t.omega = w->omega, t.lambda = w->lambda;
+            Vec3 d = dturbulence(&t, p);
+            p = v3(p.x + w->turbulence.x * d.x, p.y + w->turbulence.y * d.y,
+                   p.z + w->turbulence.z * d.z);
+        } else {
+            p = warp_point(w, p);
+        }
         p = affine_point(&w->before, p);
     }
     if (has_turbulence(pat) && !turbulence_inside(pat->kind)) {

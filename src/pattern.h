@@ -43,6 +43,8 @@ typedef enum PatternKind {
     PAT_CRACKLE,
     PAT_MANDEL,
     PAT_FUNCTION,
+    PAT_PIGMENT_PATTERN, /* the grey of a pigment (host) */
+    PAT_OBJECT,          /* a list pattern: 1 inside an object, 0 outside (host) */
     PAT_COUNT
 } PatternKind;
 
@@ -55,12 +57,32 @@ typedef enum WaveType {
     WAVE_POLY
 } WaveType;
 
-/* POV-Ray's warp { turbulence } (the other warps are read with a warning). */
+/* POV-Ray's warps (warps.cpp Warp_EPoint): turbulence displaces the point; repeat copies one
+ * slab of the pattern along an axis; planar, cylindrical, spherical and toroidal map the
+ * point to (u, v, distance) coordinates of that shape (black_hole and cubic are read with a
+ * warning). */
+typedef enum WarpKind {
+    WARP_TURBULENCE,
+    WARP_REPEAT,
+    WARP_PLANAR,
+    WARP_CYLINDRICAL,
+    WARP_SPHERICAL,
+    WARP_TOROIDAL
+} WarpKind;
+
 typedef struct Warp {
+    WarpKind kind;
     Affine before; /* the pattern's transforms written before the warp, as world-to-pattern */
     Vec3 turbulence;
     int octaves;
     double omega, lambda;
+    int axis;            /* repeat: 0, 1, 2 */
+    double width;        /* repeat: the slab's width along the axis (signed, as written) */
+    Vec3 offset, flip;   /* repeat: shift per slab; flip: -1 mirrors odd slabs on that axis */
+    Vec3 orientation;    /* mapping warps: unit, <0, 0, 1> by default */
+    double dist_exp;     /* cylindrical, spherical, toroidal: u, v scaled by distance^dist_exp */
+    double major_radius; /* toroidal (1) */
+    double plane_offset; /* planar: the distance the flattened point is placed at */
 } Warp;
 
 typedef struct Pattern {
@@ -71,6 +93,10 @@ typedef struct Pattern {
     Vec3 form;               /* crackle's form */
     bool solid;              /* crackle's solid */
     const Program *function; /* PAT_FUNCTION: of x, y, z */
+    /* PAT_PIGMENT_PATTERN and PAT_OBJECT: a value the scene gives (the grey of a pigment, whether
+     * the point is inside an object): host(host_ctx, q) at the pattern's point q */
+    double (*host)(const void *ctx, Vec3 q);
+    const void *host_ctx;
     double frequency, phase;
     WaveType wave;
     double wave_exponent; /* poly_wave */
@@ -84,7 +110,7 @@ typedef struct Pattern {
 } Pattern;
 
 void pattern_init(Pattern *pat, PatternKind kind);
-/* Whether the kind's value picks a list entry (checker, hexagon, brick). */
+/* Whether the kind's value picks a list entry (checker, hexagon, brick, object). */
 bool pattern_is_list(PatternKind kind);
 /* The pattern's value at point p of its space (after the transforms written after its last
  * warp): list patterns give 0, 1 or 2; the others a value in [0, 1] after frequency, phase

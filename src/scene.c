@@ -174,6 +174,11 @@ double pigment_call_eval(const void *call, const double *xyz)
     return component_of(pigment_colour(pc->pigment, v3(xyz[0], xyz[1], xyz[2])), pc->component);
 }
 
+double pigment_grey_value(const void *pigment, Vec3 q)
+{
+    return component_of(pigment_colour(pigment, q), 5);
+}
+
 double pattern_call_eval(const void *call, const double *xyz)
 {
     const Pigment *pig = call;

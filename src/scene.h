@@ -585,6 +585,9 @@ double pigment_call_eval(const void *call, const double *xyz);
 /* A pattern function's value at (x, y, z) (call: the Pigment holding the pattern and its
  * transforms; its colours unused): POV-Ray's function { pattern { ... } }. */
 double pattern_call_eval(const void *call, const double *xyz);
+/* POV-Ray's pigment_pattern: the grey (0.297 r + 0.589 g + 0.114 b) of the pigment at q of
+ * the pattern's space (Pattern.host). */
+double pigment_grey_value(const void *pigment, Vec3 q);
 /* The bounds of the component over all points (for PigmentCall.lo and hi). */
 void pigment_component_range(const Pigment *pig, int component, double *lo, double *hi);
 

@@ -391,6 +391,18 @@ static void pattern(FILE *out, const Pattern *pat, const Colour *list, const cha
         pigment_body(out, pat->host_ctx, 1);
         fputs(" }", out);
         break;
+    case PAT_SLOPE: { /* the weights as the vectors' lengths, which POV-Ray normalises */
+        const Slope *sl = &pat->slope;
+        fputs(sl->point_at ? " { point_at " : " { ", out);
+        vec(out, sl->point_at ? sl->direction : v3_scale(sl->direction, sl->weight));
+        fprintf(out, ", %.17g, %.17g", sl->lo, sl->lo + sl->range);
+        if (!sl->point_at && sl->weight < 1) {
+            fputs(" altitude ", out);
+            vec(out, v3_scale(sl->altitude, 1 - sl->weight));
+            fprintf(out, ", %.17g, %.17g", sl->alt_lo, sl->alt_lo + sl->alt_range);
+        }
+        fputs(" }", out);
+    } break;
     default:
         break;
     }

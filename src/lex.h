@@ -25,6 +25,7 @@
     ROW(ALBEDO, "albedo")                                                                          \
     ROW(ALL, "all")                                                                                \
     ROW(ALL_INTERSECTIONS, "all_intersections")                                                    \
+    ROW(ALTITUDE, "altitude")                                                                      \
     ROW(AMBIENT, "ambient")                                                                        \
     ROW(AMBIENT_LIGHT, "ambient_light")                                                            \
     ROW(ANGLE, "angle")                                                                            \
@@ -319,6 +320,7 @@
     ROW(SINT8, "sint8")                                                                            \
     ROW(SKY, "sky")                                                                                \
     ROW(SKY_SPHERE, "sky_sphere")                                                                  \
+    ROW(SLOPE, "slope")                                                                            \
     ROW(SMOOTH, "smooth")                                                                          \
     ROW(SMOOTH_TRIANGLE, "smooth_triangle")                                                        \
     ROW(SOLID, "solid")                                                                            \

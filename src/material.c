@@ -35,7 +35,7 @@ static double opacity_of(Colour c, double version)
  * all. The highlights and the reflection stay the top layer's, unless it has no highlights:
  * then the first lower layer's count, dimmed by what lies above it. */
 static void add_lower_layers(const Texture *top, Rgb ambient_light, double version, Vec3 p,
-                             Surface *s)
+                             const PatternHit *hit, Surface *s)
 {
     Col through = s->pass;
     const Texture *t = top;
@@ -47,7 +47,7 @@ static void add_lower_layers(const Texture *top, Rgb ambient_light, double versi
         if (!(mean3(through) > 1.0 / 255)) /* POV-Ray's adc_bailout */
             break;
         const Finish *f = &t->finish;
-        Colour c = pigment_colour(&t->pigment, q);
+        Colour c = pigment_colour_at(&t->pigment, q, hit);
         double att = opacity_of(c, version), pig[3] = {c.r, c.g, c.b};
         double above = mean3(through);
         for (int j = 0; j < 3; j++) {
@@ -72,10 +72,11 @@ static void add_lower_layers(const Texture *top, Rgb ambient_light, double versi
     s->pass = through;
 }
 
-void surface_at(const Texture *t, Rgb ambient_light, double version, Vec3 p, Surface *s)
+void surface_at(const Texture *t, Rgb ambient_light, double version, Vec3 p, const PatternHit *hit,
+                Surface *s)
 {
     const Finish *f = &t->finish;
-    Colour c = pigment_colour(&t->pigment, p);
+    Colour c = pigment_colour_at(&t->pigment, p, hit);
     s->pigment = col3(c.r, c.g, c.b);
     s->opacity = opacity_of(c, version);
     for (int j = 0; j < 3; j++) {
@@ -93,7 +94,7 @@ void surface_at(const Texture *t, Rgb ambient_light, double version, Vec3 p, Sur
     s->spec_exp = f->roughness > 0 ? 1 / f->roughness : 1e6;
     s->metallic = f->metallic;
     if (t->below)
-        add_lower_layers(t, ambient_light, version, p, s);
+        add_lower_layers(t, ambient_light, version, p, hit, s);
     /* a normalised Phong lobe k (n + 2) / 2 pi cos^n and Blinn lobe k (e + 8) / 8 pi cos^e:
      * their peaks are phong / pi and specular / pi, which under POV-Ray's surface irradiance
      * pi C are its highlights' peaks; capped so the lobes never reflect more than arrives */
@@ -180,7 +181,8 @@ static Vec3 transpose_vector(const Affine *a, Vec3 v)
               a->m[0][2] * v.x + a->m[1][2] * v.y + a->m[2][2] * v.z);
 }
 
-const Texture *texture_pick(const Texture *t, Vec3 p, double u, Vec3 *q, Xform *to_world)
+const Texture *texture_pick(const Texture *t, Vec3 p, const PatternHit *hit, double u, Vec3 *q,
+                            Xform *to_world)
 {
     xform_identity(to_world);
     for (int depth = 0; t->map && depth < 16; depth++) {
@@ -190,7 +192,7 @@ const Texture *texture_pick(const Texture *t, Vec3 p, double u, Vec3 *q, Xform *
         p = affine_point(&t->map_xform.inv, p);
         to_world->fwd = affine_mul(&to_world->fwd, &t->map_xform.fwd);
         to_world->inv = affine_mul(&t->map_xform.inv, &to_world->inv);
-        double v = m->average ? 0 : pattern_value(&m->pattern, p);
+        double v = m->average ? 0 : pattern_value_at(&m->pattern, p, hit);
         int pick;
         if (m->average) { /* POV-Ray averages the shadings: one, by its weight */
             double total = 0;

@@ -33,14 +33,16 @@ typedef struct Surface {
 } Surface;
 
 /* The surface of texture t at world point p; ambient_light scales its ambient, version is
- * the scene's #version (its opacity rule). */
-void surface_at(const Texture *t, Rgb ambient_light, double version, Vec3 p, Surface *s);
+ * the scene's #version (its opacity rule); hit is where on the surface (the slope pattern). */
+void surface_at(const Texture *t, Rgb ambient_light, double version, Vec3 p, const PatternHit *hit,
+                Surface *s);
 
 /* The plain texture a patterned texture t shows at world point p (t itself when plain): the
  * entry its pattern picks, or of the two it blends one chosen by u in [0, 1) in proportion
  * to its weight (so the average is POV-Ray's blend of the two). *q is the point in that
  * texture's space, *to_world maps its space to the world. */
-const Texture *texture_pick(const Texture *t, Vec3 p, double u, Vec3 *q, Xform *to_world);
+const Texture *texture_pick(const Texture *t, Vec3 p, const PatternHit *hit, double u, Vec3 *q,
+                            Xform *to_world);
 
 /* The shading normal at p: n (on the viewer's side of v) perturbed by the texture's normal
  * pattern, kept on the viewer's side. With to_world (a picked entry's), p is in the

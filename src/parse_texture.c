@@ -198,6 +198,8 @@ PatternKind pattern_keyword(Keyword kw)
         return PAT_PIGMENT_PATTERN;
     case KW_OBJECT:
         return PAT_OBJECT;
+    case KW_SLOPE:
+        return PAT_SLOPE;
     default:
         return PAT_NONE;
     }
@@ -222,12 +224,62 @@ static void parse_pattern_object(Parser *p, Pattern *pat)
     pat->host_ctx = o;
 }
 
+/* A slope or altitude range: [','] [lo [','] [hi]], hi - lo kept as the range (a zero range, or
+ * lo equal to hi, maps nothing: POV-Ray warns and ignores it). */
+static void parse_slope_range(Parser *p, double *lo, double *range)
+{
+    Token at = *peek(p);
+    accept(p, TK_COMMA);
+    *lo = starts_expression(p, peek(p)) ? parse_float(p) : 0;
+    accept(p, TK_COMMA);
+    double hi = starts_expression(p, peek(p)) ? parse_float(p) : 0;
+    *range = hi - *lo;
+    if (hi != 0 && hi == *lo) {
+        pwarn(p, &at, "a slope or altitude range of zero width is ignored, as in POV-Ray");
+        *lo = *range = 0;
+    }
+}
+
+/* slope_pattern -> 'slope' (vector | '{' ['point_at'] vector slope_range
+ *                  ['altitude' vector slope_range] '}')
+ * slope_range -> [','] [float] [','] [float] */
+static void parse_slope(Parser *p, const Token *at, Slope *sl)
+{
+    *sl = (Slope){.weight = 1};
+    Vec3 altitude = v3(0, 0, 0);
+    if (peek(p)->kind == TK_LBRACE) {
+        Token open = open_block(p, "slope");
+        sl->point_at = accept_kw(p, KW_POINT_AT);
+        sl->direction = parse_vector(p);
+        parse_slope_range(p, &sl->lo, &sl->range);
+        if (accept_kw(p, KW_ALTITUDE)) {
+            if (sl->point_at)
+                perr(p, at, "a slope with point_at takes no altitude (POV-Ray's rule)");
+            altitude = parse_vector(p);
+            parse_slope_range(p, &sl->alt_lo, &sl->alt_range);
+        }
+        expect_close(p, TK_RBRACE, &open);
+    } else {
+        sl->direction = parse_vector(p);
+    }
+    if (sl->point_at)
+        return;
+    double ls = v3_length(sl->direction), la = v3_length(altitude);
+    if (ls + la == 0)
+        perr(p, at, "a slope needs a direction or an altitude that is not zero");
+    if (ls > 0)
+        sl->direction = v3_scale(sl->direction, 1 / ls);
+    if (la > 0)
+        sl->altitude = v3_scale(altitude, 1 / la);
+    sl->weight = ls / (ls + la);
+}
+
 /* pattern -> 'checker' | 'hexagon' | 'brick' | 'gradient' vector | 'bozo' | 'spotted' | 'bumps'
  *   | 'dents' | 'granite' | 'wrinkles' | 'marble' | 'wood' | 'agate' | 'leopard' | 'onion'
  *   | 'radial' | 'spherical' | 'boxed' | 'cylindrical' | 'planar' | 'spiral1' float
  *   | 'spiral2' float | 'ripples' | 'waves' | 'quilted' | 'cells' | 'crackle'
  *   | 'mandel' float | 'function' '{' expr '}' | 'pigment_pattern' '{' pigment_body '}'
- *   | object_pattern */
+ *   | object_pattern | slope_pattern */
 /* (a pattern keyword's own arguments, after the keyword) */
 void parse_pattern_arguments(Parser *p, const Token *at, Pattern *pat, PatternKind kind)
 {
@@ -283,6 +335,9 @@ void parse_pattern_arguments(Parser *p, const Token *at, Pattern *pat, PatternKi
     case PAT_OBJECT:
         open_block(p, "object");
         parse_pattern_object(p, pat);
+        break;
+    case PAT_SLOPE:
+        parse_slope(p, at, &pat->slope);
         break;
     default:
         break;

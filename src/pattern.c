@@ -43,7 +43,8 @@ static const char *const names[PAT_COUNT] = {[PAT_NONE] = "plain",
                                              [PAT_MANDEL] = "mandel",
                                              [PAT_FUNCTION] = "function",
                                              [PAT_PIGMENT_PATTERN] = "pigment_pattern",
-                                             [PAT_OBJECT] = "object"};
+                                             [PAT_OBJECT] = "object",
+                                             [PAT_SLOPE] = "slope"};
 
 const char *pattern_name(PatternKind kind)
 {
@@ -397,6 +398,7 @@ double pattern_formula(const Pattern *pat, Vec3 q)
     case PAT_PIGMENT_PATTERN:
     case PAT_OBJECT:
         return pat->host ? pat->host(pat->host_ctx, q) : 0;
+    case PAT_SLOPE: /* needs a surface: pattern_value_at */
     case PAT_COUNT:
         break;
     }
@@ -538,10 +540,38 @@ static Vec3 warped(const Pattern *pat, Vec3 p)
               fmax(-1e17, fmin(1e17, p.z)));
 }
 
-/* The value after frequency, phase and wave, of the formula at the warped point. */
-static double shaped(const Pattern *pat, Vec3 p)
+/* A value wrapped into [0, 1), POV-Ray's way: exactly 1 stays just below it. */
+static double wrap01(double v)
 {
-    double v = pattern_formula(pat, p);
+    if (v >= 1 && v - 1 < 1e-10)
+        return 1 - 1e-10;
+    return v < 0 ? 1 + fmod(v, 1.0) : fmod(v, 1.0);
+}
+
+/* POV-Ray's slope pattern at the warped point q of a surface hit (pattern.cpp slope_pattern):
+ * the normal's angle to the direction, asin mapped onto [0, 1], and the height of q along the
+ * altitude, each through its range, mixed by the weights. */
+static double slope_value(const Slope *sl, Vec3 q, const PatternHit *hit)
+{
+    if (!hit)
+        return 0;
+    Vec3 to = sl->point_at ? v3_normalize(v3_sub(sl->direction, hit->point)) : sl->direction;
+    double c = fmax(-1.0, fmin(1.0, v3_dot(hit->normal, to)));
+    double v = (asin(c) / M_PI * 2 + 1) * 0.5;
+    if (sl->range != 0)
+        v = (v - sl->lo) / sl->range;
+    if (sl->weight >= 1)
+        return wrap01(v);
+    double h = v3_dot(q, sl->altitude);
+    if (sl->alt_range != 0)
+        h = (h - sl->alt_lo) / sl->alt_range;
+    return wrap01(sl->weight * v + (1 - sl->weight) * h);
+}
+
+/* The value after frequency, phase and wave, of the formula at the warped point. */
+static double shaped(const Pattern *pat, Vec3 p, const PatternHit *hit)
+{
+    double v = pat->kind == PAT_SLOPE ? slope_value(&pat->slope, p, hit) : pattern_formula(pat, p);
     if (!isfinite(v))
         v = 0;
     if (pattern_is_list(pat->kind))
@@ -561,7 +591,12 @@ static double shaped(const Pattern *pat, Vec3 p)
 
 double pattern_value(const Pattern *pat, Vec3 p)
 {
-    return shaped(pat, warped(pat, p));
+    return shaped(pat, warped(pat, p), NULL);
+}
+
+double pattern_value_at(const Pattern *pat, Vec3 p, const PatternHit *hit)
+{
+    return shaped(pat, warped(pat, p), hit);
 }
 
 Vec3 pattern_slope(const Pattern *pat, bool bumps, double accuracy, Vec3 p)
@@ -624,7 +659,7 @@ Vec3 pattern_slope(const Pattern *pat, bool bumps, double accuracy, Vec3 p)
     double scale = -5 * 0.02 / accuracy;
     for (int k = 0; k < 4; k++) {
         Vec3 vk = v3(v[k][0], v[k][1], v[k][2]);
-        double value = shaped(pat, v3_add(q, v3_scale(vk, accuracy)));
+        double value = shaped(pat, v3_add(q, v3_scale(vk, accuracy)), NULL);
         s = v3_add(s, v3_scale(vk, value * scale));
     }
     return s;

@@ -45,6 +45,7 @@ typedef enum PatternKind {
     PAT_FUNCTION,
     PAT_PIGMENT_PATTERN, /* the grey of a pigment (host) */
     PAT_OBJECT,          /* a list pattern: 1 inside an object, 0 outside (host) */
+    PAT_SLOPE,           /* the surface's slope (and altitude): only at a surface hit */
     PAT_COUNT
 } PatternKind;
 
@@ -85,6 +86,24 @@ typedef struct Warp {
     double plane_offset; /* planar: the distance the flattened point is placed at */
 } Warp;
 
+/* POV-Ray's slope: the angle of the surface normal to a direction (or to a point), and the
+ * height along another, each mapped onto [0, 1] by its range and weighted by its vector's
+ * length (pattern.cpp slope_pattern). */
+typedef struct Slope {
+    Vec3 direction; /* unit; with point_at, the point (world) */
+    bool point_at;
+    double lo, range; /* the slope's [0, 1] value becomes (value - lo) / range (range 0: kept) */
+    Vec3 altitude;    /* unit, or zero: none */
+    double alt_lo, alt_range;
+    double weight; /* the slope's share; the altitude's is 1 - weight */
+} Slope;
+
+/* Where a pattern is evaluated on a surface: the world point and the geometric normal facing
+ * the arriving ray (POV-Ray's PNormal), for the patterns that depend on the surface. */
+typedef struct PatternHit {
+    Vec3 point, normal;
+} PatternHit;
+
 typedef struct Pattern {
     PatternKind kind;
     Vec3 vector;             /* gradient's direction (unit); brick's size */
@@ -97,6 +116,7 @@ typedef struct Pattern {
      * the point is inside an object): host(host_ctx, q) at the pattern's point q */
     double (*host)(const void *ctx, Vec3 q);
     const void *host_ctx;
+    Slope slope; /* PAT_SLOPE */
     double frequency, phase;
     WaveType wave;
     double wave_exponent; /* poly_wave */
@@ -116,6 +136,8 @@ bool pattern_is_list(PatternKind kind);
  * warp): list patterns give 0, 1 or 2; the others a value in [0, 1] after frequency, phase
  * and wave. */
 double pattern_value(const Pattern *pat, Vec3 p);
+/* The same on a surface (hit NULL: off any surface, where slope is 0, as in POV-Ray). */
+double pattern_value_at(const Pattern *pat, Vec3 p, const PatternHit *hit);
 /* POV-Ray's normal perturbation of the pattern at p (before its amount), in the pattern's
  * space: the noise's gradient for bumps (bumps true), dents, wrinkles, ripples, waves and
  * quilted their own, any other pattern the slope of its value over a tetrahedron of size

@@ -605,13 +605,14 @@ static bool pov_fogs(ActiveMedia *am, Ray ray, double t_end, Col *add, Col *behi
 /* The plain texture a hit shows: a patterned texture's entry (two blended ones chosen at
  * random, a number drawn only then), *tp the point in its space, *to_world that space's map
  * to the world (set only for a patterned texture: a plain one's is the identity). */
-static const Texture *hit_texture(const Ctx *c, const Prim *pr, Vec3 p, Vec3 *tp, Xform *to_world)
+static const Texture *hit_texture(const Ctx *c, const Prim *pr, const PatternHit *at, Vec3 *tp,
+                                  Xform *to_world)
 {
     if (!pr->texture->map) {
-        *tp = p;
+        *tp = at->point;
         return pr->texture;
     }
-    return texture_pick(pr->texture, p, sampler_next(c->s), tp, to_world);
+    return texture_pick(pr->texture, at->point, at, sampler_next(c->s), tp, to_world);
 }
 
 /* POV-Ray's lights without media_attenuation shine through fog unattenuated. */
@@ -658,9 +659,10 @@ static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, bool through_fog
         Surface s;
         Vec3 tp;
         Xform to_world;
-        const Texture *tx = hit_texture(c, pr, hit.p, &tp, &to_world);
-        surface_at(tx, sc->ambient_light, sc->version, tp, &s);
         bool front = v3_dot(hit.n, ray.d) < 0;
+        PatternHit at = {hit.p, front ? hit.n : v3_scale(hit.n, -1)};
+        const Texture *tx = hit_texture(c, pr, &at, &tp, &to_world);
+        surface_at(tx, sc->ambient_light, sc->version, tp, &at, &s);
         Col pass = s.pass;
         double q_pass = 1;
         if (!ls->delta) {
@@ -1304,8 +1306,9 @@ static Col radiance(const Ctx *c, Ray ray)
         Vec3 tp;
         Xform to_world;
         bool mapped = pr->texture->map != NULL;
-        const Texture *tx = hit_texture(c, pr, hit.p, &tp, &to_world);
-        surface_at(tx, sc->ambient_light, sc->version, tp, &s);
+        PatternHit at = {hit.p, n};
+        const Texture *tx = hit_texture(c, pr, &at, &tp, &to_world);
+        surface_at(tx, sc->ambient_light, sc->version, tp, &at, &s);
         /* the shading normal: POV-Ray's normal pattern on top of the surface's own (offsets
          * keep to the geometric one) */
         Vec3 ns = surface_normal(tx, tp, n, ray.d, mapped ? &to_world : NULL);

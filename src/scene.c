@@ -97,17 +97,17 @@ Colour colour_map_lookup(const ColourEntry *e, int n, double v)
     return e[n - 1].colour;
 }
 
-static Colour pigment_at(const Pigment *pig, Vec3 p, int depth)
+static Colour pigment_at(const Pigment *pig, Vec3 p, const PatternHit *hit, int depth)
 {
     switch (pig->kind) {
     case PIGMENT_SOLID:
         return pig->colour[0];
     case PIGMENT_LIST: {
-        int i = (int)pattern_value(&pig->pattern, p);
+        int i = (int)pattern_value_at(&pig->pattern, p, hit);
         return pig->colour[i < 0 ? 0 : i > 2 ? 2 : i];
     }
     case PIGMENT_MAP: {
-        double v = pattern_value(&pig->pattern, p);
+        double v = pattern_value_at(&pig->pattern, p, hit);
         int n = pig->n_map;
         const ColourEntry *m = n > 0 ? pig->map : pigment_default_map(pig->pattern.kind, &n);
         return colour_map_lookup(m, n, v);
@@ -119,7 +119,7 @@ static Colour pigment_at(const Pigment *pig, Vec3 p, int depth)
         double total = 0;
         for (int i = 0; i < pig->n_pigments && depth <= 16; i++) {
             const Pigment *e = &pig->pigments[i];
-            Colour ce = pigment_at(e, affine_point(&e->xform.inv, p), depth + 1);
+            Colour ce = pigment_at(e, affine_point(&e->xform.inv, p), hit, depth + 1);
             for (int k = 0; k < 5; k++)
                 (&c.r)[k] += pig->values[i] * (&ce.r)[k];
             total += pig->values[i];
@@ -133,20 +133,20 @@ static Colour pigment_at(const Pigment *pig, Vec3 p, int depth)
         int n = pig->n_pigments;
         if (n == 0 || depth > 16)
             return (Colour){0, 0, 0, 0, 0};
-        double v = pattern_value(&pig->pattern, p);
+        double v = pattern_value_at(&pig->pattern, p, hit);
         /* entries are evaluated at the same point, in this pigment's space */
         int hi = 0;
         while (hi < n && v > pig->values[hi])
             hi++;
         if (hi == 0 || hi == n) {
             const Pigment *e = &pig->pigments[hi == 0 ? 0 : n - 1];
-            return pigment_at(e, affine_point(&e->xform.inv, p), depth + 1);
+            return pigment_at(e, affine_point(&e->xform.inv, p), hit, depth + 1);
         }
         const Pigment *a = &pig->pigments[hi - 1], *b = &pig->pigments[hi];
         double span = pig->values[hi] - pig->values[hi - 1];
         double f = span > 0 ? (v - pig->values[hi - 1]) / span : 1.0;
-        Colour ca = pigment_at(a, affine_point(&a->xform.inv, p), depth + 1);
-        Colour cb = pigment_at(b, affine_point(&b->xform.inv, p), depth + 1);
+        Colour ca = pigment_at(a, affine_point(&a->xform.inv, p), hit, depth + 1);
+        Colour cb = pigment_at(b, affine_point(&b->xform.inv, p), hit, depth + 1);
         Colour c;
         for (int k = 0; k < 5; k++)
             (&c.r)[k] = (&ca.r)[k] + f * ((&cb.r)[k] - (&ca.r)[k]);
@@ -158,9 +158,14 @@ static Colour pigment_at(const Pigment *pig, Vec3 p, int depth)
 
 Colour pigment_colour(const Pigment *pig, Vec3 world)
 {
+    return pigment_colour_at(pig, world, NULL);
+}
+
+Colour pigment_colour_at(const Pigment *pig, Vec3 world, const PatternHit *hit)
+{
     if (pig->kind == PIGMENT_SOLID)
         return pig->colour[0];
-    return pigment_at(pig, affine_point(&pig->xform.inv, world), 0);
+    return pigment_at(pig, affine_point(&pig->xform.inv, world), hit, 0);
 }
 
 static double component_of(Colour c, int component)

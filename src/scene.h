@@ -570,6 +570,8 @@ typedef struct Scene {
 void scene_free(Scene *scene);
 /* The pigment's colour at a world point (the renderer's, and POV-Ray's pigment functions'). */
 Colour pigment_colour(const Pigment *pig, Vec3 world);
+/* The same on a surface (the slope pattern needs it; NULL: pigment_colour). */
+Colour pigment_colour_at(const Pigment *pig, Vec3 world, const PatternHit *hit);
 void xform_identity(Xform *x);
 /* x then t: t (inverse t_inv) applied after x. */
 void xform_apply(Xform *x, const Affine *t, const Affine *t_inv);

@@ -106,10 +106,16 @@ static void density(FILE *out, int depth, int index, const Density *d)
             fputs(" [", out);
             num(out, d->map[i].value);
             fputc(' ', out);
-            rgb(out, d->map[i].colour);
+            if (d->map[i].density)
+                fprintf(out, "density (below, entry %d)", i);
+            else
+                rgb(out, d->map[i].colour);
             fputc(']', out);
         }
         fputc('\n', out);
+        for (int i = 0; i < d->n_map && depth < 16; i++)
+            if (d->map[i].density)
+                density(out, depth + 2, i, d->map[i].density);
     }
     xform(out, depth + 1, "transform", &d->xform);
     if (d->turbulence.x != 0 || d->turbulence.y != 0 || d->turbulence.z != 0) {

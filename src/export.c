@@ -182,9 +182,19 @@ static char *decompile(FILE *out, const Program *p)
 /* ---- scene parts ---- */
 
 /* A pattern with its arguments and modifiers (below, with the pigments). */
+static void density_body(FILE *out, const Density *d, const char *pad);
+
 static void density(FILE *out, const Density *d, const char *pad)
 {
-    fprintf(out, "%sdensity {\n%s  ", pad, pad);
+    fprintf(out, "%sdensity {\n", pad);
+    density_body(out, d, pad);
+    fprintf(out, "%s}\n", pad);
+}
+
+/* What stands inside density { }, and alone in a density_map entry (POV-Ray's syntax). */
+static void density_body(FILE *out, const Density *d, const char *pad)
+{
+    fprintf(out, "%s  ", pad);
     switch (d->pattern) {
     case DENSITY_CONSTANT: rgb(out, d->constant); break;
     case DENSITY_SPHERICAL: fputs("spherical", out); break;
@@ -211,10 +221,18 @@ static void density(FILE *out, const Density *d, const char *pad)
     }
     fputc('\n', out);
     if (d->n_map) {
+        char inner[96];
+        snprintf(inner, sizeof inner, "%s    ", pad);
         fprintf(out, "%s  density_map {", pad);
         for (int i = 0; i < d->n_map; i++) {
             fprintf(out, " [%.17g ", d->map[i].value);
-            rgb(out, d->map[i].colour);
+            if (d->map[i].density && strlen(pad) < 64) { /* a density of the map's space */
+                fputc('\n', out);
+                density_body(out, d->map[i].density, inner);
+                fputs(inner, out);
+            } else {
+                rgb(out, d->map[i].colour);
+            }
             fputc(']', out);
         }
         fputs(" }\n", out);
@@ -229,7 +247,6 @@ static void density(FILE *out, const Density *d, const char *pad)
         matrix(out, &d->xform.fwd);
         fputc('\n', out);
     }
-    fprintf(out, "%s}\n", pad);
 }
 
 static int media(FILE *out, const Media *m, const ExportOptions *opt, const char *pad, FILE *warn)

@@ -15,8 +15,21 @@ static Col col_rgb(Rgb c)
     return (Col){{c.r, c.g, c.b}};
 }
 
-/* The largest value a density can take, per channel. */
-static Col density_max(const Density *d)
+/* Entries that are densities nest; deeper than this they count as 0 (a density cannot hold
+ * itself, so only a scene written to be absurd gets there). */
+enum { MAX_DENSITY_NESTING = 16 };
+
+static Col density_max_at(const Density *d, int depth);
+
+/* The largest value a map entry takes, per channel. */
+static Col entry_max(const MapEntry *e, int depth)
+{
+    if (!e->density)
+        return col_rgb(e->colour);
+    return depth < MAX_DENSITY_NESTING ? density_max_at(e->density, depth + 1) : (Col){{0, 0, 0}};
+}
+
+static Col density_max_at(const Density *d, int depth)
 {
     if (d->pattern == DENSITY_CONSTANT)
         return col_rgb(d->constant);
@@ -24,11 +37,17 @@ static Col density_max(const Density *d)
         return (Col){{1.00001, 1.00001, 1.00001}}; /* the wrap keeps values below this */
     Col m = {{0, 0, 0}};
     for (int i = 0; i < d->n_map; i++) {
-        m.v[0] = fmax(m.v[0], d->map[i].colour.r);
-        m.v[1] = fmax(m.v[1], d->map[i].colour.g);
-        m.v[2] = fmax(m.v[2], d->map[i].colour.b);
+        Col c = entry_max(&d->map[i], depth);
+        for (int k = 0; k < 3; k++)
+            m.v[k] = fmax(m.v[k], c.v[k]);
     }
     return m;
+}
+
+/* The largest value a density can take, per channel. */
+static Col density_max(const Density *d)
+{
+    return density_max_at(d, 0);
 }
 
 void medium_prepare(const Media *m, MediumModel *out)
@@ -219,11 +238,27 @@ static double density_pattern_value(const Density *d, Vec3 p)
     return 0;
 }
 
+static Col density_colour_at(const Density *d, Vec3 world, int depth);
+
+/* A map entry's value at p of the map's space. */
+static Col entry_colour(const MapEntry *e, Vec3 p, int depth)
+{
+    if (!e->density)
+        return col_rgb(e->colour);
+    return depth < MAX_DENSITY_NESTING ? density_colour_at(e->density, p, depth + 1)
+                                       : (Col){{0, 0, 0}};
+}
+
 static Col density_colour(const Density *d, Vec3 world)
+{
+    return density_colour_at(d, world, 0);
+}
+
+static Col density_colour_at(const Density *d, Vec3 world, int depth)
 {
     if (d->pattern == DENSITY_CONSTANT)
         return col_rgb(d->constant);
-    Vec3 p = affine_point(&d->xform.inv, world);
+    Vec3 p = affine_point(&d->xform.inv, world), at = p; /* entries: before the turbulence */
     if (d->turbulence.x != 0 || d->turbulence.y != 0 || d->turbulence.z != 0) {
         double t[3];
         turbulence3(p.x, p.y, p.z, d->octaves, d->omega, d->lambda, t);
@@ -238,17 +273,18 @@ static Col density_colour(const Density *d, Vec3 world)
         return (Col){{v, v, v}};
     const MapEntry *e = d->map;
     if (v <= e[0].value)
-        return col_rgb(e[0].colour);
+        return entry_colour(&e[0], at, depth);
     for (int i = 1; i < d->n_map; i++) {
         if (v <= e[i].value) {
             double span = e[i].value - e[i - 1].value;
             double f = span > 0 ? (v - e[i - 1].value) / span : 1.0;
-            return (Col){{e[i - 1].colour.r + f * (e[i].colour.r - e[i - 1].colour.r),
-                          e[i - 1].colour.g + f * (e[i].colour.g - e[i - 1].colour.g),
-                          e[i - 1].colour.b + f * (e[i].colour.b - e[i - 1].colour.b)}};
+            Col a = f < 1 ? entry_colour(&e[i - 1], at, depth) : (Col){{0, 0, 0}};
+            Col b = f > 0 ? entry_colour(&e[i], at, depth) : (Col){{0, 0, 0}};
+            return (Col){{a.v[0] + f * (b.v[0] - a.v[0]), a.v[1] + f * (b.v[1] - a.v[1]),
+                          a.v[2] + f * (b.v[2] - a.v[2])}};
         }
     }
-    return col_rgb(e[d->n_map - 1].colour);
+    return entry_colour(&e[d->n_map - 1], at, depth);
 }
 
 Col medium_density(const MediumModel *m, Vec3 p)
@@ -353,6 +389,21 @@ static Interval pattern_range(const Density *d, Vec3 lo, Vec3 hi)
 }
 
 /* The least and largest colours of the density map over pattern values [a, b]. */
+/* A map entry's bounds: its colour, or for a density 0 up to that density's largest value. */
+static void entry_bounds(const MapEntry *e, Col *lo, Col *hi)
+{
+    *hi = entry_max(e, 0);
+    *lo = e->density ? (Col){{0, 0, 0}} : *hi;
+}
+
+static void widen_col(Col *lo, Col *hi, Col a, Col b)
+{
+    for (int k = 0; k < 3; k++) {
+        lo->v[k] = fmin(lo->v[k], a.v[k]);
+        hi->v[k] = fmax(hi->v[k], b.v[k]);
+    }
+}
+
 static void map_range(const Density *d, double a, double b, Col *lo, Col *hi)
 {
     if (d->n_map == 0) {
@@ -363,37 +414,40 @@ static void map_range(const Density *d, double a, double b, Col *lo, Col *hi)
     *lo = (Col){{INFINITY, INFINITY, INFINITY}};
     *hi = (Col){{-INFINITY, -INFINITY, -INFINITY}};
     const double probes[2] = {a, b};
+    const MapEntry *e = d->map;
     for (int i = 0; i < 2; i++) {
-        const MapEntry *e = d->map;
         double v = probes[i];
-        Col c;
+        int j0, j1; /* the entries v lies between (the same one at the ends) */
         if (v <= e[0].value) {
-            c = col_rgb(e[0].colour);
+            j0 = j1 = 0;
         } else if (v >= e[d->n_map - 1].value) {
-            c = col_rgb(e[d->n_map - 1].colour);
+            j0 = j1 = d->n_map - 1;
         } else {
-            int j = 1;
-            while (j < d->n_map - 1 && v > e[j].value)
-                j++;
-            double span = e[j].value - e[j - 1].value,
-                   f = span > 0 ? (v - e[j - 1].value) / span : 1;
-            c = (Col){{e[j - 1].colour.r + f * (e[j].colour.r - e[j - 1].colour.r),
-                       e[j - 1].colour.g + f * (e[j].colour.g - e[j - 1].colour.g),
-                       e[j - 1].colour.b + f * (e[j].colour.b - e[j - 1].colour.b)}};
+            j1 = 1;
+            while (j1 < d->n_map - 1 && v > e[j1].value)
+                j1++;
+            j0 = j1 - 1;
         }
-        for (int k = 0; k < 3; k++) {
-            lo->v[k] = fmin(lo->v[k], c.v[k]);
-            hi->v[k] = fmax(hi->v[k], c.v[k]);
+        Col l0, h0, l1, h1;
+        entry_bounds(&e[j0], &l0, &h0);
+        entry_bounds(&e[j1], &l1, &h1);
+        if (!e[j0].density && !e[j1].density && j0 != j1) { /* colours: exact, linear */
+            double span = e[j1].value - e[j0].value, f = span > 0 ? (v - e[j0].value) / span : 1;
+            Col c;
+            for (int k = 0; k < 3; k++)
+                c.v[k] = l0.v[k] + f * (l1.v[k] - l0.v[k]);
+            widen_col(lo, hi, c, c);
+        } else { /* a blend lies within its two entries' bounds */
+            widen_col(lo, hi, l0, h0);
+            widen_col(lo, hi, l1, h1);
         }
     }
     /* the map is linear between entries, so inner entries are the only other extremes */
     for (int i = 0; i < d->n_map; i++)
-        if (d->map[i].value > a && d->map[i].value < b) {
-            Col c = col_rgb(d->map[i].colour);
-            for (int k = 0; k < 3; k++) {
-                lo->v[k] = fmin(lo->v[k], c.v[k]);
-                hi->v[k] = fmax(hi->v[k], c.v[k]);
-            }
+        if (e[i].value > a && e[i].value < b) {
+            Col l, h;
+            entry_bounds(&e[i], &l, &h);
+            widen_col(lo, hi, l, h);
         }
 }
 

@@ -108,16 +108,12 @@ static void parse_map(Parser *p, Density *d, const char *what)
         accept(p, TK_COMMA);
         Token it = *next(p);
         Symbol *ds = lookup(p, &it);
-        if ((ds && ds->kind == SYM_DENSITY) || (it.kind == TK_KEYWORD && it.kw == KW_DENSITY)) {
-            /* POV-Ray's density_map of densities: nullray's maps hold colours */
-            if (!ds) {
-                Density inner;
-                parse_density(p, &inner);
-            }
-            feature_warning(p, &it, "density_map of densities",
-                            "a density_map entry that is a density is not rendered by nullray: "
-                            "the entry is 0");
-            e->colour = (Rgb){0, 0, 0};
+        if (ds && ds->kind == SYM_DENSITY) { /* POV-Ray's density_map of densities */
+            e->density = ds->u.density;
+        } else if (it.kind == TK_KEYWORD && it.kw == KW_DENSITY) {
+            Density *inner = keep_alloc(p, sizeof *inner);
+            parse_density(p, inner);
+            e->density = inner;
         } else {
             push_token(p, &it);
             e->colour = parse_rgb(p);

@@ -52,6 +52,9 @@ typedef struct Voxels {
 typedef struct MapEntry {
     double value;
     Rgb colour;
+    /* POV-Ray's density_map of densities: this entry is a density, evaluated at the point in
+     * the map's own space (its transforms apply within that); NULL: the colour */
+    const struct Density *density;
 } MapEntry;
 
 typedef struct Density {

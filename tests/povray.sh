@@ -28,7 +28,7 @@ now() { date +%s.%N; }
 printf '%-20s %7s %7s %9s %5s %6s %9s %8s\n' case pov_s nr_s rel_diff tol z_rms ms_adds ms_max
 for spec in absorption:0.01:aa emission:0.01:aa emission_absorption:0.01:aa scatter_point:0.02 \
             scatter_fade:0.02 hg_forward:0.02 hg_backward:0.02 spotlight:0.02 spherical:0.02 \
-            gradient_map:0.02 function:0.02 pattern_density:0.01:aa surface:0.02 extinction_half:0.02 extinction_zero:0.02; do
+            gradient_map:0.02 function:0.02 pattern_density:0.01:aa density_map_densities:0.01:aa surface:0.02 extinction_half:0.02 extinction_zero:0.02; do
     name=${spec%%:*} tol=${spec#*:} aa=-A
     case $tol in *:aa) tol=${tol%:aa} aa="+A0.0 +AM1 +R3" ;; esac
     "$NULLRAY" --to-pov "$S/$name.nsc" -W 64 -H 64 -q -o "$name.pov" || { echo "FAIL: $name: --to-pov"; fail=1; continue; }

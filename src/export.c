@@ -381,9 +381,22 @@ static void pattern(FILE *out, const Pattern *pat, const Colour *list, const cha
         break;
     case PAT_SPIRAL1:
     case PAT_SPIRAL2:
-    case PAT_MANDEL:
         fprintf(out, " %.17g", pat->a);
         break;
+    case PAT_MANDEL:
+    case PAT_JULIA:
+    case PAT_MAGNET: {
+        const Fractal *f = &pat->fractal;
+        if (pat->kind == PAT_MAGNET)
+            fprintf(out, " %d %s", f->magnet, f->julia ? "julia" : "mandel");
+        if (pat->kind == PAT_JULIA || (pat->kind == PAT_MAGNET && f->julia))
+            fprintf(out, " <%.17g, %.17g>,", f->cr, f->ci);
+        fprintf(out, " %d", f->iterations);
+        if (pat->kind != PAT_MAGNET)
+            fprintf(out, " exponent %d", f->exponent);
+        fprintf(out, " interior %d, %.17g exterior %d, %.17g", f->interior_type, f->ifactor,
+                f->exterior_type, f->efactor);
+    } break;
     case PAT_FUNCTION:
         fprintf(out, " { %s }", function_body ? function_body : "0");
         break;

@@ -131,6 +131,7 @@
     ROW(EXP, "exp")                                                                                \
     ROW(EXPONENT, "exponent")                                                                      \
     ROW(EXR, "exr")                                                                                \
+    ROW(EXTERIOR, "exterior")                                                                      \
     ROW(EXTINCTION, "extinction")                                                                  \
     ROW(FADE_COLOR, "fade_color")                                                                  \
     ROW(FADE_COLOUR, "fade_colour")                                                                \
@@ -190,6 +191,7 @@
     ROW(ISOSURFACE, "isosurface")                                                                  \
     ROW(JITTER, "jitter")                                                                          \
     ROW(JPEG, "jpeg")                                                                              \
+    ROW(JULIA, "julia")                                                                            \
     ROW(LAMBDA, "lambda")                                                                          \
     ROW(LATHE, "lathe")                                                                            \
     ROW(LEOPARD, "leopard")                                                                        \
@@ -203,6 +205,7 @@
     ROW(LOOK_AT, "look_at")                                                                        \
     ROW(LOOKS_LIKE, "looks_like")                                                                  \
     ROW(MACRO, "macro")                                                                            \
+    ROW(MAGNET, "magnet")                                                                          \
     ROW(MAJOR_RADIUS, "major_radius")                                                              \
     ROW(MAJORANT, "majorant")                                                                      \
     ROW(MANDEL, "mandel")                                                                          \

@@ -200,6 +200,10 @@ PatternKind pattern_keyword(Keyword kw)
         return PAT_OBJECT;
     case KW_SLOPE:
         return PAT_SLOPE;
+    case KW_JULIA:
+        return PAT_JULIA;
+    case KW_MAGNET:
+        return PAT_MAGNET;
     default:
         return PAT_NONE;
     }
@@ -274,11 +278,48 @@ static void parse_slope(Parser *p, const Token *at, Slope *sl)
     sl->weight = ls / (ls + la);
 }
 
+/* A fractal's constant: <re, im> (a float: both). */
+static void parse_fractal_c(Parser *p, const Token *at, Fractal *f)
+{
+    Val c = parse_value(p);
+    if (c.str || c.dim < 1 || c.dim > 2)
+        perr(p, at, "a fractal's constant is <re, im>");
+    f->cr = c.v[0];
+    f->ci = c.dim > 1 ? c.v[1] : c.v[0];
+    accept(p, TK_COMMA);
+}
+
+/* The fractal's arguments, after its first word. */
+/* fractal -> 'mandel' int | 'julia' vector [','] int
+ *          | 'magnet' int ('mandel' | 'julia' vector [',']) int */
+static void parse_fractal(Parser *p, const Token *at, PatternKind kind, Fractal *f)
+{
+    if (kind == PAT_JULIA)
+        parse_fractal_c(p, at, f);
+    if (kind == PAT_MAGNET) {
+        f->magnet = parse_int(p, "magnet");
+        if (f->magnet != 1 && f->magnet != 2)
+            perr(p, at, "magnet is 1 or 2");
+        if (accept_kw(p, KW_JULIA)) {
+            f->julia = true;
+            parse_fractal_c(p, at, f);
+        } else if (!accept_kw(p, KW_MANDEL)) {
+            perr(p, peek(p), "magnet's 'mandel' or 'julia' expected, found %s",
+                 describe(p, peek(p)));
+        }
+    }
+    Token it = *peek(p);
+    double n = parse_float(p);
+    if (!(n >= 1 && n <= 1e6))
+        perr(p, &it, "a fractal needs 1 to 10^6 iterations");
+    f->iterations = (int)n;
+}
+
 /* pattern -> 'checker' | 'hexagon' | 'brick' | 'gradient' vector | 'bozo' | 'spotted' | 'bumps'
  *   | 'dents' | 'granite' | 'wrinkles' | 'marble' | 'wood' | 'agate' | 'leopard' | 'onion'
  *   | 'radial' | 'spherical' | 'boxed' | 'cylindrical' | 'planar' | 'spiral1' float
  *   | 'spiral2' float | 'ripples' | 'waves' | 'quilted' | 'cells' | 'crackle'
- *   | 'mandel' float | 'function' '{' expr '}' | 'pigment_pattern' '{' pigment_body '}'
+ *   | fractal | 'function' '{' expr '}' | 'pigment_pattern' '{' pigment_body '}'
  *   | object_pattern | slope_pattern */
 /* (a pattern keyword's own arguments, after the keyword) */
 void parse_pattern_arguments(Parser *p, const Token *at, Pattern *pat, PatternKind kind)
@@ -292,6 +333,7 @@ void parse_pattern_arguments(Parser *p, const Token *at, Pattern *pat, PatternKi
     pat->b = fresh.b;
     pat->form = fresh.form;
     pat->solid = false;
+    pat->fractal = fresh.fractal;
     switch (kind) {
     case PAT_GRADIENT:
         pat->vector = parse_vector(p);
@@ -304,9 +346,9 @@ void parse_pattern_arguments(Parser *p, const Token *at, Pattern *pat, PatternKi
         pat->a = parse_float(p);
         break;
     case PAT_MANDEL:
-        pat->a = parse_float(p);
-        if (!(pat->a >= 1 && pat->a <= 1e6))
-            perr(p, at, "mandel needs 1 to 10^6 iterations");
+    case PAT_JULIA:
+    case PAT_MAGNET:
+        parse_fractal(p, at, kind, &pat->fractal);
         break;
     case PAT_FUNCTION: {
         /* a function calling what nullray lacks (a colour function's components) leaves the
@@ -465,13 +507,41 @@ static void parse_warp(Parser *p, Pattern *pat, Xform *xf)
  *   | 'frequency' float | 'phase' float | 'ramp_wave' | 'sine_wave' | 'triangle_wave'
  *   | 'scallop_wave' | 'cubic_wave' | 'poly_wave' [float] | warp | 'noise_generator' int
  *   | 'agate_turb' float | 'brick_size' vector | 'mortar' float | 'control0' float
- *   | 'control1' float | 'metric' float | 'form' vector | 'offset' float | 'solid' */
+ *   | 'control1' float | 'metric' float | 'form' vector | 'offset' float | 'solid'
+ *   | 'exponent' int | ('interior' | 'exterior') int [','] float (* fractals *) */
 /* (the keyword k already read); false when k is none of these. */
 bool parse_pattern_mod(Parser *p, const Token *k, Pattern *pat, Xform *xf)
 {
     if (k->kind != TK_KEYWORD)
         return false;
+    bool fractal = pat->kind == PAT_MANDEL || pat->kind == PAT_JULIA || pat->kind == PAT_MAGNET;
+    Fractal *f = &pat->fractal;
     switch (k->kw) {
+    case KW_EXPONENT:
+        if (!fractal || pat->kind == PAT_MAGNET)
+            return false;
+        f->exponent = parse_int(p, "exponent");
+        if (f->exponent < 2 || f->exponent > 33) {
+            pwarn(p, k, "a fractal's exponent is 2 to 33: 2 is used, as in POV-Ray");
+            f->exponent = 2;
+        }
+        return true;
+    case KW_INTERIOR:
+    case KW_EXTERIOR: {
+        if (!fractal)
+            return false;
+        bool in = k->kw == KW_INTERIOR;
+        int type = parse_int(p, in ? "interior" : "exterior");
+        if (type < 0 || type > (in ? 6 : 8))
+            perr(p, k, "a fractal's %s type is 0 to %d", in ? "interior" : "exterior", in ? 6 : 8);
+        accept(p, TK_COMMA);
+        double factor = parse_float(p);
+        if (in)
+            f->interior_type = type, f->ifactor = factor;
+        else
+            f->exterior_type = type, f->efactor = factor;
+        return true;
+    }
     case KW_TURBULENCE:
         pat->turbulence = parse_vector(p);
         return true;
@@ -977,6 +1047,10 @@ static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKi
         pig->kind = PIGMENT_PIGMENT_MAP;
     } else {
         pig->kind = PIGMENT_MAP;
+        if (!map && pig->n_map == 0 && pig->pattern.kind == PAT_MANDEL &&
+            pig->pattern.fractal.exponent != 2)
+            pig->map =
+                pigment_default_map(PAT_NONE, &pig->n_map); /* POV-Ray's grey, not mandel's */
         if (map) {
             ColourEntry *e = keep_alloc(p, sizeof(ColourEntry) * (size_t)(map->n ? map->n : 1));
             for (int i = 0; i < map->n; i++)

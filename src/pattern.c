@@ -44,7 +44,9 @@ static const char *const names[PAT_COUNT] = {[PAT_NONE] = "plain",
                                              [PAT_FUNCTION] = "function",
                                              [PAT_PIGMENT_PATTERN] = "pigment_pattern",
                                              [PAT_OBJECT] = "object",
-                                             [PAT_SLOPE] = "slope"};
+                                             [PAT_SLOPE] = "slope",
+                                             [PAT_JULIA] = "julia",
+                                             [PAT_MAGNET] = "magnet"};
 
 const char *pattern_name(PatternKind kind)
 {
@@ -67,6 +69,12 @@ void pattern_init(Pattern *pat, PatternKind kind)
     } else if (kind == PAT_GRADIENT) {
         pat->vector = v3(1, 0, 0);
     }
+    pat->fractal = (Fractal){.iterations = 1,
+                             .exponent = 2,
+                             .exterior_type = 1,
+                             .ifactor = 1,
+                             .efactor = 1,
+                             .magnet = 1};
 }
 
 bool pattern_is_list(PatternKind kind)
@@ -264,18 +272,114 @@ static double crackle(const Pattern *pat, Vec3 p)
     return fmin(1.0, fmax(0.0, v));
 }
 
-static double mandel(const Pattern *pat, Vec3 p)
+/* The value of a point that escaped after iters steps at z = a + bi. */
+static double fractal_exterior(const Fractal *f, int iters, double a, double b)
 {
-    int it_max = (int)pat->a;
-    double a = p.x, b = p.y;
-    for (int i = 0; i < it_max; i++) {
-        double na = a * a - b * b + p.x;
-        b = 2 * a * b + p.y;
-        a = na;
-        if (a * a + b * b > 4)
-            return (double)i / it_max;
+    switch (f->exterior_type) {
+    case 0:
+        return f->efactor;
+    case 1:
+        return (double)iters / f->iterations;
+    case 2:
+        return a * f->efactor;
+    case 3:
+        return b * f->efactor;
+    case 4:
+        return a * a * f->efactor;
+    case 5:
+        return b * b * f->efactor;
+    case 6:
+        return sqrt(a * a + b * b) * f->efactor;
+    case 7: /* the escape count modulo efactor, over efactor */
+    case 8: {
+        unsigned m = (unsigned)f->efactor + (f->exterior_type == 8);
+        return m > 0 ? (double)(iters % m) / f->efactor : 0;
     }
-    return 1;
+    default:
+        return 0;
+    }
+}
+
+/* The value of a point that never escaped, ending at a + bi, nearest the origin at mindist2. */
+static double fractal_interior(const Fractal *f, double a, double b, double mindist2)
+{
+    switch (f->interior_type) {
+    case 0:
+        return f->ifactor;
+    case 1:
+        return sqrt(mindist2) * f->ifactor;
+    case 2:
+        return a * f->ifactor;
+    case 3:
+        return b * f->ifactor;
+    case 4:
+        return a * a * f->ifactor;
+    case 5:
+        return b * b * f->ifactor;
+    case 6: /* POV-Ray's own precedence: only b^2 takes the factor */
+        return a * a + b * b * f->ifactor;
+    default:
+        return 0;
+    }
+}
+
+/* mandel (z_0 = p, c = p) and julia (z_0 = p, c given): z^exponent + c. */
+static double mandel_julia(const Pattern *pat, Vec3 p)
+{
+    const Fractal *f = &pat->fractal;
+    bool julia = pat->kind == PAT_JULIA;
+    double cr = julia ? f->cr : p.x, ci = julia ? f->ci : p.y;
+    double a = p.x, b = p.y, mindist2 = a * a + b * b;
+    for (int i = 0; i < f->iterations; i++) {
+        double za = a, zb = b; /* z^e by repeated products */
+        for (int k = 1; k < f->exponent; k++) {
+            double na = za * a - zb * b;
+            zb = za * b + zb * a;
+            za = na;
+        }
+        a = za + cr;
+        b = zb + ci;
+        double d2 = a * a + b * b;
+        mindist2 = fmin(mindist2, d2);
+        if (d2 > 4)
+            return fractal_exterior(f, i, a, b);
+    }
+    return fractal_interior(f, a, b, mindist2);
+}
+
+/* POV-Ray's magnet fractals: z <- ((z^2 + c - 1) / (2z + c - 2))^2 (type 1) or
+ * ((z^3 + 3(c-1)z + (c-1)(c-2)) / (3z^2 + 3(c-2)z + (c-1)(c-2) + 1))^2 (type 2), from z = 0
+ * with c = p (mandel form) or from z = p with c given (julia form), until |z| passes 100 or
+ * z comes within 0.01 of 1. */
+static double magnet(const Pattern *pat, Vec3 p)
+{
+    const Fractal *f = &pat->fractal;
+    double cr = f->julia ? f->cr : p.x, ci = f->julia ? f->ci : p.y;
+    double a = f->julia ? p.x : 0, b = f->julia ? p.y : 0;
+    double mindist2 = f->julia ? a * a + b * b : 10000;
+    double c1r = cr - 1, c2r = cr - 2;
+    double c12r = c1r * c2r - ci * ci, c12i = (c1r + c2r) * ci; /* (c-1)(c-2) */
+    for (int i = 0; i < f->iterations; i++) {
+        double a2 = a * a, b2 = b * b, nr, ni, dr, di;
+        if (f->magnet == 1) {
+            nr = a2 - b2 + c1r, ni = 2 * a * b + ci;
+            dr = 2 * a + c2r, di = 2 * b + ci;
+        } else {
+            nr = a2 * a - 3 * a * b2 + 3 * (a * c1r - b * ci) + c12r;
+            ni = 3 * a2 * b - b2 * b + 3 * (a * ci + b * c1r) + c12i;
+            dr = 3 * (a2 - b2) + 3 * (a * c2r - b * ci) + c12r + 1;
+            di = 6 * a * b + 3 * (a * ci + b * c2r) + c12i;
+        }
+        double den = dr * dr + di * di;
+        double qa = (nr * dr + ni * di) / den, qb = (ni * dr - nr * di) / den;
+        a = qa * qa - qb * qb;
+        b = 2 * qa * qb;
+        double d2 = a * a + b * b;
+        mindist2 = fmin(mindist2, d2);
+        if (!isfinite(d2) || d2 > 10000.0 || (a - 1) * (a - 1) + b * b < 1 / 10000.0)
+            return fractal_exterior(f, i, a, b);
+    }
+    return fractal_interior(f, a, b, mindist2);
 }
 
 double pattern_shape(PatternKind kind, Vec3 direction, Vec3 q)
@@ -390,7 +494,10 @@ double pattern_formula(const Pattern *pat, Vec3 q)
     case PAT_CRACKLE:
         return crackle(pat, q);
     case PAT_MANDEL:
-        return mandel(pat, q);
+    case PAT_JULIA:
+        return mandel_julia(pat, q);
+    case PAT_MAGNET:
+        return magnet(pat, q);
     case PAT_FUNCTION: {
         double args[3] = {x, y, z};
         return pat->function ? program_eval(pat->function, args) : 0;

@@ -46,6 +46,8 @@ typedef enum PatternKind {
     PAT_PIGMENT_PATTERN, /* the grey of a pigment (host) */
     PAT_OBJECT,          /* a list pattern: 1 inside an object, 0 outside (host) */
     PAT_SLOPE,           /* the surface's slope (and altitude): only at a surface hit */
+    PAT_JULIA,           /* the fractals: mandel above, julia and magnet (Fractal) */
+    PAT_MAGNET,
     PAT_COUNT
 } PatternKind;
 
@@ -98,6 +100,20 @@ typedef struct Slope {
     double weight; /* the slope's share; the altitude's is 1 - weight */
 } Slope;
 
+/* POV-Ray's fractal patterns (mandel, julia, magnet 1 and 2 of either kind): z iterated from
+ * the point (mandel: z^e + p; julia: z^e + c; magnet: POV-Ray's two rational maps) until it
+ * escapes, the value then by the exterior type, else by the interior type (pattern.cpp
+ * fractal_exterior_color and fractal_interior_color, with their factors). */
+typedef struct Fractal {
+    int iterations;
+    int exponent;                     /* mandel and julia: 2 to 33 */
+    int magnet;                       /* PAT_MAGNET: 1 or 2 */
+    bool julia;                       /* PAT_MAGNET: the julia form, c fixed */
+    double cr, ci;                    /* julia's c */
+    int interior_type, exterior_type; /* 0 to 6 (0: ifactor), 0 to 8 (1: the escape count) */
+    double ifactor, efactor;
+} Fractal;
+
 /* Where a pattern is evaluated on a surface: the world point and the geometric normal facing
  * the arriving ray (POV-Ray's PNormal), for the patterns that depend on the surface. */
 typedef struct PatternHit {
@@ -107,7 +123,7 @@ typedef struct PatternHit {
 typedef struct Pattern {
     PatternKind kind;
     Vec3 vector;             /* gradient's direction (unit); brick's size */
-    double a, b;             /* spiral: arms; brick: mortar; mandel: iterations; quilted: control0,
+    double a, b;             /* spiral: arms; brick: mortar; quilted: control0,
                               * control1; crackle: metric, offset; agate: agate_turb */
     Vec3 form;               /* crackle's form */
     bool solid;              /* crackle's solid */
@@ -116,7 +132,8 @@ typedef struct Pattern {
      * the point is inside an object): host(host_ctx, q) at the pattern's point q */
     double (*host)(const void *ctx, Vec3 q);
     const void *host_ctx;
-    Slope slope; /* PAT_SLOPE */
+    Slope slope;     /* PAT_SLOPE */
+    Fractal fractal; /* PAT_MANDEL, PAT_JULIA, PAT_MAGNET */
     double frequency, phase;
     WaveType wave;
     double wave_exponent; /* poly_wave */

@@ -43,7 +43,8 @@ static void keyword_table_is_sorted_and_round_trips(void **state)
 static void pov_only_words_are_recognised(void **state)
 {
     (void)state;
-    const char *pov[] = {"julia_fractal", "radiosity", "xyz", "rainbow", "aoi", "irid_wavelength", "photons"};
+    const char *pov[] = {"julia_fractal", "radiosity",       "xyz",    "rainbow",
+                         "aoi",           "irid_wavelength", "photons"};
     for (size_t i = 0; i < sizeof pov / sizeof *pov; i++)
         assert_true(lex_is_pov_only_word(pov[i], strlen(pov[i])));
     assert_false(lex_is_pov_only_word("Cloud", 5));

@@ -674,6 +674,12 @@ void scene_dump(const Scene *s, FILE *out)
         fputs(" focal_distance ", out);
         num(out, s->camera.focal_distance);
     }
+    if (s->camera.normal) {
+        const Normal *nm = s->camera.normal;
+        fprintf(out, "\n  normal %s amount ", pattern_name(nm->pattern.kind));
+        num(out, nm->amount);
+        pattern_settings(out, &nm->pattern);
+    }
     fputs("\nbackground ", out);
     colour(out, s->background);
     fputc('\n', out);

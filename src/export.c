@@ -1069,6 +1069,11 @@ int export_pov(const Scene *s, const ExportOptions *opt, FILE *out, FILE *warn)
         fprintf(out, "%d confidence %.17g variance %.17g", c->blur_samples, c->confidence,
                 c->variance);
     }
+    if (s->camera.normal) {
+        fputs("\n  normal { ", out);
+        normal_body(out, s->camera.normal, 0);
+        fputs(" }", out);
+    }
     fputs("\n}\nbackground { ", out);
     colour(out, s->background);
     fputs(" }\n", out);

@@ -272,6 +272,12 @@ static Vec3 perturbed(const Normal *nm, Vec3 p, Vec3 n, int depth)
     return transpose_vector(&nm->xform.inv, np);
 }
 
+Vec3 normal_perturb(const Normal *nm, Vec3 p, Vec3 d)
+{
+    Vec3 out = v3_normalize(perturbed(nm, p, d, 0));
+    return v3_dot(out, out) > 0 && isfinite(out.x + out.y + out.z) ? out : d;
+}
+
 Vec3 surface_normal(const Texture *t, Vec3 p, Vec3 n, Vec3 v, const Xform *to_world)
 {
     const Normal *nm = &t->normal;

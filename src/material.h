@@ -48,6 +48,9 @@ const Texture *texture_pick(const Texture *t, Vec3 p, const PatternHit *hit, dou
  * pattern, kept on the viewer's side. With to_world (a picked entry's), p is in the
  * texture's space and n, v and the result in the world's. */
 Vec3 surface_normal(const Texture *t, Vec3 p, Vec3 n, Vec3 v, const Xform *to_world);
+/* Unit direction d perturbed by normal nm at point p of its space, POV-Ray's Perturb_Normal
+ * (a camera normal's use); d itself where the pattern gives nothing finite. */
+Vec3 normal_perturb(const Normal *nm, Vec3 p, Vec3 d);
 
 /* POV-Ray's local model for one of its lights of unit colour seen at direction l: diffuse
  * with brilliance, and with highlights (not for shadowless lights) phong, specular and

@@ -199,7 +199,7 @@ void camera_spec_init(CameraSpec *c)
  *              | 'location' vector | 'look_at' vector | 'up' vector
  *              | 'right' vector | 'sky' vector | 'direction' vector | 'angle' float [',' float]
  *              | 'aperture' float | 'focal_point' vector | 'blur_samples' int [[','] int]
- *              | 'confidence' float | 'variance' float
+ *              | 'confidence' float | 'variance' float | normal
  *              | 'bokeh' '{' pigment '}' (* read with a warning *) | transform
  *              | feature */
 void parse_camera(Parser *p, CameraSpec *c)
@@ -276,6 +276,13 @@ void parse_camera(Parser *p, CameraSpec *c)
             case KW_FOCAL_POINT:
                 c->focal_point = parse_vector(p);
                 c->has_focal_point = true;
+                continue;
+            case KW_NORMAL: { /* in the image plane's own space: the camera's moves leave it */
+                Normal *n = keep_alloc(p, sizeof *n);
+                *n = p->default_texture.normal;
+                parse_normal(p, n);
+                c->normal = n;
+            }
                 continue;
             case KW_BLUR_SAMPLES: { /* a hint only: nullray integrates the lens */
                 Token at = *peek(p);
@@ -404,6 +411,7 @@ Camera resolve_camera(Parser *p, const CameraSpec *c, const Token *at)
     cam.up = affine_vector(&c->xform, cam.up);
     cam.blur_samples = c->blur_samples;
     cam.blur_samples_min = c->blur_samples_min;
+    cam.normal = c->normal;
     cam.confidence = c->confidence;
     cam.variance = c->variance;
     if (c->aperture > 0 && c->blur_samples > 0) { /* POV-Ray blurs only with both */

@@ -103,6 +103,7 @@ typedef struct CameraSpec {
     double confidence, variance;
     Vec3 focal_point;
     bool has_focal_point;
+    const Normal *normal; /* POV-Ray's camera normal, or NULL */
     Affine xform, xform_inv;
 } CameraSpec;
 

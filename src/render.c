@@ -1550,11 +1550,15 @@ static void render_pixel(Job *job, Counters *count, int x, int y)
     Ray ray;
     Col L = col_all(0);
     bool has_ray = camera_ray(cam, x0, y0, &ray);
+    if (has_ray && cam->normal) /* POV-Ray perturbs before the lens (the focal point follows) */
+        ray.d = normal_perturb(cam->normal, v3(x0, y0, 0), ray.d);
     if (has_ray && cam->aperture > 0) {
         Vec3 raw =
             cam->type == CAMERA_ORTHOGRAPHIC
                 ? cam->direction
                 : v3_add(cam->direction, v3_add(v3_scale(cam->right, x0), v3_scale(cam->up, y0)));
+        if (cam->normal)
+            raw = v3_scale(ray.d, v3_length(raw));
         double u1 = sampler_next(&s), u2 = sampler_next(&s);
         focal_blur(cam, raw, u1, u2, &ray);
     }

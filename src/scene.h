@@ -528,6 +528,9 @@ typedef struct Camera {
      * radius aperture / 4 across the view (POV-Ray's sample grid spans half its radius),
      * sharp on the plane focal_distance along the direction; aperture 0: a pinhole */
     double aperture, focal_distance;
+    /* POV-Ray's camera normal: each ray's direction perturbed like a surface normal by the
+     * pattern at its image point (x0, y0, 0), x0, y0 in [-1/2, 1/2]; NULL: none */
+    const struct Normal *normal;
     int blur_samples, blur_samples_min; /* POV-Ray's: blur only with blur_samples (kept for */
     double confidence, variance;        /* --to-pov; nullray integrates the lens) */
 } Camera;

@@ -932,16 +932,6 @@ static void predeclare(Parser *p, const Source *main_src)
     in->u.str = main_src->name ? main_src->name : "";
 }
 
-static bool shows_media(const Object *o)
-{
-    if (o->has_interior && o->interior.n_media > 0 && o->hollow)
-        return true;
-    for (int i = 0; i < o->n_children; i++)
-        if (shows_media(&o->children[i]))
-            return true;
-    return false;
-}
-
 /* POV-Ray computes no media or fog inside a non-hollow object, and a ray from an eye inside
  * one starts there: a classic surprise (a plane whose inside holds the camera), said once. */
 static void warn_eye_inside(Parser *p, const TopLevel *top, const Camera *cam)
@@ -949,7 +939,7 @@ static void warn_eye_inside(Parser *p, const TopLevel *top, const Camera *cam)
     const Object *objects = top->objects.items;
     bool media = top->atmosphere.n > 0;
     for (int i = 0; i < top->objects.n && !media; i++)
-        media = shows_media(&objects[i]);
+        media = object_shows_media(&objects[i]);
     for (int i = 0; media && i < top->objects.n; i++)
         if (!objects[i].hollow && object_inside(&objects[i], cam->location)) {
             pwarn(p, &((const Token *)top->object_at.items)[i],

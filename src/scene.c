@@ -300,6 +300,16 @@ static bool passes_light(const Texture *tex, int depth)
     return hi > 0;
 }
 
+bool object_shows_media(const Object *o)
+{
+    if (o->has_interior && o->interior.n_media > 0 && o->hollow)
+        return true;
+    for (int i = 0; i < o->n_children; i++)
+        if (object_shows_media(&o->children[i]))
+            return true;
+    return false;
+}
+
 bool texture_passes_light(const Texture *tex)
 {
     return passes_light(tex, 0);

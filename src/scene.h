@@ -607,6 +607,9 @@ bool texture_emits(const Texture *tex);
 /* Whether light may pass through the texture anywhere (some filter or transmit): rays can
  * enter an object only through such a surface. */
 bool texture_passes_light(const Texture *tex);
+/* Whether o or a member holds media POV-Ray shows: a hollow object with media in its
+ * interior (a non-hollow one's are never seen). */
+bool object_shows_media(const Object *o);
 /* The radiance of the sky (or the background alone) in unit direction d (povray-surface-facts
  * 7, POV-Ray 3.7's layering). */
 Rgb sky_radiance(const Scene *scene, Vec3 d);

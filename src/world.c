@@ -56,17 +56,7 @@ static void *grow(void *p, int *cap, int need, size_t elem)
 
 static bool has_media(const Object *o)
 {
-    return o->has_interior && o->interior.n_media > 0 && o->hollow;
-}
-
-static bool tree_has_media(const Object *o)
-{
-    if (has_media(o))
-        return true;
-    for (int i = 0; i < o->n_children; i++)
-        if (tree_has_media(&o->children[i]))
-            return true;
-    return false;
+    return o->has_interior && o->interior.n_media > 0 && o->hollow; /* object_shows_media's */
 }
 
 static bool tree_passes_light(const Object *o)
@@ -79,13 +69,19 @@ static bool tree_passes_light(const Object *o)
     return false;
 }
 
-/* A node that may hold a stretch of a path: one with an inside (flat shapes have none, POV-Ray's
- * rule) that light enters, or that holds the eye. */
+/* Flat shapes have no inside (POV-Ray's rule): rays cross them without entering. */
+static bool is_flat(ObjectKind kind)
+{
+    return kind == OBJECT_DISC || kind == OBJECT_TRIANGLE || kind == OBJECT_POLYGON ||
+           kind == OBJECT_PARAMETRIC;
+}
+
+/* A node that may hold a stretch of a path: one with an inside that light enters, or that
+ * holds the eye. */
 static bool may_be_entered(const Builder *b, const CsgVisit *v)
 {
     const Object *o = v->object;
-    if (o->kind == OBJECT_DISC || o->kind == OBJECT_TRIANGLE || o->kind == OBJECT_POLYGON ||
-        o->kind == OBJECT_PARAMETRIC)
+    if (is_flat(o->kind))
         return false;
     return tree_passes_light(o) ||
            (object_inside(o, b->eye) && conditions_hold(v->conditions, v->n_conditions, b->eye));
@@ -181,9 +177,7 @@ static void visit_node(void *ctx, const CsgVisit *v)
     p->container = container;
     p->hidden = hidden;
     p->double_illuminate = twice;
-    /* flat shapes have no inside (POV-Ray's rule): rays cross them without entering */
-    bool flat = o->kind == OBJECT_DISC || o->kind == OBJECT_TRIANGLE || o->kind == OBJECT_POLYGON ||
-                o->kind == OBJECT_PARAMETRIC;
+    bool flat = is_flat(o->kind);
     p->interior = inside && !flat ? &inside->interior : NULL;
     p->solid = flat ? NULL : inside ? (const void *)inside : (const void *)o;
     p->ior = inside && !flat ? inside->interior.ior : 1.0;
@@ -276,7 +270,7 @@ World *world_build(const Scene *s, int grid_cells)
     w->n_pov_lights = w->n_lights;
     b.find_blockers = s->n_atmosphere > 0;
     for (int i = 0; i < s->n_objects && !b.find_blockers; i++)
-        b.find_blockers = tree_has_media(&s->objects[i]);
+        b.find_blockers = object_shows_media(&s->objects[i]);
     b.eye = s->camera.location;
     for (int i = 0; i < s->n_objects; i++) {
         b.object = i;

@@ -200,8 +200,35 @@ static void pattern_settings(FILE *out, const Pattern *pat)
         fprintf(out, " octaves %d omega ", pat->octaves), num(out, pat->omega);
         fputs(" lambda ", out), num(out, pat->lambda);
     }
-    if (pat->n_warps)
-        fprintf(out, " warps %d", pat->n_warps);
+    if (pat->kind == PAT_MANDEL || pat->kind == PAT_JULIA || pat->kind == PAT_MAGNET) {
+        const Fractal *f = &pat->fractal;
+        fprintf(out, " iterations %d exponent %d interior %d ", f->iterations, f->exponent,
+                f->interior_type);
+        num(out, f->ifactor);
+        fprintf(out, " exterior %d ", f->exterior_type);
+        num(out, f->efactor);
+        if (pat->kind == PAT_MAGNET)
+            fprintf(out, " magnet %d%s", f->magnet, f->julia ? " julia" : "");
+        if (pat->kind == PAT_JULIA || f->julia)
+            fputs(" c ", out), num(out, f->cr), fputc(' ', out), num(out, f->ci);
+    }
+    if (pat->kind == PAT_SLOPE) {
+        const Slope *sl = &pat->slope;
+        fputs(sl->point_at ? " point_at " : " direction ", out), vec(out, sl->direction);
+        fputs(" range ", out), num(out, sl->lo), fputc(' ', out), num(out, sl->range);
+        if (sl->weight < 1) {
+            fputs(" altitude ", out), vec(out, sl->altitude);
+            fputs(" range ", out), num(out, sl->alt_lo), fputc(' ', out), num(out, sl->alt_range);
+            fputs(" weight ", out), num(out, sl->weight);
+        }
+    }
+    if (pat->n_warps) {
+        static const char *const kinds[] = {"turbulence",  "repeat",    "planar",
+                                            "cylindrical", "spherical", "toroidal"};
+        fputs(" warps", out);
+        for (int i = 0; i < pat->n_warps; i++)
+            fprintf(out, " %s", kinds[pat->warps[i].kind]);
+    }
 }
 
 static void pigment(FILE *out, int depth, const Pigment *pig, int level)

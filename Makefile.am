@@ -37,6 +37,7 @@ NR_CORE_SOURCES = \
 	src/parse_texture.c \
 	src/parse_media.c \
 	src/parse_camera.c \
+	src/parse_mesh.c \
 	src/expr.c \
 	src/scene.c \
 	src/dump.c \
@@ -51,6 +52,8 @@ NR_CORE_SOURCES = \
 	src/shape_revolve.c \
 	src/shape_heightfield.c \
 	src/shape_parametric.c \
+	src/shape_mesh.c \
+	src/mesh.c \
 	src/picture.c \
 	src/font.c \
 	src/csg.c \
@@ -78,6 +81,8 @@ NR_CORE_HDRS = \
 	src/vecmath.h \
 	src/image.h \
 	src/geometry.h \
+	src/mesh.h \
+	src/shim_mesh.h \
 	src/shape.h \
 	src/font.h \
 	src/picture.h \
@@ -96,11 +101,23 @@ NR_CORE_HDRS = \
 	src/export.h \
 	src/report.h
 
-noinst_LIBRARIES = src/libnullray.a
-src_libnullray_a_SOURCES = $(NR_CORE_SOURCES) $(NR_CORE_HDRS)
+# The C++ shims (OpenMesh, OpenVDB) behind their C headers, in a library of their own: the
+# sanitized tests compile the C core again and link these as they are.
+NR_SHIM_SOURCES = \
+	src/shim_mesh.cc
 
-# Libraries the program links; libm is in $(LIBS), which automake appends to every link.
-NR_LIBS = src/libnullray.a $(OPENEXRCORE_LIBS) $(PNG_LIBS) $(FREETYPE_LIBS) $(PTHREAD_LIBS)
+noinst_LIBRARIES = src/libnullray.a src/libnrshim.a
+src_libnullray_a_SOURCES = $(NR_CORE_SOURCES) $(NR_CORE_HDRS)
+src_libnrshim_a_SOURCES = $(NR_SHIM_SOURCES)
+src_libnrshim_a_CPPFLAGS = $(AM_CPPFLAGS) $(OPENMESH_CFLAGS)
+# OpenMesh's Property.hh trips g++'s -Wmaybe-uninitialized (build-facts)
+src_libnrshim_a_CXXFLAGS = $(AM_CXXFLAGS) -Wno-maybe-uninitialized
+
+# What every program links besides its own code: the shims are C++, so libstdc++ comes last.
+# libm is in $(LIBS), which automake appends to every link.
+NR_SHIM_LIBS = src/libnrshim.a $(OPENMESH_LIBS) $(OPENVDB_LIBS) -lstdc++
+NR_LIBS = src/libnullray.a $(NR_SHIM_LIBS) $(OPENEXRCORE_LIBS) $(PNG_LIBS) $(FREETYPE_LIBS) \
+	$(PTHREAD_LIBS)
 
 # ---------------------------------------------------------------- the program
 bin_PROGRAMS = nullray
@@ -123,7 +140,7 @@ check_PROGRAMS = \
 	tests/test_geometry \
 	tests/test_csg \
 	tests/hard/test_hard
-LDADD = src/libnullray.a $(CMOCKA_LIBS) $(OPENEXRCORE_LIBS) $(PNG_LIBS) $(FREETYPE_LIBS) $(PTHREAD_LIBS)
+LDADD = $(NR_LIBS) $(CMOCKA_LIBS)
 
 tests_test_lex_SOURCES = tests/test_lex.c
 tests_test_expr_SOURCES = tests/test_expr.c tests/support.h
@@ -139,7 +156,8 @@ tests_hard_test_hard_SOURCES = tests/hard/test_hard.c tests/frame.h tests/stats.
 
 # The same error and fuzz tests, compiled together with the core sources under ASan+UBSan.
 # They are built and run whenever configure found that $(CC) can link sanitized programs.
-NR_SAN_LDADD = $(CMOCKA_LIBS) $(OPENEXRCORE_LIBS) $(PNG_LIBS) $(FREETYPE_LIBS) $(PTHREAD_LIBS)
+NR_SAN_LDADD = $(NR_SHIM_LIBS) $(CMOCKA_LIBS) $(OPENEXRCORE_LIBS) $(PNG_LIBS) $(FREETYPE_LIBS) \
+	$(PTHREAD_LIBS)
 
 tests_test_errors_san_SOURCES = $(NR_CORE_SOURCES) tests/test_errors.c
 tests_test_errors_san_CFLAGS = $(AM_CFLAGS) -g $(SAN_FLAGS)

@@ -124,9 +124,26 @@ PKG_CHECK_MODULES([FREETYPE], [freetype2], [],
 PKG_CHECK_MODULES([PNG], [libpng >= 1.6], [],
   [AC_MSG_ERROR([libpng >= 1.6 not found: install libpng-dev (or run ./bootstrap)])])
 
-# Not used by the parser stage; the mesh loader (C++) comes later.
+# The mesh loader (src/shim_openmesh.cc) reads OBJ, PLY, OFF and STL through OpenMesh.
 PKG_CHECK_MODULES([OPENMESH], [openmesh >= 8.0], [],
   [AC_MSG_ERROR([OpenMesh >= 8.0 not found: install libopenmesh-dev (or run ./bootstrap)])])
+
+# OpenVDB has no pkg-config module: check its header and library with the C++ compiler. Its
+# headers include Boost's; the library needs TBB and Imath named on the link line.
+AC_LANG_PUSH([C++])
+AC_CHECK_HEADER([openvdb/openvdb.h], [],
+  [AC_MSG_ERROR([OpenVDB headers not found: install libopenvdb-dev and libboost-dev (or run ./bootstrap)])])
+nr_save_LIBS=$LIBS
+LIBS="-lopenvdb -ltbb -lImath-3_1 $LIBS"
+AC_MSG_CHECKING([whether OpenVDB links])
+AC_LINK_IFELSE([AC_LANG_PROGRAM([[#include <openvdb/openvdb.h>]], [[openvdb::initialize();]])],
+  [AC_MSG_RESULT([yes])],
+  [AC_MSG_RESULT([no])
+   AC_MSG_ERROR([OpenVDB does not link with -lopenvdb -ltbb -lImath-3_1: install libopenvdb-dev (or run ./bootstrap)])])
+LIBS=$nr_save_LIBS
+AC_LANG_POP([C++])
+OPENVDB_LIBS="-lopenvdb -ltbb -lImath-3_1"
+AC_SUBST([OPENVDB_LIBS])
 
 PKG_CHECK_MODULES([CMOCKA], [cmocka >= 1.1], [],
   [AC_MSG_ERROR([cmocka >= 1.1 not found (needed by make check): install libcmocka-dev (or run ./bootstrap)])])

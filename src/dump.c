@@ -87,8 +87,9 @@ static void xform(FILE *out, int depth, const char *label, const Xform *x)
 
 static void density(FILE *out, int depth, int index, const Density *d)
 {
-    static const char *const names[] = {"constant", "spherical", "boxed", "cylindrical",
-                                        "planar",   "gradient",  "function", "bozo", "df3", "pattern", "ground_fog"};
+    static const char *const names[] = {"constant", "spherical", "boxed",     "cylindrical",
+                                        "planar",   "gradient",  "function",  "bozo",
+                                        "df3",      "pattern",   "ground_fog"};
     indent(out, depth);
     fprintf(out, "density %d %s", index, names[d->pattern]);
     if (d->pattern == DENSITY_CONSTANT) {
@@ -126,8 +127,8 @@ static void density(FILE *out, int depth, int index, const Density *d)
     }
     if (d->pattern == DENSITY_DF3) {
         indent(out, depth + 1);
-        fprintf(out, "voxels %d x %d x %d max %.6g interpolate %d\n", d->voxels->nx,
-                d->voxels->ny, d->voxels->nz, d->voxels->max, d->interpolate);
+        fprintf(out, "voxels %d x %d x %d max %.6g interpolate %d\n", d->voxels->nx, d->voxels->ny,
+                d->voxels->nz, d->voxels->max, d->interpolate);
     }
     if (d->pattern == DENSITY_FUNCTION) {
         indent(out, depth + 1);
@@ -543,7 +544,8 @@ static void object(FILE *out, int depth, const char *prefix, int index, const Ob
         break;
     case OBJECT_HEIGHT_FIELD:
         fprintf(out, "%d x %d from %s%s%s smooth %s water ", o->shape.hf.w, o->shape.hf.h,
-                o->shape.hf.source ? "\"" : "", o->shape.hf.source ? o->shape.hf.source : "a function",
+                o->shape.hf.source ? "\"" : "",
+                o->shape.hf.source ? o->shape.hf.source : "a function",
                 o->shape.hf.source ? "\"" : "", yes(o->shape.hf.normal != NULL));
         num(out, o->shape.hf.water);
         fputs(" heights ", out);
@@ -551,6 +553,25 @@ static void object(FILE *out, int depth, const char *prefix, int index, const Ob
         fputc(' ', out);
         num(out, o->shape.hf.max_h);
         break;
+    case OBJECT_MESH: {
+        const Mesh *m = o->shape.mesh;
+        fprintf(out,
+                "%s%s%s%d vertices %d triangles (%d degenerate left out) %d normals %d uvs "
+                "%d textures smooth %s",
+                m->source ? "from \"" : "", m->source ? m->source : "", m->source ? "\" " : "",
+                m->n_vertices, m->n_triangles, m->dropped, m->n_normals, m->n_uvs, m->n_textures,
+                yes(m->tri_normals != NULL));
+        fprintf(out, " edges open %d non-manifold %d", m->open_edges, m->nonmanifold_edges);
+        if (m->has_inside) {
+            fputs(" inside_vector ", out);
+            vec(out, m->inside_vector);
+        }
+        fputs(" box ", out);
+        vec(out, m->lo);
+        fputc(' ', out);
+        vec(out, m->hi);
+        fprintf(out, " bvh %d nodes", m->bvh.n_nodes);
+    } break;
     case OBJECT_LATHE:
     case OBJECT_SOR:
         fprintf(out, "segments %d open %s y ", o->shape.revolve.n_segments,
@@ -570,7 +591,8 @@ static void object(FILE *out, int depth, const char *prefix, int index, const Ob
         }
         break;
     case OBJECT_TEXT:
-        fprintf(out, "font \"%s\" string \"%s\" depth ", o->shape.sweep.font, o->shape.sweep.string);
+        fprintf(out, "font \"%s\" string \"%s\" depth ", o->shape.sweep.font,
+                o->shape.sweep.string);
         num(out, o->shape.sweep.h2);
         fputs(" offset ", out);
         vec(out, o->shape.sweep.offset);
@@ -676,8 +698,8 @@ void scene_dump(const Scene *s, FILE *out)
     num(out, s->version);
     fputs("\nassumed_gamma ", out);
     num(out, s->assumed_gamma);
-    static const char *const types[] = {"perspective", "orthographic", "fisheye",
-                                        "ultra_wide_angle", "panoramic", "cylinder",
+    static const char *const types[] = {"perspective",      "orthographic", "fisheye",
+                                        "ultra_wide_angle", "panoramic",    "cylinder",
                                         "spherical"};
     fprintf(out, "\nmax_trace_level %d\n", s->max_trace_level);
     if (s->ambient_light.r != 1 || s->ambient_light.g != 1 || s->ambient_light.b != 1) {

@@ -15,11 +15,20 @@
 #include <stdlib.h>
 #include <string.h>
 
-static double clean(double v) { return fabs(v) < 1e-15 ? 0.0 : v; }
+static double clean(double v)
+{
+    return fabs(v) < 1e-15 ? 0.0 : v;
+}
 
-static void vec(FILE *out, Vec3 v) { fprintf(out, "<%.17g, %.17g, %.17g>", clean(v.x), clean(v.y), clean(v.z)); }
+static void vec(FILE *out, Vec3 v)
+{
+    fprintf(out, "<%.17g, %.17g, %.17g>", clean(v.x), clean(v.y), clean(v.z));
+}
 
-static void rgb(FILE *out, Rgb c) { fprintf(out, "rgb <%.17g, %.17g, %.17g>", c.r, c.g, c.b); }
+static void rgb(FILE *out, Rgb c)
+{
+    fprintf(out, "rgb <%.17g, %.17g, %.17g>", c.r, c.g, c.b);
+}
 
 static void colour(FILE *out, Colour c)
 {
@@ -89,34 +98,43 @@ static char *decompile(FILE *out, const Program *p)
                 break;
             }
             { /* a pigment function's component */
-            const PigmentCall *pc = p->hosts[op->arg].data;
-            static const char *const comp[] = {"red", "green", "blue", "filter", "transmit",
-                                               "gray"};
-            fprintf(out, "\n#ifdef (nr_pigment_%d) #undef nr_pigment_%d #end\n", op->arg, op->arg);
-            fprintf(out, "#declare nr_pigment_%d = function { pigment { ", op->arg);
-            pigment_body(out, pc->pigment, 0);
-            fputs(" } }\n", out);
-            char *abc = str_printf("%s, %s, %s", stack[sp - 3], stack[sp - 2], stack[sp - 1]);
-            snprintf(buf, sizeof buf, "nr_pigment_%d(%%s).%s", op->arg,
-                     comp[pc->component >= 0 && pc->component <= 5 ? pc->component : 5]);
-            r = str_printf(buf, abc, NULL, NULL);
-            free(abc);
-        } break;
+                const PigmentCall *pc = p->hosts[op->arg].data;
+                static const char *const comp[] = {"red",    "green",    "blue",
+                                                   "filter", "transmit", "gray"};
+                fprintf(out, "\n#ifdef (nr_pigment_%d) #undef nr_pigment_%d #end\n", op->arg,
+                        op->arg);
+                fprintf(out, "#declare nr_pigment_%d = function { pigment { ", op->arg);
+                pigment_body(out, pc->pigment, 0);
+                fputs(" } }\n", out);
+                char *abc = str_printf("%s, %s, %s", stack[sp - 3], stack[sp - 2], stack[sp - 1]);
+                snprintf(buf, sizeof buf, "nr_pigment_%d(%%s).%s", op->arg,
+                         comp[pc->component >= 0 && pc->component <= 5 ? pc->component : 5]);
+                r = str_printf(buf, abc, NULL, NULL);
+                free(abc);
+            }
+            break;
         case OP_CONST:
             snprintf(buf, sizeof buf, "(%.17g)", p->consts[op->arg]);
             r = str_printf("%s", buf, NULL, NULL);
             break;
-        case OP_LOAD: r = str_printf("%s", slot[op->arg] ? slot[op->arg] : "0", NULL, NULL); break;
+        case OP_LOAD:
+            r = str_printf("%s", slot[op->arg] ? slot[op->arg] : "0", NULL, NULL);
+            break;
         case OP_STORE:
             free(slot[op->arg]);
             slot[op->arg] = stack[--sp];
             continue;
-        case OP_NEG: r = str_printf("(-%s)", stack[sp - 1], NULL, NULL); break;
-        case OP_NOT: r = str_printf("(%s = 0)", stack[sp - 1], NULL, NULL); break;
-        case OP_SQR: r = str_printf("(%s*%s)", stack[sp - 1], stack[sp - 1], NULL); break;
+        case OP_NEG:
+            r = str_printf("(-%s)", stack[sp - 1], NULL, NULL);
+            break;
+        case OP_NOT:
+            r = str_printf("(%s = 0)", stack[sp - 1], NULL, NULL);
+            break;
+        case OP_SQR:
+            r = str_printf("(%s*%s)", stack[sp - 1], stack[sp - 1], NULL);
+            break;
         case OP_COND: /* POV-Ray functions have no ?: ; select does it on a 0/1 condition */
-            r = str_printf("select(-abs(%s), %s, %s)", stack[sp - 3], stack[sp - 2],
-                           stack[sp - 1]);
+            r = str_printf("select(-abs(%s), %s, %s)", stack[sp - 3], stack[sp - 2], stack[sp - 1]);
             break;
         case OP_SELECT3:
             r = str_printf("select(%s, %s, %s)", stack[sp - 3], stack[sp - 2], stack[sp - 1]);
@@ -160,13 +178,13 @@ static char *decompile(FILE *out, const Program *p)
             }
         } break;
         }
-        int pops = op->code == OP_CONST || op->code == OP_LOAD ? 0
+        int pops = op->code == OP_CONST || op->code == OP_LOAD                      ? 0
                    : op->code == OP_NEG || op->code == OP_NOT || op->code == OP_SQR ? 1
-                   : op->code == OP_COND || op->code == OP_SELECT3 ? 3
-                   : op->code == OP_SELECT4 ? 4
+                   : op->code == OP_COND || op->code == OP_SELECT3                  ? 3
+                   : op->code == OP_SELECT4                                         ? 4
                    : op->code == OP_CALL ? builtin_arity((BuiltinId)op->arg)
                    : op->code == OP_HOST ? p->hosts[op->arg].n_args
-                   : 2;
+                                         : 2;
         for (int k = 0; k < pops; k++)
             free(stack[--sp]);
         stack[sp++] = r;
@@ -196,11 +214,21 @@ static void density_body(FILE *out, const Density *d, const char *pad)
 {
     fprintf(out, "%s  ", pad);
     switch (d->pattern) {
-    case DENSITY_CONSTANT: rgb(out, d->constant); break;
-    case DENSITY_SPHERICAL: fputs("spherical", out); break;
-    case DENSITY_BOXED: fputs("boxed", out); break;
-    case DENSITY_CYLINDRICAL: fputs("cylindrical", out); break;
-    case DENSITY_PLANAR: fputs("planar", out); break;
+    case DENSITY_CONSTANT:
+        rgb(out, d->constant);
+        break;
+    case DENSITY_SPHERICAL:
+        fputs("spherical", out);
+        break;
+    case DENSITY_BOXED:
+        fputs("boxed", out);
+        break;
+    case DENSITY_CYLINDRICAL:
+        fputs("cylindrical", out);
+        break;
+    case DENSITY_PLANAR:
+        fputs("planar", out);
+        break;
     case DENSITY_GRADIENT:
         fputs("gradient ", out);
         vec(out, d->gradient);
@@ -210,8 +238,12 @@ static void density_body(FILE *out, const Density *d, const char *pad)
         fprintf(out, "function { %s }", body ? body : "0");
         free(body);
     } break;
-    case DENSITY_BOZO: fputs("bozo /* POV-Ray's own noise: the same statistics, not the same values */", out); break;
-    case DENSITY_DF3: fputs("rgb 0 /* df3 data cannot be embedded: see the warning */", out); break;
+    case DENSITY_BOZO:
+        fputs("bozo /* POV-Ray's own noise: the same statistics, not the same values */", out);
+        break;
+    case DENSITY_DF3:
+        fputs("rgb 0 /* df3 data cannot be embedded: see the warning */", out);
+        break;
     case DENSITY_PATTERN:
         pattern(out, &d->pat, NULL, NULL);
         break;
@@ -318,8 +350,8 @@ static void points_2d(FILE *out, const double *pt, int n, bool open)
     fprintf(out, "%s\n", open ? " open" : "");
 }
 
-static const char *const wave_names[] = {"ramp_wave", "sine_wave", "triangle_wave",
-                                          "scallop_wave", "cubic_wave", "poly_wave"};
+static const char *const wave_names[] = {"ramp_wave",    "sine_wave",  "triangle_wave",
+                                         "scallop_wave", "cubic_wave", "poly_wave"};
 
 /* warp { ... } as POV-Ray reads it. */
 static void warp(FILE *out, const Warp *w)
@@ -446,8 +478,7 @@ static void pattern(FILE *out, const Pattern *pat, const Colour *list, const cha
     }
     if (pat->turbulence.x != 0 || pat->turbulence.y != 0 || pat->turbulence.z != 0) {
         fputs(" turbulence ", out), vec(out, pat->turbulence);
-        fprintf(out, " octaves %d omega %.17g lambda %.17g", pat->octaves, pat->omega,
-                pat->lambda);
+        fprintf(out, " octaves %d omega %.17g lambda %.17g", pat->octaves, pat->omega, pat->lambda);
     }
     for (int i = 0; i < pat->n_warps; i++) {
         const Warp *w = &pat->warps[i];
@@ -570,8 +601,8 @@ static void finish(FILE *out, const Finish *f, bool physical)
         fprintf(out, " phong %.17g phong_size %.17g", physical ? 4 * f->phong : f->phong,
                 f->phong_size);
     if (f->specular != 0)
-        fprintf(out, " specular %.17g roughness %.17g",
-                physical ? 4 * f->specular : f->specular, f->roughness);
+        fprintf(out, " specular %.17g roughness %.17g", physical ? 4 * f->specular : f->specular,
+                f->roughness);
     if (f->metallic != 0)
         fprintf(out, " metallic %.17g", f->metallic);
     const Reflection *r = &f->reflection;
@@ -688,6 +719,72 @@ static void texture_body(FILE *out, const Texture *t, bool physical, const char 
     fputc('\n', out);
 }
 
+/* Any mesh as POV-Ray's mesh2, its triangles' textures in its own space as given. A flat
+ * triangle among smooth ones takes three equal normal indices (POV-Ray's sign of a flat one). */
+static void mesh2(FILE *out, const Mesh *m, bool physical, const char *pad)
+{
+    fprintf(out, "%smesh2 {\n%s  vertex_vectors { %d", pad, pad, m->n_vertices);
+    for (int i = 0; i < m->n_vertices; i++) {
+        fputs(i % 4 ? ", " : ",\n    ", out);
+        vec(out, m->vertices[i]);
+    }
+    fprintf(out, " }\n");
+    if (m->tri_normals) {
+        fprintf(out, "%s  normal_vectors { %d", pad, m->n_normals);
+        for (int i = 0; i < m->n_normals; i++) {
+            fputs(i % 4 ? ", " : ",\n    ", out);
+            vec(out, m->normals[i]);
+        }
+        fprintf(out, " }\n");
+    }
+    if (m->tri_uvs) {
+        fprintf(out, "%s  uv_vectors { %d", pad, m->n_uvs);
+        for (int i = 0; i < m->n_uvs; i++)
+            fprintf(out, "%s<%.17g, %.17g>", i % 4 ? ", " : ",\n    ", m->uvs[2 * i],
+                    m->uvs[2 * i + 1]);
+        fprintf(out, " }\n");
+    }
+    if (m->tri_texture) {
+        char inner[80];
+        snprintf(inner, sizeof inner, "%s    ", pad);
+        fprintf(out, "%s  texture_list { %d,\n", pad, m->n_textures);
+        for (int i = 0; i < m->n_textures; i++)
+            texture(out, &m->textures[i], NULL, physical, inner, 0);
+        fprintf(out, "%s  }\n", pad);
+    }
+    fprintf(out, "%s  face_indices { %d", pad, m->n_triangles);
+    for (int i = 0; i < m->n_triangles; i++) {
+        const int *t = &m->tri[3 * i];
+        fprintf(out, "%s<%d, %d, %d>", i % 4 ? ", " : ",\n    ", t[0], t[1], t[2]);
+        if (m->tri_texture && m->tri_texture[i] >= 0)
+            fprintf(out, ", %d", m->tri_texture[i]);
+    }
+    fprintf(out, " }\n");
+    if (m->tri_uvs) {
+        fprintf(out, "%s  uv_indices { %d", pad, m->n_triangles);
+        for (int i = 0; i < m->n_triangles; i++) {
+            const int *t = &m->tri_uvs[3 * i];
+            fprintf(out, "%s<%d, %d, %d>", i % 4 ? ", " : ",\n    ", t[0], t[1], t[2]);
+        }
+        fprintf(out, " }\n");
+    }
+    if (m->tri_normals) {
+        fprintf(out, "%s  normal_indices { %d", pad, m->n_triangles);
+        for (int i = 0; i < m->n_triangles; i++) {
+            const int *t = &m->tri_normals[3 * i];
+            int a = t[0] >= 0 ? t[0] : 0;
+            fprintf(out, "%s<%d, %d, %d>", i % 4 ? ", " : ",\n    ", a, t[0] >= 0 ? t[1] : a,
+                    t[0] >= 0 ? t[2] : a);
+        }
+        fprintf(out, " }\n");
+    }
+    if (m->has_inside) {
+        fprintf(out, "%s  inside_vector ", pad);
+        vec(out, m->inside_vector);
+        fputc('\n', out);
+    }
+}
+
 static int object(FILE *out, const Object *o, const ExportOptions *opt, int depth, FILE *warn)
 {
     char pad[64];
@@ -716,7 +813,8 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
         vec(out, o->shape.cylinder.base);
         fputs(", ", out);
         vec(out, o->shape.cylinder.cap);
-        fprintf(out, ", %.17g%s\n", o->shape.cylinder.radius, o->shape.cylinder.open ? " open" : "");
+        fprintf(out, ", %.17g%s\n", o->shape.cylinder.radius,
+                o->shape.cylinder.open ? " open" : "");
         break;
     case OBJECT_CONE:
         fprintf(out, "%scone { ", pad);
@@ -810,34 +908,37 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
             break;
         }
         {
-        char *body = decompile(out, o->shape.iso.function);
-        fprintf(out, "%sisosurface { function { %s }\n%s  contained_by { ", pad, body ? body : "0",
-                pad);
-        free(body);
-        if (o->shape.iso.sphere) {
-            fputs("sphere { ", out);
-            vec(out, o->shape.iso.center);
-            fprintf(out, ", %.17g } }\n", o->shape.iso.radius);
-        } else {
-            fputs("box { ", out);
-            vec(out, o->shape.iso.lo);
-            fputs(", ", out);
-            vec(out, o->shape.iso.hi);
-            fputs(" } }\n", out);
+            char *body = decompile(out, o->shape.iso.function);
+            fprintf(out, "%sisosurface { function { %s }\n%s  contained_by { ", pad,
+                    body ? body : "0", pad);
+            free(body);
+            if (o->shape.iso.sphere) {
+                fputs("sphere { ", out);
+                vec(out, o->shape.iso.center);
+                fprintf(out, ", %.17g } }\n", o->shape.iso.radius);
+            } else {
+                fputs("box { ", out);
+                vec(out, o->shape.iso.lo);
+                fputs(", ", out);
+                vec(out, o->shape.iso.hi);
+                fputs(" } }\n", out);
+            }
+            fprintf(out, "%s  threshold %.17g accuracy %.17g max_gradient %.17g", pad,
+                    o->shape.iso.threshold, o->shape.iso.accuracy, o->shape.iso.max_gradient);
+            if (o->shape.iso.max_trace > 0)
+                fprintf(out, " max_trace %d", o->shape.iso.max_trace);
+            else
+                fputs(" all_intersections", out);
+            fprintf(out, "%s\n", o->shape.iso.open ? " open" : "");
         }
-        fprintf(out, "%s  threshold %.17g accuracy %.17g max_gradient %.17g", pad,
-                o->shape.iso.threshold, o->shape.iso.accuracy, o->shape.iso.max_gradient);
-        if (o->shape.iso.max_trace > 0)
-            fprintf(out, " max_trace %d", o->shape.iso.max_trace);
-        else
-            fputs(" all_intersections", out);
-        fprintf(out, "%s\n", o->shape.iso.open ? " open" : "");
-    } break;
+        break;
     case OBJECT_HEIGHT_FIELD:
         if (o->shape.hf.source) {
             const char *dot = strrchr(o->shape.hf.source, '.');
             fprintf(out, "%sheight_field { %s \"%s\"", pad,
-                    dot && !strcmp(dot, ".pgm") ? "pgm" : dot && !strcmp(dot, ".ppm") ? "ppm" : "png",
+                    dot && !strcmp(dot, ".pgm")   ? "pgm"
+                    : dot && !strcmp(dot, ".ppm") ? "ppm"
+                                                  : "png",
                     o->shape.hf.source);
         } else if (o->shape.hf.function) {
             char *body = decompile(out, o->shape.hf.function);
@@ -850,7 +951,8 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
                       "written flat (its pigment is not kept)\n",
                       warn);
             dropped++;
-            fprintf(out, "%sheight_field { function %d, %d { 0 }", pad, o->shape.hf.w, o->shape.hf.h);
+            fprintf(out, "%sheight_field { function %d, %d { 0 }", pad, o->shape.hf.w,
+                    o->shape.hf.h);
         }
         fprintf(out, "%s water_level %.17g\n", o->shape.hf.normal ? " smooth" : "",
                 o->shape.hf.water / 65536.0);
@@ -875,6 +977,9 @@ static int object(FILE *out, const Object *o, const ExportOptions *opt, int dept
                 o->shape.sweep.n_points);
         points_2d(out, o->shape.sweep.points, o->shape.sweep.n_points, o->shape.sweep.open);
     } break;
+    case OBJECT_MESH:
+        mesh2(out, o->shape.mesh, opt->physical, pad);
+        break;
     case OBJECT_UNION:
     case OBJECT_MERGE:
     case OBJECT_INTERSECTION:
@@ -978,8 +1083,8 @@ static void light(FILE *out, const Light *l, bool fog_only)
     /* nullray attenuates shadow rays in every medium, in fog only with media_attenuation (as
      * POV-Ray does): POV-Ray's one flag says so but where fog and media meet */
     fprintf(out, "  media_interaction %s media_attenuation %s%s\n",
-            l->media_interaction ? "on" : "off",
-            l->media_attenuation || !fog_only ? "on" : "off", l->shadowless ? " shadowless" : "");
+            l->media_interaction ? "on" : "off", l->media_attenuation || !fog_only ? "on" : "off",
+            l->shadowless ? " shadowless" : "");
     if (l->area) {
         fputs("  area_light ", out);
         vec(out, l->area1);
@@ -1041,8 +1146,8 @@ int export_pov(const Scene *s, const ExportOptions *opt, FILE *out, FILE *warn)
         noise = object_uses_noise(&s->objects[i]);
     if (noise) /* POV-Ray declares f_noise3d there */
         fputs("#include \"functions.inc\"\n", out);
-    static const char *const types[] = {"perspective", "orthographic", "fisheye",
-                                        "ultra_wide_angle", "panoramic", "cylinder",
+    static const char *const types[] = {"perspective",      "orthographic", "fisheye",
+                                        "ultra_wide_angle", "panoramic",    "cylinder",
                                         "spherical"};
     fprintf(out, "camera {\n  %s", types[s->camera.type]);
     if (s->camera.type == CAMERA_CYLINDER)

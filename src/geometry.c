@@ -146,8 +146,19 @@ typedef struct Nearest {
     Hit *hit;
 } Nearest;
 
+/* The shape's hit, and for a mesh which triangle (part) it is on. */
+static bool shape_hit(const ShapeOps *ops, const Object *o, Vec3 ro, Vec3 rd, double t_min,
+                      double t_max, double *t, Vec3 *n, int *part)
+{
+    *part = -1;
+    if (o->kind == OBJECT_MESH)
+        return mesh_hit(o->shape.mesh, ro, rd, t_min, t_max, t, n, part);
+    return ops->hit(o, ro, rd, t_min, t_max, t, n);
+}
+
 /* The prim's first hit in (t_min, t_max) that its CSG conditions keep. */
-static bool prim_hit(const Prim *pr, const Ray *ray, double t_min, double t_max, double *t, Vec3 *n)
+static bool prim_hit(const Prim *pr, const Ray *ray, double t_min, double t_max, double *t, Vec3 *n,
+                     int *part)
 {
     const Object *o = pr->object;
     const ShapeOps *ops = shape_ops(o->kind);
@@ -157,7 +168,7 @@ static bool prim_hit(const Prim *pr, const Ray *ray, double t_min, double t_max,
     Vec3 rd = affine_vector(&o->xform.inv, ray->d);
     double from = t_min;
     for (int k = 0; k < MAX_MEMBER_HITS; k++) {
-        if (!ops->hit(o, ro, rd, from, t_max, t, n))
+        if (!shape_hit(ops, o, ro, rd, from, t_max, t, n, part))
             return false;
         if (!(*t > from)) /* never the same hit twice: the walk must move on */
             return false;
@@ -176,11 +187,13 @@ static double try_prim(void *ctx, int i, double t_max)
     const Prim *pr = &s->g->prims[i];
     double t;
     Vec3 n;
-    if ((pr->hidden & s->hidden) || !prim_hit(pr, s->ray, s->t_min, t_max, &t, &n))
+    int part;
+    if ((pr->hidden & s->hidden) || !prim_hit(pr, s->ray, s->t_min, t_max, &t, &n, &part))
         return t_max;
     s->found = true;
     s->hit->t = t;
     s->hit->prim = i;
+    s->hit->part = part;
     /* normals transform with the inverse transpose */
     const Affine *m = &pr->object->xform.inv;
     Vec3 nw = v3(m->m[0][0] * n.x + m->m[1][0] * n.y + m->m[2][0] * n.z,

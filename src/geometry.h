@@ -21,6 +21,10 @@ typedef struct Ray {
 typedef struct Prim {
     const Object *object; /* the shape (object space) and its transforms */
     const Texture *texture;
+    /* a mesh's triangles' own textures, moved with it (NULL: none): triangle i shows
+     * part_textures[part_texture[i]], or texture where that is -1 */
+    const Texture *part_textures;
+    const int *part_texture;
     int container;               /* index of the container whose medium this shape bounds, or -1 */
     bool emissive;               /* finish emission: an area light */
     int light;                   /* its index among the lights when it is sampled as one, else -1 */
@@ -48,6 +52,7 @@ typedef struct Hit {
     double t;
     Vec3 p, n; /* world position; unit geometric normal, pointing out of the whole object */
     int prim;
+    int part; /* which triangle of a mesh, else -1 */
 } Hit;
 
 /* The primitives with their BVH; unbounded ones (planes) are tried on every ray. */

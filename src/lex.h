@@ -133,6 +133,7 @@
     ROW(EXR, "exr")                                                                                \
     ROW(EXTERIOR, "exterior")                                                                      \
     ROW(EXTINCTION, "extinction")                                                                  \
+    ROW(FACE_INDICES, "face_indices")                                                              \
     ROW(FADE_COLOR, "fade_color")                                                                  \
     ROW(FADE_COLOUR, "fade_colour")                                                                \
     ROW(FADE_DISTANCE, "fade_distance")                                                            \
@@ -177,8 +178,10 @@
     ROW(IMAGE_HEIGHT, "image_height")                                                              \
     ROW(IMAGE_MAP, "image_map")                                                                    \
     ROW(IMAGE_WIDTH, "image_width")                                                                \
+    ROW(IMPORT, "import")                                                                          \
     ROW(INCLUDE, "include")                                                                        \
     ROW(INSIDE, "inside")                                                                          \
+    ROW(INSIDE_VECTOR, "inside_vector")                                                            \
     ROW(INT, "int")                                                                                \
     ROW(INTERIOR, "interior")                                                                      \
     ROW(INTERNAL, "internal")                                                                      \
@@ -222,6 +225,8 @@
     ROW(MEDIA_ATTENUATION, "media_attenuation")                                                    \
     ROW(MEDIA_INTERACTION, "media_interaction")                                                    \
     ROW(MERGE, "merge")                                                                            \
+    ROW(MESH, "mesh")                                                                              \
+    ROW(MESH2, "mesh2")                                                                            \
     ROW(METALLIC, "metallic")                                                                      \
     ROW(METHOD, "method")                                                                          \
     ROW(METRIC, "metric")                                                                          \
@@ -236,7 +241,9 @@
     ROW(NO_SHADOW, "no_shadow")                                                                    \
     ROW(NOISE_GENERATOR, "noise_generator")                                                        \
     ROW(NORMAL, "normal")                                                                          \
+    ROW(NORMAL_INDICES, "normal_indices")                                                          \
     ROW(NORMAL_MAP, "normal_map")                                                                  \
+    ROW(NORMAL_VECTORS, "normal_vectors")                                                          \
     ROW(NOW, "now")                                                                                \
     ROW(NULLRAY_LIGHTS, "nullray_lights")                                                          \
     ROW(OBJECT, "object")                                                                          \
@@ -355,6 +362,7 @@
     ROW(TANH, "tanh")                                                                              \
     ROW(TEXT, "text")                                                                              \
     ROW(TEXTURE, "texture")                                                                        \
+    ROW(TEXTURE_LIST, "texture_list")                                                              \
     ROW(TEXTURE_MAP, "texture_map")                                                                \
     ROW(TGA, "tga")                                                                                \
     ROW(THRESHOLD, "threshold")                                                                    \
@@ -389,6 +397,7 @@
     ROW(USE_COLOR, "use_color")                                                                    \
     ROW(USE_COLOUR, "use_colour")                                                                  \
     ROW(USE_INDEX, "use_index")                                                                    \
+    ROW(UV_INDICES, "uv_indices")                                                                  \
     ROW(UV_VECTORS, "uv_vectors")                                                                  \
     ROW(V, "v")                                                                                    \
     ROW(V_STEPS, "v_steps")                                                                        \
@@ -398,6 +407,7 @@
     ROW(VCROSS, "vcross")                                                                          \
     ROW(VDOT, "vdot")                                                                              \
     ROW(VERSION, "version")                                                                        \
+    ROW(VERTEX_VECTORS, "vertex_vectors")                                                          \
     ROW(VLENGTH, "vlength")                                                                        \
     ROW(VNORMALIZE, "vnormalize")                                                                  \
     ROW(VROTATE, "vrotate")                                                                        \

@@ -157,12 +157,11 @@ bool is_object_word(const Token *t)
 {
     /* objects nullray renders (cone, disc, triangle ...) are keywords, not among these */
     static const char *const objects[] = {
-        "bicubic_patch", "blob",       "cubic",         "difference",     "height_field",
-        "intersection",  "isosurface", "julia_fractal", "lathe",          "light_group",
-        "merge",         "mesh",       "mesh2",         "ovus",           "parametric",
-        "poly",          "polygon",    "polynomial",    "prism",          "quadric",
-        "quartic",       "sor",        "sphere_sweep",  "superellipsoid", "text",
-        "torus"};
+        "bicubic_patch", "blob",           "cubic",         "difference", "height_field",
+        "intersection",  "isosurface",     "julia_fractal", "lathe",      "light_group",
+        "merge",         "ovus",           "parametric",    "poly",       "polygon",
+        "polynomial",    "prism",          "quadric",       "quartic",    "sor",
+        "sphere_sweep",  "superellipsoid", "text",          "torus"};
     return t->kind == TK_UNSUPPORTED && word_in(t, objects, sizeof objects / sizeof *objects);
 }
 

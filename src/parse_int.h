@@ -51,9 +51,9 @@ typedef struct FuncDef {
     int n_params;
     const char **params;
     Node *body;
-    const Program *prog; /* the same body compiled, for calls from constant expressions */
-    const char *missing; /* what nullray lacks (a pigment function, internal(8) ...): calling
-                          * it is an error; NULL for a function nullray has */
+    const Program *prog;     /* the same body compiled, for calls from constant expressions */
+    const char *missing;     /* what nullray lacks (a pigment function, internal(8) ...): calling
+                              * it is an error; NULL for a function nullray has */
     const Affine *transform; /* function { transform {...} }: a vector function of x, y, z */
     struct Spline *spline;   /* function { spline {...} }: a vector function of its one argument */
     const Pigment *pigment;  /* function { pigment {...} }: its colour at x, y, z */
@@ -235,10 +235,10 @@ typedef struct CondFrame {
     Token at; /* the directive, for "never closed" messages */
     int file; /* index into frames */
     CondKind kind;
-    LexMark resume;   /* #while: its condition; #for: its body */
-    const char *var;  /* #for: the loop variable, its last value and step */
+    LexMark resume;  /* #while: its condition; #for: its body */
+    const char *var; /* #for: the loop variable, its last value and step */
     double end, step;
-    double value;     /* #switch: the value, and whether a branch was taken */
+    double value; /* #switch: the value, and whether a branch was taken */
     bool matched;
 } CondFrame;
 
@@ -266,7 +266,7 @@ typedef struct Parser {
     Token tok;     /* the current token (after directives) */
     Token back[4]; /* tokens given back, returned by next() before new ones (last first) */
     int n_back;
-    int no_macro; /* > 0: identifiers are read as names (#macro, #undef, #ifdef, defined) */
+    int no_macro;     /* > 0: identifiers are read as names (#macro, #undef, #ifdef, defined) */
     int no_subscript; /* > 0: an array's name is left unresolved (subscript's lookahead) */
     /* Brackets ( { [ open around the token taken last; while hold_depth equals it (the top
      * level of a declared value, a directive's string), lookahead leaves directives and macro
@@ -468,8 +468,8 @@ double radius_of(Parser *p, const char *what);
  * an empty union marked left out, so queries of it say so. */
 void object_left_out(Object *o);
 /* A degenerate object POV-Ray draws nothing of: warned, its modifiers read, left out. */
-void left_out_degenerate(Parser *p, Object *o, const Token *open, const char *what,
-                         const Token *at, const char *why);
+void left_out_degenerate(Parser *p, Object *o, const Token *open, const char *what, const Token *at,
+                         const char *why);
 
 /* parse_shape.c: the primitives beyond the basic ones; each called with the '{' read */
 void parse_torus(Parser *p, Object *o, const Token *open);
@@ -485,6 +485,9 @@ void parse_lathe(Parser *p, Object *o, const Token *open);
 void parse_sor(Parser *p, Object *o, const Token *open);
 void parse_height_field(Parser *p, Object *o, const Token *open);
 void parse_parametric(Parser *p, Object *o, const Token *open);
+/* parse_mesh.c: POV-Ray's mesh and mesh2, and nullray's mesh read from a file */
+void parse_mesh(Parser *p, Object *o, const Token *open);
+void parse_mesh2(Parser *p, Object *o, const Token *open);
 
 /* parse_implicit.c: POV-Ray's implicit primitives as isosurface functions */
 void parse_superellipsoid(Parser *p, Object *o, const Token *open);

@@ -779,7 +779,7 @@ static void parse_csg(Parser *p, Object *o, const Token *open, ObjectKind kind, 
 /* object -> sphere | box | plane | cylinder | cone | disc | triangle | smooth_triangle
  *         | torus | quadric | cubic | quartic | poly | polygon | isosurface | superellipsoid
  *         | blob | prism | text | lathe | sor | height_field | sphere_sweep
- *         | bicubic_patch | ovus | parametric | csg
+ *         | bicubic_patch | ovus | parametric | mesh | mesh2 | csg
  *         | 'object' '{' (OBJECT_ID | object) object_mods */
 /* Called with the first token current; false if it starts no object. */
 bool starts_object(const Token *t)
@@ -813,6 +813,8 @@ bool starts_object(const Token *t)
     case KW_BICUBIC_PATCH:
     case KW_OVUS:
     case KW_PARAMETRIC:
+    case KW_MESH:
+    case KW_MESH2:
     case KW_UNION:
     case KW_MERGE:
     case KW_INTERSECTION:
@@ -903,6 +905,12 @@ bool parse_object(Parser *p, Object *o)
         break;
     case KW_PARAMETRIC:
         parse_parametric(p, o, &open);
+        break;
+    case KW_MESH:
+        parse_mesh(p, o, &open);
+        break;
+    case KW_MESH2:
+        parse_mesh2(p, o, &open);
         break;
     case KW_UNION:
         parse_csg(p, o, &open, OBJECT_UNION, "union");

@@ -605,14 +605,22 @@ static bool pov_fogs(ActiveMedia *am, Ray ray, double t_end, Col *add, Col *behi
 /* The plain texture a hit shows: a patterned texture's entry (two blended ones chosen at
  * random, a number drawn only then), *tp the point in its space, *to_world that space's map
  * to the world (set only for a patterned texture: a plain one's is the identity). */
-static const Texture *hit_texture(const Ctx *c, const Prim *pr, const PatternHit *at, Vec3 *tp,
+/* The texture a hit shows: its mesh triangle's own, or the prim's. */
+static const Texture *part_texture(const Prim *pr, int part)
+{
+    if (pr->part_textures && part >= 0 && pr->part_texture[part] >= 0)
+        return &pr->part_textures[pr->part_texture[part]];
+    return pr->texture;
+}
+
+static const Texture *hit_texture(const Ctx *c, const Texture *tex, const PatternHit *at, Vec3 *tp,
                                   Xform *to_world)
 {
-    if (!pr->texture->map) {
+    if (!tex->map) {
         *tp = at->point;
-        return pr->texture;
+        return tex;
     }
-    return texture_pick(pr->texture, at->point, at, sampler_next(c->s), tp, to_world);
+    return texture_pick(tex, at->point, at, sampler_next(c->s), tp, to_world);
 }
 
 /* POV-Ray's lights without media_attenuation shine through fog unattenuated. */
@@ -661,7 +669,7 @@ static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, bool through_fog
         Xform to_world;
         bool front = v3_dot(hit.n, ray.d) < 0;
         PatternHit at = {hit.p, front ? hit.n : v3_scale(hit.n, -1)};
-        const Texture *tx = hit_texture(c, pr, &at, &tp, &to_world);
+        const Texture *tx = hit_texture(c, part_texture(pr, hit.part), &at, &tp, &to_world);
         surface_at(tx, sc->ambient_light, sc->version, tp, &at, &s);
         Col pass = s.pass;
         double q_pass = 1;
@@ -1305,9 +1313,10 @@ static Col radiance(const Ctx *c, Ray ray)
         Surface s;
         Vec3 tp;
         Xform to_world;
-        bool mapped = pr->texture->map != NULL;
+        const Texture *base = part_texture(pr, hit.part);
+        bool mapped = base->map != NULL;
         PatternHit at = {hit.p, n};
-        const Texture *tx = hit_texture(c, pr, &at, &tp, &to_world);
+        const Texture *tx = hit_texture(c, base, &at, &tp, &to_world);
         surface_at(tx, sc->ambient_light, sc->version, tp, &at, &s);
         /* the shading normal: POV-Ray's normal pattern on top of the surface's own (offsets
          * keep to the geometric one) */

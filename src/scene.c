@@ -318,10 +318,10 @@ bool texture_passes_light(const Texture *tex)
 const char *object_kind_name(ObjectKind kind)
 {
     static const char *const names[] = {
-        "sphere",     "box",   "plane",   "cylinder",     "cone",         "disc",
-        "triangle",   "torus", "quadric", "poly",         "polygon",      "isosurface",
-        "prism",      "text",  "lathe",   "sor",          "height_field", "ovus",
-        "parametric", "union", "merge",   "intersection", "difference"};
+        "sphere",     "box",   "plane",   "cylinder", "cone",         "disc",
+        "triangle",   "torus", "quadric", "poly",     "polygon",      "isosurface",
+        "prism",      "text",  "lathe",   "sor",      "height_field", "ovus",
+        "parametric", "mesh",  "union",   "merge",    "intersection", "difference"};
     return (unsigned)kind < sizeof names / sizeof *names ? names[kind] : "object";
 }
 

@@ -13,6 +13,7 @@
 #include <stdio.h>
 
 #include "arena.h"
+#include "bvh.h"
 #include "expr.h"
 #include "pattern.h"
 #include "vecmath.h"
@@ -35,9 +36,9 @@ typedef enum DensityPattern {
     DENSITY_PLANAR,
     DENSITY_GRADIENT,
     DENSITY_FUNCTION,
-    DENSITY_BOZO, /* smooth noise (noise.h), POV-Ray's bozo / spotted / bumps */
-    DENSITY_DF3,  /* a voxel grid read from a POV-Ray df3 file */
-    DENSITY_PATTERN, /* any other of POV-Ray's patterns (pattern.h), in `pattern` */
+    DENSITY_BOZO,      /* smooth noise (noise.h), POV-Ray's bozo / spotted / bumps */
+    DENSITY_DF3,       /* a voxel grid read from a POV-Ray df3 file */
+    DENSITY_PATTERN,   /* any other of POV-Ray's patterns (pattern.h), in `pattern` */
     DENSITY_GROUND_FOG /* POV-Ray's fog_type 2: 1 below fog_offset along up, 1 / (1 + h^2) above,
                         * h the height over it in units of fog_alt */
 } DensityPattern;
@@ -59,16 +60,16 @@ typedef struct MapEntry {
 
 typedef struct Density {
     DensityPattern pattern;
-    Rgb constant;            /* DENSITY_CONSTANT */
-    Vec3 gradient;           /* DENSITY_GRADIENT */
-    const Program *function; /* DENSITY_FUNCTION, arguments x y z */
-    int n_map;               /* 0: POV-Ray's default grey ramp, density = pattern value */
-    MapEntry *map;           /* values ascending */
-    Xform xform;             /* density space (the pattern's own) to world */
-    const Voxels *voxels;    /* DENSITY_DF3 */
-    int interpolate;         /* DENSITY_DF3: 0 nearest voxel, 1 trilinear (POV-Ray's) */
-    Vec3 turbulence;         /* displacement amplitude per axis; zero: none */
-    int octaves;             /* turbulence: 6, 0.5, 2 unless the scene says */
+    Rgb constant;               /* DENSITY_CONSTANT */
+    Vec3 gradient;              /* DENSITY_GRADIENT */
+    const Program *function;    /* DENSITY_FUNCTION, arguments x y z */
+    int n_map;                  /* 0: POV-Ray's default grey ramp, density = pattern value */
+    MapEntry *map;              /* values ascending */
+    Xform xform;                /* density space (the pattern's own) to world */
+    const Voxels *voxels;       /* DENSITY_DF3 */
+    int interpolate;            /* DENSITY_DF3: 0 nearest voxel, 1 trilinear (POV-Ray's) */
+    Vec3 turbulence;            /* displacement amplitude per axis; zero: none */
+    int octaves;                /* turbulence: 6, 0.5, 2 unless the scene says */
     double fog_offset, fog_alt; /* DENSITY_GROUND_FOG, whose up is `gradient` (unit) */
     Pattern pat;                /* DENSITY_PATTERN: with its own turbulence and warps */
     double omega, lambda;
@@ -123,9 +124,9 @@ typedef struct Media {
     double extinction;   /* sigma_t = absorption + extinction * scattering, times density */
     int n_density;       /* several densities multiply */
     Density *density;
-    double majorant;     /* nullray's `majorant F`: a constant bound forced by the user; 0 = none */
-    bool fog;            /* a POV-Ray fog: shadow rays of lights without media_attenuation
-                          * pass it, as in POV-Ray */
+    double majorant; /* nullray's `majorant F`: a constant bound forced by the user; 0 = none */
+    bool fog;        /* a POV-Ray fog: shadow rays of lights without media_attenuation
+                      * pass it, as in POV-Ray */
     const FogLook *fog_look; /* a fog: what the renderer computes it from (NULL: media) */
     MediaSampling sampling;
 } Media;
@@ -147,9 +148,9 @@ typedef struct ColourEntry {
 } ColourEntry;
 
 typedef enum PigmentKind {
-    PIGMENT_SOLID,      /* colour[0] */
-    PIGMENT_LIST,       /* a list pattern (checker, hexagon, brick) picking colour[value] */
-    PIGMENT_MAP,        /* a pattern through its colour map (or POV-Ray's default one) */
+    PIGMENT_SOLID,       /* colour[0] */
+    PIGMENT_LIST,        /* a list pattern (checker, hexagon, brick) picking colour[value] */
+    PIGMENT_MAP,         /* a pattern through its colour map (or POV-Ray's default one) */
     PIGMENT_PIGMENT_MAP, /* a pattern blending the pigments of its pigment_map */
     PIGMENT_IMAGE,       /* an image_map */
     PIGMENT_AVERAGE      /* the weighted mean of its pigment_map's pigments (values: weights) */
@@ -202,7 +203,7 @@ typedef struct Reflection {
 
 /* POV-Ray's finish with its defaults (texture.cpp Create_Finish; povray-surface-facts 1). */
 typedef struct Finish {
-    Rgb ambient; /* 0.1: seen by camera, mirror and refraction rays only */
+    Rgb ambient;                  /* 0.1: seen by camera, mirror and refraction rays only */
     double diffuse, diffuse_back; /* 0.6 and 0: POV-Ray's `diffuse A, B` */
     double brilliance;            /* 1 */
     double phong, phong_size;     /* 0 and 40 */
@@ -229,7 +230,7 @@ typedef struct Normal {
     const struct Normal *map;
     const double *map_values;
     bool map_average; /* POV-Ray's average: the entries' normals weighted by their values */
-    Xform xform;                       /* pattern space to world */
+    Xform xform;      /* pattern space to world */
 } Normal;
 
 /* POV-Ray's patterned texture (texture_map, or checker, hexagon and brick with textures,
@@ -283,12 +284,36 @@ typedef struct SweepPiece {
     double umin, umax, vmin, vmax;
 } SweepPiece;
 
-typedef enum SweepSpline {
-    SWEEP_LINEAR,
-    SWEEP_QUADRATIC,
-    SWEEP_CUBIC,
-    SWEEP_BEZIER
-} SweepSpline;
+/* A triangle mesh in its own space (POV-Ray's mesh and mesh2, or a file read through
+ * OpenMesh), built once when its block closes and shared, never copied, by every object made
+ * from it. Triangle i has corners vertices[tri[3i..3i+2]]; its normal is POV-Ray's
+ * (c - a) x (b - a), or the corners' normals interpolated where it is smooth. */
+typedef struct Mesh {
+    int n_vertices, n_normals, n_uvs, n_triangles, n_textures;
+    const Vec3 *vertices;
+    const Vec3 *normals;    /* unit */
+    const double *uvs;      /* u, v pairs (kept for --to-pov; nullray has no uv_mapping) */
+    const int *tri;         /* 3 vertex indices per triangle */
+    const int *tri_normals; /* 3 normal indices per triangle, -1 for a flat one; NULL: all flat */
+    const int *tri_uvs;     /* 3 uv indices per triangle; NULL: none */
+    const int *tri_texture; /* index into textures, -1 for the object's own; NULL: all its own */
+    const struct Texture *textures; /* in the mesh's space: they move with its transforms */
+    bool has_inside; /* an inside_vector was given: a point is inside when a ray from it along
+                      * the vector crosses the triangles an odd number of times */
+    Vec3 inside_vector;
+    /* with an inside, +1 where the triangle's normal points out of the mesh, -1 where it
+     * points in (mesh.c works it out; NULL without an inside) */
+    const signed char *outward;
+    /* edges of one triangle only, and of more than two: either way not a closed surface */
+    int open_edges, nonmanifold_edges;
+    int dropped;        /* degenerate triangles left out */
+    Vec3 lo, hi;        /* the vertices' box */
+    Bvh bvh;            /* over the triangles; its arrays belong to the scene's arena */
+    bool written_mesh2; /* what the scene wrote, for --to-pov: mesh2, else mesh (or a file) */
+    const char *source; /* the file it was read from (the nullray extension), or NULL */
+} Mesh;
+
+typedef enum SweepSpline { SWEEP_LINEAR, SWEEP_QUADRATIC, SWEEP_CUBIC, SWEEP_BEZIER } SweepSpline;
 
 typedef enum ObjectKind {
     OBJECT_SPHERE,
@@ -310,6 +335,7 @@ typedef enum ObjectKind {
     OBJECT_HEIGHT_FIELD,
     OBJECT_OVUS,
     OBJECT_PARAMETRIC,
+    OBJECT_MESH, /* mesh, mesh2 and meshes read from files: shape.mesh */
     /* CSG: children in `children` */
     OBJECT_UNION,
     OBJECT_MERGE,        /* a union without the surfaces inside it */
@@ -350,10 +376,10 @@ typedef struct Object {
         struct {
             Vec3 center, normal; /* normal: unit */
             double radius, hole; /* the ring hole <= |p - center| <= radius */
-        } disc; /* a flat ring: no inside, as in POV-Ray */
+        } disc;                  /* a flat ring: no inside, as in POV-Ray */
         struct {
             Vec3 v[3];
-            Vec3 n[3];   /* smooth_triangle: the vertex normals (unit); else unused */
+            Vec3 n[3]; /* smooth_triangle: the vertex normals (unit); else unused */
             bool smooth;
         } triangle; /* no inside, as in POV-Ray */
         struct {
@@ -370,7 +396,7 @@ typedef struct Object {
              * x and y) over [u0, u1] x [v0, v1], within its container box; no inside */
             const Program *f[3];
             double u0, u1, v0, v1;
-            Vec3 lo, hi; /* contained_by box (a sphere's box) */
+            Vec3 lo, hi;                   /* contained_by box (a sphere's box) */
             double accuracy, max_gradient; /* accuracy: the size at which a piece is solved */
         } param;
         struct {
@@ -379,7 +405,7 @@ typedef struct Object {
              * for i from order down to 0, then j from order-i down, then k from order-i-j
              * down; inside where the polynomial is negative */
             const double *coef;
-            bool sturm; /* POV-Ray's choice of solver; nullray's is always the careful one */
+            bool sturm;  /* POV-Ray's choice of solver; nullray's is always the careful one */
             int written; /* the keyword the scene used: 2 quadric, 3 cubic, 4 quartic, 0 poly */
         } poly;
         struct {
@@ -387,7 +413,7 @@ typedef struct Object {
             const Vec3 *v; /* in one plane */
             Vec3 normal;   /* unit */
             int axis;      /* the normal's largest component: the plane drops it */
-        } polygon; /* no inside, as in POV-Ray */
+        } polygon;         /* no inside, as in POV-Ray */
         struct {
             const Program *function; /* of x, y, z */
             double threshold;        /* the surface: function = threshold */
@@ -403,7 +429,7 @@ typedef struct Object {
             /* what the scene wrote, for --dump-scene and --to-pov: an isosurface, or a
              * superellipsoid { <e, n> } or blob whose field became the function */
             enum { WRITTEN_ISOSURFACE, WRITTEN_SUPERELLIPSOID, WRITTEN_BLOB } written;
-            double e, n; /* superellipsoid */
+            double e, n;      /* superellipsoid */
             int n_components; /* blob: the function is minus the sum of their fields, the
                                * threshold minus the blob's */
             const BlobComponent *components;
@@ -415,10 +441,10 @@ typedef struct Object {
             const Segment2 *segments;
             int n_pieces; /* 0: the segments are one piece */
             const SweepPiece *pieces;
-            double h1, h2; /* h1 <= h2 */
+            double h1, h2;    /* h1 <= h2 */
             bool conic, open; /* open: no end caps */
             SweepSpline spline;
-            int n_points; /* what the scene wrote, for --to-pov */
+            int n_points;         /* what the scene wrote, for --to-pov */
             const double *points; /* (x, z) pairs */
             bool sturm;
             /* text: what the scene wrote (the glyphs' outline lies in x, y, swept along z
@@ -450,18 +476,19 @@ typedef struct Object {
             const float *normal; /* smooth: POV-Ray's vertex normals in grid units; else NULL */
             float water;         /* water_level times 65536: cells below it are not drawn */
             float min_h, max_h;
-            const char *source;  /* the picture it came from, or NULL for a function */
+            const char *source;      /* the picture it came from, or NULL for a function */
             const Program *function; /* the float function it came from, for --to-pov */
         } hf;
-    } shape;     /* in object space */
-    Xform xform; /* object space to world */
+        const Mesh *mesh; /* no inside unless it has one (Mesh.has_inside) */
+    } shape;              /* in object space */
+    Xform xform;          /* object space to world */
     bool has_texture;
     Texture *texture; /* the object's own (CSG members may share their union's once parsed) */
     bool has_interior;
     Interior interior;
     bool hollow, no_shadow;
     bool no_image, no_reflection; /* unseen by camera rays; by rays after a bounce */
-    bool double_illuminate; /* POV-Ray's lights reach its surface from behind too */
+    bool double_illuminate;       /* POV-Ray's lights reach its surface from behind too */
     bool hollow_set; /* hollow written on this object itself; CSG members inherit otherwise */
     bool inverse;    /* inside and outside swapped */
     int n_children;  /* CSG kinds */
@@ -553,14 +580,14 @@ typedef struct Sky {
 
 typedef struct Scene {
     Arena arena;
-    double version;       /* #version in force at the end of the scene */
+    double version; /* #version in force at the end of the scene */
     /* POV-Ray's working gamma: the scene's colour numbers are linear values to the power
      * 1 / assumed_gamma, and output files get them back to linear (image_working_to_linear).
      * 1.0 unless the scene says otherwise; 0 for a scene before 3.7 without it (POV-Ray's
      * gamma handling off: the numbers are sRGB-encoded, as its display's) */
     double assumed_gamma;
-    int max_trace_level;  /* reflections and refractions a camera ray takes at most */
-    Rgb ambient_light;    /* global_settings: scales every finish's ambient (1) */
+    int max_trace_level; /* reflections and refractions a camera ray takes at most */
+    Rgb ambient_light;   /* global_settings: scales every finish's ambient (1) */
     LightModel light_model;
     Camera camera;
     Colour background;

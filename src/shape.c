@@ -39,6 +39,8 @@ const ShapeOps *shape_ops(ObjectKind kind)
         return &shape_heightfield_ops;
     case OBJECT_PARAMETRIC:
         return &shape_parametric_ops;
+    case OBJECT_MESH:
+        return &shape_mesh_ops;
     default:
         return NULL;
     }

@@ -35,7 +35,7 @@ bool shape_world_bounds(const Object *o, Vec3 *lo, Vec3 *hi);
 /* The families: shape_basic.c (sphere, box, plane, cylinder, cone, disc, triangle),
  * shape_poly.c (torus, ovus; poly, cubic, quartic and quadric), shape_polygon.c,
  * shape_isosurface.c, shape_sweep.c (prism, text), shape_revolve.c (lathe, sor),
- * shape_heightfield.c, shape_parametric.c. */
+ * shape_heightfield.c, shape_parametric.c, shape_mesh.c. */
 extern const ShapeOps shape_basic_ops;
 extern const ShapeOps shape_torus_ops;
 extern const ShapeOps shape_ovus_ops;
@@ -47,6 +47,17 @@ extern const ShapeOps shape_lathe_ops;
 extern const ShapeOps shape_sor_ops;
 extern const ShapeOps shape_heightfield_ops;
 extern const ShapeOps shape_parametric_ops;
+extern const ShapeOps shape_mesh_ops;
+
+/* A mesh's nearest hit in (t_min, t_max) (shape_mesh.c): its t, normal (as ShapeOps.hit's)
+ * and which triangle it is. */
+bool mesh_hit(const Mesh *m, Vec3 ro, Vec3 rd, double t_min, double t_max, double *t, Vec3 *n,
+              int *tri);
+/* Whether p is inside the mesh: false without an inside_vector (shape_mesh.c). */
+bool mesh_inside(const Mesh *m, Vec3 p);
+/* The triangle's geometric normal (not unit): POV-Ray's, or turned out of the mesh once
+ * Mesh.outward says which way that is. */
+Vec3 mesh_triangle_normal(const Mesh *m, int tri);
 
 /* A ray against the triangle a b c (Moller-Trumbore, with TRIANGLE_SLACK): its t in (t_min,
  * t_max) and the barycentric u (towards b) and w (towards c); false when it misses. */

@@ -61,19 +61,26 @@ static bool has_media(const Object *o)
 
 static bool tree_passes_light(const Object *o)
 {
-    if (!object_is_csg(o->kind))
+    if (!object_is_csg(o->kind)) {
+        if (o->kind == OBJECT_MESH) /* its triangles' own textures */
+            for (int i = 0; i < o->shape.mesh->n_textures; i++)
+                if (texture_passes_light(&o->shape.mesh->textures[i]))
+                    return true;
         return o->texture && texture_passes_light(o->texture);
+    }
     for (int i = 0; i < o->n_children; i++)
         if (tree_passes_light(&o->children[i]))
             return true;
     return false;
 }
 
-/* Flat shapes have no inside (POV-Ray's rule): rays cross them without entering. */
-static bool is_flat(ObjectKind kind)
+/* Flat shapes have no inside (POV-Ray's rule): rays cross them without entering. A mesh is
+ * one unless it has an inside_vector. */
+static bool is_flat(const Object *o)
 {
+    ObjectKind kind = o->kind;
     return kind == OBJECT_DISC || kind == OBJECT_TRIANGLE || kind == OBJECT_POLYGON ||
-           kind == OBJECT_PARAMETRIC;
+           kind == OBJECT_PARAMETRIC || (kind == OBJECT_MESH && !o->shape.mesh->has_inside);
 }
 
 /* A node that may hold a stretch of a path: one with an inside that light enters, or that
@@ -81,7 +88,7 @@ static bool is_flat(ObjectKind kind)
 static bool may_be_entered(const Builder *b, const CsgVisit *v)
 {
     const Object *o = v->object;
-    if (is_flat(o->kind))
+    if (is_flat(o))
         return false;
     return tree_passes_light(o) ||
            (object_inside(o, b->eye) && conditions_hold(v->conditions, v->n_conditions, b->eye));
@@ -177,13 +184,29 @@ static void visit_node(void *ctx, const CsgVisit *v)
     p->container = container;
     p->hidden = hidden;
     p->double_illuminate = twice;
-    bool flat = is_flat(o->kind);
+    bool flat = is_flat(o);
     p->interior = inside && !flat ? &inside->interior : NULL;
     p->solid = flat ? NULL : inside ? (const void *)inside : (const void *)o;
     p->ior = inside && !flat ? inside->interior.ior : 1.0;
     if (!flat && p->ior == 1.0 && o->texture->finish.ior > 0) /* POV-Ray's old finish ior */
         p->ior = o->texture->finish.ior;
     p->emissive = texture_emits(o->texture);
+    if (o->kind == OBJECT_MESH && o->shape.mesh->tri_texture) {
+        /* its triangles' textures, moved as the mesh was after they were given */
+        const Mesh *m = o->shape.mesh;
+        Texture *own = arena_alloc(&w->arena, (size_t)m->n_textures * sizeof *own);
+        if (!own) {
+            w->leaves.failed = true; /* world_build reports it */
+            return;
+        }
+        for (int i = 0; i < m->n_textures; i++) {
+            own[i] = m->textures[i];
+            texture_transform(&own[i], &o->xform.fwd, &o->xform.inv);
+            p->emissive = p->emissive || texture_emits(&own[i]);
+        }
+        p->part_textures = own;
+        p->part_texture = m->tri_texture;
+    }
     p->light = -1;
     double scale;
     /* a whole sphere only: a CSG member's light is not all of its surface */
@@ -342,6 +365,7 @@ void world_free(World *w)
     for (int i = 0; i < w->n_media; i++)
         majorant_grid_free(w->media[i].grid);
     free(w->media);
+    arena_free(&w->arena);
     for (int i = 0; i < w->n_lights; i++)
         free(w->lights[i].sky);
     free(w->lights);

@@ -54,6 +54,7 @@ typedef struct World {
     int n_pov_lights;
     Col background;
     int background_light; /* index in lights, or -1 when the background is black */
+    Arena arena;          /* what the prims point to that the world made (moved textures) */
 } World;
 
 /* grid_cells: cells along the longest axis of each heterogeneous medium's majorant grid;

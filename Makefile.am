@@ -139,6 +139,7 @@ check_PROGRAMS = \
 	tests/test_sampling \
 	tests/test_geometry \
 	tests/test_csg \
+	tests/test_mesh \
 	tests/hard/test_hard
 LDADD = $(NR_LIBS) $(CMOCKA_LIBS)
 
@@ -152,6 +153,7 @@ tests_test_image_SOURCES = tests/test_image.c tests/stats.h tests/support.h
 tests_test_sampling_SOURCES = tests/test_sampling.c tests/stats.h
 tests_test_geometry_SOURCES = tests/test_geometry.c tests/solid.h tests/stats.h tests/support.h
 tests_test_csg_SOURCES = tests/test_csg.c tests/solid.h tests/frame.h tests/stats.h tests/support.h
+tests_test_mesh_SOURCES = tests/test_mesh.c tests/solid.h tests/stats.h tests/support.h
 tests_hard_test_hard_SOURCES = tests/hard/test_hard.c tests/frame.h tests/stats.h tests/support.h
 
 # The same error and fuzz tests, compiled together with the core sources under ASan+UBSan.

@@ -332,6 +332,7 @@ static void parse_mesh2_vectors(Parser *p, List *l, const char *what, bool uv)
 }
 
 /* An index block (uv_indices, normal_indices): count vectors, each three indices below n. */
+/* mesh2_indices -> '{' count {[','] vector} '}' */
 static void parse_mesh2_indices(Parser *p, List *l, int count_max, int n, const char *what)
 {
     Token open = open_block(p, what);
@@ -424,8 +425,8 @@ void parse_mesh2(Parser *p, Object *o, const Token *open)
                 perr(p, &tt, "a texture index (a float) or the next face expected in face_indices");
             }
             if (!(x.v[0] >= 0 && x.v[0] < l.textures.n))
-                perr(p, &tt, "texture index %g out of range in the mesh2 (%d textures)", x.v[0],
-                     l.textures.n);
+                perr(p, &tt, "texture index %g out of range in the mesh2 (%d texture%s)", x.v[0],
+                     l.textures.n, l.textures.n == 1 ? "" : "s");
             textures[n_tex++] = (int)x.v[0];
         }
         if (n_tex == 3 && !l.three_textures_warned) {

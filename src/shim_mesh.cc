@@ -141,6 +141,62 @@ bool stl_ok(const std::string &h, double size, char *err, size_t n)
     return true;
 }
 
+// OBJ has no counts, and OpenMesh drops a face whose index is out of range, or a vertex that
+// is not a number, without a word: read the v and f lines first and say which line is wrong.
+bool obj_ok(const char *path, char *err, size_t n)
+{
+    FILE *f = std::fopen(path, "r");
+    if (!f) {
+        say(err, n, "cannot open it");
+        return false;
+    }
+    char line[4096];
+    long vertices = 0, number = 0;
+    bool ok = true;
+    while (ok && std::fgets(line, sizeof line, f)) {
+        number++;
+        const char *c = line;
+        while (*c == ' ' || *c == '\t')
+            c++;
+        if (c[0] == 'v' && (c[1] == ' ' || c[1] == '\t')) {
+            char *end;
+            const char *q = c + 1;
+            for (int k = 0; k < 3 && ok; k++) {
+                double x = std::strtod(q, &end);
+                if (end == q || !std::isfinite(x)) {
+                    std::snprintf(err, n, "the vertex on line %ld is not a finite point", number);
+                    ok = false;
+                }
+                q = end;
+            }
+            vertices++;
+        } else if (c[0] == 'f' && (c[1] == ' ' || c[1] == '\t')) {
+            const char *q = c + 1;
+            for (;;) {
+                while (*q == ' ' || *q == '\t')
+                    q++;
+                if (!*q || *q == '\n' || *q == '\r' || *q == '#')
+                    break;
+                char *end;
+                long i = std::strtol(q, &end, 10);
+                if (end == q || i == 0 || i > vertices || -i > vertices) {
+                    std::snprintf(err, n,
+                                  "the face on line %ld names a vertex that is not there (%ld "
+                                  "of %ld so far)",
+                                  number, i, vertices);
+                    ok = false;
+                    break;
+                }
+                q = end;
+                while (*q && *q != ' ' && *q != '\t' && *q != '\n' && *q != '\r')
+                    q++; // the /texture/normal indices
+            }
+        }
+    }
+    std::fclose(f);
+    return ok;
+}
+
 bool read_checked(const char *path, ShimMesh *m, char *err, size_t n)
 {
     std::string ext = lower_extension(path);
@@ -160,7 +216,7 @@ bool read_checked(const char *path, ShimMesh *m, char *err, size_t n)
     std::string h = head_of(path, 4096);
     double size = (double)st.st_size;
     if ((ext == "off" && !off_ok(h, size, err, n)) || (ext == "ply" && !ply_ok(h, size, err, n)) ||
-        (ext == "stl" && !stl_ok(h, size, err, n)))
+        (ext == "stl" && !stl_ok(h, size, err, n)) || (ext == "obj" && !obj_ok(path, err, n)))
         return false;
 
     TriMesh mesh;

@@ -192,6 +192,7 @@ NR_SH_TESTS = \
 	tests/roundtrip.sh \
 	tests/surfaces.sh \
 	tests/render.sh \
+	tests/mesh.sh \
 	tests/povray.sh \
 	tests/no-povray.sh
 
@@ -245,6 +246,7 @@ EXTRA_DIST = \
 	tests/isosurface \
 	tests/roundtrip \
 	tests/surfaces \
+	tests/mesh \
 	doc/povray-differences.md \
 	doc/media-pair.png \
 	bench/homogeneous_cloud.nsc \

@@ -54,6 +54,8 @@ NR_CORE_SOURCES = \
 	src/shape_parametric.c \
 	src/shape_mesh.c \
 	src/mesh.c \
+	src/sparsegrid.c \
+	src/bake.c \
 	src/picture.c \
 	src/font.c \
 	src/csg.c \
@@ -83,6 +85,9 @@ NR_CORE_HDRS = \
 	src/geometry.h \
 	src/mesh.h \
 	src/shim_mesh.h \
+	src/shim_vdb.h \
+	src/sparsegrid.h \
+	src/bake.h \
 	src/shape.h \
 	src/font.h \
 	src/picture.h \
@@ -104,7 +109,8 @@ NR_CORE_HDRS = \
 # The C++ shims (OpenMesh, OpenVDB) behind their C headers, in a library of their own: the
 # sanitized tests compile the C core again and link these as they are.
 NR_SHIM_SOURCES = \
-	src/shim_mesh.cc
+	src/shim_mesh.cc \
+	src/shim_vdb.cc
 
 noinst_LIBRARIES = src/libnullray.a src/libnrshim.a
 src_libnullray_a_SOURCES = $(NR_CORE_SOURCES) $(NR_CORE_HDRS)
@@ -193,6 +199,7 @@ NR_SH_TESTS = \
 	tests/surfaces.sh \
 	tests/render.sh \
 	tests/mesh.sh \
+	tests/vdb.sh \
 	tests/povray.sh \
 	tests/no-povray.sh
 
@@ -247,6 +254,7 @@ EXTRA_DIST = \
 	tests/roundtrip \
 	tests/surfaces \
 	tests/mesh \
+	tests/vdb \
 	doc/povray-differences.md \
 	doc/media-pair.png \
 	bench/homogeneous_cloud.nsc \

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "scene.h"
+#include "sparsegrid.h"
 #include "shape.h"
 
 static double clean(double v)
@@ -87,9 +88,9 @@ static void xform(FILE *out, int depth, const char *label, const Xform *x)
 
 static void density(FILE *out, int depth, int index, const Density *d)
 {
-    static const char *const names[] = {"constant", "spherical", "boxed",     "cylindrical",
-                                        "planar",   "gradient",  "function",  "bozo",
-                                        "df3",      "pattern",   "ground_fog"};
+    static const char *const names[] = {"constant", "spherical", "boxed",    "cylindrical",
+                                        "planar",   "gradient",  "function", "bozo",
+                                        "df3",      "vdb",       "pattern",  "ground_fog"};
     indent(out, depth);
     fprintf(out, "density %d %s", index, names[d->pattern]);
     if (d->pattern == DENSITY_CONSTANT) {
@@ -124,6 +125,19 @@ static void density(FILE *out, int depth, int index, const Density *d)
         fputs("turbulence ", out);
         vec(out, d->turbulence);
         fprintf(out, " octaves %d omega %.6g lambda %.6g\n", d->octaves, d->omega, d->lambda);
+    }
+    if (d->pattern == DENSITY_VDB) {
+        const SparseGrid *g = d->grid;
+        indent(out, depth + 1);
+        fprintf(out,
+                "vdb grid \"%s\" bricks %d of 8^3 directory %d x %d x %d constants %d "
+                "active voxels %zu values ",
+                g->name ? g->name : "", g->n_bricks, g->nb[0], g->nb[1], g->nb[2], g->n_constants,
+                g->active_voxels);
+        num(out, g->min);
+        fputc(' ', out);
+        num(out, g->max);
+        fprintf(out, " bytes %zu\n", g->bytes);
     }
     if (d->pattern == DENSITY_DF3) {
         indent(out, depth + 1);

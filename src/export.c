@@ -244,6 +244,9 @@ static void density_body(FILE *out, const Density *d, const char *pad)
     case DENSITY_DF3:
         fputs("rgb 0 /* df3 data cannot be embedded: see the warning */", out);
         break;
+    case DENSITY_VDB:
+        fputs("rgb 0 /* POV-Ray reads no OpenVDB file: see the warning */", out);
+        break;
     case DENSITY_PATTERN:
         pattern(out, &d->pat, NULL, NULL);
         break;
@@ -330,6 +333,12 @@ static int media(FILE *out, const Media *m, const ExportOptions *opt, const char
         if (m->density[i].pattern == DENSITY_DF3 && warn) {
             fputs("nullray: warning: --to-pov: a df3 density_file is written as zero density "
                   "(its file name is not kept)\n",
+                  warn);
+            dropped++;
+        }
+        if (m->density[i].pattern == DENSITY_VDB && warn) {
+            fputs("nullray: warning: --to-pov: a VDB density (nullray's) is written as zero "
+                  "density: POV-Ray cannot read it\n",
                   warn);
             dropped++;
         }

@@ -166,6 +166,7 @@
     ROW(GRANITE, "granite")                                                                        \
     ROW(GRAY, "gray")                                                                              \
     ROW(GREEN, "green")                                                                            \
+    ROW(GRID, "grid")                                                                              \
     ROW(HDR, "hdr")                                                                                \
     ROW(HEIGHT_FIELD, "height_field")                                                              \
     ROW(HEXAGON, "hexagon")                                                                        \
@@ -405,6 +406,7 @@
     ROW(VARIANCE, "variance")                                                                      \
     ROW(VAXIS_ROTATE, "vaxis_rotate")                                                              \
     ROW(VCROSS, "vcross")                                                                          \
+    ROW(VDB, "vdb")                                                                                \
     ROW(VDOT, "vdot")                                                                              \
     ROW(VERSION, "version")                                                                        \
     ROW(VERTEX_VECTORS, "vertex_vectors")                                                          \

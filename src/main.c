@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "export.h"
+#include "bake.h"
 #include "image.h"
 #include "lex.h"
 #include "parse.h"
@@ -25,6 +26,7 @@ static void usage(FILE *out)
     fputs("usage: nullray [options] SCENE [-o FILE]\n"
           "       nullray --check SCENE | --dump-scene SCENE\n"
           "       nullray compare A B [--error-image FILE.png]\n"
+          "       nullray bake-vdb SCENE OUT.vdb [--voxel SIZE]\n"
           "\n"
           "SCENE is a .nsc (or POV-Ray .pov/.inc) scene file; '-' reads standard input.\n"
           "\n"
@@ -288,9 +290,9 @@ static int parse_args(int argc, char **argv, Options *o)
                    !strcmp(a, "--final-frame")) {
         frame_option:;
             const char *v = a[0] == '+' ? a + 4 : value;
-            int *dst = !strcmp(a, "--frame")                           ? &o->frame
+            int *dst = !strcmp(a, "--frame")                          ? &o->frame
                        : !strcmp(a, "--initial-frame") || a[3] == 'I' ? &o->initial_frame
-                                                                        : &o->final_frame;
+                                                                      : &o->final_frame;
             double d;
             if (!v || !parse_number(v, -1e9, 1e9, &d) || d != (double)(int)d)
                 return bad_usage("%s needs a whole number", a);
@@ -516,10 +518,50 @@ static int end_report(const Options *o, Reporter *rep, const char *tmp)
     return status;
 }
 
+/* nullray bake-vdb SCENE OUT.vdb [--voxel SIZE]: the scene's first varying medium as an
+ * OpenVDB fog volume. */
+static int bake_main(int argc, char **argv)
+{
+    const char *paths[2] = {NULL, NULL};
+    double voxel = 0;
+    int n_paths = 0, bad = 0;
+    for (int i = 2; i < argc; i++) {
+        char *end;
+        if (!strcmp(argv[i], "--voxel") && i + 1 < argc) {
+            voxel = strtod(argv[++i], &end);
+            bad |= *end != '\0' || !(voxel > 0);
+        } else if (argv[i][0] == '-' && argv[i][1] != '\0') {
+            bad = 1;
+        } else if (n_paths < 2) {
+            paths[n_paths++] = argv[i];
+        } else {
+            bad = 1;
+        }
+    }
+    if (bad || n_paths != 2) {
+        fputs("usage: nullray bake-vdb SCENE OUT.vdb [--voxel SIZE]   (SIZE > 0; default: the "
+              "medium's box over 128)\n",
+              stderr);
+        return EXIT_BAD_INPUT;
+    }
+    ParseOptions popt = {0};
+    popt.diag = stderr;
+    const char *pov_include = getenv("NULLRAY_POVRAY_INCLUDE");
+    popt.pov_include_dir = pov_include && *pov_include ? pov_include : NULL;
+    Scene *scene = parse_file(paths[0], &popt);
+    if (!scene)
+        return EXIT_BAD_INPUT;
+    int status = bake_vdb(scene, paths[1], voxel, stderr);
+    scene_free(scene);
+    return status;
+}
+
 int main(int argc, char **argv)
 {
     if (argc > 1 && !strcmp(argv[1], "compare"))
         return compare_main(argc, argv);
+    if (argc > 1 && !strcmp(argv[1], "bake-vdb"))
+        return bake_main(argc, argv);
     Options o = {0};
     o.render.spp = 64;
     o.render.max_depth = 256;
@@ -555,10 +597,9 @@ int main(int argc, char **argv)
         popt.initial_clock = o.initial_clock;
         popt.final_clock = o.final_clock;
         popt.frame_number = o.frame;
-        popt.clock_delta = o.final_frame > o.initial_frame
-                               ? (o.final_clock - o.initial_clock) /
-                                     (o.final_frame - o.initial_frame)
-                               : 0.0;
+        popt.clock_delta = o.final_frame > o.initial_frame ? (o.final_clock - o.initial_clock) /
+                                                                 (o.final_frame - o.initial_frame)
+                                                           : 0.0;
         popt.clock = o.initial_clock + popt.clock_delta * (o.frame - o.initial_frame);
     }
     if (o.clock_given) {

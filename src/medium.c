@@ -7,6 +7,7 @@
 
 #include "noise.h"
 #include "pattern.h"
+#include "sparsegrid.h"
 
 #include <math.h>
 
@@ -33,6 +34,8 @@ static Col density_max_at(const Density *d, int depth)
 {
     if (d->pattern == DENSITY_CONSTANT)
         return col_rgb(d->constant);
+    if (d->n_map == 0 && d->pattern == DENSITY_VDB)
+        return (Col){{d->grid->max, d->grid->max, d->grid->max}};
     if (d->n_map == 0)
         return (Col){{1.00001, 1.00001, 1.00001}}; /* the wrap keeps values below this */
     Col m = {{0, 0, 0}};
@@ -226,6 +229,8 @@ static double density_pattern_value(const Density *d, Vec3 p)
         return pattern_shape(PAT_BOZO, d->gradient, p);
     case DENSITY_DF3:
         return voxel_value(d, p);
+    case DENSITY_VDB:
+        return sparse_grid_sample(d->grid, p);
     case DENSITY_PATTERN:
         return pattern_value(&d->pat, p);
     case DENSITY_GROUND_FOG: {
@@ -268,7 +273,8 @@ static Col density_colour_at(const Density *d, Vec3 world, int depth)
     double v = density_pattern_value(d, p);
     if (!isfinite(v))
         v = 0; /* a function that is undefined here gives no medium, never NaN */
-    v = wrap(v, d->pattern == DENSITY_FUNCTION || d->pattern == DENSITY_GRADIENT);
+    if (d->pattern != DENSITY_VDB) /* a VDB's values are densities, not POV-Ray pattern values */
+        v = wrap(v, d->pattern == DENSITY_FUNCTION || d->pattern == DENSITY_GRADIENT);
     if (d->n_map == 0)
         return (Col){{v, v, v}};
     const MapEntry *e = d->map;
@@ -367,6 +373,11 @@ static Interval pattern_range(const Density *d, Vec3 lo, Vec3 hi)
          * near 1: |value| <= the bound is all that is known then */
         double b = voxel_bound(d, lo, hi);
         return (Interval){d->interpolate == 2 ? -b : 0, b, false};
+    }
+    case DENSITY_VDB: { /* the bricks' own ranges (trilinear stays within its voxels') */
+        double a, b;
+        sparse_grid_range(d->grid, lo, hi, &a, &b);
+        return (Interval){a, b, false};
     }
     case DENSITY_PATTERN: /* after frequency and wave every pattern lies in [0, 1] */
         return (Interval){0, 1.00001, false};
@@ -468,10 +479,12 @@ static void density_range(const Density *d, Vec3 lo, Vec3 hi, Col *min, Col *max
     Interval v = pattern_range(d, plo, phi);
     /* POV-Ray's wrap leaves [0, 1] alone; anything else can land anywhere in [0, 1.00001). A
      * bound a rounding above 1 (widened interval arithmetic) may fold to near 0: include 0. */
-    if (v.lo >= 0 && v.hi > 1 && v.hi <= 1 + 1e-9)
-        v.lo = 0;
-    else if (!(v.lo >= 0 && v.hi <= 1))
-        v = (Interval){0, 1.00001, false};
+    if (d->pattern != DENSITY_VDB) { /* a VDB's values are not wrapped */
+        if (v.lo >= 0 && v.hi > 1 && v.hi <= 1 + 1e-9)
+            v.lo = 0;
+        else if (!(v.lo >= 0 && v.hi <= 1))
+            v = (Interval){0, 1.00001, false};
+    }
     map_range(d, v.lo, v.hi, min, max);
 }
 

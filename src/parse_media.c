@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "parse_int.h"
+#include "shim_vdb.h"
 /* ---- density and media ---- */
 
 static void density_init(Density *d)
@@ -29,11 +30,43 @@ void expect_kw(Parser *p, Keyword kw, const char *context)
              describe(p, t));
 }
 
-/* density_file -> 'density_file' 'df3' STRING ['interpolate' int] */
+static void *arena_zeroed(void *arena, size_t size)
+{
+    return arena_alloc(arena, size);
+}
+
+/* nullray's OpenVDB density: the float grid's values as they are (no wrap into [0, 1]), in
+ * the grid's own space (its voxel size and placement), sampled trilinearly. */
+/* vdb_file -> 'vdb' string ['grid' string]   (* nullray *) */
+static void parse_vdb(Parser *p, Density *d)
+{
+    Token nt = *peek(p);
+    const char *name = parse_string_expr(p, "the VDB file's name");
+    const char *grid = NULL;
+    if (accept_kw(p, KW_GRID))
+        grid = parse_string_expr(p, "the grid's name");
+    const char *path = find_include(p, name);
+    if (!path || !is_file(path))
+        perr(p, &nt, "cannot find the VDB file '%s'", name);
+    SparseGrid *g = keep_alloc(p, sizeof *g);
+    char err[512];
+    if (!shim_vdb_read(path, grid, arena_zeroed, &p->scene->arena, g, err, sizeof err))
+        perr(p, &nt, "cannot read the VDB file '%s': %s", path, err);
+    g->name =
+        arena_strndup(&p->scene->arena, grid ? grid : "density", strlen(grid ? grid : "density"));
+    d->pattern = DENSITY_VDB;
+    d->grid = g;
+}
+
+/* density_file -> 'density_file' ('df3' STRING ['interpolate' int] | vdb_file) */
 /* POV-Ray's df3: three big-endian 16-bit sizes, then the voxels, x fastest, 1, 2 or 4 bytes
  * each (the file size says which), big-endian, normalised by 255, 65535 or 4294967295. */
-static void parse_df3(Parser *p, Density *d)
+static void parse_density_file(Parser *p, Density *d)
 {
+    if (accept_kw(p, KW_VDB)) {
+        parse_vdb(p, d);
+        return;
+    }
     expect_kw(p, KW_DF3, "'density_file'");
     Token nt = *next(p);
     if (nt.kind != TK_STRING)
@@ -229,7 +262,7 @@ void parse_density(Parser *p, Density *d)
                 d->pattern = DENSITY_BOZO;
                 continue;
             case KW_DENSITY_FILE:
-                parse_df3(p, d);
+                parse_density_file(p, d);
                 continue;
             case KW_TURBULENCE:
                 if (d->pattern == DENSITY_PATTERN) /* the pattern's own, in POV-Ray's order */

@@ -38,6 +38,7 @@ typedef enum DensityPattern {
     DENSITY_FUNCTION,
     DENSITY_BOZO,      /* smooth noise (noise.h), POV-Ray's bozo / spotted / bumps */
     DENSITY_DF3,       /* a voxel grid read from a POV-Ray df3 file */
+    DENSITY_VDB,       /* a float grid read from an OpenVDB file (nullray), in `grid` */
     DENSITY_PATTERN,   /* any other of POV-Ray's patterns (pattern.h), in `pattern` */
     DENSITY_GROUND_FOG /* POV-Ray's fog_type 2: 1 below fog_offset along up, 1 / (1 + h^2) above,
                         * h the height over it in units of fog_alt */
@@ -60,18 +61,19 @@ typedef struct MapEntry {
 
 typedef struct Density {
     DensityPattern pattern;
-    Rgb constant;               /* DENSITY_CONSTANT */
-    Vec3 gradient;              /* DENSITY_GRADIENT */
-    const Program *function;    /* DENSITY_FUNCTION, arguments x y z */
-    int n_map;                  /* 0: POV-Ray's default grey ramp, density = pattern value */
-    MapEntry *map;              /* values ascending */
-    Xform xform;                /* density space (the pattern's own) to world */
-    const Voxels *voxels;       /* DENSITY_DF3 */
-    int interpolate;            /* DENSITY_DF3: 0 nearest voxel, 1 trilinear (POV-Ray's) */
-    Vec3 turbulence;            /* displacement amplitude per axis; zero: none */
-    int octaves;                /* turbulence: 6, 0.5, 2 unless the scene says */
-    double fog_offset, fog_alt; /* DENSITY_GROUND_FOG, whose up is `gradient` (unit) */
-    Pattern pat;                /* DENSITY_PATTERN: with its own turbulence and warps */
+    Rgb constant;                  /* DENSITY_CONSTANT */
+    Vec3 gradient;                 /* DENSITY_GRADIENT */
+    const Program *function;       /* DENSITY_FUNCTION, arguments x y z */
+    int n_map;                     /* 0: POV-Ray's default grey ramp, density = pattern value */
+    MapEntry *map;                 /* values ascending */
+    Xform xform;                   /* density space (the pattern's own) to world */
+    const Voxels *voxels;          /* DENSITY_DF3 */
+    const struct SparseGrid *grid; /* DENSITY_VDB: sparsegrid.h; its values unwrapped */
+    int interpolate;               /* DENSITY_DF3: 0 nearest voxel, 1 trilinear (POV-Ray's) */
+    Vec3 turbulence;               /* displacement amplitude per axis; zero: none */
+    int octaves;                   /* turbulence: 6, 0.5, 2 unless the scene says */
+    double fog_offset, fog_alt;    /* DENSITY_GROUND_FOG, whose up is `gradient` (unit) */
+    Pattern pat;                   /* DENSITY_PATTERN: with its own turbulence and warps */
     double omega, lambda;
 } Density;
 

@@ -197,24 +197,29 @@ void bvh_free(Bvh *b)
     memset(b, 0, sizeof *b);
 }
 
-/* The slab test: the entry distance into the box within (t_min, t_max), or INFINITY. An axis
+/* One axis of the slab test, narrowing [t0, t1]; false when the ray misses the slab. An axis
  * the ray runs parallel to (an infinite inverse) is tested by the origin alone: the product
- * 0 * inf would be NaN exactly when the origin lies on the box's face. */
+ * 0 * inf would be NaN exactly when the origin lies on the box's face. Comparisons, not
+ * fmin/fmax (library calls here): a NaN distance leaves the interval as it was, as they do. */
+static inline bool slab(double lo, double hi, double o, double inv, double *t0, double *t1)
+{
+    if (isinf(inv))
+        return o >= lo && o <= hi;
+    double a = (lo - o) * inv, c = (hi - o) * inv;
+    double near = a < c ? a : c, far = a < c ? c : a;
+    *t0 = near > *t0 ? near : *t0;
+    *t1 = far < *t1 ? far : *t1;
+    return true;
+}
+
+/* The slab test: the entry distance into the box within (t_min, t_max), or INFINITY. */
 static double box_entry(const BvhNode *n, Vec3 o, Vec3 inv, double t_min, double t_max)
 {
-    const double lo[3] = {n->lo.x, n->lo.y, n->lo.z}, hi[3] = {n->hi.x, n->hi.y, n->hi.z};
-    const double org[3] = {o.x, o.y, o.z}, iv[3] = {inv.x, inv.y, inv.z};
     double t0 = t_min, t1 = t_max;
-    for (int k = 0; k < 3; k++) {
-        if (isinf(iv[k])) {
-            if (org[k] < lo[k] || org[k] > hi[k])
-                return INFINITY;
-            continue;
-        }
-        double a = (lo[k] - org[k]) * iv[k], c = (hi[k] - org[k]) * iv[k];
-        t0 = fmax(t0, fmin(a, c));
-        t1 = fmin(t1, fmax(a, c));
-    }
+    if (!slab(n->lo.x, n->hi.x, o.x, inv.x, &t0, &t1) ||
+        !slab(n->lo.y, n->hi.y, o.y, inv.y, &t0, &t1) ||
+        !slab(n->lo.z, n->hi.z, o.z, inv.z, &t0, &t1))
+        return INFINITY;
     return t0 <= t1 ? t0 : INFINITY;
 }
 

@@ -148,6 +148,10 @@ bool mesh_inside(const Mesh *m, Vec3 p)
 {
     if (!m->has_inside)
         return false;
+    bool closed = !m->open_edges && !m->nonmanifold_edges;
+    if (closed && !(p.x >= m->lo.x && p.x <= m->hi.x && p.y >= m->lo.y && p.y <= m->hi.y &&
+                    p.z >= m->lo.z && p.z <= m->hi.z))
+        return false; /* outside a closed surface's box: no ray from there crosses it oddly */
     MeshTrace s = {.m = m, .r = shear(p, m->inside_vector)};
     bvh_trace(&m->bvh, p, m->inside_vector, 0, INFINITY, count_crossing, &s);
     return s.crossings & 1;

@@ -263,9 +263,11 @@ EXTRA_DIST = \
 	bench/procedural_cloud.sh \
 	bench/grid_vs_constant.sh \
 	bench/paper-table \
+	bench/assets \
 	bench/many_spheres \
 	bench/many_spheres.pov \
 	bench/paper_cloud.nsc.in \
+	bench/paper_bunny.nsc.in \
 	bench/refs \
 	bench/scaling \
 	bench/vs-povray \
@@ -288,6 +290,9 @@ bench: nullray$(EXEEXT)
 paper-table: nullray$(EXEEXT)
 	$(SHELL) $(srcdir)/bench/paper-table ./nullray$(EXEEXT)
 # Time to 1 % relative RMSE against POV-Ray (several minutes; needs povray).
+assets: nullray$(EXEEXT)
+	$(SHELL) $(srcdir)/bench/assets ./nullray$(EXEEXT)
+
 vs-povray: nullray$(EXEEXT)
 	$(SHELL) $(srcdir)/bench/vs-povray ./nullray$(EXEEXT)
 
@@ -305,4 +310,4 @@ seed-sweep: $(NR_SWEEP_BINS)
 # POV-Ray's example scenes through --check: the corpus figure and its blockers (bench/corpus).
 corpus: nullray$(EXEEXT)
 	$(SHELL) $(srcdir)/bench/corpus ./nullray$(EXEEXT)
-.PHONY: bench paper-table vs-povray seed-sweep corpus
+.PHONY: bench paper-table assets vs-povray seed-sweep corpus

@@ -19,11 +19,11 @@ statements() { # $1 = src|ebnf, files...
     awk -v mode="$mode" '
         function flush() { if (cur != "") { gsub(/[ \t]+/, " ", cur); sub(/^ /, "", cur); sub(/ $/, "", cur); print cur }; cur = "" }
         mode == "src" {
-            if ($0 ~ /^\/\* [a-z_]+ -> /) { inrule = 1 }
+            if ($0 ~ /^\/\* [a-z_][a-z_0-9]* -> /) { inrule = 1 }
             if (!inrule) next
             line = $0; ended = (line ~ /\*\//)
             sub(/ *\*\/.*$/, "", line); sub(/^\/\* /, "", line); sub(/^ \* ?/, "", line)
-            if (line ~ /^[a-z_]+ -> /) flush()
+            if (line ~ /^[a-z_][a-z_0-9]* -> /) flush()
             cur = cur " " line
             if (ended) { flush(); inrule = 0 }
             next
@@ -31,7 +31,7 @@ statements() { # $1 = src|ebnf, files...
         mode == "ebnf" {
             if ($0 ~ /^\(\*/) incomment = 1
             if (incomment) { if ($0 ~ /\*\)/) incomment = 0; flush(); next }
-            if ($0 ~ /^[a-z_]+ -> /) { flush(); cur = $0; next }
+            if ($0 ~ /^[a-z_][a-z_0-9]* -> /) { flush(); cur = $0; next }
             if ($0 ~ /^[ \t]+[^ \t]/ && cur != "") { cur = cur " " $0; next }
             flush()
         }

@@ -321,8 +321,7 @@ static const char *dir_of(Parser *p, const char *path)
 Frame *push_frame(Parser *p, FrameKind kind, Source *src)
 {
     if (p->n_frames >= MAX_FRAMES)
-        perr(p, &p->tok, "too many files and macro calls open at once (more than %d)",
-             MAX_FRAMES);
+        perr(p, &p->tok, "too many files and macro calls open at once (more than %d)", MAX_FRAMES);
     Frame *f = &p->frames[p->n_frames++];
     memset(f, 0, sizeof *f);
     f->kind = kind;
@@ -383,9 +382,9 @@ const char *find_picture(Parser *p, const Token *at, const char *name)
 {
     const char *path = find_include(p, name);
     /* POV-Ray, given a name without its extension, tries its picture types' extensions */
-    static const char *const extensions[] = {".png", ".ppm", ".pgm", ".tga", ".jpg", ".jpeg",
-                                             ".gif", ".tif", ".tiff", ".bmp", ".exr", ".hdr",
-                                             ".iff", ".sys"};
+    static const char *const extensions[] = {".png",  ".ppm", ".pgm", ".tga",  ".jpg",
+                                             ".jpeg", ".gif", ".tif", ".tiff", ".bmp",
+                                             ".exr",  ".hdr", ".iff", ".sys"};
     for (size_t i = 0; !path && i < sizeof extensions / sizeof *extensions; i++) {
         char *with = tmp_alloc(p, strlen(name) + 8);
         strcpy(with, name);
@@ -473,7 +472,6 @@ void directive_include(Parser *p, const Token *at)
 }
 
 /* ---- the token stream ---- */
-
 
 void check_conds_closed(Parser *p)
 {
@@ -667,7 +665,6 @@ noreturn void unclosed(Parser *p, const Token *open, const char *what)
     perr(p, &t, "'}' expected (to close '{' at line %d), found %s", open->line, describe(p, &t));
 }
 
-
 /* ---- growable lists (in the temporary arena until copied into the scene) ---- */
 
 void *list_push(Parser *p, List *l, const Token *at)
@@ -739,7 +736,6 @@ static void parse_global_settings(Parser *p, Scene *scene)
     }
 }
 
-
 /* sky_sphere -> 'sky_sphere' '{' [SKY_SPHERE_ID] {pigment | 'emission' colour | transform
  *               | feature} '}' */
 void parse_sky_sphere(Parser *p, Sky *sky)
@@ -786,7 +782,11 @@ void parse_sky_sphere(Parser *p, Sky *sky)
 
 static void warn_hidden_media(Parser *p, const Object *o, const Token *at)
 {
-    if (o->has_interior && o->interior.n_media > 0 && !o->hollow)
+    if (o->has_interior && o->interior.n_media > 0 && !object_is_csg(o->kind) && object_is_flat(o))
+        pwarn(p, at, "this %s has media but no inside, so they are never seen%s",
+              object_kind_name(o->kind),
+              o->kind == OBJECT_MESH ? " (a mesh has an inside only with an inside_vector)" : "");
+    else if (o->has_interior && o->interior.n_media > 0 && !o->hollow)
         pwarn(p, at,
               "this %s has media but is not hollow: POV-Ray never shows media inside a "
               "non-hollow object (add 'hollow')",
@@ -802,9 +802,8 @@ typedef struct TopLevel {
     Token camera_at;
 } TopLevel;
 
-/* statement -> object | light_source | camera | background | sky_sphere | global_settings | media | fog
- *            | 'default' default_body | feature | ';'
- * scene -> {statement} EOF */
+/* statement -> object | light_source | camera | background | sky_sphere | global_settings | media |
+ * fog | 'default' default_body | feature | ';' scene -> {statement} EOF */
 static void parse_statements(Parser *p, TopLevel *top)
 {
     for (;;) {

@@ -315,6 +315,13 @@ bool texture_passes_light(const Texture *tex)
     return passes_light(tex, 0);
 }
 
+bool object_is_flat(const Object *o)
+{
+    ObjectKind kind = o->kind;
+    return kind == OBJECT_DISC || kind == OBJECT_TRIANGLE || kind == OBJECT_POLYGON ||
+           kind == OBJECT_PARAMETRIC || (kind == OBJECT_MESH && !o->shape.mesh->has_inside);
+}
+
 const char *object_kind_name(ObjectKind kind)
 {
     static const char *const names[] = {

@@ -651,6 +651,9 @@ Colour colour_map_lookup(const ColourEntry *e, int n, double v);
 void scene_dump(const Scene *scene, FILE *out);
 /* Number of primitive (non-CSG) objects, counting CSG members. */
 int scene_count_primitives(const Scene *scene);
+/* Whether a primitive has no inside (POV-Ray's rule: disc, triangle, polygon, parametric, and
+ * a mesh without an inside_vector): rays cross it without entering, media in it never show. */
+bool object_is_flat(const Object *o);
 /* POV-Ray's keyword for the kind ("sphere", "difference" ...; "triangle" for both kinds). */
 const char *object_kind_name(ObjectKind kind);
 

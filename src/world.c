@@ -74,21 +74,12 @@ static bool tree_passes_light(const Object *o)
     return false;
 }
 
-/* Flat shapes have no inside (POV-Ray's rule): rays cross them without entering. A mesh is
- * one unless it has an inside_vector. */
-static bool is_flat(const Object *o)
-{
-    ObjectKind kind = o->kind;
-    return kind == OBJECT_DISC || kind == OBJECT_TRIANGLE || kind == OBJECT_POLYGON ||
-           kind == OBJECT_PARAMETRIC || (kind == OBJECT_MESH && !o->shape.mesh->has_inside);
-}
-
 /* A node that may hold a stretch of a path: one with an inside that light enters, or that
  * holds the eye. */
 static bool may_be_entered(const Builder *b, const CsgVisit *v)
 {
     const Object *o = v->object;
-    if (is_flat(o))
+    if (object_is_flat(o))
         return false;
     return tree_passes_light(o) ||
            (object_inside(o, b->eye) && conditions_hold(v->conditions, v->n_conditions, b->eye));
@@ -184,7 +175,7 @@ static void visit_node(void *ctx, const CsgVisit *v)
     p->container = container;
     p->hidden = hidden;
     p->double_illuminate = twice;
-    bool flat = is_flat(o);
+    bool flat = object_is_flat(o);
     p->interior = inside && !flat ? &inside->interior : NULL;
     p->solid = flat ? NULL : inside ? (const void *)inside : (const void *)o;
     p->ior = inside && !flat ? inside->interior.ior : 1.0;

@@ -802,8 +802,9 @@ typedef struct TopLevel {
     Token camera_at;
 } TopLevel;
 
-/* statement -> object | light_source | camera | background | sky_sphere | global_settings | media |
- * fog | 'default' default_body | feature | ';' scene -> {statement} EOF */
+/* statement -> object | light_source | camera | background | sky_sphere | global_settings
+ *            | media | fog | 'default' default_body | feature | ';'
+ * scene -> {statement} EOF */
 static void parse_statements(Parser *p, TopLevel *top)
 {
     for (;;) {

@@ -82,6 +82,11 @@ static const char *const vocabulary[] = {
     "sphere_sweep",
     "bicubic_patch",
     "ovus",
+    "mesh { triangle { 0, x, y } }",
+    "mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0, 1, 2> } }",
+    "inside_vector",
+    "smooth_triangle",
+    "density_file vdb \"none.vdb\"",
     "object",
     "camera",
     "light_source",
@@ -294,8 +299,40 @@ static char *slurp(const char *path)
     return s;
 }
 
+/* A scene that imports a big mesh (the bunny: 0.4 s a parse) would spend the whole time
+ * budget loading it: its mutations read a tetrahedron instead, written beside the scenes'
+ * copies in a temporary folder. The parser is fuzzed here, not OpenMesh. */
+static char small_mesh[4200];
+
+static char *small_meshes(char *text)
+{
+    const char *big = "\"/usr/share/glmark2/models/bunny.obj\"";
+    char *at = strstr(text, big);
+    if (!at || !small_mesh[0])
+        return text;
+    size_t head = (size_t)(at - text), bl = strlen(big), sl = strlen(small_mesh);
+    char *out = malloc(strlen(text) - bl + sl + 3);
+    memcpy(out, text, head);
+    sprintf(out + head, "\"%s\"%s", small_mesh, at + bl);
+    free(text);
+    return small_meshes(out);
+}
+
 int main(void)
 {
+    const char *tmp = getenv("TMPDIR");
+    char dir_buf[4096];
+    snprintf(dir_buf, sizeof dir_buf, "%s/nullray-fuzz-XXXXXX", tmp && *tmp ? tmp : "/tmp");
+    if (mkdtemp(dir_buf)) {
+        snprintf(small_mesh, sizeof small_mesh, "%s/tet.obj", dir_buf);
+        FILE *f = fopen(small_mesh, "w");
+        if (f) {
+            fputs("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 2 3 4\nf 1 4 3\n", f);
+            fclose(f);
+        } else {
+            small_mesh[0] = '\0';
+        }
+    }
     const char *top = getenv("top_srcdir");
     snprintf(scene_dir, sizeof scene_dir, "%s/scenes", top ? top : ".");
     DIR *d = opendir(scene_dir);
@@ -309,7 +346,7 @@ int main(void)
                 snprintf(path, sizeof path, "%s/%s", scene_dir, e->d_name);
                 char *text = slurp(path);
                 if (text)
-                    seeds[n_seeds++] = text;
+                    seeds[n_seeds++] = small_meshes(text);
             }
         }
         closedir(d);
@@ -322,5 +359,9 @@ int main(void)
     int failed = cmocka_run_group_tests_name("fuzz", tests, NULL, NULL);
     for (int i = 0; i < n_seeds; i++)
         free(seeds[i]);
+    if (small_mesh[0]) {
+        remove(small_mesh);
+        rmdir(dir_buf);
+    }
     return failed;
 }

@@ -92,6 +92,16 @@ static int parse_mesh_texture(Parser *p, MeshLists *l)
     return add_texture(p, l, &t[0], &k);
 }
 
+/* A copy of a list of index triples (normals and uvs indexed as the vertices are). */
+static List copy_list(Parser *p, const List *l)
+{
+    List c = *l;
+    c.items = tmp_alloc(p, (size_t)l->n * l->size);
+    memcpy(c.items, l->items, (size_t)l->n * l->size);
+    c.cap = l->n;
+    return c;
+}
+
 static void push_triangle(Parser *p, MeshLists *l, const Token *at, const Vec3 v[3], const Vec3 *n,
                           const double uv[3][2], int texture)
 {
@@ -232,9 +242,7 @@ static const char *parse_mesh_import(Parser *p, MeshLists *l)
             Vec3 q = v3(sm.normals[3 * i], sm.normals[3 * i + 1], sm.normals[3 * i + 2]);
             n[i] = v3_length(q) > 0 && isfinite(v3_length(q)) ? v3_normalize(q) : v3(1, 0, 0);
         }
-        l->tri_normals = l->tri;
-        l->tri_normals.items = tmp_alloc(p, (size_t)sm.n_triangles * 3 * sizeof(int));
-        memcpy(l->tri_normals.items, sm.triangles, (size_t)sm.n_triangles * 3 * sizeof(int));
+        l->tri_normals = copy_list(p, &l->tri);
         l->any_smooth = true;
     }
     shim_mesh_free(&sm);
@@ -470,17 +478,13 @@ void parse_mesh2(Parser *p, Object *o, const Token *open)
         if (l.normals.n != l.vertices.n)
             perr(p, open, "normal_indices expected in the mesh2 (%d normals for %d vertices)",
                  l.normals.n, l.vertices.n);
-        l.tri_normals = l.tri;
-        l.tri_normals.items = tmp_alloc(p, (size_t)n_faces * 3 * sizeof(int));
-        memcpy(l.tri_normals.items, l.tri.items, (size_t)n_faces * 3 * sizeof(int));
+        l.tri_normals = copy_list(p, &l.tri);
     }
     if (!have_uv_indices && l.uvs.n > 1) {
         if (l.uvs.n != l.vertices.n)
             perr(p, open, "uv_indices expected in the mesh2 (%d uv vectors for %d vertices)",
                  l.uvs.n, l.vertices.n);
-        l.tri_uvs = l.tri;
-        l.tri_uvs.items = tmp_alloc(p, (size_t)n_faces * 3 * sizeof(int));
-        memcpy(l.tri_uvs.items, l.tri.items, (size_t)n_faces * 3 * sizeof(int));
+        l.tri_uvs = copy_list(p, &l.tri);
     }
     l.any_uv = l.tri_uvs.n > 0;
     /* a face past the normal indices is flat, as is one whose corners' normals agree */

@@ -88,14 +88,21 @@ static char *sphere_mesh2(bool flip, double *volume, int *n_tri)
     return s;
 }
 
+/* The sphere parsed (odd triangles flipped when flip). */
+static Scene *parsed_sphere(bool flip, double *volume, int *n_tri)
+{
+    char *text = sphere_mesh2(flip, volume, n_tri);
+    Scene *s = parse_ok(text);
+    free(text);
+    return s;
+}
+
 static void sphere_volume_silhouette_and_normals(void **state)
 {
     (void)state;
     double volume;
     int n_tri;
-    char *text = sphere_mesh2(true, &volume, &n_tri);
-    Scene *s = parse_ok(text);
-    free(text);
+    Scene *s = parsed_sphere(true, &volume, &n_tri);
     const Mesh *m = s->objects[0].shape.mesh;
     assert_int_equal(s->objects[0].kind, OBJECT_MESH);
     assert_int_equal(m->n_triangles, n_tri);
@@ -163,9 +170,7 @@ static void bvh_against_brute_force(void **state)
     (void)state;
     double volume;
     int n_tri;
-    char *text = sphere_mesh2(false, &volume, &n_tri);
-    Scene *s = parse_ok(text);
-    free(text);
+    Scene *s = parsed_sphere(false, &volume, &n_tri);
     against_brute_force(s->objects[0].shape.mesh, 32, 20000);
     scene_free(s);
     /* a soup of 2000 random triangles, open and overlapping */
@@ -197,9 +202,7 @@ static void watertight_at_vertices_and_edges(void **state)
     (void)state;
     double volume;
     int n_tri;
-    char *text = sphere_mesh2(true, &volume, &n_tri);
-    Scene *s = parse_ok(text);
-    free(text);
+    Scene *s = parsed_sphere(true, &volume, &n_tri);
     const Mesh *m = s->objects[0].shape.mesh;
     uint64_t r = test_seed(35) | 1;
     int aimed = 0;

@@ -249,11 +249,30 @@ static const char *parse_mesh_import(Parser *p, MeshLists *l)
     return arena_strndup(&p->scene->arena, path, strlen(path));
 }
 
-/* mesh -> 'mesh' '{' (mesh_triangle {mesh_triangle | mesh_option} | mesh_import {mesh_option})
- *         object_mods
+/* POV-Ray's `mesh { MESH_ID ... }` and `mesh2 { MESH_ID ... }`: a copy of the declared mesh
+ * with more modifiers. True when the block started so (and is now parsed). */
+static bool declared_mesh(Parser *p, Object *o, const Token *open, const char *what)
+{
+    if (peek(p)->kind != TK_IDENT)
+        return false;
+    Token *t = next(p);
+    Symbol *s = lookup(p, t);
+    if (!s || s->kind != SYM_OBJECT || s->u.object->kind != OBJECT_MESH) {
+        unget(p);
+        return false;
+    }
+    copy_object(p, o, s->u.object);
+    parse_object_mods(p, o, open, what);
+    return true;
+}
+
+/* mesh -> 'mesh' '{' (MESH_ID | mesh_triangle {mesh_triangle | mesh_option}
+ *         | mesh_import {mesh_option}) object_mods
  * mesh_option -> 'inside_vector' vector | 'hierarchy' [bool] */
 void parse_mesh(Parser *p, Object *o, const Token *open)
 {
+    if (declared_mesh(p, o, open, "mesh"))
+        return;
     object_init(o, OBJECT_MESH);
     MeshLists l;
     lists_init(&l);
@@ -359,14 +378,17 @@ static void parse_mesh2_indices(Parser *p, List *l, int count_max, int n, const 
     expect_close(p, TK_RBRACE, &open);
 }
 
-/* mesh2 -> 'mesh2' '{' 'vertex_vectors' mesh2_vectors ['normal_vectors' mesh2_vectors]
- *          ['uv_vectors' mesh2_vectors] ['texture_list' '{' count {[','] 'texture' '{'
- *          texture_body '}'} '}'] 'face_indices' '{' count {[','] vector [[','] float
- *          [[','] float [','] float]]} '}' {'uv_indices' mesh2_indices | 'normal_indices'
- *          mesh2_indices} ['inside_vector' vector] object_mods
+/* mesh2 -> 'mesh2' '{' (MESH_ID | mesh2_data) object_mods
+ * mesh2_data -> 'vertex_vectors' mesh2_vectors ['normal_vectors' mesh2_vectors] ['uv_vectors'
+ *               mesh2_vectors] ['texture_list' '{' count {[','] 'texture' '{' texture_body
+ *               '}'} '}'] 'face_indices' '{' count {[','] vector [[','] float [[','] float
+ *               [','] float]]} '}' {'uv_indices' mesh2_indices | 'normal_indices'
+ *               mesh2_indices} ['inside_vector' vector]
  * (POV-Ray's order; a face's floats are its texture, or one per corner) */
 void parse_mesh2(Parser *p, Object *o, const Token *open)
 {
+    if (declared_mesh(p, o, open, "mesh2"))
+        return;
     object_init(o, OBJECT_MESH);
     MeshLists l;
     lists_init(&l);
@@ -414,11 +436,15 @@ void parse_mesh2(Parser *p, Object *o, const Token *open)
     int n_faces = mesh2_count(p, "face_indices");
     if (n_faces == 0)
         perr(p, &ct, "no triangles in the mesh2");
+    Val next_face; /* read while looking for a texture index: a vector is the next face */
+    Token next_at;
+    bool have_next = false;
     for (int i = 0; i < n_faces; i++) {
-        if (i)
+        if (i && !have_next)
             accept(p, TK_COMMA);
-        Token at = *peek(p);
-        Val v = parse_value(p);
+        Token at = have_next ? next_at : *peek(p);
+        Val v = have_next ? next_face : parse_value(p);
+        have_next = false;
         int *tri = list_push(p, &l.tri, &at);
         mesh2_indices(p, v, &at, l.vertices.n, "face_indices", tri);
         int textures[3], n_tex = 0;
@@ -429,8 +455,9 @@ void parse_mesh2(Parser *p, Object *o, const Token *open)
                 break;
             Token tt = *peek(p);
             Val x = parse_value(p);
-            if (x.dim != 1) {
-                perr(p, &tt, "a texture index (a float) or the next face expected in face_indices");
+            if (x.dim != 1) { /* an expression such as F1 + A: the next face */
+                next_face = x, next_at = tt, have_next = true;
+                break;
             }
             if (!(x.v[0] >= 0 && x.v[0] < l.textures.n))
                 perr(p, &tt, "texture index %g out of range in the mesh2 (%d texture%s)", x.v[0],
@@ -447,6 +474,8 @@ void parse_mesh2(Parser *p, Object *o, const Token *open)
         if (n_tex)
             l.any_texture = true;
     }
+    if (have_next)
+        perr(p, &next_at, "more faces than face_indices' count of %d", n_faces);
     expect_close(p, TK_RBRACE, &fo);
     bool have_normal_indices = false, have_uv_indices = false;
     for (;;) {

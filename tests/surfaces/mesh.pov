@@ -1,6 +1,7 @@
 // mesh.pov: POV-Ray's triangle meshes. Left, a mesh2 square of four triangles, three with
 // textures of their own from its texture_list and one in the mesh's; right, a smooth mesh2
-// dome (normal_vectors through normal_indices, one face left flat) and a mesh of flat and
+// dome (normal_vectors through normal_indices, one face left flat; its faces written as
+// expressions, the copy as mesh2 { Dome ... }) and a mesh of flat and
 // smooth triangles with a declared texture; front, a closed mesh2 cube with an
 // inside_vector, a sphere cut out of it (CSG needs its inside); all moved after they were
 // made, their textures with them.
@@ -28,12 +29,14 @@ mesh2 {
     <-0.5, 0, -0.866>, <0.5, 0, -0.866> }
   normal_vectors { 7, <0, 1, 0>, <1, 0.5, 0>, <0.5, 0.5, 0.866>, <-0.5, 0.5, 0.866>,
     <-1, 0.5, 0>, <-0.5, 0.5, -0.866>, <0.5, 0.5, -0.866> }
-  face_indices { 6, <0, 1, 2>, <0, 2, 3>, <0, 3, 4>, <0, 4, 5>, <0, 5, 6>, <0, 6, 1> }
+  // faces as expressions, as shapes.inc writes them: F + <0, k, k> is a face, not a texture
+  #local F = <0, 1, 2>;
+  face_indices { 6, F, F + <0, 1, 1>, F + 2 * <0, 1, 1>, F + 3 * <0, 1, 1>, F + <0, 4, 4>, <0, 6, 1> }
   normal_indices { 5, <0, 1, 2>, <0, 2, 3>, <0, 3, 4>, <0, 4, 5>, <0, 5, 6> }
   pigment { rgb <0.85, 0.85, 0.9> }
   finish { specular 0.5 roughness 0.03 }
 }
-object { Dome scale 0.9 rotate y * 15 translate <1.6, -0.1, 1.2> }
+mesh2 { Dome scale 0.9 rotate y * 15 translate <1.6, -0.1, 1.2> } // POV-Ray's mesh2 { ID ... }
 
 #declare T_Blue = texture { pigment { rgb <0.2, 0.4, 1> } }
 mesh {

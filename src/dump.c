@@ -302,6 +302,8 @@ static void pigment(FILE *out, int depth, const Pigment *pig, int level)
         }
         break;
     }
+    if (pig->uv) /* only where given: older dumps stay as they were */
+        fputs(" uv_mapping", out);
     fputc('\n', out);
     xform(out, depth + 1, "transform", &pig->xform);
 }

@@ -539,6 +539,8 @@ static void picture_map(FILE *out, const char *block, const ImageMap *im)
 
 static void pigment_body(FILE *out, const Pigment *pig, int depth)
 {
+    if (pig->uv)
+        fputs("uv_mapping ", out);
     switch (pig->kind) {
     case PIGMENT_SOLID:
         colour(out, pig->colour[0]);

@@ -148,17 +148,17 @@ typedef struct Nearest {
 
 /* The shape's hit, and for a mesh which triangle (part) it is on. */
 static bool shape_hit(const ShapeOps *ops, const Object *o, Vec3 ro, Vec3 rd, double t_min,
-                      double t_max, double *t, Vec3 *n, int *part)
+                      double t_max, double *t, Vec3 *n, int *part, double *w)
 {
     *part = -1;
     if (o->kind == OBJECT_MESH)
-        return mesh_hit(o->shape.mesh, ro, rd, t_min, t_max, t, n, part);
+        return mesh_hit(o->shape.mesh, ro, rd, t_min, t_max, t, n, part, w);
     return ops->hit(o, ro, rd, t_min, t_max, t, n);
 }
 
 /* The prim's first hit in (t_min, t_max) that its CSG conditions keep. */
 static bool prim_hit(const Prim *pr, const Ray *ray, double t_min, double t_max, double *t, Vec3 *n,
-                     int *part)
+                     int *part, double *w)
 {
     const Object *o = pr->object;
     const ShapeOps *ops = shape_ops(o->kind);
@@ -168,7 +168,7 @@ static bool prim_hit(const Prim *pr, const Ray *ray, double t_min, double t_max,
     Vec3 rd = affine_vector(&o->xform.inv, ray->d);
     double from = t_min;
     for (int k = 0; k < MAX_MEMBER_HITS; k++) {
-        if (!shape_hit(ops, o, ro, rd, from, t_max, t, n, part))
+        if (!shape_hit(ops, o, ro, rd, from, t_max, t, n, part, w))
             return false;
         if (!(*t > from)) /* never the same hit twice: the walk must move on */
             return false;
@@ -188,12 +188,15 @@ static double try_prim(void *ctx, int i, double t_max)
     double t;
     Vec3 n;
     int part;
-    if ((pr->hidden & s->hidden) || !prim_hit(pr, s->ray, s->t_min, t_max, &t, &n, &part))
+    double w[3];
+    if ((pr->hidden & s->hidden) || !prim_hit(pr, s->ray, s->t_min, t_max, &t, &n, &part, w))
         return t_max;
     s->found = true;
     s->hit->t = t;
     s->hit->prim = i;
     s->hit->part = part;
+    if (part >= 0)
+        s->hit->w[0] = w[0], s->hit->w[1] = w[1], s->hit->w[2] = w[2];
     /* normals transform with the inverse transpose */
     const Affine *m = &pr->object->xform.inv;
     Vec3 nw = v3(m->m[0][0] * n.x + m->m[1][0] * n.y + m->m[2][0] * n.z,
@@ -214,4 +217,11 @@ bool geometry_intersect(const Geometry *g, const Ray *ray, double t_min, double 
     if (s.found)
         hit->p = v3_add(ray->o, v3_scale(ray->d, hit->t));
     return s.found;
+}
+
+bool geometry_hit_uv(const Geometry *g, const Hit *hit, double *u, double *v)
+{
+    const Object *o = g->prims[hit->prim].object;
+    return o->kind == OBJECT_MESH && hit->part >= 0 &&
+           mesh_uv(o->shape.mesh, hit->part, hit->w, u, v);
 }

@@ -52,7 +52,8 @@ typedef struct Hit {
     double t;
     Vec3 p, n; /* world position; unit geometric normal, pointing out of the whole object */
     int prim;
-    int part; /* which triangle of a mesh, else -1 */
+    int part;    /* which triangle of a mesh, else -1 */
+    double w[3]; /* a mesh hit's corner weights */
 } Hit;
 
 /* The primitives with their BVH; unbounded ones (planes) are tried on every ray. */
@@ -91,5 +92,9 @@ void geometry_free(Geometry *g);
  * HIDDEN_FROM_* bits that apply to it; 0 sees everything); false if none. */
 bool geometry_intersect(const Geometry *g, const Ray *ray, double t_min, double t_max,
                         unsigned hidden, Hit *hit);
+
+/* The surface's (u, v) at a hit, for uv_mapping: false where the shape has none (nullray
+ * has them on meshes only). */
+bool geometry_hit_uv(const Geometry *g, const Hit *hit, double *u, double *v);
 
 #endif

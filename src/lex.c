@@ -112,7 +112,6 @@ static const char *const pov_only_words[] = {
     "translucency",
     "triangular",
     "utf8",
-    "uv_mapping",
     "width",
     "xyz",
 };

@@ -399,6 +399,7 @@
     ROW(USE_COLOUR, "use_colour")                                                                  \
     ROW(USE_INDEX, "use_index")                                                                    \
     ROW(UV_INDICES, "uv_indices")                                                                  \
+    ROW(UV_MAPPING, "uv_mapping")                                                                  \
     ROW(UV_VECTORS, "uv_vectors")                                                                  \
     ROW(V, "v")                                                                                    \
     ROW(V_STEPS, "v_steps")                                                                        \

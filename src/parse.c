@@ -780,6 +780,31 @@ void parse_sky_sphere(Parser *p, Sky *sky)
     leave_level(p);
 }
 
+static bool texture_uv(const Texture *t, int depth)
+{
+    if (depth > 16)
+        return false;
+    if (t->pigment.uv || (t->below && texture_uv(t->below, depth + 1)))
+        return true;
+    for (int i = 0; t->map && i < t->map->n; i++)
+        if (texture_uv(&t->map->textures[i], depth + 1))
+            return true;
+    return false;
+}
+
+/* uv_mapping needs the surface's (u, v), which nullray has on meshes only. */
+static void warn_uv(Parser *p, const Object *o, const Token *at)
+{
+    if (!object_is_csg(o->kind) && o->kind != OBJECT_MESH && o->texture &&
+        texture_uv(o->texture, 0))
+        feature_warning(p, at, "uv_mapping",
+                        "uv_mapping on a %s: nullray has surface (u, v) "
+                        "coordinates on meshes only; its pigment is evaluated in space",
+                        object_kind_name(o->kind));
+    for (int i = 0; i < o->n_children; i++)
+        warn_uv(p, &o->children[i], at);
+}
+
 static void warn_hidden_media(Parser *p, const Object *o, const Token *at)
 {
     if (o->has_interior && o->interior.n_media > 0 && !object_is_csg(o->kind) && object_is_flat(o))
@@ -870,6 +895,7 @@ static void parse_statements(Parser *p, TopLevel *top)
                     fill_texture(p, o, NULL);
                     inherit_hollow(o, false, false);
                     warn_hidden_media(p, o, &at);
+                    warn_uv(p, o, &at);
                     *(Token *)list_push(p, &top->object_at, &at) = at;
                     continue;
                 }

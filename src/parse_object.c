@@ -399,10 +399,13 @@ static void parse_clip_or_bound(Parser *p, Object *o, bool clip)
 
 /* object_mods -> {pigment | finish | normal | texture | interior | material | 'hollow' [bool]
  *                | 'no_shadow' | 'no_image' | 'no_reflection' | 'double_illuminate' | 'open'
- *                | 'inverse' | 'sturm' | clipped_by | bounded_by
+ *                | 'inverse' | 'sturm' | 'uv_mapping' | clipped_by | bounded_by
  *                | transform | feature} '}' */
+/* POV-Ray's object-level uv_mapping (before any texture) maps the pigments given after it
+ * onto the surface's (u, v): the object's transforms then leave them where they are. */
 void parse_object_mods(Parser *p, Object *o, const Token *open, const char *what)
 {
+    bool uv = false;
     for (;;) {
         Affine t, ti;
         Token *k = next(p);
@@ -414,6 +417,12 @@ void parse_object_mods(Parser *p, Object *o, const Token *open, const char *what
             case KW_PIGMENT:
                 ensure_texture(p, o);
                 parse_pigment(p, &o->texture->pigment);
+                o->texture->pigment.uv = o->texture->pigment.uv || uv;
+                continue;
+            case KW_UV_MAPPING:
+                if (o->has_texture)
+                    perr(p, &kt, "uv_mapping must come before the texture (POV-Ray's rule)");
+                uv = true;
                 continue;
             case KW_FINISH:
                 ensure_texture(p, o);
@@ -428,6 +437,7 @@ void parse_object_mods(Parser *p, Object *o, const Token *open, const char *what
                     push_texture_layer(p, o->texture);
                 ensure_texture(p, o);
                 parse_texture(p, o->texture);
+                o->texture->pigment.uv = o->texture->pigment.uv || uv;
                 continue;
             case KW_INTERIOR:
                 o->has_interior = true;

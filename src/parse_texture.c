@@ -943,9 +943,9 @@ static bool parse_pigment_list(Parser *p, Pigment *pig, PatternKind kind)
 }
 
 /* pigment -> 'pigment' '{' pigment_body '}'
- * pigment_body -> [PIGMENT_ID] [colour | pattern [list_entries] | 'average'] {colour_map
- *                 | pigment_map | image_map | ('quick_color' | 'quick_colour') colour
- *                 | pattern_mod | transform | feature} */
+ * pigment_body -> [PIGMENT_ID] ['uv_mapping'] [colour | pattern [list_entries] | 'average']
+ *                 {colour_map | pigment_map | image_map | ('quick_color' | 'quick_colour')
+ *                 colour | 'uv_mapping' | pattern_mod | transform | feature} */
 static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKind close,
                                const char *what)
 {
@@ -985,6 +985,11 @@ static void parse_pigment_body(Parser *p, Pigment *pig, const Token *open, TokKi
         }
         if (k->kind == TK_KEYWORD && (k->kw == KW_QUICK_COLOR || k->kw == KW_QUICK_COLOUR)) {
             (void)parse_colour(p); /* POV-Ray's preview colour (below +Q6): no meaning here */
+            continue;
+        }
+        if (k->kind == TK_KEYWORD && k->kw == KW_UV_MAPPING) {
+            /* POV-Ray: the rest of the pigment is evaluated at the surface's (u, v, 0) */
+            pig->uv = true;
             continue;
         }
         if (k->kind == TK_KEYWORD && k->kw == KW_AVERAGE) {
@@ -1468,12 +1473,15 @@ static void parse_patterned_texture(Parser *p, Texture *tex, const Token *at, Pa
 }
 
 /* texture -> 'texture' '{' texture_body '}'
- * texture_body -> [TEXTURE_ID] (patterned_texture | {pigment | normal | finish | transform
- *                 | feature}) */
+ * texture_body -> [TEXTURE_ID] (patterned_texture | {'uv_mapping' | pigment | normal | finish
+ *                 | transform | feature}) */
+/* After uv_mapping (POV-Ray's texture-level one) the rest of the texture lives on the
+ * surface: its pigment is uv-mapped, and the texture's own transforms after it still move it. */
 static void parse_texture_body(Parser *p, Texture *tex, const Token *open, TokKind close,
                                const char *what)
 {
     enter_level(p);
+    bool uv = false;
     Symbol *s = ident_of_kind(p, SYM_TEXTURE);
     if (s)
         *tex = *s->u.texture;
@@ -1489,8 +1497,13 @@ static void parse_texture_body(Parser *p, Texture *tex, const Token *open, TokKi
             parse_patterned_texture(p, tex, &kt, kind, open, close, what);
             break;
         }
+        if (k->kind == TK_KEYWORD && k->kw == KW_UV_MAPPING && !tex->map) {
+            uv = tex->pigment.uv = true;
+            continue;
+        }
         if (k->kind == TK_KEYWORD && k->kw == KW_PIGMENT && !tex->map) {
             parse_pigment(p, &tex->pigment);
+            tex->pigment.uv = tex->pigment.uv || uv;
             continue;
         }
         if (k->kind == TK_KEYWORD && k->kw == KW_FINISH && !tex->map) {
@@ -1508,6 +1521,8 @@ static void parse_texture_body(Parser *p, Texture *tex, const Token *open, TokKi
         unget(p);
         if (parse_transform(p, &t, &ti)) { /* a texture's transforms move all of it */
             texture_transform(tex, &t, &ti);
+            if (uv) /* in uv space, where texture_transform leaves it */
+                xform_apply(&tex->pigment.xform, &t, &ti);
             continue;
         }
         next(p);

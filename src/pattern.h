@@ -118,6 +118,8 @@ typedef struct Fractal {
  * the arriving ray (POV-Ray's PNormal), for the patterns that depend on the surface. */
 typedef struct PatternHit {
     Vec3 point, normal;
+    bool has_uv; /* the surface's (u, v), for uv_mapping: a mesh's, interpolated */
+    double u, v;
 } PatternHit;
 
 typedef struct Pattern {

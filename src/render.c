@@ -668,7 +668,8 @@ static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, bool through_fog
         Vec3 tp;
         Xform to_world;
         bool front = v3_dot(hit.n, ray.d) < 0;
-        PatternHit at = {hit.p, front ? hit.n : v3_scale(hit.n, -1)};
+        PatternHit at = {hit.p, front ? hit.n : v3_scale(hit.n, -1), false, 0, 0};
+        at.has_uv = geometry_hit_uv(&w->geometry, &hit, &at.u, &at.v);
         const Texture *tx = hit_texture(c, part_texture(pr, hit.part), &at, &tp, &to_world);
         surface_at(tx, sc->ambient_light, sc->version, tp, &at, &s);
         Col pass = s.pass;
@@ -1315,7 +1316,8 @@ static Col radiance(const Ctx *c, Ray ray)
         Xform to_world;
         const Texture *base = part_texture(pr, hit.part);
         bool mapped = base->map != NULL;
-        PatternHit at = {hit.p, n};
+        PatternHit at = {hit.p, n, false, 0, 0};
+        at.has_uv = geometry_hit_uv(&w->geometry, &hit, &at.u, &at.v);
         const Texture *tx = hit_texture(c, base, &at, &tp, &to_world);
         surface_at(tx, sc->ambient_light, sc->version, tp, &at, &s);
         /* the shading normal: POV-Ray's normal pattern on top of the surface's own (offsets

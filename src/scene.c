@@ -165,6 +165,8 @@ Colour pigment_colour_at(const Pigment *pig, Vec3 world, const PatternHit *hit)
 {
     if (pig->kind == PIGMENT_SOLID)
         return pig->colour[0];
+    if (pig->uv && hit && hit->has_uv) /* the surface's (u, v) instead of the point */
+        world = v3(hit->u, hit->v, 0);
     return pigment_at(pig, affine_point(&pig->xform.inv, world), hit, 0);
 }
 
@@ -258,7 +260,8 @@ void xform_apply(Xform *x, const Affine *t, const Affine *t_inv)
 
 void texture_transform(Texture *tex, const Affine *t, const Affine *t_inv)
 {
-    xform_apply(&tex->pigment.xform, t, t_inv);
+    if (!tex->pigment.uv) /* a uv-mapped pigment lives on the surface: nothing moves it */
+        xform_apply(&tex->pigment.xform, t, t_inv);
     xform_apply(&tex->normal.xform, t, t_inv);
     xform_apply(&tex->below_xform, t, t_inv);
     xform_apply(&tex->map_xform, t, t_inv);

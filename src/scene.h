@@ -191,6 +191,9 @@ typedef struct Pigment {
     const double *values;
     const ImageMap *image; /* PIGMENT_IMAGE */
     Xform xform;           /* pattern space to world */
+    /* POV-Ray's uv_mapping: evaluated at the surface's (u, v, 0) through its own transforms
+     * alone (xform then maps pattern space to uv space: no transform from outside moves it) */
+    bool uv;
 } Pigment;
 
 /* POV-Ray's reflection block: reflectivity between min (head on) and max (grazing), by
@@ -294,7 +297,7 @@ typedef struct Mesh {
     int n_vertices, n_normals, n_uvs, n_triangles, n_textures;
     const Vec3 *vertices;
     const Vec3 *normals;    /* unit */
-    const double *uvs;      /* u, v pairs (kept for --to-pov; nullray has no uv_mapping) */
+    const double *uvs;      /* u, v pairs: the corners' surface coordinates for uv_mapping */
     const int *tri;         /* 3 vertex indices per triangle */
     const int *tri_normals; /* 3 normal indices per triangle, -1 for a flat one; NULL: all flat */
     const int *tri_uvs;     /* 3 uv indices per triangle; NULL: none */
@@ -629,7 +632,7 @@ double pigment_grey_value(const void *pigment, Vec3 q);
 void pigment_component_range(const Pigment *pig, int component, double *lo, double *hi);
 
 /* Applies t (inverse t_inv) after the texture's transforms: its pigment, normal, layers and
- * map move together (POV-Ray's Transform_Textures). */
+ * map move together (POV-Ray's Transform_Textures), a uv-mapped pigment excepted. */
 void texture_transform(Texture *tex, const Affine *t, const Affine *t_inv);
 /* Whether any texture the texture may show (its map's, recursively) has an emission. */
 bool texture_emits(const Texture *tex);

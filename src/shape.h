@@ -49,10 +49,13 @@ extern const ShapeOps shape_heightfield_ops;
 extern const ShapeOps shape_parametric_ops;
 extern const ShapeOps shape_mesh_ops;
 
-/* A mesh's nearest hit in (t_min, t_max) (shape_mesh.c): its t, normal (as ShapeOps.hit's)
- * and which triangle it is. */
+/* A mesh's nearest hit in (t_min, t_max) (shape_mesh.c): its t, normal (as ShapeOps.hit's),
+ * which triangle it is and (w not NULL) its corners' weights there. */
 bool mesh_hit(const Mesh *m, Vec3 ro, Vec3 rd, double t_min, double t_max, double *t, Vec3 *n,
-              int *tri);
+              int *tri, double *w);
+/* The surface's (u, v) on triangle tri at corner weights w: its corners' uv interpolated, or
+ * POV-Ray's (0, 0) without uv_vectors. False for no triangle. */
+bool mesh_uv(const Mesh *m, int tri, const double w[3], double *u, double *v);
 /* Whether p is inside the mesh: false without an inside_vector (shape_mesh.c). */
 bool mesh_inside(const Mesh *m, Vec3 p);
 /* The triangle's geometric normal (not unit): POV-Ray's, or turned out of the mesh once

@@ -108,7 +108,7 @@ static double nearest_triangle(void *ctx, int tri, double t_max)
 }
 
 bool mesh_hit(const Mesh *m, Vec3 ro, Vec3 rd, double t_min, double t_max, double *t, Vec3 *n,
-              int *tri)
+              int *tri, double *w)
 {
     MeshTrace s = {.m = m, .r = shear(ro, rd), .t_min = t_min, .best = -1};
     bvh_trace(&m->bvh, ro, rd, t_min, t_max, nearest_triangle, &s);
@@ -131,6 +131,23 @@ bool mesh_hit(const Mesh *m, Vec3 ro, Vec3 rd, double t_min, double t_max, doubl
     }
     *n = out;
     *tri = s.best;
+    if (w)
+        w[0] = s.w[0], w[1] = s.w[1], w[2] = s.w[2];
+    return true;
+}
+
+bool mesh_uv(const Mesh *m, int tri, const double w[3], double *u, double *v)
+{
+    if (tri < 0 || tri >= m->n_triangles)
+        return false;
+    *u = *v = 0; /* POV-Ray's (0, 0) where no uv_vectors were given */
+    if (!m->tri_uvs)
+        return true;
+    for (int k = 0; k < 3; k++) {
+        const double *c = &m->uvs[2 * m->tri_uvs[3 * tri + k]];
+        *u += w[k] * c[0];
+        *v += w[k] * c[1];
+    }
     return true;
 }
 
@@ -161,7 +178,7 @@ static bool ops_hit(const Object *o, Vec3 ro, Vec3 rd, double t_min, double t_ma
                     Vec3 *n)
 {
     int tri;
-    return mesh_hit(o->shape.mesh, ro, rd, t_min, t_max, t, n, &tri);
+    return mesh_hit(o->shape.mesh, ro, rd, t_min, t_max, t, n, &tri, NULL);
 }
 
 static bool ops_inside(const Object *o, Vec3 p)

@@ -153,7 +153,7 @@ static void against_brute_force(const Mesh *m, uint64_t seed, int rays)
         double t_bvh, t_all;
         Vec3 n;
         int tri;
-        bool a = mesh_hit(m, o, d, 0, INFINITY, &t_bvh, &n, &tri);
+        bool a = mesh_hit(m, o, d, 0, INFINITY, &t_bvh, &n, &tri, NULL);
         bool b = brute_force(m, o, d, &t_all);
         if (a != b)
             fail_msg("ray %d: the BVH says %s, brute force %s", k, a ? "hit" : "miss",
@@ -218,7 +218,7 @@ static void watertight_at_vertices_and_edges(void **state)
                 double t;
                 Vec3 n;
                 int tri;
-                if (!mesh_hit(m, o, d, 0, INFINITY, &t, &n, &tri))
+                if (!mesh_hit(m, o, d, 0, INFINITY, &t, &n, &tri, NULL))
                     fail_msg("a ray at <%.17g, %.17g, %.17g> slips through the mesh", targets[j].x,
                              targets[j].y, targets[j].z);
                 aimed++;

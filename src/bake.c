@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "csg.h"
 #include "shim_vdb.h"
 #include "world.h"
 
@@ -21,14 +22,12 @@ int bake_vdb(const Scene *scene, const char *path, double voxel, FILE *log)
     const Container *ct = NULL;
     const MediumModel *m = NULL;
     for (int c = 0; c < w->n_containers && !m; c++)
-        for (int i = 0; i < w->containers[c].n_media && !m; i++)
-            if (w->containers[c].bounded &&
-                !w->media[w->containers[c].first_medium + i].homogeneous) {
-                ct = &w->containers[c];
-                m = &w->media[ct->first_medium + i];
-            }
+        if (w->containers[c].bounded && w->containers[c].n_media > 0) {
+            ct = &w->containers[c];
+            m = &w->media[ct->first_medium];
+        }
     if (!m) {
-        fputs("nullray: bake-vdb: the scene has no varying medium inside a bounded object\n", log);
+        fputs("nullray: bake-vdb: the scene has no medium inside a bounded object\n", log);
         world_free(w);
         return 2;
     }
@@ -57,7 +56,10 @@ int bake_vdb(const Scene *scene, const char *path, double voxel, FILE *log)
         for (int j = 0; j < ny; j++)
             for (int i = 0; i < nx; i++) {
                 Vec3 p = v3(origin[0] + voxel * i, origin[1] + voxel * j, origin[2] + voxel * k);
-                Col d = medium_density(m, p);
+                /* the medium is there only inside its container: a mesh's fog volume */
+                bool in = object_inside(ct->object, p) &&
+                          conditions_hold(ct->conditions, ct->n_conditions, p);
+                Col d = in ? medium_density(m, p) : (Col){{0, 0, 0}};
                 grey = grey && d.v[0] == d.v[1] && d.v[1] == d.v[2];
                 double mean = (d.v[0] + d.v[1] + d.v[2]) / 3;
                 v[((size_t)k * ny + j) * nx + i] = isfinite(mean) ? (float)mean : 0.0f;

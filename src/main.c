@@ -518,7 +518,7 @@ static int end_report(const Options *o, Reporter *rep, const char *tmp)
     return status;
 }
 
-/* nullray bake-vdb SCENE OUT.vdb [--voxel SIZE]: the scene's first varying medium as an
+/* nullray bake-vdb SCENE OUT.vdb [--voxel SIZE]: the scene's first bounded medium as an
  * OpenVDB fog volume. */
 static int bake_main(int argc, char **argv)
 {

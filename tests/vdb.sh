@@ -7,8 +7,11 @@
 #     2026-12-23: trilinear voxels of a smooth function are within noise);
 #   - the grid is sparse: its memory is less than half of a dense float copy of its box;
 #   - a grid name the file does not have, a truncated file and a file that is not a VDB are
-#     refused with exit status 2 and say why; bake-vdb refuses a scene without a varying
-#     medium.
+#     refused with exit status 2 and say why; bake-vdb refuses a scene without a medium;
+#   - the bunny's fog volume: a constant medium in the glmark2 bunny baked (the mesh's inside
+#     voxelised), read back in a box, against the medium in the mesh itself: means within
+#     2 % (voxels of 0.02 against a bunny 2 wide: its surface is blurred by half a voxel;
+#     skipped without glmark2-data).
 set -u
 fail=0
 V="$top_srcdir/tests/vdb"
@@ -78,7 +81,38 @@ refused "a missing VDB" 'density_file vdb "none.vdb"' "cannot find the VDB file 
 echo 'sphere { 0, 1 pigment { rgb 1 } }' > plain.pov
 "$NULLRAY" bake-vdb plain.pov plain.vdb 2> plain.log
 st=$?
-if [ $st -ne 2 ] || [ -f plain.vdb ] || ! grep -q "no varying medium" plain.log; then
+if [ $st -ne 2 ] || [ -f plain.vdb ] || ! grep -q "no medium" plain.log; then
     echo "FAIL: bake-vdb of a scene without media: exit $st"; cat plain.log; fail=1
+fi
+bunny=/usr/share/glmark2/models/bunny.obj
+if [ -f "$bunny" ]; then
+    for c in 0 1; do
+        cat > bunny$c.pov <<EOB
+#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { location <0, 0.3, -4> look_at 0 angle 40 }
+light_source { <-3, 5, -4> rgb 1 }
+background { rgb <0.3, 0.4, 0.6> }
+#declare Med = interior { media { scattering { 1, 1.5 } absorption 0.5
+  $([ $c = 1 ] && echo 'density { density_file vdb "bunny-fog.vdb" }') } }
+$([ $c = 0 ] && echo "mesh { import \"$bunny\" inside_vector z" || echo 'box { <-1.05, -1.05, -0.85>, <1.05, 1.05, 0.85>')
+  pigment { rgbt 1 } hollow interior { Med } }
+EOB
+    done
+    "$NULLRAY" bake-vdb bunny0.pov bunny-fog.vdb --voxel 0.02 2> bake.log ||
+        { echo "FAIL: bake-vdb of the bunny:"; cat bake.log; fail=1; }
+    for c in 0 1; do
+        "$NULLRAY" bunny$c.pov -W 80 -H 60 -s 64 --seed $((c + 3)) -q -o bunny$c.exr ||
+            { echo "FAIL: bunny$c.pov does not render"; fail=1; }
+    done
+    "$NULLRAY" compare bunny1.exr bunny0.exr | awk '{
+        for (i = 1; i <= NF; i++) if (split($i, kv, "=") == 2) v[kv[1]] = kv[2]
+        rel = (v["mean_a"] - v["mean_b"]) / v["mean_b"]
+        ok = rel <= 0.02 && rel >= -0.02
+        printf "bunny fog volume: mean %.5f, the mesh medium %.5f (%+.3f%%)%s\n", v["mean_a"],
+               v["mean_b"], 100 * rel, ok ? "" : "   FAIL"
+        exit ok ? 0 : 1 }' || fail=1
+else
+    echo "skip: the bunny's fog volume ($bunny: glmark2-data is not installed)"
 fi
 exit $fail

@@ -13,12 +13,10 @@
 #   - the Stanford bunny from glmark2-data through OpenMesh: 69666 triangles, closed, its
 #     inside a medium that renders (skipped where glmark2-data is not installed).
 set -u
+. "$top_srcdir/tests/agree.sh"
 fail=0
 M="$top_srcdir/tests/mesh"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/nullray-mesh.XXXXXX") && cd "$tmp" || exit 99
-
-# compare A B -> key=value fields as shell assignments (mean_a=...)
-fields() { "$NULLRAY" compare "$1" "$2" | tr ' ' '\n' | grep -E '^[a-z0-9_]+=' ; }
 
 for c in 0 1; do
     "$NULLRAY" "$M/sphere.pov" --clock $c --integrator single -W 96 -H 72 -s 64 -q -o sphere$c.exr ||
@@ -33,13 +31,7 @@ done
     printf "sphere: mesh mean %.5f, analytic %.5f (%+.3f%%), block %.5f%s\n", v["mean_a"],
            v["mean_b"], 100 * rel, v["max_block_abs"], ok ? "" : "   FAIL"
     exit ok ? 0 : 1 }' || fail=1
-"$NULLRAY" compare box1.exr box0.exr | awk '{
-    for (i = 1; i <= NF; i++) if (split($i, kv, "=") == 2) v[kv[1]] = kv[2]
-    rel = (v["mean_a"] - v["mean_b"]) / v["mean_b"]
-    ok = rel <= 0.01 && rel >= -0.01 && v["z_rms"] <= 1.5
-    printf "box medium: mesh mean %.5f, box %.5f (%+.3f%%), z_rms %.3f%s\n", v["mean_a"],
-           v["mean_b"], 100 * rel, v["z_rms"], ok ? "" : "   FAIL"
-    exit ok ? 0 : 1 }' || fail=1
+agree "box medium: mesh cube against box" box1.exr box0.exr 0.01 1.5 || fail=1
 "$NULLRAY" "$M/absorb.pov" -W 32 -H 32 -s 4 -q -o absorb.exr &&
     "$NULLRAY" compare absorb.exr absorb.exr | awk '{
         for (i = 1; i <= NF; i++) if (split($i, kv, "=") == 2) v[kv[1]] = kv[2]

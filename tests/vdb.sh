@@ -13,6 +13,7 @@
 #     2 % (voxels of 0.02 against a bunny 2 wide: its surface is blurred by half a voxel;
 #     skipped without glmark2-data).
 set -u
+. "$top_srcdir/tests/agree.sh"
 fail=0
 V="$top_srcdir/tests/vdb"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/nullray-vdb.XXXXXX") && cd "$tmp" || exit 99
@@ -24,13 +25,7 @@ for c in 0 1; do
     "$NULLRAY" "$V/cloud.pov" -L . --clock $c -W 96 -H 72 -s 256 --seed $((c + 1)) -q -o cloud$c.exr ||
         { echo "FAIL: cloud.pov (clock $c) does not render"; fail=1; }
 done
-"$NULLRAY" compare cloud1.exr cloud0.exr | awk '{
-    for (i = 1; i <= NF; i++) if (split($i, kv, "=") == 2) v[kv[1]] = kv[2]
-    rel = (v["mean_a"] - v["mean_b"]) / v["mean_b"]
-    ok = rel <= 0.01 && rel >= -0.01 && v["z_rms"] <= 1.5
-    printf "baked VDB: mean %.5f, the function %.5f (%+.3f%%), z_rms %.3f%s\n", v["mean_a"],
-           v["mean_b"], 100 * rel, v["z_rms"], ok ? "" : "   FAIL"
-    exit ok ? 0 : 1 }' || fail=1
+agree "baked VDB against the function" cloud1.exr cloud0.exr 0.01 1.5 || fail=1
 "$NULLRAY" --dump-scene "$V/cloud.pov" -L . --clock 1 | awk '/vdb grid/ {
     for (i = 1; i <= NF; i++) if ($i == "bytes") bytes = $(i + 1)
     dense = 100 * 100 * 100 * 4
@@ -52,13 +47,7 @@ for c in 0 1; do
     "$NULLRAY" "$V/tiles.pov" -L . --clock $c -W 64 -H 64 -s 64 -q -o tiles$c.exr ||
         { echo "FAIL: tiles.pov (clock $c) does not render"; fail=1; }
 done
-"$NULLRAY" compare tiles1.exr tiles0.exr | awk '{
-    for (i = 1; i <= NF; i++) if (split($i, kv, "=") == 2) v[kv[1]] = kv[2]
-    rel = (v["mean_a"] - v["mean_b"]) / v["mean_b"]
-    ok = rel <= 0.01 && rel >= -0.01
-    printf "tiles: mean %.5f, the function %.5f (%+.3f%%)%s\n", v["mean_a"], v["mean_b"],
-           100 * rel, ok ? "" : "   FAIL"
-    exit ok ? 0 : 1 }' || fail=1
+agree "tiles against the function" tiles1.exr tiles0.exr 0.01 || fail=1
 
 # refused inputs: exit 2 and the reason
 refused() { # name, density text, expected part of the message
@@ -105,13 +94,7 @@ EOB
         "$NULLRAY" bunny$c.pov -W 80 -H 60 -s 64 --seed $((c + 3)) -q -o bunny$c.exr ||
             { echo "FAIL: bunny$c.pov does not render"; fail=1; }
     done
-    "$NULLRAY" compare bunny1.exr bunny0.exr | awk '{
-        for (i = 1; i <= NF; i++) if (split($i, kv, "=") == 2) v[kv[1]] = kv[2]
-        rel = (v["mean_a"] - v["mean_b"]) / v["mean_b"]
-        ok = rel <= 0.02 && rel >= -0.02
-        printf "bunny fog volume: mean %.5f, the mesh medium %.5f (%+.3f%%)%s\n", v["mean_a"],
-               v["mean_b"], 100 * rel, ok ? "" : "   FAIL"
-        exit ok ? 0 : 1 }' || fail=1
+    agree "the bunny's fog volume against the mesh medium" bunny1.exr bunny0.exr 0.02 || fail=1
 else
     echo "skip: the bunny's fog volume ($bunny: glmark2-data is not installed)"
 fi

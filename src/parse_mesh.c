@@ -19,7 +19,7 @@ enum { MESH_MAX_ITEMS = 1 << 24 };
 typedef struct MeshLists {
     List vertices, normals, uvs, tri, tri_normals, tri_uvs, tri_texture, textures;
     bool any_smooth, any_uv, any_texture;
-    bool zero_normal_warned, three_textures_warned;
+    bool zero_normal_warned;
 } MeshLists;
 
 static void lists_init(MeshLists *l)
@@ -58,6 +58,14 @@ static int add_texture(Parser *p, MeshLists *l, const Texture *t, const Token *a
     return l->textures.n - 1;
 }
 
+/* Once per scene (feature_warning's rule). */
+static void warn_corner_textures(Parser *p, const Token *at)
+{
+    feature_warning(p, at, "mesh corner textures",
+                    "a mesh triangle with a texture per corner: nullray gives the whole "
+                    "triangle its first corner's texture (POV-Ray blends them)");
+}
+
 /* The texture a triangle's block ends with. With POV-Ray's texture_list of three (one per
  * corner, blended), nullray takes the first corner's for the whole triangle and says so. */
 /* mesh_texture -> 'texture' '{' texture_body '}'
@@ -83,11 +91,7 @@ static int parse_mesh_texture(Parser *p, MeshLists *l)
         parse_texture(p, &t[i]);
     }
     expect_close(p, TK_RBRACE, &open);
-    if (!l->three_textures_warned)
-        feature_warning(p, &k, "mesh corner textures",
-                        "a mesh triangle with a texture per corner: nullray gives the whole "
-                        "triangle its first corner's texture (POV-Ray blends them)");
-    l->three_textures_warned = true;
+    warn_corner_textures(p, &k);
     l->any_texture = true;
     return add_texture(p, l, &t[0], &k);
 }
@@ -464,12 +468,8 @@ void parse_mesh2(Parser *p, Object *o, const Token *open)
                      l.textures.n, l.textures.n == 1 ? "" : "s");
             textures[n_tex++] = (int)x.v[0];
         }
-        if (n_tex == 3 && !l.three_textures_warned) {
-            feature_warning(p, &at, "mesh corner textures",
-                            "a mesh triangle with a texture per corner: nullray gives the whole "
-                            "triangle its first corner's texture (POV-Ray blends them)");
-            l.three_textures_warned = true;
-        }
+        if (n_tex == 3)
+            warn_corner_textures(p, &at);
         *(int *)list_push(p, &l.tri_texture, &at) = n_tex ? textures[0] : -1;
         if (n_tex)
             l.any_texture = true;

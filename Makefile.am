@@ -56,6 +56,7 @@ NR_CORE_SOURCES = \
 	src/mesh.c \
 	src/sparsegrid.c \
 	src/bake.c \
+	src/interrupt.c \
 	src/picture.c \
 	src/font.c \
 	src/csg.c \
@@ -88,6 +89,7 @@ NR_CORE_HDRS = \
 	src/shim_vdb.h \
 	src/sparsegrid.h \
 	src/bake.h \
+	src/interrupt.h \
 	src/shape.h \
 	src/font.h \
 	src/picture.h \
@@ -200,6 +202,7 @@ NR_SH_TESTS = \
 	tests/render.sh \
 	tests/mesh.sh \
 	tests/vdb.sh \
+	tests/signals.sh \
 	tests/povray.sh \
 	tests/no-povray.sh
 

@@ -26,6 +26,9 @@
 #include <openexr.h>
 #include <png.h>
 
+/* The samples per pixel an EXR holds (Image.spp): a custom header attribute. */
+#define EXR_SPP_ATTR "nullray:spp"
+
 static void set_err(char *err, size_t err_size, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
 
@@ -397,6 +400,8 @@ static int write_exr(const Image *img, int fd, const char *path, char *err, size
                                                          : EXR_PERCEPTUALLY_LOGARITHMIC,
                              1, 1);
     }
+    if (rv == EXR_ERR_SUCCESS && img->spp > 0)
+        rv = exr_attr_set_int(ctx, part, EXR_SPP_ATTR, img->spp);
     if (rv == EXR_ERR_SUCCESS)
         rv = exr_write_header(ctx);
     if (rv == EXR_ERR_SUCCESS)
@@ -641,6 +646,9 @@ static Image *read_exr(int fd, const char *path, char *err, size_t err_size)
             set_err(err, err_size, "cannot read '%s': out of memory for %dx%d pixels", path,
                     lay.width, lay.height);
         else {
+            int32_t spp = 0;
+            if (exr_attr_get_int(ctx, 0, EXR_SPP_ATTR, &spp) == EXR_ERR_SUCCESS && spp > 0)
+                img->spp = spp;
             step = "pixels";
             rv = exr_decode_rows(ctx, &lay, img);
         }

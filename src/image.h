@@ -15,6 +15,8 @@ typedef struct Image {
     float *rgb;      /* width*height*3, linear, row 0 at the top */
     float *variance; /* NULL or width*height*3: per-pixel variance of the pixel's mean (its squared
                         standard error) */
+    int spp; /* samples per pixel the image holds, kept in EXR files as "nullray:spp" (0: not
+              * known; an interrupted render records how far it got) */
 } Image;
 
 /* The largest image image_new makes (and so the largest file image_read accepts): 2^28 pixels,
@@ -56,9 +58,9 @@ typedef struct ImageDiff {
     double rmse;   /* sqrt(mean (a-b)^2) over all pixels and the three channels */
     double relmse; /* mean (a-b)^2 / (b^2 + 0.01): b is the reference */
     double mean_a, mean_b;
-    double maxabs;        /* max |a-b| */
-    double max_block_rel; /* largest |a-b|/b of 8 x 8 block means (b's bright blocks) */
-    double max_block_abs; /* largest |a-b| of 8 x 8 block means */
+    double maxabs;           /* max |a-b| */
+    double max_block_rel;    /* largest |a-b|/b of 8 x 8 block means (b's bright blocks) */
+    double max_block_abs;    /* largest |a-b| of 8 x 8 block means */
     double p95_abs, p99_abs; /* 95 % and 99 % of the pixels differ by at most these in every
                               * channel (the rest: edges, noise) */
     /* When a has a variance layer: over blocks of 8 x 8 pixels and the channels, the root mean

@@ -13,6 +13,7 @@
 #include "export.h"
 #include "bake.h"
 #include "image.h"
+#include "interrupt.h"
 #include "lex.h"
 #include "parse.h"
 #include "render.h"
@@ -77,7 +78,8 @@ static void usage(FILE *out)
           "  --version          print the version\n"
           "  --list-keywords    print every keyword of the scene language\n"
           "\n"
-          "exit status: 0 success, 1 failure while rendering or writing, 2 bad scene or usage\n",
+          "exit status: 0 success, 1 failure while rendering or writing, 2 bad scene or usage,\n"
+          "130/143 interrupted by SIGINT/SIGTERM (the image so far is written)\n",
           out);
 }
 
@@ -653,7 +655,12 @@ int main(int argc, char **argv)
     }
     RenderStats st;
     rep.working_gamma = scene->assumed_gamma;
+    /* SIGINT and SIGTERM end the render after the pass in flight, and the image so far is
+     * written (until then, and while it is written, they wait: interrupt.h) */
+    Interrupt intr;
+    o.render.interrupt = interrupt_start(&intr, o.quiet) ? &intr.signal : NULL;
     status = render(scene, &o.render, img->rgb, img->variance, &st) == 0 ? 0 : 1;
+    img->spp = st.spp;
     /* the render is in the scene's working space; files hold linear values (POV-Ray's) */
     image_working_to_linear(img, scene->assumed_gamma);
     scene_free(scene);
@@ -680,6 +687,15 @@ int main(int argc, char **argv)
         if (o.stats)
             print_stats(&st, parse_s);
     }
+    int stopped = interrupt_status(&intr);
+    if (stopped && status == 0) { /* the shell's status for the signal, the image written */
+        fprintf(stderr, "nullray: %s after %d samples per pixel: the image so far is in %s\n",
+                stopped == 128 + SIGINT ? "interrupted" : "terminated", st.spp, out);
+        status = stopped;
+    } else if (stopped) {
+        status = stopped;
+    }
+    interrupt_stop(&intr);
     image_free(img);
     return status;
 }

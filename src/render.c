@@ -1659,7 +1659,8 @@ static void end_of_pass(Job *job)
     job->elapsed = now_s() - job->start;
     if (job->progress)
         show_progress(job);
-    job->stop = job->pass >= opt->spp || (opt->time_s > 0 && job->elapsed >= opt->time_s);
+    job->stop = job->pass >= opt->spp || (opt->time_s > 0 && job->elapsed >= opt->time_s) ||
+                (opt->interrupt && atomic_load(opt->interrupt));
     if (opt->target_error > 0 || opt->on_pass) {
         double mean_var;
         double rel = relative_stderr(job, &mean_var);

@@ -3,6 +3,7 @@
 #ifndef NR_RENDER_H
 #define NR_RENDER_H
 
+#include <stdatomic.h>
 #include <stdbool.h>
 #include <stdint.h>
 
@@ -51,6 +52,9 @@ typedef struct RenderOptions {
         target_error; /* stop once rel_stderr is at most this (after RENDER_MIN_PASSES); 0 = off */
     PassCallback on_pass; /* NULL, or called by one thread after every pass while the rest wait */
     void *on_pass_ctx;
+    /* NULL, or set (non-zero) from another thread (a signal: interrupt.h) to stop after the
+     * pass in flight: the image then holds the passes done, every pixel alike */
+    const atomic_int *interrupt;
 } RenderOptions;
 
 /* Equiangular vertices per camera ray through a medium lit by a point or spot light, stratified

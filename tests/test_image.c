@@ -231,6 +231,27 @@ static void exr_float_round_trip_is_exact(void **state)
     assert_int_equal(count_temporaries(f->dir), 0);
 }
 
+/* The samples per pixel go into the EXR header and come back (an interrupted render's
+ * record of how far it got); an image without them reads back as 0. */
+static void exr_keeps_the_samples_per_pixel(void **state)
+{
+    const Fixture *f = *state;
+    char path[PATH_CAP];
+    path_in(f, "spp.exr", path);
+    Image *img = make_image(5, 3, 1, 7);
+    img->spp = 37;
+    write_ok(img, path, 0.0);
+    Image *back = read_ok(path);
+    assert_int_equal(back->spp, 37);
+    image_free(back);
+    img->spp = 0;
+    write_ok(img, path, 0.0);
+    back = read_ok(path);
+    assert_int_equal(back->spp, 0);
+    image_free(back);
+    image_free(img);
+}
+
 /* An EXR written straight through the C API, the way POV-Ray writes +FE files: channels of
  * the given type named in names (interleaved in values, n_channels per pixel), ZIP, and a
  * "creation" string attribute. The data window starts at (x0, y0), which POV-Ray leaves at
@@ -887,6 +908,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(exr_float_round_trip_is_exact),
+        cmocka_unit_test(exr_keeps_the_samples_per_pixel),
         cmocka_unit_test(exr_half_file_reads_within_half_precision),
         cmocka_unit_test(exr_luminance_only_reads_as_grey),
         cmocka_unit_test(exr_dwa_fails_cleanly),

@@ -4,6 +4,7 @@
 #include "config.h"
 
 #include <stdint.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -560,6 +561,9 @@ static int bake_main(int argc, char **argv)
 
 int main(int argc, char **argv)
 {
+    /* past a file size limit (a full disk's stand-in), a write then fails with EFBIG and is
+     * reported, instead of the signal killing the process with a partial file */
+    signal(SIGXFSZ, SIG_IGN);
     if (argc > 1 && !strcmp(argv[1], "compare"))
         return compare_main(argc, argv);
     if (argc > 1 && !strcmp(argv[1], "bake-vdb"))

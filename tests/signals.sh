@@ -5,7 +5,10 @@
 #     so far written and readable (every pixel finite), stderr says how many samples;
 #   - SIGTERM likewise: 143;
 #   - SIGINT twice during a long first pass (1600x1200): the second ends the process at once,
-#     status 130, "stopped at once" said, and no image file (nor a partial one) left behind.
+#     status 130, "stopped at once" said, and no image file (nor a partial one) left behind;
+#   - a full disk, simulated by a file size limit (ulimit -f): SIGXFSZ is ignored, so the write
+#     fails with an error instead of killing the process: exit status 1, the reason on stderr,
+#     the previous output untouched and no temporary file left.
 set -u
 fail=0
 S="$top_srcdir/scenes/cloud.nsc"
@@ -53,5 +56,19 @@ if [ $st -ne 130 ] || ! grep -q "stopped at once" twice.log || ls twice.exr* > /
     echo "FAIL: two SIGINTs: status $st (expected 130), and:"; cat twice.log; ls -la; fail=1
 else
     echo "ok: two SIGINTs stop at once, no file left"
+fi
+# a file size limit of 16 KiB against an EXR of 256 x 256 (about 800 KB)
+printf 'an earlier render\n' > full.exr
+(
+    ulimit -f 16
+    "$NULLRAY" "$S" -W 256 -H 256 -s 1 -q -o full.exr 2> full.log
+)
+st=$?
+if [ $st -ne 1 ] || [ "$(cat full.exr)" != "an earlier render" ] || ls .full.exr.* > /dev/null 2>&1 ||
+    ! grep -q "cannot write" full.log; then
+    echo "FAIL: a write past the file size limit: status $st (expected 1), and:"; cat full.log; ls -la
+    fail=1
+else
+    echo "ok: a write past the file size limit fails cleanly: $(head -c 100 full.log)"
 fi
 exit $fail

@@ -535,7 +535,6 @@ void parse_mesh2(Parser *p, Object *o, const Token *open)
         }
     }
     Mesh *m = keep_mesh(p, &l, open, "mesh2", inside);
-    m->written_mesh2 = true;
     warn_open(p, m, open, "mesh2");
     o->shape.mesh = m;
     parse_object_mods(p, o, open, "mesh2");

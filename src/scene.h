@@ -314,7 +314,6 @@ typedef struct Mesh {
     int dropped;        /* degenerate triangles left out */
     Vec3 lo, hi;        /* the vertices' box */
     Bvh bvh;            /* over the triangles; its arrays belong to the scene's arena */
-    bool written_mesh2; /* what the scene wrote, for --to-pov: mesh2, else mesh (or a file) */
     const char *source; /* the file it was read from (the nullray extension), or NULL */
 } Mesh;
 

@@ -148,7 +148,8 @@ check_PROGRAMS = \
 	tests/test_geometry \
 	tests/test_csg \
 	tests/test_mesh \
-	tests/hard/test_hard
+	tests/hard/test_hard \
+	tests/fuzz/replay
 LDADD = $(NR_LIBS) $(CMOCKA_LIBS)
 
 tests_test_lex_SOURCES = tests/test_lex.c
@@ -163,6 +164,8 @@ tests_test_geometry_SOURCES = tests/test_geometry.c tests/solid.h tests/stats.h 
 tests_test_csg_SOURCES = tests/test_csg.c tests/solid.h tests/frame.h tests/stats.h tests/support.h
 tests_test_mesh_SOURCES = tests/test_mesh.c tests/solid.h tests/stats.h tests/support.h
 tests_hard_test_hard_SOURCES = tests/hard/test_hard.c tests/frame.h tests/stats.h tests/support.h
+# The fuzz harness on its regression corpus (tests/fuzz/README.md)
+tests_fuzz_replay_SOURCES = tests/fuzz/replay.c tests/fuzz/fuzz_parse.c
 
 # The same error and fuzz tests, compiled together with the core sources under ASan+UBSan.
 # They are built and run whenever configure found that $(CC) can link sanitized programs.
@@ -184,8 +187,14 @@ tests_test_image_san_CFLAGS = $(AM_CFLAGS) -g $(SAN_FLAGS)
 tests_test_image_san_LDFLAGS = $(AM_LDFLAGS) $(SAN_FLAGS)
 tests_test_image_san_LDADD = $(NR_SAN_LDADD)
 
+tests_fuzz_replay_san_SOURCES = $(NR_CORE_SOURCES) tests/fuzz/replay.c tests/fuzz/fuzz_parse.c
+tests_fuzz_replay_san_CFLAGS = $(AM_CFLAGS) -g $(SAN_FLAGS)
+tests_fuzz_replay_san_LDFLAGS = $(AM_LDFLAGS) $(SAN_FLAGS)
+tests_fuzz_replay_san_LDADD = $(NR_SAN_LDADD)
+
 if HAVE_SANITIZERS
-check_PROGRAMS += tests/test_errors_san tests/test_fuzz_san tests/test_image_san
+check_PROGRAMS += tests/test_errors_san tests/test_fuzz_san tests/test_image_san \
+	tests/fuzz/replay_san
 endif
 
 # Shell tests: exit status 0 = PASS, 77 = SKIP, 99 = ERROR, anything else = FAIL.
@@ -203,6 +212,7 @@ NR_SH_TESTS = \
 	tests/mesh.sh \
 	tests/vdb.sh \
 	tests/signals.sh \
+	tests/checkpoint.sh \
 	tests/povray.sh \
 	tests/no-povray.sh
 
@@ -238,7 +248,20 @@ SH_LOG_COMPILER = $(TEST_SHELL)
 SH_LOG_DRIVER = $(SHELL) $(top_srcdir)/build-aux/test-driver
 
 clean-local:
-	-rm -rf tests/out
+	-rm -rf tests/out tests/fuzz/work
+
+# ---------------------------------------------------------------- fuzzing (not a test)
+# libFuzzer over the front end, built with clang, ASan and UBSan (tests/fuzz/run):
+#   make fuzz FUZZ_TIME=3600 FUZZ_JOBS=2
+FUZZ_TIME = 60
+FUZZ_JOBS = 1
+fuzz: src/libnrshim.a
+	srcdir='$(srcdir)' FUZZ_TIME='$(FUZZ_TIME)' FUZZ_JOBS='$(FUZZ_JOBS)' \
+	NR_FUZZ_SOURCES='$(NR_CORE_SOURCES)' \
+	NR_FUZZ_CPPFLAGS='$(DEFS) -I$(top_builddir) $(AM_CPPFLAGS) $(CPPFLAGS)' \
+	NR_FUZZ_LIBS='$(NR_SHIM_LIBS) $(OPENEXRCORE_LIBS) $(PNG_LIBS) $(FREETYPE_LIBS) $(PTHREAD_LIBS) $(LIBS)' \
+	$(TEST_SHELL) $(srcdir)/tests/fuzz/run
+.PHONY: fuzz
 
 # ---------------------------------------------------------------- distribution
 EXTRA_DIST = \
@@ -258,6 +281,9 @@ EXTRA_DIST = \
 	tests/surfaces \
 	tests/mesh \
 	tests/vdb \
+	tests/fuzz/README.md \
+	tests/fuzz/run \
+	tests/fuzz/corpus \
 	doc/povray-differences.md \
 	doc/media-pair.png \
 	bench/homogeneous_cloud.nsc \

@@ -38,7 +38,8 @@ int prim_list_keep_conditions(PrimList *l, const CsgVisit *v)
         return -1;
     }
     int first = l->n_conditions;
-    memcpy(l->conditions + first, v->conditions, (size_t)v->n_conditions * sizeof(Condition));
+    if (v->n_conditions > 0) /* conditions may be NULL then, and NULL + 0 is undefined */
+        memcpy(l->conditions + first, v->conditions, (size_t)v->n_conditions * sizeof(Condition));
     l->n_conditions += v->n_conditions;
     return first;
 }
@@ -69,8 +70,8 @@ int prim_list_add(PrimList *l, const CsgVisit *v)
 
 bool prim_list_finish(PrimList *l)
 {
-    for (int i = 0; i < l->n; i++)
-        l->prims[i].conditions = l->conditions + l->offset[i];
+    for (int i = 0; i < l->n; i++) /* no conditions at all: the list may be NULL */
+        l->prims[i].conditions = l->conditions ? l->conditions + l->offset[i] : NULL;
     return !l->failed;
 }
 

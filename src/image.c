@@ -14,6 +14,7 @@
 #include <fcntl.h>
 #include <math.h>
 #include <stdarg.h>
+#include <stdbool.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -26,8 +27,10 @@
 #include <openexr.h>
 #include <png.h>
 
-/* The samples per pixel an EXR holds (Image.spp): a custom header attribute. */
+/* The samples per pixel an EXR holds (Image.spp), and what made it (Image.settings): custom
+ * header attributes. */
 #define EXR_SPP_ATTR "nullray:spp"
+#define EXR_SETTINGS_ATTR "nullray:settings"
 
 static void set_err(char *err, size_t err_size, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
@@ -70,7 +73,19 @@ void image_free(Image *img)
         return;
     free(img->rgb);
     free(img->variance);
+    for (int i = 0; i < IMAGE_N_SUMS; i++)
+        free(img->sums[i]);
+    free(img->settings);
     free(img);
+}
+
+int image_add_sums(Image *img)
+{
+    size_t n = (size_t)img->width * (size_t)img->height * 3;
+    for (int i = 0; i < IMAGE_N_SUMS; i++)
+        if (!img->sums[i] && !(img->sums[i] = calloc(n, sizeof(double))))
+            return -1;
+    return 0;
 }
 
 static size_t value_count(const Image *img)
@@ -335,16 +350,69 @@ static void exr_message(char *err, size_t err_size, const char *verb, const char
 
 /* The channels nullray writes and reads, and where each lives in an Image. The C core stores
  * channels sorted by name (B, G, R, ...) whatever order they were added in, so the pipelines
- * are always matched by name, never by index. */
+ * are always matched by name, never by index. A sums channel is one 32-bit half (word 0 the
+ * low, 1 the high) of the doubles of one component of Image.sums[sums]. */
+typedef enum ExrLayer { LAYER_COLOUR, LAYER_VARIANCE, LAYER_SUMS } ExrLayer;
+#define EXR_SUMS_CHANNELS(layer, k)                                                                \
+    {layer ".R.lo", LAYER_SUMS, 0, k, 0}, {layer ".R.hi", LAYER_SUMS, 0, k, 1},                    \
+        {layer ".G.lo", LAYER_SUMS, 1, k, 0}, {layer ".G.hi", LAYER_SUMS, 1, k, 1},                \
+        {layer ".B.lo", LAYER_SUMS, 2, k, 0},                                                      \
+    {                                                                                              \
+        layer ".B.hi", LAYER_SUMS, 2, k, 1                                                         \
+    }
 static const struct {
     const char *name;
-    int is_variance;
+    ExrLayer layer;
     int component;
+    int sums, word; /* LAYER_SUMS only */
 } EXR_CHANNELS[] = {
-    {"R", 0, 0},          {"G", 0, 1},          {"B", 0, 2},
-    {"variance.R", 1, 0}, {"variance.G", 1, 1}, {"variance.B", 1, 2},
+    {"R", LAYER_COLOUR, 0, 0, 0},
+    {"G", LAYER_COLOUR, 1, 0, 0},
+    {"B", LAYER_COLOUR, 2, 0, 0},
+    {"variance.R", LAYER_VARIANCE, 0, 0, 0},
+    {"variance.G", LAYER_VARIANCE, 1, 0, 0},
+    {"variance.B", LAYER_VARIANCE, 2, 0, 0},
+    EXR_SUMS_CHANNELS("nullray.sum", 0),
+    EXR_SUMS_CHANNELS("nullray.sum2", 1),
+    EXR_SUMS_CHANNELS("nullray.sumodd", 2),
 };
-enum { EXR_N_CHANNELS = sizeof EXR_CHANNELS / sizeof EXR_CHANNELS[0] };
+enum {
+    EXR_N_CHANNELS = sizeof EXR_CHANNELS / sizeof EXR_CHANNELS[0],
+    EXR_FIRST_SUMS = 6 /* the index of the first sums channel */
+};
+_Static_assert(EXR_N_CHANNELS == EXR_FIRST_SUMS + IMAGE_N_SUMS * 6, "every sums channel listed");
+/* A double's words in memory: the sums channels store them low word first whatever the host. */
+static const int DOUBLE_IS_BIG_ENDIAN = __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__;
+
+/* Where a channel's values start in img (NULL: the image has no such layer), and the bytes
+ * from one pixel's value to the next. */
+static uint8_t *exr_channel_data(const Image *img, int i, int32_t *pixel_stride)
+{
+    int c = EXR_CHANNELS[i].component;
+    switch (EXR_CHANNELS[i].layer) {
+    case LAYER_COLOUR:
+    case LAYER_VARIANCE: {
+        float *layer = EXR_CHANNELS[i].layer == LAYER_COLOUR ? img->rgb : img->variance;
+        *pixel_stride = 3 * (int32_t)sizeof(float);
+        return layer ? (uint8_t *)(layer + c) : NULL;
+    }
+    case LAYER_SUMS: {
+        double *sums = img->sums[EXR_CHANNELS[i].sums];
+        int word = EXR_CHANNELS[i].word ^ DOUBLE_IS_BIG_ENDIAN;
+        *pixel_stride = 3 * (int32_t)sizeof(double);
+        return sums ? (uint8_t *)(sums + c) + 4 * word : NULL;
+    }
+    }
+    return NULL;
+}
+
+static bool exr_has_sums(const Image *img)
+{
+    for (int k = 0; k < IMAGE_N_SUMS; k++)
+        if (!img->sums[k])
+            return false;
+    return true;
+}
 
 static int exr_channel_index(const char *name)
 {
@@ -356,20 +424,11 @@ static int exr_channel_index(const char *name)
 
 /* ---------------------------------------------------------------- OpenEXR, write */
 
-static const float *exr_source(const Image *img, const char *name)
-{
-    int i = exr_channel_index(name);
-    if (i < 0)
-        return NULL;
-    const float *layer = EXR_CHANNELS[i].is_variance ? img->variance : img->rgb;
-    return layer ? layer + EXR_CHANNELS[i].component : NULL;
-}
-
 static int write_exr(const Image *img, int fd, const char *path, char *err, size_t err_size)
 {
     const int w = img->width, h = img->height;
-    const int32_t pixel_stride = 3 * (int32_t)sizeof(float);
-    if (w > INT32_MAX / pixel_stride) {
+    const bool with_sums = exr_has_sums(img);
+    if (w > INT32_MAX / (3 * (int32_t)sizeof(double))) {
         set_err(err, err_size, "cannot write '%s': %d pixels is too wide for one OpenEXR line",
                 path, w);
         return -1;
@@ -391,17 +450,19 @@ static int write_exr(const Image *img, int fd, const char *path, char *err, size
     if (rv == EXR_ERR_SUCCESS)
         rv = exr_initialize_required_attr_simple(ctx, part, w, h, EXR_COMPRESSION_ZIP);
     for (int i = 0; i < EXR_N_CHANNELS && rv == EXR_ERR_SUCCESS; i++) {
-        if (EXR_CHANNELS[i].is_variance && !img->variance)
+        ExrLayer layer = EXR_CHANNELS[i].layer;
+        if ((layer == LAYER_VARIANCE && !img->variance) || (layer == LAYER_SUMS && !with_sums))
             continue;
         /* the perceptual flag steers only the lossy B44 codecs; colour is "logarithmic"
-         * (perceptual) by OpenEXR's convention, a variance is plain data */
-        rv = exr_add_channel(ctx, part, EXR_CHANNELS[i].name, EXR_PIXEL_FLOAT,
-                             EXR_CHANNELS[i].is_variance ? EXR_PERCEPTUALLY_LINEAR
-                                                         : EXR_PERCEPTUALLY_LOGARITHMIC,
-                             1, 1);
+         * (perceptual) by OpenEXR's convention, the rest is plain data */
+        rv = exr_add_channel(
+            ctx, part, EXR_CHANNELS[i].name, layer == LAYER_SUMS ? EXR_PIXEL_UINT : EXR_PIXEL_FLOAT,
+            layer == LAYER_COLOUR ? EXR_PERCEPTUALLY_LOGARITHMIC : EXR_PERCEPTUALLY_LINEAR, 1, 1);
     }
     if (rv == EXR_ERR_SUCCESS && img->spp > 0)
         rv = exr_attr_set_int(ctx, part, EXR_SPP_ATTR, img->spp);
+    if (rv == EXR_ERR_SUCCESS && img->settings)
+        rv = exr_attr_set_string(ctx, part, EXR_SETTINGS_ATTR, img->settings);
     if (rv == EXR_ERR_SUCCESS)
         rv = exr_write_header(ctx);
     if (rv == EXR_ERR_SUCCESS)
@@ -424,16 +485,19 @@ static int write_exr(const Image *img, int fd, const char *path, char *err, size
             goto done;
         for (int c = 0; c < enc.channel_count; c++) {
             exr_coding_channel_info_t *ch = &enc.channels[c];
-            const float *src = exr_source(img, ch->channel_name);
+            int i = exr_channel_index(ch->channel_name);
+            int32_t stride = 0;
+            const uint8_t *src = i < 0 ? NULL : exr_channel_data(img, i, &stride);
             if (!src) { /* cannot happen: we added every channel there is */
                 rv = EXR_ERR_INCORRECT_PART;
                 goto done;
             }
-            ch->user_data_type = EXR_PIXEL_FLOAT;
-            ch->user_bytes_per_element = sizeof(float);
-            ch->user_pixel_stride = pixel_stride;
-            ch->user_line_stride = pixel_stride * w;
-            ch->encode_from_ptr = (const uint8_t *)(src + (size_t)ci.start_y * (size_t)w * 3);
+            bool word = EXR_CHANNELS[i].layer == LAYER_SUMS;
+            ch->user_data_type = word ? EXR_PIXEL_UINT : EXR_PIXEL_FLOAT;
+            ch->user_bytes_per_element = 4;
+            ch->user_pixel_stride = stride;
+            ch->user_line_stride = stride * w;
+            ch->encode_from_ptr = src + (size_t)ci.start_y * (size_t)w * (size_t)stride;
         }
         if (y == 0)
             rv = exr_encoding_choose_default_routines(ctx, part, &enc);
@@ -465,15 +529,16 @@ done:
 /* Where channel name goes in img, or NULL to skip it (alpha, depth, anything else). With grey
  * set, Y fills the red slot (copied to green and blue afterwards) and R, G, B are ignored, so
  * that a stray R beside Y cannot overwrite it. */
-static float *exr_destination(Image *img, const char *name, int grey)
+static uint8_t *exr_destination(Image *img, const char *name, int grey, int32_t *stride)
 {
-    if (grey && strcmp(name, "Y") == 0)
-        return img->rgb;
+    if (grey && strcmp(name, "Y") == 0) {
+        *stride = 3 * (int32_t)sizeof(float);
+        return (uint8_t *)img->rgb;
+    }
     int i = exr_channel_index(name);
-    if (i < 0 || (grey && !EXR_CHANNELS[i].is_variance))
+    if (i < 0 || (grey && EXR_CHANNELS[i].layer == LAYER_COLOUR))
         return NULL;
-    float *layer = EXR_CHANNELS[i].is_variance ? img->variance : img->rgb;
-    return layer ? layer + EXR_CHANNELS[i].component : NULL;
+    return exr_channel_data(img, i, stride);
 }
 
 static const char *exr_compression_name(exr_compression_t c)
@@ -492,6 +557,7 @@ typedef struct ExrLayout {
     exr_compression_t compression;
     int grey;          /* no full R, G, B: Y alone fills all three */
     int with_variance; /* variance.R, .G and .B all present */
+    int with_sums;     /* every sums channel present */
 } ExrLayout;
 
 /* 0, or -1 with a message (when *rv is still EXR_ERR_SUCCESS) or a failed library call's code
@@ -530,7 +596,7 @@ static int exr_check_header(exr_context_t ctx, const char *path, ExrLayout *lay,
         return -1;
     const exr_attr_box2i_t *dw = &lay->window;
     int64_t w = (int64_t)dw->max.x - dw->min.x + 1, h = (int64_t)dw->max.y - dw->min.y + 1;
-    if (w < 1 || h < 1 || w * h > IMAGE_MAX_PIXELS || w > INT32_MAX / 12 || lay->lines < 1) {
+    if (w < 1 || h < 1 || w * h > IMAGE_MAX_PIXELS || w > INT32_MAX / 24 || lay->lines < 1) {
         set_err(err, err_size, "cannot read '%s': bad or too large data window %lldx%lld", path,
                 (long long)w, (long long)h);
         return -1;
@@ -545,7 +611,15 @@ static int exr_check_header(exr_context_t ctx, const char *path, ExrLayout *lay,
         int is_y = strcmp(e->name.str, "Y") == 0;
         if (k < 0 && !is_y)
             continue;
-        if (e->pixel_type != EXR_PIXEL_HALF && e->pixel_type != EXR_PIXEL_FLOAT) {
+        if (k >= 0 && EXR_CHANNELS[k].layer == LAYER_SUMS) {
+            if (e->pixel_type != EXR_PIXEL_UINT) {
+                set_err(err, err_size,
+                        "cannot read '%s': channel %s must hold 32-bit words (UINT), the halves "
+                        "of a checkpoint's sums",
+                        path, e->name.str);
+                return -1;
+            }
+        } else if (e->pixel_type != EXR_PIXEL_HALF && e->pixel_type != EXR_PIXEL_FLOAT) {
             set_err(err, err_size,
                     "cannot read '%s': channel %s holds 32-bit integers, not half or float", path,
                     e->name.str);
@@ -566,6 +640,9 @@ static int exr_check_header(exr_context_t ctx, const char *path, ExrLayout *lay,
         return -1;
     }
     lay->with_variance = found[3] && found[4] && found[5];
+    lay->with_sums = 1;
+    for (int i = EXR_FIRST_SUMS; i < EXR_N_CHANNELS; i++)
+        lay->with_sums &= found[i];
     return 0;
 }
 
@@ -573,7 +650,6 @@ static int exr_check_header(exr_context_t ctx, const char *path, ExrLayout *lay,
 static exr_result_t exr_decode_rows(exr_context_t ctx, const ExrLayout *lay, Image *img)
 {
     const exr_attr_box2i_t *dw = &lay->window;
-    const int32_t pixel_stride = 3 * (int32_t)sizeof(float);
     const size_t w = (size_t)lay->width;
     exr_decode_pipeline_t dec = EXR_DECODE_PIPELINE_INITIALIZER;
     int have_dec = 0;
@@ -601,17 +677,19 @@ static exr_result_t exr_decode_rows(exr_context_t ctx, const ExrLayout *lay, Ima
         size_t row = (size_t)(ci.start_y - dw->min.y);
         for (int c = 0; c < dec.channel_count; c++) {
             exr_coding_channel_info_t *ch = &dec.channels[c];
-            float *dst = exr_destination(img, ch->channel_name, lay->grey);
+            int32_t stride = 0;
+            uint8_t *dst = exr_destination(img, ch->channel_name, lay->grey, &stride);
             if (!dst) {
                 ch->decode_to_ptr = NULL; /* skipped: alpha, depth, ... */
                 continue;
             }
-            /* the library converts half to float when asked for 4-byte floats */
-            ch->user_data_type = EXR_PIXEL_FLOAT;
-            ch->user_bytes_per_element = sizeof(float);
-            ch->user_pixel_stride = pixel_stride;
-            ch->user_line_stride = pixel_stride * (int32_t)w;
-            ch->decode_to_ptr = (uint8_t *)(dst + row * w * 3);
+            /* the library converts half to float when asked for 4-byte floats; the sums'
+             * words are UINT in the file (exr_check_header) and stay so */
+            ch->user_data_type = ch->data_type == EXR_PIXEL_UINT ? EXR_PIXEL_UINT : EXR_PIXEL_FLOAT;
+            ch->user_bytes_per_element = 4;
+            ch->user_pixel_stride = stride;
+            ch->user_line_stride = stride * (int32_t)w;
+            ch->decode_to_ptr = dst + row * w * (size_t)stride;
         }
         if (y == dw->min.y)
             rv = exr_decoding_choose_default_routines(ctx, 0, &dec);
@@ -646,11 +724,23 @@ static Image *read_exr(int fd, const char *path, char *err, size_t err_size)
             set_err(err, err_size, "cannot read '%s': out of memory for %dx%d pixels", path,
                     lay.width, lay.height);
         else {
-            int32_t spp = 0;
+            int32_t spp = 0, len = 0;
+            const char *settings = NULL;
             if (exr_attr_get_int(ctx, 0, EXR_SPP_ATTR, &spp) == EXR_ERR_SUCCESS && spp > 0)
                 img->spp = spp;
+            if (exr_attr_get_string(ctx, 0, EXR_SETTINGS_ATTR, &len, &settings) ==
+                    EXR_ERR_SUCCESS &&
+                settings && len >= 0 && (img->settings = malloc((size_t)len + 1))) {
+                memcpy(img->settings, settings, (size_t)len);
+                img->settings[len] = '\0';
+            }
             step = "pixels";
-            rv = exr_decode_rows(ctx, &lay, img);
+            if (lay.with_sums && image_add_sums(img) != 0) {
+                rv = EXR_ERR_OUT_OF_MEMORY;
+                step = "memory for the sums";
+            }
+            if (rv == EXR_ERR_SUCCESS)
+                rv = exr_decode_rows(ctx, &lay, img);
         }
     }
     if (ctx)

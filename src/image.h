@@ -10,6 +10,8 @@
 
 #include <stddef.h>
 
+enum { IMAGE_N_SUMS = 3 };
+
 typedef struct Image {
     int width, height;
     float *rgb;      /* width*height*3, linear, row 0 at the top */
@@ -17,6 +19,13 @@ typedef struct Image {
                         standard error) */
     int spp; /* samples per pixel the image holds, kept in EXR files as "nullray:spp" (0: not
               * known; an interrupted render records how far it got) */
+    /* All NULL, or a render's running sums (a checkpoint, for --resume): per pixel and
+     * channel, width*height*3 doubles each, of its samples, their squares, and its odd
+     * passes' samples (render.h's RenderSums). EXR keeps them bit for bit, each double as two
+     * 32-bit UINT channels, its low and high words: nullray.sum.R.lo, nullray.sum.R.hi, ...
+     * nullray.sum2.*, nullray.sumodd.*. Other formats leave them out. */
+    double *sums[IMAGE_N_SUMS];
+    char *settings; /* NULL, or what made it, for --resume to check: "nullray:settings" */
 } Image;
 
 /* The largest image image_new makes (and so the largest file image_read accepts): 2^28 pixels,
@@ -25,7 +34,10 @@ typedef struct Image {
 
 /* Zeroed; NULL on a bad size (below 1, or above IMAGE_MAX_PIXELS) or out of memory. */
 Image *image_new(int width, int height, int with_variance);
+/* Frees the sums and the settings too. */
 void image_free(Image *img);
+/* Gives img zeroed sums (the pixels' count x 3 doubles each); -1 when out of memory. */
+int image_add_sums(Image *img);
 
 /* Turns values of a working colour space into linear ones, as POV-Ray writes its files: each
  * value to the power gamma (POV-Ray's assumed_gamma; 1 changes nothing), or through the sRGB

@@ -3,11 +3,13 @@
  * rendering. */
 #include "config.h"
 
-#include <stdint.h>
 #include <signal.h>
+#include <stdbool.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <strings.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -53,6 +55,12 @@ static void usage(FILE *out)
           "  --seed N           random seed (default 0); same seed, same image\n"
           "  --threads N        worker threads (default: all cores)\n"
           "  --exposure E       PNG only: scale by 2^E before the sRGB curve (default 0)\n"
+          "  --checkpoint S     every S seconds rewrite the output (an .exr) with the image so\n"
+          "                     far and the sums --resume needs\n"
+          "  --resume FILE.exr  go on from a checkpoint (or an interrupted render) of the same\n"
+          "                     scene and settings to --spp samples in all; the output\n"
+          "                     (default: FILE.exr itself) is the one an uninterrupted render\n"
+          "                     would have written, byte for byte\n"
           "  --target-error E   stop once the estimated relative standard error is at most E\n"
           "                     (after 16 spp; --spp then defaults to its maximum)\n"
           "  --reference REF    an EXR/PFM of the converged image: report the error against it\n"
@@ -99,6 +107,8 @@ typedef struct Options {
     const char *scene_path, *output;
     const char *reference, *report_file;
     double report_every;
+    double checkpoint_s;     /* --checkpoint: 0 = none */
+    const char *resume_path; /* --resume */
     const char *lib_dirs[MAX_LIB_DIRS];
     int n_lib_dirs;
     int width, height;
@@ -165,10 +175,10 @@ static int parse_args(int argc, char **argv, Options *o)
         } else if (!strcmp(a, "-s") || !strcmp(a, "--spp") || !strcmp(a, "--max-depth") ||
                    !strcmp(a, "--threads") || !strcmp(a, "--seed") || !strcmp(a, "--time") ||
                    !strcmp(a, "--exposure") || !strcmp(a, "--report-every") ||
-                   !strcmp(a, "--target-error")) {
+                   !strcmp(a, "--target-error") || !strcmp(a, "--checkpoint")) {
             double v;
             int is_time = !strcmp(a, "--time") || !strcmp(a, "--report-every") ||
-                          !strcmp(a, "--target-error"),
+                          !strcmp(a, "--target-error") || !strcmp(a, "--checkpoint"),
                 is_exp = !strcmp(a, "--exposure");
             double lo = is_exp                                            ? -64
                         : is_time                                         ? 0
@@ -187,6 +197,8 @@ static int parse_args(int argc, char **argv, Options *o)
                 o->report_every = v;
             else if (!strcmp(a, "--target-error"))
                 o->render.target_error = v;
+            else if (!strcmp(a, "--checkpoint"))
+                o->checkpoint_s = v > 0 ? v : 1e-9; /* 0: after every pass */
             else if (!strcmp(a, "--max-depth"))
                 o->render.max_depth = (int)v;
             else if (!strcmp(a, "--threads"))
@@ -217,6 +229,11 @@ static int parse_args(int argc, char **argv, Options *o)
             if (!value || (strcmp(value, "grid") && strcmp(value, "constant")))
                 return bad_usage("--majorant takes grid or constant, not '%s'", value ? value : "");
             o->render.constant_majorant = !strcmp(value, "constant");
+            i++;
+        } else if (!strcmp(a, "--resume")) {
+            if (!value)
+                return bad_usage("%s needs the checkpoint's file name", a);
+            o->resume_path = value;
             i++;
         } else if (!strcmp(a, "--reference") || !strcmp(a, "--report-file")) {
             if (!value)
@@ -324,6 +341,12 @@ static int parse_args(int argc, char **argv, Options *o)
             return bad_usage("%s", "--frame lies outside the animation's frames");
     }
     return -1;
+}
+
+static bool is_exr_name(const char *path)
+{
+    size_t n = strlen(path);
+    return n >= 4 && !strcasecmp(path + n - 4, ".exr");
 }
 
 static void summary(const char *path, const Scene *s)
@@ -521,6 +544,131 @@ static int end_report(const Options *o, Reporter *rep, const char *tmp)
     return status;
 }
 
+/* ---- checkpoints (--checkpoint, --resume) */
+
+/* What decides a render's samples besides its pass count: a checkpoint records it, and
+ * --resume goes on only under the same. "; "-separated fields, each named as its option. */
+static void render_settings(const Options *o, const Scene *scene, const ParseOptions *popt,
+                            char *buf, size_t n)
+{
+    const RenderOptions *r = &o->render;
+    char equi[32] = "default", clock[96] = "";
+    if (r->no_equiangular || r->equiangular_samples > 0)
+        snprintf(equi, sizeof equi, "%d", r->no_equiangular ? 0 : r->equiangular_samples);
+    if (popt->clock_on)
+        snprintf(clock, sizeof clock, "; clock %.17g; frame %d", popt->clock, popt->frame_number);
+    snprintf(buf, n,
+             "nullray %s; scene %016llx; size %dx%d; integrator %s; lights %s; max-depth %d; "
+             "majorant %s; sampler %s; equiangular %s; seed %llu%s",
+             PACKAGE_VERSION, (unsigned long long)scene->source_hash, r->width, r->height,
+             integrator_name(r->integrator),
+             scene->light_model == LIGHTS_PHYSICAL ? "physical" : "pov", r->max_depth,
+             r->constant_majorant ? "constant" : "grid",
+             r->sampler == SAMPLER_SOBOL ? "sobol" : "independent", equi,
+             (unsigned long long)r->seed, clock);
+}
+
+/* The first field in which two settings differ, as "FIELD A" of a (into buf) and of b. */
+static void first_difference(const char *a, const char *b, char *fa, char *fb, size_t n)
+{
+    for (;;) {
+        size_t la = strcspn(a, ";"), lb = strcspn(b, ";");
+        if (la != lb || strncmp(a, b, la) != 0 || !a[la] || !b[lb]) {
+            snprintf(fa, n, "%.*s", (int)la, a);
+            snprintf(fb, n, "%.*s", (int)lb, b);
+            return;
+        }
+        a += la + 1 + (a[la + 1] == ' ');
+        b += lb + 1 + (b[lb + 1] == ' ');
+    }
+}
+
+/* The checkpoint's image, its sums taken over; NULL with the message printed. */
+static Image *read_checkpoint(const char *path, const char *settings)
+{
+    char err[512];
+    Image *img = image_read(path, err, sizeof err);
+    if (!img) {
+        fprintf(stderr, "nullray: --resume: %s\n", err);
+        return NULL;
+    }
+    if (!img->sums[0] || !img->settings || img->spp < 1) {
+        fprintf(stderr,
+                "nullray: cannot resume '%s': it is not a checkpoint (nullray writes one with "
+                "--checkpoint, or when a render to .exr is interrupted)\n",
+                path);
+        image_free(img);
+        return NULL;
+    }
+    if (strcmp(img->settings, settings) != 0) {
+        char was[256], now[256];
+        first_difference(img->settings, settings, was, now, sizeof was);
+        if (!strncmp(was, "scene ", 6) && !strncmp(now, "scene ", 6))
+            fprintf(stderr,
+                    "nullray: cannot resume '%s': it is a render of another scene, or of this "
+                    "one before its files changed\n",
+                    path);
+        else
+            fprintf(stderr,
+                    "nullray: cannot resume '%s': it was rendered with %s, and this render "
+                    "has %s\n",
+                    path, was, now);
+        image_free(img);
+        return NULL;
+    }
+    if (!img->variance &&
+        !(img->variance = calloc((size_t)img->width * img->height * 3, sizeof *img->variance))) {
+        fputs("nullray: out of memory for the image\n", stderr);
+        image_free(img);
+        return NULL;
+    }
+    return img;
+}
+
+typedef struct Checkpoint {
+    double every_s, last_s;
+    const char *path;
+    Image *img; /* the render's sums are img->sums */
+    const char *settings;
+    double gamma;
+    SamplerKind sampler;
+    bool quiet, failed;
+    PassCallback inner; /* the reporter's, or NULL */
+    void *inner_ctx;
+} Checkpoint;
+
+/* The image of the sums so far, with them, under the output's name (atomically). */
+static int write_checkpoint(Checkpoint *c, const RenderSums *sums, char *err, size_t err_size)
+{
+    Image *img = c->img;
+    render_sums_image(sums, c->sampler, (size_t)img->width * img->height * 3, img->rgb,
+                      img->variance);
+    image_working_to_linear(img, c->gamma);
+    img->spp = sums->passes;
+    if (!img->settings && !(img->settings = strdup(c->settings))) {
+        snprintf(err, err_size, "out of memory");
+        return -1;
+    }
+    return image_write(img, c->path, 0, err, err_size);
+}
+
+/* Run between passes, every other thread waiting: the sums hold still. */
+static void checkpoint_pass(void *ctx, const PassReport *r)
+{
+    Checkpoint *c = ctx;
+    if (c->inner)
+        c->inner(c->inner_ctx, r);
+    if (r->last || r->elapsed_s - c->last_s < c->every_s)
+        return; /* the last pass's image is written by main, as without checkpoints */
+    c->last_s = r->elapsed_s;
+    char err[512];
+    if (write_checkpoint(c, r->sums, err, sizeof err) != 0 && !c->failed) {
+        fprintf(stderr, "\nnullray: warning: checkpoint not written (the render goes on): %s\n",
+                err);
+        c->failed = true; /* said once; the final write reports for itself */
+    }
+}
+
 /* nullray bake-vdb SCENE OUT.vdb [--voxel SIZE]: the scene's first bounded medium as an
  * OpenVDB fog volume. */
 static int bake_main(int argc, char **argv)
@@ -584,6 +732,14 @@ int main(int argc, char **argv)
                 o.output);
         return EXIT_BAD_INPUT;
     }
+    if (!o.output && o.resume_path)
+        o.output = o.resume_path; /* the checkpoint goes on in its own file */
+    if (o.checkpoint_s > 0 && !(o.output && is_exr_name(o.output))) {
+        fputs("nullray: --checkpoint needs an .exr output (-o FILE.exr): its sums are kept in "
+              "the file's extra channels\n",
+              stderr);
+        return EXIT_BAD_INPUT;
+    }
     ParseOptions popt = {0};
     popt.diag = stderr;
     popt.quiet_warnings = o.quiet;
@@ -637,17 +793,37 @@ int main(int argc, char **argv)
     o.render.width = o.width > 0 ? o.width : 320;
     o.render.height = o.height > 0 ? o.height : 240;
     o.render.progress = !o.quiet;
-    Image *img = image_new(o.render.width, o.render.height, 1);
-    if (!img) {
-        fputs("nullray: out of memory for the image\n", stderr);
-        scene_free(scene);
-        return 1;
+    char settings[1024];
+    render_settings(&o, scene, &popt, settings, sizeof settings);
+    Image *img = NULL;
+    if (o.resume_path) {
+        img = read_checkpoint(o.resume_path, settings);
+        if (!img) {
+            scene_free(scene);
+            return EXIT_BAD_INPUT;
+        }
+    } else {
+        img = image_new(o.render.width, o.render.height, 1);
+        /* an EXR keeps the sums when asked to, or when a signal ends the render early */
+        if (img && is_exr_name(out) && image_add_sums(img) != 0) {
+            image_free(img);
+            img = NULL;
+        }
+        if (!img) {
+            fputs("nullray: out of memory for the image\n", stderr);
+            scene_free(scene);
+            return 1;
+        }
     }
+    RenderSums sums = {img->spp, img->sums[0], img->sums[1], img->sums[2]};
+    if (img->sums[0])
+        o.render.sums = &sums;
     if ((o.render.target_error > 0 || o.render.time_s > 0) && !o.spp_given)
         o.render.spp = 1000000; /* the target or the time decides, not the default 64 */
     Reporter rep = {0};
     char report_tmp[4096];
-    if (o.reference || o.report_every > 0 || o.report_file) {
+    bool reporting = o.reference || o.report_every > 0 || o.report_file;
+    if (reporting) {
         status = start_report(&o, &rep, report_tmp, sizeof report_tmp);
         if (status) {
             image_free(img);
@@ -657,6 +833,24 @@ int main(int argc, char **argv)
         o.render.on_pass = reporter_pass;
         o.render.on_pass_ctx = &rep;
     }
+    Checkpoint cp = {o.checkpoint_s,
+                     0,
+                     out,
+                     img,
+                     settings,
+                     scene->assumed_gamma,
+                     o.render.sampler,
+                     o.quiet,
+                     false,
+                     o.render.on_pass,
+                     o.render.on_pass_ctx};
+    if (o.checkpoint_s > 0) {
+        o.render.on_pass = checkpoint_pass;
+        o.render.on_pass_ctx = &cp;
+    }
+    if (o.resume_path && !o.quiet)
+        fprintf(stderr, "nullray: resuming '%s' from %d samples per pixel%s\n", o.resume_path,
+                img->spp, img->spp >= o.render.spp ? ", which are all it asks for" : "");
     RenderStats st;
     rep.working_gamma = scene->assumed_gamma;
     /* SIGINT and SIGTERM end the render after the pass in flight, and the image so far is
@@ -668,8 +862,18 @@ int main(int argc, char **argv)
     /* the render is in the scene's working space; files hold linear values (POV-Ray's) */
     image_working_to_linear(img, scene->assumed_gamma);
     scene_free(scene);
-    if (o.render.on_pass && end_report(&o, &rep, report_tmp) != 0)
+    if (reporting && end_report(&o, &rep, report_tmp) != 0)
         status = 1;
+    /* The sums go into the file with --checkpoint and --resume, and when a signal stopped the
+     * render (so that --resume can finish it); otherwise the image is the image alone. */
+    bool keep_sums = o.checkpoint_s > 0 || o.resume_path || atomic_load(&intr.signal) != 0;
+    if (keep_sums && img->sums[0]) {
+        free(img->settings);
+        img->settings = strdup(settings);
+    } else {
+        for (int i = 0; i < IMAGE_N_SUMS; i++)
+            free(img->sums[i]), img->sums[i] = NULL;
+    }
     if (status == 0 && o.render.target_error > 0 && !o.quiet)
         fprintf(stderr,
                 "nullray: target error %g %s: relative standard error %.4g after %d spp, %.2f s\n",

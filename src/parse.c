@@ -22,15 +22,20 @@
 #include "csg.h"
 #include "parse_int.h"
 
-enum { MAX_FILE_BYTES = 64 << 20, MAX_LIST = 1 << 20, MAX_SCENE_MIB = 1024 };
+enum { MAX_FILE_BYTES = 64 << 20, MAX_LIST = 1 << 20 };
 
 /* ---- memory and messages ---- */
+
+static int memory_limit_mib(const ParseOptions *opt)
+{
+    return opt->memory_limit_mib > 0 ? opt->memory_limit_mib : PARSE_MEMORY_LIMIT_MIB;
+}
 
 static noreturn void out_of_memory(Parser *p)
 {
     if (p->n_frames > 0)
         perr(p, &p->tok, "the scene needs more than %d MiB of memory (objects copied too often?)",
-             MAX_SCENE_MIB);
+             memory_limit_mib(p->opt));
     diag_plain(&p->diag, "out of memory");
     longjmp(p->fail, 1);
 }
@@ -281,7 +286,7 @@ void release_symbols(Parser *p)
 
 /* ---- sources ---- */
 
-char *read_stream(Parser *p, FILE *f, size_t *len)
+static char *read_stream(Parser *p, FILE *f, size_t *len)
 {
     size_t cap = 4096, n = 0;
     char *buf = tmp_alloc(p, cap);
@@ -353,10 +358,64 @@ static void push_source(Parser *p, Source *src, const char *real_path)
     f->real_path = real_path ? (char *)real_path : NULL;
 }
 
-bool is_file(const char *path)
+static void hash_source(Parser *p, const char *text, size_t len)
 {
+    uint64_t h = p->scene->source_hash ? p->scene->source_hash : 0xcbf29ce484222325ull;
+    for (size_t i = 0; i < len; i++)
+        h = (h ^ (unsigned char)text[i]) * 0x100000001b3ull;
+    h = (h ^ 0xff) * 0x100000001b3ull; /* where one file ends and the next begins */
+    p->scene->source_hash = h;
+}
+
+static const ParseFile *memory_file(const Parser *p, const char *path)
+{
+    for (int i = 0; i < p->opt->n_files; i++)
+        if (strcmp(p->opt->files[i].name, path) == 0)
+            return &p->opt->files[i];
+    return NULL;
+}
+
+bool is_file(Parser *p, const char *path)
+{
+    if (memory_file(p, path))
+        return true;
     struct stat st;
     return stat(path, &st) == 0 && S_ISREG(st.st_mode);
+}
+
+char *read_input(Parser *p, const char *path, size_t *len)
+{
+    const ParseFile *mf = memory_file(p, path);
+    if (mf) {
+        if (mf->len >= MAX_FILE_BYTES) {
+            errno = EFBIG;
+            return NULL;
+        }
+        char *text = tmp_alloc(p, mf->len + 1);
+        memcpy(text, mf->text, mf->len);
+        text[mf->len] = '\0';
+        *len = mf->len;
+        hash_source(p, text, *len);
+        return text;
+    }
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    errno = 0;
+    char *text = read_stream(p, f, len);
+    int err = errno ? errno : EFBIG;
+    fclose(f);
+    errno = err;
+    if (text)
+        hash_source(p, text, *len);
+    return text;
+}
+
+void require_disk_file(Parser *p, const Token *at, const char *path, const char *what)
+{
+    if (memory_file(p, path))
+        perr(p, at, "the %s '%s' is held in memory, and its reader takes files on disk only", what,
+             path);
 }
 
 static bool exists(const char *path)
@@ -396,11 +455,21 @@ const char *find_picture(Parser *p, const Token *at, const char *name)
              "cannot find the picture '%s' (searched beside the scene, the -L folders and "
              "POV-Ray's include folder)",
              name);
+    require_disk_file(p, at, path, "picture");
     return path;
 }
 
 const char *find_include(Parser *p, const char *name)
 {
+    if (memory_file(p, name))
+        return name;
+    const char *pov = p->opt->pov_include_dir ? p->opt->pov_include_dir : PARSE_POV_INCLUDE_DIR;
+    if (p->opt->sandbox) { /* POV-Ray's own include files, and nothing else on disk */
+        if (name[0] == '/' || strstr(name, ".."))
+            return NULL;
+        const char *path = join_path(p, pov, name);
+        return exists(path) ? path : NULL;
+    }
     if (name[0] == '/')
         return exists(name) ? name : NULL;
     const char *path = join_path(p, p->frames[p->n_frames - 1].src->dir, name);
@@ -411,7 +480,6 @@ const char *find_include(Parser *p, const char *name)
         if (exists(path))
             return path;
     }
-    const char *pov = p->opt->pov_include_dir ? p->opt->pov_include_dir : PARSE_POV_INCLUDE_DIR;
     path = join_path(p, pov, name);
     return exists(path) ? path : NULL;
 }
@@ -431,7 +499,7 @@ void directive_include(Parser *p, const Token *at)
     }
     if (!path)
         perr(p, &nt, "cannot find include file '%s'", name);
-    if (!is_file(path))
+    if (!is_file(p, path))
         perr(p, &nt, "include file '%s' is not a regular file", path);
     char real[PATH_MAX];
     const char *real_copy = NULL;
@@ -451,15 +519,11 @@ void directive_include(Parser *p, const Token *at)
                      name, p->frames[p->n_frames - 1].src->name, MAX_INCLUDE_DEPTH - 1);
         perr(p, at, "too many nested include files (more than %d)", MAX_INCLUDE_DEPTH - 1);
     }
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        perr(p, &nt, "cannot open include file '%s': %s", path, strerror(errno));
     size_t len = 0;
-    char *text = read_stream(p, f, &len);
-    fclose(f);
+    char *text = read_input(p, path, &len);
     if (!text)
-        perr(p, &nt, "cannot read include file '%s' (unreadable or larger than %d MiB)", path,
-             MAX_FILE_BYTES >> 20);
+        perr(p, &nt, "cannot read include file '%s': %s (the limit is %d MiB)", path,
+             strerror(errno), MAX_FILE_BYTES >> 20);
     Source *src = tmp_alloc(p, sizeof *src);
     src->name = path;
     src->dir = dir_of(p, path);
@@ -982,6 +1046,7 @@ static void parse_all(Parser *p, const Source *src)
     Scene *scene = p->scene;
     Source *main_src = tmp_alloc(p, sizeof *main_src);
     *main_src = *src;
+    hash_source(p, src->text, src->len);
     push_source(p, main_src, NULL);
     if (main_src->name && strcmp(main_src->name, "<stdin>") != 0) {
         char real[PATH_MAX];
@@ -1035,9 +1100,10 @@ static Scene *parse_source(const Source *src, const ParseOptions *opt)
     p->scene->light_model = LIGHTS_POV;
     /* an input may copy objects exponentially (unions of unions of declared unions): bound
      * the memory so such a scene gets a message, not the machine's whole memory */
-    p->scene->arena.limit = (size_t)MAX_SCENE_MIB << 20;
-    p->tmp.limit = (size_t)MAX_SCENE_MIB << 20;
-    p->nodes.limit = (size_t)MAX_SCENE_MIB << 20;
+    size_t limit = (size_t)memory_limit_mib(opt) << 20;
+    p->scene->arena.limit = limit;
+    p->tmp.limit = limit;
+    p->nodes.limit = limit;
     p->max_loop_iterations =
         opt->max_loop_iterations > 0 ? opt->max_loop_iterations : DEFAULT_MAX_LOOP_ITERATIONS;
     p->hold_depth = -1;

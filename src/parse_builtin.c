@@ -329,7 +329,7 @@ Val sdl_builtin(Parser *p, const Token *at, Keyword kw, const Val *a, int n)
     }
     case KW_FILE_EXISTS: {
         const char *path = find_include(p, need_string(p, at, &a[0], name));
-        return float_val(path && is_file(path));
+        return float_val(path && is_file(p, path));
     }
     case KW_BITWISE_AND:
     case KW_BITWISE_OR:

@@ -31,16 +31,12 @@ struct DataFile {
 static void open_for_reading(Parser *p, DataFile *df, const Token *at, const char *name)
 {
     const char *path = find_include(p, name);
-    if (!path || !is_file(path))
+    if (!path || !is_file(p, path))
         perr(p, at, "cannot find data file '%s' to read", name);
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        perr(p, at, "cannot open data file '%s': %s", path, strerror(errno));
     size_t len = 0;
-    char *text = read_stream(p, f, &len);
-    fclose(f);
+    char *text = read_input(p, path, &len);
     if (!text)
-        perr(p, at, "cannot read data file '%s'", path);
+        perr(p, at, "cannot read data file '%s': %s", path, strerror(errno));
     df->src.name = path;
     df->src.dir = ".";
     df->src.text = text;
@@ -58,6 +54,8 @@ static bool below(const char *dir, const char *base)
 static void open_for_writing(Parser *p, DataFile *df, const Token *at, const char *name,
                              bool append)
 {
+    if (p->opt->sandbox)
+        perr(p, at, "'#fopen %s' for writing: this parse may not write files", name);
     const char *scene_dir = p->frames[0].src->dir ? p->frames[0].src->dir : ".";
     size_t n = strlen(scene_dir) + strlen(name) + 2;
     char *path = tmp_alloc(p, n);

@@ -532,12 +532,18 @@ static Node *parse_primary(Parser *p)
             return const_node(p, &tok, spline_value(p, sp, t, kind));
         }
         static const char *const kinds[SYM_KIND_COUNT] = {
-            [SYM_STRING] = "a string",      [SYM_OBJECT] = "an object",
-            [SYM_LIGHT] = "a light_source", [SYM_CAMERA] = "a camera",
-            [SYM_PIGMENT] = "a pigment",    [SYM_FINISH] = "a finish",
-            [SYM_TEXTURE] = "a texture",    [SYM_INTERIOR] = "an interior",
-            [SYM_MEDIA] = "a media",        [SYM_DENSITY] = "a density",
-            [SYM_MACRO] = "a macro",        [SYM_FILE] = "a file",
+            [SYM_STRING] = "a string",
+            [SYM_OBJECT] = "an object",
+            [SYM_LIGHT] = "a light_source",
+            [SYM_CAMERA] = "a camera",
+            [SYM_PIGMENT] = "a pigment",
+            [SYM_FINISH] = "a finish",
+            [SYM_TEXTURE] = "a texture",
+            [SYM_INTERIOR] = "an interior",
+            [SYM_MEDIA] = "a media",
+            [SYM_DENSITY] = "a density",
+            [SYM_MACRO] = "a macro",
+            [SYM_FILE] = "a file",
             [SYM_OPAQUE] = "a feature nullray does not model",
             [SYM_COLOUR_MAP] = "a colour_map",
             [SYM_TRANSFORM] = "a transform",
@@ -925,15 +931,26 @@ static Val eval_string_binary(Parser *p, Node *n, const Val *a, const Val *b)
     int c = strcmp(a->str, b->str);
     double r;
     switch (op) {
-    case TK_LT: r = c < 0; break;
-    case TK_LE: r = c <= 0; break;
-    case TK_GT: r = c > 0; break;
-    case TK_GE: r = c >= 0; break;
-    case TK_EQ: r = c == 0; break;
-    case TK_NE: r = c != 0; break;
+    case TK_LT:
+        r = c < 0;
+        break;
+    case TK_LE:
+        r = c <= 0;
+        break;
+    case TK_GT:
+        r = c > 0;
+        break;
+    case TK_GE:
+        r = c >= 0;
+        break;
+    case TK_EQ:
+        r = c == 0;
+        break;
+    case TK_NE:
+        r = c != 0;
+        break;
     default:
-        perr(p, &n->tok, "%s does not work on strings (only comparisons do)",
-             describe(p, &n->tok));
+        perr(p, &n->tok, "%s does not work on strings (only comparisons do)", describe(p, &n->tok));
     }
     return val_float(r);
 }
@@ -1189,8 +1206,7 @@ Val eval_node(Parser *p, Node *n)
             r.dim = 5;
             r.colour = true;
             r.v[0] = c.r, r.v[1] = c.g, r.v[2] = c.b, r.v[3] = c.filter, r.v[4] = c.transmit;
-        }
-        else
+        } else
             r = val_float(program_eval(n->func->prog, args));
     } break;
     }
@@ -1395,8 +1411,7 @@ static void compile_node(Parser *p, ProgramBuilder *b, Node *n, const int *slot_
         emit(p, n, pb_emit(b, OP_CALL, n->op));
         break;
     case N_MEMBER: /* a pigment function's component: a call to the host */
-        if (n->kids[0]->kind == N_USERCALL && n->kids[0]->func->pigment &&
-            n->kids[0]->n == 3) {
+        if (n->kids[0]->kind == N_USERCALL && n->kids[0]->func->pigment && n->kids[0]->n == 3) {
             Node *call = n->kids[0];
             for (int i = 0; i < 3; i++)
                 compile_node(p, b, call->kids[i], slot_map);
@@ -1405,8 +1420,8 @@ static void compile_node(Parser *p, ProgramBuilder *b, Node *n, const int *slot_
             pc->pigment = keep_dup(p, call->func->pigment, sizeof(Pigment));
             pc->component = n->op;
             pigment_component_range(pc->pigment, pc->component, &pc->lo, &pc->hi);
-            int h = pb_host(b, (HostCall){HOST_PIGMENT, 3, pigment_call_eval, pigment_call_bound,
-                                          pc});
+            int h =
+                pb_host(b, (HostCall){HOST_PIGMENT, 3, pigment_call_eval, pigment_call_bound, pc});
             emit(p, n, h >= 0 && pb_emit(b, OP_HOST, h));
             break;
         }
@@ -1424,7 +1439,9 @@ static void compile_node(Parser *p, ProgramBuilder *b, Node *n, const int *slot_
         }
         if (n->func->transform || n->func->spline || n->func->pigment)
             perr(p, &n->tok, "a %s function gives a vector: not allowed in a function",
-                 n->func->spline ? "spline" : n->func->pigment ? "pigment" : "transform");
+                 n->func->spline    ? "spline"
+                 : n->func->pigment ? "pigment"
+                                    : "transform");
         int slots[64], first_free = pb_slot_mark(b);
         for (int i = 0; i < n->n; i++) {
             compile_node(p, b, n->kids[i], slot_map);
@@ -1491,13 +1508,12 @@ static void parse_internal(Parser *p, FuncDef *f, const Token *word)
     if (nt.kind != TK_NUMBER)
         perr(p, &nt, "the number of an internal function expected, found %s", describe(p, &nt));
     expect(p, TK_RPAREN, "the internal function's number");
-    const InternalFunction *in =
-        nt.num == floor(nt.num) && nt.num >= 0 && nt.num < 1000 ? internal_function((int)nt.num)
-                                                                 : NULL;
+    const InternalFunction *in = nt.num == floor(nt.num) && nt.num >= 0 && nt.num < 1000
+                                     ? internal_function((int)nt.num)
+                                     : NULL;
     if (!in)
         perr(p, &nt, "function 'internal(%.6g)' does not exist (POV-Ray has 0 to 78)", nt.num);
-    static const char *const extra[] = {"P0", "P1", "P2", "P3", "P4",
-                                        "P5", "P6", "P7", "P8", "P9"};
+    static const char *const extra[] = {"P0", "P1", "P2", "P3", "P4", "P5", "P6", "P7", "P8", "P9"};
     f->n_params = 3 + in->n_extra;
     f->params = tmp_alloc(p, (size_t)f->n_params * sizeof *f->params);
     for (int i = 0; i < f->n_params; i++)

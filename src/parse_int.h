@@ -384,12 +384,17 @@ void *keep_dup(Parser *p, const void *src, size_t size);
 /* The symbol `name` in scope `scope`, new or (when redeclared) reused. */
 Symbol *declare(Parser *p, int scope, const char *name);
 void undeclare(Parser *p, const char *name);
-char *read_stream(Parser *p, FILE *f, size_t *len);
+/* The whole of a file find_include found (a ParseFile's text, or the disk's), NUL-terminated,
+ * in tmp memory; NULL when it cannot be read (errno says why; EFBIG: over MAX_FILE_BYTES). */
+char *read_input(Parser *p, const char *path, size_t *len);
+/* The error at `at` unless path is a file on disk: the libraries that read meshes, VDB grids,
+ * pictures and fonts take a path, not the memory of a ParseFile. */
+void require_disk_file(Parser *p, const Token *at, const char *path, const char *what);
 /* Search order: the including file's folder, then -L folders, then POV-Ray's includes. */
 const char *find_include(Parser *p, const char *name);
 /* A picture's path by find_include, or the error at `at`. */
 const char *find_picture(Parser *p, const Token *at, const char *name);
-bool is_file(const char *path);
+bool is_file(Parser *p, const char *path);
 void directive_include(Parser *p, const Token *at);
 void check_conds_closed(Parser *p);
 /* The '{' that opens a block, after its keyword. */

@@ -46,8 +46,9 @@ static void parse_vdb(Parser *p, Density *d)
     if (accept_kw(p, KW_GRID))
         grid = parse_string_expr(p, "the grid's name");
     const char *path = find_include(p, name);
-    if (!path || !is_file(path))
+    if (!path || !is_file(p, path))
         perr(p, &nt, "cannot find the VDB file '%s'", name);
+    require_disk_file(p, &nt, path, "VDB file");
     SparseGrid *g = keep_alloc(p, sizeof *g);
     char err[512];
     if (!shim_vdb_read(path, grid, arena_zeroed, &p->scene->arena, g, err, sizeof err))
@@ -76,16 +77,12 @@ static void parse_density_file(Parser *p, Density *d)
     char *name = tmp_alloc(p, len + 1);
     memcpy(name, nt.text, len + 1);
     const char *path = find_include(p, name);
-    if (!path || !is_file(path))
+    if (!path || !is_file(p, path))
         perr(p, &nt, "cannot find df3 file '%s'", name);
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        perr(p, &nt, "cannot open df3 file '%s': %s", path, strerror(errno));
     size_t size = 0;
-    unsigned char *data = (unsigned char *)read_stream(p, f, &size);
-    fclose(f);
+    unsigned char *data = (unsigned char *)read_input(p, path, &size);
     if (!data)
-        perr(p, &nt, "cannot read df3 file '%s'", path);
+        perr(p, &nt, "cannot read df3 file '%s': %s", path, strerror(errno));
     if (size < 6)
         perr(p, &nt, "df3 file '%s' is too short for its header (%zu bytes)", path, size);
     int nx = data[0] << 8 | data[1], ny = data[2] << 8 | data[3], nz = data[4] << 8 | data[5];

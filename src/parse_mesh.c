@@ -220,6 +220,7 @@ static const char *parse_mesh_import(Parser *p, MeshLists *l)
              "cannot find the mesh file '%s' (searched beside the scene, the -L folders and "
              "POV-Ray's include folder)",
              name);
+    require_disk_file(p, &at, path, "mesh file");
     ShimMesh sm;
     char err[256];
     if (!shim_mesh_read(path, &sm, err, sizeof err))

@@ -551,6 +551,7 @@ void parse_text(Parser *p, Object *o, const Token *open)
              "cannot find the font file '%s' (searched beside the scene, the -L folders "
              "and POV-Ray's include folder)",
              font);
+    require_disk_file(p, &at, path, "font file");
     TextOutline t;
     const char *err = font_outline(path, text, offset.x, offset.y, &p->scene->arena, &t);
     if (err)

@@ -1515,8 +1515,9 @@ typedef struct Job {
     const World *w;
     const RenderOptions *opt;
     const Camera *cam;
-    double *sum, *sum2; /* per pixel and channel: samples, their squares */
-    double *sum_odd;    /* per pixel and channel: the samples of odd passes */
+    RenderSums *sums;   /* the caller's (RenderOptions.sums) or own */
+    double *sum, *sum2; /* sums->sum, sums->sum2: per pixel and channel, samples, squares */
+    double *sum_odd;    /* sums->sum_odd: per pixel and channel, the samples of odd passes */
     size_t n_values;    /* pixels x 3 */
     int pass, n_tiles, tiles_x;
     int next_tile; /* taken with __atomic */
@@ -1615,16 +1616,27 @@ static void show_progress(const Job *job)
  * each weighted by its count, sum_r n_r (m_r - m)^2 / ((R - 1) n), a noisier estimate (one
  * degree of freedom per pixel, many over an image) but the only honest one. */
 _Static_assert(SAMPLER_REPLICATES == 2, "variance_of_mean reads two replicates");
-static double variance_of_mean(const Job *job, size_t i, int n)
+static double variance_of_mean(const RenderSums *s, SamplerKind sampler, size_t i)
 {
+    int n = s->passes;
     if (n < 2)
         return 0;
-    double sum = job->sum[i], mean = sum / n;
-    if (job->opt->sampler == SAMPLER_INDEPENDENT)
-        return fmax((job->sum2[i] / n - mean * mean) * n / (n - 1), 0.0) / n;
+    double sum = s->sum[i], mean = sum / n;
+    if (sampler == SAMPLER_INDEPENDENT)
+        return fmax((s->sum2[i] / n - mean * mean) * n / (n - 1), 0.0) / n;
     int n1 = n / 2, n0 = n - n1; /* odd passes are replicate 1 */
-    double d0 = (sum - job->sum_odd[i]) / n0 - mean, d1 = job->sum_odd[i] / n1 - mean;
+    double d0 = (sum - s->sum_odd[i]) / n0 - mean, d1 = s->sum_odd[i] / n1 - mean;
     return (n0 * d0 * d0 + n1 * d1 * d1) / n;
+}
+
+void render_sums_image(const RenderSums *s, SamplerKind sampler, size_t n_values, float *rgb,
+                       float *variance)
+{
+    for (size_t i = 0; i < n_values; i++) {
+        rgb[i] = (float)(s->passes > 0 ? s->sum[i] / s->passes : 0);
+        if (variance)
+            variance[i] = (float)variance_of_mean(s, sampler, i);
+    }
 }
 
 /* The image's relative standard error: sqrt(mean variance of the pixel means) over the mean
@@ -1637,7 +1649,7 @@ static double relative_stderr(const Job *job, double *mean_variance)
     double total = 0, var_sum = 0;
     for (size_t i = 0; i < n && pass > 1; i++) {
         total += job->sum[i] / pass;
-        var_sum += variance_of_mean(job, i, pass);
+        var_sum += variance_of_mean(job->sums, job->opt->sampler, i);
     }
     *mean_variance = n ? var_sum / (double)n : 0;
     return total > 0 ? sqrt(*mean_variance) / (total / (double)n) : 0;
@@ -1655,7 +1667,7 @@ static uint64_t lookups_so_far(const Job *job)
 static void end_of_pass(Job *job)
 {
     const RenderOptions *opt = job->opt;
-    job->pass++;
+    job->sums->passes = ++job->pass;
     job->elapsed = now_s() - job->start;
     if (job->progress)
         show_progress(job);
@@ -1667,7 +1679,8 @@ static void end_of_pass(Job *job)
         if (opt->target_error > 0 && job->pass >= RENDER_MIN_PASSES && rel <= opt->target_error)
             job->stop = true;
         if (opt->on_pass) {
-            PassReport r = {job->pass, job->elapsed, lookups_so_far(job), rel, job->stop, job->sum};
+            PassReport r = {job->pass, job->elapsed, lookups_so_far(job), rel, job->stop,
+                            job->sum,  job->sums};
             opt->on_pass(opt->on_pass_ctx, &r);
         }
     }
@@ -1684,6 +1697,8 @@ static void *worker_main(void *arg)
         pthread_cond_wait(&job->open, &job->gate);
     pthread_mutex_unlock(&job->gate);
     for (;;) {
+        if (job->stop) /* read after a barrier (or before any pass): every worker agrees */
+            return NULL;
         for (;;) {
             int tile = __atomic_fetch_add(&job->next_tile, 1, __ATOMIC_RELAXED);
             if (tile >= job->n_tiles)
@@ -1700,8 +1715,6 @@ static void *worker_main(void *arg)
                 end_of_pass(job);
             pthread_barrier_wait(&job->barrier);
         }
-        if (job->stop)
-            return NULL;
     }
 }
 
@@ -1728,15 +1741,24 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
     job.opt = opt;
     job.cam = &scene->camera;
     job.n_values = n_pix * 3;
-    job.sum = calloc(n_pix * 3, sizeof(double));
-    job.sum2 = calloc(n_pix * 3, sizeof(double));
-    job.sum_odd = calloc(n_pix * 3, sizeof(double));
+    RenderSums own = {0};
+    if (opt->sums) {
+        job.sums = opt->sums;
+    } else {
+        own.sum = calloc(n_pix * 3, sizeof(double));
+        own.sum2 = calloc(n_pix * 3, sizeof(double));
+        own.sum_odd = calloc(n_pix * 3, sizeof(double));
+        job.sums = &own;
+    }
+    job.sum = job.sums->sum, job.sum2 = job.sums->sum2, job.sum_odd = job.sums->sum_odd;
+    job.pass = job.sums->passes;
+    int first_pass = job.pass;
     job.counters = calloc((size_t)threads, sizeof(Counters));
     job.equi_lights = calloc((size_t)w->n_lights + 1, sizeof(int));
     pthread_t *tid = calloc((size_t)threads, sizeof(pthread_t));
     Worker *wk = calloc((size_t)threads, sizeof(Worker));
     if (!job.sum || !job.sum2 || !job.sum_odd || !job.counters || !job.equi_lights || !tid || !wk) {
-        free(job.sum), free(job.sum2), free(job.sum_odd), free(job.counters), free(job.equi_lights),
+        free(own.sum), free(own.sum2), free(own.sum_odd), free(job.counters), free(job.equi_lights),
             free(tid), free(wk);
         world_free(w);
         fputs("nullray: out of memory\n", stderr);
@@ -1763,7 +1785,7 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
     job.tiles_x = (opt->width + TILE - 1) / TILE;
     job.n_tiles = job.tiles_x * ((opt->height + TILE - 1) / TILE);
     job.progress = opt->progress && isatty(2);
-    job.stop = false;
+    job.stop = job.pass >= opt->spp; /* a checkpoint that holds them all already */
     pthread_mutex_init(&job.gate, NULL);
     pthread_cond_init(&job.open, NULL);
     /* the calling thread is worker 0; the others are started, then told the pool's size */
@@ -1796,7 +1818,7 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
     stats->build_s = build_s;
     stats->prims = w->n_prims;
     stats->spp = pass;
-    stats->paths = (uint64_t)pass * n_pix;
+    stats->paths = (uint64_t)(pass - first_pass) * n_pix; /* this run's */
     for (int i = 0; i < threads; i++) {
         const Counters *k = &job.counters[i];
         stats->density_lookups += k->density_lookups;
@@ -1814,13 +1836,8 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
     }
     stats->rel_stderr = relative_stderr(&job, &stats->mean_variance);
     stats->ltuv = (double)stats->density_lookups * stats->mean_variance;
-    for (size_t i = 0; i < n_pix * 3; i++) {
-        double mean = pass > 0 ? job.sum[i] / pass : 0;
-        rgb[i] = (float)mean;
-        if (variance)
-            variance[i] = (float)variance_of_mean(&job, i, pass);
-    }
-    free(job.sum), free(job.sum2), free(job.sum_odd), free(job.counters), free(job.equi_lights),
+    render_sums_image(job.sums, opt->sampler, n_pix * 3, rgb, variance);
+    free(own.sum), free(own.sum2), free(own.sum_odd), free(job.counters), free(job.equi_lights),
         free(tid), free(wk);
     world_free(w);
     return 0;

@@ -21,8 +21,23 @@ typedef enum Integrator {
 
 #define INTEGRATOR_COUNT 5
 
+/* A render's running sums: with the scene and the settings, all it takes to go on, since every
+ * sample is a function of the seed, its pixel and its pass alone (sampler.h). That is how
+ * --resume continues a checkpoint to the very bytes of a render that never stopped. */
+typedef struct RenderSums {
+    int passes; /* every pixel holds this many samples */
+    /* per pixel and channel, width x height x 3 each: the samples, their squares, and the
+     * samples of odd passes (the second Sobol replicate) */
+    double *sum, *sum2, *sum_odd;
+} RenderSums;
+
+/* The image the sums make: each pixel's mean, and (variance not NULL) the variance of that
+ * mean, as render() computes them. n_values is width x height x 3. */
+void render_sums_image(const RenderSums *s, SamplerKind sampler, size_t n_values, float *rgb,
+                       float *variance);
+
 /* What one finished pass leaves, for a caller watching convergence (--report-every,
- * --reference). Valid only during the call. */
+ * --reference) or keeping checkpoints. Valid only during the call. */
 typedef struct PassReport {
     int spp; /* passes done: every pixel holds this many samples */
     double elapsed_s;
@@ -30,6 +45,7 @@ typedef struct PassReport {
     double rel_stderr;        /* the image's estimated relative standard error so far */
     bool last;                /* the render stops after this pass */
     const double *sum;        /* per pixel and channel, the sum of its spp samples */
+    const RenderSums *sums;   /* all of them (sums->passes is spp) */
 } PassReport;
 
 typedef void (*PassCallback)(void *ctx, const PassReport *report);
@@ -55,6 +71,10 @@ typedef struct RenderOptions {
     /* NULL, or set (non-zero) from another thread (a signal: interrupt.h) to stop after the
      * pass in flight: the image then holds the passes done, every pixel alike */
     const atomic_int *interrupt;
+    /* NULL: the render sums from nothing in memory of its own. Else it adds its passes to
+     * these, from sums->passes on (all zero, or a checkpoint's of the same scene and
+     * settings), and leaves them there; spp counts those passes too. */
+    RenderSums *sums;
 } RenderOptions;
 
 /* Equiangular vertices per camera ray through a medium lit by a point or spot light, stratified

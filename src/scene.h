@@ -602,6 +602,9 @@ typedef struct Scene {
     Object *objects;
     int n_atmosphere; /* top-level media, filling space no object's interior claims */
     Media *atmosphere;
+    /* FNV-1a over every file the parser read (the scene, its includes, data and df3 files),
+     * in order: a checkpoint is resumed only for the scene it was made of (--resume) */
+    uint64_t source_hash;
 } Scene;
 
 void scene_free(Scene *scene);

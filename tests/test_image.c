@@ -252,6 +252,41 @@ static void exr_keeps_the_samples_per_pixel(void **state)
     image_free(img);
 }
 
+/* A checkpoint's sums come back bit for bit, every double of each of the three arrays (with
+ * values no float holds: 1/3, a subnormal, -0, the largest double), and its settings string
+ * with them; other formats leave the sums out, and an image without them reads back without. */
+static void exr_keeps_the_sums_bit_for_bit(void **state)
+{
+    const Fixture *f = *state;
+    char path[PATH_CAP];
+    path_in(f, "sums.exr", path);
+    Image *img = make_image(7, 5, 1, 3);
+    assert_int_equal(image_add_sums(img), 0);
+    size_t n = 7 * 5 * 3;
+    const double special[] = {1.0 / 3, 4.9e-324, -0.0, 1.7976931348623157e308, 1e-310};
+    for (int k = 0; k < IMAGE_N_SUMS; k++)
+        for (size_t i = 0; i < n; i++)
+            img->sums[k][i] = i % 7 < 5 ? special[i % 7] * (k + 1) : (double)i * 1e10 + k / 7.0;
+    img->settings = strdup("nullray test; seed 9");
+    img->spp = 12;
+    write_ok(img, path, 0.0);
+    Image *back = read_ok(path);
+    for (int k = 0; k < IMAGE_N_SUMS; k++) {
+        assert_non_null(back->sums[k]);
+        assert_memory_equal(back->sums[k], img->sums[k], n * sizeof(double));
+    }
+    assert_string_equal(back->settings, "nullray test; seed 9");
+    assert_memory_equal(back->rgb, img->rgb, n * sizeof(float));
+    image_free(back);
+    path_in(f, "sums.pfm", path);
+    write_ok(img, path, 0.0);
+    back = read_ok(path);
+    assert_null(back->sums[0]);
+    assert_null(back->settings);
+    image_free(back);
+    image_free(img);
+}
+
 /* An EXR written straight through the C API, the way POV-Ray writes +FE files: channels of
  * the given type named in names (interleaved in values, n_channels per pixel), ZIP, and a
  * "creation" string attribute. The data window starts at (x0, y0), which POV-Ray leaves at
@@ -924,6 +959,7 @@ int main(void)
         cmocka_unit_test(compare_block_statistics_by_hand),
         cmocka_unit_test(compare_reports_size_mismatch_and_nan),
         cmocka_unit_test(reads_an_exr_that_povray_wrote),
+        cmocka_unit_test(exr_keeps_the_sums_bit_for_bit),
     };
     apply_test_filter();
     return cmocka_run_group_tests_name("image", tests, setup_dir, teardown_dir);

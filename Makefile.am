@@ -213,6 +213,7 @@ NR_SH_TESTS = \
 	tests/vdb.sh \
 	tests/signals.sh \
 	tests/checkpoint.sh \
+	tests/limits.sh \
 	tests/povray.sh \
 	tests/no-povray.sh
 
@@ -221,8 +222,9 @@ TESTS = $(check_PROGRAMS) $(NR_SH_TESTS)
 # What every test sees. Paths are absolute, so a test may cd (into a temporary folder, say)
 # and still find its inputs ($top_srcdir/scenes/...) and the binary ($NULLRAY). Outputs go in
 # the current (build) folder or under tests/out/, never in $top_srcdir: distcheck makes the
-# source tree read-only. The sanitizers exit with $(NR_SAN_EXIT); user settings in
-# ASAN_OPTIONS/UBSAN_OPTIONS come last and win.
+# source tree read-only. The sanitizers exit with $(NR_SAN_EXIT); LeakSanitizer skips the
+# libraries' own leaks listed in tests/lsan.supp; user settings in ASAN_OPTIONS, UBSAN_OPTIONS
+# and LSAN_OPTIONS come last and win.
 NR_SAN_EXIT = 99
 AM_TESTS_ENVIRONMENT = \
 	top_srcdir='$(abs_top_srcdir)'; \
@@ -232,7 +234,8 @@ AM_TESTS_ENVIRONMENT = \
 	NR_SAN_EXIT=$(NR_SAN_EXIT); \
 	ASAN_OPTIONS="detect_leaks=1:exitcode=$(NR_SAN_EXIT)$${ASAN_OPTIONS:+:$$ASAN_OPTIONS}"; \
 	UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=$(NR_SAN_EXIT)$${UBSAN_OPTIONS:+:$$UBSAN_OPTIONS}"; \
-	export top_srcdir top_builddir NULLRAY CMOCKA_MESSAGE_OUTPUT NR_SAN_EXIT ASAN_OPTIONS UBSAN_OPTIONS;
+	LSAN_OPTIONS="suppressions=$(abs_top_srcdir)/tests/lsan.supp:print_suppressions=0$${LSAN_OPTIONS:+:$$LSAN_OPTIONS}"; \
+	export top_srcdir top_builddir NULLRAY CMOCKA_MESSAGE_OUTPUT NR_SAN_EXIT ASAN_OPTIONS UBSAN_OPTIONS LSAN_OPTIONS;
 
 # C tests speak TAP (CMOCKA_MESSAGE_OUTPUT=TAP), so every test case is counted. cmocka exits
 # with the number of failed cases, which --ignore-exit keeps from counting twice; a crash still
@@ -273,6 +276,7 @@ EXTRA_DIST = \
 	tests/seed-sweep \
 	tests/README.md \
 	tests/bad_input.txt \
+	tests/lsan.supp \
 	tests/golden \
 	$(srcdir)/tests/povray/*.nsc \
 	tests/language \
@@ -281,6 +285,7 @@ EXTRA_DIST = \
 	tests/surfaces \
 	tests/mesh \
 	tests/vdb \
+	tests/limits \
 	tests/fuzz/README.md \
 	tests/fuzz/run \
 	tests/fuzz/corpus \

@@ -14,7 +14,7 @@ enum { MAX_BAKE_VOXELS = 1 << 28 };
 
 int bake_vdb(const Scene *scene, const char *path, double voxel, FILE *log)
 {
-    World *w = world_build(scene, 0);
+    World *w = world_build(scene, 0, 0);
     if (!w) {
         fputs("nullray: out of memory building the scene\n", log);
         return 1;

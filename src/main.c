@@ -400,6 +400,12 @@ static void print_stats(const RenderStats *st, double parse_s)
 /* The renderer says when anything was clamped, dropped or exceeded a bound. */
 static void warn_counters(const RenderStats *st)
 {
+    if (st->majorant_grids > 0 && st->majorant_grid_cells < RENDER_GRID_CELLS)
+        fprintf(stderr,
+                "nullray: warning: %d media with majorant grids: their grids have %d cells "
+                "along the longest axis instead of %d, to stay within %d MiB (an unbiased "
+                "image, rendered more slowly)\n",
+                st->majorant_grids, st->majorant_grid_cells, RENDER_GRID_CELLS, RENDER_GRID_MIB);
     if (st->majorant_violations)
         fprintf(stderr,
                 "nullray: warning: %llu density lookups exceeded their majorant (worst "
@@ -732,6 +738,14 @@ int main(int argc, char **argv)
                 o.output);
         return EXIT_BAD_INPUT;
     }
+    if (!o.check && !o.dump && !o.to_pov && o.width > 0 && o.height > 0 &&
+        (long long)o.width * o.height > IMAGE_MAX_PIXELS) {
+        fprintf(stderr,
+                "nullray: an image of %d x %d pixels is larger than nullray renders (%ld pixels "
+                "at most)\n",
+                o.width, o.height, (long)IMAGE_MAX_PIXELS);
+        return EXIT_BAD_INPUT;
+    }
     if (!o.output && o.resume_path)
         o.output = o.resume_path; /* the checkpoint goes on in its own file */
     if (o.checkpoint_s > 0 && !(o.output && is_exr_name(o.output))) {
@@ -810,7 +824,10 @@ int main(int argc, char **argv)
             img = NULL;
         }
         if (!img) {
-            fputs("nullray: out of memory for the image\n", stderr);
+            size_t pixels = (size_t)o.render.width * (size_t)o.render.height;
+            fprintf(stderr, "nullray: out of memory for an image of %d x %d pixels (%.1f GiB)\n",
+                    o.render.width, o.render.height,
+                    (double)pixels * (6 * sizeof(float) + 9 * sizeof(double)) / (1 << 30));
             scene_free(scene);
             return 1;
         }

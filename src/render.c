@@ -33,7 +33,6 @@
 
 enum {
     TILE = 16,
-    GRID_CELLS = 32,          /* majorant grid cells along a medium's longest axis */
     MAX_COLLISIONS = 1 << 20, /* per flight: beyond this the path is dropped and counted */
 };
 #define RAY_EPSILON 1e-7 /* relative offset that keeps a ray off the surface it leaves */
@@ -1726,7 +1725,7 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
         return -1;
     }
     double build_start = now_s();
-    World *w = world_build(scene, opt->constant_majorant ? 0 : GRID_CELLS);
+    World *w = world_build(scene, opt->constant_majorant ? 0 : RENDER_GRID_CELLS, RENDER_GRID_MIB);
     if (!w) {
         fputs("nullray: out of memory\n", stderr);
         return -1;
@@ -1817,6 +1816,8 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
     stats->time_s = now_s() - job.start;
     stats->build_s = build_s;
     stats->prims = w->n_prims;
+    stats->majorant_grids = w->n_grids;
+    stats->majorant_grid_cells = w->grid_cells;
     stats->spp = pass;
     stats->paths = (uint64_t)(pass - first_pass) * n_pix; /* this run's */
     for (int i = 0; i < threads; i++) {

@@ -84,14 +84,20 @@ typedef struct RenderOptions {
  * only: mis and nee take them when asked. */
 #define RENDER_EQUIANGULAR_SAMPLES 8
 
+/* Majorant grid cells along a heterogeneous medium's longest axis, and the memory all the
+ * grids may take (very many media then share it with coarser grids). */
+#define RENDER_GRID_CELLS 32
+#define RENDER_GRID_MIB 512
+
 /* --target-error trusts the variance estimate only after this many samples per pixel. */
 #define RENDER_MIN_PASSES 16
 
 /* What the render did, for --stats: the guards of ns-mis-design section 3 each count here. */
 typedef struct RenderStats {
-    double time_s;  /* rendering, after the world is built */
-    double build_s; /* building the world: BVHs, media, majorant grids */
-    int prims;      /* the primitives (CSG leaves) the BVH holds */
+    double time_s;                           /* rendering, after the world is built */
+    double build_s;                          /* building the world: BVHs, media, majorant grids */
+    int prims;                               /* the primitives (CSG leaves) the BVH holds */
+    int majorant_grids, majorant_grid_cells; /* media with grids; cells along a longest axis */
     int spp;
     uint64_t paths, density_lookups, null_collisions, real_collisions;
     uint64_t majorant_violations, nan_discarded, zero_pdf, null_loop_capped;

@@ -222,9 +222,24 @@ static void visit_node(void *ctx, const CsgVisit *v)
     }
 }
 
-/* A majorant grid over each container's box, for media whose density varies. */
-static void build_grids(World *w, int cells)
+static bool needs_grid(const MediumModel *m)
 {
+    return !m->homogeneous && m->media->majorant <= 0;
+}
+
+/* A majorant grid over each container's box, for media whose density varies; coarser for all
+ * when at `cells` they would take more than grid_mib MiB. */
+static void build_grids(World *w, int cells, int grid_mib)
+{
+    size_t n = 0;
+    for (int c = 0; c < w->n_containers; c++)
+        for (int i = 0; w->containers[c].bounded && i < w->containers[c].n_media; i++)
+            n += needs_grid(&w->media[w->containers[c].first_medium + i]);
+    const double cell_bytes = 2 * sizeof(Col); /* the majorant and the control */
+    double budget = (double)grid_mib * (1 << 20);
+    while (cells > 1 && (double)n * cells * cells * cells * cell_bytes > budget)
+        cells--;
+    w->grid_cells = cells;
     for (int c = 0; c < w->n_containers; c++) {
         const Container *ct = &w->containers[c];
         if (!ct->bounded)
@@ -232,8 +247,8 @@ static void build_grids(World *w, int cells)
         Vec3 lo = ct->lo, hi = ct->hi;
         for (int i = 0; i < ct->n_media; i++) {
             MediumModel *m = &w->media[ct->first_medium + i];
-            if (!m->homogeneous && m->media->majorant <= 0)
-                m->grid = majorant_grid_build(m, lo, hi, cells);
+            if (needs_grid(m) && (m->grid = majorant_grid_build(m, lo, hi, cells)) != NULL)
+                w->n_grids++;
         }
     }
 }
@@ -264,7 +279,7 @@ static bool build_container_bvh(World *w)
     return ok;
 }
 
-World *world_build(const Scene *s, int grid_cells)
+World *world_build(const Scene *s, int grid_cells, int grid_mib)
 {
     World *w = calloc(1, sizeof *w);
     if (!w)
@@ -317,7 +332,7 @@ World *world_build(const Scene *s, int grid_cells)
         m->segmented = !m->homogeneous;
     }
     if (grid_cells > 0)
-        build_grids(w, grid_cells);
+        build_grids(w, grid_cells, grid_mib);
     w->background = (Col){{s->background.r, s->background.g, s->background.b}};
     w->background_light = -1;
     if (s->sky.n_pigments > 0) {

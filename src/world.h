@@ -55,11 +55,17 @@ typedef struct World {
     Col background;
     int background_light; /* index in lights, or -1 when the background is black */
     Arena arena;          /* what the prims point to that the world made (moved textures) */
+    /* the cells along the longest axis the majorant grids got: grid_cells, or fewer when so
+     * many media need grids that they would take more than grid_mib */
+    int grid_cells;
+    int n_grids; /* media with a majorant grid */
 } World;
 
 /* grid_cells: cells along the longest axis of each heterogeneous medium's majorant grid;
- * 0 keeps one constant majorant per medium. */
-World *world_build(const Scene *scene, int grid_cells); /* NULL: out of memory */
+ * 0 keeps one constant majorant per medium. All the grids together take at most grid_mib MiB:
+ * a scene of very many smoke puffs gets coarser grids (each still a true bound), not the
+ * machine's memory. NULL: out of memory. */
+World *world_build(const Scene *scene, int grid_cells, int grid_mib);
 void world_free(World *w);
 /* The media at world point p: those of all containers it is inside and the atmosphere, or
  * none inside a blocking container. */

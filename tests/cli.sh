@@ -147,5 +147,9 @@ has cli.err "subsurface.pov:1:24: warning: 'subsurface' in a finish is not rende
 t "--strict makes it an error" 2 "$NULLRAY" --check --strict subsurface.pov
 has cli.err "subsurface.pov:1:24: 'subsurface' in a finish is not rendered by nullray: ignored (--strict)"
 
+t "an image past the pixel limit is refused before the parse" 2 "$NULLRAY" -W 65536 -H 65536 "$S/cloud.nsc" -o big.exr
+has cli.err "nullray: an image of 65536 x 65536 pixels is larger than nullray renders (268435456 pixels at most)"
+[ -e big.exr ] && { echo "FAIL: big.exr was written"; fail=1; }
+
 cd / && rm -rf "$tmp"
 exit $fail

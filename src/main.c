@@ -189,8 +189,12 @@ static int parse_args(int argc, char **argv, Options *o)
                         : !strcmp(a, "--seed") ? 9007199254740991.0
                                                : 1e6;
             if (!value || !parse_number(value, lo, hi, &v) ||
-                (!is_time && !is_exp && v != (double)(long long)v))
-                return bad_usage("%s needs a number in range", a);
+                (!is_time && !is_exp && v != (double)(long long)v)) {
+                char what[160];
+                snprintf(what, sizeof what, "%%s needs a %s from %.16g to %.16g",
+                         is_time || is_exp ? "number" : "whole number", lo, hi);
+                return bad_usage(what, a);
+            }
             if (!strcmp(a, "-s") || !strcmp(a, "--spp"))
                 o->render.spp = (int)v, o->spp_given = 1;
             else if (!strcmp(a, "--report-every"))

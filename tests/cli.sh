@@ -147,6 +147,10 @@ has cli.err "subsurface.pov:1:24: warning: 'subsurface' in a finish is not rende
 t "--strict makes it an error" 2 "$NULLRAY" --check --strict subsurface.pov
 has cli.err "subsurface.pov:1:24: 'subsurface' in a finish is not rendered by nullray: ignored (--strict)"
 
+t "no samples is refused, with the range" 2 "$NULLRAY" -s 0 "$S/cloud.nsc" -o none.exr
+has cli.err "nullray: -s needs a whole number from 1 to 1000000"
+t "a million and one samples likewise" 2 "$NULLRAY" -s 1000001 "$S/cloud.nsc" -o none.exr
+has cli.err "nullray: -s needs a whole number from 1 to 1000000"
 t "an image past the pixel limit is refused before the parse" 2 "$NULLRAY" -W 65536 -H 65536 "$S/cloud.nsc" -o big.exr
 has cli.err "nullray: an image of 65536 x 65536 pixels is larger than nullray renders (268435456 pixels at most)"
 [ -e big.exr ] && { echo "FAIL: big.exr was written"; fail=1; }

@@ -3,6 +3,7 @@
  * rendering. */
 #include "config.h"
 
+#include <errno.h>
 #include <signal.h>
 #include <stdbool.h>
 #include <stdint.h>
@@ -345,6 +346,25 @@ static int parse_args(int argc, char **argv, Options *o)
             return bad_usage("%s", "--frame lies outside the animation's frames");
     }
     return -1;
+}
+
+/* Whether a file can be made beside path (its folder exists and takes new files): tried with
+ * a real file, removed at once, since permissions alone do not say (root, read-only mounts). */
+static bool folder_takes_files(const char *path, char *err, size_t err_size)
+{
+    const char *slash = strrchr(path, '/');
+    char probe[4096];
+    int dir_len = slash ? (int)(slash - path) : 1;
+    snprintf(probe, sizeof probe, "%.*s/.nullray-probe-XXXXXX", dir_len,
+             slash ? (slash == path ? "/" : path) : ".");
+    int fd = mkstemp(probe);
+    if (fd < 0) {
+        snprintf(err, err_size, "cannot write '%s': %s", path, strerror(errno));
+        return false;
+    }
+    close(fd);
+    unlink(probe);
+    return true;
 }
 
 static bool is_exr_name(const char *path)
@@ -740,7 +760,7 @@ int main(int argc, char **argv)
         /* before the scene is read or rendered: a name refused after the render loses it */
         fprintf(stderr, "nullray: cannot write '%s': unknown image type (use .exr, .png or .pfm)\n",
                 o.output);
-        return EXIT_BAD_INPUT;
+        return 1;
     }
     if (!o.check && !o.dump && !o.to_pov && o.width > 0 && o.height > 0 &&
         (long long)o.width * o.height > IMAGE_MAX_PIXELS) {
@@ -757,6 +777,15 @@ int main(int argc, char **argv)
               "the file's extra channels\n",
               stderr);
         return EXIT_BAD_INPUT;
+    }
+    char name[4096];
+    const char *out = o.output ? o.output : default_output(o.scene_path, name, sizeof name);
+    if (!o.check && !o.dump && !o.to_pov) {
+        char err[4096 + 256];
+        if (!folder_takes_files(out, err, sizeof err)) { /* before hours of rendering */
+            fprintf(stderr, "nullray: %s\n", err);
+            return 1;
+        }
     }
     ParseOptions popt = {0};
     popt.diag = stderr;
@@ -806,8 +835,6 @@ int main(int argc, char **argv)
         scene_free(scene);
         return 0;
     }
-    char name[4096];
-    const char *out = o.output ? o.output : default_output(o.scene_path, name, sizeof name);
     o.render.width = o.width > 0 ? o.width : 320;
     o.render.height = o.height > 0 ? o.height : 240;
     o.render.progress = !o.quiet;

@@ -29,9 +29,23 @@ awk '{ for (i = 1; i <= NF; i++) if (split($i, kv, "=") == 2) v[kv[1]] = kv[2] }
 t "--time with --spp stops at --spp" 0 "$NULLRAY" "$S/fog_box.nsc" -W 4 -H 3 --time 30 -s 5 -q --stats -o time.exr
 has cli.out " spp=5 "
 # an output name nullray cannot write is refused before the render, and nothing is written
-t "unknown output type is refused before the render" 2 "$NULLRAY" "$S/fog_box.nsc" --time 30 -o out.jpg
+t "unknown output type is refused before the render" 1 "$NULLRAY" "$S/fog_box.nsc" --time 30 -o out.jpg
 has cli.err "nullray: cannot write 'out.jpg': unknown image type (use .exr, .png or .pfm)"
 [ -e out.jpg ] && { echo "FAIL: out.jpg was written"; fail=1; }
+# so is a folder that takes no files (as root, permissions do not stop a write: a missing
+# folder, a file used as a folder, and /proc do), and no probe file is left behind
+t "missing output folder is refused before the render" 1 "$NULLRAY" "$S/fog_box.nsc" --time 30 -o no-such-folder/out.exr
+has cli.err "nullray: cannot write 'no-such-folder/out.exr': No such file or directory"
+printf 'a file\n' > plain
+t "a file as the output folder is refused" 1 "$NULLRAY" "$S/fog_box.nsc" --time 30 -o plain/out.exr
+has cli.err "nullray: cannot write 'plain/out.exr': Not a directory"
+if [ -d /proc/self ]; then
+    t "a folder that takes no new files (/proc) is refused" 1 "$NULLRAY" "$S/fog_box.nsc" --time 30 -o /proc/nullray-out.exr
+    has cli.err "nullray: cannot write '/proc/nullray-out.exr'"
+fi
+t "a writable folder is probed and left clean" 0 "$NULLRAY" "$S/fog_box.nsc" -W 4 -H 3 -s 1 -q -o probe.exr
+ls -a | grep -q nullray-probe && { echo "FAIL: a probe file was left behind"; fail=1; }
+rm -f plain probe.exr
 rm -f time.exr
 
 t "--help" 0 "$NULLRAY" --help

@@ -576,6 +576,26 @@ static int end_report(const Options *o, Reporter *rep, const char *tmp)
 
 /* ---- checkpoints (--checkpoint, --resume) */
 
+/* The scene's identity: the hash of the text the parser read, continued over the contents of
+ * every file it handed to a library (a mesh, a VDB grid, a picture, a font). Read only when a
+ * checkpoint needs it, since a VDB grid may be large. */
+static uint64_t scene_identity(const Scene *scene)
+{
+    uint64_t h = scene->source_hash;
+    static unsigned char buf[1 << 16];
+    for (const struct SceneFile *f = scene->library_files; f; f = f->next) {
+        FILE *fp = fopen(f->path, "rb");
+        size_t got;
+        while (fp && (got = fread(buf, 1, sizeof buf, fp)) > 0)
+            for (size_t i = 0; i < got; i++)
+                h = (h ^ buf[i]) * 0x100000001b3ull; /* FNV-1a, as the parser's */
+        h = (h ^ (fp && !ferror(fp) ? 0xfe : 0xfd)) * 0x100000001b3ull; /* read, or not */
+        if (fp)
+            fclose(fp);
+    }
+    return h;
+}
+
 /* What decides a render's samples besides its pass count: a checkpoint records it, and
  * --resume goes on only under the same. "; "-separated fields, each named as its option. */
 static void render_settings(const Options *o, const Scene *scene, const ParseOptions *popt,
@@ -590,7 +610,7 @@ static void render_settings(const Options *o, const Scene *scene, const ParseOpt
     snprintf(buf, n,
              "nullray %s; scene %016llx; size %dx%d; integrator %s; lights %s; max-depth %d; "
              "majorant %s; sampler %s; equiangular %s; seed %llu%s",
-             PACKAGE_VERSION, (unsigned long long)scene->source_hash, r->width, r->height,
+             PACKAGE_VERSION, (unsigned long long)scene_identity(scene), r->width, r->height,
              integrator_name(r->integrator),
              scene->light_model == LIGHTS_PHYSICAL ? "physical" : "pov", r->max_depth,
              r->constant_majorant ? "constant" : "grid",
@@ -838,8 +858,9 @@ int main(int argc, char **argv)
     o.render.width = o.width > 0 ? o.width : 320;
     o.render.height = o.height > 0 ? o.height : 240;
     o.render.progress = !o.quiet;
-    char settings[1024];
-    render_settings(&o, scene, &popt, settings, sizeof settings);
+    char settings[1024] = ""; /* made when a checkpoint needs it: it reads the library files */
+    if (o.resume_path || o.checkpoint_s > 0)
+        render_settings(&o, scene, &popt, settings, sizeof settings);
     Image *img = NULL;
     if (o.resume_path) {
         img = read_checkpoint(o.resume_path, settings);
@@ -909,12 +930,14 @@ int main(int argc, char **argv)
     img->spp = st.spp;
     /* the render is in the scene's working space; files hold linear values (POV-Ray's) */
     image_working_to_linear(img, scene->assumed_gamma);
-    scene_free(scene);
-    if (reporting && end_report(&o, &rep, report_tmp) != 0)
-        status = 1;
     /* The sums go into the file with --checkpoint and --resume, and when a signal stopped the
      * render (so that --resume can finish it); otherwise the image is the image alone. */
     bool keep_sums = o.checkpoint_s > 0 || o.resume_path || atomic_load(&intr.signal) != 0;
+    if (keep_sums && img->sums[0] && !settings[0])
+        render_settings(&o, scene, &popt, settings, sizeof settings);
+    scene_free(scene);
+    if (reporting && end_report(&o, &rep, report_tmp) != 0)
+        status = 1;
     if (keep_sums && img->sums[0]) {
         free(img->settings);
         img->settings = strdup(settings);

@@ -416,6 +416,17 @@ void require_disk_file(Parser *p, const Token *at, const char *path, const char 
     if (memory_file(p, path))
         perr(p, at, "the %s '%s' is held in memory, and its reader takes files on disk only", what,
              path);
+    struct SceneFile **link = &p->scene->library_files;
+    for (; *link; link = &(*link)->next)
+        if (strcmp((*link)->path, path) == 0)
+            return;
+    struct SceneFile *f = keep_alloc(p, sizeof *f);
+    size_t n = strlen(path) + 1;
+    char *copy = keep_alloc(p, n);
+    memcpy(copy, path, n);
+    f->path = copy;
+    f->next = NULL;
+    *link = f;
 }
 
 static bool exists(const char *path)

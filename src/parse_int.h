@@ -388,7 +388,8 @@ void undeclare(Parser *p, const char *name);
  * in tmp memory; NULL when it cannot be read (errno says why; EFBIG: over MAX_FILE_BYTES). */
 char *read_input(Parser *p, const char *path, size_t *len);
 /* The error at `at` unless path is a file on disk: the libraries that read meshes, VDB grids,
- * pictures and fonts take a path, not the memory of a ParseFile. */
+ * pictures and fonts take a path, not the memory of a ParseFile. Otherwise adds it to the
+ * scene's library_files. */
 void require_disk_file(Parser *p, const Token *at, const char *path, const char *what);
 /* Search order: the including file's folder, then -L folders, then POV-Ray's includes. */
 const char *find_include(Parser *p, const char *name);

@@ -605,6 +605,12 @@ typedef struct Scene {
     /* FNV-1a over every file the parser read (the scene, its includes, data and df3 files),
      * in order: a checkpoint is resumed only for the scene it was made of (--resume) */
     uint64_t source_hash;
+    /* The files the scene hands to libraries by path (meshes, VDB grids, pictures, fonts),
+     * each once: --resume hashes their contents too, when it needs to */
+    struct SceneFile {
+        const char *path;
+        struct SceneFile *next;
+    } * library_files;
 } Scene;
 
 void scene_free(Scene *scene);

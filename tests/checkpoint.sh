@@ -6,8 +6,9 @@
 #   - a render stopped by SIGINT after some passes (its image carries the sums), resumed;
 #   - a periodic checkpoint copied while the render runs, the render then killed (SIGKILL,
 #     as a crash or a lost machine), the copy resumed;
-# and a checkpoint of other settings or another scene, or a plain image, is refused with
-# exit status 2, naming what differs, and no output written.
+# and a checkpoint of other settings or another scene (an edited scene file, or an edited mesh
+# file it imports), or a plain image, is refused with exit status 2, naming what differs, and
+# no output written.
 set -u
 fail=0
 S="$top_srcdir/scenes/cloud.nsc"
@@ -97,6 +98,14 @@ refused "another integrator" "integrator mis, and this render has integrator nee
 sed 's/^camera/\/\/ an edit\ncamera/' "$S" > edited.nsc
 cp "$top_srcdir/scenes/common.inc" . 2> /dev/null
 refused "an edited scene" "a render of another scene" $R -s 40 --resume part.exr edited.nsc
+# a file the scene hands to a library (here OpenMesh) counts as the scene too
+printf 'v -1 -1 0\nv 1 -1 0\nv 0 1 0\nf 1 2 3\n' > tri.obj
+printf 'camera { location <0, 0, -4> look_at 0 }\nlight_source { <0, 5, -5> rgb 1 }\nmesh { import "tri.obj" pigment { rgb 1 } }\n' > mesh.pov
+"$NULLRAY" -q -W 16 -H 12 -s 2 --checkpoint 3600 mesh.pov -o mesh.exr
+"$NULLRAY" -q -W 16 -H 12 -s 4 --resume mesh.exr mesh.pov -o mesh4.exr ||
+    { echo "FAIL: the mesh scene's checkpoint was not resumed"; fail=1; }
+sed 's/^v 0 1 0/v 0 1.5 0/' tri.obj > moved.obj && mv moved.obj tri.obj
+refused "an edited mesh file" "a render of another scene" -W 16 -H 12 -s 4 --resume mesh.exr mesh.pov
 "$NULLRAY" -q $R -s 4 "$S" -o plain.exr
 refused "a plain image" "is not a checkpoint" $R -s 40 --resume plain.exr "$S"
 refused "a PNG checkpoint" "needs an .exr output" $R -s 4 --checkpoint 1 "$S" -o x.png

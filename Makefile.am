@@ -57,6 +57,7 @@ NR_CORE_SOURCES = \
 	src/sparsegrid.c \
 	src/bake.c \
 	src/interrupt.c \
+	src/checkpoint.c \
 	src/picture.c \
 	src/font.c \
 	src/csg.c \
@@ -90,6 +91,7 @@ NR_CORE_HDRS = \
 	src/sparsegrid.h \
 	src/bake.h \
 	src/interrupt.h \
+	src/checkpoint.h \
 	src/shape.h \
 	src/font.h \
 	src/picture.h \

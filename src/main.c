@@ -16,6 +16,7 @@
 
 #include "export.h"
 #include "bake.h"
+#include "checkpoint.h"
 #include "image.h"
 #include "interrupt.h"
 #include "lex.h"
@@ -574,151 +575,6 @@ static int end_report(const Options *o, Reporter *rep, const char *tmp)
     return status;
 }
 
-/* ---- checkpoints (--checkpoint, --resume) */
-
-/* The scene's identity: the hash of the text the parser read, continued over the contents of
- * every file it handed to a library (a mesh, a VDB grid, a picture, a font). Read only when a
- * checkpoint needs it, since a VDB grid may be large. */
-static uint64_t scene_identity(const Scene *scene)
-{
-    uint64_t h = scene->source_hash;
-    static unsigned char buf[1 << 16];
-    for (const struct SceneFile *f = scene->library_files; f; f = f->next) {
-        FILE *fp = fopen(f->path, "rb");
-        size_t got;
-        while (fp && (got = fread(buf, 1, sizeof buf, fp)) > 0)
-            for (size_t i = 0; i < got; i++)
-                h = (h ^ buf[i]) * 0x100000001b3ull; /* FNV-1a, as the parser's */
-        h = (h ^ (fp && !ferror(fp) ? 0xfe : 0xfd)) * 0x100000001b3ull; /* read, or not */
-        if (fp)
-            fclose(fp);
-    }
-    return h;
-}
-
-/* What decides a render's samples besides its pass count: a checkpoint records it, and
- * --resume goes on only under the same. "; "-separated fields, each named as its option. */
-static void render_settings(const Options *o, const Scene *scene, const ParseOptions *popt,
-                            char *buf, size_t n)
-{
-    const RenderOptions *r = &o->render;
-    char equi[32] = "default", clock[96] = "";
-    if (r->no_equiangular || r->equiangular_samples > 0)
-        snprintf(equi, sizeof equi, "%d", r->no_equiangular ? 0 : r->equiangular_samples);
-    if (popt->clock_on)
-        snprintf(clock, sizeof clock, "; clock %.17g; frame %d", popt->clock, popt->frame_number);
-    snprintf(buf, n,
-             "nullray %s; scene %016llx; size %dx%d; integrator %s; lights %s; max-depth %d; "
-             "majorant %s; sampler %s; equiangular %s; seed %llu%s",
-             PACKAGE_VERSION, (unsigned long long)scene_identity(scene), r->width, r->height,
-             integrator_name(r->integrator),
-             scene->light_model == LIGHTS_PHYSICAL ? "physical" : "pov", r->max_depth,
-             r->constant_majorant ? "constant" : "grid",
-             r->sampler == SAMPLER_SOBOL ? "sobol" : "independent", equi,
-             (unsigned long long)r->seed, clock);
-}
-
-/* The first field in which two settings differ, as "FIELD A" of a (into buf) and of b. */
-static void first_difference(const char *a, const char *b, char *fa, char *fb, size_t n)
-{
-    for (;;) {
-        size_t la = strcspn(a, ";"), lb = strcspn(b, ";");
-        if (la != lb || strncmp(a, b, la) != 0 || !a[la] || !b[lb]) {
-            snprintf(fa, n, "%.*s", (int)la, a);
-            snprintf(fb, n, "%.*s", (int)lb, b);
-            return;
-        }
-        a += la + 1 + (a[la + 1] == ' ');
-        b += lb + 1 + (b[lb + 1] == ' ');
-    }
-}
-
-/* The checkpoint's image, its sums taken over; NULL with the message printed. */
-static Image *read_checkpoint(const char *path, const char *settings)
-{
-    char err[512];
-    Image *img = image_read(path, err, sizeof err);
-    if (!img) {
-        fprintf(stderr, "nullray: --resume: %s\n", err);
-        return NULL;
-    }
-    if (!img->sums[0] || !img->settings || img->spp < 1) {
-        fprintf(stderr,
-                "nullray: cannot resume '%s': it is not a checkpoint (nullray writes one with "
-                "--checkpoint, or when a render to .exr is interrupted)\n",
-                path);
-        image_free(img);
-        return NULL;
-    }
-    if (strcmp(img->settings, settings) != 0) {
-        char was[256], now[256];
-        first_difference(img->settings, settings, was, now, sizeof was);
-        if (!strncmp(was, "scene ", 6) && !strncmp(now, "scene ", 6))
-            fprintf(stderr,
-                    "nullray: cannot resume '%s': it is a render of another scene, or of this "
-                    "one before its files changed\n",
-                    path);
-        else
-            fprintf(stderr,
-                    "nullray: cannot resume '%s': it was rendered with %s, and this render "
-                    "has %s\n",
-                    path, was, now);
-        image_free(img);
-        return NULL;
-    }
-    if (!img->variance &&
-        !(img->variance = calloc((size_t)img->width * img->height * 3, sizeof *img->variance))) {
-        fputs("nullray: out of memory for the image\n", stderr);
-        image_free(img);
-        return NULL;
-    }
-    return img;
-}
-
-typedef struct Checkpoint {
-    double every_s, last_s;
-    const char *path;
-    Image *img; /* the render's sums are img->sums */
-    const char *settings;
-    double gamma;
-    SamplerKind sampler;
-    bool quiet, failed;
-    PassCallback inner; /* the reporter's, or NULL */
-    void *inner_ctx;
-} Checkpoint;
-
-/* The image of the sums so far, with them, under the output's name (atomically). */
-static int write_checkpoint(Checkpoint *c, const RenderSums *sums, char *err, size_t err_size)
-{
-    Image *img = c->img;
-    render_sums_image(sums, c->sampler, (size_t)img->width * img->height * 3, img->rgb,
-                      img->variance);
-    image_working_to_linear(img, c->gamma);
-    img->spp = sums->passes;
-    if (!img->settings && !(img->settings = strdup(c->settings))) {
-        snprintf(err, err_size, "out of memory");
-        return -1;
-    }
-    return image_write(img, c->path, 0, err, err_size);
-}
-
-/* Run between passes, every other thread waiting: the sums hold still. */
-static void checkpoint_pass(void *ctx, const PassReport *r)
-{
-    Checkpoint *c = ctx;
-    if (c->inner)
-        c->inner(c->inner_ctx, r);
-    if (r->last || r->elapsed_s - c->last_s < c->every_s)
-        return; /* the last pass's image is written by main, as without checkpoints */
-    c->last_s = r->elapsed_s;
-    char err[512];
-    if (write_checkpoint(c, r->sums, err, sizeof err) != 0 && !c->failed) {
-        fprintf(stderr, "\nnullray: warning: checkpoint not written (the render goes on): %s\n",
-                err);
-        c->failed = true; /* said once; the final write reports for itself */
-    }
-}
-
 /* nullray bake-vdb SCENE OUT.vdb [--voxel SIZE]: the scene's first bounded medium as an
  * OpenVDB fog volume. */
 static int bake_main(int argc, char **argv)
@@ -860,10 +716,10 @@ int main(int argc, char **argv)
     o.render.progress = !o.quiet;
     char settings[1024] = ""; /* made when a checkpoint needs it: it reads the library files */
     if (o.resume_path || o.checkpoint_s > 0)
-        render_settings(&o, scene, &popt, settings, sizeof settings);
+        checkpoint_settings(scene, &o.render, &popt, settings, sizeof settings);
     Image *img = NULL;
     if (o.resume_path) {
-        img = read_checkpoint(o.resume_path, settings);
+        img = checkpoint_read(o.resume_path, settings);
         if (!img) {
             scene_free(scene);
             return EXIT_BAD_INPUT;
@@ -934,7 +790,7 @@ int main(int argc, char **argv)
      * render (so that --resume can finish it); otherwise the image is the image alone. */
     bool keep_sums = o.checkpoint_s > 0 || o.resume_path || atomic_load(&intr.signal) != 0;
     if (keep_sums && img->sums[0] && !settings[0])
-        render_settings(&o, scene, &popt, settings, sizeof settings);
+        checkpoint_settings(scene, &o.render, &popt, settings, sizeof settings);
     scene_free(scene);
     if (reporting && end_report(&o, &rep, report_tmp) != 0)
         status = 1;

@@ -1519,7 +1519,8 @@ typedef struct Job {
     double *sum_odd;    /* sums->sum_odd: per pixel and channel, the samples of odd passes */
     size_t n_values;    /* pixels x 3 */
     int pass, n_tiles, tiles_x;
-    int next_tile; /* taken with __atomic */
+    int first_pass; /* the sums' passes when this render began (a checkpoint's) */
+    int next_tile;  /* taken with __atomic */
     bool stop, progress;
     double start, elapsed;
     Counters *counters; /* one per thread */
@@ -1599,12 +1600,14 @@ static double now_s(void)
 static void show_progress(const Job *job)
 {
     const RenderOptions *opt = job->opt;
-    double frac = (double)job->pass / opt->spp;
-    if (opt->time_s > 0 && job->elapsed / opt->time_s > frac)
-        frac = fmin(1.0, job->elapsed / opt->time_s);
-    double samples = (double)job->pass * opt->width * opt->height;
+    /* the bar counts a resumed checkpoint's passes; the rate and the ETA this run's alone */
+    int done = job->pass - job->first_pass, to_do = opt->spp - job->first_pass;
+    double frac = (double)job->pass / opt->spp, run_frac = to_do > 0 ? (double)done / to_do : 1;
+    if (opt->time_s > 0 && job->elapsed / opt->time_s > run_frac)
+        frac = run_frac = fmin(1.0, job->elapsed / opt->time_s);
+    double samples = (double)done * opt->width * opt->height;
     double rate = job->elapsed > 0 ? samples / job->elapsed : 0;
-    double eta = frac > 0 ? job->elapsed / frac - job->elapsed : 0;
+    double eta = run_frac > 0 ? job->elapsed / run_frac - job->elapsed : 0;
     fprintf(stderr, "\r[%-30.*s] %3d%%  %.2fM samples/s  ETA %.0fs ", (int)(frac * 30),
             "##############################", (int)(frac * 100), rate * 1e-6, eta);
     fflush(stderr);
@@ -1750,8 +1753,7 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
         job.sums = &own;
     }
     job.sum = job.sums->sum, job.sum2 = job.sums->sum2, job.sum_odd = job.sums->sum_odd;
-    job.pass = job.sums->passes;
-    int first_pass = job.pass;
+    job.pass = job.first_pass = job.sums->passes;
     job.counters = calloc((size_t)threads, sizeof(Counters));
     job.equi_lights = calloc((size_t)w->n_lights + 1, sizeof(int));
     pthread_t *tid = calloc((size_t)threads, sizeof(pthread_t));
@@ -1819,7 +1821,7 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
     stats->majorant_grids = w->n_grids;
     stats->majorant_grid_cells = w->grid_cells;
     stats->spp = pass;
-    stats->paths = (uint64_t)(pass - first_pass) * n_pix; /* this run's */
+    stats->paths = (uint64_t)(pass - job.first_pass) * n_pix; /* this run's */
     for (int i = 0; i < threads; i++) {
         const Counters *k = &job.counters[i];
         stats->density_lookups += k->density_lookups;

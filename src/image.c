@@ -936,6 +936,11 @@ int image_type_known(const char *path)
     return path && format_from_name(path) != FORMAT_UNKNOWN;
 }
 
+int image_type_keeps_sums(const char *path)
+{
+    return path && format_from_name(path) == FORMAT_EXR;
+}
+
 int image_write(const Image *img, const char *path, double exposure, char *err, size_t err_size)
 {
     if (!img || !img->rgb || img->width < 1 || img->height < 1 || !path || !*path) {

@@ -59,6 +59,8 @@ int image_write(const Image *img, const char *path, double exposure, char *err, 
 /* Whether image_write knows the type of path (its extension), so a caller can refuse a name
  * before the work that would fill the image. */
 int image_type_known(const char *path);
+/* Whether image_write keeps Image.sums in a file of path's type (OpenEXR alone). */
+int image_type_keeps_sums(const char *path);
 
 /* Reads OpenEXR (scanline, half or float R, G, B, or Y alone as grey; variance.R/G/B too when
  * all three are there; any compression the C core decodes, with a clean error for DWA) or PFM

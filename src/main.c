@@ -10,7 +10,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <strings.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -368,12 +367,6 @@ static bool folder_takes_files(const char *path, char *err, size_t err_size)
     return true;
 }
 
-static bool is_exr_name(const char *path)
-{
-    size_t n = strlen(path);
-    return n >= 4 && !strcasecmp(path + n - 4, ".exr");
-}
-
 static void summary(const char *path, const Scene *s)
 {
     printf("%s: %d object%s (%d primitive%s), %d light%s, %d atmospheric media; camera at "
@@ -648,7 +641,7 @@ int main(int argc, char **argv)
     }
     if (!o.output && o.resume_path)
         o.output = o.resume_path; /* the checkpoint goes on in its own file */
-    if (o.checkpoint_s > 0 && !(o.output && is_exr_name(o.output))) {
+    if (o.checkpoint_s > 0 && !image_type_keeps_sums(o.output)) {
         fputs("nullray: --checkpoint needs an .exr output (-o FILE.exr): its sums are kept in "
               "the file's extra channels\n",
               stderr);
@@ -727,7 +720,7 @@ int main(int argc, char **argv)
     } else {
         img = image_new(o.render.width, o.render.height, 1);
         /* an EXR keeps the sums when asked to, or when a signal ends the render early */
-        if (img && is_exr_name(out) && image_add_sums(img) != 0) {
+        if (img && image_type_keeps_sums(out) && image_add_sums(img) != 0) {
             image_free(img);
             img = NULL;
         }

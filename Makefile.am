@@ -58,6 +58,7 @@ NR_CORE_SOURCES = \
 	src/bake.c \
 	src/interrupt.c \
 	src/checkpoint.c \
+	src/merge.c \
 	src/picture.c \
 	src/font.c \
 	src/csg.c \
@@ -92,6 +93,8 @@ NR_CORE_HDRS = \
 	src/bake.h \
 	src/interrupt.h \
 	src/checkpoint.h \
+	src/exact.h \
+	src/merge.h \
 	src/shape.h \
 	src/font.h \
 	src/picture.h \

@@ -40,16 +40,16 @@ void checkpoint_settings(const Scene *scene, const RenderOptions *r, const Parse
         snprintf(clock, sizeof clock, "; clock %.17g; frame %d", popt->clock, popt->frame_number);
     snprintf(buf, n,
              "nullray %s; scene %016llx; size %dx%d; integrator %s; lights %s; max-depth %d; "
-             "majorant %s; sampler %s; equiangular %s; seed %llu%s",
+             "majorant %s; sampler %s; equiangular %s; seed %llu; gamma %.17g%s",
              PACKAGE_VERSION, (unsigned long long)scene_identity(scene), r->width, r->height,
              integrator_name(r->integrator),
              scene->light_model == LIGHTS_PHYSICAL ? "physical" : "pov", r->max_depth,
              r->constant_majorant ? "constant" : "grid",
              r->sampler == SAMPLER_SOBOL ? "sobol" : "independent", equi,
-             (unsigned long long)r->seed, clock);
+             (unsigned long long)r->seed, scene->assumed_gamma, clock);
 }
 
-/* The first field in which two settings differ, as "FIELD A" of a (into buf) and of b. */
+/* The first field in which two settings differ, as "FIELD A" of a (into fa) and of b. */
 static void first_difference(const char *a, const char *b, char *fa, char *fb, size_t n)
 {
     for (;;) {
@@ -64,8 +64,54 @@ static void first_difference(const char *a, const char *b, char *fa, char *fb, s
     }
 }
 
+bool checkpoint_same_settings(const char *a, const char *b, char *a_field, char *b_field, size_t n)
+{
+    if (!strcmp(a, b))
+        return true;
+    first_difference(a, b, a_field, b_field, n);
+    return false;
+}
+
+bool checkpoint_other_scene(const char *a_field, const char *b_field)
+{
+    return !strncmp(a_field, "scene ", 6) && !strncmp(b_field, "scene ", 6);
+}
+
+int sample_runs_parse(const char *text, SampleRun *runs, int max)
+{
+    int n = 0;
+    const char *p = text;
+    while (p && *p) {
+        char *end;
+        long first = strtol(p, &end, 10), count;
+        if (end == p || *end != ':' || first < 0)
+            return -1;
+        p = end + 1;
+        count = strtol(p, &end, 10);
+        if (end == p || count < 1 || first + count > EXACT_MAX_SAMPLES || n == max)
+            return -1;
+        runs[n++] = (SampleRun){(int)first, (int)count};
+        if (*end == ',')
+            end++;
+        else if (*end)
+            return -1;
+        p = end;
+    }
+    return n > 0 ? n : -1;
+}
+
+void sample_runs_format(const SampleRun *runs, int n, char *buf, size_t size)
+{
+    size_t at = 0;
+    buf[0] = '\0';
+    for (int i = 0; i < n && at < size; i++)
+        at += (size_t)snprintf(buf + at, size - at, "%s%d:%d", i ? "," : "", runs[i].first,
+                               runs[i].count);
+}
+
 /* The checkpoint's image, its sums taken over; NULL with the message printed. */
-Image *checkpoint_read(const char *path, const char *settings)
+Image *checkpoint_read(const char *path, const char *settings, const RenderRegion *region,
+                       RenderSums *sums)
 {
     char err[512];
     Image *img = image_read(path, err, sizeof err);
@@ -73,7 +119,8 @@ Image *checkpoint_read(const char *path, const char *settings)
         fprintf(stderr, "nullray: --resume: %s\n", err);
         return NULL;
     }
-    if (!img->sums[0] || !img->settings || img->spp < 1) {
+    SampleRun run;
+    if (!img->sums[0] || !img->settings || img->spp < 1 || !img->samples) {
         fprintf(stderr,
                 "nullray: cannot resume '%s': it is not a checkpoint (nullray writes one with "
                 "--checkpoint, or when a render to .exr is interrupted)\n",
@@ -81,10 +128,17 @@ Image *checkpoint_read(const char *path, const char *settings)
         image_free(img);
         return NULL;
     }
-    if (strcmp(img->settings, settings) != 0) {
-        char was[256], now[256];
-        first_difference(img->settings, settings, was, now, sizeof was);
-        if (!strncmp(was, "scene ", 6) && !strncmp(now, "scene ", 6))
+    if (sample_runs_parse(img->samples, &run, 1) != 1 || run.count != img->spp) {
+        fprintf(stderr,
+                "nullray: cannot resume '%s': its samples (%s) are not one run, and a render goes "
+                "on from the end of one\n",
+                path, img->samples);
+        image_free(img);
+        return NULL;
+    }
+    char was[256], now[256];
+    if (!checkpoint_same_settings(img->settings, settings, was, now, sizeof was)) {
+        if (checkpoint_other_scene(was, now))
             fprintf(stderr,
                     "nullray: cannot resume '%s': it is a render of another scene, or of this "
                     "one before its files changed\n",
@@ -97,13 +151,39 @@ Image *checkpoint_read(const char *path, const char *settings)
         image_free(img);
         return NULL;
     }
+    int x0 = img->origin_x, y0 = img->origin_y;
+    if (x0 != region->x0 || y0 != region->y0 || x0 + img->width != region->x1 ||
+        y0 + img->height != region->y1) {
+        fprintf(stderr,
+                "nullray: cannot resume '%s': it holds the region %d,%d,%d,%d, and this render "
+                "is of %d,%d,%d,%d\n",
+                path, x0, y0, x0 + img->width, y0 + img->height, region->x0, region->y0, region->x1,
+                region->y1);
+        image_free(img);
+        return NULL;
+    }
     if (!img->variance &&
         !(img->variance = calloc((size_t)img->width * img->height * 3, sizeof *img->variance))) {
         fputs("nullray: out of memory for the image\n", stderr);
         image_free(img);
         return NULL;
     }
+    *sums = (RenderSums){run.first,    run.count,    (run.first + run.count) / 2 - run.first / 2,
+                         img->sums[0], img->sums[1], img->sums[2]};
     return img;
+}
+
+bool checkpoint_set_header(Image *img, const RenderSums *sums, const char *settings)
+{
+    char runs[64];
+    SampleRun run = {sums->first, sums->passes};
+    sample_runs_format(&run, 1, runs, sizeof runs);
+    free(img->samples);
+    img->samples = strdup(runs);
+    if (!img->settings)
+        img->settings = strdup(settings);
+    img->spp = sums->passes;
+    return img->samples && img->settings;
 }
 
 /* The image of the sums so far, with them, under the output's name (atomically). */
@@ -113,8 +193,7 @@ static int write_checkpoint(Checkpoint *c, const RenderSums *sums, char *err, si
     render_sums_image(sums, c->sampler, (size_t)img->width * img->height * 3, img->rgb,
                       img->variance);
     image_working_to_linear(img, c->gamma);
-    img->spp = sums->passes;
-    if (!img->settings && !(img->settings = strdup(c->settings))) {
+    if (!checkpoint_set_header(img, sums, c->settings)) {
         snprintf(err, err_size, "out of memory");
         return -1;
     }

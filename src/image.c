@@ -31,6 +31,7 @@
  * header attributes. */
 #define EXR_SPP_ATTR "nullray:spp"
 #define EXR_SETTINGS_ATTR "nullray:settings"
+#define EXR_SAMPLES_ATTR "nullray:samples"
 
 static void set_err(char *err, size_t err_size, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)));
@@ -76,6 +77,7 @@ void image_free(Image *img)
     for (int i = 0; i < IMAGE_N_SUMS; i++)
         free(img->sums[i]);
     free(img->settings);
+    free(img->samples);
     free(img);
 }
 
@@ -83,7 +85,7 @@ int image_add_sums(Image *img)
 {
     size_t n = (size_t)img->width * (size_t)img->height * 3;
     for (int i = 0; i < IMAGE_N_SUMS; i++)
-        if (!img->sums[i] && !(img->sums[i] = calloc(n, sizeof(double))))
+        if (!img->sums[i] && !(img->sums[i] = calloc(n, sizeof(ExactSum))))
             return -1;
     return 0;
 }
@@ -350,16 +352,20 @@ static void exr_message(char *err, size_t err_size, const char *verb, const char
 
 /* The channels nullray writes and reads, and where each lives in an Image. The C core stores
  * channels sorted by name (B, G, R, ...) whatever order they were added in, so the pipelines
- * are always matched by name, never by index. A sums channel is one 32-bit half (word 0 the
- * low, 1 the high) of the doubles of one component of Image.sums[sums]. */
+ * are always matched by name, never by index. A sums channel is one 32-bit word (0 the lowest)
+ * of the 128-bit integers of one component of Image.sums[sums]. */
 typedef enum ExrLayer { LAYER_COLOUR, LAYER_VARIANCE, LAYER_SUMS } ExrLayer;
-#define EXR_SUMS_CHANNELS(layer, k)                                                                \
-    {layer ".R.lo", LAYER_SUMS, 0, k, 0}, {layer ".R.hi", LAYER_SUMS, 0, k, 1},                    \
-        {layer ".G.lo", LAYER_SUMS, 1, k, 0}, {layer ".G.hi", LAYER_SUMS, 1, k, 1},                \
-        {layer ".B.lo", LAYER_SUMS, 2, k, 0},                                                      \
+#define EXR_SUMS_WORDS(layer, c, component, k)                                                     \
+    {layer "." c ".0", LAYER_SUMS, component, k, 0},                                               \
+        {layer "." c ".1", LAYER_SUMS, component, k, 1},                                           \
+        {layer "." c ".2", LAYER_SUMS, component, k, 2},                                           \
     {                                                                                              \
-        layer ".B.hi", LAYER_SUMS, 2, k, 1                                                         \
+        layer "." c ".3", LAYER_SUMS, component, k, 3                                              \
     }
+#define EXR_SUMS_CHANNELS(layer, k)                                                                \
+    EXR_SUMS_WORDS(layer, "R", 0, k), EXR_SUMS_WORDS(layer, "G", 1, k),                            \
+        EXR_SUMS_WORDS(layer, "B", 2, k)
+enum { EXR_WORDS = sizeof(ExactSum) / 4 };
 static const struct {
     const char *name;
     ExrLayer layer;
@@ -380,9 +386,10 @@ enum {
     EXR_N_CHANNELS = sizeof EXR_CHANNELS / sizeof EXR_CHANNELS[0],
     EXR_FIRST_SUMS = 6 /* the index of the first sums channel */
 };
-_Static_assert(EXR_N_CHANNELS == EXR_FIRST_SUMS + IMAGE_N_SUMS * 6, "every sums channel listed");
-/* A double's words in memory: the sums channels store them low word first whatever the host. */
-static const int DOUBLE_IS_BIG_ENDIAN = __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__;
+_Static_assert(EXR_N_CHANNELS == EXR_FIRST_SUMS + IMAGE_N_SUMS * 3 * EXR_WORDS,
+               "every sums channel listed");
+/* An integer's words in memory: the sums channels store them lowest first whatever the host. */
+static const int HOST_IS_BIG_ENDIAN = __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__;
 
 /* Where a channel's values start in img (NULL: the image has no such layer), and the bytes
  * from one pixel's value to the next. */
@@ -397,9 +404,9 @@ static uint8_t *exr_channel_data(const Image *img, int i, int32_t *pixel_stride)
         return layer ? (uint8_t *)(layer + c) : NULL;
     }
     case LAYER_SUMS: {
-        double *sums = img->sums[EXR_CHANNELS[i].sums];
-        int word = EXR_CHANNELS[i].word ^ DOUBLE_IS_BIG_ENDIAN;
-        *pixel_stride = 3 * (int32_t)sizeof(double);
+        ExactSum *sums = img->sums[EXR_CHANNELS[i].sums];
+        int word = HOST_IS_BIG_ENDIAN ? EXR_WORDS - 1 - EXR_CHANNELS[i].word : EXR_CHANNELS[i].word;
+        *pixel_stride = 3 * (int32_t)sizeof(ExactSum);
         return sums ? (uint8_t *)(sums + c) + 4 * word : NULL;
     }
     }
@@ -428,7 +435,7 @@ static int write_exr(const Image *img, int fd, const char *path, char *err, size
 {
     const int w = img->width, h = img->height;
     const bool with_sums = exr_has_sums(img);
-    if (w > INT32_MAX / (3 * (int32_t)sizeof(double))) {
+    if (w > INT32_MAX / (3 * (int32_t)sizeof(ExactSum))) {
         set_err(err, err_size, "cannot write '%s': %d pixels is too wide for one OpenEXR line",
                 path, w);
         return -1;
@@ -447,8 +454,19 @@ static int write_exr(const Image *img, int fd, const char *path, char *err, size
         goto done;
     step = "header";
     rv = exr_add_part(ctx, "rgb", EXR_STORAGE_SCANLINE, &part);
+    /* a crop keeps its place in the picture: the data window inside the display window */
+    exr_attr_box2i_t data = {.min.x = img->origin_x,
+                             .min.y = img->origin_y,
+                             .max.x = img->origin_x + w - 1,
+                             .max.y = img->origin_y + h - 1};
+    exr_attr_box2i_t display = data;
+    if (img->display_width > 0)
+        display =
+            (exr_attr_box2i_t){.max.x = img->display_width - 1, .max.y = img->display_height - 1};
+    exr_attr_v2f_t centre = {.x = 0, .y = 0};
     if (rv == EXR_ERR_SUCCESS)
-        rv = exr_initialize_required_attr_simple(ctx, part, w, h, EXR_COMPRESSION_ZIP);
+        rv = exr_initialize_required_attr(ctx, part, &display, &data, 1.0f, &centre, 1.0f,
+                                          EXR_LINEORDER_INCREASING_Y, EXR_COMPRESSION_ZIP);
     for (int i = 0; i < EXR_N_CHANNELS && rv == EXR_ERR_SUCCESS; i++) {
         ExrLayer layer = EXR_CHANNELS[i].layer;
         if ((layer == LAYER_VARIANCE && !img->variance) || (layer == LAYER_SUMS && !with_sums))
@@ -463,6 +481,8 @@ static int write_exr(const Image *img, int fd, const char *path, char *err, size
         rv = exr_attr_set_int(ctx, part, EXR_SPP_ATTR, img->spp);
     if (rv == EXR_ERR_SUCCESS && img->settings)
         rv = exr_attr_set_string(ctx, part, EXR_SETTINGS_ATTR, img->settings);
+    if (rv == EXR_ERR_SUCCESS && img->samples)
+        rv = exr_attr_set_string(ctx, part, EXR_SAMPLES_ATTR, img->samples);
     if (rv == EXR_ERR_SUCCESS)
         rv = exr_write_header(ctx);
     if (rv == EXR_ERR_SUCCESS)
@@ -470,7 +490,7 @@ static int write_exr(const Image *img, int fd, const char *path, char *err, size
     if (rv != EXR_ERR_SUCCESS)
         goto done;
     step = "pixels";
-    for (int y = 0; y < h; y += lines) {
+    for (int y = data.min.y; y <= data.max.y; y += lines) {
         exr_chunk_info_t ci;
         rv = exr_write_scanline_chunk_info(ctx, part, y, &ci);
         if (rv != EXR_ERR_SUCCESS)
@@ -497,9 +517,10 @@ static int write_exr(const Image *img, int fd, const char *path, char *err, size
             ch->user_bytes_per_element = 4;
             ch->user_pixel_stride = stride;
             ch->user_line_stride = stride * w;
-            ch->encode_from_ptr = src + (size_t)ci.start_y * (size_t)w * (size_t)stride;
+            ch->encode_from_ptr =
+                src + (size_t)(ci.start_y - data.min.y) * (size_t)w * (size_t)stride;
         }
-        if (y == 0)
+        if (y == data.min.y)
             rv = exr_encoding_choose_default_routines(ctx, part, &enc);
         if (rv == EXR_ERR_SUCCESS)
             rv = exr_encoding_run(ctx, part, &enc);
@@ -551,7 +572,7 @@ static const char *exr_compression_name(exr_compression_t c)
 /* What the header says, once checked: the data window, the rows per chunk, and which of our
  * channels are there. */
 typedef struct ExrLayout {
-    exr_attr_box2i_t window;
+    exr_attr_box2i_t window, display;
     int width, height;
     int32_t lines;
     exr_compression_t compression;
@@ -572,6 +593,8 @@ static int exr_check_header(exr_context_t ctx, const char *path, ExrLayout *lay,
         *rv = exr_get_compression(ctx, 0, &lay->compression);
     if (*rv == EXR_ERR_SUCCESS)
         *rv = exr_get_data_window(ctx, 0, &lay->window);
+    if (*rv == EXR_ERR_SUCCESS)
+        *rv = exr_get_display_window(ctx, 0, &lay->display);
     if (*rv == EXR_ERR_SUCCESS)
         *rv = exr_get_channels(ctx, 0, &channels);
     if (*rv != EXR_ERR_SUCCESS)
@@ -706,6 +729,39 @@ static exr_result_t exr_decode_rows(exr_context_t ctx, const ExrLayout *lay, Ima
     return rv;
 }
 
+/* A string attribute's copy, or NULL (not there, not a string, out of memory). */
+static char *exr_string_attr(exr_const_context_t ctx, const char *name)
+{
+    int32_t len = 0;
+    const char *value = NULL;
+    char *copy = NULL;
+    if (exr_attr_get_string(ctx, 0, name, &len, &value) == EXR_ERR_SUCCESS && value && len >= 0 &&
+        (copy = malloc((size_t)len + 1))) {
+        memcpy(copy, value, (size_t)len);
+        copy[len] = '\0';
+    }
+    return copy;
+}
+
+/* A data window that is not the display window is a crop: where it lies in the picture (the
+ * display window's corner its origin). One reaching outside the picture is read as a whole
+ * picture of its own. */
+static void exr_crop(const ExrLayout *lay, Image *img)
+{
+    const exr_attr_box2i_t *d = &lay->display, *w = &lay->window;
+    int64_t dw = (int64_t)d->max.x - d->min.x + 1, dh = (int64_t)d->max.y - d->min.y + 1;
+    bool same = d->min.x == w->min.x && d->min.y == w->min.y && d->max.x == w->max.x &&
+                d->max.y == w->max.y;
+    bool inside = w->min.x >= d->min.x && w->min.y >= d->min.y && w->max.x <= d->max.x &&
+                  w->max.y <= d->max.y;
+    if (same || !inside || dw * dh > IMAGE_MAX_PIXELS)
+        return;
+    img->display_width = (int)dw;
+    img->display_height = (int)dh;
+    img->origin_x = w->min.x - d->min.x;
+    img->origin_y = w->min.y - d->min.y;
+}
+
 static Image *read_exr(int fd, const char *path, char *err, size_t err_size)
 {
     struct stat st;
@@ -724,16 +780,12 @@ static Image *read_exr(int fd, const char *path, char *err, size_t err_size)
             set_err(err, err_size, "cannot read '%s': out of memory for %dx%d pixels", path,
                     lay.width, lay.height);
         else {
-            int32_t spp = 0, len = 0;
-            const char *settings = NULL;
+            int32_t spp = 0;
             if (exr_attr_get_int(ctx, 0, EXR_SPP_ATTR, &spp) == EXR_ERR_SUCCESS && spp > 0)
                 img->spp = spp;
-            if (exr_attr_get_string(ctx, 0, EXR_SETTINGS_ATTR, &len, &settings) ==
-                    EXR_ERR_SUCCESS &&
-                settings && len >= 0 && (img->settings = malloc((size_t)len + 1))) {
-                memcpy(img->settings, settings, (size_t)len);
-                img->settings[len] = '\0';
-            }
+            img->settings = exr_string_attr(ctx, EXR_SETTINGS_ATTR);
+            img->samples = exr_string_attr(ctx, EXR_SAMPLES_ATTR);
+            exr_crop(&lay, img);
             step = "pixels";
             if (lay.with_sums && image_add_sums(img) != 0) {
                 rv = EXR_ERR_OUT_OF_MEMORY;
@@ -941,6 +993,26 @@ int image_type_keeps_sums(const char *path)
     return path && format_from_name(path) == FORMAT_EXR;
 }
 
+Image *image_uncropped(const Image *img)
+{
+    if (img->display_width <= 0)
+        return NULL;
+    Image *whole = image_new(img->display_width, img->display_height, img->variance != NULL);
+    if (!whole)
+        return NULL;
+    whole->spp = img->spp;
+    for (int y = 0; y < img->height; y++) {
+        size_t from = (size_t)y * (size_t)img->width * 3,
+               to =
+                   ((size_t)(y + img->origin_y) * (size_t)whole->width + (size_t)img->origin_x) * 3;
+        memcpy(whole->rgb + to, img->rgb + from, (size_t)img->width * 3 * sizeof(float));
+        if (img->variance)
+            memcpy(whole->variance + to, img->variance + from,
+                   (size_t)img->width * 3 * sizeof(float));
+    }
+    return whole;
+}
+
 int image_write(const Image *img, const char *path, double exposure, char *err, size_t err_size)
 {
     if (!img || !img->rgb || img->width < 1 || img->height < 1 || !path || !*path) {
@@ -953,9 +1025,21 @@ int image_write(const Image *img, const char *path, double exposure, char *err, 
                 path);
         return -1;
     }
+    Image *whole = NULL; /* a crop, for a format without windows: the picture, black outside */
+    if (format != FORMAT_EXR && img->display_width > 0) {
+        whole = image_uncropped(img);
+        if (!whole) {
+            set_err(err, err_size, "cannot write '%s': out of memory for %dx%d pixels", path,
+                    img->display_width, img->display_height);
+            return -1;
+        }
+        img = whole;
+    }
     TempFile t;
-    if (temp_create(&t, path, err, err_size) != 0)
+    if (temp_create(&t, path, err, err_size) != 0) {
+        image_free(whole);
         return -1;
+    }
     int rc = -1;
     switch (format) {
     case FORMAT_EXR:
@@ -970,6 +1054,7 @@ int image_write(const Image *img, const char *path, double exposure, char *err, 
     case FORMAT_UNKNOWN:
         break;
     }
+    image_free(whole);
     if (rc != 0) {
         temp_discard(&t);
         return -1;

@@ -10,6 +10,8 @@
 
 #include <stddef.h>
 
+#include "exact.h"
+
 enum { IMAGE_N_SUMS = 3 };
 
 typedef struct Image {
@@ -19,13 +21,21 @@ typedef struct Image {
                         standard error) */
     int spp; /* samples per pixel the image holds, kept in EXR files as "nullray:spp" (0: not
               * known; an interrupted render records how far it got) */
-    /* All NULL, or a render's running sums (a checkpoint, for --resume): per pixel and
-     * channel, width*height*3 doubles each, of its samples, their squares, and its odd
-     * passes' samples (render.h's RenderSums). EXR keeps them bit for bit, each double as two
-     * 32-bit UINT channels, its low and high words: nullray.sum.R.lo, nullray.sum.R.hi, ...
-     * nullray.sum2.*, nullray.sumodd.*. Other formats leave them out. */
-    double *sums[IMAGE_N_SUMS];
-    char *settings; /* NULL, or what made it, for --resume to check: "nullray:settings" */
+    /* All NULL, or a render's running sums (a checkpoint, for --resume; a piece, for merge):
+     * per pixel and channel, width*height*3 exact sums each (exact.h), of its samples, their
+     * squares, and its odd samples (render.h's RenderSums). EXR keeps them bit for bit, each
+     * 128-bit integer as four 32-bit UINT channels, word 0 the lowest: nullray.sum.R.0 ...
+     * nullray.sum.B.3, nullray.sum2.*, nullray.sumodd.*. Other formats leave them out. */
+    ExactSum *sums[IMAGE_N_SUMS];
+    char *settings; /* NULL, or what made it, for --resume and merge to check: "nullray:settings" */
+    /* NULL, or the sample indices every pixel holds, "FIRST:COUNT" runs joined by commas, in
+     * order ("0:64", "0:16,32:16"): "nullray:samples" */
+    char *samples;
+    /* A crop of a larger picture (--region): the picture's size and where this image's pixel
+     * (0, 0) lies in it; display_width 0: the image is the whole picture. EXR keeps them as its
+     * display and data windows; PNG and PFM write the whole picture, black outside the crop,
+     * as POV-Ray writes a crop. */
+    int display_width, display_height, origin_x, origin_y;
 } Image;
 
 /* The largest image image_new makes (and so the largest file image_read accepts): 2^28 pixels,
@@ -34,10 +44,14 @@ typedef struct Image {
 
 /* Zeroed; NULL on a bad size (below 1, or above IMAGE_MAX_PIXELS) or out of memory. */
 Image *image_new(int width, int height, int with_variance);
-/* Frees the sums and the settings too. */
+/* Frees the sums, the settings and the samples too. */
 void image_free(Image *img);
-/* Gives img zeroed sums (the pixels' count x 3 doubles each); -1 when out of memory. */
+/* Gives img zeroed sums (the pixels' count x 3 each); -1 when out of memory. */
 int image_add_sums(Image *img);
+
+/* A crop (display_width > 0) as the whole picture, black outside it, without sums; NULL when
+ * img is no crop, or out of memory. */
+Image *image_uncropped(const Image *img);
 
 /* Turns values of a working colour space into linear ones, as POV-Ray writes its files: each
  * value to the power gamma (POV-Ray's assumed_gamma; 1 changes nothing), or through the sRGB
@@ -51,6 +65,8 @@ void image_working_to_linear(Image *img, double gamma);
  *   .png  8-bit sRGB: value * 2^exposure, then the sRGB transfer curve, clamped to [0, 1] and
  *         rounded to nearest (NaN gives 0, +Inf 255);
  *   .pfm  little-endian "PF" colour, linear, bottom row first as the format requires.
+ * A crop (display_width > 0) is an EXR data window inside its display window; PNG and PFM
+ * get the whole picture, black outside the crop.
  * exposure is used by PNG only; the float formats keep the values as they are, NaN included.
  * Always writes a temporary file in the same folder and renames it over path only on success,
  * so a failure leaves an existing file untouched. Returns 0, or -1 with a message in err. */

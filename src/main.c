@@ -19,6 +19,7 @@
 #include "image.h"
 #include "interrupt.h"
 #include "lex.h"
+#include "merge.h"
 #include "parse.h"
 #include "render.h"
 #include "report.h"
@@ -32,6 +33,7 @@ static void usage(FILE *out)
           "       nullray --check SCENE | --dump-scene SCENE\n"
           "       nullray compare A B [--error-image FILE.png]\n"
           "       nullray bake-vdb SCENE OUT.vdb [--voxel SIZE]\n"
+          "       nullray merge PIECE.exr... -o OUT [--keep-sums] [--target-error E]\n"
           "\n"
           "SCENE is a .nsc (or POV-Ray .pov/.inc) scene file; '-' reads standard input.\n"
           "\n"
@@ -108,7 +110,12 @@ typedef struct Options {
     const char *scene_path, *output;
     const char *reference, *report_file;
     double report_every;
-    double checkpoint_s;     /* --checkpoint: 0 = none */
+    double checkpoint_s; /* --checkpoint: 0 = none */
+    int samples_given;   /* --samples FIRST:COUNT (render.first_sample, render.spp) */
+    int region_given;    /* --region x0,y0,x1,y1 (region) */
+    RenderRegion region;
+    double crop[4]; /* POV-Ray's +SC, +SR, +EC, +ER as given (crop_given says which) */
+    int crop_given[4];
     const char *resume_path; /* --resume */
     const char *lib_dirs[MAX_LIB_DIRS];
     int n_lib_dirs;
@@ -235,6 +242,38 @@ static int parse_args(int argc, char **argv, Options *o)
                 return bad_usage("--majorant takes grid or constant, not '%s'", value ? value : "");
             o->render.constant_majorant = !strcmp(value, "constant");
             i++;
+        } else if (!strcmp(a, "--samples")) {
+            long first, count;
+            char *end = NULL;
+            first = value ? strtol(value, &end, 10) : -1;
+            count = end && *end == ':' ? strtol(end + 1, &end, 10) : -1;
+            if (!value || *end || first < 0 || count < 1 || first + count > EXACT_MAX_SAMPLES)
+                return bad_usage("--samples needs FIRST:COUNT, whole numbers with FIRST >= 0, "
+                                 "COUNT >= 1 and FIRST + COUNT at most 1048576 (not '%s')",
+                                 value ? value : "");
+            o->render.first_sample = (int)first;
+            o->render.spp = (int)count;
+            o->samples_given = 1;
+            i++;
+        } else if (!strcmp(a, "--region")) {
+            RenderRegion *r = &o->region;
+            char tail;
+            if (!value ||
+                sscanf(value, "%d,%d,%d,%d%c", &r->x0, &r->y0, &r->x1, &r->y1, &tail) != 4 ||
+                r->x0 < 0 || r->y0 < 0 || r->x1 <= r->x0 || r->y1 <= r->y0)
+                return bad_usage("--region needs x0,y0,x1,y1: whole numbers with 0 <= x0 < x1 "
+                                 "and 0 <= y0 < y1 (not '%s')",
+                                 value ? value : "");
+            o->region_given = 1;
+            i++;
+        } else if ((!strncmp(a, "+SC", 3) || !strncmp(a, "+SR", 3) || !strncmp(a, "+EC", 3) ||
+                    !strncmp(a, "+ER", 3)) &&
+                   a[3]) {
+            /* POV-Ray's crop: start and end column and row, pixels from 1 or fractions */
+            int k = (a[1] == 'E') * 2 + (a[2] == 'R');
+            if (!parse_number(a + 3, 0, 65536, &o->crop[k]))
+                return bad_usage("%s needs a pixel (from 1) or a fraction of the image", a);
+            o->crop_given[k] = 1;
         } else if (!strcmp(a, "--resume")) {
             if (!value)
                 return bad_usage("%s needs the checkpoint's file name", a);
@@ -337,6 +376,11 @@ static int parse_args(int argc, char **argv, Options *o)
     }
     if (!o->scene_path)
         return bad_usage("%s", "no scene file given");
+    if (o->samples_given && o->spp_given)
+        return bad_usage("%s", "give --spp or --samples, not both");
+    if (o->region_given &&
+        (o->crop_given[0] || o->crop_given[1] || o->crop_given[2] || o->crop_given[3]))
+        return bad_usage("%s", "give --region or POV-Ray's +SC +EC +SR +ER, not both");
     if (o->animation) {
         if (o->final_frame < o->initial_frame)
             return bad_usage("%s", "the final frame comes before the initial one");
@@ -365,6 +409,44 @@ static bool folder_takes_files(const char *path, char *err, size_t err_size)
     close(fd);
     unlink(probe);
     return true;
+}
+
+/* The crop window of --region, or of POV-Ray's +SC +SR +EC +ER by POV-Ray's rules (its
+ * View::StartRender): a start in [0, 1) or an end in [0, 1] is a fraction of the image, start
+ * at int(f size), end before int(f size); any other value a pixel counted from 1, the end
+ * included. Into o->render.region; the whole image leaves it all zero, so that the file is
+ * the one a render without a crop writes. Returns -1 to go on, or the exit status. */
+static int resolve_region(Options *o)
+{
+    int w = o->render.width, h = o->render.height;
+    RenderRegion r = o->region;
+    if (!o->region_given) {
+        int size[2] = {w, h};
+        int start[2] = {0, 0}, end[2] = {w, h};
+        for (int k = 0; k < 2; k++) {
+            double v = o->crop[k], e = o->crop[2 + k];
+            if (o->crop_given[k])
+                start[k] = v < 1 ? (int)(size[k] * v) : (int)v - 1;
+            if (o->crop_given[2 + k])
+                end[k] = e <= 1 ? (int)(size[k] * e) : (int)(e - 1) + 1;
+        }
+        r = (RenderRegion){start[0], start[1], end[0], end[1]};
+        if (r.x0 >= w || r.y0 >= h || r.x1 > w || r.y1 > h || r.x1 <= r.x0 || r.y1 <= r.y0) {
+            fprintf(stderr,
+                    "nullray: the crop +SC +EC +SR +ER gives columns %d to %d and rows %d to %d "
+                    "(from 1), not inside a %d x %d image with the start before the end\n",
+                    r.x0 + 1, r.x1, r.y0 + 1, r.y1, w, h);
+            return EXIT_BAD_INPUT;
+        }
+    } else if (r.x1 > w || r.y1 > h) {
+        fprintf(stderr, "nullray: --region %d,%d,%d,%d reaches outside the %d x %d image\n", r.x0,
+                r.y0, r.x1, r.y1, w, h);
+        return EXIT_BAD_INPUT;
+    }
+    if (r.x0 == 0 && r.y0 == 0 && r.x1 == w && r.y1 == h)
+        r = (RenderRegion){0, 0, 0, 0};
+    o->render.region = r;
+    return -1;
 }
 
 static void summary(const char *path, const Scene *s)
@@ -432,6 +514,11 @@ static void warn_counters(const RenderStats *st)
     if (st->nan_discarded)
         fprintf(stderr, "nullray: warning: %llu samples were not finite and were dropped\n",
                 (unsigned long long)st->nan_discarded);
+    if (st->samples_clamped)
+        fprintf(stderr,
+                "nullray: warning: %llu pixel samples were larger than %g and were clamped to it "
+                "(the sums' range: the image is biased there)\n",
+                (unsigned long long)st->samples_clamped, EXACT_SAMPLE_LIMIT);
     if (st->null_loop_capped)
         fprintf(stderr,
                 "nullray: warning: %llu paths hit the limit of collisions per flight and were "
@@ -568,6 +655,46 @@ static int end_report(const Options *o, Reporter *rep, const char *tmp)
     return status;
 }
 
+/* nullray merge PIECE.exr... -o OUT [--keep-sums] [--exposure E] [--target-error E] [--stats]
+ * [-q]: the pieces of one render (merge.h). */
+static int merge_main(int argc, char **argv)
+{
+    MergeOptions mo = {0};
+    const char **paths = calloc((size_t)argc, sizeof *paths);
+    int n = 0, bad = !paths;
+    for (int i = 2; i < argc && !bad; i++) {
+        const char *a = argv[i], *value = i + 1 < argc ? argv[i + 1] : NULL;
+        double v;
+        if (!strcmp(a, "-o") && value) {
+            mo.output = value, i++;
+        } else if (!strcmp(a, "--keep-sums")) {
+            mo.keep_sums = true;
+        } else if (!strcmp(a, "--stats")) {
+            mo.stats = true;
+        } else if (!strcmp(a, "-q") || !strcmp(a, "--quiet")) {
+            mo.quiet = true;
+        } else if ((!strcmp(a, "--exposure") || !strcmp(a, "--target-error")) && value &&
+                   parse_number(value, a[2] == 'e' ? -64 : 0, 64, &v)) {
+            *(a[2] == 'e' ? &mo.exposure : &mo.target_error) = v;
+            i++;
+        } else if (a[0] == '-' && a[1]) {
+            bad = 1;
+        } else {
+            paths[n++] = a;
+        }
+    }
+    if (bad || n < 1 || !mo.output) {
+        fputs("usage: nullray merge PIECE.exr... -o OUT.exr [--keep-sums] [--exposure E] "
+              "[--target-error E] [--stats] [-q]\n",
+              stderr);
+        free(paths);
+        return EXIT_BAD_INPUT;
+    }
+    int status = merge_pieces(paths, n, &mo);
+    free(paths);
+    return status;
+}
+
 /* nullray bake-vdb SCENE OUT.vdb [--voxel SIZE]: the scene's first bounded medium as an
  * OpenVDB fog volume. */
 static int bake_main(int argc, char **argv)
@@ -615,6 +742,8 @@ int main(int argc, char **argv)
         return compare_main(argc, argv);
     if (argc > 1 && !strcmp(argv[1], "bake-vdb"))
         return bake_main(argc, argv);
+    if (argc > 1 && !strcmp(argv[1], "merge"))
+        return merge_main(argc, argv);
     Options o = {0};
     o.render.spp = 64;
     o.render.max_depth = 256;
@@ -637,6 +766,17 @@ int main(int argc, char **argv)
                 "nullray: an image of %d x %d pixels is larger than nullray renders (%ld pixels "
                 "at most)\n",
                 o.width, o.height, (long)IMAGE_MAX_PIXELS);
+        return EXIT_BAD_INPUT;
+    }
+    o.render.width = o.width > 0 ? o.width : 320;
+    o.render.height = o.height > 0 ? o.height : 240;
+    if (!o.check && !o.dump && !o.to_pov && (status = resolve_region(&o)) >= 0)
+        return status;
+    const RenderRegion *crop = &o.render.region;
+    bool cropped = crop->x1 > 0, piece = cropped || o.samples_given;
+    if (cropped && o.reference) {
+        fputs("nullray: --reference compares whole images: merge the pieces, then compare\n",
+              stderr);
         return EXIT_BAD_INPUT;
     }
     if (!o.output && o.resume_path)
@@ -704,36 +844,53 @@ int main(int argc, char **argv)
         scene_free(scene);
         return 0;
     }
-    o.render.width = o.width > 0 ? o.width : 320;
-    o.render.height = o.height > 0 ? o.height : 240;
     o.render.progress = !o.quiet;
     char settings[1024] = ""; /* made when a checkpoint needs it: it reads the library files */
-    if (o.resume_path || o.checkpoint_s > 0)
+    if (o.resume_path || o.checkpoint_s > 0 || piece)
         checkpoint_settings(scene, &o.render, &popt, settings, sizeof settings);
     Image *img = NULL;
+    RenderSums sums = {o.render.first_sample, 0, 0, NULL, NULL, NULL};
     if (o.resume_path) {
-        img = checkpoint_read(o.resume_path, settings);
+        RenderRegion whole = {0, 0, o.render.width, o.render.height};
+        img = checkpoint_read(o.resume_path, settings, cropped ? crop : &whole, &sums);
+        if (img && o.samples_given && sums.first != o.render.first_sample) {
+            fprintf(stderr,
+                    "nullray: cannot resume '%s' with --samples %d:%d: its samples start at %d\n",
+                    o.resume_path, o.render.first_sample, o.render.spp, sums.first);
+            image_free(img);
+            img = NULL;
+        }
         if (!img) {
             scene_free(scene);
             return EXIT_BAD_INPUT;
         }
     } else {
-        img = image_new(o.render.width, o.render.height, 1);
+        int w = cropped ? crop->x1 - crop->x0 : o.render.width,
+            h = cropped ? crop->y1 - crop->y0 : o.render.height;
+        img = image_new(w, h, 1);
         /* an EXR keeps the sums when asked to, or when a signal ends the render early */
         if (img && image_type_keeps_sums(out) && image_add_sums(img) != 0) {
             image_free(img);
             img = NULL;
         }
         if (!img) {
-            size_t pixels = (size_t)o.render.width * (size_t)o.render.height;
-            fprintf(stderr, "nullray: out of memory for an image of %d x %d pixels (%.1f GiB)\n",
-                    o.render.width, o.render.height,
-                    (double)pixels * (6 * sizeof(float) + 9 * sizeof(double)) / (1 << 30));
+            size_t pixels = (size_t)w * (size_t)h;
+            fprintf(stderr, "nullray: out of memory for an image of %d x %d pixels (%.1f GiB)\n", w,
+                    h, (double)pixels * (6 * sizeof(float) + 9 * sizeof(ExactSum)) / (1 << 30));
             scene_free(scene);
             return 1;
         }
+        if (cropped) {
+            img->display_width = o.render.width, img->display_height = o.render.height;
+            img->origin_x = crop->x0, img->origin_y = crop->y0;
+        }
+        sums.sum = img->sums[0], sums.sum2 = img->sums[1], sums.sum_odd = img->sums[2];
     }
-    RenderSums sums = {img->spp, img->sums[0], img->sums[1], img->sums[2]};
+    if (piece && !image_type_keeps_sums(out) && !o.quiet)
+        fprintf(stderr,
+                "nullray: warning: '%s' holds no sums, so it cannot be merged with other pieces "
+                "(write .exr for that)\n",
+                out);
     if (img->sums[0])
         o.render.sums = &sums;
     if ((o.render.target_error > 0 || o.render.time_s > 0) && !o.spp_given)
@@ -768,7 +925,7 @@ int main(int argc, char **argv)
     }
     if (o.resume_path && !o.quiet)
         fprintf(stderr, "nullray: resuming '%s' from %d samples per pixel%s\n", o.resume_path,
-                img->spp, img->spp >= o.render.spp ? ", which are all it asks for" : "");
+                sums.passes, sums.passes >= o.render.spp ? ", which are all it asks for" : "");
     RenderStats st;
     rep.working_gamma = scene->assumed_gamma;
     /* SIGINT and SIGTERM end the render after the pass in flight, and the image so far is
@@ -781,7 +938,7 @@ int main(int argc, char **argv)
     image_working_to_linear(img, scene->assumed_gamma);
     /* The sums go into the file with --checkpoint and --resume, and when a signal stopped the
      * render (so that --resume can finish it); otherwise the image is the image alone. */
-    bool keep_sums = o.checkpoint_s > 0 || o.resume_path || atomic_load(&intr.signal) != 0;
+    bool keep_sums = o.checkpoint_s > 0 || o.resume_path || piece || atomic_load(&intr.signal) != 0;
     if (keep_sums && img->sums[0] && !settings[0])
         checkpoint_settings(scene, &o.render, &popt, settings, sizeof settings);
     scene_free(scene);
@@ -789,7 +946,11 @@ int main(int argc, char **argv)
         status = 1;
     if (keep_sums && img->sums[0]) {
         free(img->settings);
-        img->settings = strdup(settings);
+        img->settings = NULL;
+        if (!checkpoint_set_header(img, &sums, settings)) {
+            fputs("nullray: out of memory\n", stderr);
+            status = 1;
+        }
     } else {
         for (int i = 0; i < IMAGE_N_SUMS; i++)
             free(img->sums[i]), img->sums[i] = NULL;

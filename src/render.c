@@ -47,7 +47,7 @@ const char *integrator_name(Integrator i)
 /* Aligned to a cache line each, so that threads counting never share one. */
 typedef struct Counters {
     _Alignas(64) uint64_t density_lookups, null_collisions, real_collisions, majorant_violations;
-    uint64_t nan_discarded, zero_pdf, null_loop_capped;
+    uint64_t nan_discarded, zero_pdf, null_loop_capped, samples_clamped;
     double worst_violation;
     const MediumModel *worst_medium;
 } Counters;
@@ -1514,10 +1514,11 @@ typedef struct Job {
     const World *w;
     const RenderOptions *opt;
     const Camera *cam;
-    RenderSums *sums;   /* the caller's (RenderOptions.sums) or own */
-    double *sum, *sum2; /* sums->sum, sums->sum2: per pixel and channel, samples, squares */
-    double *sum_odd;    /* sums->sum_odd: per pixel and channel, the samples of odd passes */
-    size_t n_values;    /* pixels x 3 */
+    RenderSums *sums;     /* the caller's (RenderOptions.sums) or own */
+    ExactSum *sum, *sum2; /* sums->sum, sums->sum2: per pixel and channel, samples, squares */
+    ExactSum *sum_odd;    /* sums->sum_odd: per pixel and channel, the samples of odd index */
+    size_t n_values;      /* the region's pixels x 3 */
+    RenderRegion region;  /* the pixels rendered */
     int pass, n_tiles, tiles_x;
     int first_pass; /* the sums' passes when this render began (a checkpoint's) */
     int next_tile;  /* taken with __atomic */
@@ -1543,7 +1544,8 @@ static void render_pixel(Job *job, Counters *count, int x, int y)
 {
     const RenderOptions *opt = job->opt;
     uint64_t pixel = (uint64_t)y * (uint64_t)opt->width + (uint64_t)x;
-    Sampler s = sampler_start(opt->sampler, opt->seed, pixel, (uint64_t)job->pass);
+    uint64_t sample = (uint64_t)job->sums->first + (uint64_t)job->pass;
+    Sampler s = sampler_start(opt->sampler, opt->seed, pixel, sample);
     Ctx c = {job->w,
              opt->integrator,
              opt->integrator == INTEGRATOR_SINGLE ? 1 : opt->max_depth,
@@ -1580,14 +1582,23 @@ static void render_pixel(Job *job, Counters *count, int x, int y)
         count->nan_discarded++;
         L = col_all(0);
     }
-    double *sum = job->sum + pixel * 3, *sum2 = job->sum2 + pixel * 3;
+    /* the sums are exact (exact.h): any split of the samples adds up to the same bits */
+    size_t at = ((size_t)(y - job->region.y0) * (size_t)(job->region.x1 - job->region.x0) +
+                 (size_t)(x - job->region.x0)) *
+                3;
+    bool odd = (job->sums->first + job->pass) & 1;
+    bool clamped = false;
     for (int j = 0; j < 3; j++) {
-        sum[j] += L.v[j];
-        sum2[j] += L.v[j] * L.v[j];
+        double v = L.v[j];
+        if (fabs(v) > EXACT_SAMPLE_LIMIT)
+            v = copysign(EXACT_SAMPLE_LIMIT, v), clamped = true;
+        ExactSum e = exact_from(v, EXACT_SUM_BITS);
+        job->sum[at + j] += e;
+        job->sum2[at + j] += exact_from(v * v, EXACT_SQUARE_BITS);
+        if (odd)
+            job->sum_odd[at + j] += e;
     }
-    if (job->pass & 1)
-        for (int j = 0; j < 3; j++)
-            job->sum_odd[pixel * 3 + j] += L.v[j];
+    count->samples_clamped += clamped;
 }
 
 static double now_s(void)
@@ -1605,7 +1616,7 @@ static void show_progress(const Job *job)
     double frac = (double)job->pass / opt->spp, run_frac = to_do > 0 ? (double)done / to_do : 1;
     if (opt->time_s > 0 && job->elapsed / opt->time_s > run_frac)
         frac = run_frac = fmin(1.0, job->elapsed / opt->time_s);
-    double samples = (double)done * opt->width * opt->height;
+    double samples = (double)done * (double)job->n_values / 3;
     double rate = job->elapsed > 0 ? samples / job->elapsed : 0;
     double eta = run_frac > 0 ? job->elapsed / run_frac - job->elapsed : 0;
     fprintf(stderr, "\r[%-30.*s] %3d%%  %.2fM samples/s  ETA %.0fs ", (int)(frac * 30),
@@ -1616,45 +1627,55 @@ static void show_progress(const Job *job)
 /* The variance of pixel value i's mean of n samples. Independent samples: the unbiased sample
  * variance over n. Sobol samples: from the spread of the two replicates' means (sampler.h),
  * each weighted by its count, sum_r n_r (m_r - m)^2 / ((R - 1) n), a noisier estimate (one
- * degree of freedom per pixel, many over an image) but the only honest one. */
+ * degree of freedom per pixel, many over an image) but the only honest one; the sample
+ * variance stands in when one replicate is missing (a merge of even samples alone). */
 _Static_assert(SAMPLER_REPLICATES == 2, "variance_of_mean reads two replicates");
 static double variance_of_mean(const RenderSums *s, SamplerKind sampler, size_t i)
 {
-    int n = s->passes;
+    int n = s->passes, n1 = s->odd, n0 = n - n1; /* odd samples are replicate 1 */
     if (n < 2)
         return 0;
-    double sum = s->sum[i], mean = sum / n;
-    if (sampler == SAMPLER_INDEPENDENT)
-        return fmax((s->sum2[i] / n - mean * mean) * n / (n - 1), 0.0) / n;
-    int n1 = n / 2, n0 = n - n1; /* odd passes are replicate 1 */
-    double d0 = (sum - s->sum_odd[i]) / n0 - mean, d1 = s->sum_odd[i] / n1 - mean;
+    double mean = render_sums_mean(s, i);
+    if (sampler == SAMPLER_INDEPENDENT || n0 < 1 || n1 < 1) {
+        double sum2 = exact_to(s->sum2[i], EXACT_SQUARE_BITS);
+        return fmax((sum2 / n - mean * mean) * n / (n - 1), 0.0) / n;
+    }
+    double d0 = exact_to(s->sum[i] - s->sum_odd[i], EXACT_SUM_BITS) / n0 - mean,
+           d1 = exact_to(s->sum_odd[i], EXACT_SUM_BITS) / n1 - mean;
     return (n0 * d0 * d0 + n1 * d1 * d1) / n;
+}
+
+double render_sums_mean(const RenderSums *s, size_t i)
+{
+    return s->passes > 0 ? exact_to(s->sum[i], EXACT_SUM_BITS) / s->passes : 0;
 }
 
 void render_sums_image(const RenderSums *s, SamplerKind sampler, size_t n_values, float *rgb,
                        float *variance)
 {
     for (size_t i = 0; i < n_values; i++) {
-        rgb[i] = (float)(s->passes > 0 ? s->sum[i] / s->passes : 0);
+        rgb[i] = (float)render_sums_mean(s, i);
         if (variance)
             variance[i] = (float)variance_of_mean(s, sampler, i);
     }
 }
 
-/* The image's relative standard error: sqrt(mean variance of the pixel means) over the mean
- * value. 0 for a black image; meaningless (and never used) below two passes. Also gives the
- * mean variance, for LTUV. */
+/* Also gives the mean variance, for LTUV; meaningless (and never used) below two passes. */
+double render_sums_rel_stderr(const RenderSums *s, SamplerKind sampler, size_t n_values,
+                              double *mean_variance)
+{
+    double total = 0, var_sum = 0;
+    for (size_t i = 0; i < n_values && s->passes > 1; i++) {
+        total += render_sums_mean(s, i);
+        var_sum += variance_of_mean(s, sampler, i);
+    }
+    *mean_variance = n_values ? var_sum / (double)n_values : 0;
+    return total > 0 ? sqrt(*mean_variance) / (total / (double)n_values) : 0;
+}
+
 static double relative_stderr(const Job *job, double *mean_variance)
 {
-    size_t n = job->n_values;
-    int pass = job->pass;
-    double total = 0, var_sum = 0;
-    for (size_t i = 0; i < n && pass > 1; i++) {
-        total += job->sum[i] / pass;
-        var_sum += variance_of_mean(job->sums, job->opt->sampler, i);
-    }
-    *mean_variance = n ? var_sum / (double)n : 0;
-    return total > 0 ? sqrt(*mean_variance) / (total / (double)n) : 0;
+    return render_sums_rel_stderr(job->sums, job->opt->sampler, job->n_values, mean_variance);
 }
 
 static uint64_t lookups_so_far(const Job *job)
@@ -1669,7 +1690,9 @@ static uint64_t lookups_so_far(const Job *job)
 static void end_of_pass(Job *job)
 {
     const RenderOptions *opt = job->opt;
+    bool odd = (job->sums->first + job->pass) & 1;
     job->sums->passes = ++job->pass;
+    job->sums->odd += odd;
     job->elapsed = now_s() - job->start;
     if (job->progress)
         show_progress(job);
@@ -1681,8 +1704,8 @@ static void end_of_pass(Job *job)
         if (opt->target_error > 0 && job->pass >= RENDER_MIN_PASSES && rel <= opt->target_error)
             job->stop = true;
         if (opt->on_pass) {
-            PassReport r = {job->pass, job->elapsed, lookups_so_far(job), rel, job->stop,
-                            job->sum,  job->sums};
+            PassReport r = {job->pass, job->elapsed, lookups_so_far(job),
+                            rel,       job->stop,    job->sums};
             opt->on_pass(opt->on_pass_ctx, &r);
         }
     }
@@ -1705,9 +1728,10 @@ static void *worker_main(void *arg)
             int tile = __atomic_fetch_add(&job->next_tile, 1, __ATOMIC_RELAXED);
             if (tile >= job->n_tiles)
                 break;
-            int tx = tile % job->tiles_x, ty = tile / job->tiles_x;
-            for (int y = ty * TILE; y < (ty + 1) * TILE && y < job->opt->height; y++)
-                for (int x = tx * TILE; x < (tx + 1) * TILE && x < job->opt->width; x++)
+            const RenderRegion *r = &job->region;
+            int tx = r->x0 + tile % job->tiles_x * TILE, ty = r->y0 + tile / job->tiles_x * TILE;
+            for (int y = ty; y < ty + TILE && y < r->y1; y++)
+                for (int x = tx; x < tx + TILE && x < r->x1; x++)
                     render_pixel(job, count, x, y);
         }
         if (job->workers == 1) { /* alone: no one to wait for */
@@ -1723,8 +1747,22 @@ static void *worker_main(void *arg)
 int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *variance,
            RenderStats *stats)
 {
-    if (opt->spp < 1 || opt->width < 1 || opt->height < 1) {
-        fputs("nullray: nothing to render (spp, width and height must be at least 1)\n", stderr);
+    RenderRegion region = opt->region;
+    if (!region.x1 && !region.y1)
+        region = (RenderRegion){0, 0, opt->width, opt->height};
+    if (opt->spp < 1 || opt->width < 1 || opt->height < 1 || region.x0 < 0 || region.y0 < 0 ||
+        region.x1 > opt->width || region.y1 > opt->height || region.x0 >= region.x1 ||
+        region.y0 >= region.y1) {
+        fputs("nullray: nothing to render (spp, width and height must be at least 1, and the "
+              "region inside the image)\n",
+              stderr);
+        return -1;
+    }
+    if (opt->first_sample < 0 || opt->spp > EXACT_MAX_SAMPLES ||
+        (opt->sums && opt->sums->first < 0) ||
+        (opt->sums ? opt->sums->first : opt->first_sample) + (long)opt->spp > EXACT_MAX_SAMPLES) {
+        fprintf(stderr, "nullray: a pixel's samples are numbered 0 to %d at most\n",
+                EXACT_MAX_SAMPLES - 1);
         return -1;
     }
     double build_start = now_s();
@@ -1737,19 +1775,21 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
     int threads = opt->threads > 0 ? opt->threads : (int)sysconf(_SC_NPROCESSORS_ONLN);
     if (threads < 1)
         threads = 1;
-    size_t n_pix = (size_t)opt->width * (size_t)opt->height;
+    size_t n_pix = (size_t)(region.x1 - region.x0) * (size_t)(region.y1 - region.y0);
     Job job = {0};
     job.w = w;
     job.opt = opt;
     job.cam = &scene->camera;
     job.n_values = n_pix * 3;
+    job.region = region;
     RenderSums own = {0};
     if (opt->sums) {
         job.sums = opt->sums;
     } else {
-        own.sum = calloc(n_pix * 3, sizeof(double));
-        own.sum2 = calloc(n_pix * 3, sizeof(double));
-        own.sum_odd = calloc(n_pix * 3, sizeof(double));
+        own.first = opt->first_sample;
+        own.sum = calloc(n_pix * 3, sizeof(ExactSum));
+        own.sum2 = calloc(n_pix * 3, sizeof(ExactSum));
+        own.sum_odd = calloc(n_pix * 3, sizeof(ExactSum));
         job.sums = &own;
     }
     job.sum = job.sums->sum, job.sum2 = job.sums->sum2, job.sum_odd = job.sums->sum_odd;
@@ -1783,8 +1823,8 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
             job.equi_lights[job.n_equi++] = i;
     }
     job.equi_covers_media = job.n_equi > 0 && job.n_equi == lighting_media;
-    job.tiles_x = (opt->width + TILE - 1) / TILE;
-    job.n_tiles = job.tiles_x * ((opt->height + TILE - 1) / TILE);
+    job.tiles_x = (region.x1 - region.x0 + TILE - 1) / TILE;
+    job.n_tiles = job.tiles_x * ((region.y1 - region.y0 + TILE - 1) / TILE);
     job.progress = opt->progress && isatty(2);
     job.stop = job.pass >= opt->spp; /* a checkpoint that holds them all already */
     pthread_mutex_init(&job.gate, NULL);
@@ -1831,6 +1871,7 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
         stats->nan_discarded += k->nan_discarded;
         stats->zero_pdf += k->zero_pdf;
         stats->null_loop_capped += k->null_loop_capped;
+        stats->samples_clamped += k->samples_clamped;
         if (k->worst_violation > stats->worst_violation) {
             stats->worst_violation = k->worst_violation;
             snprintf(stats->worst_medium, sizeof stats->worst_medium, "%s",

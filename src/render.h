@@ -7,6 +7,7 @@
 #include <stdbool.h>
 #include <stdint.h>
 
+#include "exact.h"
 #include "sampler.h"
 #include "scene.h"
 
@@ -22,19 +23,36 @@ typedef enum Integrator {
 #define INTEGRATOR_COUNT 5
 
 /* A render's running sums: with the scene and the settings, all it takes to go on, since every
- * sample is a function of the seed, its pixel and its pass alone (sampler.h). That is how
- * --resume continues a checkpoint to the very bytes of a render that never stopped. */
+ * sample is a function of the seed, its pixel and its sample index alone (sampler.h). That is
+ * how --resume continues a checkpoint, and how `nullray merge` joins pieces, to the very bytes
+ * of one render of all the samples: the sums are exact (exact.h), so no order of additions
+ * shows in them. */
 typedef struct RenderSums {
+    int first;  /* the first sample's index; -1: the samples are not one run (a merge of pieces
+                   with a gap between them), which no render continues */
     int passes; /* every pixel holds this many samples */
-    /* per pixel and channel, width x height x 3 each: the samples, their squares, and the
-     * samples of odd passes (the second Sobol replicate) */
-    double *sum, *sum2, *sum_odd;
+    int odd;    /* of them, those of odd index (the second Sobol replicate) */
+    /* per pixel (of the region) and channel, pixels x 3 each: the samples, their squares, and
+     * the samples of odd index, in exact.h's fixed point */
+    ExactSum *sum, *sum2, *sum_odd;
 } RenderSums;
 
 /* The image the sums make: each pixel's mean, and (variance not NULL) the variance of that
- * mean, as render() computes them. n_values is width x height x 3. */
+ * mean, as render() computes them. n_values is pixels x 3. */
 void render_sums_image(const RenderSums *s, SamplerKind sampler, size_t n_values, float *rgb,
                        float *variance);
+/* One value's mean, as the image holds it before its conversion to float. */
+double render_sums_mean(const RenderSums *s, size_t i);
+/* The image's relative standard error (sqrt of the mean variance of the pixel means over the
+ * mean value; 0 for a black image), as --target-error measures it. */
+double render_sums_rel_stderr(const RenderSums *s, SamplerKind sampler, size_t n_values,
+                              double *mean_variance);
+
+/* A crop window (--region, POV-Ray's +SC +EC +SR +ER): the pixels x0 <= x < x1, y0 <= y < y1
+ * of the image, row 0 at the top. All zero: the whole image. */
+typedef struct RenderRegion {
+    int x0, y0, x1, y1;
+} RenderRegion;
 
 /* What one finished pass leaves, for a caller watching convergence (--report-every,
  * --reference) or keeping checkpoints. Valid only during the call. */
@@ -44,16 +62,18 @@ typedef struct PassReport {
     uint64_t density_lookups; /* so far */
     double rel_stderr;        /* the image's estimated relative standard error so far */
     bool last;                /* the render stops after this pass */
-    const double *sum;        /* per pixel and channel, the sum of its spp samples */
-    const RenderSums *sums;   /* all of them (sums->passes is spp) */
+    const RenderSums *sums;   /* the sums so far (sums->passes is spp) */
 } PassReport;
 
 typedef void (*PassCallback)(void *ctx, const PassReport *report);
 
 typedef struct RenderOptions {
-    int width, height;
-    int spp;       /* samples per pixel (passes) at most */
-    double time_s; /* stop after the pass that crosses this many seconds; 0 = no limit */
+    int width, height;   /* the whole image's: the camera's frame */
+    RenderRegion region; /* the pixels rendered (all zero: all); rgb, variance and the sums
+                            hold this region's pixels alone */
+    int first_sample;    /* the index of the first sample (--samples FIRST:COUNT); 0 */
+    int spp;             /* samples per pixel (passes) at most, in all */
+    double time_s;       /* stop after the pass that crosses this many seconds; 0 = no limit */
     Integrator integrator;
     int max_depth; /* scattering vertices per path at most */
     uint64_t seed;
@@ -72,8 +92,9 @@ typedef struct RenderOptions {
      * pass in flight: the image then holds the passes done, every pixel alike */
     const atomic_int *interrupt;
     /* NULL: the render sums from nothing in memory of its own. Else it adds its passes to
-     * these, from sums->passes on (all zero, or a checkpoint's of the same scene and
-     * settings), and leaves them there; spp counts those passes too. */
+     * these (all zero, or a checkpoint's of the same scene, settings and region, whose first
+     * sample then replaces first_sample), from sample first + passes on, and leaves them
+     * there; spp counts those passes too. */
     RenderSums *sums;
 } RenderOptions;
 
@@ -101,8 +122,9 @@ typedef struct RenderStats {
     int spp;
     uint64_t paths, density_lookups, null_collisions, real_collisions;
     uint64_t majorant_violations, nan_discarded, zero_pdf, null_loop_capped;
-    double worst_violation; /* largest sigma_t / sigma_maj seen, when above 1 */
-    char worst_medium[64];  /* the medium where it was seen */
+    uint64_t samples_clamped; /* pixel samples above EXACT_SAMPLE_LIMIT, clamped to it */
+    double worst_violation;   /* largest sigma_t / sigma_maj seen, when above 1 */
+    char worst_medium[64];    /* the medium where it was seen */
     /* Speed against error without a reference (ns-mis-design section 4): the image's relative
      * standard error sqrt(mean v) / mean L, where v is each pixel channel's variance of its mean
      * (the sample variance over spp); and LTUV, lookups to unit variance = density_lookups x
@@ -111,8 +133,8 @@ typedef struct RenderStats {
 } RenderStats;
 
 /* Per-pixel mean radiance (rgb, row 0 at the top) and the variance of that mean. The caller
- * owns both arrays of width*height*3 floats. Returns 0, or -1 if the scene cannot be
- * rendered (a message goes to stderr). */
+ * owns both arrays of pixels*3 floats, the pixels of the region. Returns 0, or -1 if the scene
+ * cannot be rendered (a message goes to stderr). */
 int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *variance,
            RenderStats *stats);
 

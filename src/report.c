@@ -33,7 +33,7 @@ void reporter_pass(void *reporter, const PassReport *pass)
     if (r->reference && !r->failed) {
         size_t n = (size_t)r->current->width * (size_t)r->current->height * 3;
         for (size_t i = 0; i < n; i++)
-            r->current->rgb[i] = (float)(pass->sum[i] / pass->spp);
+            r->current->rgb[i] = (float)render_sums_mean(pass->sums, i);
         image_working_to_linear(r->current, r->working_gamma);
         ImageDiff d;
         char err[512];

@@ -252,9 +252,10 @@ static void exr_keeps_the_samples_per_pixel(void **state)
     image_free(img);
 }
 
-/* A checkpoint's sums come back bit for bit, every double of each of the three arrays (with
- * values no float holds: 1/3, a subnormal, -0, the largest double), and its settings string
- * with them; other formats leave the sums out, and an image without them reads back without. */
+/* A checkpoint's sums come back bit for bit, every 128-bit integer of each of the three arrays
+ * (with words of every kind: -1, the extremes, each word's top bit alone, and values whose
+ * words differ), and its settings and samples strings with them; other formats leave the sums
+ * out, and an image without them reads back without. */
 static void exr_keeps_the_sums_bit_for_bit(void **state)
 {
     const Fixture *f = *state;
@@ -263,19 +264,23 @@ static void exr_keeps_the_sums_bit_for_bit(void **state)
     Image *img = make_image(7, 5, 1, 3);
     assert_int_equal(image_add_sums(img), 0);
     size_t n = 7 * 5 * 3;
-    const double special[] = {1.0 / 3, 4.9e-324, -0.0, 1.7976931348623157e308, 1e-310};
+    const ExactSum one = 1, max = (ExactSum)(~(unsigned __int128)0 >> 1);
+    const ExactSum special[] = {-1, max, -max - 1, one << 31, one << 63, one << 95, one << 126};
     for (int k = 0; k < IMAGE_N_SUMS; k++)
         for (size_t i = 0; i < n; i++)
-            img->sums[k][i] = i % 7 < 5 ? special[i % 7] * (k + 1) : (double)i * 1e10 + k / 7.0;
+            img->sums[k][i] = i % 9 < 7 ? special[i % 9] ^ k
+                                        : (ExactSum)(i * 0x9e3779b97f4a7c15ull) << (i % 64) ^ k;
     img->settings = strdup("nullray test; seed 9");
+    img->samples = strdup("4:8,16:4");
     img->spp = 12;
     write_ok(img, path, 0.0);
     Image *back = read_ok(path);
     for (int k = 0; k < IMAGE_N_SUMS; k++) {
         assert_non_null(back->sums[k]);
-        assert_memory_equal(back->sums[k], img->sums[k], n * sizeof(double));
+        assert_memory_equal(back->sums[k], img->sums[k], n * sizeof(ExactSum));
     }
     assert_string_equal(back->settings, "nullray test; seed 9");
+    assert_string_equal(back->samples, "4:8,16:4");
     assert_memory_equal(back->rgb, img->rgb, n * sizeof(float));
     image_free(back);
     path_in(f, "sums.pfm", path);
@@ -283,6 +288,44 @@ static void exr_keeps_the_sums_bit_for_bit(void **state)
     back = read_ok(path);
     assert_null(back->sums[0]);
     assert_null(back->settings);
+    image_free(back);
+    image_free(img);
+}
+
+/* A crop keeps its place: an EXR's data window inside its display window, read back as the
+ * crop it was; PNG and PFM write the whole picture, the crop's pixels in place and black
+ * around them. */
+static void a_crop_keeps_its_place(void **state)
+{
+    const Fixture *f = *state;
+    char path[PATH_CAP];
+    path_in(f, "crop.exr", path);
+    Image *img = make_image(3, 2, 1, 5);
+    img->display_width = 8, img->display_height = 6;
+    img->origin_x = 4, img->origin_y = 3;
+    write_ok(img, path, 0.0);
+    Image *back = read_ok(path);
+    assert_int_equal(back->width, 3);
+    assert_int_equal(back->height, 2);
+    assert_int_equal(back->display_width, 8);
+    assert_int_equal(back->display_height, 6);
+    assert_int_equal(back->origin_x, 4);
+    assert_int_equal(back->origin_y, 3);
+    assert_memory_equal(back->rgb, img->rgb, 3 * 2 * 3 * sizeof(float));
+    image_free(back);
+    path_in(f, "crop.pfm", path);
+    write_ok(img, path, 0.0);
+    back = read_ok(path);
+    assert_int_equal(back->width, 8);
+    assert_int_equal(back->height, 6);
+    assert_int_equal(back->display_width, 0);
+    for (int y = 0; y < 6; y++)
+        for (int x = 0; x < 8; x++)
+            for (int c = 0; c < 3; c++) {
+                bool inside = x >= 4 && x < 7 && y >= 3 && y < 5;
+                float want = inside ? img->rgb[((y - 3) * 3 + (x - 4)) * 3 + c] : 0.0f;
+                assert_float_equal(back->rgb[(y * 8 + x) * 3 + c], want, 0);
+            }
     image_free(back);
     image_free(img);
 }
@@ -960,6 +1003,7 @@ int main(void)
         cmocka_unit_test(compare_reports_size_mismatch_and_nan),
         cmocka_unit_test(reads_an_exr_that_povray_wrote),
         cmocka_unit_test(exr_keeps_the_sums_bit_for_bit),
+        cmocka_unit_test(a_crop_keeps_its_place),
     };
     apply_test_filter();
     return cmocka_run_group_tests_name("image", tests, setup_dir, teardown_dir);

@@ -218,6 +218,7 @@ NR_SH_TESTS = \
 	tests/vdb.sh \
 	tests/signals.sh \
 	tests/checkpoint.sh \
+	tests/scaleout.sh \
 	tests/limits.sh \
 	tests/povray.sh \
 	tests/no-povray.sh

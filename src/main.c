@@ -4,6 +4,7 @@
 #include "config.h"
 
 #include <errno.h>
+#include <math.h>
 #include <signal.h>
 #include <stdbool.h>
 #include <stdint.h>
@@ -129,6 +130,9 @@ typedef struct Options {
     int animation, clock_given;
     double clock, initial_clock, final_clock;
     int frame, initial_frame, final_frame;
+    int frame_given;
+    double subset[2]; /* POV-Ray's +SF and +EF, as given (subset_given says which) */
+    int subset_given[2];
 } Options;
 
 static int parse_number(const char *s, double lo, double hi, double *out)
@@ -274,6 +278,13 @@ static int parse_args(int argc, char **argv, Options *o)
             if (!parse_number(a + 3, 0, 65536, &o->crop[k]))
                 return bad_usage("%s needs a pixel (from 1) or a fraction of the image", a);
             o->crop_given[k] = 1;
+        } else if ((!strncmp(a, "+SF", 3) || !strncmp(a, "+EF", 3)) && a[3]) {
+            /* POV-Ray's subset of an animation's frames: numbers, or fractions of them */
+            int k = a[1] == 'E';
+            if (!parse_number(a + 3, -1e9, 1e9, &o->subset[k]))
+                return bad_usage("%s needs a frame number or a fraction of the frames", a);
+            o->subset_given[k] = 1;
+            o->animation = 1;
         } else if (!strcmp(a, "--resume")) {
             if (!value)
                 return bad_usage("%s needs the checkpoint's file name", a);
@@ -384,6 +395,7 @@ static int parse_args(int argc, char **argv, Options *o)
     if (o->animation) {
         if (o->final_frame < o->initial_frame)
             return bad_usage("%s", "the final frame comes before the initial one");
+        o->frame_given = o->frame != INT32_MIN;
         if (o->frame == INT32_MIN)
             o->frame = o->initial_frame;
         if (o->frame < o->initial_frame || o->frame > o->final_frame)
@@ -733,6 +745,242 @@ static int bake_main(int argc, char **argv)
     return status;
 }
 
+/* The frames an animation renders: POV-Ray's subset (+SF, +EF; its AnimationProcessing),
+ * where a value in (0, 1) is a fraction of the frames and any other a frame number, clamped
+ * to the animation. */
+static void subset_frames(const Options *o, int *first, int *last)
+{
+    int count = o->final_frame - o->initial_frame + 1;
+    *first = o->initial_frame;
+    *last = o->final_frame;
+    if (o->subset_given[0]) {
+        double v = fmax(o->subset[0], 0);
+        *first = v == 0 || v >= 1 ? (int)v : (int)(count * v);
+        if (*first < o->initial_frame)
+            *first = o->initial_frame;
+    }
+    if (o->subset_given[1]) {
+        double v = fmax(o->subset[1], 0);
+        *last = v == 0 || v >= 1 ? (int)v : (int)(count * v);
+        if (*last < *first)
+            *last = *first;
+        if (*last > o->final_frame)
+            *last = o->final_frame;
+    }
+}
+
+/* An animation frame's file, as POV-Ray names it: the frame number, zero-padded to as many
+ * digits as the final frame has, before the extension ("cloud.png" -> "cloud07.png"). */
+static void frame_name(const char *out, int frame, int digits, char *buf, size_t n)
+{
+    const char *slash = strrchr(out, '/'), *dot = strrchr(out, '.');
+    if (!dot || (slash && dot < slash))
+        dot = out + strlen(out);
+    snprintf(buf, n, "%.*s%0*d%s", (int)(dot - out), out, digits, frame, dot);
+}
+
+/* Reads the scene (at o->frame of an animation) and renders it to out: the whole of a run
+ * without frames, one frame of an animation. Returns the exit status. */
+static int render_one(Options *o, const char *out)
+{
+    int status = 0;
+    const RenderRegion *crop = &o->render.region;
+    bool cropped = crop->x1 > 0, piece = cropped || o->samples_given;
+    ParseOptions popt = {0};
+    popt.diag = stderr;
+    popt.quiet_warnings = o->quiet;
+    popt.lib_dirs = o->lib_dirs;
+    popt.n_lib_dirs = o->n_lib_dirs;
+    /* POV-Ray's include folder elsewhere, or (tests) hidden */
+    const char *pov_include = getenv("NULLRAY_POVRAY_INCLUDE");
+    popt.pov_include_dir = pov_include && *pov_include ? pov_include : NULL;
+    popt.image_width = o->width;
+    popt.image_height = o->height;
+    popt.strict = o->strict;
+    popt.max_loop_iterations = o->max_loop_iterations;
+    if (o->animation) { /* POV-Ray's animation values (its INI Initial_Frame ... Final_Clock) */
+        popt.clock_on = 1;
+        popt.initial_frame = o->initial_frame;
+        popt.final_frame = o->final_frame;
+        popt.initial_clock = o->initial_clock;
+        popt.final_clock = o->final_clock;
+        popt.frame_number = o->frame;
+        popt.clock_delta =
+            o->final_frame > o->initial_frame
+                ? (o->final_clock - o->initial_clock) / (o->final_frame - o->initial_frame)
+                : 0.0;
+        popt.clock = o->initial_clock + popt.clock_delta * (o->frame - o->initial_frame);
+    }
+    if (o->clock_given) {
+        popt.clock_on = 1;
+        popt.clock = o->clock;
+    }
+    double parse_start = seconds_now();
+    Scene *scene = parse_file(o->scene_path, &popt);
+    if (!scene)
+        return EXIT_BAD_INPUT;
+    double parse_s = seconds_now() - parse_start;
+    if (o->lights)
+        scene->light_model = o->lights == 2 ? LIGHTS_PHYSICAL : LIGHTS_POV;
+    if (o->dump)
+        scene_dump(scene, stdout);
+    if (o->check && !o->quiet && !o->dump)
+        summary(o->scene_path, scene);
+    if (o->to_pov) {
+        status = write_pov(scene, o);
+        scene_free(scene);
+        return status;
+    }
+    if (o->check || o->dump) {
+        scene_free(scene);
+        return 0;
+    }
+    o->render.progress = !o->quiet;
+    char settings[1024] = ""; /* made when a checkpoint needs it: it reads the library files */
+    if (o->resume_path || o->checkpoint_s > 0 || piece)
+        checkpoint_settings(scene, &o->render, &popt, settings, sizeof settings);
+    Image *img = NULL;
+    RenderSums sums = {o->render.first_sample, 0, 0, NULL, NULL, NULL};
+    if (o->resume_path) {
+        RenderRegion whole = {0, 0, o->render.width, o->render.height};
+        img = checkpoint_read(o->resume_path, settings, cropped ? crop : &whole, &sums);
+        if (img && o->samples_given && sums.first != o->render.first_sample) {
+            fprintf(stderr,
+                    "nullray: cannot resume '%s' with --samples %d:%d: its samples start at %d\n",
+                    o->resume_path, o->render.first_sample, o->render.spp, sums.first);
+            image_free(img);
+            img = NULL;
+        }
+        if (!img) {
+            scene_free(scene);
+            return EXIT_BAD_INPUT;
+        }
+    } else {
+        int w = cropped ? crop->x1 - crop->x0 : o->render.width,
+            h = cropped ? crop->y1 - crop->y0 : o->render.height;
+        img = image_new(w, h, 1);
+        /* an EXR keeps the sums when asked to, or when a signal ends the render early */
+        if (img && image_type_keeps_sums(out) && image_add_sums(img) != 0) {
+            image_free(img);
+            img = NULL;
+        }
+        if (!img) {
+            size_t pixels = (size_t)w * (size_t)h;
+            fprintf(stderr, "nullray: out of memory for an image of %d x %d pixels (%.1f GiB)\n", w,
+                    h, (double)pixels * (6 * sizeof(float) + 9 * sizeof(ExactSum)) / (1 << 30));
+            scene_free(scene);
+            return 1;
+        }
+        if (cropped) {
+            img->display_width = o->render.width, img->display_height = o->render.height;
+            img->origin_x = crop->x0, img->origin_y = crop->y0;
+        }
+        sums.sum = img->sums[0], sums.sum2 = img->sums[1], sums.sum_odd = img->sums[2];
+    }
+    if (piece && !image_type_keeps_sums(out) && !o->quiet)
+        fprintf(stderr,
+                "nullray: warning: '%s' holds no sums, so it cannot be merged with other pieces "
+                "(write .exr for that)\n",
+                out);
+    if (img->sums[0])
+        o->render.sums = &sums;
+    if ((o->render.target_error > 0 || o->render.time_s > 0) && !o->spp_given)
+        o->render.spp = 1000000; /* the target or the time decides, not the default 64 */
+    Reporter rep = {0};
+    char report_tmp[4096];
+    bool reporting = o->reference || o->report_every > 0 || o->report_file;
+    if (reporting) {
+        status = start_report(o, &rep, report_tmp, sizeof report_tmp);
+        if (status) {
+            image_free(img);
+            scene_free(scene);
+            return status;
+        }
+        o->render.on_pass = reporter_pass;
+        o->render.on_pass_ctx = &rep;
+    }
+    Checkpoint cp = {o->checkpoint_s,
+                     0,
+                     out,
+                     img,
+                     settings,
+                     scene->assumed_gamma,
+                     o->render.sampler,
+                     o->quiet,
+                     false,
+                     o->render.on_pass,
+                     o->render.on_pass_ctx};
+    if (o->checkpoint_s > 0) {
+        o->render.on_pass = checkpoint_pass;
+        o->render.on_pass_ctx = &cp;
+    }
+    if (o->resume_path && !o->quiet)
+        fprintf(stderr, "nullray: resuming '%s' from %d samples per pixel%s\n", o->resume_path,
+                sums.passes, sums.passes >= o->render.spp ? ", which are all it asks for" : "");
+    RenderStats st;
+    rep.working_gamma = scene->assumed_gamma;
+    /* SIGINT and SIGTERM end the render after the pass in flight, and the image so far is
+     * written (until then, and while it is written, they wait: interrupt.h) */
+    Interrupt intr;
+    o->render.interrupt = interrupt_start(&intr, o->quiet) ? &intr.signal : NULL;
+    status = render(scene, &o->render, img->rgb, img->variance, &st) == 0 ? 0 : 1;
+    img->spp = st.spp;
+    /* the render is in the scene's working space; files hold linear values (POV-Ray's) */
+    image_working_to_linear(img, scene->assumed_gamma);
+    /* The sums go into the file with --checkpoint and --resume, and when a signal stopped the
+     * render (so that --resume can finish it); otherwise the image is the image alone. */
+    bool keep_sums =
+        o->checkpoint_s > 0 || o->resume_path || piece || atomic_load(&intr.signal) != 0;
+    if (keep_sums && img->sums[0] && !settings[0])
+        checkpoint_settings(scene, &o->render, &popt, settings, sizeof settings);
+    scene_free(scene);
+    if (reporting && end_report(o, &rep, report_tmp) != 0)
+        status = 1;
+    if (keep_sums && img->sums[0]) {
+        free(img->settings);
+        img->settings = NULL;
+        if (!checkpoint_set_header(img, &sums, settings)) {
+            fputs("nullray: out of memory\n", stderr);
+            status = 1;
+        }
+    } else {
+        for (int i = 0; i < IMAGE_N_SUMS; i++)
+            free(img->sums[i]), img->sums[i] = NULL;
+    }
+    if (status == 0 && o->render.target_error > 0 && !o->quiet)
+        fprintf(stderr,
+                "nullray: target error %g %s: relative standard error %.4g after %d spp, %.2f s\n",
+                o->render.target_error,
+                st.spp >= RENDER_MIN_PASSES && st.rel_stderr <= o->render.target_error
+                    ? "reached"
+                    : "not reached",
+                st.rel_stderr, st.spp, st.time_s);
+    if (status == 0) {
+        char err[512];
+        if (image_write(img, out, o->exposure, err, sizeof err) != 0) {
+            fprintf(stderr, "nullray: %s\n", err);
+            status = 1;
+        }
+    }
+    if (status == 0) {
+        if (!o->quiet)
+            warn_counters(&st);
+        if (o->stats)
+            print_stats(&st, parse_s);
+    }
+    int stopped = interrupt_status(&intr);
+    if (stopped && status == 0) { /* the shell's status for the signal, the image written */
+        fprintf(stderr, "nullray: %s after %d samples per pixel: the image so far is in %s\n",
+                stopped == 128 + SIGINT ? "interrupted" : "terminated", st.spp, out);
+        status = stopped;
+    } else if (stopped) {
+        status = stopped;
+    }
+    interrupt_stop(&intr);
+    image_free(img);
+    return status;
+}
+
 int main(int argc, char **argv)
 {
     /* past a file size limit (a full disk's stand-in), a write then fails with EFBIG and is
@@ -772,9 +1020,7 @@ int main(int argc, char **argv)
     o.render.height = o.height > 0 ? o.height : 240;
     if (!o.check && !o.dump && !o.to_pov && (status = resolve_region(&o)) >= 0)
         return status;
-    const RenderRegion *crop = &o.render.region;
-    bool cropped = crop->x1 > 0, piece = cropped || o.samples_given;
-    if (cropped && o.reference) {
+    if (o.render.region.x1 > 0 && o.reference) {
         fputs("nullray: --reference compares whole images: merge the pieces, then compare\n",
               stderr);
         return EXIT_BAD_INPUT;
@@ -789,202 +1035,33 @@ int main(int argc, char **argv)
     }
     char name[4096];
     const char *out = o.output ? o.output : default_output(o.scene_path, name, sizeof name);
-    if (!o.check && !o.dump && !o.to_pov) {
+    bool rendering = !o.check && !o.dump && !o.to_pov;
+    if (rendering) {
         char err[4096 + 256];
         if (!folder_takes_files(out, err, sizeof err)) { /* before hours of rendering */
             fprintf(stderr, "nullray: %s\n", err);
             return 1;
         }
     }
-    ParseOptions popt = {0};
-    popt.diag = stderr;
-    popt.quiet_warnings = o.quiet;
-    popt.lib_dirs = o.lib_dirs;
-    popt.n_lib_dirs = o.n_lib_dirs;
-    /* POV-Ray's include folder elsewhere, or (tests) hidden */
-    const char *pov_include = getenv("NULLRAY_POVRAY_INCLUDE");
-    popt.pov_include_dir = pov_include && *pov_include ? pov_include : NULL;
-    popt.image_width = o.width;
-    popt.image_height = o.height;
-    popt.strict = o.strict;
-    popt.max_loop_iterations = o.max_loop_iterations;
-    if (o.animation) { /* POV-Ray's animation values (its INI Initial_Frame ... Final_Clock) */
-        popt.clock_on = 1;
-        popt.initial_frame = o.initial_frame;
-        popt.final_frame = o.final_frame;
-        popt.initial_clock = o.initial_clock;
-        popt.final_clock = o.final_clock;
-        popt.frame_number = o.frame;
-        popt.clock_delta = o.final_frame > o.initial_frame ? (o.final_clock - o.initial_clock) /
-                                                                 (o.final_frame - o.initial_frame)
-                                                           : 0.0;
-        popt.clock = o.initial_clock + popt.clock_delta * (o.frame - o.initial_frame);
-    }
-    if (o.clock_given) {
-        popt.clock_on = 1;
-        popt.clock = o.clock;
-    }
-    double parse_start = seconds_now();
-    Scene *scene = parse_file(o.scene_path, &popt);
-    if (!scene)
+    /* An animation renders every frame (of the subset +SF +EF), or the one --frame names, each
+     * to its own file numbered as POV-Ray numbers them; anything else reads one frame. */
+    int first = o.frame, last = o.frame;
+    if (rendering && o.animation && !o.frame_given)
+        subset_frames(&o, &first, &last);
+    bool numbered = rendering && o.animation && o.final_frame > o.initial_frame;
+    if (o.resume_path && last > first) {
+        fputs("nullray: --resume goes on with one frame: name it with --frame\n", stderr);
         return EXIT_BAD_INPUT;
-    double parse_s = seconds_now() - parse_start;
-    if (o.lights)
-        scene->light_model = o.lights == 2 ? LIGHTS_PHYSICAL : LIGHTS_POV;
-    if (o.dump)
-        scene_dump(scene, stdout);
-    if (o.check && !o.quiet && !o.dump)
-        summary(o.scene_path, scene);
-    if (o.to_pov) {
-        status = write_pov(scene, &o);
-        scene_free(scene);
-        return status;
     }
-    if (o.check || o.dump) {
-        scene_free(scene);
-        return 0;
+    int digits = 1;
+    for (int f = o.final_frame; f >= 10; f /= 10)
+        digits++;
+    for (int f = first; f <= last && status <= 0; f++) {
+        char frame_out[4096 + 16];
+        o.frame = f;
+        if (numbered)
+            frame_name(out, f, digits, frame_out, sizeof frame_out);
+        status = render_one(&o, numbered ? frame_out : out);
     }
-    o.render.progress = !o.quiet;
-    char settings[1024] = ""; /* made when a checkpoint needs it: it reads the library files */
-    if (o.resume_path || o.checkpoint_s > 0 || piece)
-        checkpoint_settings(scene, &o.render, &popt, settings, sizeof settings);
-    Image *img = NULL;
-    RenderSums sums = {o.render.first_sample, 0, 0, NULL, NULL, NULL};
-    if (o.resume_path) {
-        RenderRegion whole = {0, 0, o.render.width, o.render.height};
-        img = checkpoint_read(o.resume_path, settings, cropped ? crop : &whole, &sums);
-        if (img && o.samples_given && sums.first != o.render.first_sample) {
-            fprintf(stderr,
-                    "nullray: cannot resume '%s' with --samples %d:%d: its samples start at %d\n",
-                    o.resume_path, o.render.first_sample, o.render.spp, sums.first);
-            image_free(img);
-            img = NULL;
-        }
-        if (!img) {
-            scene_free(scene);
-            return EXIT_BAD_INPUT;
-        }
-    } else {
-        int w = cropped ? crop->x1 - crop->x0 : o.render.width,
-            h = cropped ? crop->y1 - crop->y0 : o.render.height;
-        img = image_new(w, h, 1);
-        /* an EXR keeps the sums when asked to, or when a signal ends the render early */
-        if (img && image_type_keeps_sums(out) && image_add_sums(img) != 0) {
-            image_free(img);
-            img = NULL;
-        }
-        if (!img) {
-            size_t pixels = (size_t)w * (size_t)h;
-            fprintf(stderr, "nullray: out of memory for an image of %d x %d pixels (%.1f GiB)\n", w,
-                    h, (double)pixels * (6 * sizeof(float) + 9 * sizeof(ExactSum)) / (1 << 30));
-            scene_free(scene);
-            return 1;
-        }
-        if (cropped) {
-            img->display_width = o.render.width, img->display_height = o.render.height;
-            img->origin_x = crop->x0, img->origin_y = crop->y0;
-        }
-        sums.sum = img->sums[0], sums.sum2 = img->sums[1], sums.sum_odd = img->sums[2];
-    }
-    if (piece && !image_type_keeps_sums(out) && !o.quiet)
-        fprintf(stderr,
-                "nullray: warning: '%s' holds no sums, so it cannot be merged with other pieces "
-                "(write .exr for that)\n",
-                out);
-    if (img->sums[0])
-        o.render.sums = &sums;
-    if ((o.render.target_error > 0 || o.render.time_s > 0) && !o.spp_given)
-        o.render.spp = 1000000; /* the target or the time decides, not the default 64 */
-    Reporter rep = {0};
-    char report_tmp[4096];
-    bool reporting = o.reference || o.report_every > 0 || o.report_file;
-    if (reporting) {
-        status = start_report(&o, &rep, report_tmp, sizeof report_tmp);
-        if (status) {
-            image_free(img);
-            scene_free(scene);
-            return status;
-        }
-        o.render.on_pass = reporter_pass;
-        o.render.on_pass_ctx = &rep;
-    }
-    Checkpoint cp = {o.checkpoint_s,
-                     0,
-                     out,
-                     img,
-                     settings,
-                     scene->assumed_gamma,
-                     o.render.sampler,
-                     o.quiet,
-                     false,
-                     o.render.on_pass,
-                     o.render.on_pass_ctx};
-    if (o.checkpoint_s > 0) {
-        o.render.on_pass = checkpoint_pass;
-        o.render.on_pass_ctx = &cp;
-    }
-    if (o.resume_path && !o.quiet)
-        fprintf(stderr, "nullray: resuming '%s' from %d samples per pixel%s\n", o.resume_path,
-                sums.passes, sums.passes >= o.render.spp ? ", which are all it asks for" : "");
-    RenderStats st;
-    rep.working_gamma = scene->assumed_gamma;
-    /* SIGINT and SIGTERM end the render after the pass in flight, and the image so far is
-     * written (until then, and while it is written, they wait: interrupt.h) */
-    Interrupt intr;
-    o.render.interrupt = interrupt_start(&intr, o.quiet) ? &intr.signal : NULL;
-    status = render(scene, &o.render, img->rgb, img->variance, &st) == 0 ? 0 : 1;
-    img->spp = st.spp;
-    /* the render is in the scene's working space; files hold linear values (POV-Ray's) */
-    image_working_to_linear(img, scene->assumed_gamma);
-    /* The sums go into the file with --checkpoint and --resume, and when a signal stopped the
-     * render (so that --resume can finish it); otherwise the image is the image alone. */
-    bool keep_sums = o.checkpoint_s > 0 || o.resume_path || piece || atomic_load(&intr.signal) != 0;
-    if (keep_sums && img->sums[0] && !settings[0])
-        checkpoint_settings(scene, &o.render, &popt, settings, sizeof settings);
-    scene_free(scene);
-    if (reporting && end_report(&o, &rep, report_tmp) != 0)
-        status = 1;
-    if (keep_sums && img->sums[0]) {
-        free(img->settings);
-        img->settings = NULL;
-        if (!checkpoint_set_header(img, &sums, settings)) {
-            fputs("nullray: out of memory\n", stderr);
-            status = 1;
-        }
-    } else {
-        for (int i = 0; i < IMAGE_N_SUMS; i++)
-            free(img->sums[i]), img->sums[i] = NULL;
-    }
-    if (status == 0 && o.render.target_error > 0 && !o.quiet)
-        fprintf(stderr,
-                "nullray: target error %g %s: relative standard error %.4g after %d spp, %.2f s\n",
-                o.render.target_error,
-                st.spp >= RENDER_MIN_PASSES && st.rel_stderr <= o.render.target_error
-                    ? "reached"
-                    : "not reached",
-                st.rel_stderr, st.spp, st.time_s);
-    if (status == 0) {
-        char err[512];
-        if (image_write(img, out, o.exposure, err, sizeof err) != 0) {
-            fprintf(stderr, "nullray: %s\n", err);
-            status = 1;
-        }
-    }
-    if (status == 0) {
-        if (!o.quiet)
-            warn_counters(&st);
-        if (o.stats)
-            print_stats(&st, parse_s);
-    }
-    int stopped = interrupt_status(&intr);
-    if (stopped && status == 0) { /* the shell's status for the signal, the image written */
-        fprintf(stderr, "nullray: %s after %d samples per pixel: the image so far is in %s\n",
-                stopped == 128 + SIGINT ? "interrupted" : "terminated", st.spp, out);
-        status = stopped;
-    } else if (stopped) {
-        status = stopped;
-    }
-    interrupt_stop(&intr);
-    image_free(img);
     return status;
 }

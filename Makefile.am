@@ -219,6 +219,7 @@ NR_SH_TESTS = \
 	tests/signals.sh \
 	tests/checkpoint.sh \
 	tests/scaleout.sh \
+	tests/scaleout-recipes.sh \
 	tests/limits.sh \
 	tests/povray.sh \
 	tests/no-povray.sh
@@ -296,6 +297,8 @@ EXTRA_DIST = \
 	tests/fuzz/run \
 	tests/fuzz/corpus \
 	doc/povray-differences.md \
+	doc/scale-out.md \
+	doc/render-piece.sh \
 	doc/media-pair.png \
 	bench/homogeneous_cloud.nsc \
 	bench/homogeneous_cloud.sh \

@@ -255,20 +255,29 @@ static SamplerKind sampler_of(const char *settings)
 
 /* The merged image of the box, as a render of it writes its file, and its relative standard
  * error; NULL when out of memory. */
-static Image *merged_image(const Merge *m, const RenderRegion *box, RenderSums *s, double *rel)
+static Image *merged_image(Merge *m, const RenderRegion *box, RenderSums *s, double *rel)
 {
     int w = box->x1 - box->x0, h = box->y1 - box->y0;
     Image *img = image_new(w, h, 1);
-    if (!img || image_add_sums(img) != 0) {
-        image_free(img);
+    if (!img)
         return NULL;
-    }
-    for (int y = 0; y < h; y++)
-        for (int k = 0; k < IMAGE_N_SUMS; k++)
+    bool whole = w == m->width && h == m->height;
+    for (int k = 0; k < IMAGE_N_SUMS; k++) {
+        if (whole) { /* the picture's sums are the image's: no copy of 300 MB at 1920 x 1080 */
+            img->sums[k] = m->sums[k];
+            m->sums[k] = NULL;
+            continue;
+        }
+        if (!(img->sums[k] = calloc((size_t)w * h * 3, sizeof(ExactSum)))) {
+            image_free(img);
+            return NULL;
+        }
+        for (int y = 0; y < h; y++)
             memcpy(img->sums[k] + (size_t)y * (size_t)w * 3,
                    m->sums[k] + ((size_t)(y + box->y0) * (size_t)m->width + (size_t)box->x0) * 3,
                    (size_t)w * 3 * sizeof(ExactSum));
-    if (w != m->width || h != m->height) {
+    }
+    if (!whole) {
         img->display_width = m->width, img->display_height = m->height;
         img->origin_x = box->x0, img->origin_y = box->y0;
     }

@@ -23,10 +23,13 @@ typedef __int128 ExactSum;
 enum { EXACT_SUM_BITS = 74, EXACT_SQUARE_BITS = 42, EXACT_MAX_SAMPLES = 1 << 20 };
 #define EXACT_SAMPLE_LIMIT 0x1p32
 
-/* v (finite, |v| <= 2^64) in units of 2^-bits, rounded to nearest even. */
+/* v (finite, |v| <= 2^106 in those units) in units of 2^-bits, rounded to nearest (even).
+ * Scaling by a power of two is exact; below 2^62 the rounding is llrint's (one instruction),
+ * above it the value is an integer already, which the conversion keeps. */
 static inline ExactSum exact_from(double v, int bits)
 {
-    return (ExactSum)rint(ldexp(v, bits));
+    double x = v * ldexp(1.0, bits);
+    return fabs(x) < 0x1p62 ? (ExactSum)llrint(x) : (ExactSum)x;
 }
 
 /* The sum as a double (rounded to nearest once). */

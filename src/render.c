@@ -1598,7 +1598,8 @@ static void render_pixel(Job *job, Counters *count, int x, int y)
         if (odd)
             job->sum_odd[at + j] += e;
     }
-    count->samples_clamped += clamped;
+    if (clamped)
+        count->samples_clamped++;
 }
 
 static double now_s(void)
@@ -1794,7 +1795,12 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
     }
     job.sum = job.sums->sum, job.sum2 = job.sums->sum2, job.sum_odd = job.sums->sum_odd;
     job.pass = job.first_pass = job.sums->passes;
-    job.counters = calloc((size_t)threads, sizeof(Counters));
+    /* on cache lines of their own (calloc aligns to 16 bytes only): a neighbour in the heap,
+     * such as a majorant grid's header that every step of every thread reads, must not share
+     * a line with the counts one thread writes at every lookup */
+    job.counters = aligned_alloc(64, (size_t)threads * sizeof(Counters));
+    if (job.counters)
+        memset(job.counters, 0, (size_t)threads * sizeof(Counters));
     job.equi_lights = calloc((size_t)w->n_lights + 1, sizeof(int));
     pthread_t *tid = calloc((size_t)threads, sizeof(pthread_t));
     Worker *wk = calloc((size_t)threads, sizeof(Worker));

@@ -26,6 +26,7 @@
 
 #include <openexr.h>
 #include <png.h>
+#include <pthread.h>
 
 /* The samples per pixel an EXR holds (Image.spp), and what made it (Image.settings): custom
  * header attributes. */
@@ -670,14 +671,29 @@ static int exr_check_header(exr_context_t ctx, const char *path, ExrLayout *lay,
 }
 
 /* Every chunk of the part into img, which has the layout's size. */
-static exr_result_t exr_decode_rows(exr_context_t ctx, const ExrLayout *lay, Image *img)
+/* The chunks first, first + step, ... of the part into img, which has the layout's size. One
+ * decoding pipeline of its own: the C core decodes different chunks of one context from
+ * different threads. */
+typedef struct ExrDecodeJob {
+    exr_context_t ctx;
+    const ExrLayout *lay;
+    Image *img;
+    int first, step;
+    exr_result_t rv;
+} ExrDecodeJob;
+
+static void *exr_decode_chunks(void *arg)
 {
+    ExrDecodeJob *job = arg;
+    const ExrLayout *lay = job->lay;
+    exr_context_t ctx = job->ctx;
     const exr_attr_box2i_t *dw = &lay->window;
     const size_t w = (size_t)lay->width;
     exr_decode_pipeline_t dec = EXR_DECODE_PIPELINE_INITIALIZER;
-    int have_dec = 0;
+    int have_dec = 0, chosen = 0;
     exr_result_t rv = EXR_ERR_SUCCESS;
-    for (int64_t y = dw->min.y; y <= dw->max.y && rv == EXR_ERR_SUCCESS; y += lay->lines) {
+    for (int64_t y = dw->min.y + (int64_t)job->first * lay->lines;
+         y <= dw->max.y && rv == EXR_ERR_SUCCESS; y += (int64_t)job->step * lay->lines) {
         exr_chunk_info_t ci;
         rv = exr_read_scanline_chunk_info(ctx, 0, (int)y, &ci);
         if (rv != EXR_ERR_SUCCESS)
@@ -701,7 +717,7 @@ static exr_result_t exr_decode_rows(exr_context_t ctx, const ExrLayout *lay, Ima
         for (int c = 0; c < dec.channel_count; c++) {
             exr_coding_channel_info_t *ch = &dec.channels[c];
             int32_t stride = 0;
-            uint8_t *dst = exr_destination(img, ch->channel_name, lay->grey, &stride);
+            uint8_t *dst = exr_destination(job->img, ch->channel_name, lay->grey, &stride);
             if (!dst) {
                 ch->decode_to_ptr = NULL; /* skipped: alpha, depth, ... */
                 continue;
@@ -714,13 +730,52 @@ static exr_result_t exr_decode_rows(exr_context_t ctx, const ExrLayout *lay, Ima
             ch->user_line_stride = stride * (int32_t)w;
             ch->decode_to_ptr = dst + row * w * (size_t)stride;
         }
-        if (y == dw->min.y)
+        if (!chosen) {
             rv = exr_decoding_choose_default_routines(ctx, 0, &dec);
+            chosen = 1;
+        }
         if (rv == EXR_ERR_SUCCESS)
             rv = exr_decoding_run(ctx, 0, &dec);
     }
     if (have_dec)
         exr_decoding_destroy(ctx, &dec);
+    job->rv = rv;
+    return NULL;
+}
+
+/* Every chunk of the part into img: decompression is most of a large file's reading (a
+ * merge's pieces), so the chunks are shared by up to EXR_DECODE_THREADS threads. */
+enum { EXR_DECODE_THREADS = 8 };
+static exr_result_t exr_decode_rows(exr_context_t ctx, const ExrLayout *lay, Image *img)
+{
+    const size_t w = (size_t)lay->width;
+    long cores = sysconf(_SC_NPROCESSORS_ONLN);
+    int chunks = (lay->height + lay->lines - 1) / lay->lines;
+    int n = cores < 1 ? 1 : cores > EXR_DECODE_THREADS ? EXR_DECODE_THREADS : (int)cores;
+    if (n > chunks / 4) /* small images: threads cost more than they save */
+        n = chunks / 4 > 1 ? chunks / 4 : 1;
+    ExrDecodeJob jobs[EXR_DECODE_THREADS];
+    pthread_t tid[EXR_DECODE_THREADS];
+    int started = 1;
+    for (int t = 0; t < n; t++)
+        jobs[t] = (ExrDecodeJob){ctx, lay, img, t, n, EXR_ERR_SUCCESS};
+    for (int t = 1; t < n; t++) {
+        if (pthread_create(&tid[t], NULL, exr_decode_chunks, &jobs[t]) != 0)
+            break;
+        started++;
+    }
+    for (int t = started; t < n; t++) /* threads that could not start: this one does theirs */
+        exr_decode_chunks(&jobs[t]);
+    exr_decode_chunks(&jobs[0]);
+    exr_result_t rv = EXR_ERR_SUCCESS;
+    for (int t = 1; t < n; t++) {
+        if (t < started)
+            pthread_join(tid[t], NULL);
+        if (rv == EXR_ERR_SUCCESS)
+            rv = jobs[t].rv;
+    }
+    if (jobs[0].rv != EXR_ERR_SUCCESS)
+        rv = jobs[0].rv;
     if (rv == EXR_ERR_SUCCESS && lay->grey) {
         size_t n = w * (size_t)lay->height;
         for (size_t i = 0; i < n; i++)

@@ -6,6 +6,7 @@
 
 #include "merge.h"
 
+#include <malloc.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -135,6 +136,14 @@ static int add_piece(Merge *m, const char *path)
     } else if (n_runs < 0 || total != img->spp) {
         status = refuse("'%s': its samples '%s' do not hold its samples per pixel%s", path,
                         img->samples, "");
+    } else if (!*setting(img->settings, "gamma") || !*setting(img->settings, "sampler")) {
+        status = refuse("'%s' is a piece of another version of nullray (its settings: %s)%s", path,
+                        img->settings, "");
+    } else if (m->settings &&
+               (width != m->width || height != m->height || r.x1 > width || r.y1 > height)) {
+        snprintf(a, sizeof a, "%dx%d", width, height);
+        status = refuse("'%s' is a piece of a %s picture, not of the picture of '%s'", path, a,
+                        m->first_path);
     } else if (!m->settings) {
         m->settings = strdup(img->settings);
         m->first_path = path;
@@ -346,6 +355,13 @@ int merge_pieces(const char *const *paths, int n, const MergeOptions *opt)
                 opt->output);
         return 1;
     }
+#ifdef M_MMAP_THRESHOLD
+    /* Every piece's arrays (350 MB at 1920 x 1080) are allocated and freed in turn: kept in
+     * the heap instead of mapped afresh each time, they are not faulted in and zeroed by the
+     * kernel for every piece again (a third of a merge's time) */
+    mallopt(M_MMAP_THRESHOLD, 1 << 30);
+    mallopt(M_TRIM_THRESHOLD, 1 << 30);
+#endif
     Merge m = {opt, NULL, NULL, 0, 0, {NULL}, calloc((size_t)n, sizeof(Group)), 0};
     int status = m.groups ? 0 : 1;
     for (int i = 0; i < n && !status; i++)

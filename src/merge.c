@@ -139,11 +139,6 @@ static int add_piece(Merge *m, const char *path)
     } else if (!*setting(img->settings, "gamma") || !*setting(img->settings, "sampler")) {
         status = refuse("'%s' is a piece of another version of nullray (its settings: %s)%s", path,
                         img->settings, "");
-    } else if (m->settings &&
-               (width != m->width || height != m->height || r.x1 > width || r.y1 > height)) {
-        snprintf(a, sizeof a, "%dx%d", width, height);
-        status = refuse("'%s' is a piece of a %s picture, not of the picture of '%s'", path, a,
-                        m->first_path);
     } else if (!m->settings) {
         m->settings = strdup(img->settings);
         m->first_path = path;
@@ -166,6 +161,10 @@ static int add_piece(Merge *m, const char *path)
                     m->first_path, b);
             status = EXIT_REFUSED;
         }
+    } else if (width != m->width || height != m->height || r.x1 > width || r.y1 > height) {
+        snprintf(a, sizeof a, "%dx%d", width, height);
+        status = refuse("'%s' is a piece of a %s picture, not of the picture of '%s'", path, a,
+                        m->first_path);
     }
     Group *g = NULL;
     for (int i = 0; i < m->n_groups && !status; i++) {

@@ -101,6 +101,8 @@ refused() { # NAME TEXT PIECES...: exit 2, TEXT on stderr, out.exr not written
 }
 "$NULLRAY" $R --seed 3 --samples 4:3 "$S" -o seed3.exr
 refused "another seed" "'seed3.exr' was rendered with seed 3, and 's0.exr' with seed 0" s0.exr seed3.exr
+"$NULLRAY" -q -W 64 -H 72 --samples 4:3 "$S" -o narrow.exr
+refused "another size" "'narrow.exr' was rendered with size 64x72, and 's0.exr' with size 96x72" s0.exr narrow.exr
 sed 's/^camera/\/\/ an edit\ncamera/' "$S" > edited.nsc
 cp "$top_srcdir/scenes/common.inc" . 2> /dev/null
 "$NULLRAY" $R --samples 4:3 edited.nsc -o edited.exr

@@ -32,6 +32,18 @@ static inline ExactSum exact_from(double v, int bits)
     return fabs(x) < 0x1p62 ? (ExactSum)llrint(x) : (ExactSum)x;
 }
 
+/* a + b and a - b, wrapping around: real sums never come near the ends (the bounds above),
+ * but the sums of a crafted file could, and a signed overflow must not be undefined. */
+static inline ExactSum exact_add(ExactSum a, ExactSum b)
+{
+    return (ExactSum)((unsigned __int128)a + (unsigned __int128)b);
+}
+
+static inline ExactSum exact_sub(ExactSum a, ExactSum b)
+{
+    return (ExactSum)((unsigned __int128)a - (unsigned __int128)b);
+}
+
 /* The sum as a double (rounded to nearest once). */
 static inline double exact_to(ExactSum s, int bits)
 {

@@ -114,9 +114,9 @@ static int add_piece(Merge *m, const char *path)
 {
     char err[600];
     Image *img = image_read(path, err, sizeof err);
-    if (!img) {
+    if (!img) { /* a piece that cannot be read is bad input, as an image compare cannot read */
         fprintf(stderr, "nullray merge: %s\n", err);
-        return 1;
+        return EXIT_REFUSED;
     }
     int status = 0;
     SampleRun runs[MAX_RUNS];
@@ -208,7 +208,7 @@ static int add_piece(Merge *m, const char *path)
                 size_t from = (size_t)y * (size_t)img->width * 3 + (size_t)x,
                        to = ((size_t)(y + r.y0) * (size_t)m->width + (size_t)r.x0) * 3 + (size_t)x;
                 for (int k = 0; k < IMAGE_N_SUMS; k++)
-                    m->sums[k][to] += img->sums[k][from];
+                    m->sums[k][to] = exact_add(m->sums[k][to], img->sums[k][from]);
             }
     }
     image_free(img);

@@ -25,8 +25,8 @@ typedef struct MergeOptions {
 /* Merges the pieces at paths. Pieces of different scenes or settings, overlapping sample
  * ranges of one region, regions that overlap without being the same, regions holding
  * different samples, or regions that leave part of their bounding box uncovered are refused
- * with a message naming the files. Returns the exit status: 0, 1 (reading or writing failed)
- * or 2 (refused). */
+ * with a message naming the files, and so is a piece that cannot be read. Returns the exit
+ * status: 0, 1 (writing failed, out of memory) or 2 (refused). */
 int merge_pieces(const char *const *paths, int n, const MergeOptions *opt);
 
 #endif

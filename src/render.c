@@ -1593,10 +1593,10 @@ static void render_pixel(Job *job, Counters *count, int x, int y)
         if (fabs(v) > EXACT_SAMPLE_LIMIT)
             v = copysign(EXACT_SAMPLE_LIMIT, v), clamped = true;
         ExactSum e = exact_from(v, EXACT_SUM_BITS);
-        job->sum[at + j] += e;
-        job->sum2[at + j] += exact_from(v * v, EXACT_SQUARE_BITS);
+        job->sum[at + j] = exact_add(job->sum[at + j], e);
+        job->sum2[at + j] = exact_add(job->sum2[at + j], exact_from(v * v, EXACT_SQUARE_BITS));
         if (odd)
-            job->sum_odd[at + j] += e;
+            job->sum_odd[at + j] = exact_add(job->sum_odd[at + j], e);
     }
     if (clamped)
         count->samples_clamped++;
@@ -1641,7 +1641,7 @@ static double variance_of_mean(const RenderSums *s, SamplerKind sampler, size_t 
         double sum2 = exact_to(s->sum2[i], EXACT_SQUARE_BITS);
         return fmax((sum2 / n - mean * mean) * n / (n - 1), 0.0) / n;
     }
-    double d0 = exact_to(s->sum[i] - s->sum_odd[i], EXACT_SUM_BITS) / n0 - mean,
+    double d0 = exact_to(exact_sub(s->sum[i], s->sum_odd[i]), EXACT_SUM_BITS) / n0 - mean,
            d1 = exact_to(s->sum_odd[i], EXACT_SUM_BITS) / n1 - mean;
     return (n0 * d0 * d0 + n1 * d1 * d1) / n;
 }

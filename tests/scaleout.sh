@@ -120,6 +120,9 @@ same "three regions tiling the crop 0,0,96,54" top54.exr top54-ref.exr
 "$NULLRAY" $R -s 16 "$S" -o plain.exr
 refused "a plain image" "'plain.exr' is not a piece" plain.exr s0.exr
 refused "the same piece twice" "both hold the samples 0:4" s0.exr s0.exr
+head -c 100000 s1.exr > cut.exr
+refused "a truncated piece" "cannot read 'cut.exr'" s0.exr cut.exr
+refused "a missing piece" "cannot open 'gone.exr'" s0.exr gone.exr
 
 # 8. the crop options as POV-Ray reads them, against POV-Ray's own crop: a white background,
 #    so every pixel rendered is 1 and every other 0 in both images

@@ -1031,8 +1031,9 @@ int main(int argc, char **argv)
               stderr);
         return EXIT_BAD_INPUT;
     }
-    if (!o.output && o.resume_path)
-        o.output = o.resume_path; /* the checkpoint goes on in its own file */
+    bool in_place = !o.output && o.resume_path; /* the checkpoint goes on in its own file */
+    if (in_place)
+        o.output = o.resume_path;
     if (o.checkpoint_s > 0 && !image_type_keeps_sums(o.output)) {
         fputs("nullray: --checkpoint needs an .exr output (-o FILE.exr): its sums are kept in "
               "the file's extra channels\n",
@@ -1054,7 +1055,7 @@ int main(int argc, char **argv)
     int first = o.frame, last = o.frame;
     if (rendering && o.animation && !o.frame_given)
         subset_frames(&o, &first, &last);
-    bool numbered = rendering && o.animation && o.final_frame > o.initial_frame;
+    bool numbered = rendering && o.animation && o.final_frame > o.initial_frame && !in_place;
     if (o.resume_path && last > first) {
         fputs("nullray: --resume goes on with one frame: name it with --frame\n", stderr);
         return EXIT_BAD_INPUT;

@@ -173,6 +173,12 @@ done
 (cd all && "$NULLRAY" -q -W 8 -H 6 -s 2 +KFI1 +KFF3 ../anim.pov -o f.exr)
 "$NULLRAY" -q -W 8 -H 6 -s 2 +KFI1 +KFF3 --frame 2 anim.pov -o f.exr
 same "--frame 2 as a job of its own" f2.exr all/f2.exr
+# a frame's checkpoint goes on in its own file, whose name holds the frame number already
+"$NULLRAY" -q -W 8 -H 6 -s 1 --checkpoint 3600 +KFI1 +KFF3 --frame 2 anim.pov -o ck.exr
+"$NULLRAY" -q -W 8 -H 6 -s 2 --checkpoint 3600 +KFI1 +KFF3 --frame 2 --resume ck2.exr anim.pov
+"$NULLRAY" -q -W 8 -H 6 -s 2 --checkpoint 3600 +KFI1 +KFF3 --frame 2 anim.pov -o whole.exr
+same "frame 2 resumed in place" ck2.exr whole2.exr
+[ -e ck22.exr ] && { echo "FAIL: the resumed frame went to ck22.exr"; fail=1; }
 
 # 10. bad crops and ranges are usage errors, before the parse
 bad() { # NAME TEXT ARGS...

@@ -160,8 +160,9 @@ for opts in "+KFI1 +KFF12 +SF3 +EF4" "+KFI1 +KFF3" "+KFI0 +KFF9 +SF0.5 +EF0.6" "
         (cd pov && "$povray" +W8 +H6 $opts -D +Oframe.png ../anim.pov > /dev/null 2>&1)
         want=$(cd pov && ls)
     else
-        want=$(case $opts in *KFF12*) echo "frame03.png frame04.png" ;; *KFF3) echo "frame1.png frame2.png frame3.png" ;;
-               *KFF9*) echo "frame5.png frame6.png" ;; *) echo "frame005.png frame006.png" ;; esac)
+        # the names povray 3.7.0.10 gave for the same options on this machine
+        want=$(case $opts in *KFF120*) echo "frame005.png frame006.png" ;; *KFF12*) echo "frame03.png frame04.png" ;;
+               *KFF3) echo "frame1.png frame2.png frame3.png" ;; *) echo "frame5.png frame6.png" ;; esac)
     fi
     got=$(cd nr && ls)
     if [ "$(echo $got)" = "$(echo $want)" ]; then

@@ -220,6 +220,7 @@ NR_SH_TESTS = \
 	tests/checkpoint.sh \
 	tests/scaleout.sh \
 	tests/scaleout-recipes.sh \
+	tests/pixel.sh \
 	tests/limits.sh \
 	tests/povray.sh \
 	tests/no-povray.sh

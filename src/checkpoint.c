@@ -40,12 +40,13 @@ void checkpoint_settings(const Scene *scene, const RenderOptions *r, const Parse
         snprintf(clock, sizeof clock, "; clock %.17g; frame %d", popt->clock, popt->frame_number);
     snprintf(buf, n,
              "nullray %s; scene %016llx; size %dx%d; integrator %s; lights %s; max-depth %d; "
-             "majorant %s; sampler %s; equiangular %s; seed %llu; gamma %.17g%s",
+             "majorant %s; sampler %s; equiangular %s; pixel %s; seed %llu; gamma %.17g%s",
              PACKAGE_VERSION, (unsigned long long)scene_identity(scene), r->width, r->height,
              integrator_name(r->integrator),
              scene->light_model == LIGHTS_PHYSICAL ? "physical" : "pov", r->max_depth,
              r->constant_majorant ? "constant" : "grid",
              r->sampler == SAMPLER_SOBOL ? "sobol" : "independent", equi,
+             r->pixel_centres ? "centre" : "jittered",
              (unsigned long long)r->seed, scene->assumed_gamma, clock);
 }
 

@@ -19,9 +19,9 @@
  * nullray's version, the scene's identity (the hash of the text the parser read, continued
  * over the contents of every file handed to a library: meshes, VDB grids, pictures, fonts),
  * the size, the integrator, the lights, the depth, the majorant, the sampler, equiangular
- * sampling, the seed, the scene's working gamma (which turns the sums into linear values),
- * and the clock and frame when there are any. Neither the samples nor the region: the pieces
- * of one render differ in those alone. */
+ * sampling, the pixel sampling (--pixel-centres), the seed, the scene's working gamma (which turns
+ * the sums into linear values), and the clock and frame when there are any. Neither the samples nor
+ * the region: the pieces of one render differ in those alone. */
 void checkpoint_settings(const Scene *scene, const RenderOptions *r, const ParseOptions *popt,
                          char *buf, size_t n);
 

@@ -56,6 +56,9 @@ static void usage(FILE *out)
           "  --equiangular N    scattering vertices placed toward point and spot lights per\n"
           "                     camera ray, besides free flight (default: 8 for single, none\n"
           "                     for mis and nee; 0: free flight only)\n"
+          "  --pixel-centres, -A\n"
+          "                     every camera ray through its pixel's centre, as POV-Ray renders\n"
+          "                     without antialiasing (default: jittered over the pixel)\n"
           "  --seed N           random seed (default 0); same seed, same image\n"
           "  --threads N        worker threads (default: all cores)\n"
           "  --exposure E       PNG only: scale by 2^E before the sRGB curve (default 0)\n"
@@ -309,6 +312,8 @@ static int parse_args(int argc, char **argv, Options *o)
                                  value ? value : "");
             o->render.sampler = !strcmp(value, "sobol") ? SAMPLER_SOBOL : SAMPLER_INDEPENDENT;
             i++;
+        } else if (!strcmp(a, "--pixel-centres") || !strcmp(a, "-A")) {
+            o->render.pixel_centres = true; /* -A: POV-Ray's antialiasing off */
         } else if (!strcmp(a, "--equiangular")) {
             double v;
             if (!value || !parse_number(value, 0, 1024, &v) || v != (double)(int)v)

@@ -1557,9 +1557,13 @@ static void render_pixel(Job *job, Counters *count, int x, int y)
              job->equi_covers_media,
              count,
              &s};
-    /* POV-Ray's pixel mapping (povray-media-facts 8), jittered inside the pixel */
-    double x0 = (x + sampler_next(&s)) / opt->width - 0.5;
-    double y0 = 0.5 - (y + sampler_next(&s)) / opt->height;
+    /* POV-Ray's pixel mapping (povray-media-facts 8), jittered inside the pixel, or through its
+     * centre (the two numbers still drawn, so that the rest of the sample is the same) */
+    double jx = sampler_next(&s), jy = sampler_next(&s);
+    if (opt->pixel_centres)
+        jx = jy = 0.5;
+    double x0 = (x + jx) / opt->width - 0.5;
+    double y0 = 0.5 - (y + jy) / opt->height;
     const Camera *cam = job->cam;
     Ray ray;
     Col L = col_all(0);

@@ -84,6 +84,8 @@ typedef struct RenderOptions {
     int equiangular_samples; /* equiangular vertices per camera ray; 0 = the default (single:
                                 RENDER_EQUIANGULAR_SAMPLES; mis and nee: none) */
     SamplerKind sampler;     /* SAMPLER_SOBOL (the zero value) or SAMPLER_INDEPENDENT */
+    bool pixel_centres;      /* every camera ray through its pixel's centre, as POV-Ray without
+                                antialiasing (-A), instead of jittered over the pixel */
     double
         target_error; /* stop once rel_stderr is at most this (after RENDER_MIN_PASSES); 0 = off */
     PassCallback on_pass; /* NULL, or called by one thread after every pass while the rest wait */

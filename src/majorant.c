@@ -13,9 +13,10 @@ MajorantGrid *majorant_grid_build(const MediumModel *m, Vec3 lo, Vec3 hi, int lo
     if (!g)
         return NULL;
     Vec3 ext = v3_sub(hi, lo);
-    double e[3] = {ext.x, ext.y, ext.z}, emax = fmax(e[0], fmax(e[1], e[2]));
+    double e[3] = {ext.x, ext.y, ext.z}, emax = num_max(e[0], num_max(e[1], e[2]));
     for (int i = 0; i < 3; i++)
-        g->n[i] = emax > 0 ? (int)fmax(1.0, fmin((double)longest, ceil(longest * e[i] / emax))) : 1;
+        g->n[i] =
+            emax > 0 ? (int)num_max(1.0, num_min((double)longest, ceil(longest * e[i] / emax))) : 1;
     g->lo = lo;
     g->hi = hi;
     g->size = v3(e[0] / g->n[0], e[1] / g->n[1], e[2] / g->n[2]);
@@ -38,10 +39,10 @@ MajorantGrid *majorant_grid_build(const MediumModel *m, Vec3 lo, Vec3 hi, int lo
                 for (int k = 0; k < 3; k++) {
                     double maj = m->sigma_bound.v[k] * rho.v[k];
                     if (m->emits && rho.v[k] > 0)
-                        maj = fmax(maj, m->emission_floor);
+                        maj = num_max(maj, m->emission_floor);
                     /* never above the constant majorant, which is just as valid */
-                    c->v[k] = fmin(maj, m->majorant.v[k]);
-                    ctl->v[k] = fmax(0.0, fmin(m->sigma_t.v[k] * rho_lo.v[k], c->v[k]));
+                    c->v[k] = num_min(maj, m->majorant.v[k]);
+                    ctl->v[k] = num_max(0.0, num_min(m->sigma_t.v[k] * rho_lo.v[k], c->v[k]));
                 }
             }
     return g;
@@ -66,19 +67,19 @@ void majorant_walk_start_segments(MajorantWalk *w, const MediumModel *const *med
     w->o = ray->o;
     w->d = ray->d;
     /* the first segment: a hundredth of the scene scale around the origin */
-    w->seg_len = 0.01 * (1 + fmax(fabs(ray->o.x), fmax(fabs(ray->o.y), fabs(ray->o.z))));
+    w->seg_len = 0.01 * (1 + num_max(fabs(ray->o.x), num_max(fabs(ray->o.y), fabs(ray->o.z))));
     if (isinf(t_end)) /* POV-Ray's sky rays end at 2e10; so do these, further off */
-        w->t_end = 1e7 * (1 + fmax(fabs(ray->o.x), fmax(fabs(ray->o.y), fabs(ray->o.z))));
+        w->t_end = 1e7 * (1 + num_max(fabs(ray->o.x), num_max(fabs(ray->o.y), fabs(ray->o.z))));
 }
 
 /* The next of the segments doubling in length, bounded over its box. */
 static bool segment_next(MajorantWalk *w, double *t0, double *t1, Col *maj, Col *control)
 {
     *t0 = w->t;
-    *t1 = fmin(w->t + fmax(w->seg_len, w->t), w->t_end);
+    *t1 = num_min(w->t + num_max(w->seg_len, w->t), w->t_end);
     Vec3 a = v3_add(w->o, v3_scale(w->d, *t0)), b = v3_add(w->o, v3_scale(w->d, *t1));
-    Vec3 lo = v3(fmin(a.x, b.x), fmin(a.y, b.y), fmin(a.z, b.z));
-    Vec3 hi = v3(fmax(a.x, b.x), fmax(a.y, b.y), fmax(a.z, b.z));
+    Vec3 lo = v3(num_min(a.x, b.x), num_min(a.y, b.y), num_min(a.z, b.z));
+    Vec3 hi = v3(num_max(a.x, b.x), num_max(a.y, b.y), num_max(a.z, b.z));
     *maj = w->constant;
     *control = (Col){{0, 0, 0}};
     for (int i = 0; i < w->n_segmented; i++) {
@@ -88,8 +89,8 @@ static bool segment_next(MajorantWalk *w, double *t0, double *t1, Col *maj, Col 
         for (int k = 0; k < 3; k++) {
             double bound = m->sigma_bound.v[k] * rho.v[k];
             if (m->emits && rho.v[k] > 0)
-                bound = fmax(bound, m->emission_floor);
-            maj->v[k] += fmin(bound, m->majorant.v[k]);
+                bound = num_max(bound, m->emission_floor);
+            maj->v[k] += num_min(bound, m->majorant.v[k]);
         }
     }
     w->t = *t1;
@@ -125,8 +126,8 @@ void majorant_walk_start(MajorantWalk *w, const MajorantGrid *g, Col constant, c
             ta = tb;
             tb = tmp;
         }
-        t0 = fmax(t0, ta);
-        t1 = fmin(t1, tb);
+        t0 = num_max(t0, ta);
+        t1 = num_min(t1, tb);
     }
     if (!(t0 < t1)) {
         w->done = true; /* the ray misses the grid: a segment of zero majorant */
@@ -174,7 +175,7 @@ bool majorant_walk_next(MajorantWalk *w, double *t0, double *t1, Col *maj, Col *
     int axis = w->t_next[0] < w->t_next[1] ? (w->t_next[0] < w->t_next[2] ? 0 : 2)
                                            : (w->t_next[1] < w->t_next[2] ? 1 : 2);
     *t0 = w->t;
-    *t1 = fmin(w->t_next[axis], w->t_end);
+    *t1 = num_min(w->t_next[axis], w->t_end);
     size_t i = ((size_t)w->cell[2] * g->n[1] + w->cell[1]) * g->n[0] + w->cell[0];
     *maj = g->cell[i];
     *control = g->control[i];

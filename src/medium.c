@@ -42,7 +42,7 @@ static Col density_max_at(const Density *d, int depth)
     for (int i = 0; i < d->n_map; i++) {
         Col c = entry_max(&d->map[i], depth);
         for (int k = 0; k < 3; k++)
-            m.v[k] = fmax(m.v[k], c.v[k]);
+            m.v[k] = num_max(m.v[k], c.v[k]);
     }
     return m;
 }
@@ -66,7 +66,7 @@ void medium_prepare(const Media *m, MediumModel *out)
     for (int i = 0; i < m->n_density; i++) {
         Col c = density_max(&m->density[i]);
         for (int k = 0; k < 3; k++)
-            dmax.v[k] *= fmax(c.v[k], 0.0);
+            dmax.v[k] *= num_max(c.v[k], 0.0);
         if (m->density[i].pattern != DENSITY_CONSTANT)
             out->homogeneous = false;
     }
@@ -80,8 +80,8 @@ void medium_prepare(const Media *m, MediumModel *out)
          * extinction < 1 it also leaves room for null events, whose weight (sigma_maj -
          * sigma_t) is then positive and must keep a positive probability. */
         double excess = m->extinction < 1 ? (1 - m->extinction) * out->sigma_s.v[k] : 0;
-        out->sigma_bound.v[k] =
-            fmax(0.0, fmax(out->sigma_t.v[k], out->sigma_a.v[k] + out->sigma_s.v[k] + excess));
+        out->sigma_bound.v[k] = num_max(
+            0.0, num_max(out->sigma_t.v[k], out->sigma_a.v[k] + out->sigma_s.v[k] + excess));
         out->majorant.v[k] = out->sigma_bound.v[k] * dmax.v[k];
         if (m->majorant > 0)
             out->majorant.v[k] = m->majorant; /* the user's bound, checked like any other */
@@ -99,7 +99,7 @@ void medium_emission_floor(MediumModel *m, double floor)
         return;
     m->emission_floor = floor;
     for (int k = 0; k < 3; k++)
-        m->majorant.v[k] = fmax(m->majorant.v[k], floor);
+        m->majorant.v[k] = num_max(m->majorant.v[k], floor);
 }
 
 /* POV-Ray's wrap of a pattern value into [0, 1.00001). */
@@ -186,12 +186,12 @@ static double voxel_bound(const Density *d, Vec3 lo, Vec3 hi)
     int reach = d->interpolate == 2 ? 2 : d->interpolate;
     double overshoot = d->interpolate == 2 ? 1.25 * 1.25 * 1.25 : 1.0;
     for (int t = 0; t < 3; t++) {
-        a[t] = (int)floor(fmax(0.0, l[t]) * n[t]) - (d->interpolate == 2 ? 1 : 0);
+        a[t] = (int)floor(num_max(0.0, l[t]) * n[t]) - (d->interpolate == 2 ? 1 : 0);
         if (a[t] < 0) {
             wraps = wraps || d->interpolate == 2;
             a[t] = 0;
         }
-        b[t] = (int)floor(fmin(h[t], 1.0) * n[t]) + reach;
+        b[t] = (int)floor(num_min(h[t], 1.0) * n[t]) + reach;
         a[t] = a[t] < 0 ? 0 : a[t] >= n[t] ? n[t] - 1 : a[t];
         if (b[t] >= n[t]) {
             wraps = wraps || d->interpolate; /* the upper neighbour wraps to index 0 */
@@ -204,7 +204,7 @@ static double voxel_bound(const Density *d, Vec3 lo, Vec3 hi)
     for (int k = a[2]; k <= b[2]; k++)
         for (int j = a[1]; j <= b[1]; j++)
             for (int i = a[0]; i <= b[0]; i++)
-                m = fmax(m, voxel_at(v, i, j, k));
+                m = num_max(m, voxel_at(v, i, j, k));
     return m * overshoot * (1 + 1e-12);
 }
 
@@ -299,7 +299,7 @@ Col medium_density(const MediumModel *m, Vec3 p)
     for (int i = 0; i < m->media->n_density; i++) {
         Col d = density_colour(&m->media->density[i], p);
         for (int k = 0; k < 3; k++)
-            c.v[k] *= fmax(d.v[k], 0.0); /* negative density has no meaning: none */
+            c.v[k] *= num_max(d.v[k], 0.0); /* negative density has no meaning: none */
     }
     return c;
 }
@@ -314,16 +314,16 @@ static void map_box(const Affine *a, Vec3 lo, Vec3 hi, Vec3 *out_lo, Vec3 *out_h
     *out_hi = v3(-INFINITY, -INFINITY, -INFINITY);
     for (int c = 0; c < 8; c++) {
         Vec3 p = affine_point(a, v3(c & 1 ? hi.x : lo.x, c & 2 ? hi.y : lo.y, c & 4 ? hi.z : lo.z));
-        *out_lo = v3(fmin(out_lo->x, p.x), fmin(out_lo->y, p.y), fmin(out_lo->z, p.z));
-        *out_hi = v3(fmax(out_hi->x, p.x), fmax(out_hi->y, p.y), fmax(out_hi->z, p.z));
+        *out_lo = v3(num_min(out_lo->x, p.x), num_min(out_lo->y, p.y), num_min(out_lo->z, p.z));
+        *out_hi = v3(num_max(out_hi->x, p.x), num_max(out_hi->y, p.y), num_max(out_hi->z, p.z));
     }
 }
 
 /* The smallest and largest |coordinate| over [lo, hi] on one axis. */
 static void abs_range(double lo, double hi, double *amin, double *amax)
 {
-    *amin = (lo <= 0 && hi >= 0) ? 0 : fmin(fabs(lo), fabs(hi));
-    *amax = fmax(fabs(lo), fabs(hi));
+    *amin = (lo <= 0 && hi >= 0) ? 0 : num_min(fabs(lo), fabs(hi));
+    *amax = num_max(fabs(lo), fabs(hi));
 }
 
 /* The values pattern_value takes over the pattern-space box. */
@@ -340,8 +340,8 @@ static Interval pattern_range(const Density *d, Vec3 lo, Vec3 hi)
         dmax = sqrt(xmax * xmax + ymax * ymax + zmax * zmax);
         break;
     case DENSITY_BOXED:
-        dmin = fmax(xmin, fmax(ymin, zmin));
-        dmax = fmax(xmax, fmax(ymax, zmax));
+        dmin = num_max(xmin, num_max(ymin, zmin));
+        dmax = num_max(xmax, num_max(ymax, zmax));
         break;
     case DENSITY_CYLINDRICAL:
         dmin = sqrt(xmin * xmin + zmin * zmin);
@@ -389,14 +389,14 @@ static Interval pattern_range(const Density *d, Vec3 lo, Vec3 hi)
                    (g.z > 0 ? g.z * hi.z : g.z * lo.z);
         double ha = (a - d->fog_offset) / d->fog_alt, hb = (b - d->fog_offset) / d->fog_alt;
         double top = ha <= 0 ? 1 : 1 / (1 + ha * ha), bottom = hb <= 0 ? 1 : 1 / (1 + hb * hb);
-        return (Interval){fmax(0.0, bottom * (1 - 1e-12)), top * (1 + 1e-12), false};
+        return (Interval){num_max(0.0, bottom * (1 - 1e-12)), top * (1 + 1e-12), false};
     }
     case DENSITY_CONSTANT:
         return (Interval){1, 1, false};
     }
     /* 1 - distance inside the unit shape, 0 outside: decreasing in the distance */
     double vmin = dmax <= 1 ? 1 - dmax : 0, vmax = dmin <= 1 ? 1 - dmin : 0;
-    return (Interval){fmax(0.0, vmin - 1e-12), vmax + 1e-12, false}; /* sqrt rounds either way */
+    return (Interval){num_max(0.0, vmin - 1e-12), vmax + 1e-12, false}; /* sqrt rounds either way */
 }
 
 /* The least and largest colours of the density map over pattern values [a, b]. */
@@ -410,8 +410,8 @@ static void entry_bounds(const MapEntry *e, Col *lo, Col *hi)
 static void widen_col(Col *lo, Col *hi, Col a, Col b)
 {
     for (int k = 0; k < 3; k++) {
-        lo->v[k] = fmin(lo->v[k], a.v[k]);
-        hi->v[k] = fmax(hi->v[k], b.v[k]);
+        lo->v[k] = num_min(lo->v[k], a.v[k]);
+        hi->v[k] = num_max(hi->v[k], b.v[k]);
     }
 }
 
@@ -495,8 +495,8 @@ void medium_density_range(const MediumModel *m, Vec3 lo, Vec3 hi, Col *min, Col 
         Col a, b;
         density_range(&m->media->density[i], lo, hi, &a, &b);
         for (int k = 0; k < 3; k++) {
-            min->v[k] *= fmax(a.v[k], 0.0);
-            max->v[k] *= fmax(b.v[k], 0.0);
+            min->v[k] *= num_max(a.v[k], 0.0);
+            max->v[k] *= num_max(b.v[k], 0.0);
         }
     }
 }
@@ -552,13 +552,13 @@ double phase_sample(PhaseType type, double g, Vec3 forward, double u1, double u2
         double w = 1 - ag + 2 * ag * u1;
         double u = 2 * (1 - ag) * (1 - ag) * (1 - u1) * (1 + ag * u1) / (w * w);
         cos_theta = g > 0 ? 1 - u : u - 1;
-        sin_theta = sqrt(fmax(0.0, u * (2 - u)));
+        sin_theta = sqrt(num_max(0.0, u * (2 - u)));
     } else if (type == PHASE_RAYLEIGH) {
         /* the cdf (3/8)(c + c^3/3 + 4/3) = u1 is the cubic c^3 + 3c + 4 - 8 u1 = 0, whose one
          * real root Cardano's formula gives */
         double q = 4 - 8 * u1, r = sqrt(q * q / 4 + 1);
-        cos_theta = fmin(1.0, fmax(-1.0, cbrt(-q / 2 + r) + cbrt(-q / 2 - r)));
-        sin_theta = sqrt(fmax(0.0, 1 - cos_theta * cos_theta));
+        cos_theta = num_min(1.0, num_max(-1.0, cbrt(-q / 2 + r) + cbrt(-q / 2 - r)));
+        sin_theta = sqrt(num_max(0.0, 1 - cos_theta * cos_theta));
     } else if (type == PHASE_MIE_HAZY || type == PHASE_MIE_MURKY) {
         /* 1 + k s^n with s = (1 + c) / 2 is a mixture of a uniform c (weight 2) and s = v^(1/(n+1))
          * (weight 2k / (n + 1)): pick the part with u1, reuse what is left of it */
@@ -570,11 +570,11 @@ double phase_sample(PhaseType type, double g, Vec3 forward, double u1, double u2
             double v = (u1 - w_uniform) / (1 - w_uniform);
             cos_theta = 2 * pow(v, 1 / (n + 1)) - 1;
         }
-        cos_theta = fmin(1.0, fmax(-1.0, cos_theta));
-        sin_theta = sqrt(fmax(0.0, 1 - cos_theta * cos_theta));
+        cos_theta = num_min(1.0, num_max(-1.0, cos_theta));
+        sin_theta = sqrt(num_max(0.0, 1 - cos_theta * cos_theta));
     } else {
         cos_theta = 1 - 2 * u1;
-        sin_theta = sqrt(fmax(0.0, 1 - cos_theta * cos_theta));
+        sin_theta = sqrt(num_max(0.0, 1 - cos_theta * cos_theta));
     }
     double phi = 2 * M_PI * u2;
     Vec3 a, b;

@@ -98,11 +98,11 @@ static double finite_or_zero(double v)
 static Vec3 offset(const World *w, const Hit *h, Vec3 dir)
 {
     Vec3 p = h->p;
-    double scale = 1 + fmax(fabs(p.x), fmax(fabs(p.y), fabs(p.z)));
+    double scale = 1 + num_max(fabs(p.x), num_max(fabs(p.y), fabs(p.z)));
     double eps = RAY_EPSILON * scale;
     const Prim *pr = &w->prims[h->prim];
     if (pr->bounded)
-        eps = fmax(fmin(eps, 1e-3 * v3_length(v3_sub(pr->hi, pr->lo))), 1e-13 * scale);
+        eps = num_max(num_min(eps, 1e-3 * v3_length(v3_sub(pr->hi, pr->lo))), 1e-13 * scale);
     return v3_add(p, v3_scale(dir, eps));
 }
 
@@ -185,7 +185,7 @@ static void branches(const Surface *s, const Finish *fin, Col fade, Vec3 d, Vec3
     for (int j = 0; j < 3; j++) {
         pass.v[j] = s->pass.v[j] * fin->refraction;
         if (s->conserve_energy) /* reflection takes its share of what lies behind */
-            pass.v[j] *= fmax(0.0, 1 - R.v[j]);
+            pass.v[j] *= num_max(0.0, 1 - R.v[j]);
     }
     b->tir = false;
     b->pass_dir = d;
@@ -237,7 +237,7 @@ static Coeffs coefficients(const Ctx *c, const ActiveMedia *am, Vec3 x, const Co
         }
     }
     for (int j = 0; j < 3; j++) {
-        double st = fmax(k.sigma_a.v[j] + k.sigma_sx.v[j], k.sigma_a.v[j] + k.sigma_s.v[j]);
+        double st = num_max(k.sigma_a.v[j] + k.sigma_sx.v[j], k.sigma_a.v[j] + k.sigma_s.v[j]);
         double maj = majorant->v[j];
         if (st > maj * (1 + MAJORANT_TOLERANCE) + 1e-300) {
             c->count->majorant_violations++;
@@ -257,13 +257,13 @@ static Coeffs coefficients(const Ctx *c, const ActiveMedia *am, Vec3 x, const Co
  * (extinction 0 keeps its scattering) and the estimate stays unbiased. */
 static double null_coefficient(const Coeffs *k, double maj, int j)
 {
-    return fmax(0.0, maj - k->sigma_a.v[j] - k->sigma_sx.v[j]);
+    return num_max(0.0, maj - k->sigma_a.v[j] - k->sigma_sx.v[j]);
 }
 
 /* Not a probability itself: the coefficient that sets it; divided by maj it is the chance. */
 static double null_probability(const Coeffs *k, double maj, int j)
 {
-    return fmax(0.0, maj - k->sigma_a.v[j] - k->sigma_s.v[j]);
+    return num_max(0.0, maj - k->sigma_a.v[j] - k->sigma_s.v[j]);
 }
 
 /* The phase function of overlapping media is their sigma_s-weighted mixture. Directions are
@@ -399,7 +399,7 @@ static Col tracking_rate(Col maj, Col control, bool residual)
 {
     Col r;
     for (int j = 0; j < 3; j++)
-        r.v[j] = residual ? fmax(0.0, maj.v[j] - control.v[j]) : maj.v[j];
+        r.v[j] = residual ? num_max(0.0, maj.v[j] - control.v[j]) : maj.v[j];
     return r;
 }
 
@@ -499,7 +499,7 @@ static void ratio_track(const Ctx *c, const ActiveMedia *am, Ray ray, double t_e
                 return;
             /* roulette on the estimate only, never on a or b (NEE step 3) */
             Col ab = {{sr->a.v[0] + sr->b.v[0], sr->a.v[1] + sr->b.v[1], sr->a.v[2] + sr->b.v[2]}};
-            double m = fmax(sr->tr.v[0], fmax(sr->tr.v[1], sr->tr.v[2])) / avg(ab);
+            double m = num_max(sr->tr.v[0], num_max(sr->tr.v[1], sr->tr.v[2])) / avg(ab);
             if (m < 0.05) {
                 if (sampler_next(c->s) < 0.75) {
                     sr->tr = col_all(0);
@@ -573,7 +573,7 @@ static bool pov_fogs(ActiveMedia *am, Ray ray, double t_end, Col *add, Col *behi
     /* an escaping ray sees fog as far as majorant.c bounds rays */
     double width = isfinite(t_end)
                        ? t_end
-                       : 1e7 * (1 + fmax(fabs(ray.o.x), fmax(fabs(ray.o.y), fabs(ray.o.z))));
+                       : 1e7 * (1 + num_max(fabs(ray.o.x), num_max(fabs(ray.o.y), fabs(ray.o.z))));
     for (int i = 0; i < am->n; i++) {
         const MediumModel *m = am->m[i];
         const FogLook *fl = m->fog ? m->media->fog_look : NULL;
@@ -587,9 +587,9 @@ static bool pov_fogs(ActiveMedia *am, Ray ray, double t_end, Col *add, Col *behi
             double k = exp(-t_end / fl->distance); /* the farther, the less */
             double turb =
                 turbulence1(q.x * tv.x, q.y * tv.y, q.z * tv.z, fl->octaves, fl->omega, fl->lambda);
-            tau *= 1 - k * fmin(1.0, turb * fl->turb_depth);
+            tau *= 1 - k * num_min(1.0, turb * fl->turb_depth);
         }
-        double att = fmax(exp(-tau), fl->colour.transmit);
+        double att = num_max(exp(-tau), fl->colour.transmit);
         for (int j = 0; j < 3; j++) {
             double c = (&fl->colour.r)[j];
             add->v[j] += (1 - att) * c;
@@ -921,7 +921,7 @@ static bool survive(const Ctx *c, Path *p)
     double ru = avg(p->r_u);
     if (!(ru > 0))
         return false;
-    double m = fmax(p->beta.v[0], fmax(p->beta.v[1], p->beta.v[2])) / ru;
+    double m = num_max(p->beta.v[0], num_max(p->beta.v[1], p->beta.v[2])) / ru;
     if (m < 1 && p->depth > 1) {
         if (sampler_next(c->s) >= m)
             return false;
@@ -1620,7 +1620,7 @@ static void show_progress(const Job *job)
     int done = job->pass - job->first_pass, to_do = opt->spp - job->first_pass;
     double frac = (double)job->pass / opt->spp, run_frac = to_do > 0 ? (double)done / to_do : 1;
     if (opt->time_s > 0 && job->elapsed / opt->time_s > run_frac)
-        frac = run_frac = fmin(1.0, job->elapsed / opt->time_s);
+        frac = run_frac = num_min(1.0, job->elapsed / opt->time_s);
     double samples = (double)done * (double)job->n_values / 3;
     double rate = job->elapsed > 0 ? samples / job->elapsed : 0;
     double eta = run_frac > 0 ? job->elapsed / run_frac - job->elapsed : 0;
@@ -1643,7 +1643,7 @@ static double variance_of_mean(const RenderSums *s, SamplerKind sampler, size_t 
     double mean = render_sums_mean(s, i);
     if (sampler == SAMPLER_INDEPENDENT || n0 < 1 || n1 < 1) {
         double sum2 = exact_to(s->sum2[i], EXACT_SQUARE_BITS);
-        return fmax((sum2 / n - mean * mean) * n / (n - 1), 0.0) / n;
+        return num_max((sum2 / n - mean * mean) * n / (n - 1), 0.0) / n;
     }
     double d0 = exact_to(exact_sub(s->sum[i], s->sum_odd[i]), EXACT_SUM_BITS) / n0 - mean,
            d1 = exact_to(s->sum_odd[i], EXACT_SUM_BITS) / n1 - mean;

@@ -18,6 +18,18 @@ typedef struct Affine {
     double m[3][4];
 } Affine;
 
+/* fmax and fmin as comparisons: at -O2 the library's are calls (their NaN rules stop the
+ * compiler from using one instruction), which the grid walk and the density lookups make per
+ * cell. Same results: a NaN argument gives the other one. */
+static inline double num_max(double a, double b)
+{
+    return a > b || isnan(b) ? a : b;
+}
+static inline double num_min(double a, double b)
+{
+    return a < b || isnan(b) ? a : b;
+}
+
 static inline Vec3 v3(double x, double y, double z)
 {
     return (Vec3){x, y, z};

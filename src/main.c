@@ -507,7 +507,7 @@ static void print_stats(const RenderStats *st, double parse_s)
     printf("time_s=%.3f rel_stderr=%.6g spp=%d paths=%llu samples_per_s=%.0f density_lookups=%llu "
            "null_collisions=%llu real_collisions=%llu majorant_violations=%llu "
            "nan_discarded=%llu zero_pdf=%llu null_loop_capped=%llu null_ratio=%.4f "
-           "lookups_per_path=%.3f ltuv=%.6g\n",
+           "lookups_per_path=%.3f ltuv=%.6g marched=%llu\n",
            st->time_s, st->rel_stderr, st->spp, (unsigned long long)st->paths,
            st->time_s > 0 ? (double)st->paths / st->time_s : 0.0,
            (unsigned long long)st->density_lookups, (unsigned long long)st->null_collisions,
@@ -517,7 +517,8 @@ static void print_stats(const RenderStats *st, double parse_s)
            st->null_collisions + st->real_collisions
                ? (double)st->null_collisions / (double)(st->null_collisions + st->real_collisions)
                : 0.0,
-           st->paths ? (double)st->density_lookups / (double)st->paths : 0.0, st->ltuv);
+           st->paths ? (double)st->density_lookups / (double)st->paths : 0.0, st->ltuv,
+           (unsigned long long)st->transmittances_marched);
 }
 
 /* The renderer says when anything was clamped, dropped or exceeded a bound. */

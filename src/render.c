@@ -47,7 +47,7 @@ const char *integrator_name(Integrator i)
 /* Aligned to a cache line each, so that threads counting never share one. */
 typedef struct Counters {
     _Alignas(64) uint64_t density_lookups, null_collisions, real_collisions, majorant_violations;
-    uint64_t nan_discarded, zero_pdf, null_loop_capped, samples_clamped;
+    uint64_t nan_discarded, zero_pdf, null_loop_capped, samples_clamped, marched;
     double worst_violation;
     const MediumModel *worst_medium;
 } Counters;
@@ -519,6 +519,93 @@ static void ratio_track(const Ctx *c, const ActiveMedia *am, Ray ray, double t_e
     }
 }
 
+/* ---- transmittance by ray marching, for estimates no MIS weight looks into ---- */
+
+/* Where a transmittance is a factor of the estimate alone (single scattering's equiangular
+ * chain and its pass on through tracked media, whose distance pdfs are the light's and 1),
+ * ratio tracking's null collisions are only a way to estimate it, and a noisy one: on a
+ * function density most of a pixel's variance. This is the unbiased ray-marching estimator
+ * of Kettunen et al. 2021 in its plainest form: T = exp(-tau) = exp(-tau_p) exp(tau_p - tau),
+ * the pivot tau_p the integral of the majorant grid's cell midpoints (maj + control) / 2 along
+ * the ray, exact and free; the second factor a power series sum_k (tau_p - tau)^k / k!, each
+ * power a product of independent unbiased estimates X_i of tau_p - tau, summed to an order K
+ * drawn by roulette and divided by P(K >= k). An estimate X marches N stratified points and
+ * sums (mid - sigma_t) there, so |X| is at most the half-gap g = integral of (maj - control)
+ * / 2 however the points fall. Every channel uses the same points and orders: no pdf depends
+ * on the hero, so the trackers' ratios a and b stay 1. Estimates may be negative; their mean
+ * is exact. Returns false (nothing done) where ratio tracking should go instead: a gap too
+ * wide for a short series, or more cells than it keeps. */
+enum { MARCH_CELLS = 128, MARCH_MAX_ORDER = 32 };
+#define MARCH_MAX_GAP 2.0
+
+typedef struct MarchCell {
+    double t1; /* where the cell ends along the ray */
+    Col mid;   /* (maj + control) / 2 */
+} MarchCell;
+
+static bool march_transmittance(const Ctx *c, const ActiveMedia *am, Ray ray, double t_end, Col *tr)
+{
+    MajorantWalk walk;
+    walk_start(c, &walk, am, &ray, t_end);
+    MarchCell cell[MARCH_CELLS];
+    int n_cells = 0;
+    Col pivot = col_all(0), gap = col_all(0);
+    double t0, t1, covered = 0;
+    Col maj, control;
+    while (majorant_walk_next(&walk, &t0, &t1, &maj, &control)) {
+        if (n_cells == MARCH_CELLS || !isfinite(t1))
+            return false;
+        double len = t1 - t0;
+        cell[n_cells].t1 = t1;
+        for (int j = 0; j < 3; j++) {
+            double lo = num_min(control.v[j], maj.v[j]);
+            cell[n_cells].mid.v[j] = 0.5 * (maj.v[j] + lo);
+            pivot.v[j] += cell[n_cells].mid.v[j] * len;
+            gap.v[j] += 0.5 * (maj.v[j] - lo) * len;
+        }
+        n_cells++;
+        covered = t1;
+    }
+    double g = num_max(gap.v[0], num_max(gap.v[1], gap.v[2]));
+    if (!(g <= MARCH_MAX_GAP) || !(pivot.v[0] + pivot.v[1] + pivot.v[2] < INFINITY))
+        return false;
+    /* points per estimate: enough that one estimate's spread stays well under the gap */
+    int n_points = 1 + (int)(4 * g);
+    Col sum = col_all(1), term = col_all(1);
+    double p_reach = 1; /* P(K >= k) */
+    for (int k = 1; k <= MARCH_MAX_ORDER; k++) {
+        /* orders 0 and 1 always; past them, on with chance min(1, 2g / k), which the terms'
+         * bound g^k / k! makes small where they are */
+        if (k >= 2) {
+            double go_on = num_min(1.0, 2 * g / k);
+            if (!(sampler_next(c->s) < go_on))
+                break;
+            p_reach *= go_on;
+        }
+        double u = sampler_next(c->s), dt = covered / n_points;
+        Col x = col_all(0);
+        int at = 0;
+        for (int m = 0; m < n_points; m++) {
+            double t = (m + u) * dt;
+            while (at < n_cells - 1 && cell[at].t1 <= t)
+                at++;
+            Coeffs kc = coefficients(c, am, v3_add(ray.o, v3_scale(ray.d, t)), &am->majorant);
+            for (int j = 0; j < 3; j++)
+                x.v[j] += (cell[at].mid.v[j] - extinction_of(&kc, j)) * dt;
+        }
+        for (int j = 0; j < 3; j++) {
+            term.v[j] *= x.v[j] / k; /* prod X_i / k! */
+            sum.v[j] += term.v[j] / p_reach;
+        }
+        if (col_zero(term))
+            break;
+    }
+    for (int j = 0; j < 3; j++)
+        tr->v[j] *= finite_or_zero(exp(-pivot.v[j]) * sum.v[j]);
+    c->count->marched++;
+    return true;
+}
+
 /* The media but POV-Ray's fogs, their majorant sum recomputed. */
 static void without_fog(ActiveMedia *am)
 {
@@ -633,8 +720,10 @@ static bool fog_free(const RenderLight *l)
  * 3): for POV-Ray's lights, by filter and transmit even where the surface refracts; for
  * emitters and the sky, only where it does not bend rays (through glass they are reached by
  * refracted paths alone), by the weight and with the chance of the pass branch. */
+/* marched: the transmittance is the estimate's alone (its a and b are not weighed against
+ * another technique's), so it may be ray-marched (march_transmittance) */
 static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, bool through_fog, int hero,
-                   ShadowResult *sr)
+                   bool marched, ShadowResult *sr)
 {
     sr->tr = sr->a = sr->b = col_all(1);
     const World *w = c->w;
@@ -656,7 +745,9 @@ static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, bool through_fog
             for (int j = 0; j < 3; j++)
                 sr->tr.v[j] *= fog_behind.v[j];
         if (am.n > 0) {
-            ratio_track(c, &am, ray, t_end, hero, sr);
+            if (!marched || closed_form(c, &am) ||
+                !march_transmittance(c, &am, ray, t_end, &sr->tr))
+                ratio_track(c, &am, ray, t_end, hero, sr);
             if (col_zero(sr->tr))
                 return;
         }
@@ -845,7 +936,7 @@ static void connect_light(const Ctx *c, Path *p, const Vertex *v, const RenderLi
         return;
     ShadowResult sr = {col_all(1), col_all(1), col_all(1)};
     if (l->casts_shadows)
-        shadow(c, from, &ls, fog_free(l), p->hero, &sr);
+        shadow(c, from, &ls, fog_free(l), p->hero, false, &sr);
     else if (v->in_medium)
         return;
     if (col_zero(sr.tr))
@@ -994,7 +1085,9 @@ static void equiangular_connect(const Ctx *c, Path *p, const ActiveMedia *am, co
     if (col_zero(f))
         return;
     ShadowResult sr = {col_all(1), col_all(1), col_all(1)};
-    shadow(c, x, &ls, fog_free(l), p->hero, &sr);
+    /* where free flight does not weigh in (e_only) and the light is a point, no other
+     * technique reaches this connection: only its transmittance's value matters */
+    shadow(c, x, &ls, fog_free(l), p->hero, fl->e_only && ls.delta, &sr);
     if (col_zero(sr.tr))
         return;
     double P_L = nee_light_prob(c, l);
@@ -1038,7 +1131,10 @@ static void equiangular_toward(const Ctx *c, Path *p, const ActiveMedia *am, con
         if (!(t > tracked_to && t < fl->t_end && pdf_t > 0 && isfinite(pdf_t)))
             continue;
         Ray from = {v3_add(fl->o, v3_scale(fl->d, tracked_to)), fl->d};
-        ratio_track(c, am, from, t - tracked_to, p->hero, &chain);
+        /* the chain's transmittance is the estimate's alone where free flight does not weigh
+         * in (e_only): marched; else tracked, for the pdfs the MIS weights need */
+        if (!fl->e_only || !march_transmittance(c, am, from, t - tracked_to, &chain.tr))
+            ratio_track(c, am, from, t - tracked_to, p->hero, &chain);
         tracked_to = t;
         if (col_zero(chain.tr))
             return; /* every later vertex would carry this zero */
@@ -1157,7 +1253,8 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
         return flight_closed_form(c, p, am, ray, t_end, &fl, &k0);
     if (fl.e_only) { /* the pass on, with the tracker's pdf for every channel (r_u) */
         ShadowResult pass = {col_all(1), col_all(1), col_all(1)};
-        ratio_track(c, am, *ray, t_end, h, &pass);
+        if (!march_transmittance(c, am, *ray, t_end, &pass.tr))
+            ratio_track(c, am, *ray, t_end, h, &pass);
         for (int j = 0; j < 3; j++) {
             p->beta.v[j] *= pass.tr.v[j];
             p->r_u.v[j] *= pass.a.v[j];
@@ -1882,6 +1979,7 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
         stats->zero_pdf += k->zero_pdf;
         stats->null_loop_capped += k->null_loop_capped;
         stats->samples_clamped += k->samples_clamped;
+        stats->transmittances_marched += k->marched;
         if (k->worst_violation > stats->worst_violation) {
             stats->worst_violation = k->worst_violation;
             snprintf(stats->worst_medium, sizeof stats->worst_medium, "%s",

@@ -124,9 +124,10 @@ typedef struct RenderStats {
     int spp;
     uint64_t paths, density_lookups, null_collisions, real_collisions;
     uint64_t majorant_violations, nan_discarded, zero_pdf, null_loop_capped;
-    uint64_t samples_clamped; /* pixel samples above EXACT_SAMPLE_LIMIT, clamped to it */
-    double worst_violation;   /* largest sigma_t / sigma_maj seen, when above 1 */
-    char worst_medium[64];    /* the medium where it was seen */
+    uint64_t samples_clamped;        /* pixel samples above EXACT_SAMPLE_LIMIT, clamped to it */
+    uint64_t transmittances_marched; /* estimated by ray marching, not tracking (render.c) */
+    double worst_violation;          /* largest sigma_t / sigma_maj seen, when above 1 */
+    char worst_medium[64];           /* the medium where it was seen */
     /* Speed against error without a reference (ns-mis-design section 4): the image's relative
      * standard error sqrt(mean v) / mean L, where v is each pixel channel's variance of its mean
      * (the sample variance over spp); and LTUV, lookups to unit variance = density_lookups x

@@ -111,6 +111,50 @@ static void beer_law_per_channel(void **state)
     closed_and_tracked_match(f, want);
 }
 
+/* Ray-marched transmittance (render.c's march_transmittance: single scattering's chain and its
+ * pass on through tracked media, where no MIS weight looks at the trackers) is unbiased: the
+ * background through a slab of absorbing gas whose density varies along the ray over z in
+ * [1, 2] is exp(-sigma_a tau) per channel, within z standard errors plus FOOTPRINT (6
+ * comparisons per case), the standard error small enough that a bias of 0.5 % shows (2 % in
+ * the thick case, whose ratio tracking is noisy). A point
+ * light makes single's equiangular technique cover the medium, so the march runs (counted).
+ * Thin: density 0.5 + 0.4 sin(6 z), sigma_a <0.5, 1, 2>, every transmittance marched. Thick:
+ * 0.5 + 0.45 sin(60 z), faster than the majorant grid resolves, at sigma_a 6: on the whole
+ * ray the grid's gap passes what a short series takes, and ratio tracking takes over the pass
+ * on (the chain's shorter stretches are still marched), with the same answer. */
+static void marched_transmittance_is_unbiased(void **state)
+{
+    (void)state;
+    const double sigma[2][3] = {{0.5, 1, 2}, {6, 6, 6}}, amp[2] = {0.4, 0.45}, freq[2] = {6, 60};
+    for (int thick = 0; thick < 2; thick++) {
+        char text[1024];
+        snprintf(text, sizeof text,
+                 SLAB_CAMERA "background { rgb 1 }\n"
+                             "light_source { <0, 5, 1.5>, rgb 1 }\n"
+                             "box { <-10, -10, 1>, <10, 10, 2> pigment { rgbt 1 } hollow\n"
+                             "  interior { media { absorption <%g, %g, %g>\n"
+                             "    density { function { 0.5 + %g * sin(%g * z) } } } } }\n",
+                 sigma[thick][0], sigma[thick][1], sigma[thick][2], amp[thick], freq[thick]);
+        Frame f = render_text(text, 32, 32, thick ? 1024 : 64, INTEGRATOR_SINGLE, 2, 70 + thick);
+        double w = freq[thick], tau = 0.5 + amp[thick] * (cos(w) - cos(2 * w)) / w;
+        /* per path: 8 stretches of the equiangular chain and the pass on (no shadow rays: the
+         * gas does not scatter) */
+        uint64_t marched = f.stats.transmittances_marched, all = 9 * f.stats.paths;
+        print_message("# %s: %llu of %llu transmittances marched\n", thick ? "thick" : "thin",
+                      (unsigned long long)marched, (unsigned long long)all);
+        assert_true(thick ? marched <= 8 * f.stats.paths : marched == all);
+        for (int k = 0; k < 3; k++) {
+            double want = exp(-sigma[thick][k] * tau);
+            Mean e = frame_est(&f, k);
+            expect_mean(e, want, 6, FOOTPRINT * want, "%s slab, channel %d",
+                        thick ? "thick" : "thin", k);
+            print_message("# channel %d: %.6g (se %.3g) against %.6g\n", k, e.value, e.se, want);
+            assert_true(family_z(6) * e.se < (thick ? 0.02 : 0.005) * want);
+        }
+        frame_free(&f);
+    }
+}
+
 static void emission_closed_forms(void **state)
 {
     (void)state;
@@ -603,12 +647,12 @@ static void white_furnace_partly_transparent_surface(void **state)
 {
     (void)state;
     /* NEE at a surface chosen with probability 1 - (filter + transmit) */
-    furnace_scene(
-        "camera { location <0, 0, -4> look_at 0 angle 40 }\nbackground { rgb 1 }\n"
-        "sphere { 0, 1 pigment { rgbt <1, 1, 1, 0.5> } finish { diffuse 1 ambient 0 } }\n"
-        "sphere { <0.3, 0.2, -0.2>, 0.4 pigment { rgbf <1, 1, 1, 0.3> } finish { diffuse 1 ambient 0 "
-        "} }\n",
-        9);
+    furnace_scene("camera { location <0, 0, -4> look_at 0 angle 40 }\nbackground { rgb 1 }\n"
+                  "sphere { 0, 1 pigment { rgbt <1, 1, 1, 0.5> } finish { diffuse 1 ambient 0 } }\n"
+                  "sphere { <0.3, 0.2, -0.2>, 0.4 pigment { rgbf <1, 1, 1, 0.3> } finish { diffuse "
+                  "1 ambient 0 "
+                  "} }\n",
+                  9);
 }
 
 /* A sky_sphere is an environment light sampled by its brightness: a white Lambertian plane
@@ -620,10 +664,9 @@ static void white_furnace_partly_transparent_surface(void **state)
 static void sky_sphere_lights_a_diffuse_plane(void **state)
 {
     (void)state;
-    const char *scene =
-        "camera { location <0, 1, 0> look_at <0, 0, 0.01> angle 30 }\n"
-        "sky_sphere { pigment { gradient y color_map { [0 rgb 0] [1 rgb 1] } } }\n"
-        "plane { y, 0 pigment { rgb 1 } finish { diffuse 1 ambient 0 } }\n";
+    const char *scene = "camera { location <0, 1, 0> look_at <0, 0, 0.01> angle 30 }\n"
+                        "sky_sphere { pigment { gradient y color_map { [0 rgb 0] [1 rgb 1] } } }\n"
+                        "plane { y, 0 pigment { rgb 1 } finish { diffuse 1 ambient 0 } }\n";
     for (int integ = INTEGRATOR_MIS; integ <= INTEGRATOR_NEE; integ++) {
         Frame f = render_text(scene, 16, 16, 256, (Integrator)integ, 2, 70 + (uint64_t)integ);
         for (int k = 0; k < 3; k++)
@@ -988,6 +1031,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(beer_law_per_channel),
+        cmocka_unit_test(marched_transmittance_is_unbiased),
         cmocka_unit_test(emission_closed_forms),
         cmocka_unit_test(fog_is_an_absorbing_emitting_atmosphere),
         cmocka_unit_test(camera_inside_a_medium),

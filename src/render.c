@@ -565,9 +565,12 @@ static bool march_transmittance(const Ctx *c, const ActiveMedia *am, Ray ray, do
         }
         n_cells++;
         covered = t1;
+        /* too loose already: give up before walking the rest (ratio tracking walks it) */
+        if (!(num_max(gap.v[0], num_max(gap.v[1], gap.v[2])) <= MARCH_MAX_GAP))
+            return false;
     }
     double g = num_max(gap.v[0], num_max(gap.v[1], gap.v[2]));
-    if (!(g <= MARCH_MAX_GAP) || !(pivot.v[0] + pivot.v[1] + pivot.v[2] < INFINITY))
+    if (!(pivot.v[0] + pivot.v[1] + pivot.v[2] < INFINITY))
         return false;
     /* points per estimate: enough that one estimate's spread stays well under the gap */
     int n_points = 1 + (int)(4 * g);
@@ -936,6 +939,8 @@ static void connect_light(const Ctx *c, Path *p, const Vertex *v, const RenderLi
         return;
     ShadowResult sr = {col_all(1), col_all(1), col_all(1)};
     if (l->casts_shadows)
+        /* tracked: marching these too (a point light's connection has no partner) makes
+         * the cloud 1.4x slower for 3 % less error, multiple scattering's noise dominating */
         shadow(c, from, &ls, fog_free(l), p->hero, false, &sr);
     else if (v->in_medium)
         return;

@@ -550,11 +550,13 @@ static bool march_transmittance(const Ctx *c, const ActiveMedia *am, Ray ray, do
     MarchCell cell[MARCH_CELLS];
     int n_cells = 0;
     Col pivot = col_all(0), gap = col_all(0);
-    double t0, t1, covered = 0;
+    double t0, t1, start = 0, covered = 0;
     Col maj, control;
     while (majorant_walk_next(&walk, &t0, &t1, &maj, &control)) {
         if (n_cells == MARCH_CELLS || !isfinite(t1))
             return false;
+        if (n_cells == 0) /* the grid may begin past the origin: no medium before it */
+            start = covered = t0;
         double len = t1 - t0;
         cell[n_cells].t1 = t1;
         for (int j = 0; j < 3; j++) {
@@ -568,6 +570,10 @@ static bool march_transmittance(const Ctx *c, const ActiveMedia *am, Ray ray, do
         /* too loose already: give up before walking the rest (ratio tracking walks it) */
         if (!(num_max(gap.v[0], num_max(gap.v[1], gap.v[2])) <= MARCH_MAX_GAP))
             return false;
+    }
+    if (n_cells == 0) { /* the ray misses the grid: no medium of it on the way */
+        c->count->marched++;
+        return true;
     }
     double g = num_max(gap.v[0], num_max(gap.v[1], gap.v[2]));
     if (!(pivot.v[0] + pivot.v[1] + pivot.v[2] < INFINITY))
@@ -585,11 +591,11 @@ static bool march_transmittance(const Ctx *c, const ActiveMedia *am, Ray ray, do
                 break;
             p_reach *= go_on;
         }
-        double u = sampler_next(c->s), dt = covered / n_points;
+        double u = sampler_next(c->s), dt = (covered - start) / n_points;
         Col x = col_all(0);
         int at = 0;
         for (int m = 0; m < n_points; m++) {
-            double t = (m + u) * dt;
+            double t = start + (m + u) * dt;
             while (at < n_cells - 1 && cell[at].t1 <= t)
                 at++;
             Coeffs kc = coefficients(c, am, v3_add(ray.o, v3_scale(ray.d, t)), &am->majorant);

@@ -315,6 +315,9 @@ EXTRA_DIST = \
 	bench/refs \
 	bench/scaling \
 	bench/vs-povray \
+	bench/scaleout \
+	bench/scaleout.pov \
+	bench/dense_cloud.nsc \
 	bench/corpus \
 	bench/media-sheet \
 	bench/RESULTS.md \

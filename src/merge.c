@@ -7,6 +7,7 @@
 #include "merge.h"
 
 #include <malloc.h>
+#include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -34,11 +35,16 @@ typedef struct Merge {
     int n_groups;
 } Merge;
 
-static int refuse(const char *fmt, const char *a, const char *b, const char *c)
+/* The message (printf-style) on stderr; the exit status of a refusal. */
+static int refuse(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+static int refuse(const char *fmt, ...)
 {
+    va_list ap;
+    va_start(ap, fmt);
     fputs("nullray merge: ", stderr);
-    fprintf(stderr, fmt, a, b, c);
+    vfprintf(stderr, fmt, ap);
     fputc('\n', stderr);
+    va_end(ap);
     return EXIT_REFUSED;
 }
 
@@ -131,14 +137,14 @@ static int add_piece(Merge *m, const char *path)
     char a[256], b[256], text[64];
     if (!img->sums[0] || !img->settings || !img->samples) {
         status = refuse("'%s' is not a piece: nullray writes one to .exr with --samples, "
-                        "--region or --checkpoint%s%s",
-                        path, "", "");
+                        "--region or --checkpoint",
+                        path);
     } else if (n_runs < 0 || total != img->spp) {
-        status = refuse("'%s': its samples '%s' do not hold its samples per pixel%s", path,
-                        img->samples, "");
+        status =
+            refuse("'%s': its samples '%s' do not hold its samples per pixel", path, img->samples);
     } else if (!*setting(img->settings, "gamma") || !*setting(img->settings, "sampler")) {
-        status = refuse("'%s' is a piece of another version of nullray (its settings: %s)%s", path,
-                        img->settings, "");
+        status = refuse("'%s' is a piece of another version of nullray (its settings: %s)", path,
+                        img->settings);
     } else if (!m->settings) {
         m->settings = strdup(img->settings);
         m->first_path = path;
@@ -154,13 +160,11 @@ static int add_piece(Merge *m, const char *path)
     } else if (!checkpoint_same_settings(img->settings, m->settings, a, b, sizeof a)) {
         if (checkpoint_other_scene(a, b))
             status = refuse("'%s' and '%s' are renders of different scenes (or of one whose "
-                            "files changed between them)%s",
-                            path, m->first_path, "");
-        else {
-            fprintf(stderr, "nullray merge: '%s' was rendered with %s, and '%s' with %s\n", path, a,
-                    m->first_path, b);
-            status = EXIT_REFUSED;
-        }
+                            "files changed between them)",
+                            path, m->first_path);
+        else
+            status =
+                refuse("'%s' was rendered with %s, and '%s' with %s", path, a, m->first_path, b);
     } else if (width != m->width || height != m->height || r.x1 > width || r.y1 > height) {
         snprintf(a, sizeof a, "%dx%d", width, height);
         status = refuse("'%s' is a piece of a %s picture, not of the picture of '%s'", path, a,
@@ -174,11 +178,9 @@ static int add_piece(Merge *m, const char *path)
         if (same_region(&r, &h->r)) {
             g = h;
         } else if (overlaps(&r, &h->r)) {
-            fprintf(stderr,
-                    "nullray merge: the region %s of '%s' overlaps the region %s of '%s' without "
-                    "being the same: merge the pieces of each region first\n",
-                    a, path, b, h->path);
-            status = EXIT_REFUSED;
+            status = refuse("the region %s of '%s' overlaps the region %s of '%s' without being "
+                            "the same: merge the pieces of each region first",
+                            a, path, b, h->path);
         }
     }
     if (!status && !g) {
@@ -191,16 +193,13 @@ static int add_piece(Merge *m, const char *path)
     }
     SampleRun shared;
     if (!status && g->n_runs + n_runs > MAX_RUNS) {
-        status = refuse("'%s': the pieces of one region hold more than 4096 runs of samples%s%s",
-                        path, "", "");
+        status = refuse("'%s': the pieces of one region hold more than 4096 runs of samples", path);
     } else if (!status && !add_runs(g, runs, n_runs, &shared)) {
         snprintf(text, sizeof text, "%d:%d", shared.first, shared.count);
         region_text(&r, a, sizeof a);
-        fprintf(stderr,
-                "nullray merge: '%s' and an earlier piece of the region %s (first '%s') both hold "
-                "the samples %s\n",
-                path, a, g->path, text);
-        status = EXIT_REFUSED;
+        status = refuse("'%s' and an earlier piece of the region %s (first '%s') both hold the "
+                        "samples %s",
+                        path, a, g->path, text);
     }
     if (!status) { /* exact, so the order of the pieces does not matter */
         for (int y = 0; y < img->height; y++)
@@ -234,27 +233,23 @@ static int check_cover(const Merge *m, RenderRegion *box)
             region_text(&m->groups[0].r, b, sizeof b);
             sample_runs_format(m->groups[i].runs, m->groups[i].n_runs, sa, sizeof sa);
             sample_runs_format(m->groups[0].runs, m->groups[0].n_runs, sb, sizeof sb);
-            fprintf(stderr,
-                    "nullray merge: the region %s holds the samples %s, and the region %s the "
-                    "samples %s: every pixel of an image holds the same samples\n",
-                    a, sa, b, sb);
-            return EXIT_REFUSED;
+            return refuse("the region %s holds the samples %s, and the region %s the samples %s: "
+                          "every pixel of an image holds the same samples",
+                          a, sa, b, sb);
         }
     }
     long long box_area = (long long)(box->x1 - box->x0) * (box->y1 - box->y0);
     if (area != box_area) { /* the regions are disjoint, so their areas add up */
         char a[64];
         region_text(box, a, sizeof a);
-        fprintf(stderr,
-                "nullray merge: the pieces' regions leave %lld pixels of their bounding box %s "
-                "uncovered: merge the missing pieces too\n",
-                box_area - area, a);
-        return EXIT_REFUSED;
+        return refuse("the pieces' regions leave %lld pixels of their bounding box %s uncovered: "
+                      "merge the missing pieces too",
+                      box_area - area, a);
     }
     return 0;
 }
 
-/* The merged image of the box, as a render of it writes its file; NULL when out of memory. */
+/* The sampler a settings string names (it decides how the variance layer is estimated). */
 static SamplerKind sampler_of(const char *settings)
 {
     return !strncmp(setting(settings, "sampler"), "independent", 11) ? SAMPLER_INDEPENDENT

@@ -70,6 +70,7 @@ NR_CORE_SOURCES = \
 	src/light.c \
 	src/world.c \
 	src/render.c \
+	src/guide.c \
 	src/majorant.c \
 	src/noise.c \
 	src/export.c \
@@ -107,6 +108,7 @@ NR_CORE_HDRS = \
 	src/light.h \
 	src/world.h \
 	src/render.h \
+	src/guide.h \
 	src/sampler.h \
 	src/majorant.h \
 	src/noise.h \
@@ -150,6 +152,7 @@ check_PROGRAMS = \
 	tests/test_render \
 	tests/test_image \
 	tests/test_sampling \
+	tests/test_guide \
 	tests/test_geometry \
 	tests/test_csg \
 	tests/test_mesh \
@@ -165,6 +168,7 @@ tests_test_fuzz_SOURCES = tests/test_fuzz.c
 tests_test_render_SOURCES = tests/test_render.c tests/frame.h tests/stats.h tests/support.h
 tests_test_image_SOURCES = tests/test_image.c tests/stats.h tests/support.h
 tests_test_sampling_SOURCES = tests/test_sampling.c tests/stats.h
+tests_test_guide_SOURCES = tests/test_guide.c tests/stats.h
 tests_test_geometry_SOURCES = tests/test_geometry.c tests/solid.h tests/stats.h tests/support.h
 tests_test_csg_SOURCES = tests/test_csg.c tests/solid.h tests/frame.h tests/stats.h tests/support.h
 tests_test_mesh_SOURCES = tests/test_mesh.c tests/solid.h tests/stats.h tests/support.h
@@ -318,6 +322,7 @@ EXTRA_DIST = \
 	bench/scaleout \
 	bench/scaleout.pov \
 	bench/dense_cloud.nsc \
+	bench/thin_cloud.nsc \
 	bench/corpus \
 	bench/media-sheet \
 	bench/RESULTS.md \

@@ -50,6 +50,8 @@ static void usage(FILE *out)
           "  --lights L         pov (default: POV-Ray's look on surfaces) or physical\n"
           "                     (irradiance 4 pi C from POV-Ray's lights everywhere)\n"
           "  --max-depth N      scattering vertices per path at most (default 256)\n"
+          "  --guiding on|off   path guiding in scattering media (default on, for mis):\n"
+          "                     a guide of where light comes from, trained before the image\n"
           "  --majorant M       grid (default: per-cell bounds of heterogeneous media) or\n"
           "                     constant (one bound per medium)\n"
           "  --sampler S        sobol (default: Owen-scrambled Sobol points) or independent\n"
@@ -249,6 +251,11 @@ static int parse_args(int argc, char **argv, Options *o)
             if (!value || (strcmp(value, "pov") && strcmp(value, "physical")))
                 return bad_usage("--lights takes pov or physical, not '%s'", value ? value : "");
             o->lights = !strcmp(value, "physical") ? 2 : 1;
+            i++;
+        } else if (!strcmp(a, "--guiding")) {
+            if (!value || (strcmp(value, "on") && strcmp(value, "off")))
+                return bad_usage("--guiding takes on or off, not '%s'", value ? value : "");
+            o->render.no_guiding = !strcmp(value, "off");
             i++;
         } else if (!strcmp(a, "--majorant")) {
             if (!value || (strcmp(value, "grid") && strcmp(value, "constant")))
@@ -507,7 +514,7 @@ static void print_stats(const RenderStats *st, double parse_s)
     printf("time_s=%.3f rel_stderr=%.6g spp=%d paths=%llu samples_per_s=%.0f density_lookups=%llu "
            "null_collisions=%llu real_collisions=%llu majorant_violations=%llu "
            "nan_discarded=%llu zero_pdf=%llu null_loop_capped=%llu null_ratio=%.4f "
-           "lookups_per_path=%.3f ltuv=%.6g marched=%llu\n",
+           "lookups_per_path=%.3f ltuv=%.6g marched=%llu",
            st->time_s, st->rel_stderr, st->spp, (unsigned long long)st->paths,
            st->time_s > 0 ? (double)st->paths / st->time_s : 0.0,
            (unsigned long long)st->density_lookups, (unsigned long long)st->null_collisions,
@@ -519,6 +526,14 @@ static void print_stats(const RenderStats *st, double parse_s)
                : 0.0,
            st->paths ? (double)st->density_lookups / (double)st->paths : 0.0, st->ltuv,
            (unsigned long long)st->transmittances_marched);
+    if (st->guide_rounds > 0)
+        printf(" guide_rounds=%d guide_leaves=%d guide_samples=%llu guide_dropped=%llu "
+               "guide_mib=%.2f training_s=%.3f guided_vertices=%llu",
+               st->guide_rounds, st->guide_leaves, (unsigned long long)st->guide_samples,
+               (unsigned long long)st->guide_samples_dropped,
+               (double)st->guide_bytes / (1024.0 * 1024.0), st->training_s,
+               (unsigned long long)st->guided_vertices);
+    putchar('\n');
 }
 
 /* The renderer says when anything was clamped, dropped or exceeded a bound. */

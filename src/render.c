@@ -23,6 +23,7 @@
 #include <unistd.h>
 
 #include "geometry.h"
+#include "guide.h"
 #include "light.h"
 #include "majorant.h"
 #include "material.h"
@@ -48,6 +49,7 @@ const char *integrator_name(Integrator i)
 typedef struct Counters {
     _Alignas(64) uint64_t density_lookups, null_collisions, real_collisions, majorant_violations;
     uint64_t nan_discarded, zero_pdf, null_loop_capped, samples_clamped, marched;
+    uint64_t guided; /* scattering vertices whose direction the guide's mixture chose */
     double worst_violation;
     const MediumModel *worst_medium;
 } Counters;
@@ -64,7 +66,29 @@ typedef struct Ctx {
     bool equi_covers_media; /* every light that lights media is one of them */
     Counters *count;
     Sampler *s;
+    const Guide *guide;       /* NULL: phase sampling alone */
+    struct GuideTrace *trace; /* a training path's record of its vertices, or NULL */
 } Ctx;
+
+/* The share of guided scattering directions drawn from the guide (the rest from the phase
+ * function): the defensive mixture that keeps a direction's weight f/p within 1 / (1 -
+ * GUIDE_PROBABILITY) of phase sampling's, whatever the guide learned. */
+#define GUIDE_PROBABILITY 0.75
+
+/* A training path's medium vertices: where it scattered, which way it left, and what its
+ * estimate held then, so that the radiance it brought back along that direction is known at
+ * its end (guide_record). */
+typedef struct GuideVertex {
+    Vec3 x, dir;
+    double throughput; /* the path's MIS-aware weight on what arrives along dir */
+    double L_before;   /* its estimate, NEE from this vertex included */
+    double pdf;        /* of dir */
+} GuideVertex;
+
+typedef struct GuideTrace {
+    int n;
+    GuideVertex v[GUIDE_PATH_VERTICES];
+} GuideTrace;
 
 /* ---- small colour helpers ---- */
 
@@ -815,7 +839,11 @@ typedef struct Path {
     bool reflected;  /* a mirror, lobe or phase function turned it: no longer a camera ray */
     int trace_level; /* mirror reflections and refractions so far (max_trace_level) */
     Inside inside;
+    bool guided; /* a direction came from the guide's mixture: roulette by GUIDED_ROULETTE */
 } Path;
+
+/* The weight below which Russian roulette plays on a guided path (survive). */
+#define GUIDED_ROULETTE 1e-3
 
 /* Which lights NEE samples: all of them for mis and nee; only POV-Ray's point-like lights for
  * uni (which cannot hit them, so NEE is their only technique) and for single (POV-Ray
@@ -861,8 +889,10 @@ typedef struct Vertex {
     bool in_medium;
     const ActiveMedia *am; /* in_medium */
     const Coeffs *k;
-    const Flight *fl; /* medium: the flight that made it, when equiangular ran there */
-    Vec3 n;           /* surface: normal on the arriving side */
+    const Flight *fl;           /* medium: the flight that made it, when equiangular ran there */
+    const GuideMixture *guided; /* medium: the guide's product with the phase function, or
+                                   NULL where directions come from the phase function alone */
+    Vec3 n;                     /* surface: normal on the arriving side */
     const Surface *surf;
     bool double_illuminate; /* surface: POV-Ray's lights behind it light it too */
     Vec3 x_back;            /* surface: the point just behind it, where such light arrives */
@@ -872,8 +902,12 @@ typedef struct Vertex {
 
 static double vertex_eval(const Ctx *c, const Vertex *v, Vec3 wi, Col *f)
 {
-    if (v->in_medium)
-        return phase_at(v->am, v->x, v->d, wi, v->k, c, f);
+    if (v->in_medium) {
+        double p_phase = phase_at(v->am, v->x, v->d, wi, v->k, c, f);
+        if (!v->guided)
+            return p_phase;
+        return GUIDE_PROBABILITY * guide_pdf(v->guided, wi) + (1 - GUIDE_PROBABILITY) * p_phase;
+    }
     return v->choose_surface * surface_eval(v->surf, v->n, v->d, wi, f);
 }
 
@@ -1024,11 +1058,16 @@ static bool survive(const Ctx *c, Path *p)
     if (!(ru > 0))
         return false;
     double m = num_max(p->beta.v[0], num_max(p->beta.v[1], p->beta.v[2])) / ru;
-    if (m < 1 && p->depth > 1) {
-        if (sampler_next(c->s) >= m)
+    /* a guided path's weight falls where the guide turns it toward the light, by design (the
+     * zero-variance walk): rouletted at weight 1, its survivors would carry weight 1 into the
+     * bright places again, every firefly guiding removes put back. Below GUIDED_ROULETTE its
+     * survivors carry that weight, which bounds them all the same. */
+    double floor = p->guided ? GUIDED_ROULETTE : 1;
+    if (m < floor && p->depth > 1) {
+        if (sampler_next(c->s) >= m / floor)
             return false;
         for (int j = 0; j < 3; j++)
-            p->beta.v[j] /= m;
+            p->beta.v[j] *= floor / m;
     }
     return true;
 }
@@ -1048,32 +1087,77 @@ static bool new_direction(Path *p, Col f, double p_dir, double chosen)
 
 typedef enum FlightEnd { FLIGHT_REACHED_END, FLIGHT_SCATTERED, FLIGHT_PATH_ENDS } FlightEnd;
 
+/* The mean cosine of the phase functions at x, weighted as phase_at mixes them: the lobe
+ * guide_product multiplies the guide by (Henyey-Greenstein's g; POV-Ray's other types are
+ * taken as isotropic there, which only makes the product a rougher guess, never a bias). */
+static double phase_mean_cosine(const ActiveMedia *am, Vec3 x, const Ctx *c)
+{
+    if (am->n == 1)
+        return am->m[0]->media->phase == PHASE_HENYEY_GREENSTEIN ? am->m[0]->media->eccentricity
+                                                                 : 0;
+    double g = 0, total = 0;
+    for (int i = 0; i < am->n; i++) {
+        Col ss;
+        double wt = mixture_weight(am, i, x, c, &ss);
+        const Media *m = am->m[i]->media;
+        total += wt;
+        g += m->phase == PHASE_HENYEY_GREENSTEIN ? wt * m->eccentricity : 0;
+    }
+    return total > 0 ? g / total : 0;
+}
+
+/* A training path remembers the vertex it leaves along w (guide.h). */
+static void trace_vertex(const Ctx *c, const Path *p, Vec3 x, Vec3 w, double p_dir)
+{
+    GuideTrace *t = c->trace;
+    double ru = avg(p->r_u);
+    if (!t || t->n >= GUIDE_PATH_VERTICES || !(ru > 0))
+        return;
+    t->v[t->n++] = (GuideVertex){x, w, avg(p->beta) / ru, avg(p->L), p_dir};
+}
+
 /* A real scattering vertex at x, beta and r_u already updated for it (D8): NEE, then a new
- * direction from the phase function. */
+ * direction from the phase function, or where the guide knows the place, from the defensive
+ * mixture of the guide's product with it and the phase function itself. That mixture's pdf
+ * is the direction's pdf everywhere the unidirectional technique is weighed: in r_l for the
+ * emitter the path may hit (D10) and in NEE's weight at this vertex (connect_light). */
 static FlightEnd scatter(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, Vec3 x,
                          const Coeffs *k, const Flight *fl)
 {
     p->depth++;
     c->count->real_collisions++;
+    GuideMixture product;
+    const GuideMixture *learned = c->guide ? guide_lookup(c->guide, x) : NULL;
+    bool guided = learned && c->integrator != INTEGRATOR_SINGLE &&
+                  guide_product(c->guide, learned, ray->d, phase_mean_cosine(am, x, c), &product);
     Vertex v = {.x = x,
                 .d = ray->d,
                 .in_medium = true,
                 .am = am,
                 .k = k,
-                .fl = fl->equiangular ? fl : NULL};
+                .fl = fl->equiangular ? fl : NULL,
+                .guided = guided ? &product : NULL};
     next_event(c, p, &v);
     if (c->integrator == INTEGRATOR_SINGLE)
         return FLIGHT_PATH_ENDS;
+    p->guided |= guided;
+    c->count->guided += guided;
     Vec3 w;
-    if (!phase_pick(am, x, ray->d, c, &w))
+    if (guided && sampler_next(c->s) < GUIDE_PROBABILITY) {
+        double u0 = sampler_next(c->s), u1 = sampler_next(c->s), u2 = sampler_next(c->s);
+        if (!(guide_sample(&product, u0, u1, u2, &w) > 0))
+            return FLIGHT_PATH_ENDS;
+    } else if (!phase_pick(am, x, ray->d, c, &w)) {
         return FLIGHT_PATH_ENDS;
+    }
     Col f;
-    double p_dir = phase_at(am, x, ray->d, w, k, c, &f);
+    double p_dir = vertex_eval(c, &v, w, &f);
     if (!new_direction(p, f, p_dir, 1.0))
         return FLIGHT_PATH_ENDS;
     p->last_vertex = x;
     if (!survive(c, p))
         return FLIGHT_PATH_ENDS;
+    trace_vertex(c, p, x, w, p_dir);
     ray->o = x;
     ray->d = w;
     return FLIGHT_SCATTERED;
@@ -1369,7 +1453,8 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
 static Col radiance(const Ctx *c, Ray ray)
 {
     const World *w = c->w;
-    Path p = {col_all(1), col_all(1), col_all(1), col_all(0), 0, 0, true, ray.o, false, 0, {0}};
+    Path p = {col_all(1), col_all(1), col_all(1), col_all(0), 0,   0,
+              true,       ray.o,      false,      0,          {0}, false};
     p.hero = (int)(sampler_next(c->s) * 3);
     if (p.hero > 2)
         p.hero = 2;
@@ -1636,6 +1721,17 @@ typedef struct Job {
     int n_equi;         /* lights for the equiangular technique, 0 when it is off */
     int *equi_lights;
     bool equi_covers_media;
+    /* Path guiding: before the image's passes, training passes over a lattice of pixels
+     * spread over the whole frame (whatever the region: every piece of an image learns the
+     * same guide), of their own samples, never in the image; round r has 2^r passes and ends
+     * with a fit. */
+    Guide *guide;     /* NULL: no guiding */
+    bool training;    /* the pass in flight is a training pass */
+    int train_pass;   /* training passes done */
+    int train_round;  /* fits done */
+    int lattice_step; /* training pixels: every lattice_step-th in x and y */
+    int lattice_w, lattice_h, train_tiles_x, n_train_tiles;
+    double training_s; /* the training's time, of elapsed */
     pthread_barrier_t barrier;
     pthread_mutex_t gate;
     pthread_cond_t open;
@@ -1648,12 +1744,12 @@ typedef struct Worker {
     int index;
 } Worker;
 
-static void render_pixel(Job *job, Counters *count, int x, int y)
+/* One sample of pixel (x, y): its radiance, NaN and Inf already counted and zeroed. */
+static Col pixel_sample(Job *job, Counters *count, Sampler *sampler, int x, int y,
+                        GuideTrace *trace)
 {
     const RenderOptions *opt = job->opt;
-    uint64_t pixel = (uint64_t)y * (uint64_t)opt->width + (uint64_t)x;
-    uint64_t sample = (uint64_t)job->sums->first + (uint64_t)job->pass;
-    Sampler s = sampler_start(opt->sampler, opt->seed, pixel, sample);
+    Sampler s = *sampler;
     Ctx c = {job->w,
              opt->integrator,
              opt->integrator == INTEGRATOR_SINGLE ? 1 : opt->max_depth,
@@ -1664,7 +1760,9 @@ static void render_pixel(Job *job, Counters *count, int x, int y)
              opt->equiangular_samples > 0 ? opt->equiangular_samples : RENDER_EQUIANGULAR_SAMPLES,
              job->equi_covers_media,
              count,
-             &s};
+             &s,
+             job->guide,
+             trace};
     /* POV-Ray's pixel mapping (povray-media-facts 8), jittered inside the pixel, or through its
      * centre (the two numbers still drawn, so that the rest of the sample is the same) */
     double jx = sampler_next(&s), jy = sampler_next(&s);
@@ -1694,6 +1792,16 @@ static void render_pixel(Job *job, Counters *count, int x, int y)
         count->nan_discarded++;
         L = col_all(0);
     }
+    return L;
+}
+
+static void render_pixel(Job *job, Counters *count, int x, int y)
+{
+    const RenderOptions *opt = job->opt;
+    uint64_t pixel = (uint64_t)y * (uint64_t)opt->width + (uint64_t)x;
+    uint64_t sample = (uint64_t)job->sums->first + (uint64_t)job->pass;
+    Sampler s = sampler_start(opt->sampler, opt->seed, pixel, sample);
+    Col L = pixel_sample(job, count, &s, x, y, NULL);
     /* the sums are exact (exact.h): any split of the samples adds up to the same bits */
     size_t at = ((size_t)(y - job->region.y0) * (size_t)(job->region.x1 - job->region.x0) +
                  (size_t)(x - job->region.x0)) *
@@ -1712,6 +1820,39 @@ static void render_pixel(Job *job, Counters *count, int x, int y)
     }
     if (clamped)
         count->samples_clamped++;
+}
+
+/* Training samples have a seed of their own: they are never the image's samples. */
+#define TRAINING_SEED 0x5ca1ab1e0ddba11ULL
+
+/* One training sample of lattice point (lx, ly): a path whose medium vertices each become a
+ * guide sample, the radiance that came back along the direction it left in (what the
+ * estimate gained after the vertex, over the path's weight there) over that direction's pdf. */
+static void train_pixel(Job *job, Counters *count, int lx, int ly, int tile)
+{
+    const RenderOptions *opt = job->opt;
+    int x = lx * job->lattice_step + job->lattice_step / 2,
+        y = ly * job->lattice_step + job->lattice_step / 2;
+    if (x >= opt->width)
+        x = opt->width - 1;
+    if (y >= opt->height)
+        y = opt->height - 1;
+    uint64_t pixel = (uint64_t)y * (uint64_t)opt->width + (uint64_t)x;
+    Sampler s =
+        sampler_start(opt->sampler, opt->seed ^ TRAINING_SEED, pixel, (uint64_t)job->train_pass);
+    GuideTrace trace = {0};
+    Col L = pixel_sample(job, count, &s, x, y, &trace);
+    double total = avg(L);
+    for (int i = 0; i < trace.n; i++) {
+        const GuideVertex *v = &trace.v[i];
+        double weight = (total - v->L_before) / v->throughput / v->pdf;
+        if (!(weight > 0) || !isfinite(weight))
+            continue; /* nothing came back: the fit weighs by radiance, so it would add nothing */
+        GuideSample g = {{(float)v->x.x, (float)v->x.y, (float)v->x.z},
+                         {(float)v->dir.x, (float)v->dir.y, (float)v->dir.z},
+                         (float)weight};
+        guide_record(job->guide, tile, &g);
+    }
 }
 
 static double now_s(void)
@@ -1799,10 +1940,32 @@ static uint64_t lookups_so_far(const Job *job)
     return n;
 }
 
+/* After a training pass: the fit at the end of each round (guide.h), the image's passes
+ * after the last. An interrupt waits for the first image pass (the training is short: about
+ * RENDER_GUIDE_PIXELS x 15 paths), so that an interrupted render always holds one. */
+static void end_of_training_pass(Job *job)
+{
+    job->next_tile = 0;
+    job->train_pass++;
+    if (job->train_pass == (1 << (job->train_round + 1)) - 1) {
+        guide_update(job->guide); /* out of memory: the last fit stays, still unbiased */
+        job->train_round++;
+    }
+    job->elapsed = now_s() - job->start;
+    if (job->train_round >= RENDER_GUIDE_ROUNDS) {
+        job->training = false;
+        job->training_s = job->elapsed;
+    }
+}
+
 /* Run by exactly one worker between two passes. */
 static void end_of_pass(Job *job)
 {
     const RenderOptions *opt = job->opt;
+    if (job->training) {
+        end_of_training_pass(job);
+        return;
+    }
     bool odd = (job->sums->first + job->pass) & 1;
     job->sums->passes = ++job->pass;
     job->sums->odd += odd;
@@ -1837,7 +2000,16 @@ static void *worker_main(void *arg)
     for (;;) {
         if (job->stop) /* read after a barrier (or before any pass): every worker agrees */
             return NULL;
-        for (;;) {
+        while (job->training) {
+            int tile = __atomic_fetch_add(&job->next_tile, 1, __ATOMIC_RELAXED);
+            if (tile >= job->n_train_tiles)
+                break;
+            int tx = tile % job->train_tiles_x * TILE, ty = tile / job->train_tiles_x * TILE;
+            for (int y = ty; y < ty + TILE && y < job->lattice_h; y++)
+                for (int x = tx; x < tx + TILE && x < job->lattice_w; x++)
+                    train_pixel(job, count, x, y, tile);
+        }
+        while (!job->training) {
             int tile = __atomic_fetch_add(&job->next_tile, 1, __ATOMIC_RELAXED);
             if (tile >= job->n_tiles)
                 break;
@@ -1855,6 +2027,20 @@ static void *worker_main(void *arg)
             pthread_barrier_wait(&job->barrier);
         }
     }
+}
+
+/* Guiding where it can pay: mis (its MIS weighs the guided pdf), paths of more than one
+ * vertex, and media that scatter. A scene without them pays nothing for it. */
+static bool guiding_pays(const World *w, const RenderOptions *opt)
+{
+    if (opt->no_guiding || opt->integrator != INTEGRATOR_MIS || opt->max_depth < 2)
+        return false;
+    for (int i = 0; i < w->n_media; i++) {
+        const MediumModel *m = &w->media[i];
+        if (!m->fog && (m->sigma_s.v[0] > 0 || m->sigma_s.v[1] > 0 || m->sigma_s.v[2] > 0))
+            return true;
+    }
+    return false;
 }
 
 int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *variance,
@@ -1941,10 +2127,28 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
             job.equi_lights[job.n_equi++] = i;
     }
     job.equi_covers_media = job.n_equi > 0 && job.n_equi == lighting_media;
+    if (guiding_pays(w, opt)) {
+        /* the lattice: about RENDER_GUIDE_PIXELS pixels of the whole frame */
+        int step = (int)ceil(sqrt((double)opt->width * opt->height / RENDER_GUIDE_PIXELS));
+        job.lattice_step = step < 1 ? 1 : step;
+        job.lattice_w = (opt->width + job.lattice_step - 1) / job.lattice_step;
+        job.lattice_h = (opt->height + job.lattice_step - 1) / job.lattice_step;
+        job.train_tiles_x = (job.lattice_w + TILE - 1) / TILE;
+        job.n_train_tiles = job.train_tiles_x * ((job.lattice_h + TILE - 1) / TILE);
+        job.guide =
+            guide_new(job.n_train_tiles, opt->guide_min_contrast > 0 ? opt->guide_min_contrast
+                                                                     : RENDER_GUIDE_CONTRAST);
+        for (int i = 0; job.guide && i < w->n_media; i++)
+            if (w->media[i].media->phase == PHASE_HENYEY_GREENSTEIN)
+                guide_fit_phase(job.guide, w->media[i].media->eccentricity);
+        if (!job.guide)
+            fputs("nullray: not enough memory to guide paths: rendering without\n", stderr);
+    }
     job.tiles_x = (region.x1 - region.x0 + TILE - 1) / TILE;
     job.n_tiles = job.tiles_x * ((region.y1 - region.y0 + TILE - 1) / TILE);
     job.progress = opt->progress && isatty(2);
     job.stop = job.pass >= opt->spp; /* a checkpoint that holds them all already */
+    job.training = job.guide && !job.stop;
     pthread_mutex_init(&job.gate, NULL);
     pthread_cond_init(&job.open, NULL);
     /* the calling thread is worker 0; the others are started, then told the pool's size */
@@ -1991,17 +2195,29 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
         stats->null_loop_capped += k->null_loop_capped;
         stats->samples_clamped += k->samples_clamped;
         stats->transmittances_marched += k->marched;
+        stats->guided_vertices += k->guided;
         if (k->worst_violation > stats->worst_violation) {
             stats->worst_violation = k->worst_violation;
             snprintf(stats->worst_medium, sizeof stats->worst_medium, "%s",
                      k->worst_medium ? k->worst_medium->label : "overlapping media");
         }
     }
+    if (job.guide) {
+        GuideStats gs;
+        guide_stats(job.guide, &gs);
+        stats->guide_rounds = gs.rounds;
+        stats->guide_leaves = gs.leaves;
+        stats->guide_samples = gs.samples;
+        stats->guide_samples_dropped = gs.samples_dropped;
+        stats->guide_bytes = gs.bytes;
+        stats->training_s = job.training_s;
+    }
     stats->rel_stderr = relative_stderr(&job, &stats->mean_variance);
     stats->ltuv = (double)stats->density_lookups * stats->mean_variance;
     render_sums_image(job.sums, opt->sampler, n_pix * 3, rgb, variance);
     free(own.sum), free(own.sum2), free(own.sum_odd), free(job.counters), free(job.equi_lights),
         free(tid), free(wk);
+    guide_free(job.guide);
     world_free(w);
     return 0;
 }

@@ -77,15 +77,18 @@ typedef struct RenderOptions {
     Integrator integrator;
     int max_depth; /* scattering vertices per path at most */
     uint64_t seed;
-    int threads;             /* 0 = all cores */
-    bool progress;           /* a progress line on stderr */
-    bool constant_majorant;  /* one majorant per medium instead of majorant grids */
-    bool no_equiangular;     /* free-flight distance sampling only (mis, nee, single) */
-    int equiangular_samples; /* equiangular vertices per camera ray; 0 = the default (single:
-                                RENDER_EQUIANGULAR_SAMPLES; mis and nee: none) */
-    SamplerKind sampler;     /* SAMPLER_SOBOL (the zero value) or SAMPLER_INDEPENDENT */
-    bool pixel_centres;      /* every camera ray through its pixel's centre, as POV-Ray without
-                                antialiasing (-A), instead of jittered over the pixel */
+    int threads;               /* 0 = all cores */
+    bool progress;             /* a progress line on stderr */
+    bool constant_majorant;    /* one majorant per medium instead of majorant grids */
+    bool no_equiangular;       /* free-flight distance sampling only (mis, nee, single) */
+    int equiangular_samples;   /* equiangular vertices per camera ray; 0 = the default (single:
+                                  RENDER_EQUIANGULAR_SAMPLES; mis and nee: none) */
+    SamplerKind sampler;       /* SAMPLER_SOBOL (the zero value) or SAMPLER_INDEPENDENT */
+    bool pixel_centres;        /* every camera ray through its pixel's centre, as POV-Ray without
+                                  antialiasing (-A), instead of jittered over the pixel */
+    bool no_guiding;           /* phase sampling alone: no path guiding (mis guides by default) */
+    double guide_min_contrast; /* where the guide guides (guide_new); 0: RENDER_GUIDE_CONTRAST.
+                                  1: wherever it has a fit (tests: a furnace's guide is flat) */
     double
         target_error; /* stop once rel_stderr is at most this (after RENDER_MIN_PASSES); 0 = off */
     PassCallback on_pass; /* NULL, or called by one thread after every pass while the rest wait */
@@ -112,6 +115,14 @@ typedef struct RenderOptions {
 #define RENDER_GRID_CELLS 32
 #define RENDER_GRID_MIB 512
 
+/* Path guiding (guide.h) trains on a lattice of about this many pixels of the whole frame, in
+ * this many rounds of 1, 2, 4, ... samples each (15 samples per lattice pixel for 4), before
+ * the image's first pass; the image's samples all use the last fit. */
+#define RENDER_GUIDE_PIXELS 4096
+#define RENDER_GUIDE_ROUNDS 4
+/* A leaf guides where its fit is this many times as dense as uniform in some direction. */
+#define RENDER_GUIDE_CONTRAST 3.0
+
 /* --target-error trusts the variance estimate only after this many samples per pixel. */
 #define RENDER_MIN_PASSES 16
 
@@ -127,7 +138,12 @@ typedef struct RenderStats {
     uint64_t samples_clamped;        /* pixel samples above EXACT_SAMPLE_LIMIT, clamped to it */
     uint64_t transmittances_marched; /* estimated by ray marching, not tracking (render.c) */
     double worst_violation;          /* largest sigma_t / sigma_maj seen, when above 1 */
-    char worst_medium[64];           /* the medium where it was seen */
+    int guide_rounds, guide_leaves;  /* path guiding's fits and kd-tree leaves; 0: no guiding */
+    uint64_t guide_samples, guide_samples_dropped; /* training samples fitted; buffers full */
+    size_t guide_bytes;                            /* the most memory the guide held */
+    double training_s;                             /* of time_s: the guide's training */
+    uint64_t guided_vertices; /* scattering vertices that mixed the guide into their pdf */
+    char worst_medium[64];    /* the medium where it was seen */
     /* Speed against error without a reference (ns-mis-design section 4): the image's relative
      * standard error sqrt(mean v) / mean L, where v is each pixel channel's variance of its mean
      * (the sample variance over spp); and LTUV, lookups to unit variance = density_lookups x

@@ -28,6 +28,8 @@ static bool constant_majorant = false;
 static double target_error = 0;
 static bool no_equiangular = false;
 static int equiangular_samples = 0;
+static bool no_guiding = false;
+static double guide_min_contrast = 0;
 
 static Frame render_text(const char *text, int w, int h, int spp, Integrator integ, int threads,
                          uint64_t seed)
@@ -37,6 +39,7 @@ static Frame render_text(const char *text, int w, int h, int spp, Integrator int
     o.seed = test_seed(seed), o.threads = threads, o.constant_majorant = constant_majorant;
     o.target_error = target_error, o.no_equiangular = no_equiangular;
     o.equiangular_samples = equiangular_samples;
+    o.no_guiding = no_guiding, o.guide_min_contrast = guide_min_contrast;
     return render_frame(text, &o);
 }
 
@@ -215,6 +218,70 @@ static void white_furnace_henyey_greenstein(void **state)
     furnace("scattering { 5, <1, 2, 4> eccentricity 0.9 } density { spherical }", 9);
 }
 
+/* Path guiding never biases: a furnace of Henyey-Greenstein 0.99 (and -0.99) stays at 1 per
+ * channel with mis guided wherever the guide has a fit (guide_min_contrast 1; most vertices
+ * then mixed the guide in), and with the default contrast (12 comparisons). */
+static void guided_furnace_stays_at_one(void **state)
+{
+    (void)state;
+    const char *fmt = "camera { location <0, 0, -4> look_at 0 angle 40 }\nbackground { rgb 1 }\n"
+                      "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
+                      "  scattering { 5, <1, 2, 4> eccentricity %g } density { spherical } } } }\n";
+    const double g[2] = {0.99, -0.99};
+    guide_min_contrast = 1;
+    for (int i = 0; i < 2; i++) {
+        char text[512];
+        snprintf(text, sizeof text, fmt, g[i]);
+        Frame f = render_text(text, 24, 24, 256, INTEGRATOR_MIS, 2, 30 + (uint64_t)i);
+        print_message("# g %g: %llu of %llu scattering vertices guided, %d leaves\n", g[i],
+                      (unsigned long long)f.stats.guided_vertices,
+                      (unsigned long long)f.stats.real_collisions, f.stats.guide_leaves);
+        assert_true(f.stats.guided_vertices > f.stats.real_collisions / 2);
+        for (int k = 0; k < 3; k++)
+            expect_mean(frame_est(&f, k), 1, 12, 0, "guided, g %g, channel %d", g[i], k);
+        frame_free(&f);
+    }
+    guide_min_contrast = 0;
+    char text[512];
+    snprintf(text, sizeof text, fmt, 0.99);
+    Frame f = render_text(text, 24, 24, 256, INTEGRATOR_MIS, 2, 32);
+    print_message("# by default: %llu of %llu vertices guided\n",
+                  (unsigned long long)f.stats.guided_vertices,
+                  (unsigned long long)f.stats.real_collisions);
+    assert_true(f.stats.guide_rounds == RENDER_GUIDE_ROUNDS);
+    for (int k = 0; k < 3; k++)
+        expect_mean(frame_est(&f, k), 1, 12, 0, "by default, channel %d", k);
+    frame_free(&f);
+}
+
+/* Guided and unguided mis agree on issue 17's hard case, small: a dense (sigma_s 12), strongly
+ * forward-scattering (g 0.9) puff with albedo 0.95, lit from the side by a small spherical
+ * emitter, where guiding turns the paths toward the light (most vertices guided). Quadrant
+ * means within combined standard errors (12 comparisons). */
+static void guided_agrees_with_unguided(void **state)
+{
+    (void)state;
+    const char *scene =
+        "camera { location <0, 0, -3.4> look_at 0 angle 42 }\nbackground { rgb 0 }\n"
+        "sphere { <-4, 0.5, -2.5>, 0.2 pigment { rgb 1 } finish { emission 4000 diffuse 0 "
+        "ambient 0 } }\n"
+        "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
+        "  scattering { 5, 12 * 0.95 eccentricity 0.9 } absorption 12 * 0.05\n"
+        "  density { spherical } } } }\n";
+    Frame a = render_text(scene, 16, 16, 512, INTEGRATOR_MIS, 2, 40);
+    no_guiding = true;
+    Frame b = render_text(scene, 16, 16, 512, INTEGRATOR_MIS, 2, 41);
+    no_guiding = false;
+    print_message("# guided: %llu of %llu vertices, rel_stderr %.3g; unguided rel_stderr %.3g\n",
+                  (unsigned long long)a.stats.guided_vertices,
+                  (unsigned long long)a.stats.real_collisions, a.stats.rel_stderr,
+                  b.stats.rel_stderr);
+    assert_true(a.stats.guided_vertices > a.stats.real_collisions / 2);
+    assert_true(b.stats.guide_rounds == 0 && b.stats.guided_vertices == 0);
+    quadrants_agree(&a, "guided", &b, "unguided", 12);
+    frame_free(&a), frame_free(&b);
+}
+
 /* A scattering medium, an emissive sphere and a point light: every technique estimates the
  * same image, so the quadrant means agree (24 comparisons). */
 static void estimators_agree(void **state)
@@ -254,9 +321,12 @@ static void same_seed_same_image_for_any_thread_count(void **state)
                         "light_source { <1, 4, -3>, 1 }\n"
                         "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
                         "  scattering { 1, 1 } density { spherical } } } }\n";
+    guide_min_contrast = 1; /* guided wherever the guide has a fit: its training is threaded */
     Frame a = render_text(scene, 20, 13, 8, INTEGRATOR_MIS, 1, 7);
     Frame b = render_text(scene, 20, 13, 8, INTEGRATOR_MIS, 2, 7);
     Frame c = render_text(scene, 20, 13, 8, INTEGRATOR_MIS, 2, 8);
+    guide_min_contrast = 0;
+    assert_true(a.stats.guided_vertices > 0);
     assert_memory_equal(a.rgb, b.rgb, sizeof(float) * 20 * 13 * 3);
     assert_memory_equal(a.var, b.var, sizeof(float) * 20 * 13 * 3);
     assert_true(memcmp(a.rgb, c.rgb, sizeof(float) * 20 * 13 * 3) != 0);
@@ -1040,6 +1110,8 @@ int main(void)
         cmocka_unit_test(small_object_far_out_is_not_stepped_over),
         cmocka_unit_test(white_furnace_isotropic),
         cmocka_unit_test(white_furnace_henyey_greenstein),
+        cmocka_unit_test(guided_furnace_stays_at_one),
+        cmocka_unit_test(guided_agrees_with_unguided),
         cmocka_unit_test(white_furnace_other_phase_functions),
         cmocka_unit_test(white_furnace_tracked_media),
         cmocka_unit_test(white_furnace_partly_transparent_surface),

@@ -1,0 +1,98 @@
+/* guide.h: volume path guiding. What it learns is where light comes from inside the media:
+ * a kd-tree over the space where paths scatter, each leaf holding a mixture of von
+ * Mises-Fisher lobes fitted to the incident radiance that training paths saw there (Herholz
+ * et al. 2019; the structure of Open PGL, built for nullray's needs alone). The renderer
+ * multiplies a leaf's mixture by a lobe standing for the phase function and samples
+ * scattering directions from that product, in a defensive mixture with phase sampling, so
+ * every estimate stays unbiased whatever the guide learned (render.c).
+ *
+ * Training is deterministic: each training tile appends its samples to a buffer of its own,
+ * and guide_update reads the buffers in tile order, so no thread count or schedule shows in
+ * the fit. Memory is bounded (GUIDE_MAX_SAMPLES, GUIDE_MAX_LEAVES) and reported. Never traces
+ * rays; allocates only in guide_new, guide_record and guide_update, never while sampling. */
+#ifndef NR_GUIDE_H
+#define NR_GUIDE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "vecmath.h"
+
+enum {
+    GUIDE_LOBES = 8,             /* vMF lobes per leaf */
+    GUIDE_PHASE_LOBES = 3,       /* vMF lobes that stand for a Henyey-Greenstein lobe */
+    GUIDE_MAX_LEAVES = 4096,     /* kd-tree leaves at most */
+    GUIDE_SPLIT_SAMPLES = 16000, /* a leaf with more samples in one round is split */
+    GUIDE_MIN_SAMPLES = 64,      /* a leaf with fewer samples in a round keeps its fit */
+    GUIDE_MAX_SAMPLES = 1 << 21, /* training samples held per round, all tiles together */
+    GUIDE_PATH_VERTICES = 32,    /* vertices of one training path that are recorded */
+    GUIDE_PHASE_FITS = 16        /* media eccentricities fitted exactly (guide_fit_phase) */
+};
+
+/* One lobe: weight w, mean direction mu, concentration kappa; norm = w x the density's
+ * normalisation kappa / (2 pi (1 - e^(-2 kappa))), so that its density is
+ * norm exp(kappa (mu.omega - 1)), which never overflows. */
+typedef struct GuideLobe {
+    Vec3 mu;
+    double kappa, w, norm;
+} GuideLobe;
+
+/* A leaf's fit has GUIDE_LOBES lobes; its product with a phase function one per pair. */
+typedef struct GuideMixture {
+    int n;
+    GuideLobe lobe[GUIDE_LOBES * GUIDE_PHASE_LOBES];
+} GuideMixture;
+
+/* One training sample: where, the direction the path left in, and the incident radiance it
+ * brought back over the pdf that direction was drawn with. */
+typedef struct GuideSample {
+    float x[3], dir[3];
+    float weight;
+} GuideSample;
+
+typedef struct Guide Guide;
+
+/* A guide with n_tiles training buffers; NULL when out of memory. A leaf guides only where
+ * its fit is at least min_contrast times as dense as the uniform density in some direction:
+ * where light comes from everywhere alike (a furnace, the inside of a thick isotropic
+ * cloud) phase sampling is already what the guide would learn, and the fit's own noise
+ * and the phase lobes' approximation would only add variance. */
+Guide *guide_new(int n_tiles, double min_contrast);
+void guide_free(Guide *g);
+
+/* Appends a sample to tile's buffer (dropped once the buffer holds its share of
+ * GUIDE_MAX_SAMPLES; counted). Only the thread rendering the tile calls it. */
+void guide_record(Guide *g, int tile, const GuideSample *s);
+/* Fits the guide to the buffers' samples (read in tile order), splitting the leaves that got
+ * many, then empties the buffers. Single-threaded; between passes. false: out of memory (the
+ * guide keeps its last fit). */
+bool guide_update(Guide *g);
+
+/* The fitted mixture of the leaf holding x; NULL before any fit, or where the leaf never got
+ * enough samples. */
+const GuideMixture *guide_lookup(const Guide *g, Vec3 x);
+
+/* The product of mixture m with Henyey-Greenstein g for light going on along d, normalised:
+ * the guiding density at a scattering vertex. The phase function enters as the
+ * GUIDE_PHASE_LOBES-lobe vMF mixture fitted to it in guide_new (one lobe cannot hold both
+ * its forward spike and its tails; where the product misses the spike, each phase-sampled
+ * direction's weight grows by 1 / (1 - the guided share) and dense media multiply that over
+ * tens of vertices). Lobes of negligible weight are dropped. false where the product
+ * vanishes. */
+bool guide_product(const Guide *guide, const GuideMixture *m, Vec3 d, double g, GuideMixture *out);
+/* Fits the phase lobes of Henyey-Greenstein g exactly (g of a medium of the scene), for
+ * guide_product to use instead of the table's nearest g in steps of 0.01; up to
+ * GUIDE_PHASE_FITS of them. Before rendering. */
+void guide_fit_phase(Guide *g, double ecc);
+double guide_pdf(const GuideMixture *m, Vec3 dir);
+/* A direction from m's density with three uniform numbers; returns its pdf (0: none). */
+double guide_sample(const GuideMixture *m, double u0, double u1, double u2, Vec3 *dir);
+
+typedef struct GuideStats {
+    int rounds, leaves;
+    size_t samples, samples_dropped;
+    size_t bytes; /* the most the guide held at once: tree, mixtures, sample buffers */
+} GuideStats;
+void guide_stats(const Guide *g, GuideStats *out);
+
+#endif

@@ -39,7 +39,9 @@ typedef struct Node {
 
 /* Henyey-Greenstein |g| = i / PHASE_TABLE_STEPS as GUIDE_PHASE_LOBES lobes about the
  * forward direction: weights and concentrations. */
-enum { PHASE_TABLE_STEPS = 100, PHASE_FIT_POINTS = 512, PHASE_FIT_ITERATIONS = 60 };
+/* The table serves vertices where media of different g overlap (each medium's own g is fitted
+ * exactly, guide_fit_phase): steps of 0.05 in g are close enough there. */
+enum { PHASE_TABLE_STEPS = 20, PHASE_FIT_POINTS = 512, PHASE_FIT_ITERATIONS = 60 };
 typedef struct PhaseLobes {
     double w[GUIDE_PHASE_LOBES], kappa[GUIDE_PHASE_LOBES];
 } PhaseLobes;
@@ -78,6 +80,8 @@ static double vmf_norm(double kappa)
 {
     if (kappa < 1e-6)
         return 1 / (4 * M_PI);
+    if (kappa > 20) /* exp(-40) below a double's precision: no expm1 on the hot path */
+        return kappa / (2 * M_PI);
     return kappa / (2 * M_PI * -expm1(-2 * kappa));
 }
 
@@ -237,7 +241,8 @@ bool guide_product(const Guide *guide, const GuideMixture *m, Vec3 d, double g, 
             Vec3 v = v3_add(v3_scale(l->mu, l->kappa), v3_scale(mu_p, kappa_p));
             double kappa = v3_length(v);
             Vec3 mu = kappa > 1e-9 ? v3_scale(v, 1 / kappa) : l->mu;
-            double w = ph->w[k] * l->w * vmf_norm(l->kappa) * c_p / vmf_norm(kappa) *
+            /* l->norm is l->w times its normalisation */
+            double w = ph->w[k] * l->norm * c_p / vmf_norm(kappa) *
                        exp(num_min(0, kappa - l->kappa - kappa_p));
             if (!(w > 0) || !isfinite(w))
                 continue;
@@ -255,6 +260,7 @@ bool guide_product(const Guide *guide, const GuideMixture *m, Vec3 d, double g, 
         if (out->lobe[i].w >= 1e-4 * total)
             out->lobe[kept++] = out->lobe[i], kept_total += out->lobe[i].w;
     out->n = kept;
+    out->radiance = m->radiance * total;
     for (int i = 0; i < kept; i++)
         set_lobe(&out->lobe[i], out->lobe[i].mu, out->lobe[i].kappa, out->lobe[i].w / kept_total);
     return kept > 0;
@@ -264,6 +270,7 @@ bool guide_product(const Guide *guide, const GuideMixture *m, Vec3 d, double g, 
 static void initial_mixture(GuideMixture *m)
 {
     m->n = GUIDE_LOBES;
+    m->radiance = 0;
     for (int i = 0; i < GUIDE_LOBES; i++) {
         Vec3 mu = v3_normalize(v3(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1));
         set_lobe(&m->lobe[i], mu, 2.0, 1.0 / GUIDE_LOBES);
@@ -488,6 +495,10 @@ static void refine(Guide *g, int at, GuideSample *s, GuideSample *tmp, size_t n)
     bool first = !g->fitted[leaf];
     GuideMixture *m = &g->mix[leaf];
     fit(m, s, n, first ? 2 * EM_ITERATIONS : EM_ITERATIONS);
+    double sum = 0; /* every sample: radiance over pdf estimates the integral, zeros too */
+    for (size_t i = 0; i < n; i++)
+        sum += isfinite(s[i].weight) && s[i].weight > 0 ? s[i].weight : 0;
+    m->radiance = sum / (double)n;
     g->fitted[leaf] = true;
     double peak = 0;
     for (int i = 0; i < m->n; i++)

@@ -40,6 +40,10 @@ typedef struct GuideLobe {
 /* A leaf's fit has GUIDE_LOBES lobes; its product with a phase function one per pair. */
 typedef struct GuideMixture {
     int n;
+    /* A leaf's: the incident radiance its samples saw, integrated over the sphere. A
+     * product's: that times the integral of the product, the radiance the vertex scatters
+     * on (what a path there may expect per unit of its weight). */
+    double radiance;
     GuideLobe lobe[GUIDE_LOBES * GUIDE_PHASE_LOBES];
 } GuideMixture;
 

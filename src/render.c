@@ -50,6 +50,7 @@ typedef struct Counters {
     _Alignas(64) uint64_t density_lookups, null_collisions, real_collisions, majorant_violations;
     uint64_t nan_discarded, zero_pdf, null_loop_capped, samples_clamped, marched;
     uint64_t guided; /* scattering vertices whose direction the guide's mixture chose */
+    uint64_t split_copies, window_kills; /* weight_window's */
     double worst_violation;
     const MediumModel *worst_medium;
 } Counters;
@@ -68,7 +69,14 @@ typedef struct Ctx {
     Sampler *s;
     const Guide *guide;       /* NULL: phase sampling alone */
     struct GuideTrace *trace; /* a training path's record of its vertices, or NULL */
+    double pixel_estimate;    /* the training's estimate of this pixel; 0: no weight window */
+    int *splits_left;         /* copies the camera path's splits may still make */
 } Ctx;
+
+/* The weight window of weight_window: rouletted below centre / WEIGHT_WINDOW, split above
+ * centre x WEIGHT_WINDOW, into MAX_SPLIT copies at most, SPLIT_BUDGET per camera path. */
+#define WEIGHT_WINDOW 4.0
+enum { MAX_SPLIT = 8, SPLIT_BUDGET = 64 };
 
 /* The share of guided scattering directions drawn from the guide (the rest from the phase
  * function): the defensive mixture that keeps a direction's weight f/p within 1 / (1 -
@@ -1116,6 +1124,68 @@ static void trace_vertex(const Ctx *c, const Path *p, Vec3 x, Vec3 w, double p_d
     t->v[t->n++] = (GuideVertex){x, w, avg(p->beta) / ru, avg(p->L), p_dir};
 }
 
+static void trace(const Ctx *c, Path *p, Ray ray);
+
+/* A new direction from vertex v (in a medium): from the guide's product where v has one, the
+ * share GUIDE_PROBABILITY of the time, else from the phase function; ray leaves along it. */
+static FlightEnd leave_vertex(const Ctx *c, Path *p, const Vertex *v, Ray *ray)
+{
+    Vec3 w;
+    if (v->guided && sampler_next(c->s) < GUIDE_PROBABILITY) {
+        double u0 = sampler_next(c->s), u1 = sampler_next(c->s), u2 = sampler_next(c->s);
+        if (!(guide_sample(v->guided, u0, u1, u2, &w) > 0))
+            return FLIGHT_PATH_ENDS;
+    } else if (!phase_pick(v->am, v->x, ray->d, c, &w)) {
+        return FLIGHT_PATH_ENDS;
+    }
+    Col f;
+    double p_dir = vertex_eval(c, v, w, &f);
+    if (!new_direction(p, f, p_dir, 1.0))
+        return FLIGHT_PATH_ENDS;
+    p->last_vertex = v->x;
+    if (!survive(c, p))
+        return FLIGHT_PATH_ENDS;
+    trace_vertex(c, p, v->x, w, p_dir);
+    ray->o = v->x;
+    ray->d = w;
+    return FLIGHT_SCATTERED;
+}
+
+/* Russian roulette and splitting by the guide's estimate (Vorba and Krivanek 2016, adjoint-
+ * driven): a path at a guided vertex should weigh about pixel / expected, the pixel's
+ * estimate over the radiance the guide expects the vertex to scatter on, so that what it
+ * brings is about the pixel's value, neither a firefly nor a waste of time. Far below that
+ * weight it is rouletted (survivors weigh that much); far above it is split into copies
+ * that share its weight, each going on by itself. Returns the copies, 0 when the path ends
+ * here. */
+static int weight_window(const Ctx *c, Path *p, double expected)
+{
+    double ru = avg(p->r_u);
+    if (!(c->pixel_estimate > 0) || !(expected > 0) || !(ru > 0))
+        return 1;
+    double weight = avg(p->beta) / ru, centre = c->pixel_estimate / expected;
+    if (weight < centre / WEIGHT_WINDOW) {
+        double q = weight / centre;
+        if (sampler_next(c->s) >= q) {
+            c->count->window_kills++;
+            return 0;
+        }
+        for (int j = 0; j < 3; j++)
+            p->beta.v[j] /= q;
+        return 1;
+    }
+    if (weight <= centre * WEIGHT_WINDOW || *c->splits_left <= 0)
+        return 1;
+    int n = weight / centre < MAX_SPLIT ? (int)(weight / centre) : MAX_SPLIT;
+    if (n > *c->splits_left + 1)
+        n = *c->splits_left + 1;
+    *c->splits_left -= n - 1;
+    c->count->split_copies += (uint64_t)(n - 1);
+    for (int j = 0; j < 3; j++)
+        p->beta.v[j] /= n;
+    return n;
+}
+
 /* A real scattering vertex at x, beta and r_u already updated for it (D8): NEE, then a new
  * direction from the phase function, or where the guide knows the place, from the defensive
  * mixture of the guide's product with it and the phase function itself. That mixture's pdf
@@ -1142,25 +1212,19 @@ static FlightEnd scatter(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray,
         return FLIGHT_PATH_ENDS;
     p->guided |= guided;
     c->count->guided += guided;
-    Vec3 w;
-    if (guided && sampler_next(c->s) < GUIDE_PROBABILITY) {
-        double u0 = sampler_next(c->s), u1 = sampler_next(c->s), u2 = sampler_next(c->s);
-        if (!(guide_sample(&product, u0, u1, u2, &w) > 0))
-            return FLIGHT_PATH_ENDS;
-    } else if (!phase_pick(am, x, ray->d, c, &w)) {
+    int copies = guided ? weight_window(c, p, product.radiance) : 1;
+    if (copies < 1)
         return FLIGHT_PATH_ENDS;
+    for (int i = 1; i < copies; i++) { /* the split path's other copies, each to its end */
+        Path q = *p;
+        q.L = col_all(0);
+        Ray r = *ray;
+        if (leave_vertex(c, &q, &v, &r) == FLIGHT_SCATTERED)
+            trace(c, &q, r);
+        for (int j = 0; j < 3; j++)
+            p->L.v[j] += q.L.v[j];
     }
-    Col f;
-    double p_dir = vertex_eval(c, &v, w, &f);
-    if (!new_direction(p, f, p_dir, 1.0))
-        return FLIGHT_PATH_ENDS;
-    p->last_vertex = x;
-    if (!survive(c, p))
-        return FLIGHT_PATH_ENDS;
-    trace_vertex(c, p, x, w, p_dir);
-    ray->o = x;
-    ray->d = w;
-    return FLIGHT_SCATTERED;
+    return leave_vertex(c, p, &v, ray);
 }
 
 /* One equiangular vertex at distance t, reached with the chain's estimate and trackers, lit by
@@ -1449,21 +1513,17 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
     return col_zero(p->beta) ? FLIGHT_PATH_ENDS : FLIGHT_REACHED_END;
 }
 
-/* The radiance arriving along ray at the camera (ns-mis-design 1.8). */
-static Col radiance(const Ctx *c, Ray ray)
+/* A path from ray on, to its end: what it finds adds to p->L (ns-mis-design 1.8). A split
+ * path's copies (split_path) go on through here too. */
+static void trace(const Ctx *c, Path *p, Ray ray)
 {
     const World *w = c->w;
-    Path p = {col_all(1), col_all(1), col_all(1), col_all(0), 0,   0,
-              true,       ray.o,      false,      0,          {0}, false};
-    p.hero = (int)(sampler_next(c->s) * 3);
-    if (p.hero > 2)
-        p.hero = 2;
     for (int bounces = 0; bounces < 1 << 16; bounces++) {
         Hit hit;
         /* POV-Ray's no_image and no_reflection: before the path's first vertex it is a camera
          * ray (passing through transparent surfaces), after it a reflection */
         unsigned hidden =
-            p.depth == 0 && !p.reflected ? HIDDEN_FROM_CAMERA : HIDDEN_FROM_REFLECTIONS;
+            p->depth == 0 && !p->reflected ? HIDDEN_FROM_CAMERA : HIDDEN_FROM_REFLECTIONS;
         bool has_hit = geometry_intersect(&w->geometry, &ray, 0, INFINITY, hidden, &hit);
         double t_end = has_hit ? hit.t : INFINITY;
         ActiveMedia am;
@@ -1472,18 +1532,18 @@ static Col radiance(const Ctx *c, Ray ray)
         Col fog_add, fog_behind;
         if (pov_fogs(&am, ray, t_end, &fog_add, &fog_behind)) {
             /* the fogs in front of the segment's media, as POV-Ray layers them */
-            double ru = avg(p.r_u);
-            for (int j = 0; j < 3 && ru > 0 && p.depth < c->max_depth; j++)
-                p.L.v[j] += finite_or_zero(p.beta.v[j] * fog_add.v[j] / ru);
+            double ru = avg(p->r_u);
+            for (int j = 0; j < 3 && ru > 0 && p->depth < c->max_depth; j++)
+                p->L.v[j] += finite_or_zero(p->beta.v[j] * fog_add.v[j] / ru);
             for (int j = 0; j < 3; j++)
-                p.beta.v[j] *= fog_behind.v[j];
-            if (col_zero(p.beta))
-                return p.L;
+                p->beta.v[j] *= fog_behind.v[j];
+            if (col_zero(p->beta))
+                return;
         }
         if (am.n > 0) {
-            FlightEnd e = flight(c, &p, &am, &ray, t_end);
+            FlightEnd e = flight(c, p, &am, &ray, t_end);
             if (e == FLIGHT_PATH_ENDS)
-                return p.L;
+                return;
             if (e == FLIGHT_SCATTERED)
                 continue;
         }
@@ -1491,8 +1551,8 @@ static Col radiance(const Ctx *c, Ray ray)
             /* beta already holds the flight's transmittance to infinity: an absorbing
              * atmosphere hides the background, as in POV-Ray */
             Rgb sky = sky_radiance(w->scene, ray.d);
-            emitter_hit(c, &p, col(sky.r, sky.g, sky.b), w->background_light, ray.d);
-            return p.L;
+            emitter_hit(c, p, col(sky.r, sky.g, sky.b), w->background_light, ray.d);
+            return;
         }
         const Prim *pr = &w->prims[hit.prim];
         const Scene *sc = w->scene;
@@ -1500,7 +1560,7 @@ static Col radiance(const Ctx *c, Ray ray)
         Vec3 n = front ? hit.n : v3_scale(hit.n, -1); /* on the arriving side */
         /* POV-Ray's fade of the stretch inside, which dims only what passes out through the
          * surface (trace.cpp), not the surface's shading or its reflection */
-        Col fade = !front && pr->interior && is_inside(&p.inside, pr->solid)
+        Col fade = !front && pr->interior && is_inside(&p->inside, pr->solid)
                        ? interior_fade(pr->interior, hit.t, false)
                        : col_all(1);
         Surface s;
@@ -1516,19 +1576,19 @@ static Col radiance(const Ctx *c, Ray ray)
          * keep to the geometric one) */
         Vec3 ns = surface_normal(tx, tp, n, ray.d, mapped ? &to_world : NULL);
         if (pr->emissive) /* both sides glow, as POV-Ray's finish emission does */
-            emitter_hit(c, &p, s.emission, pr->light, ray.d);
-        if (sc->light_model == LIGHTS_POV && p.camera_or_specular && !col_zero(s.ambient)) {
+            emitter_hit(c, p, s.emission, pr->light, ray.d);
+        if (sc->light_model == LIGHTS_POV && p->camera_or_specular && !col_zero(s.ambient)) {
             /* POV-Ray's ambient: seen by camera, mirror and refraction rays, lighting nothing */
-            double d = avg(p.r_u);
+            double d = avg(p->r_u);
             for (int j = 0; d > 0 && j < 3; j++)
-                p.L.v[j] += p.beta.v[j] * s.ambient.v[j] / d;
+                p->L.v[j] += p->beta.v[j] * s.ambient.v[j] / d;
         }
-        double n_from = front ? ior_here(&p.inside) : pr->ior;
-        double n_to = !pr->solid ? n_from : front ? pr->ior : ior_beyond(&p.inside, pr->solid);
+        double n_from = front ? ior_here(&p->inside) : pr->ior;
+        double n_to = !pr->solid ? n_from : front ? pr->ior : ior_beyond(&p->inside, pr->solid);
         Branches br;
-        bool lobes = c->integrator != INTEGRATOR_SINGLE && p.depth < c->max_depth;
+        bool lobes = c->integrator != INTEGRATOR_SINGLE && p->depth < c->max_depth;
         branches(&s, &tx->finish, fade, ray.d, ns, n_from, n_to,
-                 p.trace_level < sc->max_trace_level, lobes, &br);
+                 p->trace_level < sc->max_trace_level, lobes, &br);
         /* a number only where there is a choice: the low Sobol dimensions stay with the
          * decisions that vary (a clear container's wall takes none) */
         int n_branches = (br.q_pass > 0) + (br.q_mirror > 0) + (br.q_lobe > 0);
@@ -1546,34 +1606,34 @@ static Col radiance(const Ctx *c, Ray ray)
                     .choose_surface = br.q_lobe,
                     .lobe_chosen = lobe};
         /* NEE from every surface vertex to POV-Ray's lights, to emitters from the lobes' */
-        if (p.depth < c->max_depth && (lobe || (c->w->n_pov_lights > 0 && surface_shades(&s))))
-            next_event(c, &p, &v);
+        if (p->depth < c->max_depth && (lobe || (c->w->n_pov_lights > 0 && surface_shades(&s))))
+            next_event(c, p, &v);
         if (pass) {
             for (int j = 0; j < 3; j++) {
-                p.beta.v[j] *= br.pass.v[j] / br.q_pass;
+                p->beta.v[j] *= br.pass.v[j] / br.q_pass;
                 if (c->integrator != INTEGRATOR_DIRMIS)
-                    p.r_l.v[j] /= br.q_pass; /* NEE passes without choosing */
+                    p->r_l.v[j] /= br.q_pass; /* NEE passes without choosing */
             }
-            if (col_zero(p.beta))
-                return p.L;
+            if (col_zero(p->beta))
+                return;
             if (br.bends) { /* a specular vertex: what it sees next is weighed by (D11) */
-                p.trace_level++;
-                p.camera_or_specular = true;
+                p->trace_level++;
+                p->camera_or_specular = true;
             }
             if (!br.tir)
-                cross_surface(&p.inside, pr, front);
+                cross_surface(&p->inside, pr, front);
             ray.d = br.pass_dir;
             ray.o = offset(w, &hit, ray.d);
             continue;
         }
         if (mirror) {
             for (int j = 0; j < 3; j++)
-                p.beta.v[j] *= br.mirror.v[j] / br.q_mirror;
-            if (col_zero(p.beta))
-                return p.L;
-            p.trace_level++;
-            p.camera_or_specular = true;
-            p.reflected = true;
+                p->beta.v[j] *= br.mirror.v[j] / br.q_mirror;
+            if (col_zero(p->beta))
+                return;
+            p->trace_level++;
+            p->camera_or_specular = true;
+            p->reflected = true;
             ray.d = reflect_dir(ray.d, ns);
             if (v3_dot(ray.d, n) <= 0) /* a bump turned it into the surface */
                 ray.d = reflect_dir(ray.d, n);
@@ -1581,24 +1641,36 @@ static Col radiance(const Ctx *c, Ray ray)
             continue;
         }
         if (!lobe)
-            return p.L;
-        p.depth++;
+            return;
+        p->depth++;
         Vec3 wo;
         if (!surface_sample(&s, ns, ray.d, sampler_next(c->s), sampler_next(c->s),
                             sampler_next(c->s), &wo) ||
             v3_dot(wo, n) <= 0) /* below the geometric surface: the path ends there */
-            return p.L;
+            return;
         Col f;
         double p_dir = vertex_eval(c, &v, wo, &f);
-        if (!new_direction(&p, f, p_dir, v.choose_surface))
-            return p.L;
-        p.last_vertex = v.x;
-        p.reflected = true;
-        if (!survive(c, &p))
-            return p.L;
+        if (!new_direction(p, f, p_dir, v.choose_surface))
+            return;
+        p->last_vertex = v.x;
+        p->reflected = true;
+        if (!survive(c, p))
+            return;
         ray.o = v.x;
         ray.d = wo;
     }
+    return;
+}
+
+/* The radiance arriving along ray at the camera. */
+static Col radiance(const Ctx *c, Ray ray)
+{
+    Path p = {col_all(1), col_all(1), col_all(1), col_all(0), 0,   0,
+              true,       ray.o,      false,      0,          {0}, false};
+    p.hero = (int)(sampler_next(c->s) * 3);
+    if (p.hero > 2)
+        p.hero = 2;
+    trace(c, &p, ray);
     return p.L;
 }
 
@@ -1732,6 +1804,10 @@ typedef struct Job {
     int lattice_step; /* training pixels: every lattice_step-th in x and y */
     int lattice_w, lattice_h, train_tiles_x, n_train_tiles;
     double training_s; /* the training's time, of elapsed */
+    double *lattice_L; /* per lattice pixel: its training samples' sum (their mean radiance) */
+    double *estimate;  /* per lattice pixel, after the training: the weight window's pixel
+                          estimate; NULL before, and without guiding */
+    double *window;    /* estimate's storage */
     pthread_barrier_t barrier;
     pthread_mutex_t gate;
     pthread_cond_t open;
@@ -1744,10 +1820,23 @@ typedef struct Worker {
     int index;
 } Worker;
 
+/* The training's estimate of pixel (x, y) for the weight window: its lattice point's, 0
+ * without one. */
+static double pixel_estimate(const Job *job, int x, int y)
+{
+    if (!job->estimate)
+        return 0;
+    int lx = x / job->lattice_step, ly = y / job->lattice_step;
+    lx = lx < job->lattice_w ? lx : job->lattice_w - 1;
+    ly = ly < job->lattice_h ? ly : job->lattice_h - 1;
+    return job->estimate[(size_t)ly * (size_t)job->lattice_w + (size_t)lx];
+}
+
 /* One sample of pixel (x, y): its radiance, NaN and Inf already counted and zeroed. */
 static Col pixel_sample(Job *job, Counters *count, Sampler *sampler, int x, int y,
                         GuideTrace *trace)
 {
+    int splits_left = SPLIT_BUDGET;
     const RenderOptions *opt = job->opt;
     Sampler s = *sampler;
     Ctx c = {job->w,
@@ -1762,7 +1851,9 @@ static Col pixel_sample(Job *job, Counters *count, Sampler *sampler, int x, int 
              count,
              &s,
              job->guide,
-             trace};
+             trace,
+             trace ? 0 : pixel_estimate(job, x, y),
+             &splits_left};
     /* POV-Ray's pixel mapping (povray-media-facts 8), jittered inside the pixel, or through its
      * centre (the two numbers still drawn, so that the rest of the sample is the same) */
     double jx = sampler_next(&s), jy = sampler_next(&s);
@@ -1843,11 +1934,12 @@ static void train_pixel(Job *job, Counters *count, int lx, int ly, int tile)
     GuideTrace trace = {0};
     Col L = pixel_sample(job, count, &s, x, y, &trace);
     double total = avg(L);
+    job->lattice_L[(size_t)ly * (size_t)job->lattice_w + (size_t)lx] += total;
     for (int i = 0; i < trace.n; i++) {
         const GuideVertex *v = &trace.v[i];
         double weight = (total - v->L_before) / v->throughput / v->pdf;
-        if (!(weight > 0) || !isfinite(weight))
-            continue; /* nothing came back: the fit weighs by radiance, so it would add nothing */
+        if (!(weight >= 0) || !isfinite(weight))
+            continue;
         GuideSample g = {{(float)v->x.x, (float)v->x.y, (float)v->x.z},
                          {(float)v->dir.x, (float)v->dir.y, (float)v->dir.z},
                          (float)weight};
@@ -1940,6 +2032,34 @@ static uint64_t lookups_so_far(const Job *job)
     return n;
 }
 
+/* The weight window's pixel estimates from the training's lattice: each point's mean over its
+ * 3 x 3 neighbourhood (fifteen samples each are noisy), at least a tenth of the image's mean
+ * (a dark pixel's estimate would split every path that found a little light). None where
+ * the training saw no light at all. */
+static void window_estimates(Job *job)
+{
+    int lw = job->lattice_w, lh = job->lattice_h;
+    double all = 0, n = (double)job->train_pass;
+    for (int i = 0; i < lw * lh; i++)
+        all += job->lattice_L[i];
+    if (!(all > 0) || !isfinite(all))
+        return;
+    double floor = 0.1 * all / (n * lw * lh);
+    for (int y = 0; y < lh; y++)
+        for (int x = 0; x < lw; x++) {
+            double sum = 0;
+            int points = 0;
+            for (int dy = -1; dy <= 1; dy++)
+                for (int dx = -1; dx <= 1; dx++)
+                    if (x + dx >= 0 && x + dx < lw && y + dy >= 0 && y + dy < lh) {
+                        sum += job->lattice_L[(y + dy) * lw + x + dx];
+                        points++;
+                    }
+            job->window[(size_t)y * lw + x] = num_max(floor, sum / (points * n));
+        }
+    job->estimate = job->window;
+}
+
 /* After a training pass: the fit at the end of each round (guide.h), the image's passes
  * after the last. An interrupt waits for the first image pass (the training is short: about
  * RENDER_GUIDE_PIXELS x 15 paths), so that an interrupted render always holds one. */
@@ -1955,6 +2075,7 @@ static void end_of_training_pass(Job *job)
     if (job->train_round >= RENDER_GUIDE_ROUNDS) {
         job->training = false;
         job->training_s = job->elapsed;
+        window_estimates(job);
     }
 }
 
@@ -2135,9 +2256,13 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
         job.lattice_h = (opt->height + job.lattice_step - 1) / job.lattice_step;
         job.train_tiles_x = (job.lattice_w + TILE - 1) / TILE;
         job.n_train_tiles = job.train_tiles_x * ((job.lattice_h + TILE - 1) / TILE);
-        job.guide =
-            guide_new(job.n_train_tiles, opt->guide_min_contrast > 0 ? opt->guide_min_contrast
-                                                                     : RENDER_GUIDE_CONTRAST);
+        size_t points = (size_t)job.lattice_w * (size_t)job.lattice_h;
+        job.lattice_L = calloc(points, sizeof *job.lattice_L);
+        job.window = calloc(points, sizeof *job.window);
+        if (job.lattice_L && job.window)
+            job.guide =
+                guide_new(job.n_train_tiles, opt->guide_min_contrast > 0 ? opt->guide_min_contrast
+                                                                         : RENDER_GUIDE_CONTRAST);
         for (int i = 0; job.guide && i < w->n_media; i++)
             if (w->media[i].media->phase == PHASE_HENYEY_GREENSTEIN)
                 guide_fit_phase(job.guide, w->media[i].media->eccentricity);
@@ -2196,6 +2321,8 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
         stats->samples_clamped += k->samples_clamped;
         stats->transmittances_marched += k->marched;
         stats->guided_vertices += k->guided;
+        stats->split_copies += k->split_copies;
+        stats->window_kills += k->window_kills;
         if (k->worst_violation > stats->worst_violation) {
             stats->worst_violation = k->worst_violation;
             snprintf(stats->worst_medium, sizeof stats->worst_medium, "%s",
@@ -2218,6 +2345,7 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
     free(own.sum), free(own.sum2), free(own.sum_odd), free(job.counters), free(job.equi_lights),
         free(tid), free(wk);
     guide_free(job.guide);
+    free(job.lattice_L), free(job.window);
     world_free(w);
     return 0;
 }

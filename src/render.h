@@ -143,7 +143,8 @@ typedef struct RenderStats {
     size_t guide_bytes;                            /* the most memory the guide held */
     double training_s;                             /* of time_s: the guide's training */
     uint64_t guided_vertices; /* scattering vertices that mixed the guide into their pdf */
-    char worst_medium[64];    /* the medium where it was seen */
+    uint64_t split_copies, window_kills; /* the guide's weight window: paths split, ended */
+    char worst_medium[64];               /* the medium where it was seen */
     /* Speed against error without a reference (ns-mis-design section 4): the image's relative
      * standard error sqrt(mean v) / mean L, where v is each pixel channel's variance of its mean
      * (the sample variance over spp); and LTUV, lookups to unit variance = density_lookups x

@@ -23,6 +23,7 @@ enum {
  * evenly: a lobe that few samples feed stays broad. */
 #define WEIGHT_PRIOR 0.01
 #define PRIOR_SAMPLES 8.0
+#define PRIOR_KAPPA 1.0
 /* Lobes of the phase fit may be as sharp as Henyey-Greenstein 0.999's spike; a fit to
  * training samples no sharper than FIT_MAX_KAPPA (a third of a degree wide: beyond what a
  * leaf's samples resolve). */
@@ -67,7 +68,11 @@ struct Guide {
     int n_exact; /* guide_fit_phase's fits, for the media's own g */
     double exact_g[GUIDE_PHASE_FITS];
     PhaseLobes exact[GUIDE_PHASE_FITS];
-    double min_contrast;
+    double min_contrast, min_variation;
+    float *variation; /* per leaf: the squared coefficient of variation of its samples' values */
+    bool has_light;   /* guide_set_light's: the light's component in every leaf's fit */
+    Vec3 light_pos;
+    PhaseLobes light_shape;
     float *contrast; /* per leaf: 4 pi x the fit's largest density at a lobe's mean */
     int rounds;
     size_t samples, peak_bytes;
@@ -221,16 +226,54 @@ static void fit_phase(double g, PhaseLobes *out)
 /* The product of two lobes is a lobe: kappa mu = kappa_1 mu_1 + kappa_2 mu_2, its weight the
  * integral of the product, C_1 C_2 / C exp(kappa - kappa_1 - kappa_2) (never above 1 in the
  * exponent, so never overflowing). */
-bool guide_product(const Guide *guide, const GuideMixture *m, Vec3 d, double g, GuideMixture *out)
+static const PhaseLobes *phase_lobes(const Guide *guide, double g)
 {
-    double a = fabs(g) * PHASE_TABLE_STEPS;
-    int step = (int)(a + 0.5);
-    if (step > PHASE_TABLE_STEPS)
-        step = PHASE_TABLE_STEPS;
-    const PhaseLobes *ph = &guide->phase[step];
     for (int i = 0; i < guide->n_exact; i++)
         if (guide->exact_g[i] == fabs(g))
-            ph = &guide->exact[i];
+            return &guide->exact[i];
+    int step = (int)(fabs(g) * PHASE_TABLE_STEPS + 0.5);
+    return &guide->phase[step < PHASE_TABLE_STEPS ? step : PHASE_TABLE_STEPS];
+}
+
+/* The light's component at x toward direction dir: the phase lobes about the direction from
+ * x to the light, weighted to 1. */
+static double light_pdf(const Guide *g, Vec3 x, Vec3 dir)
+{
+    Vec3 to = v3_sub(g->light_pos, x);
+    double len = v3_length(to), p = 0;
+    if (!(len > 0))
+        return 0;
+    double cos_t = v3_dot(to, dir) / len;
+    for (int k = 0; k < GUIDE_PHASE_LOBES; k++)
+        if (g->light_shape.w[k] > 0)
+            p += g->light_shape.w[k] * vmf_norm(g->light_shape.kappa[k]) *
+                 exp(g->light_shape.kappa[k] * (cos_t - 1));
+    return p;
+}
+
+/* Mixture m of the leaf of x with its light component as lobes about the direction from x to
+ * the light. */
+static void with_light(const Guide *g, const GuideMixture *m, Vec3 x, GuideMixture *out)
+{
+    *out = *m;
+    out->light_share = 0;
+    Vec3 to = v3_sub(g->light_pos, x);
+    double len = v3_length(to);
+    if (!(m->light_share > 0) || !(len > 0))
+        return;
+    for (int k = 0; k < GUIDE_PHASE_LOBES; k++)
+        if (g->light_shape.w[k] > 0)
+            set_lobe(&out->lobe[out->n++], v3_scale(to, 1 / len), g->light_shape.kappa[k],
+                     m->light_share * g->light_shape.w[k]);
+}
+
+bool guide_product(const Guide *guide, const GuideMixture *leaf, Vec3 x, Vec3 d, double g,
+                   GuideMixture *out)
+{
+    GuideMixture whole;
+    with_light(guide, leaf, x, &whole);
+    const GuideMixture *m = &whole;
+    const PhaseLobes *ph = phase_lobes(guide, g);
     Vec3 mu_p = g < 0 ? v3_scale(d, -1) : d;
     double total = 0;
     int n = 0;
@@ -261,19 +304,21 @@ bool guide_product(const Guide *guide, const GuideMixture *m, Vec3 d, double g, 
             out->lobe[kept++] = out->lobe[i], kept_total += out->lobe[i].w;
     out->n = kept;
     out->radiance = m->radiance * total;
+    out->light_share = 0;
     for (int i = 0; i < kept; i++)
         set_lobe(&out->lobe[i], out->lobe[i].mu, out->lobe[i].kappa, out->lobe[i].w / kept_total);
     return kept > 0;
 }
 
 /* Before any fit: lobes toward the eight corners of a cube, broad, alike. */
-static void initial_mixture(GuideMixture *m)
+static void initial_mixture(GuideMixture *m, bool has_light)
 {
     m->n = GUIDE_LOBES;
     m->radiance = 0;
+    m->light_share = has_light ? 1.0 / (GUIDE_LOBES + 1) : 0;
     for (int i = 0; i < GUIDE_LOBES; i++) {
         Vec3 mu = v3_normalize(v3(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1));
-        set_lobe(&m->lobe[i], mu, 2.0, 1.0 / GUIDE_LOBES);
+        set_lobe(&m->lobe[i], mu, 2.0, (1 - m->light_share) / GUIDE_LOBES);
     }
 }
 
@@ -284,8 +329,14 @@ static Vec3 sample_dir(const GuideSample *s)
     return v3(s->dir[0], s->dir[1], s->dir[2]);
 }
 
-/* Weighted EM over the samples in[0..n) of one leaf, from m as it is. */
-static void fit(GuideMixture *m, const GuideSample *in, size_t n, int iterations)
+static Vec3 sample_pos(const GuideSample *s)
+{
+    return v3(s->x[0], s->x[1], s->x[2]);
+}
+
+/* Weighted EM over the samples in[0..n) of one leaf, from m as it is: its lobes, and the
+ * light's component (fixed in shape, its share learned) where the guide has a light. */
+static void fit(const Guide *g, GuideMixture *m, const GuideSample *in, size_t n, int iterations)
 {
     double mean = 0;
     size_t positive = 0;
@@ -296,8 +347,9 @@ static void fit(GuideMixture *m, const GuideSample *in, size_t n, int iterations
         return;
     mean /= (double)positive;
     double cap = WEIGHT_CAP * mean;
+    int parts = m->n + (g->has_light ? 1 : 0); /* the light's component is the last */
     for (int it = 0; it < iterations; it++) {
-        double W[GUIDE_LOBES] = {0}, N[GUIDE_LOBES] = {0}, total = 0;
+        double W[GUIDE_LOBES + 1] = {0}, N[GUIDE_LOBES + 1] = {0}, total = 0;
         Vec3 R[GUIDE_LOBES] = {{0, 0, 0}};
         for (size_t i = 0; i < n; i++) {
             double w = in[i].weight;
@@ -305,11 +357,18 @@ static void fit(GuideMixture *m, const GuideSample *in, size_t n, int iterations
                 continue;
             w = num_min(w, cap);
             Vec3 dir = sample_dir(&in[i]);
-            double p[GUIDE_LOBES], sum = 0;
+            double p[GUIDE_LOBES + 1], sum = 0;
             for (int j = 0; j < m->n; j++)
                 sum += p[j] = lobe_pdf(&m->lobe[j], dir);
+            if (g->has_light)
+                sum += p[m->n] = m->light_share * light_pdf(g, sample_pos(&in[i]), dir);
             if (!(sum > 0))
                 continue;
+            if (g->has_light) {
+                double gamma = p[m->n] / sum;
+                W[m->n] += w * gamma;
+                N[m->n] += gamma;
+            }
             for (int j = 0; j < m->n; j++) {
                 double gamma = p[j] / sum;
                 W[j] += w * gamma;
@@ -320,15 +379,19 @@ static void fit(GuideMixture *m, const GuideSample *in, size_t n, int iterations
         }
         if (!(total > 0))
             return;
+        if (g->has_light)
+            m->light_share =
+                (W[m->n] + WEIGHT_PRIOR * total / parts) / (total * (1 + WEIGHT_PRIOR));
         for (int j = 0; j < m->n; j++) {
-            double w = (W[j] + WEIGHT_PRIOR * total / m->n) / (total * (1 + WEIGHT_PRIOR));
+            double w = (W[j] + WEIGHT_PRIOR * total / parts) / (total * (1 + WEIGHT_PRIOR));
             double len = v3_length(R[j]);
             if (!(W[j] > 0) || !(len > 0)) {
                 set_lobe(&m->lobe[j], m->lobe[j].mu, m->lobe[j].kappa, w);
                 continue;
             }
-            double r = len / W[j] * N[j] / (N[j] + PRIOR_SAMPLES);
-            set_lobe(&m->lobe[j], v3_scale(R[j], 1 / len), vmf_kappa(r), w);
+            double kappa = (N[j] * vmf_kappa(len / W[j]) + PRIOR_SAMPLES * PRIOR_KAPPA) /
+                           (N[j] + PRIOR_SAMPLES);
+            set_lobe(&m->lobe[j], v3_scale(R[j], 1 / len), kappa, w);
         }
     }
 }
@@ -350,7 +413,17 @@ const GuideMixture *guide_lookup(const Guide *g, Vec3 x)
     if (!g->has_tree)
         return NULL;
     int leaf = leaf_of(g, x);
-    return g->fitted[leaf] && g->contrast[leaf] >= g->min_contrast ? &g->mix[leaf] : NULL;
+    return g->fitted[leaf] && g->contrast[leaf] >= g->min_contrast &&
+                   g->variation[leaf] >= g->min_variation
+               ? &g->mix[leaf]
+               : NULL;
+}
+
+void guide_set_light(Guide *g, Vec3 position, double ecc)
+{
+    g->has_light = true;
+    g->light_pos = position;
+    fit_phase(num_min(fabs(ecc), 0.9999), &g->light_shape);
 }
 
 void guide_fit_phase(Guide *g, double ecc)
@@ -364,7 +437,7 @@ void guide_fit_phase(Guide *g, double ecc)
     }
 }
 
-Guide *guide_new(int n_tiles, double min_contrast)
+Guide *guide_new(int n_tiles, double min_contrast, double min_variation)
 {
     Guide *g = calloc(1, sizeof *g);
     if (!g)
@@ -377,7 +450,10 @@ Guide *guide_new(int n_tiles, double min_contrast)
     g->leaf_node = malloc((size_t)GUIDE_MAX_LEAVES * sizeof *g->leaf_node);
     g->contrast = calloc((size_t)GUIDE_MAX_LEAVES, sizeof *g->contrast);
     g->min_contrast = min_contrast;
-    if (!g->buf || !g->nodes || !g->mix || !g->fitted || !g->leaf_node || !g->contrast) {
+    g->min_variation = min_variation;
+    g->variation = calloc((size_t)GUIDE_MAX_LEAVES, sizeof *g->variation);
+    if (!g->buf || !g->nodes || !g->mix || !g->fitted || !g->leaf_node || !g->contrast ||
+        !g->variation) {
         guide_free(g);
         return NULL;
     }
@@ -388,7 +464,7 @@ Guide *guide_new(int n_tiles, double min_contrast)
     g->tile_cap = share > 256 ? share : 256;
     g->peak_bytes = sizeof *g + (size_t)g->n_tiles * sizeof *g->buf +
                     (size_t)GUIDE_MAX_LEAVES * (2 * sizeof(Node) + sizeof(GuideMixture) +
-                                                sizeof(bool) + sizeof(int) + sizeof(float));
+                                                sizeof(bool) + sizeof(int) + 2 * sizeof(float));
     return g;
 }
 
@@ -399,7 +475,7 @@ void guide_free(Guide *g)
     for (int i = 0; g->buf && i < g->n_tiles; i++)
         free(g->buf[i].s);
     free(g->buf), free(g->nodes), free(g->mix), free(g->fitted), free(g->leaf_node);
-    free(g->contrast);
+    free(g->contrast), free(g->variation);
     free(g);
 }
 
@@ -419,11 +495,6 @@ void guide_record(Guide *g, int tile, const GuideSample *s)
         b->cap = cap;
     }
     b->s[b->n++] = *s;
-}
-
-static Vec3 sample_pos(const GuideSample *s)
-{
-    return v3(s->x[0], s->x[1], s->x[2]);
 }
 
 static double axis_of(Vec3 v, int axis)
@@ -458,6 +529,7 @@ static bool split_leaf(Guide *g, int at)
     g->mix[new_leaf] = g->mix[old_leaf];
     g->fitted[new_leaf] = g->fitted[old_leaf];
     g->contrast[new_leaf] = g->contrast[old_leaf];
+    g->variation[new_leaf] = g->variation[old_leaf];
     g->leaf_node[old_leaf] = left, g->leaf_node[new_leaf] = right;
     return true;
 }
@@ -494,16 +566,24 @@ static void refine(Guide *g, int at, GuideSample *s, GuideSample *tmp, size_t n)
         return;
     bool first = !g->fitted[leaf];
     GuideMixture *m = &g->mix[leaf];
-    fit(m, s, n, first ? 2 * EM_ITERATIONS : EM_ITERATIONS);
+    fit(g, m, s, n, first ? 2 * EM_ITERATIONS : EM_ITERATIONS);
     double sum = 0; /* every sample: radiance over pdf estimates the integral, zeros too */
     for (size_t i = 0; i < n; i++)
         sum += isfinite(s[i].weight) && s[i].weight > 0 ? s[i].weight : 0;
     m->radiance = sum / (double)n;
     g->fitted[leaf] = true;
-    double peak = 0;
+    double peak = 0; /* the light's component alone peaks at the sharpest phase lobe */
     for (int i = 0; i < m->n; i++)
         peak = num_max(peak, guide_pdf(m, m->lobe[i].mu));
+    for (int k = 0; g->has_light && k < GUIDE_PHASE_LOBES; k++)
+        peak =
+            num_max(peak, m->light_share * g->light_shape.w[k] * vmf_norm(g->light_shape.kappa[k]));
     g->contrast[leaf] = (float)(4 * M_PI * peak);
+    double v1 = 0, v2 = 0;
+    for (size_t i = 0; i < n; i++)
+        if (isfinite(s[i].value))
+            v1 += s[i].value, v2 += (double)s[i].value * s[i].value;
+    g->variation[leaf] = v1 > 0 ? (float)(v2 * (double)n / (v1 * v1) - 1) : 0;
 }
 
 bool guide_update(Guide *g)
@@ -540,7 +620,7 @@ bool guide_update(Guide *g)
         g->n_nodes = 1;
         g->n_leaves = 1;
         g->leaf_node[0] = 0;
-        initial_mixture(&g->mix[0]);
+        initial_mixture(&g->mix[0], g->has_light);
         g->has_tree = true;
     }
     /* the samples grouped by leaf, each group in tile order (a counting sort) */

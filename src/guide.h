@@ -37,14 +37,18 @@ typedef struct GuideLobe {
     double kappa, w, norm;
 } GuideLobe;
 
-/* A leaf's fit has GUIDE_LOBES lobes; its product with a phase function one per pair. */
+/* A leaf's fit has GUIDE_LOBES lobes and, where the guide has a light (guide_set_light), the
+ * share light_share of a component toward it; its product with a phase function one lobe per
+ * pair. */
 typedef struct GuideMixture {
     int n;
+    double light_share; /* a leaf's: the weight of the light's component (the lobes' weights
+                           sum to 1 - light_share); a product's: 0 */
     /* A leaf's: the incident radiance its samples saw, integrated over the sphere. A
      * product's: that times the integral of the product, the radiance the vertex scatters
      * on (what a path there may expect per unit of its weight). */
     double radiance;
-    GuideLobe lobe[GUIDE_LOBES * GUIDE_PHASE_LOBES];
+    GuideLobe lobe[(GUIDE_LOBES + GUIDE_PHASE_LOBES) * GUIDE_PHASE_LOBES];
 } GuideMixture;
 
 /* One training sample: where, the direction the path left in, and the incident radiance it
@@ -52,16 +56,20 @@ typedef struct GuideMixture {
 typedef struct GuideSample {
     float x[3], dir[3];
     float weight;
+    float value; /* the radiance alone */
 } GuideSample;
 
 typedef struct Guide Guide;
 
 /* A guide with n_tiles training buffers; NULL when out of memory. A leaf guides only where
- * its fit is at least min_contrast times as dense as the uniform density in some direction:
- * where light comes from everywhere alike (a furnace, the inside of a thick isotropic
- * cloud) phase sampling is already what the guide would learn, and the fit's own noise
- * and the phase lobes' approximation would only add variance. */
-Guide *guide_new(int n_tiles, double min_contrast);
+ * the radiance its samples brought back varies, the squared coefficient of variation of
+ * their values at least min_variation, and its fit is at least min_contrast times as dense as
+ * the uniform density in some direction: where light comes from everywhere alike (a
+ * furnace, the inside of a thick isotropic cloud) phase sampling already does what the guide
+ * would, and the fit's noise and the phase lobes' approximation would only add variance.
+ * (The fit alone cannot tell: under a peaked phase function the samples cover only the cone
+ * the walk takes, so even a furnace's fit looks sharp.) */
+Guide *guide_new(int n_tiles, double min_contrast, double min_variation);
 void guide_free(Guide *g);
 
 /* Appends a sample to tile's buffer (dropped once the buffer holds its share of
@@ -76,14 +84,25 @@ bool guide_update(Guide *g);
  * enough samples. */
 const GuideMixture *guide_lookup(const Guide *g, Vec3 x);
 
-/* The product of mixture m with Henyey-Greenstein g for light going on along d, normalised:
+/* The light whose glow the fit may explain with a component of its own, before the first
+ * update: in a dense cloud lit by a small light, the radiance arriving at a point comes in a
+ * spike about the direction to the light, shaped by the phase function (light scattered
+ * once on its way), which no lobe fitted to a leaf's samples resolves across the leaf's
+ * width. The component is that shape (the lobes of Henyey-Greenstein g) about the direction
+ * from each point to `position`; the fit learns its share per leaf, zero where it explains
+ * nothing (a large light behind a thin cloud). */
+void guide_set_light(Guide *g, Vec3 position, double ecc);
+
+/* The product of mixture m (the leaf of x) with Henyey-Greenstein g for light going on
+ * along d, normalised:
  * the guiding density at a scattering vertex. The phase function enters as the
  * GUIDE_PHASE_LOBES-lobe vMF mixture fitted to it in guide_new (one lobe cannot hold both
  * its forward spike and its tails; where the product misses the spike, each phase-sampled
  * direction's weight grows by 1 / (1 - the guided share) and dense media multiply that over
  * tens of vertices). Lobes of negligible weight are dropped. false where the product
  * vanishes. */
-bool guide_product(const Guide *guide, const GuideMixture *m, Vec3 d, double g, GuideMixture *out);
+bool guide_product(const Guide *guide, const GuideMixture *m, Vec3 x, Vec3 d, double g,
+                   GuideMixture *out);
 /* Fits the phase lobes of Henyey-Greenstein g exactly (g of a medium of the scene), for
  * guide_product to use instead of the table's nearest g in steps of 0.01; up to
  * GUIDE_PHASE_FITS of them. Before rendering. */

@@ -82,6 +82,8 @@ enum { MAX_SPLIT = 8, SPLIT_BUDGET = 64 };
  * function): the defensive mixture that keeps a direction's weight f/p within 1 / (1 -
  * GUIDE_PROBABILITY) of phase sampling's, whatever the guide learned. */
 #define GUIDE_PROBABILITY 0.75
+/* The least Henyey-Greenstein g for which the guide gets a light component (guide_anchor_light). */
+#define GUIDE_LIGHT_MIN_G 0.5
 
 /* A training path's medium vertices: where it scattered, which way it left, and what its
  * estimate held then, so that the radiance it brought back along that direction is known at
@@ -1198,8 +1200,9 @@ static FlightEnd scatter(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray,
     c->count->real_collisions++;
     GuideMixture product;
     const GuideMixture *learned = c->guide ? guide_lookup(c->guide, x) : NULL;
-    bool guided = learned && c->integrator != INTEGRATOR_SINGLE &&
-                  guide_product(c->guide, learned, ray->d, phase_mean_cosine(am, x, c), &product);
+    bool guided =
+        learned && c->integrator != INTEGRATOR_SINGLE &&
+        guide_product(c->guide, learned, x, ray->d, phase_mean_cosine(am, x, c), &product);
     Vertex v = {.x = x,
                 .d = ray->d,
                 .in_medium = true,
@@ -1937,12 +1940,13 @@ static void train_pixel(Job *job, Counters *count, int lx, int ly, int tile)
     job->lattice_L[(size_t)ly * (size_t)job->lattice_w + (size_t)lx] += total;
     for (int i = 0; i < trace.n; i++) {
         const GuideVertex *v = &trace.v[i];
-        double weight = (total - v->L_before) / v->throughput / v->pdf;
+        double value = (total - v->L_before) / v->throughput, weight = value / v->pdf;
         if (!(weight >= 0) || !isfinite(weight))
             continue;
         GuideSample g = {{(float)v->x.x, (float)v->x.y, (float)v->x.z},
                          {(float)v->dir.x, (float)v->dir.y, (float)v->dir.z},
-                         (float)weight};
+                         (float)weight,
+                         (float)value};
         guide_record(job->guide, tile, &g);
     }
 }
@@ -2150,6 +2154,47 @@ static void *worker_main(void *arg)
     }
 }
 
+/* The light the guide gives a component of its own (guide_set_light): where the media
+ * scatter forward (a first scattering medium's g at least GUIDE_LIGHT_MIN_G: the spike is
+ * what lobes fitted per leaf miss), the light at a point (a sphere, a point or spot light)
+ * that lights media brightest as seen from the middle of the first container with media. */
+static void guide_anchor_light(const World *w, Guide *guide)
+{
+    double g = 0;
+    Vec3 at = v3(0, 0, 0);
+    bool found = false;
+    for (int i = 0; i < w->n_media && !found; i++) {
+        const MediumModel *m = &w->media[i];
+        if (m->fog || !(avg(m->sigma_s) > 0))
+            continue;
+        g = m->media->phase == PHASE_HENYEY_GREENSTEIN ? m->media->eccentricity : 0;
+        found = true;
+    }
+    for (int i = 0; i < w->n_containers; i++)
+        if (w->containers[i].bounded && w->containers[i].n_media > 0) {
+            at = v3_scale(v3_add(w->containers[i].lo, w->containers[i].hi), 0.5);
+            break;
+        }
+    if (!found || g < GUIDE_LIGHT_MIN_G)
+        return;
+    int best = -1;
+    double brightest = 0;
+    for (int i = 0; i < w->n_lights; i++) {
+        const RenderLight *l = &w->lights[i];
+        LightSample ls;
+        if (!(l->type == LIGHTTYPE_SPHERE || light_has_position(l)) || !l->lights_media ||
+            !light_sample(l, at, 0.5, 0.5, &ls) || !(ls.pdf > 0))
+            continue;
+        double e = avg(ls.radiance) / ls.pdf;
+        if (e > brightest)
+            brightest = e, best = i;
+    }
+    if (best >= 0) {
+        const RenderLight *l = &w->lights[best];
+        guide_set_light(guide, l->type == LIGHTTYPE_SPHERE ? l->center : l->pov->position, g);
+    }
+}
+
 /* Guiding where it can pay: mis (its MIS weighs the guided pdf), paths of more than one
  * vertex, and media that scatter. A scene without them pays nothing for it. */
 static bool guiding_pays(const World *w, const RenderOptions *opt)
@@ -2261,11 +2306,13 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
         job.window = calloc(points, sizeof *job.window);
         if (job.lattice_L && job.window)
             job.guide =
-                guide_new(job.n_train_tiles, opt->guide_min_contrast > 0 ? opt->guide_min_contrast
-                                                                         : RENDER_GUIDE_CONTRAST);
+                guide_new(job.n_train_tiles, opt->guide_everywhere ? 1 : RENDER_GUIDE_CONTRAST,
+                          opt->guide_everywhere ? 0 : RENDER_GUIDE_VARIATION);
         for (int i = 0; job.guide && i < w->n_media; i++)
             if (w->media[i].media->phase == PHASE_HENYEY_GREENSTEIN)
                 guide_fit_phase(job.guide, w->media[i].media->eccentricity);
+        if (job.guide)
+            guide_anchor_light(w, job.guide);
         if (!job.guide)
             fputs("nullray: not enough memory to guide paths: rendering without\n", stderr);
     }

@@ -77,18 +77,19 @@ typedef struct RenderOptions {
     Integrator integrator;
     int max_depth; /* scattering vertices per path at most */
     uint64_t seed;
-    int threads;               /* 0 = all cores */
-    bool progress;             /* a progress line on stderr */
-    bool constant_majorant;    /* one majorant per medium instead of majorant grids */
-    bool no_equiangular;       /* free-flight distance sampling only (mis, nee, single) */
-    int equiangular_samples;   /* equiangular vertices per camera ray; 0 = the default (single:
-                                  RENDER_EQUIANGULAR_SAMPLES; mis and nee: none) */
-    SamplerKind sampler;       /* SAMPLER_SOBOL (the zero value) or SAMPLER_INDEPENDENT */
-    bool pixel_centres;        /* every camera ray through its pixel's centre, as POV-Ray without
-                                  antialiasing (-A), instead of jittered over the pixel */
-    bool no_guiding;           /* phase sampling alone: no path guiding (mis guides by default) */
-    double guide_min_contrast; /* where the guide guides (guide_new); 0: RENDER_GUIDE_CONTRAST.
-                                  1: wherever it has a fit (tests: a furnace's guide is flat) */
+    int threads;             /* 0 = all cores */
+    bool progress;           /* a progress line on stderr */
+    bool constant_majorant;  /* one majorant per medium instead of majorant grids */
+    bool no_equiangular;     /* free-flight distance sampling only (mis, nee, single) */
+    int equiangular_samples; /* equiangular vertices per camera ray; 0 = the default (single:
+                                RENDER_EQUIANGULAR_SAMPLES; mis and nee: none) */
+    SamplerKind sampler;     /* SAMPLER_SOBOL (the zero value) or SAMPLER_INDEPENDENT */
+    bool pixel_centres;      /* every camera ray through its pixel's centre, as POV-Ray without
+                                antialiasing (-A), instead of jittered over the pixel */
+    bool no_guiding;         /* phase sampling alone: no path guiding (mis guides by default) */
+    bool guide_everywhere;   /* guide wherever the guide has a fit, not only where it pays
+                                (RENDER_GUIDE_CONTRAST, RENDER_GUIDE_VARIATION): for tests, so
+                                that a furnace, where guiding has nothing to win, is guided */
     double
         target_error; /* stop once rel_stderr is at most this (after RENDER_MIN_PASSES); 0 = off */
     PassCallback on_pass; /* NULL, or called by one thread after every pass while the rest wait */
@@ -120,8 +121,12 @@ typedef struct RenderOptions {
  * the image's first pass; the image's samples all use the last fit. */
 #define RENDER_GUIDE_PIXELS 4096
 #define RENDER_GUIDE_ROUNDS 4
-/* A leaf guides where its fit is this many times as dense as uniform in some direction. */
+/* A leaf guides where its fit is this many times as dense as uniform in some direction, and
+ * the radiance its samples brought back has a squared coefficient of variation of this
+ * much (guide_new): 15-27 in bench/dense_cloud.nsc, 0.4 in bench/thin_cloud.nsc, 0.2-0.3 in
+ * furnaces. */
 #define RENDER_GUIDE_CONTRAST 3.0
+#define RENDER_GUIDE_VARIATION 1.0
 
 /* --target-error trusts the variance estimate only after this many samples per pixel. */
 #define RENDER_MIN_PASSES 16

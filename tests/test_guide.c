@@ -64,7 +64,7 @@ static double integral(const GuideMixture *m, Vec3 axis)
 static void mixtures_and_products_are_densities(void **state)
 {
     (void)state;
-    Guide *g = guide_new(1, 1);
+    Guide *g = guide_new(1, 1, 0);
     assert_non_null(g);
     GuideMixture m = two_lobes(), p;
     double whole = integral(&m, v3(1, 0, 0));
@@ -74,7 +74,7 @@ static void mixtures_and_products_are_densities(void **state)
     const Vec3 ds[] = {{1, 0, 0}, {0, 0, 1}, {-0.6, 0.8, 0}};
     for (size_t i = 0; i < sizeof gs / sizeof *gs; i++)
         for (size_t k = 0; k < sizeof ds / sizeof *ds; k++) {
-            assert_true(guide_product(g, &m, ds[k], gs[i], &p));
+            assert_true(guide_product(g, &m, v3(0, 0, 0), ds[k], gs[i], &p));
             double v = integral(&p, gs[i] < 0 ? v3_scale(ds[k], -1) : ds[k]);
             print_message("# product with g %.2f along (%g, %g, %g): %.6f, %d lobes\n", gs[i],
                           ds[k].x, ds[k].y, ds[k].z, v, p.n);
@@ -91,9 +91,9 @@ static void samples_follow_the_pdf(void **state)
 {
     (void)state;
     enum { N = 200000 };
-    Guide *g = guide_new(1, 1);
+    Guide *g = guide_new(1, 1, 0);
     GuideMixture m = two_lobes(), prod;
-    assert_true(guide_product(g, &m, v3(0, 0, 1), 0.9, &prod));
+    assert_true(guide_product(g, &m, v3(0, 0, 0), v3(0, 0, 1), 0.9, &prod));
     const GuideMixture *mix[2] = {&m, &prod};
     double z = family_z(4);
     for (int which = 0; which < 2; which++) {
@@ -130,7 +130,7 @@ static void fit_finds_where_light_comes_from(void **state)
 {
     (void)state;
     Vec3 L = v3_normalize(v3(-0.8, 0.1, -0.55));
-    Guide *a = guide_new(4, 1), *b = guide_new(4, 1);
+    Guide *a = guide_new(4, 1, 0), *b = guide_new(4, 1, 0);
     assert_non_null(a);
     assert_non_null(b);
     for (int round = 0; round < 2; round++) {
@@ -144,7 +144,8 @@ static void fit_finds_where_light_comes_from(void **state)
             GuideSample gs = {
                 {(float)sampler_next(&s), (float)sampler_next(&s), (float)sampler_next(&s)},
                 {(float)w.x, (float)w.y, (float)w.z},
-                (float)(value * 4 * M_PI)};
+                (float)(value * 4 * M_PI),
+                (float)value};
             guide_record(a, i % 4, &gs);
             guide_record(b, i % 4, &gs);
         }
@@ -182,10 +183,10 @@ static void fit_finds_where_light_comes_from(void **state)
 static void untrained_and_full(void **state)
 {
     (void)state;
-    Guide *g = guide_new(1 << 16, 1); /* shares of GUIDE_MAX_SAMPLES below the 256 floor */
+    Guide *g = guide_new(1 << 16, 1, 0); /* shares of GUIDE_MAX_SAMPLES below the 256 floor */
     assert_non_null(g);
     assert_null(guide_lookup(g, v3(0, 0, 0)));
-    GuideSample s = {{0, 0, 0}, {0, 0, 1}, 1};
+    GuideSample s = {{0, 0, 0}, {0, 0, 1}, 1, 1};
     for (int i = 0; i < 300; i++)
         guide_record(g, 7, &s);
     GuideStats st;

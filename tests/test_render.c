@@ -29,7 +29,7 @@ static double target_error = 0;
 static bool no_equiangular = false;
 static int equiangular_samples = 0;
 static bool no_guiding = false;
-static double guide_min_contrast = 0;
+static bool guide_everywhere = false;
 
 static Frame render_text(const char *text, int w, int h, int spp, Integrator integ, int threads,
                          uint64_t seed)
@@ -39,7 +39,7 @@ static Frame render_text(const char *text, int w, int h, int spp, Integrator int
     o.seed = test_seed(seed), o.threads = threads, o.constant_majorant = constant_majorant;
     o.target_error = target_error, o.no_equiangular = no_equiangular;
     o.equiangular_samples = equiangular_samples;
-    o.no_guiding = no_guiding, o.guide_min_contrast = guide_min_contrast;
+    o.no_guiding = no_guiding, o.guide_everywhere = guide_everywhere;
     return render_frame(text, &o);
 }
 
@@ -219,8 +219,9 @@ static void white_furnace_henyey_greenstein(void **state)
 }
 
 /* Path guiding never biases: a furnace of Henyey-Greenstein 0.99 (and -0.99) stays at 1 per
- * channel with mis guided wherever the guide has a fit (guide_min_contrast 1; most vertices
- * then mixed the guide in), and with the default contrast (12 comparisons). */
+ * channel with mis guided wherever the guide has a fit (guide_everywhere; most vertices
+ * then mixed the guide in), and by default, where the guide finds nothing to guide (12
+ * comparisons). */
 static void guided_furnace_stays_at_one(void **state)
 {
     (void)state;
@@ -228,7 +229,7 @@ static void guided_furnace_stays_at_one(void **state)
                       "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
                       "  scattering { 5, <1, 2, 4> eccentricity %g } density { spherical } } } }\n";
     const double g[2] = {0.99, -0.99};
-    guide_min_contrast = 1;
+    guide_everywhere = true;
     for (int i = 0; i < 2; i++) {
         char text[512];
         snprintf(text, sizeof text, fmt, g[i]);
@@ -241,7 +242,7 @@ static void guided_furnace_stays_at_one(void **state)
             expect_mean(frame_est(&f, k), 1, 12, 0, "guided, g %g, channel %d", g[i], k);
         frame_free(&f);
     }
-    guide_min_contrast = 0;
+    guide_everywhere = false;
     char text[512];
     snprintf(text, sizeof text, fmt, 0.99);
     Frame f = render_text(text, 24, 24, 256, INTEGRATOR_MIS, 2, 32);
@@ -249,6 +250,8 @@ static void guided_furnace_stays_at_one(void **state)
                   (unsigned long long)f.stats.guided_vertices,
                   (unsigned long long)f.stats.real_collisions);
     assert_true(f.stats.guide_rounds == RENDER_GUIDE_ROUNDS);
+    /* the radiance a furnace's training paths bring back hardly varies: nothing to guide */
+    assert_true(f.stats.guided_vertices < f.stats.real_collisions / 10);
     for (int k = 0; k < 3; k++)
         expect_mean(frame_est(&f, k), 1, 12, 0, "by default, channel %d", k);
     frame_free(&f);
@@ -321,11 +324,11 @@ static void same_seed_same_image_for_any_thread_count(void **state)
                         "light_source { <1, 4, -3>, 1 }\n"
                         "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
                         "  scattering { 1, 1 } density { spherical } } } }\n";
-    guide_min_contrast = 1; /* guided wherever the guide has a fit: its training is threaded */
+    guide_everywhere = true; /* guided wherever the guide has a fit: its training is threaded */
     Frame a = render_text(scene, 20, 13, 8, INTEGRATOR_MIS, 1, 7);
     Frame b = render_text(scene, 20, 13, 8, INTEGRATOR_MIS, 2, 7);
     Frame c = render_text(scene, 20, 13, 8, INTEGRATOR_MIS, 2, 8);
-    guide_min_contrast = 0;
+    guide_everywhere = false;
     assert_true(a.stats.guided_vertices > 0);
     assert_memory_equal(a.rgb, b.rgb, sizeof(float) * 20 * 13 * 3);
     assert_memory_equal(a.var, b.var, sizeof(float) * 20 * 13 * 3);

@@ -437,6 +437,15 @@ void guide_fit_phase(Guide *g, double ecc)
     }
 }
 
+int guide_guiding_leaves(const Guide *g)
+{
+    int n = 0;
+    for (int i = 0; g->has_tree && i < g->n_leaves; i++)
+        n += g->fitted[i] && g->contrast[i] >= g->min_contrast &&
+             g->variation[i] >= g->min_variation;
+    return n;
+}
+
 Guide *guide_new(int n_tiles, double min_contrast, double min_variation)
 {
     Guide *g = calloc(1, sizeof *g);

@@ -249,7 +249,7 @@ static void guided_furnace_stays_at_one(void **state)
     print_message("# by default: %llu of %llu vertices guided\n",
                   (unsigned long long)f.stats.guided_vertices,
                   (unsigned long long)f.stats.real_collisions);
-    assert_true(f.stats.guide_rounds == RENDER_GUIDE_ROUNDS);
+    assert_true(f.stats.guide_rounds == 2); /* the training stops there */
     /* the radiance a furnace's training paths bring back hardly varies: nothing to guide */
     assert_true(f.stats.guided_vertices < f.stats.real_collisions / 10);
     for (int k = 0; k < 3; k++)

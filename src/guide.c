@@ -437,12 +437,15 @@ void guide_fit_phase(Guide *g, double ecc)
     }
 }
 
-int guide_guiding_leaves(const Guide *g)
+int guide_guiding_leaves(const Guide *g, int *fitted)
 {
     int n = 0;
-    for (int i = 0; g->has_tree && i < g->n_leaves; i++)
+    *fitted = 0;
+    for (int i = 0; g->has_tree && i < g->n_leaves; i++) {
+        *fitted += g->fitted[i];
         n += g->fitted[i] && g->contrast[i] >= g->min_contrast &&
              g->variation[i] >= g->min_variation;
+    }
     return n;
 }
 

@@ -111,8 +111,9 @@ double guide_pdf(const GuideMixture *m, Vec3 dir);
 /* A direction from m's density with three uniform numbers; returns its pdf (0: none). */
 double guide_sample(const GuideMixture *m, double u0, double u1, double u2, Vec3 *dir);
 
-/* The leaves that guide (guide_new's criteria): none, and the guide is no use. */
-int guide_guiding_leaves(const Guide *g);
+/* The leaves that guide (guide_new's criteria), and those fitted at all: fitted leaves and
+ * none that guides, and the guide is no use. */
+int guide_guiding_leaves(const Guide *g, int *fitted);
 
 typedef struct GuideStats {
     int rounds, leaves;

@@ -2074,9 +2074,11 @@ static void end_of_training_pass(Job *job)
     if (job->train_pass == (1 << (job->train_round + 1)) - 1) {
         guide_update(job->guide); /* out of memory: the last fit stays, still unbiased */
         job->train_round++;
-        /* two rounds that found nothing to guide: a scene where guiding has nothing to win
-         * pays three training passes of about RENDER_GUIDE_PIXELS paths, not fifteen */
-        if (job->train_round == 2 && guide_guiding_leaves(job->guide) == 0)
+        /* two rounds that fitted leaves and found nothing to guide: a scene where guiding has
+         * nothing to win pays three training passes of about RENDER_GUIDE_PIXELS paths, not fifteen
+         */
+        int fitted;
+        if (job->train_round == 2 && guide_guiding_leaves(job->guide, &fitted) == 0 && fitted > 0)
             job->train_round = RENDER_GUIDE_ROUNDS;
     }
     job->elapsed = now_s() - job->start;

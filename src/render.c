@@ -6,10 +6,14 @@
  * are that note's. Three refinements keep that single code path and its pdfs: homogeneous
  * stretches in closed form (closed_form), residual ratio tracking against the grid's lower
  * bounds (ratio_track), and equiangular vertices toward point-like lights as a second distance
- * technique, tracked by r_chain and r_e on the Flight (equiangular_vertices).
+ * technique, tracked by r_chain and r_e on the Flight (equiangular_vertices). mis guides its
+ * scattering directions (guide.h, trained before the image on paths of its own): the guided
+ * mixture's pdf is the direction pdf everywhere, and a weight window roulettes and splits the
+ * guided paths (scatter).
  *
  * Never parses, never writes files; per-thread counters are summed at the end, and the hot
- * path takes no lock and allocates nothing. */
+ * path takes no lock and allocates nothing (but for a training path's samples, appended to
+ * its tile's buffer, which grows to a bound). */
 #include "config.h"
 
 #include "render.h"

@@ -1157,6 +1157,21 @@ static FlightEnd leave_vertex(const Ctx *c, Path *p, const Vertex *v, Ray *ray)
     return FLIGHT_SCATTERED;
 }
 
+/* The split path's other copies, each from vertex v to its end, their estimates added to
+ * p's. */
+static void split_path(const Ctx *c, Path *p, const Vertex *v, Ray ray, int copies)
+{
+    for (int i = 0; i < copies; i++) {
+        Path q = *p;
+        q.L = col_all(0);
+        Ray r = ray;
+        if (leave_vertex(c, &q, v, &r) == FLIGHT_SCATTERED)
+            trace(c, &q, r);
+        for (int j = 0; j < 3; j++)
+            p->L.v[j] += q.L.v[j];
+    }
+}
+
 /* Russian roulette and splitting by the guide's estimate (Vorba and Krivanek 2016, adjoint-
  * driven): a path at a guided vertex should weigh about pixel / expected, the pixel's
  * estimate over the radiance the guide expects the vertex to scatter on, so that what it
@@ -1197,40 +1212,46 @@ static int weight_window(const Ctx *c, Path *p, double expected)
  * mixture of the guide's product with it and the phase function itself. That mixture's pdf
  * is the direction's pdf everywhere the unidirectional technique is weighed: in r_l for the
  * emitter the path may hit (D10) and in NEE's weight at this vertex (connect_light). */
+/* A guided vertex (the leaf of x learned where light comes from): NEE weighed against the
+ * guided mixture, the weight window, and a direction from that mixture. */
+static FlightEnd scatter_guided(const Ctx *c, Path *p, Vertex *v, const GuideMixture *learned,
+                                Ray *ray)
+{
+    GuideMixture product;
+    if (!guide_product(c->guide, learned, v->x, ray->d, phase_mean_cosine(v->am, v->x, c),
+                       &product)) {
+        next_event(c, p, v);
+        return leave_vertex(c, p, v, ray);
+    }
+    v->guided = &product;
+    next_event(c, p, v);
+    p->guided = true;
+    c->count->guided++;
+    int copies = weight_window(c, p, product.radiance);
+    if (copies < 1)
+        return FLIGHT_PATH_ENDS;
+    if (copies > 1)
+        split_path(c, p, v, *ray, copies - 1);
+    return leave_vertex(c, p, v, ray);
+}
+
 static FlightEnd scatter(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, Vec3 x,
                          const Coeffs *k, const Flight *fl)
 {
     p->depth++;
     c->count->real_collisions++;
-    GuideMixture product;
-    const GuideMixture *learned = c->guide ? guide_lookup(c->guide, x) : NULL;
-    bool guided =
-        learned && c->integrator != INTEGRATOR_SINGLE &&
-        guide_product(c->guide, learned, x, ray->d, phase_mean_cosine(am, x, c), &product);
     Vertex v = {.x = x,
                 .d = ray->d,
                 .in_medium = true,
                 .am = am,
                 .k = k,
-                .fl = fl->equiangular ? fl : NULL,
-                .guided = guided ? &product : NULL};
+                .fl = fl->equiangular ? fl : NULL};
+    const GuideMixture *learned = c->guide ? guide_lookup(c->guide, x) : NULL;
+    if (learned && c->integrator != INTEGRATOR_SINGLE)
+        return scatter_guided(c, p, &v, learned, ray);
     next_event(c, p, &v);
     if (c->integrator == INTEGRATOR_SINGLE)
         return FLIGHT_PATH_ENDS;
-    p->guided |= guided;
-    c->count->guided += guided;
-    int copies = guided ? weight_window(c, p, product.radiance) : 1;
-    if (copies < 1)
-        return FLIGHT_PATH_ENDS;
-    for (int i = 1; i < copies; i++) { /* the split path's other copies, each to its end */
-        Path q = *p;
-        q.L = col_all(0);
-        Ray r = *ray;
-        if (leave_vertex(c, &q, &v, &r) == FLIGHT_SCATTERED)
-            trace(c, &q, r);
-        for (int j = 0; j < 3; j++)
-            p->L.v[j] += q.L.v[j];
-    }
     return leave_vertex(c, p, &v, ray);
 }
 
@@ -1815,6 +1836,7 @@ typedef struct Job {
     double *estimate;  /* per lattice pixel, after the training: the weight window's pixel
                           estimate; NULL before, and without guiding */
     double *window;    /* estimate's storage */
+    bool guide_useful; /* after the training: some leaf guides */
     pthread_barrier_t barrier;
     pthread_mutex_t gate;
     pthread_cond_t open;
@@ -1857,7 +1879,7 @@ static Col pixel_sample(Job *job, Counters *count, Sampler *sampler, int x, int 
              job->equi_covers_media,
              count,
              &s,
-             job->guide,
+             trace || job->guide_useful ? job->guide : NULL,
              trace,
              trace ? 0 : pixel_estimate(job, x, y),
              &splits_left};
@@ -2090,6 +2112,8 @@ static void end_of_training_pass(Job *job)
         job->training = false;
         job->training_s = job->elapsed;
         window_estimates(job);
+        int fitted; /* a guide that guides nowhere: the image's paths do not even look it up */
+        job->guide_useful = guide_guiding_leaves(job->guide, &fitted) > 0;
     }
 }
 

@@ -95,6 +95,8 @@ refused "another size" "rendered with size 96x72, and this render has size 64x72
     -W 64 -H 72 -s 40 --resume part.exr "$S"
 refused "another integrator" "integrator mis, and this render has integrator nee" \
     $R -s 40 --integrator nee --resume part.exr "$S"
+refused "guiding off" "guiding on, and this render has guiding off" \
+    $R -s 40 --guiding off --resume part.exr "$S"
 sed 's/^camera/\/\/ an edit\ncamera/' "$S" > edited.nsc
 cp "$top_srcdir/scenes/common.inc" . 2> /dev/null
 refused "an edited scene" "a render of another scene" $R -s 40 --resume part.exr edited.nsc

@@ -1,7 +1,9 @@
 /* guide.c: the learned incident radiance of guide.h: a kd-tree of leaves, each with a von
  * Mises-Fisher mixture fitted by weighted expectation-maximisation (Herholz et al. 2019, and
  * the fitting of Open PGL: lobes warm-started from the last round, weights by radiance over
- * the sampling pdf, a prior that keeps a lobe fed by few samples broad). */
+ * the sampling pdf, a prior that keeps a lobe fed by few samples broad), plus a component of
+ * fixed shape toward one light whose share the same EM fits; the phase function's own fit
+ * as lobes, and the product of the two. */
 #include "config.h"
 
 #include "guide.h"
@@ -19,8 +21,10 @@ enum {
  * light would otherwise pull a whole leaf's mixture onto its one direction. */
 #define WEIGHT_CAP 100.0
 /* Each lobe keeps this share of a leaf's weight whatever the samples say, so that none dies
- * for good, and its mean cosine is shrunk as if PRIOR_SAMPLES more samples had been spread
- * evenly: a lobe that few samples feed stays broad. */
+ * for good, and its kappa is pulled toward PRIOR_KAPPA as if PRIOR_SAMPLES more samples had
+ * had that one: a lobe that few samples feed stays broad, one that many feed keeps its
+ * sharpness (shrinking the mean cosine instead broadens every sharp lobe, since kappa grows
+ * as 1 / (1 - r)). */
 #define WEIGHT_PRIOR 0.01
 #define PRIOR_SAMPLES 8.0
 #define PRIOR_KAPPA 1.0
@@ -39,9 +43,9 @@ typedef struct Node {
 } Node;
 
 /* Henyey-Greenstein |g| = i / PHASE_TABLE_STEPS as GUIDE_PHASE_LOBES lobes about the
- * forward direction: weights and concentrations. */
-/* The table serves vertices where media of different g overlap (each medium's own g is fitted
- * exactly, guide_fit_phase): steps of 0.05 in g are close enough there. */
+ * forward direction: weights and concentrations. The table serves vertices where media of
+ * different g overlap (each medium's own g is fitted exactly, guide_fit_phase): steps of
+ * 0.05 in g are close enough there. */
 enum { PHASE_TABLE_STEPS = 20, PHASE_FIT_POINTS = 512, PHASE_FIT_ITERATIONS = 60 };
 typedef struct PhaseLobes {
     double w[GUIDE_PHASE_LOBES], kappa[GUIDE_PHASE_LOBES];

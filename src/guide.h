@@ -2,9 +2,10 @@
  * a kd-tree over the space where paths scatter, each leaf holding a mixture of von
  * Mises-Fisher lobes fitted to the incident radiance that training paths saw there (Herholz
  * et al. 2019; the structure of Open PGL, built for nullray's needs alone). The renderer
- * multiplies a leaf's mixture by a lobe standing for the phase function and samples
+ * multiplies a leaf's mixture by lobes standing for the phase function and samples
  * scattering directions from that product, in a defensive mixture with phase sampling, so
- * every estimate stays unbiased whatever the guide learned (render.c).
+ * every estimate stays unbiased whatever the guide learned; it also rests its weight window
+ * (Russian roulette and splitting) on the radiance a leaf expects (render.c).
  *
  * Training is deterministic: each training tile appends its samples to a buffer of its own,
  * and guide_update reads the buffers in tile order, so no thread count or schedule shows in
@@ -52,7 +53,8 @@ typedef struct GuideMixture {
 } GuideMixture;
 
 /* One training sample: where, the direction the path left in, and the incident radiance it
- * brought back over the pdf that direction was drawn with. */
+ * brought back over the pdf that direction was drawn with (the fit's weight), and alone (how
+ * much it varies says whether there is anything to guide). */
 typedef struct GuideSample {
     float x[3], dir[3];
     float weight;

@@ -1185,6 +1185,8 @@ static int weight_window(const Ctx *c, Path *p, double expected)
     if (!(c->pixel_estimate > 0) || !(expected > 0) || !(ru > 0))
         return 1;
     double weight = avg(p->beta) / ru, centre = c->pixel_estimate / expected;
+    if (!isfinite(weight) || !isfinite(centre) || !(centre > 0))
+        return 1; /* no window to hold it to */
     if (weight < centre / WEIGHT_WINDOW) {
         double q = weight / centre;
         if (sampler_next(c->s) >= q) {

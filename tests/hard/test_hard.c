@@ -6,7 +6,9 @@
  *     slab that nullray takes in closed form has no noise (standard error below 1e-6 of the
  *     value) and is held to the pixel footprint's slack, then rendered again against an explicit
  *     majorant so that the trackers meet the same closed form;
- *   - estimators against mis: whole-image means per channel within z combined standard errors.
+ *   - estimators against mis: whole-image means per channel within z combined standard errors;
+ *     among them mis guided wherever its guide has a fit against mis by default (path
+ *     guiding must never bias, and by default it guides few of these cases).
  * z comes from the number of comparisons the whole test makes (Knobs.family; stats.h), so that
  * a correct renderer fails a test for at most one seed in a thousand; tests/README.md records
  * the failure rates over 200 seeds. Seeds are fixed (NR_SEED moves them).
@@ -41,13 +43,20 @@ typedef struct Knobs {
     int family;      /* comparisons the whole test makes: sets z (stats.h) */
 } Knobs;
 
-static Frame render_with(const char *text, Integrator integ, const Knobs *k, uint64_t seed)
+static Frame render_guided(const char *text, Integrator integ, const Knobs *k, uint64_t seed,
+                           bool everywhere)
 {
     RenderOptions o = {0};
+    o.guide_everywhere = everywhere;
     o.width = SIZE, o.height = SIZE, o.spp = k->spp, o.integrator = integ, o.max_depth = 1000;
     o.seed = test_seed(seed), o.threads = 2, o.constant_majorant = k->constant_majorant;
     o.equiangular_samples = k->equiangular;
     return render_frame(text, &o);
+}
+
+static Frame render_with(const char *text, Integrator integ, const Knobs *k, uint64_t seed)
+{
+    return render_guided(text, integ, k, seed, false);
 }
 
 /* 3 comparisons */
@@ -61,14 +70,19 @@ static void agree_within(const Frame *a, const char *a_name, const Frame *b, con
     }
 }
 
-/* Renders with all three estimators; uni and nee must agree with mis unless skip_uni (6
- * comparisons, 3 with skip_uni). */
+/* Renders with all three estimators; uni and nee must agree with mis unless skip_uni; and mis
+ * guided wherever its guide has a fit (RenderOptions.guide_everywhere: by default mis guides
+ * only where the training finds something to win, which most of these cases are not) must
+ * agree with mis as it renders by default (9 comparisons, 6 with skip_uni). */
 static void estimators_agree(const char *text, const Knobs *k, bool skip_uni, Frame out[3])
 {
     for (int i = 0; i < 3; i++)
         out[i] = render_with(text, all[i], k, 900 + (uint64_t)i);
     for (int i = skip_uni ? 2 : 1; i < 3; i++)
         agree_within(&out[i], integrator_name(all[i]), &out[0], "mis", k->family);
+    Frame guided = render_guided(text, INTEGRATOR_MIS, k, 903, true);
+    agree_within(&guided, "mis guided everywhere", &out[0], "mis", k->family);
+    frame_free(&guided);
 }
 
 static void frames_free(Frame f[3])
@@ -161,7 +175,7 @@ static void slab_closed_form(const char *fmt, const char *majorant, const Knobs 
 static void extremely_dense(void **state)
 {
     (void)state;
-    Knobs k = {64, false, 0, 18 + 6};
+    Knobs k = {64, false, 0, 18 + 9};
     const double one[3] = {1, 1, 1}, five[3] = {5, 5, 5};
     slab_closed_form(SLAB_CAMERA "background { rgb 5 }\n" SLAB(1, 2, "absorption 1e4 emission 1e4"),
                      "majorant 1.5e4", &k, 512, one, five, 0);
@@ -211,7 +225,7 @@ static double mean_chord(const char *camera_text, int n)
 static void extremely_thin(void **state)
 {
     (void)state;
-    Knobs k = {64, false, 0, 18 + 6 + 3};
+    Knobs k = {64, false, 0, 18 + 6 + 6};
     double T = exp(-1e-5), want = 0.5 * T + 2 * (1 - T); /* e / sigma_a = 2e-5 / 1e-5 */
     const double w3[3] = {want, want, want}, half[3] = {0.5, 0.5, 0.5};
     slab_closed_form(SLAB_CAMERA
@@ -247,7 +261,7 @@ static void majorant_far_above_the_density(void **state)
         "background { rgb <0.2, 0.3, 0.4> }\nlight_source { <-3, 3, -3>, rgb 1 }\n"
         "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { scattering { 1, 2 } "
         "absorption 0.5 density { spherical } majorant 2500 } } }\n";
-    Knobs k = {16, true, 0, 6 + 3};
+    Knobs k = {16, true, 0, 9 + 3};
     Frame f[3], g = render_with(tight, INTEGRATOR_MIS, &k, 42);
     estimators_agree(loose, &k, false, f);
     agree_within(&f[0], "mis with majorant 1000x", &g, "mis with a tight majorant", k.family);
@@ -261,16 +275,28 @@ static void majorant_far_above_the_density(void **state)
  * radiance 1, so every pixel is 1 for any phase function. Next-event estimation alone fails here
  * by construction (the paper's point): a light sample lands in the phase function's lobe of
  * about 1e-6 sr almost never, so its mean is heavy-tailed (measured: 0.47, 1.30, 0.77 at 128,
- * 1024, 8192 spp, rel_stderr above 1). It must stay finite; mis and uni must be exact. */
+ * 1024, 8192 spp, rel_stderr above 1). It must stay finite; mis and uni must be exact, and mis
+ * guided regardless must stay at 1. */
 static void henyey_greenstein_extremes(void **state)
 {
     (void)state;
-    Knobs k = {256, false, 0, 6 + 6};
+    Knobs k = {256, false, 0, 6 + 6 + 6};
     const double one[3] = {1, 1, 1}, none[3] = {0, 0, 0};
-    closed_form_but(FURNACE_SPHERE("scattering { 5, 2 eccentricity 0.999 }"), &k, one, none,
-                    INTEGRATOR_NEE);
-    closed_form_but(FURNACE_SPHERE("scattering { 5, 2 eccentricity -0.999 }"), &k, one, none,
-                    INTEGRATOR_NEE);
+    const char *furnace[2] = {FURNACE_SPHERE("scattering { 5, 2 eccentricity 0.999 }"),
+                              FURNACE_SPHERE("scattering { 5, 2 eccentricity -0.999 }")};
+    for (int i = 0; i < 2; i++) {
+        closed_form_but(furnace[i], &k, one, none, INTEGRATOR_NEE);
+        /* guided wherever the guide has a fit (by default it finds nothing to guide in a
+         * furnace): its weights add noise, never a bias (3 comparisons each) */
+        Frame f = render_guided(furnace[i], INTEGRATOR_MIS, &k, 910 + (uint64_t)i, true);
+        assert_true(f.stats.guided_vertices > 0);
+        for (int c = 0; c < 3; c++)
+            expect_mean(frame_est(&f, c), 1, k.family, 0,
+                        "mis guided everywhere, g %s0.999, "
+                        "channel %d",
+                        i ? "-" : "", c);
+        frame_free(&f);
+    }
 }
 
 /* The fraction of pixels with light in them. */
@@ -293,7 +319,7 @@ static double lit_fraction(const Frame *f)
 static void tiny_spherical_light(void **state)
 {
     (void)state;
-    Knobs k = {128, false, 0, 3 + 3};
+    Knobs k = {128, false, 0, 6 + 6};
     const char *outside = LIT_SPHERE_CAMERA
         "sphere { <-2, 1.5, -1>, 1e-4 pigment { rgb 1 } finish { emission 3e8 diffuse 0 } }\n"
         "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { scattering { 5, 1.5 "
@@ -320,7 +346,7 @@ static void tiny_spherical_light(void **state)
 static void chromatic_extremes(void **state)
 {
     (void)state;
-    Knobs k = {4, false, 0, 18 + 6};
+    Knobs k = {4, false, 0, 18 + 9};
     const double want[3] = {exp(-100), exp(-1), exp(-0.01)}, one[3] = {1, 1, 1};
     slab_closed_form(SLAB_CAMERA "background { rgb 1 }\n" SLAB(1, 2, "absorption <100, 1, 0.01>"),
                      "majorant 150", &k, 600, want, one, 0);
@@ -339,7 +365,7 @@ static void chromatic_extremes(void **state)
 static void camera_and_light_inside_a_medium(void **state)
 {
     (void)state;
-    Knobs k = {512, false, 0, 6 + 6};
+    Knobs k = {512, false, 0, 9 + 9};
     Frame f[3];
     estimators_agree("camera { location <0.1, 0, -0.2> look_at <0, 0, 1> angle 70 }\n"
                      "background { rgb <0.5, 0.6, 0.8> }\n"
@@ -360,7 +386,7 @@ static void camera_and_light_inside_a_medium(void **state)
 static void nested_and_overlapping_media(void **state)
 {
     (void)state;
-    Knobs k = {4, false, 0, 18 + 6};
+    Knobs k = {4, false, 0, 18 + 9};
     double tau = 0.2 * 2 + 0.4 * 2 + 1.0 * 0.3;
     const double want[3] = {exp(-tau), exp(-tau), exp(-tau)}, one[3] = {1, 1, 1};
     slab_closed_form(SLAB_CAMERA "background { rgb 1 }\n" SLAB(1, 3, "absorption 0.2")
@@ -385,7 +411,7 @@ static void nested_and_overlapping_media(void **state)
 static void medium_touching_a_surface(void **state)
 {
     (void)state;
-    Knobs k = {128, false, 0, 6};
+    Knobs k = {128, false, 0, 9};
     Frame f[3];
     estimators_agree("camera { location <0, 1, -4> look_at <0, -0.5, 0> angle 50 }\n"
                      "background { rgb <0.2, 0.3, 0.4> }\n"
@@ -402,7 +428,7 @@ static void medium_touching_a_surface(void **state)
 static void scene_scale_does_not_matter(void **state)
 {
     (void)state;
-    Knobs k = {512, false, 0, 3 * 6 + 2 * 3};
+    Knobs k = {512, false, 0, 3 * 9 + 2 * 3};
     const double scales[3] = {1, 1e-3, 1e4};
     Frame f[3][3];
     for (int s = 0; s < 3; s++) {

@@ -621,7 +621,8 @@ bool guide_update(Guide *g)
                    (GUIDE_MAX_LEAVES + 1) * sizeof *start;
     size_t k = 0;
     for (int t = 0; t < g->n_tiles; t++) { /* tile order: the fit sees one order always */
-        memcpy(all + k, g->buf[t].s, g->buf[t].n * sizeof *all);
+        if (g->buf[t].n > 0) /* a tile that got none has no buffer at all */
+            memcpy(all + k, g->buf[t].s, g->buf[t].n * sizeof *all);
         k += g->buf[t].n;
         g->buf[t].n = 0;
     }

@@ -125,13 +125,6 @@ double guide_pdf(const GuideMixture *m, Vec3 dir)
     return p;
 }
 
-static void basis(Vec3 n, Vec3 *a, Vec3 *b)
-{
-    Vec3 t = fabs(n.x) < 0.9 ? v3(1, 0, 0) : v3(0, 1, 0);
-    *a = v3_normalize(v3_cross(n, t));
-    *b = v3_cross(n, *a);
-}
-
 double guide_sample(const GuideMixture *m, double u0, double u1, double u2, Vec3 *dir)
 {
     if (m->n < 1)
@@ -149,7 +142,7 @@ double guide_sample(const GuideMixture *m, double u0, double u1, double u2, Vec3
     cos_t = num_max(-1, num_min(1, cos_t));
     double sin_t = sqrt(num_max(0, 1 - cos_t * cos_t)), phi = 2 * M_PI * u2;
     Vec3 a, b;
-    basis(l->mu, &a, &b);
+    v3_basis(l->mu, &a, &b);
     *dir = v3_normalize(v3_add(v3_scale(l->mu, cos_t), v3_add(v3_scale(a, sin_t * cos(phi)),
                                                               v3_scale(b, sin_t * sin(phi)))));
     return guide_pdf(m, *dir);
@@ -427,7 +420,8 @@ void guide_set_light(Guide *g, Vec3 position, double ecc)
 {
     g->has_light = true;
     g->light_pos = position;
-    fit_phase(num_min(fabs(ecc), 0.9999), &g->light_shape);
+    guide_fit_phase(g, ecc); /* the medium's own fit, which the product uses too */
+    g->light_shape = *phase_lobes(g, ecc);
 }
 
 void guide_fit_phase(Guide *g, double ecc)
@@ -621,7 +615,7 @@ bool guide_update(Guide *g)
                    (GUIDE_MAX_LEAVES + 1) * sizeof *start;
     size_t k = 0;
     for (int t = 0; t < g->n_tiles; t++) { /* tile order: the fit sees one order always */
-        if (g->buf[t].n > 0) /* a tile that got none has no buffer at all */
+        if (g->buf[t].n > 0)               /* a tile that got none has no buffer at all */
             memcpy(all + k, g->buf[t].s, g->buf[t].n * sizeof *all);
         k += g->buf[t].n;
         g->buf[t].n = 0;

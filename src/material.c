@@ -302,19 +302,12 @@ Vec3 surface_normal(const Texture *t, Vec3 p, Vec3 n, Vec3 v, const Xform *to_wo
 
 /* ---- the physical lobes ---- */
 
-static void frame(Vec3 n, Vec3 *a, Vec3 *b)
-{
-    Vec3 t = fabs(n.x) > 0.5 ? v3(0, 1, 0) : v3(1, 0, 0);
-    *a = v3_normalize(v3_cross(n, t));
-    *b = v3_cross(n, *a);
-}
-
 /* A direction about axis with density (e + 1) / 2 pi cos^e of the angle to it. */
 static Vec3 power_cosine(Vec3 axis, double e, double u1, double u2)
 {
     double c = pow(u1, 1 / (e + 1)), s = sqrt(fmax(0.0, 1 - c * c)), phi = 2 * M_PI * u2;
     Vec3 a, b;
-    frame(axis, &a, &b);
+    v3_basis(axis, &a, &b);
     return v3_normalize(
         v3_add(v3_scale(axis, c), v3_add(v3_scale(a, s * cos(phi)), v3_scale(b, s * sin(phi)))));
 }
@@ -380,7 +373,7 @@ bool surface_sample(const Surface *s, Vec3 n, Vec3 v, double u0, double u1, doub
     if (u0 < w_d) {
         double r = sqrt(u1), phi = 2 * M_PI * u2;
         Vec3 a, b;
-        frame(n, &a, &b);
+        v3_basis(n, &a, &b);
         *wi = v3_normalize(v3_add(v3_scale(n, sqrt(fmax(0.0, 1 - u1))),
                                   v3_add(v3_scale(a, r * cos(phi)), v3_scale(b, r * sin(phi)))));
     } else if (u0 < w_d + w_p) {

@@ -536,12 +536,6 @@ double phase_eval(PhaseType type, double g, double c)
 }
 
 /* Any unit vector perpendicular to n, and the third axis. */
-static void basis(Vec3 n, Vec3 *a, Vec3 *b)
-{
-    Vec3 t = fabs(n.x) > 0.5 ? v3(0, 1, 0) : v3(1, 0, 0);
-    *a = v3_normalize(v3_cross(n, t));
-    *b = v3_cross(n, *a);
-}
 
 double phase_sample(PhaseType type, double g, Vec3 forward, double u1, double u2, Vec3 *out)
 {
@@ -578,7 +572,7 @@ double phase_sample(PhaseType type, double g, Vec3 forward, double u1, double u2
     }
     double phi = 2 * M_PI * u2;
     Vec3 a, b;
-    basis(forward, &a, &b);
+    v3_basis(forward, &a, &b);
     *out = v3_normalize(
         v3_add(v3_scale(forward, cos_theta),
                v3_add(v3_scale(a, sin_theta * cos(phi)), v3_scale(b, sin_theta * sin(phi)))));

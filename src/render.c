@@ -1124,8 +1124,10 @@ static double phase_mean_cosine(const ActiveMedia *am, Vec3 x, const Ctx *c)
 static void trace_vertex(const Ctx *c, const Path *p, Vec3 x, Vec3 w, double p_dir)
 {
     GuideTrace *t = c->trace;
+    if (!t || t->n >= GUIDE_PATH_VERTICES) /* an image path: nothing to record */
+        return;
     double ru = avg(p->r_u);
-    if (!t || t->n >= GUIDE_PATH_VERTICES || !(ru > 0))
+    if (!(ru > 0))
         return;
     t->v[t->n++] = (GuideVertex){x, w, avg(p->beta) / ru, avg(p->L), p_dir};
 }

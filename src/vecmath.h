@@ -64,6 +64,14 @@ static inline Vec3 v3_normalize(Vec3 a)
     return l > 0 ? v3_scale(a, 1.0 / l) : a;
 }
 
+/* Two unit vectors that make an orthonormal frame with unit vector n. */
+static inline void v3_basis(Vec3 n, Vec3 *a, Vec3 *b)
+{
+    Vec3 t = fabs(n.x) > 0.5 ? v3(0, 1, 0) : v3(1, 0, 0);
+    *a = v3_normalize(v3_cross(n, t));
+    *b = v3_cross(n, *a);
+}
+
 static inline Affine affine_identity(void)
 {
     return (Affine){{{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}}};

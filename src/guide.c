@@ -112,9 +112,12 @@ static void set_lobe(GuideLobe *l, Vec3 mu, double kappa, double w)
     l->norm = w * vmf_norm(kappa);
 }
 
+/* Beyond exponents of -60 a lobe adds less than 1e-26 of its peak: below a double's rounding
+ * of any pdf it is added to, so its exponential is not worth computing. */
 static double lobe_pdf(const GuideLobe *l, Vec3 dir)
 {
-    return l->norm * exp(l->kappa * (v3_dot(l->mu, dir) - 1));
+    double e = l->kappa * (v3_dot(l->mu, dir) - 1);
+    return e > -60 ? l->norm * exp(e) : 0;
 }
 
 double guide_pdf(const GuideMixture *m, Vec3 dir)
@@ -282,11 +285,11 @@ bool guide_product(const Guide *guide, const GuideMixture *leaf, Vec3 x, Vec3 d,
             double kappa = v3_length(v);
             Vec3 mu = kappa > 1e-9 ? v3_scale(v, 1 / kappa) : l->mu;
             /* l->norm is l->w times its normalisation */
-            double w = ph->w[k] * l->norm * c_p / vmf_norm(kappa) *
-                       exp(num_min(0, kappa - l->kappa - kappa_p));
+            double c = vmf_norm(kappa),
+                   w = ph->w[k] * l->norm * c_p / c * exp(num_min(0, kappa - l->kappa - kappa_p));
             if (!(w > 0) || !isfinite(w))
                 continue;
-            out->lobe[n++] = (GuideLobe){mu, kappa, w, 0};
+            out->lobe[n++] = (GuideLobe){mu, kappa, w, c}; /* norm: C alone, until the end */
             total += w;
         }
     }
@@ -302,8 +305,11 @@ bool guide_product(const Guide *guide, const GuideMixture *leaf, Vec3 x, Vec3 d,
     out->n = kept;
     out->radiance = m->radiance * total;
     out->light_share = 0;
-    for (int i = 0; i < kept; i++)
-        set_lobe(&out->lobe[i], out->lobe[i].mu, out->lobe[i].kappa, out->lobe[i].w / kept_total);
+    for (int i = 0; i < kept; i++) {
+        GuideLobe *l = &out->lobe[i];
+        l->w /= kept_total;
+        l->norm *= l->w;
+    }
     return kept > 0;
 }
 

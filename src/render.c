@@ -323,6 +323,13 @@ static double phase_at(const ActiveMedia *am, Vec3 x, Vec3 d, Vec3 w, const Coef
                        Col *f)
 {
     double cos_t = v3_dot(w, d), total = 0, pdf = 0;
+    if (am->n == 1) { /* f is the phase function itself: no density to look up at x */
+        const Media *m = am->m[0]->media;
+        double p = phase_eval(m->phase, m->eccentricity, cos_t);
+        for (int j = 0; j < 3; j++)
+            f->v[j] = k->sigma_s.v[j] > 0 ? p : 0;
+        return p;
+    }
     Col num = col_all(0);
     for (int i = 0; i < am->n; i++) {
         Col ss;
@@ -343,6 +350,11 @@ static double phase_at(const ActiveMedia *am, Vec3 x, Vec3 d, Vec3 w, const Coef
 
 static bool phase_pick(const ActiveMedia *am, Vec3 x, Vec3 d, const Ctx *c, Vec3 *w)
 {
+    if (am->n == 1) { /* one medium: nothing to choose, no density to look up */
+        double u1 = sampler_next(c->s), u2 = sampler_next(c->s);
+        phase_sample(am->m[0]->media->phase, am->m[0]->media->eccentricity, d, u1, u2, w);
+        return true;
+    }
     double weights[MAX_ACTIVE_MEDIA], total = 0;
     for (int i = 0; i < am->n; i++) {
         Col ss;
@@ -1139,15 +1151,21 @@ static void trace(const Ctx *c, Path *p, Ray ray);
 static FlightEnd leave_vertex(const Ctx *c, Path *p, const Vertex *v, Ray *ray)
 {
     Vec3 w;
+    Col f;
+    double p_dir;
     if (v->guided && sampler_next(c->s) < GUIDE_PROBABILITY) {
         double u0 = sampler_next(c->s), u1 = sampler_next(c->s), u2 = sampler_next(c->s);
-        if (!(guide_sample(v->guided, u0, u1, u2, &w) > 0))
+        double p_guide = guide_sample(v->guided, u0, u1, u2, &w);
+        if (!(p_guide > 0))
             return FLIGHT_PATH_ENDS;
-    } else if (!phase_pick(v->am, v->x, ray->d, c, &w)) {
+        /* vertex_eval's mixture, the guide's pdf being the one just computed */
+        p_dir = GUIDE_PROBABILITY * p_guide +
+                (1 - GUIDE_PROBABILITY) * phase_at(v->am, v->x, v->d, w, v->k, c, &f);
+    } else if (phase_pick(v->am, v->x, ray->d, c, &w)) {
+        p_dir = vertex_eval(c, v, w, &f);
+    } else {
         return FLIGHT_PATH_ENDS;
     }
-    Col f;
-    double p_dir = vertex_eval(c, v, w, &f);
     if (!new_direction(p, f, p_dir, 1.0))
         return FLIGHT_PATH_ENDS;
     p->last_vertex = v->x;

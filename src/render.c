@@ -2084,10 +2084,24 @@ static uint64_t lookups_so_far(const Job *job)
     return n;
 }
 
-/* The weight window's pixel estimates from the training's lattice: each point's mean over its
- * 3 x 3 neighbourhood (fifteen samples each are noisy), at least a tenth of the image's mean
- * (a dark pixel's estimate would split every path that found a little light). None where
- * the training saw no light at all. */
+/* The median of v[0..n), n at most 9 (insertion sort: v is reordered). */
+static double median_of(double *v, int n)
+{
+    for (int i = 1; i < n; i++)
+        for (int j = i; j > 0 && v[j - 1] > v[j]; j--) {
+            double t = v[j];
+            v[j] = v[j - 1], v[j - 1] = t;
+        }
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/* The weight window's pixel estimates from the training's lattice: the median of the means of
+ * each point's 3 x 3 neighbourhood, at least a tenth of the image's mean (a dark pixel's
+ * estimate would split every path that found a little light). A median, not a mean: fifteen
+ * samples of a heavy-tailed estimate are noisy, and one training firefly made its nine
+ * neighbours' mean four times the pixel, a window centred there rouletting paths that weigh
+ * what they should into fireflies of its own (too low an estimate only splits more). None
+ * where the training saw no light at all. */
 static void window_estimates(Job *job)
 {
     int lw = job->lattice_w, lh = job->lattice_h;
@@ -2099,15 +2113,13 @@ static void window_estimates(Job *job)
     double floor = 0.1 * all / (n * lw * lh);
     for (int y = 0; y < lh; y++)
         for (int x = 0; x < lw; x++) {
-            double sum = 0;
+            double near[9];
             int points = 0;
             for (int dy = -1; dy <= 1; dy++)
                 for (int dx = -1; dx <= 1; dx++)
-                    if (x + dx >= 0 && x + dx < lw && y + dy >= 0 && y + dy < lh) {
-                        sum += job->lattice_L[(y + dy) * lw + x + dx];
-                        points++;
-                    }
-            job->window[(size_t)y * lw + x] = num_max(floor, sum / (points * n));
+                    if (x + dx >= 0 && x + dx < lw && y + dy >= 0 && y + dy < lh)
+                        near[points++] = job->lattice_L[(y + dy) * lw + x + dx] / n;
+            job->window[(size_t)y * lw + x] = num_max(floor, median_of(near, points));
         }
     job->estimate = job->window;
 }

@@ -2097,7 +2097,7 @@ static double median_of(double *v, int n)
 
 /* The weight window's pixel estimates from the training's lattice: the median of the means of
  * each point's 3 x 3 neighbourhood, at least a tenth of the image's mean (a dark pixel's
- * estimate would split every path that found a little light). A median, not a mean: fifteen
+ * estimate would split every path that found a little light). A median, not a mean: 31
  * samples of a heavy-tailed estimate are noisy, and one training firefly made its nine
  * neighbours' mean four times the pixel, a window centred there rouletting paths that weigh
  * what they should into fireflies of its own (too low an estimate only splits more). None
@@ -2126,7 +2126,7 @@ static void window_estimates(Job *job)
 
 /* After a training pass: the fit at the end of each round (guide.h), the image's passes
  * after the last. An interrupt waits for the first image pass (the training is short: about
- * RENDER_GUIDE_PIXELS x 15 paths), so that an interrupted render always holds one. */
+ * RENDER_GUIDE_PIXELS x 31 paths), so that an interrupted render always holds one. */
 static void end_of_training_pass(Job *job)
 {
     job->next_tile = 0;
@@ -2135,8 +2135,7 @@ static void end_of_training_pass(Job *job)
         guide_update(job->guide); /* out of memory: the last fit stays, still unbiased */
         job->train_round++;
         /* two rounds that fitted leaves and found nothing to guide: a scene where guiding has
-         * nothing to win pays three training passes of about RENDER_GUIDE_PIXELS paths, not fifteen
-         */
+         * nothing to win pays three training passes of about RENDER_GUIDE_PIXELS paths, not 31 */
         int fitted;
         if (job->train_round == 2 && guide_guiding_leaves(job->guide, &fitted) == 0 && fitted > 0)
             job->train_round = RENDER_GUIDE_ROUNDS;

@@ -117,10 +117,12 @@ typedef struct RenderOptions {
 #define RENDER_GRID_MIB 512
 
 /* Path guiding (guide.h) trains on a lattice of about this many pixels of the whole frame, in
- * this many rounds of 1, 2, 4, ... samples each (15 samples per lattice pixel for 4), before
- * the image's first pass; the image's samples all use the last fit. */
+ * this many rounds of 1, 2, 4, ... samples each (31 samples per lattice pixel for 5), before
+ * the image's first pass; the image's samples all use the last fit. A fifth round made the
+ * dense cloud 15 % more efficient than four (twice the training, 16 leaves instead of 7, and
+ * paths cheaper for it: fewer of them split). */
 #define RENDER_GUIDE_PIXELS 4096
-#define RENDER_GUIDE_ROUNDS 4
+#define RENDER_GUIDE_ROUNDS 5
 /* A leaf guides where its fit is this many times as dense as uniform in some direction, and
  * the radiance its samples brought back has a squared coefficient of variation of this
  * much (guide_new): 15-27 in bench/dense_cloud.nsc, 0.4 in bench/thin_cloud.nsc, 0.2-0.3 in

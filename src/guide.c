@@ -141,7 +141,9 @@ double guide_sample(const GuideMixture *m, double u0, double u1, double u2, Vec3
         u0 -= m->lobe[i].w;
     }
     const GuideLobe *l = &m->lobe[pick];
-    double cos_t = l->kappa < 1e-6 ? 1 - 2 * u1 : 1 + log1p(u1 * expm1(-2 * l->kappa)) / l->kappa;
+    /* exp(-2 kappa) is below a double's precision beyond kappa 20, as in vmf_norm */
+    double e = l->kappa > 20 ? -1 : expm1(-2 * l->kappa);
+    double cos_t = l->kappa < 1e-6 ? 1 - 2 * u1 : 1 + log1p(u1 * e) / l->kappa;
     cos_t = num_max(-1, num_min(1, cos_t));
     double sin_t = sqrt(num_max(0, 1 - cos_t * cos_t)), phi = 2 * M_PI * u2;
     Vec3 a, b;
@@ -251,36 +253,37 @@ static double light_pdf(const Guide *g, Vec3 x, Vec3 dir)
     return p;
 }
 
-/* Mixture m of the leaf of x with its light component as lobes about the direction from x to
- * the light. */
-static void with_light(const Guide *g, const GuideMixture *m, Vec3 x, GuideMixture *out)
+/* The lobes of m, the leaf of x, and of its light component about the direction from x to
+ * the light, into out (no copy of a whole mixture: this runs at every guided vertex); returns
+ * how many. */
+static int with_light(const Guide *g, const GuideMixture *m, Vec3 x, GuideLobe *out)
 {
-    *out = *m;
-    out->light_share = 0;
+    int n = m->n;
+    memcpy(out, m->lobe, (size_t)n * sizeof *out);
     Vec3 to = v3_sub(g->light_pos, x);
     double len = v3_length(to);
     if (!(m->light_share > 0) || !(len > 0))
-        return;
+        return n;
     for (int k = 0; k < GUIDE_PHASE_LOBES; k++)
         if (g->light_shape.w[k] > 0)
-            set_lobe(&out->lobe[out->n++], v3_scale(to, 1 / len), g->light_shape.kappa[k],
+            set_lobe(&out[n++], v3_scale(to, 1 / len), g->light_shape.kappa[k],
                      m->light_share * g->light_shape.w[k]);
+    return n;
 }
 
 bool guide_product(const Guide *guide, const GuideMixture *leaf, Vec3 x, Vec3 d, double g,
                    GuideMixture *out)
 {
-    GuideMixture whole;
-    with_light(guide, leaf, x, &whole);
-    const GuideMixture *m = &whole;
+    GuideLobe whole[GUIDE_LOBES + GUIDE_PHASE_LOBES];
+    int n_whole = with_light(guide, leaf, x, whole);
     const PhaseLobes *ph = phase_lobes(guide, g);
     Vec3 mu_p = g < 0 ? v3_scale(d, -1) : d;
     double total = 0;
     int n = 0;
     for (int k = 0; k < GUIDE_PHASE_LOBES; k++) {
         double kappa_p = ph->kappa[k], c_p = vmf_norm(kappa_p);
-        for (int i = 0; i < m->n; i++) {
-            const GuideLobe *l = &m->lobe[i];
+        for (int i = 0; i < n_whole; i++) {
+            const GuideLobe *l = &whole[i];
             Vec3 v = v3_add(v3_scale(l->mu, l->kappa), v3_scale(mu_p, kappa_p));
             double kappa = v3_length(v);
             Vec3 mu = kappa > 1e-9 ? v3_scale(v, 1 / kappa) : l->mu;
@@ -303,7 +306,7 @@ bool guide_product(const Guide *guide, const GuideMixture *leaf, Vec3 x, Vec3 d,
         if (out->lobe[i].w >= 1e-4 * total)
             out->lobe[kept++] = out->lobe[i], kept_total += out->lobe[i].w;
     out->n = kept;
-    out->radiance = m->radiance * total;
+    out->radiance = leaf->radiance * total;
     out->light_share = 0;
     for (int i = 0; i < kept; i++) {
         GuideLobe *l = &out->lobe[i];

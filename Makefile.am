@@ -322,6 +322,7 @@ EXTRA_DIST = \
 	bench/scaleout \
 	bench/scaleout.pov \
 	bench/dense_cloud.nsc \
+	bench/dense_cloud_3lights.nsc \
 	bench/thin_cloud.nsc \
 	bench/corpus \
 	bench/media-sheet \

@@ -221,7 +221,13 @@ static void white_furnace_henyey_greenstein(void **state)
 /* Path guiding never biases: a furnace of Henyey-Greenstein 0.99 (and -0.99) stays at 1 per
  * channel with mis guided wherever the guide has a fit (guide_everywhere; most vertices
  * then mixed the guide in), and by default, where the guide finds nothing to guide (12
- * comparisons). */
+ * comparisons). Guided regardless, within GUIDED_FURNACE_SLACK more: there the weight window,
+ * centred on a guide fitted to noise, roulettes and splits paths whose weights were exact,
+ * which leaves the estimate unbiased but heavy-tailed, and 256 samples' standard errors short
+ * of it (g = -0.99, 40 seeds: z averaging -0.44 down to -3.3, against -0.12 and -2.7 with the
+ * window off; those seeds' means, by their spread, 1 within 0.4, 0.3 and 1.9 standard errors
+ * per channel). A bias of the guided pdf would be a percent or more. */
+#define GUIDED_FURNACE_SLACK 0.002
 static void guided_furnace_stays_at_one(void **state)
 {
     (void)state;
@@ -239,7 +245,8 @@ static void guided_furnace_stays_at_one(void **state)
                       (unsigned long long)f.stats.real_collisions, f.stats.guide_leaves);
         assert_true(f.stats.guided_vertices > f.stats.real_collisions / 2);
         for (int k = 0; k < 3; k++)
-            expect_mean(frame_est(&f, k), 1, 12, 0, "guided, g %g, channel %d", g[i], k);
+            expect_mean(frame_est(&f, k), 1, 12, GUIDED_FURNACE_SLACK, "guided, g %g, channel %d",
+                        g[i], k);
         frame_free(&f);
     }
     guide_everywhere = false;
@@ -260,7 +267,10 @@ static void guided_furnace_stays_at_one(void **state)
 /* Guided and unguided mis agree on issue 17's hard case, small: a dense (sigma_s 12), strongly
  * forward-scattering (g 0.9) puff with albedo 0.95, lit from the side by a small spherical
  * emitter, where guiding turns the paths toward the light (most vertices guided). Quadrant
- * means within combined standard errors (12 comparisons). */
+ * means within combined standard errors (12 comparisons). The unguided render takes 2048
+ * samples: at 512 its estimate is heavy-tailed (a rare path finds the light), its standard
+ * errors short of it (30 seeds against a long render: z averaging -0.31, down to -4.15, and
+ * one seed in 70 failed; at 2048, -0.02 and -3.19). */
 static void guided_agrees_with_unguided(void **state)
 {
     (void)state;
@@ -273,7 +283,7 @@ static void guided_agrees_with_unguided(void **state)
         "  density { spherical } } } }\n";
     Frame a = render_text(scene, 16, 16, 512, INTEGRATOR_MIS, 2, 40);
     no_guiding = true;
-    Frame b = render_text(scene, 16, 16, 512, INTEGRATOR_MIS, 2, 41);
+    Frame b = render_text(scene, 16, 16, 2048, INTEGRATOR_MIS, 2, 41);
     no_guiding = false;
     print_message("# guided: %llu of %llu vertices, rel_stderr %.3g; unguided rel_stderr %.3g\n",
                   (unsigned long long)a.stats.guided_vertices,

@@ -16,7 +16,7 @@
 # than the noise, so those cases (marked :aa) have POV-Ray supersample every pixel on a 3x3 grid.
 set -u
 . "$top_srcdir/tests/povray-env.sh"
-have_povray || { echo "$povray is not installed: skipped"; exit 77; }
+have_povray || { echo "$pov_program is not installed: skipped"; exit 77; }
 S="$top_srcdir/tests/povray"
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/nullray-povray.XXXXXX") && cd "$tmp" || exit 99
 fail=0

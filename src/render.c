@@ -926,13 +926,20 @@ typedef struct Vertex {
     bool lobe_chosen;       /* surface: they were (NEE to emitters runs only then) */
 } Vertex;
 
+/* The defensive mixture's pdf at a guided vertex: the guide's product GUIDE_PROBABILITY of
+ * the time, the phase function otherwise. */
+static double guided_pdf(double p_guide, double p_phase)
+{
+    return GUIDE_PROBABILITY * p_guide + (1 - GUIDE_PROBABILITY) * p_phase;
+}
+
 static double vertex_eval(const Ctx *c, const Vertex *v, Vec3 wi, Col *f)
 {
     if (v->in_medium) {
         double p_phase = phase_at(v->am, v->x, v->d, wi, v->k, c, f);
         if (!v->guided)
             return p_phase;
-        return GUIDE_PROBABILITY * guide_pdf(v->guided, wi) + (1 - GUIDE_PROBABILITY) * p_phase;
+        return guided_pdf(guide_pdf(v->guided, wi), p_phase);
     }
     return v->choose_surface * surface_eval(v->surf, v->n, v->d, wi, f);
 }
@@ -1159,8 +1166,7 @@ static FlightEnd leave_vertex(const Ctx *c, Path *p, const Vertex *v, Ray *ray)
         if (!(p_guide > 0))
             return FLIGHT_PATH_ENDS;
         /* vertex_eval's mixture, the guide's pdf being the one just computed */
-        p_dir = GUIDE_PROBABILITY * p_guide +
-                (1 - GUIDE_PROBABILITY) * phase_at(v->am, v->x, v->d, w, v->k, c, &f);
+        p_dir = guided_pdf(p_guide, phase_at(v->am, v->x, v->d, w, v->k, c, &f));
     } else if (phase_pick(v->am, v->x, ray->d, c, &w)) {
         p_dir = vertex_eval(c, v, w, &f);
     } else {

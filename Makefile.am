@@ -71,6 +71,7 @@ NR_CORE_SOURCES = \
 	src/world.c \
 	src/render.c \
 	src/guide.c \
+	src/lightdepth.c \
 	src/majorant.c \
 	src/noise.c \
 	src/export.c \
@@ -108,6 +109,7 @@ NR_CORE_HDRS = \
 	src/light.h \
 	src/world.h \
 	src/render.h \
+	src/lightdepth.h \
 	src/guide.h \
 	src/sampler.h \
 	src/majorant.h \

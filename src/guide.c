@@ -414,6 +414,15 @@ static int leaf_of(const Guide *g, Vec3 x)
     return nd->child;
 }
 
+bool guide_bounds(const Guide *g, Vec3 *lo, Vec3 *hi)
+{
+    if (!g->has_tree)
+        return false;
+    *lo = g->nodes[0].lo;
+    *hi = g->nodes[0].hi;
+    return true;
+}
+
 const GuideMixture *guide_lookup(const Guide *g, Vec3 x)
 {
     if (!g->has_tree)

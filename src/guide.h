@@ -110,6 +110,8 @@ bool guide_product(const Guide *guide, const GuideMixture *m, Vec3 x, Vec3 d, do
  * GUIDE_PHASE_FITS of them. Before rendering. */
 void guide_fit_phase(Guide *g, double ecc);
 double guide_pdf(const GuideMixture *m, Vec3 dir);
+/* The box of the first round's samples, the tree's root (false before any fit). */
+bool guide_bounds(const Guide *g, Vec3 *lo, Vec3 *hi);
 /* A direction from m's density with three uniform numbers; returns its pdf (0: none). */
 double guide_sample(const GuideMixture *m, double u0, double u1, double u2, Vec3 *dir);
 

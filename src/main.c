@@ -529,12 +529,12 @@ static void print_stats(const RenderStats *st, double parse_s)
     if (st->guide_rounds > 0)
         printf(" guide_rounds=%d guide_leaves=%d guide_samples=%llu guide_dropped=%llu "
                "guide_mib=%.2f training_s=%.3f guided_vertices=%llu split_copies=%llu "
-               "window_kills=%llu",
+               "window_kills=%llu nee_rouletted=%llu",
                st->guide_rounds, st->guide_leaves, (unsigned long long)st->guide_samples,
                (unsigned long long)st->guide_samples_dropped,
                (double)st->guide_bytes / (1024.0 * 1024.0), st->training_s,
                (unsigned long long)st->guided_vertices, (unsigned long long)st->split_copies,
-               (unsigned long long)st->window_kills);
+               (unsigned long long)st->window_kills, (unsigned long long)st->nee_rouletted);
     putchar('\n');
 }
 

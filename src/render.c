@@ -28,6 +28,7 @@
 
 #include "geometry.h"
 #include "guide.h"
+#include "lightdepth.h"
 #include "light.h"
 #include "majorant.h"
 #include "material.h"
@@ -55,6 +56,7 @@ typedef struct Counters {
     uint64_t nan_discarded, zero_pdf, null_loop_capped, samples_clamped, marched;
     uint64_t guided; /* scattering vertices whose direction the guide's mixture chose */
     uint64_t split_copies, window_kills; /* weight_window's */
+    uint64_t nee_rouletted;              /* connect_light's, by nee_keep */
     double worst_violation;
     const MediumModel *worst_medium;
 } Counters;
@@ -71,16 +73,23 @@ typedef struct Ctx {
     bool equi_covers_media; /* every light that lights media is one of them */
     Counters *count;
     Sampler *s;
-    const Guide *guide;       /* NULL: phase sampling alone */
-    struct GuideTrace *trace; /* a training path's record of its vertices, or NULL */
-    double pixel_estimate;    /* the training's estimate of this pixel; 0: no weight window */
-    int *splits_left;         /* copies the camera path's splits may still make */
+    const Guide *guide;        /* NULL: phase sampling alone */
+    struct GuideTrace *trace;  /* a training path's record of its vertices, or NULL */
+    double pixel_estimate;     /* the training's estimate of this pixel; 0: no weight window */
+    const LightDepths *depths; /* NULL, or depths to the lights (nee_keep) */
+    int *splits_left;          /* copies the camera path's splits may still make */
 } Ctx;
 
 /* The weight window of weight_window: rouletted below centre / WEIGHT_WINDOW, split above
  * centre x WEIGHT_WINDOW, into MAX_SPLIT copies at most, SPLIT_BUDGET per camera path. */
 #define WEIGHT_WINDOW 4.0
 enum { MAX_SPLIT = 8, SPLIT_BUDGET = 64 };
+/* NEE from a medium vertex whose connection promises less than NEE_ROULETTE x the pixel's
+ * estimate, by the light-depth grid's transmittance, is rouletted before its shadow ray, kept
+ * with its promise over that (NEE_MIN_KEEP at least, so that a grid that underestimates
+ * costs at most 1 / NEE_MIN_KEEP in that connection's variance). */
+#define NEE_ROULETTE 0.3
+#define NEE_MIN_KEEP 0.02
 
 /* The share of guided scattering directions drawn from the guide (the rest from the phase
  * function): the defensive mixture that keeps a direction's weight f/p within 1 / (1 -
@@ -976,6 +985,73 @@ static double equiangular_density(const RenderLight *l, const Flight *fl)
 }
 
 /* (D13): light l sampled from the vertex, weighted against the unidirectional technique. */
+
+/* lightdepth.h's estimate: the optical depth from x to light's middle along the majorant
+ * grid's cell midpoints (maj + control) / 2, march_transmittance's pivot, surfaces passed as
+ * if clear and POV-Ray's fogs left out (an estimate only: too little depth keeps more shadow
+ * rays, never a bias). No density lookups: about a microsecond a node. */
+static double pivot_depth(const void *ctx, Vec3 x, int light)
+{
+    const Ctx *c = ctx;
+    const RenderLight *l = &c->w->lights[light];
+    LightSample ls;
+    if (!l->lights_media || !l->casts_shadows || !light_sample(l, x, 0.5, 0.5, &ls))
+        return 0;
+    const World *w = c->w;
+    Ray ray = {x, ls.wi};
+    double remaining = isinf(ls.dist) ? INFINITY : ls.dist * (1 - 1e-6), tau = 0;
+    for (int crossings = 0; crossings < 64; crossings++) {
+        Hit hit;
+        bool has_hit =
+            geometry_intersect(&w->geometry, &ray, 0, remaining, HIDDEN_FROM_SHADOWS, &hit);
+        double t_end = has_hit ? hit.t : remaining;
+        ActiveMedia am;
+        world_media_at(w, v3_add(ray.o, v3_scale(ray.d, isinf(t_end) ? 1.0 : 0.5 * t_end)), &am);
+        without_fog(&am);
+        if (am.n > 0 && isfinite(t_end)) {
+            MajorantWalk walk;
+            walk_start(c, &walk, &am, &ray, t_end);
+            double t0, t1;
+            Col maj, control;
+            while (majorant_walk_next(&walk, &t0, &t1, &maj, &control))
+                if (isfinite(t1))
+                    tau += (avg(maj) + num_min(avg(control), avg(maj))) / 2 * (t1 - t0);
+        }
+        if (!has_hit)
+            break;
+        Vec3 next_o = offset(w, &hit, ray.d);
+        remaining -= v3_length(v3_sub(next_o, ray.o));
+        ray.o = next_o;
+        if (!(remaining > 0))
+            break;
+    }
+    return tau;
+}
+
+/* The chance that NEE's connection from medium vertex v to light l goes on to its shadow
+ * ray: 1, or where the light-depth grid's transmittance exp(-tau) says the light would bring
+ * less than NEE_ROULETTE x the pixel's estimate (the connection's value with the trackers'
+ * ratios a = b = 1), that promise over the threshold, NEE_MIN_KEEP at least. In a dense medium
+ * the shadow rays from deep inside were half the time of all shadow rays and brought almost
+ * nothing (tracking's own roulette ended them, but only after a few collisions). p_light is
+ * NEE's pdf of the direction, p_uni its partner's (0 where none). */
+static double nee_keep(const Ctx *c, const Path *p, const Vertex *v, const RenderLight *l,
+                       const LightSample *ls, Col f, double p_light, double p_uni)
+{
+    if (!(c->pixel_estimate > 0) || !l->casts_shadows)
+        return 1;
+    double tau = light_depths_at(c->depths, (int)(l - c->w->lights), v->x);
+    if (tau < 0)
+        return 1;
+    double value = 0, pdf = 0;
+    for (int j = 0; j < 3; j++) {
+        value += p->beta.v[j] * f.v[j] * ls->radiance.v[j];
+        pdf += p->r_u.v[j] * (p_light + p_uni);
+    }
+    double promise = pdf > 0 ? value / pdf * exp(-tau) : 0, bar = NEE_ROULETTE * c->pixel_estimate;
+    return promise < bar ? num_max(NEE_MIN_KEEP, promise / bar) : 1;
+}
+
 static void connect_light(const Ctx *c, Path *p, const Vertex *v, const RenderLight *l)
 {
     double u1 = sampler_next(c->s), u2 = sampler_next(c->s);
@@ -1010,6 +1086,14 @@ static void connect_light(const Ctx *c, Path *p, const Vertex *v, const RenderLi
     }
     if (col_zero(f))
         return;
+    double P_L = nee_light_prob(c, l);
+    bool uni_partner = !ls.delta && c->integrator != INTEGRATOR_NEE;
+    double keep =
+        v->in_medium ? nee_keep(c, p, v, l, &ls, f, P_L * ls.pdf, uni_partner ? p_v : 0) : 1;
+    if (keep < 1 && !(sampler_next(c->s) < keep)) {
+        c->count->nee_rouletted++;
+        return;
+    }
     ShadowResult sr = {col_all(1), col_all(1), col_all(1)};
     if (l->casts_shadows)
         /* tracked: marching these too (a point light's connection has no partner) makes
@@ -1019,12 +1103,10 @@ static void connect_light(const Ctx *c, Path *p, const Vertex *v, const RenderLi
         return;
     if (col_zero(sr.tr))
         return;
-    double P_L = nee_light_prob(c, l);
     /* at a surface NEE to emitters runs only when the lobes were chosen: that choice is part
      * of the NEE path's pdf as much as of the unidirectional one's; NEE to delta lights runs
      * at every surface vertex */
     double chosen = v->in_medium || ls.delta ? 1.0 : v->choose_surface;
-    bool uni_partner = !ls.delta && c->integrator != INTEGRATOR_NEE;
     Col denom;
     bool directional = c->integrator == INTEGRATOR_DIRMIS; /* Kutz 2017: direction pdfs only */
     /* the same path with this vertex placed by the equiangular technique (ns-mis-design 1.5) */
@@ -1041,7 +1123,7 @@ static void connect_light(const Ctx *c, Path *p, const Vertex *v, const RenderLi
         return;
     }
     for (int j = 0; j < 3; j++)
-        p->L.v[j] += p->beta.v[j] * f.v[j] * sr.tr.v[j] * ls.radiance.v[j] / d;
+        p->L.v[j] += p->beta.v[j] * f.v[j] * sr.tr.v[j] * ls.radiance.v[j] / (d * keep);
 }
 
 /* NEE from the vertex: every POV-Ray light, and one of the other candidates (nee_light_prob). */
@@ -1859,12 +1941,13 @@ typedef struct Job {
     int train_round;  /* fits done */
     int lattice_step; /* training pixels: every lattice_step-th in x and y */
     int lattice_w, lattice_h, train_tiles_x, n_train_tiles;
-    double training_s; /* the training's time, of elapsed */
-    double *lattice_L; /* per lattice pixel: its training samples' sum (their mean radiance) */
-    double *estimate;  /* per lattice pixel, after the training: the weight window's pixel
-                          estimate; NULL before, and without guiding */
-    double *window;    /* estimate's storage */
-    bool guide_useful; /* after the training: some leaf guides */
+    double training_s;   /* the training's time, of elapsed */
+    double *lattice_L;   /* per lattice pixel: its training samples' sum (their mean radiance) */
+    double *estimate;    /* per lattice pixel, after the training: the weight window's pixel
+                            estimate; NULL before, and without guiding */
+    double *window;      /* estimate's storage */
+    bool guide_useful;   /* after the training: some leaf guides */
+    LightDepths *depths; /* after it: NULL, or nee_keep's */
     pthread_barrier_t barrier;
     pthread_mutex_t gate;
     pthread_cond_t open;
@@ -1910,6 +1993,7 @@ static Col pixel_sample(Job *job, Counters *count, Sampler *sampler, int x, int 
              trace || job->guide_useful ? job->guide : NULL,
              trace,
              trace ? 0 : pixel_estimate(job, x, y),
+             trace ? NULL : job->depths,
              &splits_left};
     /* POV-Ray's pixel mapping (povray-media-facts 8), jittered inside the pixel, or through its
      * centre (the two numbers still drawn, so that the rest of the sample is the same) */
@@ -2153,6 +2237,13 @@ static void end_of_training_pass(Job *job)
         window_estimates(job);
         int fitted; /* a guide that guides nowhere: the image's paths do not even look it up */
         job->guide_useful = guide_guiding_leaves(job->guide, &fitted) > 0;
+        Vec3 lo, hi;
+        if (job->guide_useful && guide_bounds(job->guide, &lo, &hi)) {
+            /* where the guide found paths scattering (out of memory: no roulette, no bias) */
+            Ctx c = {.w = job->w, .use_grids = !job->opt->constant_majorant};
+            job->depths = light_depths_new(lo, hi, job->w->n_lights, pivot_depth, &c);
+        }
+        job->training_s = job->elapsed = now_s() - job->start;
     }
 }
 
@@ -2443,6 +2534,7 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
         stats->guided_vertices += k->guided;
         stats->split_copies += k->split_copies;
         stats->window_kills += k->window_kills;
+        stats->nee_rouletted += k->nee_rouletted;
         if (k->worst_violation > stats->worst_violation) {
             stats->worst_violation = k->worst_violation;
             snprintf(stats->worst_medium, sizeof stats->worst_medium, "%s",
@@ -2456,7 +2548,7 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
         stats->guide_leaves = gs.leaves;
         stats->guide_samples = gs.samples;
         stats->guide_samples_dropped = gs.samples_dropped;
-        stats->guide_bytes = gs.bytes;
+        stats->guide_bytes = gs.bytes + light_depths_bytes(job.depths);
         stats->training_s = job.training_s;
     }
     stats->rel_stderr = relative_stderr(&job, &stats->mean_variance);
@@ -2466,6 +2558,7 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
         free(tid), free(wk);
     guide_free(job.guide);
     free(job.lattice_L), free(job.window);
+    light_depths_free(job.depths);
     world_free(w);
     return 0;
 }

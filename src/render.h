@@ -147,10 +147,11 @@ typedef struct RenderStats {
     double worst_violation;          /* largest sigma_t / sigma_maj seen, when above 1 */
     int guide_rounds, guide_leaves;  /* path guiding's fits and kd-tree leaves; 0: no guiding */
     uint64_t guide_samples, guide_samples_dropped; /* training samples fitted; buffers full */
-    size_t guide_bytes;                            /* the most memory the guide held */
-    double training_s;                             /* of time_s: the guide's training */
+    size_t guide_bytes;       /* the guide's peak memory, light-depth grids included */
+    double training_s;        /* of time_s: the guide's training */
     uint64_t guided_vertices; /* scattering vertices that mixed the guide into their pdf */
     uint64_t split_copies, window_kills; /* the guide's weight window: paths split, ended */
+    uint64_t nee_rouletted;              /* NEE ended before its shadow ray (lightdepth.h) */
     char worst_medium[64];               /* the medium where it was seen */
     /* Speed against error without a reference (ns-mis-design section 4): the image's relative
      * standard error sqrt(mean v) / mean L, where v is each pixel channel's variance of its mean

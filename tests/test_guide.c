@@ -1,7 +1,8 @@
 /* test_guide.c: path guiding's parts (guide.h): a mixture and its product with a phase
  * function are densities over the sphere, guide_sample draws from the density guide_pdf
  * reports, the fit finds where light comes from, the fit is the same bytes for the same
- * samples, and the tree and its memory stay bounded. The renders that use the guide are
+ * samples, and the tree and its memory stay bounded; the light-depth grids that NEE's
+ * roulette reads interpolate what they were given. The renders that use the guide are
  * tested in test_render.c (furnaces, guided against unguided). */
 #include "config.h"
 
@@ -15,6 +16,7 @@
 #include <cmocka.h>
 
 #include "guide.h"
+#include "lightdepth.h"
 #include "medium.h"
 #include "sampler.h"
 #include "stats.h"
@@ -195,6 +197,41 @@ static void untrained_and_full(void **state)
     guide_free(g);
 }
 
+/* lightdepth.h's grids: light 0's depth, linear in x, comes back exactly wherever it is asked
+ * (trilinear interpolation of a linear function is the function; 1e-5 for the floats the grid
+ * stores), at the box's nearest point outside it; light 1's estimate failed (NaN) and is
+ * stored as no depth, 0; a light past LIGHT_DEPTH_LIGHTS, or no grid at all, answers -1. */
+static double test_depth(const void *ctx, Vec3 x, int light)
+{
+    (void)ctx;
+    return light == 0 ? 1 + x.x + 2 * x.y + 3 * x.z : light == 1 ? NAN : 5;
+}
+
+static void light_depths_interpolate(void **state)
+{
+    (void)state;
+    Vec3 lo = v3(-1, 0, 2), hi = v3(1, 3, 2.5);
+    LightDepths *d = light_depths_new(lo, hi, LIGHT_DEPTH_LIGHTS + 2, test_depth, NULL);
+    assert_non_null(d);
+    Sampler s = sampler_start(SAMPLER_INDEPENDENT, 5, 0, 0);
+    for (int i = 0; i < 1000; i++) {
+        Vec3 x =
+            v3(lo.x + (hi.x - lo.x) * sampler_next(&s), lo.y + (hi.y - lo.y) * sampler_next(&s),
+               lo.z + (hi.z - lo.z) * sampler_next(&s));
+        assert_true(fabs(light_depths_at(d, 0, x) - test_depth(NULL, x, 0)) < 1e-5);
+        assert_true(light_depths_at(d, 1, x) == 0);
+    }
+    assert_true(fabs(light_depths_at(d, 0, v3(-7, 1, 9)) - test_depth(NULL, v3(-1, 1, 2.5), 0)) <
+                1e-5);
+    assert_true(light_depths_at(d, LIGHT_DEPTH_LIGHTS - 1, v3(0, 1, 2)) == 5);
+    assert_true(light_depths_at(d, LIGHT_DEPTH_LIGHTS, v3(0, 1, 2)) == -1);
+    assert_true(light_depths_at(NULL, 0, v3(0, 1, 2)) == -1);
+    assert_true(light_depths_bytes(d) >= (size_t)LIGHT_DEPTH_LIGHTS * LIGHT_DEPTH_NODES *
+                                             LIGHT_DEPTH_NODES * LIGHT_DEPTH_NODES * sizeof(float));
+    assert_null(light_depths_new(lo, hi, 0, test_depth, NULL));
+    light_depths_free(d);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -202,6 +239,7 @@ int main(void)
         cmocka_unit_test(samples_follow_the_pdf),
         cmocka_unit_test(fit_finds_where_light_comes_from),
         cmocka_unit_test(untrained_and_full),
+        cmocka_unit_test(light_depths_interpolate),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -266,7 +266,8 @@ static void guided_furnace_stays_at_one(void **state)
 
 /* Guided and unguided mis agree on issue 17's hard case, small: a dense (sigma_s 12), strongly
  * forward-scattering (g 0.9) puff with albedo 0.95, lit from the side by a small spherical
- * emitter, where guiding turns the paths toward the light (most vertices guided). Quadrant
+ * emitter, where guiding turns the paths toward the light (most vertices guided) and NEE
+ * from deep inside is rouletted before its shadow ray (lightdepth.h). Quadrant
  * means within combined standard errors (12 comparisons). The unguided render takes 2048
  * samples: at 512 its estimate is heavy-tailed (a rare path finds the light), its standard
  * errors short of it (30 seeds against a long render: z averaging -0.31, down to -4.15, and
@@ -285,11 +286,13 @@ static void guided_agrees_with_unguided(void **state)
     no_guiding = true;
     Frame b = render_text(scene, 16, 16, 2048, INTEGRATOR_MIS, 2, 41);
     no_guiding = false;
-    print_message("# guided: %llu of %llu vertices, rel_stderr %.3g; unguided rel_stderr %.3g\n",
-                  (unsigned long long)a.stats.guided_vertices,
-                  (unsigned long long)a.stats.real_collisions, a.stats.rel_stderr,
-                  b.stats.rel_stderr);
+    print_message(
+        "# guided: %llu of %llu vertices, %llu NEE connections rouletted, rel_stderr "
+        "%.3g; unguided rel_stderr %.3g\n",
+        (unsigned long long)a.stats.guided_vertices, (unsigned long long)a.stats.real_collisions,
+        (unsigned long long)a.stats.nee_rouletted, a.stats.rel_stderr, b.stats.rel_stderr);
     assert_true(a.stats.guided_vertices > a.stats.real_collisions / 2);
+    assert_true(a.stats.nee_rouletted > a.stats.real_collisions / 10); /* nee_keep ran */
     assert_true(b.stats.guide_rounds == 0 && b.stats.guided_vertices == 0);
     quadrants_agree(&a, "guided", &b, "unguided", 12);
     frame_free(&a), frame_free(&b);

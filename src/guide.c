@@ -49,6 +49,7 @@ typedef struct Node {
 enum { PHASE_TABLE_STEPS = 20, PHASE_FIT_POINTS = 512, PHASE_FIT_ITERATIONS = 60 };
 typedef struct PhaseLobes {
     double w[GUIDE_PHASE_LOBES], kappa[GUIDE_PHASE_LOBES];
+    double norm[GUIDE_PHASE_LOBES]; /* vmf_norm(kappa), once: every guided vertex needs them */
 } PhaseLobes;
 
 typedef struct Buffer {
@@ -222,6 +223,7 @@ static void fit_phase(double g, PhaseLobes *out)
     for (int j = 0; j < GUIDE_PHASE_LOBES; j++) {
         out->w[j] = total > 0 ? w[j] / total : 1.0 / GUIDE_PHASE_LOBES;
         out->kappa[j] = kappa[j];
+        out->norm[j] = vmf_norm(kappa[j]);
     }
 }
 
@@ -248,7 +250,7 @@ static double light_pdf(const Guide *g, Vec3 x, Vec3 dir)
     double cos_t = v3_dot(to, dir) / len;
     for (int k = 0; k < GUIDE_PHASE_LOBES; k++)
         if (g->light_shape.w[k] > 0)
-            p += g->light_shape.w[k] * vmf_norm(g->light_shape.kappa[k]) *
+            p += g->light_shape.w[k] * g->light_shape.norm[k] *
                  exp(g->light_shape.kappa[k] * (cos_t - 1));
     return p;
 }
@@ -264,10 +266,12 @@ static int with_light(const Guide *g, const GuideMixture *m, Vec3 x, GuideLobe *
     double len = v3_length(to);
     if (!(m->light_share > 0) || !(len > 0))
         return n;
+    Vec3 mu = v3_scale(to, 1 / len);
     for (int k = 0; k < GUIDE_PHASE_LOBES; k++)
-        if (g->light_shape.w[k] > 0)
-            set_lobe(&out[n++], v3_scale(to, 1 / len), g->light_shape.kappa[k],
-                     m->light_share * g->light_shape.w[k]);
+        if (g->light_shape.w[k] > 0) {
+            double w = m->light_share * g->light_shape.w[k];
+            out[n++] = (GuideLobe){mu, g->light_shape.kappa[k], w, w * g->light_shape.norm[k]};
+        }
     return n;
 }
 
@@ -281,7 +285,7 @@ bool guide_product(const Guide *guide, const GuideMixture *leaf, Vec3 x, Vec3 d,
     double total = 0;
     int n = 0;
     for (int k = 0; k < GUIDE_PHASE_LOBES; k++) {
-        double kappa_p = ph->kappa[k], c_p = vmf_norm(kappa_p);
+        double kappa_p = ph->kappa[k], c_p = ph->norm[k];
         for (int i = 0; i < n_whole; i++) {
             const GuideLobe *l = &whole[i];
             Vec3 v = v3_add(v3_scale(l->mu, l->kappa), v3_scale(mu_p, kappa_p));

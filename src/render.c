@@ -1088,8 +1088,9 @@ static void connect_light(const Ctx *c, Path *p, const Vertex *v, const RenderLi
         return;
     double P_L = nee_light_prob(c, l);
     bool uni_partner = !ls.delta && c->integrator != INTEGRATOR_NEE;
-    double keep =
-        v->in_medium ? nee_keep(c, p, v, l, &ls, f, P_L * ls.pdf, uni_partner ? p_v : 0) : 1;
+    double keep = v->in_medium && c->depths
+                      ? nee_keep(c, p, v, l, &ls, f, P_L * ls.pdf, uni_partner ? p_v : 0)
+                      : 1;
     if (keep < 1 && !(sampler_next(c->s) < keep)) {
         c->count->nee_rouletted++;
         return;

@@ -124,6 +124,18 @@ static double lobe_pdf(const GuideLobe *l, Vec3 dir)
 double guide_pdf(const GuideMixture *m, Vec3 dir)
 {
     double p = 0;
+    if (m->n_factor > 0) { /* a product: (sum of leaf lobes) (sum of phase lobes) / integral */
+        double phase = 0;
+        for (int k = 0; k < GUIDE_PHASE_LOBES; k++) {
+            double e = m->phase_kappa[k] * (v3_dot(m->phase_axis, dir) - 1);
+            phase += e > -60 ? m->phase_norm[k] * exp(e) : 0;
+        }
+        if (!(phase > 0))
+            return 0;
+        for (int i = 0; i < m->n_factor; i++)
+            p += lobe_pdf(&m->factor[i], dir);
+        return p * phase * m->inv_total;
+    }
     for (int i = 0; i < m->n; i++)
         p += lobe_pdf(&m->lobe[i], dir);
     return p;
@@ -300,30 +312,37 @@ bool guide_product(const Guide *guide, const GuideMixture *leaf, Vec3 x, Vec3 d,
             total += w;
         }
     }
-    if (!(total > 0) || !isfinite(total))
+    if (!(total > 0) || !isfinite(total) || n == 0)
         return false;
-    /* lobes below a ten-thousandth of the whole are dropped: the pdf stays that of what is
-     * sampled, and the evaluations at every vertex get cheaper */
-    int kept = 0;
-    double kept_total = 0;
-    for (int i = 0; i < n; i++)
-        if (out->lobe[i].w >= 1e-4 * total)
-            out->lobe[kept++] = out->lobe[i], kept_total += out->lobe[i].w;
-    out->n = kept;
+    out->n = n;
     out->radiance = leaf->radiance * total;
     out->light_share = 0;
-    for (int i = 0; i < kept; i++) {
+    for (int i = 0; i < n; i++) {
         GuideLobe *l = &out->lobe[i];
-        l->w /= kept_total;
+        l->w /= total;
         l->norm *= l->w;
     }
-    return kept > 0;
+    /* The product of lobes i and k is C_ik exp(kappa_ik (mu_ik . w - 1)) with kappa_ik mu_ik =
+     * kappa_i mu_i + kappa_k d, and its weight carries exp(kappa_ik - kappa_i - kappa_k), so
+     * the sum of all of them, the mixture sampled, is the leaf's lobes times the phase lobes
+     * over the total: guide_pdf evaluates it so, n_whole + 3 exponentials instead of one per
+     * product lobe. (Hence no lobe is dropped, however small: the factors hold them all.) */
+    out->n_factor = n_whole;
+    memcpy(out->factor, whole, (size_t)n_whole * sizeof *whole);
+    out->phase_axis = mu_p;
+    for (int k = 0; k < GUIDE_PHASE_LOBES; k++) {
+        out->phase_kappa[k] = ph->kappa[k];
+        out->phase_norm[k] = ph->w[k] * ph->norm[k];
+    }
+    out->inv_total = 1 / total;
+    return true;
 }
 
 /* Before any fit: lobes toward the eight corners of a cube, broad, alike. */
 static void initial_mixture(GuideMixture *m, bool has_light)
 {
     m->n = GUIDE_LOBES;
+    m->n_factor = 0; /* a leaf's pdf: the sum of its lobes */
     m->radiance = 0;
     m->light_share = has_light ? 1.0 / (GUIDE_LOBES + 1) : 0;
     for (int i = 0; i < GUIDE_LOBES; i++) {

@@ -50,6 +50,13 @@ typedef struct GuideMixture {
      * on (what a path there may expect per unit of its weight). */
     double radiance;
     GuideLobe lobe[(GUIDE_LOBES + GUIDE_PHASE_LOBES) * GUIDE_PHASE_LOBES];
+    /* A product's pdf in factors (guide_product): the leaf's n_factor lobes, light's
+     * included, times the phase lobes about phase_axis (weights times normalisations in
+     * phase_norm), over their integral; n_factor 0: a leaf's, the sum of its lobes. */
+    int n_factor;
+    GuideLobe factor[GUIDE_LOBES + GUIDE_PHASE_LOBES];
+    Vec3 phase_axis;
+    double phase_kappa[GUIDE_PHASE_LOBES], phase_norm[GUIDE_PHASE_LOBES], inv_total;
 } GuideMixture;
 
 /* One training sample: where, the direction the path left in, and the incident radiance it
@@ -101,8 +108,9 @@ void guide_set_light(Guide *g, Vec3 position, double ecc);
  * GUIDE_PHASE_LOBES-lobe vMF mixture fitted to it in guide_new (one lobe cannot hold both
  * its forward spike and its tails; where the product misses the spike, each phase-sampled
  * direction's weight grows by 1 / (1 - the guided share) and dense media multiply that over
- * tens of vertices). Lobes of negligible weight are dropped. false where the product
- * vanishes. */
+ * tens of vertices). Its pdf is kept in factors as well (GuideMixture.factor): guide_pdf
+ * evaluates a product as the leaf's density times the phase lobes', not lobe by lobe. false
+ * where the product vanishes. */
 bool guide_product(const Guide *guide, const GuideMixture *m, Vec3 x, Vec3 d, double g,
                    GuideMixture *out);
 /* Fits the phase lobes of Henyey-Greenstein g exactly (g of a medium of the scene), for

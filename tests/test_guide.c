@@ -62,7 +62,8 @@ static double integral(const GuideMixture *m, Vec3 axis)
 
 /* A mixture integrates to 1, and so does its product with Henyey-Greenstein for any g and
  * direction (the renormalised product is what render.c samples): within 1e-3, the grid's
- * error on these lobes. */
+ * error on these lobes. The product's pdf, which guide_pdf evaluates in factors, is the sum
+ * of the lobes guide_sample picks from, to 1e-10 anywhere. */
 static void mixtures_and_products_are_densities(void **state)
 {
     (void)state;
@@ -81,6 +82,16 @@ static void mixtures_and_products_are_densities(void **state)
             print_message("# product with g %.2f along (%g, %g, %g): %.6f, %d lobes\n", gs[i],
                           ds[k].x, ds[k].y, ds[k].z, v, p.n);
             assert_true(fabs(v - 1) < 1e-3);
+            /* guide_pdf's factors are the sum of the lobes guide_sample picks from */
+            Sampler s = sampler_start(SAMPLER_INDEPENDENT, 3, i, k);
+            for (int j = 0; j < 200; j++) {
+                double z = 1 - 2 * sampler_next(&s), phi = 2 * M_PI * sampler_next(&s),
+                       r = sqrt(1 - z * z), sum = 0;
+                Vec3 w = v3(r * cos(phi), r * sin(phi), z);
+                for (int l = 0; l < p.n; l++)
+                    sum += p.lobe[l].norm * exp(p.lobe[l].kappa * (v3_dot(p.lobe[l].mu, w) - 1));
+                assert_true(fabs(guide_pdf(&p, w) - sum) <= 1e-10 * sum + 1e-300);
+            }
         }
     guide_free(g);
 }

@@ -788,6 +788,28 @@ static bool fog_free(const RenderLight *l)
  * 3): for POV-Ray's lights, by filter and transmit even where the surface refracts; for
  * emitters and the sky, only where it does not bend rays (through glass they are reached by
  * refracted paths alone), by the weight and with the chance of the pass branch. */
+/* One stretch of a shadow ray: whether a surface ends it before `remaining` (hit), where it
+ * ends, and the media along it (those at its middle). */
+static bool shadow_stretch(const World *w, const Ray *ray, double remaining, Hit *hit,
+                           double *t_end, ActiveMedia *am)
+{
+    bool has_hit = geometry_intersect(&w->geometry, ray, 0, remaining, HIDDEN_FROM_SHADOWS, hit);
+    *t_end = has_hit ? hit->t : remaining;
+    world_media_at(w, v3_add(ray->o, v3_scale(ray->d, isinf(*t_end) ? 1.0 : 0.5 * *t_end)), am);
+    return has_hit;
+}
+
+/* The shadow ray goes on past the surface it hit; false when nothing of it is left. The
+ * offset moves the origin past the hit: it is counted, or the ray overshoots its end (and
+ * hits the light it aims at) after a few crossings. */
+static bool past_surface(const World *w, const Hit *hit, Ray *ray, double *remaining)
+{
+    Vec3 next_o = offset(w, hit, ray->d);
+    *remaining -= v3_length(v3_sub(next_o, ray->o));
+    ray->o = next_o;
+    return *remaining > 0;
+}
+
 /* marched: the transmittance is the estimate's alone (its a and b are not weighed against
  * another technique's), so it may be ray-marched (march_transmittance) */
 static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, bool through_fog, int hero,
@@ -800,12 +822,9 @@ static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, bool through_fog
     double remaining = isinf(ls->dist) ? INFINITY : ls->dist * (1 - 1e-6);
     for (int crossings = 0; crossings < 1024; crossings++) {
         Hit hit;
-        bool has_hit =
-            geometry_intersect(&w->geometry, &ray, 0, remaining, HIDDEN_FROM_SHADOWS, &hit);
-        double t_end = has_hit ? hit.t : remaining;
+        double t_end;
         ActiveMedia am;
-        Vec3 mid = v3_add(ray.o, v3_scale(ray.d, isinf(t_end) ? 1.0 : 0.5 * t_end));
-        world_media_at(w, mid, &am);
+        bool has_hit = shadow_stretch(w, &ray, remaining, &hit, &t_end, &am);
         Col fog_add, fog_behind;
         if (through_fog) /* POV-Ray: fog dims a light only with media_attenuation */
             without_fog(&am);
@@ -853,12 +872,7 @@ static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, bool through_fog
             sr->tr.v[j] *= pass.v[j] * fade.v[j];
             sr->b.v[j] *= q_pass; /* the unidirectional path would have chosen to pass */
         }
-        /* the offset moves the origin past the hit: count it, or the ray overshoots its end
-         * (and hits the light it aims at) after a few crossings */
-        Vec3 next_o = offset(w, &hit, ray.d);
-        remaining -= v3_length(v3_sub(next_o, ray.o));
-        ray.o = next_o;
-        if (!(remaining > 0))
+        if (!past_surface(w, &hit, &ray, &remaining))
             return;
     }
     sr->tr = col_all(0);
@@ -1002,11 +1016,9 @@ static double pivot_depth(const void *ctx, Vec3 x, int light)
     double remaining = isinf(ls.dist) ? INFINITY : ls.dist * (1 - 1e-6), tau = 0;
     for (int crossings = 0; crossings < 64; crossings++) {
         Hit hit;
-        bool has_hit =
-            geometry_intersect(&w->geometry, &ray, 0, remaining, HIDDEN_FROM_SHADOWS, &hit);
-        double t_end = has_hit ? hit.t : remaining;
+        double t_end;
         ActiveMedia am;
-        world_media_at(w, v3_add(ray.o, v3_scale(ray.d, isinf(t_end) ? 1.0 : 0.5 * t_end)), &am);
+        bool has_hit = shadow_stretch(w, &ray, remaining, &hit, &t_end, &am);
         without_fog(&am);
         if (am.n > 0 && isfinite(t_end)) {
             MajorantWalk walk;
@@ -1017,12 +1029,7 @@ static double pivot_depth(const void *ctx, Vec3 x, int light)
                 if (isfinite(t1))
                     tau += (avg(maj) + num_min(avg(control), avg(maj))) / 2 * (t1 - t0);
         }
-        if (!has_hit)
-            break;
-        Vec3 next_o = offset(w, &hit, ray.d);
-        remaining -= v3_length(v3_sub(next_o, ray.o));
-        ray.o = next_o;
-        if (!(remaining > 0))
+        if (!has_hit || !past_surface(w, &hit, &ray, &remaining))
             break;
     }
     return tau;

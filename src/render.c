@@ -86,8 +86,8 @@ typedef struct Ctx {
 enum { MAX_SPLIT = 8, SPLIT_BUDGET = 64 };
 /* NEE from a medium vertex whose connection promises less than NEE_ROULETTE x the pixel's
  * estimate, by the light-depth grid's transmittance, is rouletted before its shadow ray, kept
- * with its promise over that (NEE_MIN_KEEP at least, so that a grid that underestimates
- * costs at most 1 / NEE_MIN_KEEP in that connection's variance). */
+ * with its promise over that (NEE_MIN_KEEP at least, so that a grid that overestimates the
+ * depth costs at most 1 / NEE_MIN_KEEP in that connection's variance). */
 #define NEE_ROULETTE 0.3
 #define NEE_MIN_KEEP 0.02
 
@@ -783,11 +783,6 @@ static bool fog_free(const RenderLight *l)
     return l->type == LIGHTTYPE_POV && !l->pov->media_attenuation;
 }
 
-/* Transmittance from x towards a light sample, through interfaces and media. Transparent
- * surfaces pass the light straight through as POV-Ray's shadow rays do (povray-surface-facts
- * 3): for POV-Ray's lights, by filter and transmit even where the surface refracts; for
- * emitters and the sky, only where it does not bend rays (through glass they are reached by
- * refracted paths alone), by the weight and with the chance of the pass branch. */
 /* One stretch of a shadow ray: whether a surface ends it before `remaining` (hit), where it
  * ends, and the media along it (those at its middle). */
 static bool shadow_stretch(const World *w, const Ray *ray, double remaining, Hit *hit,
@@ -810,6 +805,11 @@ static bool past_surface(const World *w, const Hit *hit, Ray *ray, double *remai
     return *remaining > 0;
 }
 
+/* Transmittance from x towards a light sample, through interfaces and media. Transparent
+ * surfaces pass the light straight through as POV-Ray's shadow rays do (povray-surface-facts
+ * 3): for POV-Ray's lights, by filter and transmit even where the surface refracts; for
+ * emitters and the sky, only where it does not bend rays (through glass they are reached by
+ * refracted paths alone), by the weight and with the chance of the pass branch. */
 /* marched: the transmittance is the estimate's alone (its a and b are not weighed against
  * another technique's), so it may be ray-marched (march_transmittance) */
 static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, bool through_fog, int hero,
@@ -998,8 +998,6 @@ static double equiangular_density(const RenderLight *l, const Flight *fl)
     return fl->strata * equiangular_pdf(&eq, fl->t);
 }
 
-/* (D13): light l sampled from the vertex, weighted against the unidirectional technique. */
-
 /* lightdepth.h's estimate: the optical depth from x to light's middle along the majorant
  * grid's cell midpoints (maj + control) / 2, march_transmittance's pivot, surfaces passed as
  * if clear and POV-Ray's fogs left out (an estimate only: too little depth keeps more shadow
@@ -1059,6 +1057,7 @@ static double nee_keep(const Ctx *c, const Path *p, const Vertex *v, const Rende
     return promise < bar ? num_max(NEE_MIN_KEEP, promise / bar) : 1;
 }
 
+/* (D13): light l sampled from the vertex, weighted against the unidirectional technique. */
 static void connect_light(const Ctx *c, Path *p, const Vertex *v, const RenderLight *l)
 {
     double u1 = sampler_next(c->s), u2 = sampler_next(c->s);

@@ -2240,7 +2240,6 @@ static void end_of_training_pass(Job *job)
     job->elapsed = now_s() - job->start;
     if (job->train_round >= RENDER_GUIDE_ROUNDS) {
         job->training = false;
-        job->training_s = job->elapsed;
         window_estimates(job);
         int fitted; /* a guide that guides nowhere: the image's paths do not even look it up */
         job->guide_useful = guide_guiding_leaves(job->guide, &fitted) > 0;

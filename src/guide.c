@@ -338,15 +338,18 @@ bool guide_product(const Guide *guide, const GuideMixture *leaf, Vec3 x, Vec3 d,
     return true;
 }
 
-/* Before any fit: lobes toward the eight corners of a cube, broad, alike. */
+/* Before any fit: lobes toward the corners of a regular tetrahedron (alternate corners of a
+ * cube), broad, alike: no direction favoured. */
+_Static_assert(GUIDE_LOBES == 4, "initial_mixture spreads four lobes");
 static void initial_mixture(GuideMixture *m, bool has_light)
 {
+    static const double corner[GUIDE_LOBES][3] = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
     m->n = GUIDE_LOBES;
     m->n_factor = 0; /* a leaf's pdf: the sum of its lobes */
     m->radiance = 0;
     m->light_share = has_light ? 1.0 / (GUIDE_LOBES + 1) : 0;
     for (int i = 0; i < GUIDE_LOBES; i++) {
-        Vec3 mu = v3_normalize(v3(i & 1 ? 1 : -1, i & 2 ? 1 : -1, i & 4 ? 1 : -1));
+        Vec3 mu = v3_normalize(v3(corner[i][0], corner[i][1], corner[i][2]));
         set_lobe(&m->lobe[i], mu, 2.0, (1 - m->light_share) / GUIDE_LOBES);
     }
 }

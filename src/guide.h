@@ -20,7 +20,7 @@
 #include "vecmath.h"
 
 enum {
-    GUIDE_LOBES = 8,             /* vMF lobes per leaf */
+    GUIDE_LOBES = 4,             /* vMF lobes per leaf (bench/RESULTS.md: 4 beat 2, 3, 5, 6, 8) */
     GUIDE_PHASE_LOBES = 3,       /* vMF lobes that stand for a Henyey-Greenstein lobe */
     GUIDE_MAX_LEAVES = 4096,     /* kd-tree leaves at most */
     GUIDE_SPLIT_SAMPLES = 16000, /* a leaf with more samples in one round is split */

@@ -235,6 +235,21 @@ bool light_sample(const RenderLight *l, Vec3 x, double u1, double u2, LightSampl
     return false;
 }
 
+bool light_point_like(const RenderLight *l, Vec3 x, Vec3 *wi, Col *radiance_over_pdf)
+{
+    if (l->type != LIGHTTYPE_SPHERE)
+        return false;
+    Vec3 to = v3_sub(l->center, x);
+    double dc2 = v3_dot(to, to), r2 = l->radius * l->radius;
+    if (!(dc2 > 0) || !(r2 <= LIGHT_POINT_LIKE_SIN2 * dc2))
+        return false;
+    double sin2 = r2 / dc2, one_minus = sin2 / (1 + sqrt(1 - sin2)); /* as light_sample's */
+    *wi = v3_scale(to, 1 / sqrt(dc2));
+    for (int j = 0; j < 3; j++)
+        radiance_over_pdf->v[j] = l->radiance.v[j] * 2 * M_PI * one_minus;
+    return true;
+}
+
 double light_pdf(const RenderLight *l, Vec3 x, Vec3 wi)
 {
     switch (l->type) {

@@ -44,12 +44,12 @@ typedef struct RenderLight {
 
 /* A sampled connection from point x towards a light. */
 typedef struct LightSample {
-    Vec3 wi;      /* unit direction from x to the light (the shadow ray's) */
+    Vec3 wi;       /* unit direction from x to the light (the shadow ray's) */
     Vec3 wi_shade; /* the direction POV-Ray shades with: an area light's centre (unless
                     * area_illumination), else wi */
-    double dist;  /* distance to the light (INFINITY for background and parallel lights) */
-    Col radiance; /* incident radiance, or for delta lights the irradiance 4 pi C A */
-    double pdf;   /* solid-angle pdf; 1 for delta lights */
+    double dist;   /* distance to the light (INFINITY for background and parallel lights) */
+    Col radiance;  /* incident radiance, or for delta lights the irradiance 4 pi C A */
+    double pdf;    /* solid-angle pdf; 1 for delta lights */
     bool delta;
 } LightSample;
 
@@ -60,6 +60,12 @@ bool light_sample(const RenderLight *l, Vec3 x, double u1, double u2, LightSampl
 /* Solid-angle pdf with which light_sample from x would pick direction wi (0 for delta lights
  * and directions that miss). */
 double light_pdf(const RenderLight *l, Vec3 x, Vec3 wi);
+/* A spherical light that x sees as a point, within LIGHT_POINT_LIKE_SIN2 of its centre's
+ * direction (sin^2 of its angular radius): that direction, and what any of its samples
+ * brings per unit of the receiver's f, radiance over pdf (its radiance times its solid
+ * angle); false for every other light, or one seen wider, where only a sample can say. */
+#define LIGHT_POINT_LIKE_SIN2 1e-3
+bool light_point_like(const RenderLight *l, Vec3 x, Vec3 *wi, Col *radiance_over_pdf);
 
 /* Equiangular sampling (Kulla and Fajardo 2012): a distance t on a ray's interval (0, t_end)
  * with density proportional to 1 / |x(t) - light|^2, for lights at a point (POV-Ray point and

@@ -1038,10 +1038,12 @@ static double pivot_depth(const void *ctx, Vec3 x, int light)
  * less than NEE_ROULETTE x the pixel's estimate (the connection's value with the trackers'
  * ratios a = b = 1), that promise over the threshold, NEE_MIN_KEEP at least. In a dense medium
  * the shadow rays from deep inside were half the time of all shadow rays and brought almost
- * nothing (tracking's own roulette ended them, but only after a few collisions). p_light is
- * NEE's pdf of the direction, p_uni its partner's (0 where none). */
-static double nee_keep(const Ctx *c, const Path *p, const Vertex *v, const RenderLight *l,
-                       const LightSample *ls, Col f, double p_light, double p_uni)
+ * nothing (tracking's own roulette ended them, but only after a few collisions). The value is
+ * f times brought, the light's radiance over NEE's pdf of the direction, over share, the
+ * light's chance P_L plus the MIS partner's pdf over NEE's (the balance heuristic's weight,
+ * per unit of r_u). */
+static double nee_keep(const Ctx *c, const Path *p, const Vertex *v, const RenderLight *l, Col f,
+                       Col brought, double share)
 {
     if (!(c->pixel_estimate > 0) || !l->casts_shadows)
         return 1;
@@ -1050,11 +1052,26 @@ static double nee_keep(const Ctx *c, const Path *p, const Vertex *v, const Rende
         return 1;
     double value = 0, pdf = 0;
     for (int j = 0; j < 3; j++) {
-        value += p->beta.v[j] * f.v[j] * ls->radiance.v[j];
-        pdf += p->r_u.v[j] * (p_light + p_uni);
+        value += p->beta.v[j] * f.v[j] * brought.v[j];
+        pdf += p->r_u.v[j] * share;
     }
     double promise = pdf > 0 ? value / pdf * exp(-tau) : 0, bar = NEE_ROULETTE * c->pixel_estimate;
     return promise < bar ? num_max(NEE_MIN_KEEP, promise / bar) : 1;
+}
+
+/* nee_keep before the light is sampled, for a light that v sees as a point: its centre's
+ * direction stands for every sample's (the promise only decides where the time goes), and
+ * a connection rouletted away costs no light sample, phase function or guide pdf (in the
+ * dense cloud three in four). The MIS partner is left out: a point-like light is nearly all
+ * NEE's. -1: not point-like, decide after sampling. */
+static double nee_keep_early(const Ctx *c, const Path *p, const Vertex *v, const RenderLight *l)
+{
+    Vec3 wc;
+    Col brought, f;
+    if (!v->in_medium || !c->depths || !light_point_like(l, v->x, &wc, &brought))
+        return -1;
+    phase_at(v->am, v->x, v->d, wc, v->k, c, &f);
+    return nee_keep(c, p, v, l, f, brought, nee_light_prob(c, l));
 }
 
 /* (D13): light l sampled from the vertex, weighted against the unidirectional technique. */
@@ -1063,6 +1080,11 @@ static void connect_light(const Ctx *c, Path *p, const Vertex *v, const RenderLi
     double u1 = sampler_next(c->s), u2 = sampler_next(c->s);
     if (v->in_medium && !l->lights_media)
         return;
+    double keep = nee_keep_early(c, p, v, l);
+    if (keep >= 0 && keep < 1 && !(sampler_next(c->s) < keep)) {
+        c->count->nee_rouletted++;
+        return;
+    }
     LightSample ls;
     if (!light_sample(l, v->x, u1, u2, &ls))
         return;
@@ -1094,13 +1116,17 @@ static void connect_light(const Ctx *c, Path *p, const Vertex *v, const RenderLi
         return;
     double P_L = nee_light_prob(c, l);
     bool uni_partner = !ls.delta && c->integrator != INTEGRATOR_NEE;
-    double keep = v->in_medium && c->depths
-                      ? nee_keep(c, p, v, l, &ls, f, P_L * ls.pdf, uni_partner ? p_v : 0)
-                      : 1;
-    if (keep < 1 && !(sampler_next(c->s) < keep)) {
-        c->count->nee_rouletted++;
-        return;
+    if (keep < 0 && v->in_medium && c->depths && ls.pdf > 0) {
+        Col brought;
+        for (int j = 0; j < 3; j++)
+            brought.v[j] = ls.radiance.v[j] / ls.pdf;
+        keep = nee_keep(c, p, v, l, f, brought, P_L + (uni_partner ? p_v / ls.pdf : 0));
+        if (keep < 1 && !(sampler_next(c->s) < keep)) {
+            c->count->nee_rouletted++;
+            return;
+        }
     }
+    keep = keep < 0 ? 1 : keep;
     ShadowResult sr = {col_all(1), col_all(1), col_all(1)};
     if (l->casts_shadows)
         /* tracked: marching these too (a point light's connection has no partner) makes

@@ -95,14 +95,91 @@ double builtin_apply(BuiltinId id, const double *a)
     return NAN;
 }
 
+/* program_eval's fused ops (pb_finish's fuse), numbered after the program's own: x is the
+ * stack's top, s a slot, c a constant; two operands share arg, the second (a slot, below
+ * PROGRAM_MAX_SLOTS) shifted by 16. */
+enum {
+    RUN_LOAD_SQR = OP_COUNT, /* push s * s */
+    RUN_ADD_LOAD_SQR,        /* x = x + s * s */
+    RUN_ADD_L,               /* x = x op s */
+    RUN_SUB_L,
+    RUN_MUL_L,
+    RUN_DIV_L,
+    RUN_ADD_C, /* x = x op c */
+    RUN_SUB_C,
+    RUN_MUL_C,
+    RUN_DIV_C,
+    RUN_LOAD_ADD_C, /* push s op c (c | s << 16) */
+    RUN_LOAD_SUB_C,
+    RUN_COPY, /* slot b = slot a (a | b << 16) */
+    RUN_SET,  /* slot b = constant a (a | b << 16, b a slot) */
+    RUN_MAX,  /* builtin max and min, inline */
+    RUN_MIN,
+    RUN_COUNT
+};
+_Static_assert(RUN_COUNT <= 256, "run codes fit an Op's code");
+_Static_assert(PROGRAM_MAX_OPS <= 1 << 16 && PROGRAM_MAX_SLOTS <= 1 << 15,
+               "a constant's index and a slot fit an Op's arg");
+
 double program_eval(const Program *p, const double *args)
 {
     double stack[PROGRAM_MAX_STACK], slot[PROGRAM_MAX_SLOTS];
     int sp = 0;
     for (int i = 0; i < p->n_params; i++)
         slot[i] = args[i];
-    for (const Op *op = p->ops, *end = p->ops + p->n_ops; op < end; op++) {
-        switch ((OpCode)op->code) {
+    for (const Op *op = p->run, *end = p->run + p->n_run; op < end; op++) {
+        int a16 = op->arg & 0xffff, b16 = op->arg >> 16;
+        switch (op->code) {
+        case RUN_LOAD_SQR:
+            stack[sp++] = slot[op->arg] * slot[op->arg];
+            break;
+        case RUN_ADD_LOAD_SQR:
+            stack[sp - 1] = stack[sp - 1] + slot[op->arg] * slot[op->arg];
+            break;
+        case RUN_ADD_L:
+            stack[sp - 1] = stack[sp - 1] + slot[op->arg];
+            break;
+        case RUN_SUB_L:
+            stack[sp - 1] = stack[sp - 1] - slot[op->arg];
+            break;
+        case RUN_MUL_L:
+            stack[sp - 1] = stack[sp - 1] * slot[op->arg];
+            break;
+        case RUN_DIV_L:
+            stack[sp - 1] = stack[sp - 1] / slot[op->arg];
+            break;
+        case RUN_ADD_C:
+            stack[sp - 1] = stack[sp - 1] + p->consts[op->arg];
+            break;
+        case RUN_SUB_C:
+            stack[sp - 1] = stack[sp - 1] - p->consts[op->arg];
+            break;
+        case RUN_MUL_C:
+            stack[sp - 1] = stack[sp - 1] * p->consts[op->arg];
+            break;
+        case RUN_DIV_C:
+            stack[sp - 1] = stack[sp - 1] / p->consts[op->arg];
+            break;
+        case RUN_LOAD_ADD_C:
+            stack[sp++] = slot[b16] + p->consts[a16];
+            break;
+        case RUN_LOAD_SUB_C:
+            stack[sp++] = slot[b16] - p->consts[a16];
+            break;
+        case RUN_COPY:
+            slot[b16] = slot[a16];
+            break;
+        case RUN_SET:
+            slot[b16] = p->consts[a16];
+            break;
+        case RUN_MAX: {
+            double b = stack[--sp], a = stack[sp - 1];
+            stack[sp - 1] = a > b ? a : b; /* as builtin_apply's */
+        } break;
+        case RUN_MIN: {
+            double b = stack[--sp], a = stack[sp - 1];
+            stack[sp - 1] = a < b ? a : b;
+        } break;
         case OP_CONST:
             stack[sp++] = p->consts[op->arg];
             break;
@@ -165,7 +242,7 @@ double program_eval(const Program *p, const double *args)
             stack[sp] = h->eval(h->data, stack + sp);
             sp++;
         } break;
-        case OP_COUNT:
+        default:
             break;
         }
     }
@@ -740,6 +817,50 @@ int pb_host(ProgramBuilder *b, HostCall call)
     return b->n_hosts++;
 }
 
+/* The fused program of program_eval from ops[0..n) into out (at most n ops): one pass, each
+ * op merged with the one or two after it where a pattern fits. The VM has no jumps, so any
+ * neighbours may merge; each fused op does its ops' arithmetic in their order. */
+static int fuse(const Op *ops, int n, Op *out)
+{
+    int m = 0;
+    for (int i = 0; i < n; i++) {
+        OpCode c0 = (OpCode)ops[i].code, c1 = i + 1 < n ? (OpCode)ops[i + 1].code : OP_COUNT,
+               c2 = i + 2 < n ? (OpCode)ops[i + 2].code : OP_COUNT;
+        int32_t a = ops[i].arg, a1 = i + 1 < n ? ops[i + 1].arg : 0;
+        bool arith1 = c1 == OP_ADD || c1 == OP_SUB || c1 == OP_MUL || c1 == OP_DIV;
+        if (c0 == OP_LOAD && c1 == OP_SQR) {
+            bool add = c2 == OP_ADD;
+            out[m++] = (Op){add ? RUN_ADD_LOAD_SQR : RUN_LOAD_SQR, a};
+            i += add ? 2 : 1;
+        } else if (c0 == OP_LOAD && c1 == OP_STORE) {
+            out[m++] = (Op){RUN_COPY, a | a1 << 16};
+            i++;
+        } else if (c0 == OP_LOAD && c1 == OP_CONST && (c2 == OP_ADD || c2 == OP_SUB)) {
+            out[m++] = (Op){c2 == OP_ADD ? RUN_LOAD_ADD_C : RUN_LOAD_SUB_C, a1 | a << 16};
+            i += 2;
+        } else if (c0 == OP_LOAD && arith1) {
+            out[m++] = (Op){(uint8_t)(RUN_ADD_L + (c1 - OP_ADD)), a};
+            i++;
+        } else if (c0 == OP_CONST && c1 == OP_STORE) {
+            out[m++] = (Op){RUN_SET, a | a1 << 16};
+            i++;
+        } else if (c0 == OP_CONST && arith1) {
+            out[m++] = (Op){(uint8_t)(RUN_ADD_C + (c1 - OP_ADD)), a};
+            i++;
+        } else if (c0 == OP_CALL && (a == BUILTIN_MAX || a == BUILTIN_MIN)) {
+            out[m++] = (Op){a == BUILTIN_MAX ? RUN_MAX : RUN_MIN, 0};
+        } else {
+            out[m++] = ops[i];
+        }
+    }
+    return m;
+}
+_Static_assert(OP_SUB == OP_ADD + 1 && OP_MUL == OP_ADD + 2 && OP_DIV == OP_ADD + 3 &&
+                   RUN_SUB_L == RUN_ADD_L + 1 && RUN_MUL_L == RUN_ADD_L + 2 &&
+                   RUN_DIV_L == RUN_ADD_L + 3 && RUN_SUB_C == RUN_ADD_C + 1 &&
+                   RUN_MUL_C == RUN_ADD_C + 2 && RUN_DIV_C == RUN_ADD_C + 3,
+               "fuse maps the four operators by offset");
+
 const Program *pb_finish(ProgramBuilder *b, Arena *keep)
 {
     Program *p = arena_alloc(keep, sizeof *p);
@@ -759,5 +880,10 @@ const Program *pb_finish(ProgramBuilder *b, Arena *keep)
     p->max_stack = b->max_depth;
     if ((b->n_ops && !p->ops) || (b->n_consts && !p->consts))
         return NULL;
+    Op *run = b->n_ops ? arena_alloc(keep, (size_t)b->n_ops * sizeof *run) : NULL;
+    if (b->n_ops && !run)
+        return NULL;
+    p->n_run = run ? fuse(b->ops, b->n_ops, run) : 0;
+    p->run = run;
     return p;
 }

@@ -118,6 +118,11 @@ typedef struct Program {
     int n_params; /* arguments arrive in slots 0 .. n_params-1 */
     int n_slots;  /* arguments plus temporaries */
     int max_stack;
+    /* What program_eval runs: ops with their common neighbours fused into one op each (a load
+     * and the operator it feeds, a constant stored), the same arithmetic in the same order;
+     * ops stays the program (bounds, dumps, export). */
+    int n_run;
+    const Op *run;
 } Program;
 
 /* A closed interval of reals; lo = -INFINITY or hi = INFINITY for unbounded sides. */

@@ -370,6 +370,55 @@ static void interval_bounds_contain_every_value(void **state)
     assert_true(checked > 100000);
 }
 
+/* program_eval runs the fused ops (expr.c's fuse): for every random program and point they
+ * give the very double the program's own ops give, run one by one; and on a density like the
+ * shipped clouds' (argument set-up, squares, max) they are far fewer. */
+static void fused_programs_match_their_ops(void **state)
+{
+    (void)state;
+    int programs = 0, fused = 0;
+    for (int e = 0; e < 600; e++) {
+        char body[1024], text[2048];
+        random_expr(body, sizeof body, 1 + e % 4);
+        snprintf(text, sizeof text,
+                 "sphere { 0, 1 hollow interior { media { density { function { %s } } } } }\n",
+                 body);
+        ParseOptions opt = {0};
+        Scene *s = parse_string("prop.nsc", text, &opt);
+        if (!s)
+            continue;
+        const Program *prog = s->objects[0].interior.media[0].density[0].function;
+        Program plain = *prog;
+        plain.run = plain.ops, plain.n_run = plain.n_ops;
+        programs++;
+        fused += prog->n_run < prog->n_ops;
+        for (int k = 0; k < 20; k++) {
+            double p[3];
+            for (int i = 0; i < 3; i++)
+                p[i] = (prop_uniform() - 0.5) * 6;
+            double got = program_eval(prog, p), want = program_eval(&plain, p);
+            if (!(got == want || (isnan(got) && isnan(want)))) {
+                print_error("f = %s at (%g, %g, %g): fused %.17g, ops %.17g\n", body, p[0], p[1],
+                            p[2], got, want);
+                scene_free(s);
+                fail();
+            }
+        }
+        scene_free(s);
+    }
+    assert_true(programs > 500);
+    print_message("# %d of %d random programs fused\n", fused, programs);
+    assert_true(fused > programs / 4);
+    Scene *s = function_scene("#declare Puff = function(px, py, pz, r) { max(0, 1 - (px*px + "
+                              "py*py + pz*pz) / (r*r)) }",
+                              "max(Puff(x + 0.35, y + 0.1, z, 0.8), Puff(x - 0.45, y - 0.15, z, "
+                              "0.65)) * (0.55 + 0.45 * f_noise3d(4*x, 4*y, 4*z))");
+    const Program *prog = s->objects[0].interior.media[0].density[0].function;
+    print_message("# the cloud's density: %d ops, %d fused\n", prog->n_ops, prog->n_run);
+    assert_true(prog->n_run * 10 <= prog->n_ops * 7);
+    scene_free(s);
+}
+
 static void noise_builtin_is_noise3(void **state)
 {
     (void)state;
@@ -400,6 +449,7 @@ int main(void)
         cmocka_unit_test(constants_are_folded),
         cmocka_unit_test(noise_builtin_is_noise3),
         cmocka_unit_test(interval_bounds_contain_every_value),
+        cmocka_unit_test(fused_programs_match_their_ops),
     };
     return cmocka_run_group_tests_name("expr", tests, NULL, NULL);
 }

@@ -95,6 +95,16 @@ static double vmf_norm(double kappa)
     return kappa / (2 * M_PI * -expm1(-2 * kappa));
 }
 
+/* 1 / vmf_norm, without its division where a product's weight only multiplies by it */
+static double vmf_inv_norm(double kappa)
+{
+    if (kappa < 1e-6)
+        return 4 * M_PI;
+    if (kappa > 20)
+        return 2 * M_PI / kappa;
+    return 2 * M_PI * -expm1(-2 * kappa) / kappa;
+}
+
 /* The concentration whose mean cosine is r (Banerjee et al. 2005's approximation). */
 static double vmf_kappa(double r)
 {
@@ -141,11 +151,24 @@ double guide_pdf(const GuideMixture *m, Vec3 dir)
     return p;
 }
 
+GuideLobe guide_lobe(const GuideMixture *m, int i)
+{
+    GuideLobe l = m->lobe[i];
+    if (m->n_factor == 0)
+        return l;
+    if (l.kappa > 1e-9)
+        l.mu = v3_scale(l.mu, 1 / l.kappa);
+    l.w /= m->weight_sum;
+    l.norm = l.w * vmf_norm(l.kappa);
+    return l;
+}
+
 double guide_sample(const GuideMixture *m, double u0, double u1, double u2, Vec3 *dir)
 {
     if (m->n < 1)
         return 0;
     int pick = m->n - 1;
+    u0 *= m->n_factor > 0 ? m->weight_sum : 1; /* a product's weights are unnormalised */
     for (int i = 0; i < m->n; i++) {
         if (u0 < m->lobe[i].w) {
             pick = i;
@@ -153,7 +176,8 @@ double guide_sample(const GuideMixture *m, double u0, double u1, double u2, Vec3
         }
         u0 -= m->lobe[i].w;
     }
-    const GuideLobe *l = &m->lobe[pick];
+    GuideLobe picked = guide_lobe(m, pick);
+    const GuideLobe *l = &picked;
     /* exp(-2 kappa) is below a double's precision beyond kappa 20, as in vmf_norm */
     double e = l->kappa > 20 ? -1 : expm1(-2 * l->kappa);
     double cos_t = l->kappa < 1e-6 ? 1 - 2 * u1 : 1 + log1p(u1 * e) / l->kappa;
@@ -293,22 +317,25 @@ bool guide_product(const Guide *guide, const GuideMixture *leaf, Vec3 x, Vec3 d,
     GuideLobe whole[GUIDE_LOBES + GUIDE_PHASE_LOBES];
     int n_whole = with_light(guide, leaf, x, whole);
     const PhaseLobes *ph = phase_lobes(guide, g);
-    Vec3 mu_p = g < 0 ? v3_scale(d, -1) : d;
+    Vec3 mu_p = g < 0 ? v3_scale(d, -1) : d, kmu[GUIDE_LOBES + GUIDE_PHASE_LOBES];
+    for (int i = 0; i < n_whole; i++)
+        kmu[i] = v3_scale(whole[i].mu, whole[i].kappa);
     double total = 0;
     int n = 0;
     for (int k = 0; k < GUIDE_PHASE_LOBES; k++) {
         double kappa_p = ph->kappa[k], c_p = ph->norm[k];
+        Vec3 kp = v3_scale(mu_p, kappa_p);
         for (int i = 0; i < n_whole; i++) {
             const GuideLobe *l = &whole[i];
-            Vec3 v = v3_add(v3_scale(l->mu, l->kappa), v3_scale(mu_p, kappa_p));
+            Vec3 v = v3_add(kmu[i], kp);
             double kappa = v3_length(v);
-            Vec3 mu = kappa > 1e-9 ? v3_scale(v, 1 / kappa) : l->mu;
-            /* l->norm is l->w times its normalisation */
-            double c = vmf_norm(kappa),
-                   w = ph->w[k] * l->norm * c_p / c * exp(num_min(0, kappa - l->kappa - kappa_p));
+            /* l->norm is l->w times its normalisation; one division per pair, by kappa */
+            double w = ph->w[k] * l->norm * c_p * vmf_inv_norm(kappa) *
+                       exp(num_min(0, kappa - l->kappa - kappa_p));
             if (!(w > 0) || !isfinite(w))
                 continue;
-            out->lobe[n++] = (GuideLobe){mu, kappa, w, c}; /* norm: C alone, until the end */
+            /* as they come: kappa mu, the weight unnormalised, no norm yet (guide_lobe) */
+            out->lobe[n++] = (GuideLobe){kappa > 1e-9 ? v : l->mu, kappa, w, 0};
             total += w;
         }
     }
@@ -317,11 +344,7 @@ bool guide_product(const Guide *guide, const GuideMixture *leaf, Vec3 x, Vec3 d,
     out->n = n;
     out->radiance = leaf->radiance * total;
     out->light_share = 0;
-    for (int i = 0; i < n; i++) {
-        GuideLobe *l = &out->lobe[i];
-        l->w /= total;
-        l->norm *= l->w;
-    }
+    out->weight_sum = total;
     /* The product of lobes i and k is C_ik exp(kappa_ik (mu_ik . w - 1)) with kappa_ik mu_ik =
      * kappa_i mu_i + kappa_k d, and its weight carries exp(kappa_ik - kappa_i - kappa_k), so
      * the sum of all of them, the mixture sampled, is the leaf's lobes times the phase lobes

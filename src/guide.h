@@ -49,7 +49,11 @@ typedef struct GuideMixture {
      * product's: that times the integral of the product, the radiance the vertex scatters
      * on (what a path there may expect per unit of its weight). */
     double radiance;
+    /* A leaf's lobes; a product's one per pair, as guide_product made them: each kappa mu,
+     * kappa, its weight unnormalised (their sum weight_sum) and no norm, so that only the
+     * lobe sampled is ever normalised (guide_lobe). */
     GuideLobe lobe[(GUIDE_LOBES + GUIDE_PHASE_LOBES) * GUIDE_PHASE_LOBES];
+    double weight_sum;
     /* A product's pdf in factors (guide_product): the leaf's n_factor lobes, light's
      * included, times the phase lobes about phase_axis (weights times normalisations in
      * phase_norm), over their integral; n_factor 0: a leaf's, the sum of its lobes. */
@@ -118,6 +122,8 @@ bool guide_product(const Guide *guide, const GuideMixture *m, Vec3 x, Vec3 d, do
  * GUIDE_PHASE_FITS of them. Before rendering. */
 void guide_fit_phase(Guide *g, double ecc);
 double guide_pdf(const GuideMixture *m, Vec3 dir);
+/* Lobe i of m as a lobe of its density: unit mu, its share w of the whole, norm w C. */
+GuideLobe guide_lobe(const GuideMixture *m, int i);
 /* The box of the first round's samples, the tree's root (false before any fit). */
 bool guide_bounds(const Guide *g, Vec3 *lo, Vec3 *hi);
 /* A direction from m's density with three uniform numbers; returns its pdf (0: none). */

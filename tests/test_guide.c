@@ -88,8 +88,10 @@ static void mixtures_and_products_are_densities(void **state)
                 double z = 1 - 2 * sampler_next(&s), phi = 2 * M_PI * sampler_next(&s),
                        r = sqrt(1 - z * z), sum = 0;
                 Vec3 w = v3(r * cos(phi), r * sin(phi), z);
-                for (int l = 0; l < p.n; l++)
-                    sum += p.lobe[l].norm * exp(p.lobe[l].kappa * (v3_dot(p.lobe[l].mu, w) - 1));
+                for (int l = 0; l < p.n; l++) {
+                    GuideLobe b = guide_lobe(&p, l);
+                    sum += b.norm * exp(b.kappa * (v3_dot(b.mu, w) - 1));
+                }
                 assert_true(fabs(guide_pdf(&p, w) - sum) <= 1e-10 * sum + 1e-300);
             }
         }

@@ -472,8 +472,21 @@ static void depths_add(Depths *d, Col maj, Col rate, double len)
 
 /* T_maj and T_rate from the last collision to one dt into the current segment; T_rate needs no
  * exponential of its own where no control was crossed (its depth is then T_maj's). */
+static bool col_grey(Col c)
+{
+    return c.v[0] == c.v[1] && c.v[1] == c.v[2];
+}
+
 static void depths_transmittance(const Depths *d, Col maj, Col rate, double dt, Col *T, Col *Tr)
 {
+    if (col_grey(maj) && col_grey(rate) && col_grey(d->od) && col_grey(d->od_r)) {
+        /* a grey medium: the same depths in every channel, one channel's exponentials */
+        double t = exp(-(d->od.v[0] + maj.v[0] * dt));
+        bool same = d->od.v[0] == d->od_r.v[0] && maj.v[0] == rate.v[0];
+        double tr = same ? t : exp(-(d->od_r.v[0] + rate.v[0] * dt));
+        *T = col_all(t), *Tr = col_all(tr);
+        return;
+    }
     for (int j = 0; j < 3; j++) {
         T->v[j] = exp(-(d->od.v[j] + maj.v[j] * dt));
         bool same = d->od.v[j] == d->od_r.v[j] && maj.v[j] == rate.v[j];

@@ -95,14 +95,16 @@ static double vmf_norm(double kappa)
     return kappa / (2 * M_PI * -expm1(-2 * kappa));
 }
 
-/* 1 / vmf_norm, without its division where a product's weight only multiplies by it */
+/* 1 / vmf_norm, without its division where a product's weight only multiplies by it; 1 -
+ * exp(-2 kappa) by exp from kappa 1/2 on, where it cancels no more than a bit (exp is the
+ * faster) */
 static double vmf_inv_norm(double kappa)
 {
     if (kappa < 1e-6)
         return 4 * M_PI;
     if (kappa > 20)
         return 2 * M_PI / kappa;
-    return 2 * M_PI * -expm1(-2 * kappa) / kappa;
+    return 2 * M_PI * (kappa < 0.5 ? -expm1(-2 * kappa) : 1 - exp(-2 * kappa)) / kappa;
 }
 
 /* The concentration whose mean cosine is r (Banerjee et al. 2005's approximation). */

@@ -472,6 +472,13 @@ static void depths_add(Depths *d, Col maj, Col rate, double len)
 
 /* T_maj and T_rate from the last collision to one dt into the current segment; T_rate needs no
  * exponential of its own where no control was crossed (its depth is then T_maj's). */
+/* An optical depth drawn from the unit exponential: -ln(1 - u), log rather than log1p, for
+ * 1 - u is exact for the sampler's u (multiples of 2^-53 below 1) and log is the faster. */
+static double exp_depth(Sampler *s)
+{
+    return -log(1 - sampler_next(s));
+}
+
 static bool col_grey(Col c)
 {
     return c.v[0] == c.v[1] && c.v[1] == c.v[2];
@@ -522,7 +529,7 @@ static void ratio_track(const Ctx *c, const ActiveMedia *am, Ray ray, double t_e
      * drawn once per flight (D1), which the exponential's memorylessness makes the same as
      * redrawing at every cell boundary. */
     Depths dep = {col_all(0), col_all(0)};
-    double target = -log1p(-sampler_next(c->s));
+    double target = exp_depth(c->s);
     double t0, t1;
     Col maj, control;
     int n = 0;
@@ -566,7 +573,7 @@ static void ratio_track(const Ctx *c, const ActiveMedia *am, Ray ray, double t_e
                 sr->b.v[j] = finite_or_zero(sr->b.v[j] * T.v[j] * sn_p / q);
             }
             dep = (Depths){col_all(0), col_all(0)};
-            target = -log1p(-sampler_next(c->s));
+            target = exp_depth(c->s);
             if (col_zero(sr->tr))
                 return;
             /* roulette on the estimate only, never on a or b (NEE step 3) */
@@ -1612,7 +1619,7 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
     Depths dep = {col_all(0), col_all(0)};
     /* uni never weighs against those techniques: its rate stays the majorant (Tr = T) */
     bool residual = c->closed_forms && c->integrator != INTEGRATOR_UNI;
-    double target = -log1p(-sampler_next(c->s)); /* (D1) */
+    double target = exp_depth(c->s); /* (D1) */
     double t0, t1;
     Col maj, control;
     int n = 0;
@@ -1637,7 +1644,7 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
             depths_transmittance(&dep, maj, rate, dt, &T, &Tr);
             double Th = T.v[h];
             dep = (Depths){col_all(0), col_all(0)};
-            target = -log1p(-sampler_next(c->s));
+            target = exp_depth(c->s);
 
             if (!col_zero(k.emission) && p->depth < c->max_depth) { /* (D6) */
                 double q = Th * sm_h;

@@ -85,6 +85,13 @@ struct Guide {
 
 /* ---- von Mises-Fisher lobes ---- */
 
+/* 1 - exp(-2 kappa): by expm1 below kappa 1/2, where the difference would cancel, by exp (the
+ * faster) above, where it cancels no more than a bit */
+static double one_less_exp2(double kappa)
+{
+    return kappa < 0.5 ? -expm1(-2 * kappa) : 1 - exp(-2 * kappa);
+}
+
 /* kappa / (2 pi (1 - exp(-2 kappa))): a lobe's density is this times exp(kappa (cos - 1)) */
 static double vmf_norm(double kappa)
 {
@@ -92,19 +99,17 @@ static double vmf_norm(double kappa)
         return 1 / (4 * M_PI);
     if (kappa > 20) /* exp(-40) below a double's precision: no expm1 on the hot path */
         return kappa / (2 * M_PI);
-    return kappa / (2 * M_PI * -expm1(-2 * kappa));
+    return kappa / (2 * M_PI * one_less_exp2(kappa));
 }
 
-/* 1 / vmf_norm, without its division where a product's weight only multiplies by it; 1 -
- * exp(-2 kappa) by exp from kappa 1/2 on, where it cancels no more than a bit (exp is the
- * faster) */
+/* 1 / vmf_norm, without its division where a product's weight only multiplies by it */
 static double vmf_inv_norm(double kappa)
 {
     if (kappa < 1e-6)
         return 4 * M_PI;
     if (kappa > 20)
         return 2 * M_PI / kappa;
-    return 2 * M_PI * (kappa < 0.5 ? -expm1(-2 * kappa) : 1 - exp(-2 * kappa)) / kappa;
+    return 2 * M_PI * one_less_exp2(kappa) / kappa;
 }
 
 /* The concentration whose mean cosine is r (Banerjee et al. 2005's approximation). */
@@ -181,7 +186,7 @@ double guide_sample(const GuideMixture *m, double u0, double u1, double u2, Vec3
     GuideLobe picked = guide_lobe(m, pick);
     const GuideLobe *l = &picked;
     /* exp(-2 kappa) is below a double's precision beyond kappa 20, as in vmf_norm */
-    double e = l->kappa > 20 ? -1 : expm1(-2 * l->kappa);
+    double e = l->kappa > 20 ? -1 : -one_less_exp2(l->kappa);
     double cos_t = l->kappa < 1e-6 ? 1 - 2 * u1 : 1 + log1p(u1 * e) / l->kappa;
     cos_t = num_max(-1, num_min(1, cos_t));
     double sin_t = sqrt(num_max(0, 1 - cos_t * cos_t)), phi = 2 * M_PI * u2;

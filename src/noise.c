@@ -19,34 +19,17 @@ static uint64_t hash3(int64_t i, int64_t j, int64_t k)
     return h;
 }
 
+/* The 12 cube-edge directions, each two of +-1 and a 0 (grad_range reads them too). */
+static const signed char edge[12][3] = {{1, 1, 0}, {-1, 1, 0}, {1, -1, 0}, {-1, -1, 0},
+                                        {1, 0, 1}, {-1, 0, 1}, {1, 0, -1}, {-1, 0, -1},
+                                        {0, 1, 1}, {0, -1, 1}, {0, 1, -1}, {0, -1, -1}};
+
+/* g . (x, y, z) by a table, not a twelve-way switch the branch predictor cannot guess: the
+ * products by +-1 and 0 are exact, so the sums are the switch's to the sign of a zero. */
 static double grad(uint64_t h, double x, double y, double z)
 {
-    switch (h % 12) {
-    case 0:
-        return x + y;
-    case 1:
-        return -x + y;
-    case 2:
-        return x - y;
-    case 3:
-        return -x - y;
-    case 4:
-        return x + z;
-    case 5:
-        return -x + z;
-    case 6:
-        return x - z;
-    case 7:
-        return -x - z;
-    case 8:
-        return y + z;
-    case 9:
-        return -y + z;
-    case 10:
-        return y - z;
-    default:
-        return -y - z;
-    }
+    const signed char *g = edge[h % 12];
+    return g[0] * x + g[1] * y + g[2] * z;
 }
 
 static double fade(double t)
@@ -88,10 +71,7 @@ typedef struct Range {
 static Range grad_range(uint64_t h, Range u, Range v, Range w, int ox, int oy, int oz)
 {
     Range d[3] = {{u.lo - ox, u.hi - ox}, {v.lo - oy, v.hi - oy}, {w.lo - oz, w.hi - oz}};
-    static const signed char g[12][3] = {{1, 1, 0}, {-1, 1, 0}, {1, -1, 0}, {-1, -1, 0},
-                                         {1, 0, 1}, {-1, 0, 1}, {1, 0, -1}, {-1, 0, -1},
-                                         {0, 1, 1}, {0, -1, 1}, {0, 1, -1}, {0, -1, -1}};
-    const signed char *c = g[h % 12];
+    const signed char *c = edge[h % 12];
     Range r = {0, 0};
     for (int i = 0; i < 3; i++) {
         if (c[i] > 0)

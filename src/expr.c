@@ -111,15 +111,19 @@ enum {
     RUN_DIV_C,
     RUN_LOAD_ADD_C, /* push s op c (c | s << 16) */
     RUN_LOAD_SUB_C,
-    RUN_COPY, /* slot b = slot a (a | b << 16) */
-    RUN_SET,  /* slot b = constant a (a | b << 16, b a slot) */
-    RUN_MAX,  /* builtin max and min, inline */
+    RUN_SET_ADD_C, /* slot d = slot s op c (c | s << 16 | d << 23) */
+    RUN_SET_SUB_C,
+    RUN_DIV_LOAD_SQR, /* x = x / (s * s) */
+    RUN_COPY,         /* slot b = slot a (a | b << 16) */
+    RUN_SET,          /* slot b = constant a (a | b << 16, b a slot) */
+    RUN_MAX,          /* builtin max and min, inline */
     RUN_MIN,
     RUN_COUNT
 };
 _Static_assert(RUN_COUNT <= 256, "run codes fit an Op's code");
 _Static_assert(PROGRAM_MAX_OPS <= 1 << 16 && PROGRAM_MAX_SLOTS <= 1 << 15,
                "a constant's index and a slot fit an Op's arg");
+enum { RUN_SLOT_BITS = 7 }; /* two slots beside a constant: both below 2^7 */
 
 double program_eval(const Program *p, const double *args)
 {
@@ -165,6 +169,15 @@ double program_eval(const Program *p, const double *args)
             break;
         case RUN_LOAD_SUB_C:
             stack[sp++] = slot[b16] - p->consts[a16];
+            break;
+        case RUN_SET_ADD_C:
+            slot[(op->arg >> 23) & 0x7f] = slot[(op->arg >> 16) & 0x7f] + p->consts[a16];
+            break;
+        case RUN_SET_SUB_C:
+            slot[(op->arg >> 23) & 0x7f] = slot[(op->arg >> 16) & 0x7f] - p->consts[a16];
+            break;
+        case RUN_DIV_LOAD_SQR:
+            stack[sp - 1] = stack[sp - 1] / (slot[op->arg] * slot[op->arg]);
             break;
         case RUN_COPY:
             slot[b16] = slot[a16];
@@ -828,10 +841,17 @@ static int fuse(const Op *ops, int n, Op *out)
                c2 = i + 2 < n ? (OpCode)ops[i + 2].code : OP_COUNT;
         int32_t a = ops[i].arg, a1 = i + 1 < n ? ops[i + 1].arg : 0;
         bool arith1 = c1 == OP_ADD || c1 == OP_SUB || c1 == OP_MUL || c1 == OP_DIV;
+        OpCode c3 = i + 3 < n ? (OpCode)ops[i + 3].code : OP_COUNT;
+        int32_t a3 = i + 3 < n ? ops[i + 3].arg : 0;
         if (c0 == OP_LOAD && c1 == OP_SQR) {
-            bool add = c2 == OP_ADD;
-            out[m++] = (Op){add ? RUN_ADD_LOAD_SQR : RUN_LOAD_SQR, a};
-            i += add ? 2 : 1;
+            bool add = c2 == OP_ADD, div = c2 == OP_DIV;
+            out[m++] = (Op){add ? RUN_ADD_LOAD_SQR : div ? RUN_DIV_LOAD_SQR : RUN_LOAD_SQR, a};
+            i += add || div ? 2 : 1;
+        } else if (c0 == OP_LOAD && c1 == OP_CONST && (c2 == OP_ADD || c2 == OP_SUB) &&
+                   c3 == OP_STORE && a < 1 << RUN_SLOT_BITS && a3 < 1 << RUN_SLOT_BITS) {
+            /* slot d = slot s op c */
+            out[m++] = (Op){c2 == OP_ADD ? RUN_SET_ADD_C : RUN_SET_SUB_C, a1 | a << 16 | a3 << 23};
+            i += 3;
         } else if (c0 == OP_LOAD && c1 == OP_STORE) {
             out[m++] = (Op){RUN_COPY, a | a1 << 16};
             i++;

@@ -380,9 +380,19 @@ static void fused_programs_match_their_ops(void **state)
     for (int e = 0; e < 600; e++) {
         char body[1024], text[2048];
         random_expr(body, sizeof body, 1 + e % 4);
-        snprintf(text, sizeof text,
-                 "sphere { 0, 1 hollow interior { media { density { function { %s } } } } }\n",
-                 body);
+        /* every other one inside a declared function, whose inlined arguments are stored
+         * into slots (the fused stores) */
+        if (e & 1)
+            snprintf(text, sizeof text,
+                     "#declare F = function(x, y, z) { %s }\nsphere { 0, 1 hollow interior { "
+                     "media { density { function { F(x + 0.35, y - 0.1, z) + F(z, x, 2) } } } "
+                     "} }\n",
+                     body);
+        else
+            snprintf(text, sizeof text,
+                     "sphere { 0, 1 hollow interior { media { density { function { %s } } } } "
+                     "}\n",
+                     body);
         ParseOptions opt = {0};
         Scene *s = parse_string("prop.nsc", text, &opt);
         if (!s)
@@ -415,7 +425,15 @@ static void fused_programs_match_their_ops(void **state)
                               "0.65)) * (0.55 + 0.45 * f_noise3d(4*x, 4*y, 4*z))");
     const Program *prog = s->objects[0].interior.media[0].density[0].function;
     print_message("# the cloud's density: %d ops, %d fused\n", prog->n_ops, prog->n_run);
-    assert_true(prog->n_run * 10 <= prog->n_ops * 7);
+    assert_true(prog->n_run * 10 <= prog->n_ops * 6);
+    Program plain = *prog;
+    plain.run = plain.ops, plain.n_run = plain.n_ops;
+    for (int k = 0; k < 1000; k++) {
+        double p[3];
+        for (int i = 0; i < 3; i++)
+            p[i] = (prop_uniform() - 0.5) * 2.4;
+        assert_true(program_eval(prog, p) == program_eval(&plain, p));
+    }
     scene_free(s);
 }
 

@@ -496,6 +496,20 @@ void guide_set_light(Guide *g, Vec3 position, double ecc)
     g->light_pos = position;
     guide_fit_phase(g, ecc); /* the medium's own fit, which the product uses too */
     g->light_shape = *phase_lobes(g, ecc);
+    /* the spike alone: the phase fit's broadest lobe left out, the others' weights made whole.
+     * With it the component spread part of its share over the whole sphere about the light,
+     * which the leaf's own lobes cover; without it the dense cloud renders 5 % and the cloud
+     * lit from three sides 12 % more efficiently (bench/RESULTS.md); one lobe alone was
+     * worse lit from three sides. */
+    int broadest = 0;
+    for (int k = 1; k < GUIDE_PHASE_LOBES; k++)
+        if (g->light_shape.kappa[k] < g->light_shape.kappa[broadest])
+            broadest = k;
+    double rest = 1 - g->light_shape.w[broadest];
+    if (rest > 0) {
+        for (int k = 0; k < GUIDE_PHASE_LOBES; k++)
+            g->light_shape.w[k] = k == broadest ? 0 : g->light_shape.w[k] / rest;
+    }
 }
 
 void guide_fit_phase(Guide *g, double ecc)

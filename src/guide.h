@@ -101,9 +101,9 @@ const GuideMixture *guide_lookup(const Guide *g, Vec3 x);
  * update: in a dense cloud lit by a small light, the radiance arriving at a point comes in a
  * spike about the direction to the light, shaped by the phase function (light scattered
  * once on its way), which no lobe fitted to a leaf's samples resolves across the leaf's
- * width. The component is that shape (the lobes of Henyey-Greenstein g) about the direction
- * from each point to `position`; the fit learns its share per leaf, zero where it explains
- * nothing (a large light behind a thin cloud). */
+ * width. The component is that shape (the sharper lobes of Henyey-Greenstein g, its spike)
+ * about the direction from each point to `position`; the fit learns its share per leaf, zero
+ * where it explains nothing (a large light behind a thin cloud). */
 void guide_set_light(Guide *g, Vec3 position, double ecc);
 
 /* The product of mixture m (the leaf of x) with Henyey-Greenstein g for light going on

@@ -315,6 +315,27 @@ static void random_expr(char *out, size_t n, int depth)
     }
 }
 
+/* Random program e (its text into body) compiled through a density, so that the program is
+ * the one the renderer would use; in_function: inside a declared function called twice, its
+ * inlined arguments stored into slots. NULL where the parser refused it (e.g. a constant part
+ * dividing by zero: the parser said so). */
+static Scene *random_density(char *body, size_t n, int e, bool in_function)
+{
+    char text[2048];
+    random_expr(body, n, 1 + e % 4);
+    if (in_function)
+        snprintf(text, sizeof text,
+                 "#declare F = function(x, y, z) { %s }\nsphere { 0, 1 hollow interior { "
+                 "media { density { function { F(x + 0.35, y - 0.1, z) + F(z, x, 2) } } } } }\n",
+                 body);
+    else
+        snprintf(text, sizeof text,
+                 "sphere { 0, 1 hollow interior { media { density { function { %s } } } } }\n",
+                 body);
+    ParseOptions opt = {0};
+    return parse_string("prop.nsc", text, &opt);
+}
+
 /* For every random program, box and point: the value at the point (when it is a number) lies
  * inside the program's interval bound over the box. */
 static void interval_bounds_contain_every_value(void **state)
@@ -322,19 +343,10 @@ static void interval_bounds_contain_every_value(void **state)
     (void)state;
     int programs = 0, checked = 0;
     for (int e = 0; e < 600; e++) {
-        char body[1024], text[2048];
-        random_expr(body, sizeof body, 1 + e % 4);
-        snprintf(text, sizeof text, "#declare F = function { %s }\n", body);
-        ParseOptions opt = {0};
-        Scene *s = parse_string("prop.nsc", "sphere { 0, 1 }\n", &opt);
-        scene_free(s);
-        /* compile through a density, so the program is the one the renderer would use */
-        snprintf(text, sizeof text,
-                 "sphere { 0, 1 hollow interior { media { density { function { %s } } } } }\n",
-                 body);
-        s = parse_string("prop.nsc", text, &opt);
+        char body[1024];
+        Scene *s = random_density(body, sizeof body, e, false);
         if (!s)
-            continue; /* e.g. a constant part divides by zero: the parser said so */
+            continue;
         const Program *prog = s->objects[0].interior.media[0].density[0].function;
         programs++;
         for (int b = 0; b < 8; b++) {
@@ -378,23 +390,8 @@ static void fused_programs_match_their_ops(void **state)
     (void)state;
     int programs = 0, fused = 0;
     for (int e = 0; e < 600; e++) {
-        char body[1024], text[2048];
-        random_expr(body, sizeof body, 1 + e % 4);
-        /* every other one inside a declared function, whose inlined arguments are stored
-         * into slots (the fused stores) */
-        if (e & 1)
-            snprintf(text, sizeof text,
-                     "#declare F = function(x, y, z) { %s }\nsphere { 0, 1 hollow interior { "
-                     "media { density { function { F(x + 0.35, y - 0.1, z) + F(z, x, 2) } } } "
-                     "} }\n",
-                     body);
-        else
-            snprintf(text, sizeof text,
-                     "sphere { 0, 1 hollow interior { media { density { function { %s } } } } "
-                     "}\n",
-                     body);
-        ParseOptions opt = {0};
-        Scene *s = parse_string("prop.nsc", text, &opt);
+        char body[1024]; /* every other one inside a declared function */
+        Scene *s = random_density(body, sizeof body, e, e & 1);
         if (!s)
             continue;
         const Program *prog = s->objects[0].interior.media[0].density[0].function;

@@ -470,8 +470,6 @@ static void depths_add(Depths *d, Col maj, Col rate, double len)
     }
 }
 
-/* T_maj and T_rate from the last collision to one dt into the current segment; T_rate needs no
- * exponential of its own where no control was crossed (its depth is then T_maj's). */
 /* An optical depth drawn from the unit exponential: -ln(1 - u), log rather than log1p, for
  * 1 - u is exact for the sampler's u (multiples of 2^-53 below 1) and log is the faster. */
 static double exp_depth(Sampler *s)
@@ -484,6 +482,8 @@ static bool col_grey(Col c)
     return c.v[0] == c.v[1] && c.v[1] == c.v[2];
 }
 
+/* T_maj and T_rate from the last collision to one dt into the current segment; T_rate needs no
+ * exponential of its own where no control was crossed (its depth is then T_maj's). */
 static void depths_transmittance(const Depths *d, Col maj, Col rate, double dt, Col *T, Col *Tr)
 {
     if (col_grey(maj) && col_grey(rate) && col_grey(d->od) && col_grey(d->od_r)) {

@@ -123,6 +123,22 @@ static Vec3 sky_sample(const SkyTable *t, double u1, double u2)
     return sky_direction(phi, z);
 }
 
+/* The cone in which x sees sphere light l: the vector to its centre, that distance squared,
+ * sin^2 of the cone's half-angle and 1 - its cosine (without cancellation); false when x is
+ * inside the sphere. light_sample, light_pdf and light_point_like share it. */
+static bool sphere_cone(const RenderLight *l, Vec3 x, Vec3 *to, double *dc2, double *sin2,
+                        double *one_minus)
+{
+    *to = v3_sub(l->center, x);
+    *dc2 = v3_dot(*to, *to);
+    double r2 = l->radius * l->radius;
+    if (*dc2 <= r2)
+        return false;
+    *sin2 = r2 / *dc2;
+    *one_minus = *sin2 / (1 + sqrt(fmax(0.0, 1 - *sin2)));
+    return true;
+}
+
 bool light_sample(const RenderLight *l, Vec3 x, double u1, double u2, LightSample *s)
 {
     switch (l->type) {
@@ -186,13 +202,11 @@ bool light_sample(const RenderLight *l, Vec3 x, double u1, double u2, LightSampl
         return true;
     }
     case LIGHTTYPE_SPHERE: {
-        Vec3 to = v3_sub(l->center, x);
-        double dc2 = v3_dot(to, to), r2 = l->radius * l->radius;
-        if (dc2 <= r2)
+        Vec3 to;
+        double dc2, sin2, one_minus, r2 = l->radius * l->radius;
+        if (!sphere_cone(l, x, &to, &dc2, &sin2, &one_minus))
             return false;
         double dc = sqrt(dc2);
-        double sin2 = r2 / dc2, cos_max = sqrt(fmax(0.0, 1 - sin2));
-        double one_minus = sin2 / (1 + cos_max); /* 1 - cos(theta_max) without cancellation */
         double cos_t = 1 - u1 * one_minus;
         double sin_t = sqrt(fmax(0.0, 1 - cos_t * cos_t));
         Vec3 w = v3_scale(to, 1.0 / dc), a, b;
@@ -237,13 +251,11 @@ bool light_sample(const RenderLight *l, Vec3 x, double u1, double u2, LightSampl
 
 bool light_point_like(const RenderLight *l, Vec3 x, Vec3 *wi, Col *radiance_over_pdf)
 {
-    if (l->type != LIGHTTYPE_SPHERE)
+    Vec3 to;
+    double dc2, sin2, one_minus;
+    if (l->type != LIGHTTYPE_SPHERE || !sphere_cone(l, x, &to, &dc2, &sin2, &one_minus) ||
+        !(sin2 <= LIGHT_POINT_LIKE_SIN2))
         return false;
-    Vec3 to = v3_sub(l->center, x);
-    double dc2 = v3_dot(to, to), r2 = l->radius * l->radius;
-    if (!(dc2 > 0) || !(r2 <= LIGHT_POINT_LIKE_SIN2 * dc2))
-        return false;
-    double sin2 = r2 / dc2, one_minus = sin2 / (1 + sqrt(1 - sin2)); /* as light_sample's */
     *wi = v3_scale(to, 1 / sqrt(dc2));
     for (int j = 0; j < 3; j++)
         radiance_over_pdf->v[j] = l->radiance.v[j] * 2 * M_PI * one_minus;
@@ -256,12 +268,10 @@ double light_pdf(const RenderLight *l, Vec3 x, Vec3 wi)
     case LIGHTTYPE_POV:
         return 0;
     case LIGHTTYPE_SPHERE: {
-        Vec3 to = v3_sub(l->center, x);
-        double dc2 = v3_dot(to, to), r2 = l->radius * l->radius;
-        if (dc2 <= r2)
+        Vec3 to;
+        double dc2, sin2, one_minus;
+        if (!sphere_cone(l, x, &to, &dc2, &sin2, &one_minus))
             return 0;
-        double sin2 = r2 / dc2, cos_max = sqrt(fmax(0.0, 1 - sin2));
-        double one_minus = sin2 / (1 + cos_max);
         double c = v3_dot(wi, to) / sqrt(dc2);
         if (c < 1 - one_minus)
             return 0;

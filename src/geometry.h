@@ -25,16 +25,18 @@ typedef struct Prim {
      * part_textures[part_texture[i]], or texture where that is -1 */
     const Texture *part_textures;
     const int *part_texture;
-    int container;               /* index of the container whose medium this shape bounds, or -1 */
-    bool emissive;               /* finish emission: an area light */
-    int light;                   /* its index among the lights when it is sampled as one, else -1 */
-    bool flip;                   /* inverted (or subtracted): its normals point the other way */
-    unsigned hidden;             /* HIDDEN_FROM_* bits: the rays that pass through it */
-    bool double_illuminate;      /* POV-Ray's lights light it from behind too */
-    const Interior *interior;    /* of the object (or CSG) whose inside this surface bounds */
-    const void *solid;           /* that object, rays entering and leaving it pair up by it;
-                                  * NULL for flat shapes, which have no inside */
-    double ior;                  /* that inside's index of refraction (1: nothing bends) */
+    int container;            /* index of the container whose medium this shape bounds, or -1 */
+    bool emissive;            /* finish emission: an area light */
+    int light;                /* its index among the lights when it is sampled as one, else -1 */
+    bool flip;                /* inverted (or subtracted): its normals point the other way */
+    unsigned hidden;          /* HIDDEN_FROM_* bits: the rays that pass through it */
+    bool double_illuminate;   /* POV-Ray's lights light it from behind too */
+    const Interior *interior; /* of the object (or CSG) whose inside this surface bounds */
+    const void *solid;        /* that object, rays entering and leaving it pair up by it;
+                               * NULL for flat shapes, which have no inside */
+    double ior;               /* that inside's index of refraction (1: nothing bends) */
+    bool clear; /* texture_clear, not emissive, no fade: where nothing bends, rays cross it as
+                 * if it were not there (but for the inside they enter or leave) */
     const Condition *conditions; /* CSG: what a hit must pass to be on the whole's surface */
     int n_conditions;
     bool bounded; /* lo, hi: a world box holding every hit that counts */

@@ -322,6 +322,19 @@ bool surface_shades(const Surface *s)
     return mean3(s->albedo) > 0 || mean3(s->albedo_back) > 0 || s->phong > 0 || s->specular > 0;
 }
 
+bool texture_clear(const Texture *t, Rgb ambient_light, double version)
+{
+    if (t->map || t->below || t->pigment.kind != PIGMENT_SOLID || t->finish.refraction != 1)
+        return false;
+    Surface s;
+    PatternHit at = {{0, 0, 0}, {0, 0, 1}, false, 0, 0};
+    surface_at(t, ambient_light, version, at.point, &at, &s);
+    for (int j = 0; j < 3; j++)
+        if (s.pass.v[j] != 1 || s.emission.v[j] != 0 || s.ambient.v[j] != 0)
+            return false;
+    return !s.mirrors && !(surface_lobe_weight(&s) > 0) && !surface_shades(&s);
+}
+
 double surface_eval(const Surface *s, Vec3 n, Vec3 v, Vec3 wi, Col *f)
 {
     double cos_i = v3_dot(n, wi);

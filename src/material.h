@@ -68,6 +68,10 @@ bool surface_sample(const Surface *s, Vec3 n, Vec3 v, double u0, double u1, doub
 double surface_lobe_weight(const Surface *s);
 /* Whether POV-Ray's lights show on it at all (diffuse, back diffuse or highlights). */
 bool surface_shades(const Surface *s);
+/* Whether plain texture t lets every ray through unchanged where rays do not bend: it passes
+ * all light and reflects, shades, glows and shows nothing (a clear container's rgbt 1). Its
+ * shading normal then changes nothing either. */
+bool texture_clear(const Texture *t, Rgb ambient_light, double version);
 
 /* POV-Ray's reflectivity for incidence cosine cos_i (> 0), eta = n_to / n_from at the
  * boundary (the interior's ior for fresnel). */

@@ -221,6 +221,12 @@ typedef struct Branches {
     Vec3 pass_dir; /* the direction after passing */
 } Branches;
 
+/* Whether rays bend between media of these indices of refraction. */
+static bool bends(double n_from, double n_to)
+{
+    return fabs(n_from - n_to) > 1e-12 * n_to;
+}
+
 static void branches(const Surface *s, const Finish *fin, Col fade, Vec3 d, Vec3 n, double n_from,
                      double n_to, bool can_bounce, bool lobes, Branches *b)
 {
@@ -236,7 +242,7 @@ static void branches(const Surface *s, const Finish *fin, Col fade, Vec3 d, Vec3
     }
     b->tir = false;
     b->pass_dir = d;
-    b->bends = fabs(n_from - n_to) > 1e-12 * n_to;
+    b->bends = bends(n_from, n_to);
     if (b->bends && avg(pass) > 0 && !refract_dir(d, n, n_from / n_to, &b->pass_dir)) {
         b->tir = true; /* POV-Ray: reflected, unfiltered, instead of the mirror term */
         b->pass_dir = reflect_dir(d, n);
@@ -861,6 +867,11 @@ static void shadow(const Ctx *c, Vec3 x, const LightSample *ls, bool through_fog
         if (!has_hit)
             return;
         const Prim *pr = &w->prims[hit.prim];
+        if (pr->clear && (ls->delta || pr->ior == 1.0)) { /* passes all, as below */
+            if (!past_surface(w, &hit, &ray, &remaining))
+                return;
+            continue;
+        }
         Surface s;
         Vec3 tp;
         Xform to_world;
@@ -1709,6 +1720,12 @@ static FlightEnd flight(const Ctx *c, Path *p, const ActiveMedia *am, Ray *ray, 
 static void trace(const Ctx *c, Path *p, Ray ray)
 {
     const World *w = c->w;
+    /* The media along a stretch are those at its middle. From a scattering vertex, which lay
+     * on the last stretch with no surface between, they are the last stretch's, unless the
+     * surfaces the ray sees have changed (a camera ray's first vertex: no_image objects
+     * appear, no_reflection ones vanish). */
+    ActiveMedia am;
+    unsigned media_for = 0; /* the hidden bits am was found for; 0: to be found */
     for (int bounces = 0; bounces < 1 << 16; bounces++) {
         Hit hit;
         /* POV-Ray's no_image and no_reflection: before the path's first vertex it is a camera
@@ -1717,9 +1734,11 @@ static void trace(const Ctx *c, Path *p, Ray ray)
             p->depth == 0 && !p->reflected ? HIDDEN_FROM_CAMERA : HIDDEN_FROM_REFLECTIONS;
         bool has_hit = geometry_intersect(&w->geometry, &ray, 0, INFINITY, hidden, &hit);
         double t_end = has_hit ? hit.t : INFINITY;
-        ActiveMedia am;
-        Vec3 mid = v3_add(ray.o, v3_scale(ray.d, has_hit ? 0.5 * t_end : 1.0));
-        world_media_at(w, mid, &am);
+        if (media_for != hidden) {
+            Vec3 mid = v3_add(ray.o, v3_scale(ray.d, has_hit ? 0.5 * t_end : 1.0));
+            world_media_at(w, mid, &am);
+        }
+        media_for = 0;
         Col fog_add, fog_behind;
         if (pov_fogs(&am, ray, t_end, &fog_add, &fog_behind)) {
             /* the fogs in front of the segment's media, as POV-Ray layers them */
@@ -1735,8 +1754,10 @@ static void trace(const Ctx *c, Path *p, Ray ray)
             FlightEnd e = flight(c, p, &am, &ray, t_end);
             if (e == FLIGHT_PATH_ENDS)
                 return;
-            if (e == FLIGHT_SCATTERED)
+            if (e == FLIGHT_SCATTERED) {
+                media_for = hidden;
                 continue;
+            }
         }
         if (!has_hit) {
             /* beta already holds the flight's transmittance to infinity: an absorbing
@@ -1749,6 +1770,13 @@ static void trace(const Ctx *c, Path *p, Ray ray)
         const Scene *sc = w->scene;
         bool front = v3_dot(hit.n, ray.d) < 0;
         Vec3 n = front ? hit.n : v3_scale(hit.n, -1); /* on the arriving side */
+        double n_from = front ? ior_here(&p->inside) : pr->ior;
+        double n_to = !pr->solid ? n_from : front ? pr->ior : ior_beyond(&p->inside, pr->solid);
+        if (pr->clear && !bends(n_from, n_to)) { /* branches' certain pass, unshaded */
+            cross_surface(&p->inside, pr, front);
+            ray.o = offset(w, &hit, ray.d);
+            continue;
+        }
         /* POV-Ray's fade of the stretch inside, which dims only what passes out through the
          * surface (trace.cpp), not the surface's shading or its reflection */
         Col fade = !front && pr->interior && is_inside(&p->inside, pr->solid)
@@ -1774,8 +1802,6 @@ static void trace(const Ctx *c, Path *p, Ray ray)
             for (int j = 0; d > 0 && j < 3; j++)
                 p->L.v[j] += p->beta.v[j] * s.ambient.v[j] / d;
         }
-        double n_from = front ? ior_here(&p->inside) : pr->ior;
-        double n_to = !pr->solid ? n_from : front ? pr->ior : ior_beyond(&p->inside, pr->solid);
         Branches br;
         bool lobes = c->integrator != INTEGRATOR_SINGLE && p->depth < c->max_depth;
         branches(&s, &tx->finish, fade, ray.d, ns, n_from, n_to,

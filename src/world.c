@@ -6,6 +6,7 @@
 #include "world.h"
 
 #include "majorant.h"
+#include "material.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -198,6 +199,9 @@ static void visit_node(void *ctx, const CsgVisit *v)
         p->part_textures = own;
         p->part_texture = m->tri_texture;
     }
+    p->clear = !p->emissive && !p->part_textures &&
+               !(p->interior && p->interior->fade_distance > 0) &&
+               texture_clear(o->texture, w->scene->ambient_light, w->scene->version);
     p->light = -1;
     double scale;
     /* a whole sphere only: a CSG member's light is not all of its surface */

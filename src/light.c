@@ -48,7 +48,7 @@ static double pov_attenuation(const Light *l, Vec3 x, double d)
 
 static Vec3 sky_direction(double phi, double z)
 {
-    double r = sqrt(fmax(0.0, 1 - z * z));
+    double r = sqrt(num_max(0.0, 1 - z * z));
     return v3(r * cos(phi), z, r * sin(phi));
 }
 
@@ -81,7 +81,7 @@ bool sky_light_build(RenderLight *l, const Scene *scene)
                     double phi = (i + (a + 0.5) / 3) * 2 * M_PI / SKY_PHI;
                     double z = -1 + (j + (b + 0.5) / 3) * 2.0 / SKY_Z;
                     Rgb c = sky_radiance(scene, sky_direction(phi, z));
-                    w += fmax(c.r, fmax(c.g, c.b)) / 9;
+                    w += num_max(c.r, num_max(c.g, c.b)) / 9;
                 }
             int k = j * SKY_PHI + i;
             t->cdf[k + 1] = t->cdf[k] + (isfinite(w) ? w : 0);
@@ -104,7 +104,7 @@ static double sky_pdf(const SkyTable *t, Vec3 d)
 static Vec3 sky_sample(const SkyTable *t, double u1, double u2)
 {
     if (u1 < t->uniform) { /* the uniform share, u1 reused within it */
-        double z = 1 - 2 * (u1 / t->uniform), r = sqrt(fmax(0.0, 1 - z * z));
+        double z = 1 - 2 * (u1 / t->uniform), r = sqrt(num_max(0.0, 1 - z * z));
         return v3(r * cos(2 * M_PI * u2), z, r * sin(2 * M_PI * u2));
     }
     double u = (u1 - t->uniform) / (1 - t->uniform);
@@ -117,7 +117,7 @@ static Vec3 sky_sample(const SkyTable *t, double u1, double u2)
             hi = mid;
     }
     double span = t->cdf[lo + 1] - t->cdf[lo];
-    double fu = span > 0 ? fmin(1.0, fmax(0.0, (u - t->cdf[lo]) / span)) : 0.5;
+    double fu = span > 0 ? num_min(1.0, num_max(0.0, (u - t->cdf[lo]) / span)) : 0.5;
     int i = lo % SKY_PHI, j = lo / SKY_PHI;
     double phi = (i + fu) * 2 * M_PI / SKY_PHI, z = -1 + (j + u2) * 2.0 / SKY_Z;
     return sky_direction(phi, z);
@@ -135,7 +135,7 @@ static bool sphere_cone(const RenderLight *l, Vec3 x, Vec3 *to, double *dc2, dou
     if (*dc2 <= r2)
         return false;
     *sin2 = r2 / *dc2;
-    *one_minus = *sin2 / (1 + sqrt(fmax(0.0, 1 - *sin2)));
+    *one_minus = *sin2 / (1 + sqrt(num_max(0.0, 1 - *sin2)));
     return true;
 }
 
@@ -208,7 +208,7 @@ bool light_sample(const RenderLight *l, Vec3 x, double u1, double u2, LightSampl
             return false;
         double dc = sqrt(dc2);
         double cos_t = 1 - u1 * one_minus;
-        double sin_t = sqrt(fmax(0.0, 1 - cos_t * cos_t));
+        double sin_t = sqrt(num_max(0.0, 1 - cos_t * cos_t));
         Vec3 w = v3_scale(to, 1.0 / dc), a, b;
         Vec3 t = fabs(w.x) > 0.5 ? v3(0, 1, 0) : v3(1, 0, 0);
         a = v3_normalize(v3_cross(w, t));
@@ -218,7 +218,7 @@ bool light_sample(const RenderLight *l, Vec3 x, double u1, double u2, LightSampl
                                                                v3_scale(b, sin_t * sin(phi)))));
         /* distance to the sphere's near surface along wi */
         double bq = v3_dot(s->wi, to), disc = bq * bq - (dc2 - r2);
-        s->dist = bq - sqrt(fmax(0.0, disc));
+        s->dist = bq - sqrt(num_max(0.0, disc));
         s->pdf = 1.0 / (2 * M_PI * one_minus);
         s->radiance = l->radiance;
         s->delta = false;
@@ -236,7 +236,7 @@ bool light_sample(const RenderLight *l, Vec3 x, double u1, double u2, LightSampl
         return s->pdf > 0;
     }
     case LIGHTTYPE_BACKGROUND: {
-        double z = 1 - 2 * u1, r = sqrt(fmax(0.0, 1 - z * z)), phi = 2 * M_PI * u2;
+        double z = 1 - 2 * u1, r = sqrt(num_max(0.0, 1 - z * z)), phi = 2 * M_PI * u2;
         s->wi = v3(r * cos(phi), r * sin(phi), z);
         s->dist = INFINITY;
         s->pdf = 1.0 / (4 * M_PI);
@@ -322,8 +322,8 @@ static bool clip_to_cone(Vec3 o, Vec3 d, Vec3 p, Vec3 a, double cos_f, double *t
         if (along > 0 && along * along >= c2 * v3_dot(x, x)) {
             /* widen by a relative margin against rounding in the roots */
             double pad = 1e-9 * (1 + fabs(lo[i]) + fabs(hi[i]));
-            *t0 = fmax(*t0, lo[i] - pad);
-            *t1 = fmin(*t1, hi[i] + pad);
+            *t0 = num_max(*t0, lo[i] - pad);
+            *t1 = num_min(*t1, hi[i] + pad);
             return *t0 < *t1;
         }
     }
@@ -342,7 +342,7 @@ bool equiangular_setup(const RenderLight *l, Vec3 o, Vec3 d, double t_end, Equia
     Vec3 to = v3_sub(p->position, o);
     e->foot = v3_dot(to, d);
     double h2 = v3_dot(to, to) - e->foot * e->foot;
-    e->height = sqrt(fmax(0.0, h2));
+    e->height = sqrt(num_max(0.0, h2));
     /* on the ray's line the density is a delta: leave it to free-flight sampling */
     if (!(e->height > 1e-9 * (fabs(e->foot) + v3_length(to))))
         return false;

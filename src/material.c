@@ -24,9 +24,9 @@ static double mean3(Col c)
 static double opacity_of(Colour c, double version)
 {
     /* povray-surface-facts 0: before 3.7 filter counts with the pigment's largest channel */
-    double opaque = version < 3.7 ? 1 - (c.filter * fmax(c.r, fmax(c.g, c.b)) + c.transmit)
+    double opaque = version < 3.7 ? 1 - (c.filter * num_max(c.r, num_max(c.g, c.b)) + c.transmit)
                                   : 1 - c.filter - c.transmit;
-    return fmin(1.0, fmax(0.0, opaque));
+    return num_min(1.0, num_max(0.0, opaque));
 }
 
 /* POV-Ray's layered texture (povray-surface-facts 2's per-layer loop): each layer under the
@@ -56,7 +56,7 @@ static void add_lower_layers(const Texture *top, Rgb ambient_light, double versi
             s->albedo_back.v[j] += w * f->diffuse_back;
             s->ambient.v[j] += w * (&f->ambient.r)[j] * (&ambient_light.r)[j];
             s->emission.v[j] += w * (&f->emission.r)[j];
-            through.v[j] *= fmax(0.0, pig[j] * c.filter + c.transmit);
+            through.v[j] *= num_max(0.0, pig[j] * c.filter + c.transmit);
         }
         if (!highlights && (f->phong > 0 || f->specular > 0)) {
             s->phong = f->phong * above;
@@ -81,16 +81,17 @@ void surface_at(const Texture *t, Rgb ambient_light, double version, Vec3 p, con
     s->opacity = opacity_of(c, version);
     for (int j = 0; j < 3; j++) {
         double pig = s->pigment.v[j];
-        s->pass.v[j] = fmax(0.0, pig * c.filter + c.transmit);
-        s->albedo.v[j] = fmax(0.0, pig * f->diffuse * s->opacity);
-        s->albedo_back.v[j] = fmax(0.0, pig * f->diffuse_back * s->opacity);
-        s->ambient.v[j] = fmax(0.0, pig * (&f->ambient.r)[j] * (&ambient_light.r)[j] * s->opacity);
-        s->emission.v[j] = fmax(0.0, pig * (&f->emission.r)[j] * s->opacity);
+        s->pass.v[j] = num_max(0.0, pig * c.filter + c.transmit);
+        s->albedo.v[j] = num_max(0.0, pig * f->diffuse * s->opacity);
+        s->albedo_back.v[j] = num_max(0.0, pig * f->diffuse_back * s->opacity);
+        s->ambient.v[j] =
+            num_max(0.0, pig * (&f->ambient.r)[j] * (&ambient_light.r)[j] * s->opacity);
+        s->emission.v[j] = num_max(0.0, pig * (&f->emission.r)[j] * s->opacity);
     }
     s->brilliance = f->brilliance;
-    s->phong = fmax(0.0, f->phong);
-    s->phong_size = fmax(0.0, f->phong_size);
-    s->specular = fmax(0.0, f->specular);
+    s->phong = num_max(0.0, f->phong);
+    s->phong_size = num_max(0.0, f->phong_size);
+    s->specular = num_max(0.0, f->specular);
     s->spec_exp = f->roughness > 0 ? 1 / f->roughness : 1e6;
     s->metallic = f->metallic;
     if (t->below)
@@ -98,8 +99,8 @@ void surface_at(const Texture *t, Rgb ambient_light, double version, Vec3 p, con
     /* a normalised Phong lobe k (n + 2) / 2 pi cos^n and Blinn lobe k (e + 8) / 8 pi cos^e:
      * their peaks are phong / pi and specular / pi, which under POV-Ray's surface irradiance
      * pi C are its highlights' peaks; capped so the lobes never reflect more than arrives */
-    s->k_phong = fmin(1.0, 2 * s->phong / (s->phong_size + 2));
-    s->k_spec = fmin(1.0, 8 * s->specular / (s->spec_exp + 8));
+    s->k_phong = num_min(1.0, 2 * s->phong / (s->phong_size + 2));
+    s->k_spec = num_min(1.0, 8 * s->specular / (s->spec_exp + 8));
     double total = mean3(s->albedo) + s->k_phong + s->k_spec;
     s->lobe_scale = total > 1 ? 1 / total : 1;
     s->reflection = &f->reflection;
@@ -115,9 +116,9 @@ static Col metallic_tint(const Surface *s, double cos_t)
 {
     if (!(s->metallic > 0))
         return col3(1, 1, 1);
-    double x = fabs(acos(fmax(-1.0, fmin(1.0, cos_t)))) / (M_PI / 2);
+    double x = fabs(acos(num_max(-1.0, num_min(1.0, cos_t)))) / (M_PI / 2);
     double F = 0.014567225 / ((x - 1.12) * (x - 1.12)) - 0.011612903;
-    F = fmin(1.0, fmax(0.0, F));
+    F = num_min(1.0, num_max(0.0, F));
     Col c;
     for (int j = 0; j < 3; j++)
         c.v[j] = 1 + s->metallic * (1 - F) * (s->pigment.v[j] - 1);
@@ -197,10 +198,10 @@ const Texture *texture_pick(const Texture *t, Vec3 p, const PatternHit *hit, dou
         if (m->average) { /* POV-Ray averages the shadings: one, by its weight */
             double total = 0;
             for (int i = 0; i < m->n; i++)
-                total += fmax(0.0, m->values[i]);
+                total += num_max(0.0, m->values[i]);
             double x = u * total, f = 0;
             for (pick = 0; pick < m->n - 1; pick++) {
-                double wi = fmax(0.0, m->values[pick]);
+                double wi = num_max(0.0, m->values[pick]);
                 if (x < wi) {
                     f = wi;
                     break;
@@ -208,10 +209,10 @@ const Texture *texture_pick(const Texture *t, Vec3 p, const PatternHit *hit, dou
                 x -= wi;
             }
             if (pick == m->n - 1)
-                f = fmax(0.0, m->values[pick]);
-            u = f > 0 ? fmin(x / f, 1 - 1e-12) : 0;
+                f = num_max(0.0, m->values[pick]);
+            u = f > 0 ? num_min(x / f, 1 - 1e-12) : 0;
         } else if (m->list) {
-            pick = (int)fmin(fmax(v, 0.0), (double)(m->n - 1));
+            pick = (int)num_min(num_max(v, 0.0), (double)(m->n - 1));
         } else { /* POV-Ray's Search_Blend_Map: the first entry below, the last above */
             int hi = 0;
             while (hi < m->n && v > m->values[hi])
@@ -305,7 +306,7 @@ Vec3 surface_normal(const Texture *t, Vec3 p, Vec3 n, Vec3 v, const Xform *to_wo
 /* A direction about axis with density (e + 1) / 2 pi cos^e of the angle to it. */
 static Vec3 power_cosine(Vec3 axis, double e, double u1, double u2)
 {
-    double c = pow(u1, 1 / (e + 1)), s = sqrt(fmax(0.0, 1 - c * c)), phi = 2 * M_PI * u2;
+    double c = pow(u1, 1 / (e + 1)), s = sqrt(num_max(0.0, 1 - c * c)), phi = 2 * M_PI * u2;
     Vec3 a, b;
     v3_basis(axis, &a, &b);
     return v3_normalize(
@@ -387,7 +388,7 @@ bool surface_sample(const Surface *s, Vec3 n, Vec3 v, double u0, double u1, doub
         double r = sqrt(u1), phi = 2 * M_PI * u2;
         Vec3 a, b;
         v3_basis(n, &a, &b);
-        *wi = v3_normalize(v3_add(v3_scale(n, sqrt(fmax(0.0, 1 - u1))),
+        *wi = v3_normalize(v3_add(v3_scale(n, sqrt(num_max(0.0, 1 - u1))),
                                   v3_add(v3_scale(a, r * cos(phi)), v3_scale(b, r * sin(phi)))));
     } else if (u0 < w_d + w_p) {
         *wi = power_cosine(reflect_dir(v, n), s->phong_size, u1, u2);
@@ -407,17 +408,17 @@ double fresnel_dielectric(double cos_i, double eta)
         return 1;
     double g = sqrt(g2), c = cos_i;
     double a = (g - c) / (g + c), b = (c * (g + c) - 1) / (c * (g - c) + 1);
-    return fmin(1.0, 0.5 * a * a * (1 + b * b));
+    return num_min(1.0, 0.5 * a * a * (1 + b * b));
 }
 
 Col surface_reflectivity(const Surface *s, double cos_i, double eta)
 {
     const Reflection *r = s->reflection;
     Col out;
-    cos_i = fmin(1.0, fmax(0.0, cos_i));
+    cos_i = num_min(1.0, num_max(0.0, cos_i));
     double frac = r->fresnel ? fresnel_dielectric(cos_i, eta) : pow(1 - cos_i, r->falloff);
     for (int j = 0; j < 3; j++)
-        out.v[j] = fmax(0.0, frac * (&r->max.r)[j] + (1 - frac) * (&r->min.r)[j]);
+        out.v[j] = num_max(0.0, frac * (&r->max.r)[j] + (1 - frac) * (&r->min.r)[j]);
     if (r->metallic > 0) {
         Surface m = *s;
         m.metallic = r->metallic;

@@ -41,13 +41,14 @@ void checkpoint_settings(const Scene *scene, const RenderOptions *r, const Parse
     snprintf(
         buf, n,
         "nullray %s; scene %016llx; size %dx%d; integrator %s; lights %s; max-depth %d; "
-        "majorant %s; sampler %s; equiangular %s; pixel %s; guiding %s; seed %llu; gamma %.17g%s",
+        "majorant %s; sampler %s; equiangular %s; pixel %s; guiding %s; adaptive %s; seed %llu; "
+        "gamma %.17g%s",
         PACKAGE_VERSION, (unsigned long long)scene_identity(scene), r->width, r->height,
         integrator_name(r->integrator), scene->light_model == LIGHTS_PHYSICAL ? "physical" : "pov",
         r->max_depth, r->constant_majorant ? "constant" : "grid",
         r->sampler == SAMPLER_SOBOL ? "sobol" : "independent", equi,
         r->pixel_centres ? "centre" : "jittered", r->no_guiding ? "off" : "on",
-        (unsigned long long)r->seed, scene->assumed_gamma, clock);
+        r->uniform_pixels ? "off" : "on", (unsigned long long)r->seed, scene->assumed_gamma, clock);
 }
 
 /* The first field in which two settings differ, as "FIELD A" of a (into fa) and of b. */

@@ -52,6 +52,8 @@ static void usage(FILE *out)
           "  --max-depth N      scattering vertices per path at most (default 256)\n"
           "  --guiding on|off   path guiding in scattering media (default on, for mis):\n"
           "                     a guide of where light comes from, trained before the image\n"
+          "  --adaptive on|off  with guiding, more paths per sample in the pixels whose\n"
+          "                     training spread more (default on; off: one path each)\n"
           "  --majorant M       grid (default: per-cell bounds of heterogeneous media) or\n"
           "                     constant (one bound per medium)\n"
           "  --sampler S        sobol (default: Owen-scrambled Sobol points) or independent\n"
@@ -256,6 +258,11 @@ static int parse_args(int argc, char **argv, Options *o)
             if (!value || (strcmp(value, "on") && strcmp(value, "off")))
                 return bad_usage("--guiding takes on or off, not '%s'", value ? value : "");
             o->render.no_guiding = !strcmp(value, "off");
+            i++;
+        } else if (!strcmp(a, "--adaptive")) {
+            if (!value || (strcmp(value, "on") && strcmp(value, "off")))
+                return bad_usage("--adaptive takes on or off, not '%s'", value ? value : "");
+            o->render.uniform_pixels = !strcmp(value, "off");
             i++;
         } else if (!strcmp(a, "--majorant")) {
             if (!value || (strcmp(value, "grid") && strcmp(value, "constant")))
@@ -529,12 +536,13 @@ static void print_stats(const RenderStats *st, double parse_s)
     if (st->guide_rounds > 0)
         printf(" guide_rounds=%d guide_leaves=%d guide_samples=%llu guide_dropped=%llu "
                "guide_mib=%.2f training_s=%.3f guided_vertices=%llu split_copies=%llu "
-               "window_kills=%llu nee_rouletted=%llu",
+               "window_kills=%llu nee_rouletted=%llu pixel_paths=%.3f",
                st->guide_rounds, st->guide_leaves, (unsigned long long)st->guide_samples,
                (unsigned long long)st->guide_samples_dropped,
                (double)st->guide_bytes / (1024.0 * 1024.0), st->training_s,
                (unsigned long long)st->guided_vertices, (unsigned long long)st->split_copies,
-               (unsigned long long)st->window_kills, (unsigned long long)st->nee_rouletted);
+               (unsigned long long)st->window_kills, (unsigned long long)st->nee_rouletted,
+               st->pixel_paths);
     putchar('\n');
 }
 

@@ -57,6 +57,7 @@ typedef struct Counters {
     uint64_t guided; /* scattering vertices whose direction the guide's mixture chose */
     uint64_t split_copies, window_kills; /* weight_window's */
     uint64_t nee_rouletted;              /* connect_light's, by nee_keep */
+    uint64_t camera_paths;               /* the image's paths, pixel_paths' included */
     double worst_violation;
     const MediumModel *worst_medium;
 } Counters;
@@ -2020,8 +2021,10 @@ typedef struct Job {
     int train_round;  /* fits done */
     int lattice_step; /* training pixels: every lattice_step-th in x and y */
     int lattice_w, lattice_h, train_tiles_x, n_train_tiles;
-    double training_s;   /* the training's time, of elapsed */
-    double *lattice_L;   /* per lattice pixel: its training samples' sum (their mean radiance) */
+    double training_s; /* the training's time, of elapsed */
+    double *lattice_L; /* per lattice pixel: its training samples' sum (their mean radiance) */
+    double *last_L, *last_L2; /* per lattice pixel: the last round's samples' sum and squares */
+    double *paths;       /* per lattice pixel, after the training: pixel_paths' average; NULL: 1 */
     double *estimate;    /* per lattice pixel, after the training: the weight window's pixel
                             estimate; NULL before, and without guiding */
     double *window;      /* estimate's storage */
@@ -2049,6 +2052,86 @@ static double pixel_estimate(const Job *job, int x, int y)
     lx = lx < job->lattice_w ? lx : job->lattice_w - 1;
     ly = ly < job->lattice_h ? ly : job->lattice_h - 1;
     return job->estimate[(size_t)ly * (size_t)job->lattice_w + (size_t)lx];
+}
+
+/* Adaptive sampling, unbiased: a sample of a pixel whose training samples spread more is the
+ * mean of more paths (Neyman's allocation, paths in proportion to their standard deviation):
+ * PIXEL_PATHS_MEDIAN where the spread is the median lattice point's, at least 1 and at most
+ * PIXEL_PATHS_MAX. The
+ * count comes from the training alone, never from the image's own samples, so every sample
+ * is an unbiased mean of its paths whatever the count; a fractional average alternates the
+ * counts around it (error diffusion from an offset of the pixel's), the two samples of a pair
+ * alike, so that the odd-even variance (sampler.h) sees the paths' spread and not the
+ * counts'. The spread is the samples' variance of the last round (the guide nearest the
+ * image's), averaged over PIXEL_PATHS_RADIUS lattice points around: a point's own 16 samples
+ * of a heavy-tailed estimate would be mostly noise. */
+#define PIXEL_PATHS_MEDIAN 3
+#define PIXEL_PATHS_MAX 8
+#define PIXEL_PATHS_RADIUS 3
+#define PIXEL_PATHS_SEED 0x9e3779b97f4a7c15ULL
+
+static int pixel_paths(const Job *job, int x, int y, uint64_t pixel, uint64_t sample)
+{
+    if (!job->paths)
+        return 1;
+    int lx = x / job->lattice_step, ly = y / job->lattice_step;
+    lx = lx < job->lattice_w ? lx : job->lattice_w - 1;
+    ly = ly < job->lattice_h ? ly : job->lattice_h - 1;
+    double a = job->paths[(size_t)ly * (size_t)job->lattice_w + (size_t)lx];
+    if (!(a > 1))
+        return 1;
+    double offset =
+        (double)(sampler_mix(job->opt->seed ^ PIXEL_PATHS_SEED ^ pixel) >> 11) * 0x1p-53;
+    double pair = (double)(sample / 2);
+    int n = (int)(floor(a * (pair + 1) + offset) - floor(a * pair + offset));
+    return n < 1 ? 1 : n > PIXEL_PATHS_MAX ? PIXEL_PATHS_MAX : n;
+}
+
+static int compare_doubles(const void *a, const void *b)
+{
+    double x = *(const double *)a, y = *(const double *)b;
+    return (x > y) - (x < y);
+}
+
+/* pixel_paths' averages from the last round's samples (none when it had fewer than 2). */
+static void plan_pixel_paths(Job *job, int n)
+{
+    int lw = job->lattice_w, lh = job->lattice_h, R = PIXEL_PATHS_RADIUS;
+    size_t points = (size_t)lw * (size_t)lh;
+    double *var = calloc(points, sizeof *var), *spread = calloc(points, sizeof *spread),
+           *sorted = calloc(points, sizeof *sorted);
+    job->paths = n >= 2 ? calloc(points, sizeof *job->paths) : NULL;
+    if (!var || !spread || !sorted || !job->paths) {
+        free(job->paths); /* out of memory: one path per sample, as without */
+        job->paths = NULL;
+        free(var), free(spread), free(sorted);
+        return;
+    }
+    for (size_t i = 0; i < points; i++) {
+        double mean = job->last_L[i] / n;
+        var[i] = num_max(0, (job->last_L2[i] - n * mean * mean) / (n - 1));
+    }
+    size_t lit = 0;
+    for (int y = 0; y < lh; y++)
+        for (int x = 0; x < lw; x++) {
+            double sum = 0;
+            int k = 0;
+            for (int v = y - R; v <= y + R; v++)
+                for (int u = x - R; u <= x + R; u++)
+                    if (u >= 0 && u < lw && v >= 0 && v < lh)
+                        sum += var[(size_t)v * lw + u], k++;
+            double sd = sqrt(sum / k);
+            spread[(size_t)y * lw + x] = isfinite(sd) ? sd : 0;
+            if (spread[(size_t)y * lw + x] > 0)
+                sorted[lit++] = spread[(size_t)y * lw + x];
+        }
+    qsort(sorted, lit, sizeof *sorted, compare_doubles);
+    double median = lit > 0 ? sorted[lit / 2] : 0;
+    for (size_t i = 0; i < points; i++)
+        job->paths[i] = median > 0 ? num_min(PIXEL_PATHS_MAX,
+                                             num_max(1, PIXEL_PATHS_MEDIAN * spread[i] / median))
+                                   : 1;
+    free(var), free(spread), free(sorted);
 }
 
 /* One sample of pixel (x, y): its radiance, NaN and Inf already counted and zeroed. */
@@ -2113,6 +2196,17 @@ static void render_pixel(Job *job, Counters *count, int x, int y)
     uint64_t sample = (uint64_t)job->sums->first + (uint64_t)job->pass;
     Sampler s = sampler_start(opt->sampler, opt->seed, pixel, sample);
     Col L = pixel_sample(job, count, &s, x, y, NULL);
+    int n = pixel_paths(job, x, y, pixel, sample);
+    for (int i = 1; i < n; i++) { /* numbers of their own: a scrambling of their own each */
+        Sampler more = sampler_start(opt->sampler, opt->seed ^ (PIXEL_PATHS_SEED * (uint64_t)i),
+                                     pixel, sample);
+        Col Li = pixel_sample(job, count, &more, x, y, NULL);
+        for (int j = 0; j < 3; j++)
+            L.v[j] += Li.v[j];
+    }
+    for (int j = 0; n > 1 && j < 3; j++)
+        L.v[j] /= n;
+    count->camera_paths += (uint64_t)n;
     /* the sums are exact (exact.h): any split of the samples adds up to the same bits */
     size_t at = ((size_t)(y - job->region.y0) * (size_t)(job->region.x1 - job->region.x0) +
                  (size_t)(x - job->region.x0)) *
@@ -2154,7 +2248,12 @@ static void train_pixel(Job *job, Counters *count, int lx, int ly, int tile)
     GuideTrace trace = {0};
     Col L = pixel_sample(job, count, &s, x, y, &trace);
     double total = avg(L);
-    job->lattice_L[(size_t)ly * (size_t)job->lattice_w + (size_t)lx] += total;
+    size_t at = (size_t)ly * (size_t)job->lattice_w + (size_t)lx;
+    job->lattice_L[at] += total;
+    if (job->train_round == RENDER_GUIDE_ROUNDS - 1) {
+        job->last_L[at] += total;
+        job->last_L2[at] += total * total;
+    }
     for (int i = 0; i < trace.n; i++) {
         const GuideVertex *v = &trace.v[i];
         double value = (total - v->L_before) / v->throughput, weight = value / v->pdf;
@@ -2313,6 +2412,9 @@ static void end_of_training_pass(Job *job)
     if (job->train_round >= RENDER_GUIDE_ROUNDS) {
         job->training = false;
         window_estimates(job);
+        int last = (1 << RENDER_GUIDE_ROUNDS) - (1 << (RENDER_GUIDE_ROUNDS - 1)); /* its passes */
+        if (job->train_pass == (1 << RENDER_GUIDE_ROUNDS) - 1 && !job->opt->uniform_pixels)
+            plan_pixel_paths(job, last);
         int fitted; /* a guide that guides nowhere: the image's paths do not even look it up */
         job->guide_useful = guide_guiding_leaves(job->guide, &fitted) > 0;
         Vec3 lo, hi;
@@ -2545,8 +2647,10 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
         job.n_train_tiles = job.train_tiles_x * ((job.lattice_h + TILE - 1) / TILE);
         size_t points = (size_t)job.lattice_w * (size_t)job.lattice_h;
         job.lattice_L = calloc(points, sizeof *job.lattice_L);
+        job.last_L = calloc(points, sizeof *job.last_L);
+        job.last_L2 = calloc(points, sizeof *job.last_L2);
         job.window = calloc(points, sizeof *job.window);
-        if (job.lattice_L && job.window)
+        if (job.lattice_L && job.last_L && job.last_L2 && job.window)
             job.guide =
                 guide_new(job.n_train_tiles, opt->guide_everywhere ? 1 : RENDER_GUIDE_CONTRAST,
                           opt->guide_everywhere ? 0 : RENDER_GUIDE_VARIATION);
@@ -2597,7 +2701,7 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
     stats->majorant_grids = w->n_grids;
     stats->majorant_grid_cells = w->grid_cells;
     stats->spp = pass;
-    stats->paths = (uint64_t)(pass - job.first_pass) * n_pix; /* this run's */
+    stats->paths = 0; /* this run's */
     for (int i = 0; i < threads; i++) {
         const Counters *k = &job.counters[i];
         stats->density_lookups += k->density_lookups;
@@ -2613,6 +2717,7 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
         stats->split_copies += k->split_copies;
         stats->window_kills += k->window_kills;
         stats->nee_rouletted += k->nee_rouletted;
+        stats->paths += k->camera_paths;
         if (k->worst_violation > stats->worst_violation) {
             stats->worst_violation = k->worst_violation;
             snprintf(stats->worst_medium, sizeof stats->worst_medium, "%s",
@@ -2629,13 +2734,15 @@ int render(const Scene *scene, const RenderOptions *opt, float *rgb, float *vari
         stats->guide_bytes = gs.bytes + light_depths_bytes(job.depths);
         stats->training_s = job.training_s;
     }
+    double samples = (double)(pass - job.first_pass) * (double)n_pix;
+    stats->pixel_paths = samples > 0 ? (double)stats->paths / samples : 0;
     stats->rel_stderr = relative_stderr(&job, &stats->mean_variance);
     stats->ltuv = (double)stats->density_lookups * stats->mean_variance;
     render_sums_image(job.sums, opt->sampler, n_pix * 3, rgb, variance);
     free(own.sum), free(own.sum2), free(own.sum_odd), free(job.counters), free(job.equi_lights),
         free(tid), free(wk);
     guide_free(job.guide);
-    free(job.lattice_L), free(job.window);
+    free(job.lattice_L), free(job.last_L), free(job.last_L2), free(job.paths), free(job.window);
     light_depths_free(job.depths);
     world_free(w);
     return 0;

@@ -87,6 +87,8 @@ typedef struct RenderOptions {
     bool pixel_centres;      /* every camera ray through its pixel's centre, as POV-Ray without
                                 antialiasing (-A), instead of jittered over the pixel */
     bool no_guiding;         /* phase sampling alone: no path guiding (mis guides by default) */
+    bool uniform_pixels;     /* one path per sample in every pixel: no adaptive sampling (with
+                                guiding, by default, its training sets the paths per pixel) */
     bool guide_everywhere;   /* guide wherever the guide has a fit, not only where it pays
                                 (RENDER_GUIDE_CONTRAST, RENDER_GUIDE_VARIATION): for tests, so
                                 that a furnace, where guiding has nothing to win, is guided */
@@ -149,6 +151,7 @@ typedef struct RenderStats {
     uint64_t guide_samples, guide_samples_dropped; /* training samples fitted; buffers full */
     size_t guide_bytes;       /* the guide's peak memory, light-depth grids included */
     double training_s;        /* of time_s: the guide's training */
+    double pixel_paths;       /* paths per pixel sample, on average (adaptive sampling) */
     uint64_t guided_vertices; /* scattering vertices that mixed the guide into their pdf */
     uint64_t split_copies, window_kills; /* the guide's weight window: paths split, ended */
     uint64_t nee_rouletted;              /* NEE ended before its shadow ray (lightdepth.h) */

@@ -97,6 +97,8 @@ refused "another integrator" "integrator mis, and this render has integrator nee
     $R -s 40 --integrator nee --resume part.exr "$S"
 refused "guiding off" "guiding on, and this render has guiding off" \
     $R -s 40 --guiding off --resume part.exr "$S"
+refused "adaptive off" "adaptive on, and this render has adaptive off" \
+    $R -s 40 --adaptive off --resume part.exr "$S"
 sed 's/^camera/\/\/ an edit\ncamera/' "$S" > edited.nsc
 cp "$top_srcdir/scenes/common.inc" . 2> /dev/null
 refused "an edited scene" "a render of another scene" $R -s 40 --resume part.exr edited.nsc

@@ -51,10 +51,14 @@ rm -f time.exr
 t "--help" 0 "$NULLRAY" --help
 has cli.out "--check"
 has cli.out "--guiding on|off"
+has cli.out "--adaptive on|off"
 has cli.out "exit status"
 t "--guiding takes on or off" 2 "$NULLRAY" "$S/fog_box.nsc" --guiding maybe -o guiding.exr
 has cli.err "--guiding takes on or off, not 'maybe'"
 [ -e guiding.exr ] && { echo "FAIL: guiding.exr was written"; fail=1; }
+t "--adaptive takes on or off" 2 "$NULLRAY" "$S/fog_box.nsc" --adaptive 2 -o adaptive.exr
+has cli.err "--adaptive takes on or off, not '2'"
+[ -e adaptive.exr ] && { echo "FAIL: adaptive.exr was written"; fail=1; }
 t "--version" 0 "$NULLRAY" --version
 has cli.out "nullray 0.1.0"
 t "--check a shipped scene" 0 "$NULLRAY" --check "$S/cloud.nsc"

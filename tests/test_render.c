@@ -30,6 +30,7 @@ static bool no_equiangular = false;
 static int equiangular_samples = 0;
 static bool no_guiding = false;
 static bool guide_everywhere = false;
+static bool uniform_pixels = false;
 
 static Frame render_text(const char *text, int w, int h, int spp, Integrator integ, int threads,
                          uint64_t seed)
@@ -40,6 +41,7 @@ static Frame render_text(const char *text, int w, int h, int spp, Integrator int
     o.target_error = target_error, o.no_equiangular = no_equiangular;
     o.equiangular_samples = equiangular_samples;
     o.no_guiding = no_guiding, o.guide_everywhere = guide_everywhere;
+    o.uniform_pixels = uniform_pixels;
     return render_frame(text, &o);
 }
 
@@ -295,6 +297,40 @@ static void guided_agrees_with_unguided(void **state)
     assert_true(a.stats.nee_rouletted > a.stats.real_collisions / 10); /* nee_keep ran */
     assert_true(b.stats.guide_rounds == 0 && b.stats.guided_vertices == 0);
     quadrants_agree(&a, "guided", &b, "unguided", 12);
+    frame_free(&a), frame_free(&b);
+}
+
+/* Adaptive sampling never biases and pays: the hard case above, lit from the left, where the
+ * training's spread is far from uniform (the lit side's paths spread most), rendered with
+ * pixel_paths' counts and with one path per sample: quadrant means within combined standard
+ * errors (12 comparisons), the adaptive render's counts between 1 and PIXEL_PATHS_MAX on
+ * average, and its variance per path lower (rel_stderr^2 x paths, against the uniform
+ * render's; 80 seeds: 1.78x on average, 1.21x at the least). */
+#define ADAPTIVE_GAIN_FLOOR 1.1
+static void adaptive_sampling_agrees_and_pays(void **state)
+{
+    (void)state;
+    const char *scene =
+        "camera { location <0, 0, -3.4> look_at 0 angle 42 }\nbackground { rgb 0 }\n"
+        "sphere { <-4, 0.5, -2.5>, 0.2 pigment { rgb 1 } finish { emission 4000 diffuse 0 "
+        "ambient 0 } }\n"
+        "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
+        "  scattering { 5, 12 * 0.95 eccentricity 0.9 } absorption 12 * 0.05\n"
+        "  density { spherical } } } }\n";
+    Frame a = render_text(scene, 24, 24, 256, INTEGRATOR_MIS, 2, 42);
+    uniform_pixels = true;
+    Frame b = render_text(scene, 24, 24, 512, INTEGRATOR_MIS, 2, 43);
+    uniform_pixels = false;
+    double gain = b.stats.rel_stderr * b.stats.rel_stderr * (double)b.stats.paths /
+                  (a.stats.rel_stderr * a.stats.rel_stderr * (double)a.stats.paths);
+    print_message("# adaptive: %.3f paths per sample, rel_stderr %.3g over %llu paths; uniform "
+                  "%.3f, %.3g over %llu; variance per path %.2fx lower\n",
+                  a.stats.pixel_paths, a.stats.rel_stderr, (unsigned long long)a.stats.paths,
+                  b.stats.pixel_paths, b.stats.rel_stderr, (unsigned long long)b.stats.paths, gain);
+    assert_true(a.stats.pixel_paths > 1.2 && a.stats.pixel_paths < 8);
+    assert_true(b.stats.pixel_paths == 1);
+    quadrants_agree(&a, "adaptive", &b, "uniform", 12);
+    assert_true(gain > ADAPTIVE_GAIN_FLOOR);
     frame_free(&a), frame_free(&b);
 }
 
@@ -1128,6 +1164,7 @@ int main(void)
         cmocka_unit_test(white_furnace_henyey_greenstein),
         cmocka_unit_test(guided_furnace_stays_at_one),
         cmocka_unit_test(guided_agrees_with_unguided),
+        cmocka_unit_test(adaptive_sampling_agrees_and_pays),
         cmocka_unit_test(white_furnace_other_phase_functions),
         cmocka_unit_test(white_furnace_tracked_media),
         cmocka_unit_test(white_furnace_partly_transparent_surface),

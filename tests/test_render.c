@@ -22,6 +22,7 @@
 #include <cmocka.h>
 
 #include "frame.h"
+#include "world.h"
 
 static int max_depth = 1000;
 static bool constant_majorant = false;
@@ -331,6 +332,57 @@ static void adaptive_sampling_agrees_and_pays(void **state)
     assert_true(b.stats.pixel_paths == 1);
     quadrants_agree(&a, "adaptive", &b, "uniform", 12);
     assert_true(gain > ADAPTIVE_GAIN_FLOOR);
+    frame_free(&a), frame_free(&b);
+}
+
+/* The prims world_build marks clear (texture_clear: crossed unshaded where rays do not bend):
+ * a container's rgbt 1 and a white rgbf 1; not what filters, reflects, shades, glows, fades or
+ * varies. And the shortcut changes nothing: a lit medium in a clear sphere renders the same
+ * bytes as in one whose pigment is a checker of two clear colours (a pattern, so shaded the
+ * long way; it draws no numbers), paths and shadow rays crossing it. */
+static void clear_surfaces_are_crossed_unshaded(void **state)
+{
+    (void)state;
+    const struct {
+        const char *texture;
+        bool clear;
+    } cases[] = {
+        {"pigment { rgbt 1 }", true},
+        {"pigment { rgbf 1 }", true},
+        {"pigment { rgbt 0.9 }", false},
+        {"pigment { rgbf <1, 0.5, 1, 1> }", false},
+        {"pigment { rgbt 1 } finish { reflection 0.2 }", false},
+        {"pigment { rgbt 1 } finish { phong 1 }", false},
+        {"pigment { rgbt 1 } finish { emission 1 }", false},
+        {"pigment { checker rgbt 1, rgbt 1 }", false},
+        {"pigment { rgbt 1 } interior { fade_distance 1 fade_power 2 }", false},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof *cases; i++) {
+        char text[512];
+        snprintf(text, sizeof text, "camera { location <0, 0, -4> }\nsphere { 0, 1 %s hollow }\n",
+                 cases[i].texture);
+        Scene *s = parse_ok(text);
+        World *w = world_build(s, 32, 64);
+        assert_non_null(w);
+        assert_int_equal(w->n_prims, 1);
+        if (w->prims[0].clear != cases[i].clear)
+            fail_msg("%s: clear %d, expected %d", cases[i].texture, w->prims[0].clear,
+                     cases[i].clear);
+        world_free(w);
+        scene_free(s);
+    }
+    const char *fmt = "camera { location <0, 0, -4> look_at 0 angle 40 }\nbackground { rgb 0.2 }\n"
+                      "light_source { <2, 3, -3>, 1 }\n"
+                      "sphere { 0, 1 pigment { %s } hollow interior { media {\n"
+                      "  scattering { 5, 0.8 eccentricity 0.5 } density { spherical } } } }\n";
+    char plain[512], patterned[512];
+    snprintf(plain, sizeof plain, fmt, "rgbt 1");
+    snprintf(patterned, sizeof patterned, fmt, "checker rgbt 1, rgbt 1");
+    Frame a = render_text(plain, 16, 12, 16, INTEGRATOR_MIS, 2, 44);
+    Frame b = render_text(patterned, 16, 12, 16, INTEGRATOR_MIS, 2, 44);
+    assert_true(a.stats.real_collisions > 0);
+    assert_memory_equal(a.rgb, b.rgb, sizeof(float) * 16 * 12 * 3);
+    assert_memory_equal(a.var, b.var, sizeof(float) * 16 * 12 * 3);
     frame_free(&a), frame_free(&b);
 }
 
@@ -1165,6 +1217,7 @@ int main(void)
         cmocka_unit_test(guided_furnace_stays_at_one),
         cmocka_unit_test(guided_agrees_with_unguided),
         cmocka_unit_test(adaptive_sampling_agrees_and_pays),
+        cmocka_unit_test(clear_surfaces_are_crossed_unshaded),
         cmocka_unit_test(white_furnace_other_phase_functions),
         cmocka_unit_test(white_furnace_tracked_media),
         cmocka_unit_test(white_furnace_partly_transparent_surface),

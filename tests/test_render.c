@@ -267,6 +267,15 @@ static void guided_furnace_stays_at_one(void **state)
     frame_free(&f);
 }
 
+/* Issue 17's hard case, small (the next two tests'). */
+#define LIT_PUFF                                                                                   \
+    "camera { location <0, 0, -3.4> look_at 0 angle 42 }\nbackground { rgb 0 }\n"                  \
+    "sphere { <-4, 0.5, -2.5>, 0.2 pigment { rgb 1 } finish { emission 4000 diffuse 0 "            \
+    "ambient 0 } }\n"                                                                              \
+    "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"                                 \
+    "  scattering { 5, 12 * 0.95 eccentricity 0.9 } absorption 12 * 0.05\n"                        \
+    "  density { spherical } } } }\n"
+
 /* Guided and unguided mis agree on issue 17's hard case, small: a dense (sigma_s 12), strongly
  * forward-scattering (g 0.9) puff with albedo 0.95, lit from the side by a small spherical
  * emitter, where guiding turns the paths toward the light (most vertices guided) and NEE
@@ -278,13 +287,7 @@ static void guided_furnace_stays_at_one(void **state)
 static void guided_agrees_with_unguided(void **state)
 {
     (void)state;
-    const char *scene =
-        "camera { location <0, 0, -3.4> look_at 0 angle 42 }\nbackground { rgb 0 }\n"
-        "sphere { <-4, 0.5, -2.5>, 0.2 pigment { rgb 1 } finish { emission 4000 diffuse 0 "
-        "ambient 0 } }\n"
-        "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
-        "  scattering { 5, 12 * 0.95 eccentricity 0.9 } absorption 12 * 0.05\n"
-        "  density { spherical } } } }\n";
+    const char *scene = LIT_PUFF;
     Frame a = render_text(scene, 16, 16, 512, INTEGRATOR_MIS, 2, 40);
     no_guiding = true;
     Frame b = render_text(scene, 16, 16, 2048, INTEGRATOR_MIS, 2, 41);
@@ -311,13 +314,7 @@ static void guided_agrees_with_unguided(void **state)
 static void adaptive_sampling_agrees_and_pays(void **state)
 {
     (void)state;
-    const char *scene =
-        "camera { location <0, 0, -3.4> look_at 0 angle 42 }\nbackground { rgb 0 }\n"
-        "sphere { <-4, 0.5, -2.5>, 0.2 pigment { rgb 1 } finish { emission 4000 diffuse 0 "
-        "ambient 0 } }\n"
-        "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media {\n"
-        "  scattering { 5, 12 * 0.95 eccentricity 0.9 } absorption 12 * 0.05\n"
-        "  density { spherical } } } }\n";
+    const char *scene = LIT_PUFF;
     Frame a = render_text(scene, 24, 24, 256, INTEGRATOR_MIS, 2, 42);
     uniform_pixels = true;
     Frame b = render_text(scene, 24, 24, 512, INTEGRATOR_MIS, 2, 43);

@@ -2042,29 +2042,32 @@ typedef struct Worker {
     int index;
 } Worker;
 
+/* The training lattice's point nearest pixel (x, y), as an index. */
+static size_t lattice_point(const Job *job, int x, int y)
+{
+    int lx = x / job->lattice_step, ly = y / job->lattice_step;
+    lx = lx < job->lattice_w ? lx : job->lattice_w - 1;
+    ly = ly < job->lattice_h ? ly : job->lattice_h - 1;
+    return (size_t)ly * (size_t)job->lattice_w + (size_t)lx;
+}
+
 /* The training's estimate of pixel (x, y) for the weight window: its lattice point's, 0
  * without one. */
 static double pixel_estimate(const Job *job, int x, int y)
 {
-    if (!job->estimate)
-        return 0;
-    int lx = x / job->lattice_step, ly = y / job->lattice_step;
-    lx = lx < job->lattice_w ? lx : job->lattice_w - 1;
-    ly = ly < job->lattice_h ? ly : job->lattice_h - 1;
-    return job->estimate[(size_t)ly * (size_t)job->lattice_w + (size_t)lx];
+    return job->estimate ? job->estimate[lattice_point(job, x, y)] : 0;
 }
 
 /* Adaptive sampling, unbiased: a sample of a pixel whose training samples spread more is the
  * mean of more paths (Neyman's allocation, paths in proportion to their standard deviation):
  * PIXEL_PATHS_MEDIAN where the spread is the median lattice point's, at least 1 and at most
- * PIXEL_PATHS_MAX. The
- * count comes from the training alone, never from the image's own samples, so every sample
- * is an unbiased mean of its paths whatever the count; a fractional average alternates the
- * counts around it (error diffusion from an offset of the pixel's), the two samples of a pair
- * alike, so that the odd-even variance (sampler.h) sees the paths' spread and not the
- * counts'. The spread is the samples' variance of the last round (the guide nearest the
- * image's), averaged over PIXEL_PATHS_RADIUS lattice points around: a point's own 16 samples
- * of a heavy-tailed estimate would be mostly noise. */
+ * PIXEL_PATHS_MAX. The count comes from the training alone, never from the image's own
+ * samples, so every sample is an unbiased mean of its paths whatever the count; a fractional
+ * average alternates the counts around it (error diffusion from an offset of the pixel's),
+ * the two samples of a pair alike, so that the odd-even variance (sampler.h) sees the paths'
+ * spread and not the counts'. The spread is the samples' variance of the last round (the guide
+ * nearest the image's), averaged over PIXEL_PATHS_RADIUS lattice points around: a point's own 16
+ * samples of a heavy-tailed estimate would be mostly noise. */
 #define PIXEL_PATHS_MEDIAN 3
 #define PIXEL_PATHS_MAX 8
 #define PIXEL_PATHS_RADIUS 3
@@ -2074,10 +2077,7 @@ static int pixel_paths(const Job *job, int x, int y, uint64_t pixel, uint64_t sa
 {
     if (!job->paths)
         return 1;
-    int lx = x / job->lattice_step, ly = y / job->lattice_step;
-    lx = lx < job->lattice_w ? lx : job->lattice_w - 1;
-    ly = ly < job->lattice_h ? ly : job->lattice_h - 1;
-    double a = job->paths[(size_t)ly * (size_t)job->lattice_w + (size_t)lx];
+    double a = job->paths[lattice_point(job, x, y)];
     if (!(a > 1))
         return 1;
     double offset =
